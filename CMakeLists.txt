@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(rayterm VERSION 0.1.0 LANGUAGES CXX)
+
+# C++20, the standard library only.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Release is -O2 (CMake's default -O3 is replaced); never -ffast-math in the render path.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+option(RAYTERM_WERROR "Treat warnings as errors" OFF)
+if(RAYTERM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Threads REQUIRED)
+
+# One static library per folder under src/; dependencies point one way:
+# math <- geometry <- scene <- render <- terminal <- app; input and platform only for app.
+add_subdirectory(src/math)
+add_subdirectory(src/geometry)
+add_subdirectory(src/scene)
+add_subdirectory(src/render)
+add_subdirectory(src/terminal)
+add_subdirectory(src/input)
+add_subdirectory(src/platform)
+add_subdirectory(src/app)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

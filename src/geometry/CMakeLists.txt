@@ -1,0 +1,11 @@
+# Shapes (intersect, normal, bounds), bounding boxes and the BVH. Uses math only.
+add_library(rayterm_geometry STATIC
+  plane.cpp
+  triangle.cpp
+  sphere.cpp
+  ellipsoid.cpp
+  quadric.cpp
+  cylinder.cpp
+  cone.cpp
+)
+target_link_libraries(rayterm_geometry PUBLIC rayterm_math)

@@ -1,0 +1,34 @@
+// Finite cylinder: base centre B, top centre T, radius R, axis d = (T-B)/||T-B|| (the
+// handout's "cilindro"), with two disc caps unless open.
+#pragma once
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Cylinder final : public Shape {
+ public:
+  // Hit.face of a cylinder hit.
+  static constexpr std::uint32_t kSide = 0, kBaseCap = 1, kTopCap = 2;
+
+  // radius > 0, base != top.
+  Cylinder(const Point3& base, const Point3& top, double radius, bool capped = true);
+
+  ShapeKind kind() const override { return ShapeKind::Cylinder; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override;
+  Point3 centre() const override { return 0.5 * (base_ + top_); }
+
+  bool capped() const { return capped_; }
+
+ private:
+  Point3 base_;    // B
+  Point3 top_;     // T
+  double radius_;  // R
+  bool capped_;
+  Vec3 axis_;      // d, unit
+  double height_;  // ||T - B||
+};
+
+}  // namespace rt

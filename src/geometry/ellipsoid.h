@@ -1,0 +1,28 @@
+// Ellipsoid with centre C and radii (a, b, c) along the x, y, z axes:
+// ((x-Cx)/a)² + ((y-Cy)/b)² + ((z-Cz)/c)² = 1, the handout's "equação paramétrica" example.
+#pragma once
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Ellipsoid final : public Shape {
+ public:
+  // Every radius > 0.
+  Ellipsoid(const Point3& centre, const Vec3& radii);
+
+  ShapeKind kind() const override { return ShapeKind::Ellipsoid; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  // n = ∇F / ||∇F||.
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override;
+  Point3 centre() const override { return centre_; }
+
+  const Vec3& radii() const { return radii_; }
+
+ private:
+  Point3 centre_;
+  Vec3 radii_;
+};
+
+}  // namespace rt

@@ -1,0 +1,27 @@
+// Plane through P0 with normal n (the handout's "plano").
+#pragma once
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Plane final : public Shape {
+ public:
+  // `normal` must be non-zero; it is normalised here.
+  Plane(const Point3& point, const Vec3& normal);
+
+  ShapeKind kind() const override { return ShapeKind::Plane; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override { return Aabb::infinite(); }
+  Point3 centre() const override { return point_; }
+
+  const Point3& point() const { return point_; }
+  const Vec3& unit_normal() const { return normal_; }
+
+ private:
+  Point3 point_;  // P0
+  Vec3 normal_;   // n, unit length
+};
+
+}  // namespace rt

@@ -1,0 +1,30 @@
+// General quadric F(x,y,z) = Ax² + By² + Cz² + 2Dxy + 2Eyz + 2Fxz + 2Gx + 2Hy + 2Iz + J = 0.
+// Normal: n = ∇F / ||∇F|| (pointing toward F > 0). Unbounded in general.
+#pragma once
+
+#include <array>
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Quadric final : public Shape {
+ public:
+  // The ten coefficients in the order A B C D E F G H I J; not all of A..I zero.
+  explicit Quadric(const std::array<double, 10>& coefficients);
+
+  ShapeKind kind() const override { return ShapeKind::Quadric; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override { return Aabb::infinite(); }
+  Point3 centre() const override;
+
+  // F(p), for tests and references.
+  double evaluate(const Point3& p) const;
+  const std::array<double, 10>& coefficients() const { return k_; }
+
+ private:
+  std::array<double, 10> k_;  // A B C D E F G H I J
+};
+
+}  // namespace rt

@@ -1,0 +1,26 @@
+// Sphere with centre C and radius r (the handout's "esfera").
+#pragma once
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Sphere final : public Shape {
+ public:
+  // radius > 0.
+  Sphere(const Point3& centre, double radius);
+
+  ShapeKind kind() const override { return ShapeKind::Sphere; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override;
+  Point3 centre() const override { return centre_; }
+
+  double radius() const { return radius_; }
+
+ private:
+  Point3 centre_;  // C
+  double radius_;  // r
+};
+
+}  // namespace rt

@@ -1,0 +1,28 @@
+// Triangle P1 P2 P3 with the handout's same-sign inside test.
+//
+// Its normal follows the right-hand rule over the vertex order: n = (P2-P1) x (P3-P1),
+// normalised, so vertices listed counter-clockwise seen from a side face that side.
+#pragma once
+
+#include "geometry/shape.h"
+
+namespace rt {
+
+class Triangle final : public Shape {
+ public:
+  // The vertices must not be collinear (non-zero area).
+  Triangle(const Point3& p1, const Point3& p2, const Point3& p3);
+
+  ShapeKind kind() const override { return ShapeKind::Triangle; }
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override;
+
+  const Point3& vertex(int i) const { return p_[i]; }
+
+ private:
+  Point3 p_[3];
+  Vec3 normal_;  // unit
+};
+
+}  // namespace rt

@@ -1,0 +1,50 @@
+// solve_quadratic: the real roots of a t² + b t + c = 0, shared by every quadric.
+//
+// The schoolbook (-b ± sqrt(Δ)) / 2a subtracts two nearly equal numbers for one root when
+// b² >> 4ac and loses every digit of it. Instead compute the root that adds magnitudes,
+//     q = -(b + sign(b)·sqrt(Δ)) / 2,   t1 = q / a,   t2 = c / q,
+// (Vieta: t1·t2 = c/a), which keeps full relative precision in both roots.
+// Δ itself is b² - 4ac; when both terms are huge and nearly equal use fma to evaluate it
+// with one rounding instead of two.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <utility>
+
+namespace rt {
+
+struct QuadraticRoots {
+  double t0;  // the smaller root
+  double t1;  // the larger root (equal to t0 for a double root)
+};
+
+// The discriminant Δ = b² - 4ac, with the product 4ac folded in by fma (Kahan's trick) so
+// that cancellation between b² and 4ac does not double the rounding error.
+inline double discriminant(double a, double b, double c) {
+  const double four_ac = 4.0 * a * c;
+  const double err = std::fma(-4.0 * a, c, four_ac);  // exact rounding error of 4ac
+  const double bb = b * b;
+  const double err_bb = std::fma(b, b, -bb);          // exact rounding error of b²
+  return (bb - four_ac) + (err_bb + err);
+}
+
+// Real roots of a t² + b t + c = 0, sorted. With a == 0 the equation is linear: the single
+// root -c/b is returned twice. No roots: std::nullopt (Δ < 0, or a == b == 0).
+inline std::optional<QuadraticRoots> solve_quadratic(double a, double b, double c) {
+  if (a == 0.0) {
+    if (b == 0.0) return std::nullopt;
+    const double t = -c / b;
+    return QuadraticRoots{t, t};
+  }
+  const double delta = discriminant(a, b, c);
+  if (delta < 0.0) return std::nullopt;
+  const double root = std::sqrt(delta);
+  const double q = -0.5 * (b + std::copysign(root, b));
+  double t0 = q / a;
+  double t1 = (q != 0.0) ? c / q : -t0;  // q == 0 only when b == 0 and Δ == 0: t = 0
+  if (t0 > t1) std::swap(t0, t1);
+  return QuadraticRoots{t0, t1};
+}
+
+}  // namespace rt

@@ -1,0 +1,22 @@
+// The .scene format: line-based, `#` comments, each line a keyword followed by `key value…`
+// pairs in any order (see README, "Scene format").
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "scene/scene.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+// Parses scene text; `file_name` is used in error locations and to resolve relative paths
+// (meshes). On success the scene has had update() called.
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name);
+
+// Reads and parses a file. A file that cannot be read is a ParseError located at 1:1 of
+// that file, its message naming the reason.
+std::variant<Scene, ParseError> load_scene_file(const std::string& path);
+
+}  // namespace rt

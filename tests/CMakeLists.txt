@@ -1,0 +1,20 @@
+# Our own tiny harness; one test executable per module, one add_test each.
+add_library(rayterm_test_harness STATIC harness/test_main.cpp)
+target_include_directories(rayterm_test_harness PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+
+# rayterm_add_test(NAME module SOURCES ... LIBS ...)
+function(rayterm_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name}_test ${ARG_SOURCES})
+  target_link_libraries(${name}_test PRIVATE rayterm_test_harness ${ARG_LIBS})
+  add_test(NAME ${name} COMMAND ${name}_test)
+endfunction()
+
+add_subdirectory(math)
+add_subdirectory(geometry)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(terminal)
+add_subdirectory(input)
+add_subdirectory(platform)
+add_subdirectory(app)
