@@ -1,0 +1,36 @@
+// Plane through P0 with unit normal n (the handout's "plano").
+//
+// Derivation. The plane is every P with (P - P0)·n = 0. Substitute the ray P(t) = O + tV:
+//     (O + tV - P0)·n = 0   =>   t (V·n) = (P0 - O)·n   =>   t = (w·n) / (V·n),  w = P0 - O.
+// When V·n = 0 the ray is parallel to the plane: it misses it, or lies in it and touches it
+// everywhere; both are reported as no hit, since no single nearest point exists.
+//
+// The plane is one-sided by definition: its normal is the n it was given, whichever side
+// the ray comes from. The renderer decides what to do with back faces.
+#include "geometry/plane.h"
+
+#include <cassert>
+
+namespace rt {
+
+Plane::Plane(const Point3& point, const Vec3& normal) : point_(point), normal_(normalize(normal)) {
+  assert(length_squared(normal) > 0.0 && "a plane needs a non-zero normal");
+}
+
+std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
+  // V·n = 0: parallel to the plane (or inside it), so no single hit.
+  const double v_n = dot(ray.direction, normal_);
+  if (v_n == 0.0) return std::nullopt;
+
+  // t = (w·n) / (V·n), w = P0 - O.
+  const Vec3 w = point_ - ray.origin;
+  const double t = dot(w, normal_) / v_n;
+  if (!t_range.contains(t)) return std::nullopt;
+
+  return Hit{.t = t, .point = ray.at(t), .normal = normal_, .shading_normal = normal_, .face = 0};
+}
+
+// The same normal everywhere: the plane is flat.
+Vec3 Plane::normal(const Point3&) const { return normal_; }
+
+}  // namespace rt

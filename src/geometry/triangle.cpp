@@ -1,0 +1,58 @@
+// Triangle P1 P2 P3 (the handout's "plano" section, the triangle part).
+//
+// Derivation. The triangle lies in the plane through P1 with normal
+//     n = (P2 - P1) x (P3 - P1) / ||(P2 - P1) x (P3 - P1)||,
+// so the ray first meets that plane at t = (w·n) / (V·n), w = P1 - O (see plane.cpp), and
+// P = P(t). P is inside the triangle when the three values
+//     s1 = (w1 x w2)·n,   s2 = (w2 x w3)·n,   s3 = (w3 x w1)·n,   wi = Pi - P,
+// have the same sign. Each si is twice the signed area of the sub-triangle that P forms with
+// one edge, measured along n; one of them changes sign as P crosses that edge. Their sum is
+// twice the area of the whole triangle, which is positive because n comes from the same
+// vertex order, so "the same sign" can only be "all positive": that is what we test.
+//
+// Edges and vertices count as inside: the test is s1, s2, s3 >= 0, so a ray through an edge
+// is never lost between two neighbours. (A shared edge can then be hit by both triangles at
+// the same t; the watertight mesh test of issue 5 settles that case.)
+//
+// The normal is n, following the right-hand rule over the vertex order; it is not flipped
+// toward the ray.
+#include "geometry/triangle.h"
+
+#include <cassert>
+
+namespace rt {
+
+Triangle::Triangle(const Point3& p1, const Point3& p2, const Point3& p3)
+    : p_{p1, p2, p3}, normal_(normalize(cross(p2 - p1, p3 - p1))) {
+  assert(length_squared(cross(p2 - p1, p3 - p1)) > 0.0 && "a triangle needs a non-zero area");
+}
+
+std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
+  // The plane of the triangle: t = (w·n) / (V·n), no hit when V·n = 0.
+  const double v_n = dot(ray.direction, normal_);
+  if (v_n == 0.0) return std::nullopt;
+  const double t = dot(p_[0] - ray.origin, normal_) / v_n;
+  if (!t_range.contains(t)) return std::nullopt;
+  const Point3 p = ray.at(t);
+
+  // The same-sign test with wi = Pi - P; zero (P on an edge line) counts as inside.
+  const Vec3 w1 = p_[0] - p, w2 = p_[1] - p, w3 = p_[2] - p;
+  const double s1 = dot(cross(w1, w2), normal_);
+  const double s2 = dot(cross(w2, w3), normal_);
+  const double s3 = dot(cross(w3, w1), normal_);
+  if (!(s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0)) return std::nullopt;
+
+  return Hit{.t = t, .point = p, .normal = normal_, .shading_normal = normal_, .face = 0};
+}
+
+// The same normal everywhere on the triangle.
+Vec3 Triangle::normal(const Point3&) const { return normal_; }
+
+// The box of the three vertices.
+Aabb Triangle::bounds() const {
+  Aabb box = Aabb::of_points(p_[0], p_[1]);
+  box.expand(p_[2]);
+  return box;
+}
+
+}  // namespace rt

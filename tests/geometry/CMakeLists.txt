@@ -1,0 +1,7 @@
+# The geometry module's tests: one file per shape, one executable, one CTest entry.
+rayterm_add_test(geometry
+  SOURCES
+    plane_test.cpp
+    triangle_test.cpp
+  LIBS rayterm_geometry
+)
