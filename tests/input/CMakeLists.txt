@@ -1,0 +1,1 @@
+rayterm_add_test(input SOURCES input_decoder_test.cpp event_test.cpp LIBS rayterm_input)

@@ -1,0 +1,109 @@
+// Terminal input bytes -> key and mouse events. Pure: no I/O, time is passed in.
+//
+// Usage, from a poll loop:
+//
+//   InputDecoder decoder;
+//   poll(..., decoder.poll_timeout(now))      // wake in time for a pending lone ESC
+//   decoder.feed(bytes_read, now);            // or decoder.timeout(now) when poll timed out
+//   for (const Event& e : decoder.take_events()) handle(e);
+//
+// The decoder reads one byte at a time through a small state machine, so a sequence split
+// across reads reassembles, and its memory is bounded: it keeps at most kMaxSequenceBytes of
+// one pending sequence (a longer one is skipped to its end and dropped) plus the events not
+// yet taken. Unknown or malformed sequences are dropped; an ESC always starts afresh, so
+// whatever garbage came before, a complete valid sequence after it is decoded.
+//
+// A lone ESC is ambiguous: the Escape key, or the start of a sequence. It stays pending
+// until kEscapeTimeout has passed without more bytes, then becomes Escape. The same rule
+// turns a pending "ESC [" into Alt+[ and "ESC O" into Alt+O; any other unfinished sequence
+// is dropped on the timeout.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "input/event.h"
+
+namespace rt {
+
+using Clock = std::chrono::steady_clock;
+
+// How long a pending ESC waits for the rest of a sequence before it is the Escape key.
+inline constexpr std::chrono::milliseconds kEscapeTimeout{50};
+
+// The longest escape sequence kept; a longer one is discarded.
+inline constexpr std::size_t kMaxSequenceBytes = 64;
+
+class InputDecoder {
+ public:
+  // Decodes `bytes`, received at `now`, appending events to the queue. A pending sequence
+  // older than kEscapeTimeout at `now` is resolved first (see timeout).
+  void feed(std::string_view bytes, Clock::time_point now);
+
+  // Resolves a pending sequence if kEscapeTimeout has passed since its last byte: a lone ESC
+  // becomes Escape, "ESC [" Alt+[, "ESC O" Alt+O; anything else unfinished is dropped.
+  void timeout(Clock::time_point now);
+
+  // How long from `now` until timeout() would resolve the pending sequence, rounded up to
+  // whole milliseconds (zero if already due); nullopt when nothing is pending.
+  std::optional<std::chrono::milliseconds> poll_timeout(Clock::time_point now) const;
+
+  // True while bytes of an unfinished sequence are held.
+  bool pending() const { return state_ != State::Ground; }
+
+  // The decoded events, oldest first, removed from the queue.
+  std::vector<Event> take_events();
+
+  // The oldest decoded event, removed from the queue; nullopt when the queue is empty.
+  std::optional<Event> next_event();
+
+ private:
+  enum class State : std::uint8_t {
+    Ground,        // between sequences
+    Escape,        // after ESC
+    Csi,           // after ESC [, collecting parameter and intermediate bytes
+    LinuxConsole,  // after ESC [ [
+    Ss3,           // after ESC O, collecting a modifier digit
+    X10Mouse,      // after ESC [ M, collecting three coordinate bytes
+    Utf8,          // inside a multi-byte UTF-8 character
+  };
+
+  void decode(unsigned char byte);
+  void ground(unsigned char byte, Modifiers extra);
+  void escape(unsigned char byte);
+  void csi(unsigned char byte);
+  void linux_console(unsigned char byte);
+  void ss3(unsigned char byte);
+  void x10_mouse(unsigned char byte);
+  void utf8(unsigned char byte);
+
+  void finish_csi(unsigned char final_byte);
+  void finish_sgr_mouse(bool released);
+  void start_utf8(unsigned char lead, Modifiers extra);
+  void emit(Event event) { events_.push_back(event); }
+  void reset();
+
+  State state_ = State::Ground;
+  Clock::time_point last_byte_{};  // When the pending sequence last grew.
+
+  // The parameter and intermediate bytes of the pending CSI or SS3 sequence (or the X10
+  // mouse bytes); `overflow` once it outgrew kMaxSequenceBytes and is being skipped.
+  std::uint8_t sequence_[kMaxSequenceBytes] = {};
+  std::size_t sequence_size_ = 0;
+  bool overflow_ = false;
+
+  // The pending UTF-8 character.
+  char32_t codepoint_ = 0;
+  int continuation_left_ = 0;
+  unsigned char utf8_min_ = 0x80, utf8_max_ = 0xBF;  // Allowed range of the next byte.
+  Modifiers utf8_modifiers_ = Modifiers::None;
+
+  std::deque<Event> events_;
+};
+
+}  // namespace rt
