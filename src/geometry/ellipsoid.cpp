@@ -1,0 +1,67 @@
+// Ellipsoid with centre C and radii (a, b, c) (the handout's "equação paramétrica" example).
+//
+// Derivation. The implicit equation is
+//     F(x, y, z) = ((x-Cx)/a)² + ((y-Cy)/b)² + ((z-Cz)/c)² - 1 = 0.
+// Dividing every coordinate by its radius about the centre, u = (P - C) ⊘ (a, b, c) (⊘ is the
+// component-wise quotient), maps the ellipsoid onto the unit sphere |u| = 1. The ray maps to
+//     u(t) = O' + t V',   O' = (O - C) ⊘ (a, b, c),   V' = V ⊘ (a, b, c),
+// and because the map is affine, t is the same in both frames. Substituting gives the
+// sphere's quadratic with r = 1:
+//     (V'·V') t² + 2 (O'·V') t + (O'·O' - 1) = 0,
+// which is solved exactly as in sphere.cpp (the stable form: move the origin to the foot of
+// the perpendicular, t_c = -(O'·V')/(V'·V'), l = O' + t_c V', then solve_quadratic on
+//     (V'·V') s² + 2 (l·V') s + (l·l - 1) = 0,   t = t_c + s).
+//
+// Normal. n = ∇F / ||∇F||, ∇F = 2 ((x-Cx)/a², (y-Cy)/b², (z-Cz)/c²) = 2 u ⊘ (a, b, c), so
+// in terms of the unit-sphere point u the normal is normalize(u ⊘ (a, b, c)). It points
+// outward (toward F > 0).
+#include "geometry/ellipsoid.h"
+
+#include <cassert>
+
+#include "math/quadratic.h"
+
+namespace rt {
+namespace {
+
+// The component-wise quotient v ⊘ r.
+Vec3 divide(const Vec3& v, const Vec3& r) { return {v.x / r.x, v.y / r.y, v.z / r.z}; }
+
+}  // namespace
+
+Ellipsoid::Ellipsoid(const Point3& centre, const Vec3& radii) : centre_(centre), radii_(radii) {
+  assert(radii.x > 0.0 && radii.y > 0.0 && radii.z > 0.0 && "radii must be positive");
+}
+
+std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
+  // The ray in the unit-sphere frame: O' = (O - C) ⊘ radii, V' = V ⊘ radii; t is unchanged.
+  const Vec3 o = divide(ray.origin - centre_, radii_);
+  const Vec3 v = divide(ray.direction, radii_);
+  const double a = dot(v, v);
+  if (!(a > 0.0)) return std::nullopt;
+
+  // The stable sphere form of sphere.cpp with r = 1.
+  const double t_c = -dot(o, v) / a;
+  const Vec3 l = o + t_c * v;
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), dot(l, l) - 1.0);
+  if (!roots) return std::nullopt;
+
+  for (const double s : {roots->t0, roots->t1}) {
+    const double t = t_c + s;
+    if (!t_range.contains(t)) continue;
+    // u = l + s V' is the hit on the unit sphere; ∇F ∝ u ⊘ radii.
+    const Vec3 n = normalize(divide(l + s * v, radii_));
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  }
+  return std::nullopt;
+}
+
+// n = ∇F / ||∇F||, ∇F ∝ ((x-Cx)/a², (y-Cy)/b², (z-Cz)/c²).
+Vec3 Ellipsoid::normal(const Point3& p) const {
+  return normalize(divide(divide(p - centre_, radii_), radii_));
+}
+
+// The ellipsoid's extreme points along each axis are C ± the radius on that axis.
+Aabb Ellipsoid::bounds() const { return {centre_ - radii_, centre_ + radii_}; }
+
+}  // namespace rt

@@ -1,0 +1,70 @@
+// Sphere with centre C and radius r (the handout's "esfera").
+//
+// Derivation. Points of the sphere satisfy |P - C|² = r². Substitute the ray P(t) = O + tV
+// and write f = O - C (the handout's w):
+//     (V·V) t² + 2 (f·V) t + (f·f - r²) = 0,
+//     a = V·V,   b = 2 f·V,   c = f·f - r²,   Δ = b² - 4ac.
+// No hit when Δ < 0; otherwise t = (-b ± sqrt(Δ)) / 2a, and the nearer root in range wins.
+//
+// Departure for robustness (Ray Tracing Gems, ch. 7). When the sphere is far away or small
+// next to |f|, b² and 4ac agree in almost every digit and Δ = b² - 4ac keeps none of them:
+// c = f·f - r² has already lost r² once |f|² > r²/ε. The same Δ can be written with the
+// part of f perpendicular to the ray, l, which is computed from f directly and so keeps its
+// precision:
+//     b' = -f·V,   t_c = b'/a,   l = f + t_c V = f - ((f·V)/a) V,
+//     Δ = 4 (b'² - a c) = 4a (r² - l·l).
+// t_c is the foot of the perpendicular from C to the ray's line. Writing t = t_c + s moves
+// the origin there, where the quadratic becomes
+//     a s² + 2 (l·V) s + (l·l - r²) = 0,
+// with b = 2 l·V zero up to rounding, so the Δ that solve_quadratic forms is the accurate
+// 4a (r² - l·l). Its stable root pair (q/a and c/q) is then s = ∓sqrt((r² - l·l)/a).
+//
+// Choices. A tangent ray (l·l = r², a double root) counts as a hit. A ray from inside has
+// its near root behind it and hits the far side. The normal at the hit is computed from
+// P - C = l + sV, not from P, so it stays accurate when P is far from the origin.
+#include "geometry/sphere.h"
+
+#include <cassert>
+
+#include "math/quadratic.h"
+
+namespace rt {
+
+Sphere::Sphere(const Point3& centre, double radius) : centre_(centre), radius_(radius) {
+  assert(radius > 0.0 && "a sphere needs a positive radius");
+}
+
+std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
+  const Vec3& V = ray.direction;
+  const double a = dot(V, V);
+  if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
+
+  // f = O - C; the foot of the perpendicular t_c = b'/a, b' = -f·V; l = f + t_c V.
+  const Vec3 f = ray.origin - centre_;
+  const double t_c = -dot(f, V) / a;
+  const Vec3 l = f + t_c * V;
+
+  // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s; Δ = 4a (r² - l·l) < 0 is a miss.
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), dot(l, l) - radius_ * radius_);
+  if (!roots) return std::nullopt;
+
+  // The roots are sorted, so the first one in range is the nearest hit.
+  for (const double s : {roots->t0, roots->t1}) {
+    const double t = t_c + s;
+    if (!t_range.contains(t)) continue;
+    const Vec3 n = normalize(l + s * V);  // (P - C) / r, without forming P first
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  }
+  return std::nullopt;
+}
+
+// n = (P - C) / ||P - C||: outward, and exactly unit even when P is slightly off the surface.
+Vec3 Sphere::normal(const Point3& p) const { return normalize(p - centre_); }
+
+// C ± r on every axis.
+Aabb Sphere::bounds() const {
+  const Vec3 r{radius_, radius_, radius_};
+  return {centre_ - r, centre_ + r};
+}
+
+}  // namespace rt

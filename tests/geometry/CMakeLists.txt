@@ -3,5 +3,7 @@ rayterm_add_test(geometry
   SOURCES
     plane_test.cpp
     triangle_test.cpp
+    sphere_test.cpp
+    ellipsoid_test.cpp
   LIBS rayterm_geometry
 )

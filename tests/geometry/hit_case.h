@@ -34,21 +34,22 @@ struct HitCase {
   std::uint32_t face = 0;
 };
 
-// |a - b| <= tol·max(1, |b|): absolute near zero, relative elsewhere.
-inline bool near(double a, double b, double tol) {
-  return std::fabs(a - b) <= tol * std::max(1.0, std::fabs(b));
+// |a - b| <= tol·max(floor, |b|): relative, with an absolute floor near zero. `floor` is the
+// length scale of the case, so that tiny scenes are not compared with an absolute 1e-12.
+inline bool near(double a, double b, double tol, double floor = 1.0) {
+  return std::fabs(a - b) <= tol * std::max(floor, std::fabs(b));
 }
-inline bool near(const Vec3& a, const Vec3& b, double tol) {
-  const double scale = std::max(1.0, rt::length(b));
-  return rt::length(a - b) <= tol * scale;
+inline bool near(const Vec3& a, const Vec3& b, double tol, double floor = 1.0) {
+  return rt::length(a - b) <= tol * std::max(floor, rt::length(b));
 }
 
 inline std::string text(const Vec3& v) { return ::test::to_text(v); }
 
 // Checks every row: hit or miss, and for hits t, the point, the unit outward normal, the
 // shading normal and the face. Failures name the row, since the line is this helper's.
+// `scale` is the length scale of the scene (points are compared relative to it).
 inline void check_cases(const rt::Shape& shape, std::span<const HitCase> cases,
-                        const char* file, int line, double tol = 1e-12) {
+                        const char* file, int line, double tol = 1e-12, double scale = 1.0) {
   for (const HitCase& c : cases) {
     const std::optional<rt::Hit> hit = shape.intersect(c.ray, c.range);
     const std::string where = std::string("case \"") + c.name + "\": ";
@@ -63,7 +64,7 @@ inline void check_cases(const rt::Shape& shape, std::span<const HitCase> cases,
     if (!near(hit->t, c.t, tol))
       ::test::report_failure(file, line, where + "t = " + ::test::to_text(hit->t) +
                                              ", expected " + ::test::to_text(c.t));
-    if (!near(hit->point, c.point, tol))
+    if (!near(hit->point, c.point, tol, scale))
       ::test::report_failure(file, line,
                              where + "point " + text(hit->point) + ", expected " + text(c.point));
     if (!near(hit->normal, c.normal, tol))
@@ -82,8 +83,12 @@ inline void check_cases(const rt::Shape& shape, std::span<const HitCase> cases,
 #define CHECK_CASES(shape, cases, ...) \
   ::geotest::check_cases((shape), (cases), __FILE__, __LINE__ __VA_OPT__(, ) __VA_ARGS__)
 
+// The powers of two (about 1e-12, 1e-6, 1e6, 1e12) at which the scaled tables are rerun.
+inline constexpr double kScales[] = {0x1p-40, 0x1p-20, 0x1p20, 0x1p40};
+
 // The same case with every length multiplied by `s`: origin and direction both scale, so t,
 // the normal and the face are unchanged and the point scales.
+// Scaling by a power of two is exact, so an exact case (a tangent ray) stays exact.
 inline HitCase scaled(const HitCase& c, double s) {
   HitCase out = c;
   out.ray = {s * c.ray.origin, s * c.ray.direction};

@@ -1,0 +1,152 @@
+// Tests of src/geometry/sphere.cpp: the stable form of a t² + b t + c = 0 for |P - C|² = r².
+#include "geometry/sphere.h"
+
+#include <array>
+#include <vector>
+
+#include "geometry/hit_case.h"
+#include "harness/test.h"
+
+namespace {
+
+using geotest::HitCase;
+using geotest::kInf;
+using rt::Interval;
+using rt::Point3;
+using rt::Sphere;
+using rt::Vec3;
+
+constexpr Interval kAll{0.0, kInf};
+
+// C = (0, 0, -5), r = 1, seen from the origin down -z.
+constexpr Point3 kCentre{0, 0, -5};
+constexpr double kRadius = 1.0;
+
+// Every row is exact in binary, so the same table holds at any power-of-two scale.
+const std::vector<HitCase>& table() {
+  static const std::vector<HitCase> cases{
+      // f = (0,0,5), a = 1, b = -10, c = 24: Δ = 100 - 96 = 4, t = (10 ± 2)/2 = 4 or 6.
+      {"head on", {{0, 0, 0}, {0, 0, -1}}, kAll, true, 4.0, {0, 0, -4}, {0, 0, 1}},
+      // V = 2·(0,0,-1): t halves.
+      {"V not unit", {{0, 0, 0}, {0, 0, -2}}, kAll, true, 2.0, {0, 0, -4}, {0, 0, 1}},
+      // x = 0.6: (z + 5)² = 1 - 0.36 = 0.64, near z = -4.2, t = 4.2, n = (0.6, 0, 0.8).
+      {"off centre", {{0.6, 0, 0}, {0, 0, -1}}, kAll, true, 4.2, {0.6, 0, -4.2}, {0.6, 0, 0.8}},
+      // x = 1: l = (1,0,0), l·l = r², a double root at t = 5: a tangent ray is a hit.
+      {"tangent", {{1, 0, 0}, {0, 0, -1}}, kAll, true, 5.0, {1, 0, -5}, {1, 0, 0}},
+      {"tangent along y", {{0, -7, -4}, {0, 1, 0}}, kAll, true, 7.0, {0, 0, -4}, {0, 0, 1}},
+      {"just past tangent", {{1.0000001, 0, 0}, {0, 0, -1}}, kAll, false},
+      {"clear miss", {{2, 0, 0}, {0, 0, -1}}, kAll, false},
+      {"pointing away", {{0, 0, 0}, {0, 0, 1}}, kAll, false},
+      // From the centre every direction reaches the surface at t = r/|V|.
+      {"from the centre", {{0, 0, -5}, {1, 0, 0}}, kAll, true, 1.0, {1, 0, -5}, {1, 0, 0}},
+      // From z = -5.5 along +z: roots t = -0.5 (behind) and 1.5; the normal stays outward.
+      {"from inside", {{0, 0, -5.5}, {0, 0, 1}}, kAll, true, 1.5, {0, 0, -4}, {0, 0, 1}},
+      // t_min = 4.5 skips the near root t = 4: the far side at t = 6, n = (0,0,-1).
+      {"t_min skips near root", {{0, 0, 0}, {0, 0, -1}}, {4.5, kInf}, true, 6.0, {0, 0, -6},
+       {0, 0, -1}},
+      {"t_max before the sphere", {{0, 0, 0}, {0, 0, -1}}, {0, 3.9}, false},
+      {"range between the roots", {{0, 0, 0}, {0, 0, -1}}, {4.5, 5.9}, false},
+      // Starting on the surface: roots t = 0 and 2; [0, inf) is closed, [1e-9, inf) is not.
+      {"on the surface, t_min = 0", {{0, 0, -4}, {0, 0, -1}}, kAll, true, 0.0, {0, 0, -4},
+       {0, 0, 1}},
+      {"on the surface, t_min > 0", {{0, 0, -4}, {0, 0, -1}}, {1e-9, kInf}, true, 2.0,
+       {0, 0, -6}, {0, 0, -1}},
+      // Parallel to the x axis through the centre: x = -1 at t = 4.
+      {"along x", {{-5, 0, -5}, {1, 0, 0}}, kAll, true, 4.0, {-1, 0, -5}, {-1, 0, 0}},
+  };
+  return cases;
+}
+
+TEST(Sphere, HandComputedTable) { CHECK_CASES(Sphere(kCentre, kRadius), table()); }
+
+// The same table with every length scaled by 2^±20 and 2^±40: nothing in the sphere's
+// arithmetic may depend on the absolute size of the scene.
+TEST(Sphere, HandComputedTableAtEveryScale) {
+  for (const double s : geotest::kScales) {
+    std::vector<HitCase> cases;
+    for (const HitCase& c : table()) cases.push_back(geotest::scaled(c, s));
+    CHECK_CASES(Sphere(s * kCentre, s * kRadius), cases, 1e-12, s);
+  }
+}
+
+// A sphere far from the ray origin, in a direction that is not an axis. O = 0, V = d (unit),
+// C = D d + 0.6 u with u ⟂ d: the line passes 0.6 from C, so t = D - sqrt(1 - 0.36) = D - 0.8.
+// The textbook Δ = b² - 4ac is off by about ε·4D², which at D = 1e8 exceeds Δ = 2.56.
+void check_far(double distance, double t_tolerance) {
+  const Vec3 d = rt::normalize(Vec3{1, 2, 2});
+  const Vec3 u = rt::normalize(Vec3{2, -1, 0});
+  const Sphere sphere(distance * d + 0.6 * u, 1.0);
+  const auto hit = sphere.intersect({{0, 0, 0}, d}, kAll);
+  REQUIRE(hit.has_value());
+  CHECK_NEAR(hit->t, distance - 0.8, t_tolerance);
+  // P - C = -0.8 d - 0.6 u.
+  CHECK(geotest::near(hit->normal, -0.8 * d - 0.6 * u, 1e-6));
+}
+
+TEST(Sphere, FarAwayKeepsPrecision) {
+  // The brief's bound is 1e-9 relative (1e-3 here); the stable form does about 1e-10.
+  check_far(1e6, 1e-8);
+  // Issue 5's bound: a millionth of the radius at 1e8 radii.
+  check_far(1e8, 1e-6);
+}
+
+TEST(Sphere, TinyAndHugeRadii) {
+  // r = 1e-6 at distance 1: x = 0.6r, so the hit is 0.8r before the centre.
+  const Sphere tiny({0, 0, -1}, 1e-6);
+  const auto a = tiny.intersect({{0.6e-6, 0, 0}, {0, 0, -1}}, kAll);
+  REQUIRE(a.has_value());
+  CHECK(geotest::near(a->t, 1.0 - 0.8e-6, 1e-15));
+  CHECK(geotest::near(a->normal, Vec3{0.6, 0, 0.8}, 1e-9));
+  // r = 1e6 at distance 2e6: t = 2e6 - 0.8e6.
+  const Sphere huge({0, 0, -2e6}, 1e6);
+  const auto b = huge.intersect({{0.6e6, 0, 0}, {0, 0, -1}}, kAll);
+  REQUIRE(b.has_value());
+  CHECK(geotest::near(b->t, 1.2e6, 1e-15));
+  CHECK(geotest::near(b->normal, Vec3{0.6, 0, 0.8}, 1e-12));
+  // A miss by one part in a million of the radius is still a miss.
+  CHECK(!tiny.intersect({{1.000001e-6, 0, 0}, {0, 0, -1}}, kAll));
+}
+
+TEST(Sphere, NormalFunction) {
+  const Sphere sphere({1, 2, 3}, 2);
+  CHECK(geotest::near(sphere.normal({3, 2, 3}), Vec3{1, 0, 0}, 1e-15));
+  CHECK(geotest::near(sphere.normal({1, 0, 3}), Vec3{0, -1, 0}, 1e-15));
+  const double k = 1 / std::sqrt(3.0);
+  CHECK(geotest::near(sphere.normal(Point3{1, 2, 3} + 2 * k * Vec3{1, 1, 1}), Vec3{k, k, k},
+                      1e-15));
+}
+
+TEST(Sphere, Bounds) {
+  const Sphere sphere({1, -2, 3}, 0.5);
+  CHECK_EQ(sphere.bounds().lo, (Point3{0.5, -2.5, 2.5}));
+  CHECK_EQ(sphere.bounds().hi, (Point3{1.5, -1.5, 3.5}));
+}
+
+// Property: on random spheres, points sampled on the surface are hit at t = 1 by rays aimed
+// at them from outside (from the point's own hemisphere) and from inside, with the outward
+// normal (P - C)/r; the points lie in the bounds.
+TEST(Sphere, SampledPointsAreHitAtTheirT) {
+  geotest::Sampler rng(1234);
+  for (int i = 0; i < 2000; ++i) {
+    const double r = std::pow(10.0, rng.uniform(-4, 4));
+    const Point3 c = std::pow(10.0, rng.uniform(-2, 3)) * rng.unit_vector();
+    const Sphere sphere(c, r);
+    const Vec3 n = rng.unit_vector();
+    const Point3 p = c + r * n;
+    CHECK(geotest::contains(sphere.bounds(), p, 1e-12 * (r + rt::length(c))));
+
+    const rt::Ray outside = geotest::ray_to(rng, p, n, r * rng.uniform(0.01, 100));
+    const auto hit = sphere.intersect(outside, kAll);
+    REQUIRE(hit.has_value());
+    CHECK(geotest::near(hit->t, 1.0, 1e-9));
+    CHECK(geotest::near(hit->normal, n, 1e-7));
+
+    const Point3 o = c + 0.9 * r * rng.unit_vector() * rng.uniform(0, 1);
+    const auto from_inside = sphere.intersect({o, p - o}, kAll);
+    REQUIRE(from_inside.has_value());
+    CHECK(geotest::near(from_inside->t, 1.0, 1e-9));
+    CHECK(geotest::near(from_inside->normal, n, 1e-7));
+  }
+}
+
+}  // namespace
