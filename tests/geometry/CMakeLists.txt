@@ -5,5 +5,6 @@ rayterm_add_test(geometry
     triangle_test.cpp
     sphere_test.cpp
     ellipsoid_test.cpp
+    quadric_test.cpp
   LIBS rayterm_geometry
 )
