@@ -1,6 +1,7 @@
 # The scene model and its loaders. Uses geometry and math.
 add_library(rayterm_scene STATIC
   scene.cpp
+  tokenizer.cpp
   parser.cpp
 )
 target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)

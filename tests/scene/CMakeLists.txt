@@ -1,0 +1,1 @@
+rayterm_add_test(scene SOURCES tokenizer_test.cpp LIBS rayterm_scene)
