@@ -1,0 +1,933 @@
+// The .scene parser.
+//
+// FORMAT. One statement per line: a keyword, then `key value…` pairs in any order. `#`
+// starts a comment to the end of the line (also inside a word); blank lines are ignored;
+// words are separated by spaces or tabs; CRLF line endings are accepted. Numbers are
+// decimal ("1", "-2.5", "+3", ".5", "1e-3"), finite; colours are linear RGB (0..1 nominal,
+// never negative); angles are in degrees.
+//
+//   camera eye X Y Z  at X Y Z  up X Y Z  (fov DEG | window W H)  distance D
+//   background R G B
+//   material NAME  color R G B  ambient KA  diffuse KD  specular KS  shininess N
+//   light ambient  color R G B  intensity I
+//   light point  position X Y Z  color R G B  intensity I
+//   light directional  direction X Y Z  color R G B  intensity I
+//   plane      name N  point X Y Z  normal X Y Z  material M
+//   sphere     name N  center X Y Z  radius R  material M
+//   ellipsoid  name N  center X Y Z  radii A B C  material M
+//   quadric    name N  coefficients A B C D E F G H I J  material M
+//   triangle   name N  v X Y Z  v X Y Z  v X Y Z  material M
+//   cylinder   name N  base X Y Z  top X Y Z  radius R  material M  [open]
+//   cone       name N  base X Y Z  apex X Y Z  radius R  material M  [open]
+//   group      name N
+//     …objects and groups…
+//   end
+//
+// Syntax decisions:
+//  - A material's name is the first word after `material` (the form); the keyed form
+//    `material name NAME …` is accepted too, so every named thing can be written with
+//    `name`. A material named like one of its keys must use the keyed form.
+//  - The word after `light` is the light's kind: ambient, point or directional.
+//  - A key takes the numbers that follow it up to the next key of the line, so a wrong
+//    count is reported at the key. A name (`name`, `material`) is exactly the next word,
+//    whatever it is.
+//  - `v` is given exactly three times, in vertex order (the normal follows the right-hand
+//    rule). `open` is a flag without values. No other key of the list above may repeat.
+//  - Every object and group line also takes transform keys, which may repeat and apply in
+//    the order written: `translate X Y Z`, `scale S` or `scale X Y Z` (no zero factor),
+//    `rotate AX AY AZ DEG` optionally followed directly by `about X Y Z` (the axis through
+//    that point, T_back · Q · T_go; without it, through the origin). So `scale 2 translate
+//    0 0 -10` scales, then moves. A group's transform applies after its parts' own.
+//  - Rotations are right-handed in a right-handed, y-up world: `rotate 0 1 0 90` turns +x
+//    into -z.
+//  - Names: material names are unique; object and group names are unique among the parts of
+//    the same group (or at top level). A material is defined before it is used.
+//
+// Defaults:
+//  - camera: eye 0 0 5, at 0 0 0, up 0 1 0, fov 45 (vertical, degrees), distance 1. With
+//    `window W H` the projection window is W x H at `distance`.
+//  - background: 0 0 0 (black).
+//  - material: objects without `material` use the built-in material "default" (index 0:
+//    color 0.8 0.8 0.8, ambient 0.1, diffuse 0.9, specular 0, shininess 32), which can also
+//    be named explicitly; a new material starts from the same values.
+//  - light: color 1 1 1, intensity 1. A scene with no `light` line at all gets an ambient
+//    light of intensity 0.1 and a directional light travelling along -1 -1 -1 with
+//    intensity 1, so a scene with only a sphere renders.
+//  - names: an object or group without `name` is called KIND + counter (sphere1, sphere2,
+//    group1, …), counting each kind over the file and skipping names its siblings use.
+//  - no transform: the identity; `open` absent: capped.
+//
+// Errors are ParseError{file:line:column, message}; the column points at the offending
+// word: the keyword for a missing key, the key for a wrong value count, the value for a bad
+// number.
+//
+// STRUCTURE. tokenize() splits the text; each line's keyword selects a KeywordSpec from
+// kKeywords, whose KeySpec table drives one generic pass that reads, counts and checks the
+// values (read_statement); the keyword's handler then checks what involves several keys
+// and adds to the scene. A new keyword is one key table, one handler and one row.
+#include "scene/parser.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <system_error>
+#include <utility>
+
+#include "geometry/cone.h"
+#include "geometry/cylinder.h"
+#include "geometry/ellipsoid.h"
+#include "geometry/plane.h"
+#include "geometry/quadric.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle.h"
+#include "scene/tokenizer.h"
+
+namespace rt {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Key tables.
+
+enum class Values { Numbers, Word, Flag };
+
+// The check each value of a key must pass, applied by the generic pass.
+enum class Rule {
+  Any,
+  Positive,       // every value > 0 (radius, radii, window, distance)
+  NonNegative,    // every value >= 0 (colours, coefficients, intensity)
+  NonZero,        // no value is 0 (scale factors)
+  NonZeroVector,  // not all values 0 (normal, direction, up)
+  RotateAxis,     // the first three values are not all 0 (rotate)
+  FieldOfView,    // 0 < value < 180
+};
+
+constexpr int kUnlimited = std::numeric_limits<int>::max();
+
+struct KeySpec {
+  std::string_view name;  // empty: the values directly after the keyword (background)
+  Values values = Values::Numbers;
+  int count = 0;       // how many numbers
+  int alt_count = -1;  // a second allowed count (scale: 1 or 3), or -1
+  Rule rule = Rule::Any;
+  int min_times = 0;  // 1: required
+  int max_times = 1;
+};
+
+constexpr KeySpec number_key(std::string_view name, int count, Rule rule = Rule::Any,
+                             int min_times = 0) {
+  return {name, Values::Numbers, count, -1, rule, min_times, 1};
+}
+constexpr KeySpec word_key(std::string_view name, int min_times = 0) {
+  return {name, Values::Word, 0, -1, Rule::Any, min_times, 1};
+}
+constexpr KeySpec flag_key(std::string_view name) {
+  return {name, Values::Flag, 0, -1, Rule::Any, 0, 1};
+}
+
+// Accepted by every keyword whose spec says `transformable`, in any number.
+constexpr KeySpec kTransformKeys[] = {
+    {"translate", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited},
+    {"scale", Values::Numbers, 1, 3, Rule::NonZero, 0, kUnlimited},
+    {"rotate", Values::Numbers, 4, -1, Rule::RotateAxis, 0, kUnlimited},
+    {"about", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited},  // right after a rotate
+};
+
+constexpr KeySpec kCameraKeys[] = {
+    number_key("eye", 3),
+    number_key("at", 3),
+    number_key("up", 3, Rule::NonZeroVector),
+    number_key("fov", 1, Rule::FieldOfView),
+    number_key("window", 2, Rule::Positive),
+    number_key("distance", 1, Rule::Positive),
+};
+constexpr KeySpec kBackgroundKeys[] = {number_key("", 3, Rule::NonNegative, 1)};
+constexpr KeySpec kMaterialKeys[] = {
+    word_key("name", 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("ambient", 1, Rule::NonNegative),
+    number_key("diffuse", 1, Rule::NonNegative),
+    number_key("specular", 1, Rule::NonNegative),
+    number_key("shininess", 1, Rule::NonNegative),
+};
+constexpr KeySpec kAmbientLightKeys[] = {
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kPointLightKeys[] = {
+    number_key("position", 3, Rule::Any, 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kDirectionalLightKeys[] = {
+    number_key("direction", 3, Rule::NonZeroVector, 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kPlaneKeys[] = {
+    word_key("name"),
+    number_key("point", 3, Rule::Any, 1),
+    number_key("normal", 3, Rule::NonZeroVector, 1),
+    word_key("material"),
+};
+constexpr KeySpec kSphereKeys[] = {
+    word_key("name"),
+    number_key("center", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+};
+constexpr KeySpec kEllipsoidKeys[] = {
+    word_key("name"),
+    number_key("center", 3, Rule::Any, 1),
+    number_key("radii", 3, Rule::Positive, 1),
+    word_key("material"),
+};
+constexpr KeySpec kQuadricKeys[] = {
+    word_key("name"),
+    number_key("coefficients", 10, Rule::Any, 1),
+    word_key("material"),
+};
+constexpr KeySpec kTriangleKeys[] = {
+    word_key("name"),
+    {"v", Values::Numbers, 3, -1, Rule::Any, 3, 3},
+    word_key("material"),
+};
+constexpr KeySpec kCylinderKeys[] = {
+    word_key("name"),
+    number_key("base", 3, Rule::Any, 1),
+    number_key("top", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+    flag_key("open"),
+};
+constexpr KeySpec kConeKeys[] = {
+    word_key("name"),
+    number_key("base", 3, Rule::Any, 1),
+    number_key("apex", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+    flag_key("open"),
+};
+constexpr KeySpec kGroupKeys[] = {word_key("name")};
+
+// ---------------------------------------------------------------------------------------
+// A line read against its key table.
+
+struct Entry {
+  const KeySpec* spec = nullptr;
+  Token key;  // the key (for background's values and a material's leading
+              // name: the keyword or the name itself)
+  std::vector<Token> values;
+  std::vector<double> numbers;  // the values read as numbers (Numbers keys)
+};
+
+struct Statement {
+  int line = 0;
+  Token keyword;
+  std::string label;           // "sphere", "light point": the prefix of this line's messages
+  std::vector<Entry> entries;  // in the order written
+
+  const Entry* find(std::string_view key) const {
+    for (const Entry& e : entries) {
+      if (e.spec->name == key) return &e;
+    }
+    return nullptr;
+  }
+  bool has(std::string_view key) const { return find(key) != nullptr; }
+  Vec3 vec3(std::string_view key, const Vec3& fallback) const {
+    const Entry* e = find(key);
+    return e ? Vec3{e->numbers[0], e->numbers[1], e->numbers[2]} : fallback;
+  }
+  double number(std::string_view key, double fallback) const {
+    const Entry* e = find(key);
+    return e ? e->numbers[0] : fallback;
+  }
+  std::string word(std::string_view key) const {
+    const Entry* e = find(key);
+    return e ? std::string(e->values[0].text) : std::string();
+  }
+  // Where to point for something about `key`: its key word if written, else the keyword.
+  const Token& where(std::string_view key) const {
+    const Entry* e = find(key);
+    return e ? e->key : keyword;
+  }
+};
+
+class Builder;
+using Handler = std::optional<ParseError> (*)(Builder&, const Statement&);
+
+struct KeywordSpec {
+  std::string_view keyword;
+  std::string_view kind;       // the word after the keyword that selects this spec, or ""
+  bool leading_name = false;   // the first word is the value of `name` (material)
+  bool transformable = false;  // takes the transform keys
+  std::span<const KeySpec> keys;
+  Handler handler = nullptr;
+};
+
+// ---------------------------------------------------------------------------------------
+// The scene under construction.
+
+// Some checks compare vectors of any magnitude; they divide by the largest component first
+// so that squaring neither overflows nor underflows.
+Vec3 rescaled(const Vec3& v) {
+  const double m = max_component(abs(v));
+  return m > 0 ? v / m : v;
+}
+
+class Builder {
+ public:
+  explicit Builder(const std::string& file) : file_(file) {}
+
+  Scene scene;
+
+  ParseError error(int line, const Token& at, std::string message) const {
+    return {{file_, line, at.column}, std::move(message)};
+  }
+  ParseError error(const Statement& s, const Token& at, const std::string& message) const {
+    return error(s.line, at, s.label + ": " + message);
+  }
+
+  // The first `camera` / `background` line, or nullopt.
+  std::optional<int> first_line_of(std::string_view keyword) const {
+    const auto it = single_lines_.find(std::string(keyword));
+    if (it == single_lines_.end()) return std::nullopt;
+    return it->second;
+  }
+  void record_line_of(std::string_view keyword, int line) {
+    single_lines_.emplace(std::string(keyword), line);
+  }
+
+  // Materials by name; "default" is index 0.
+  std::optional<int> material_index(const std::string& name) const {
+    for (int i = 0; i < static_cast<int>(scene.materials.size()); ++i) {
+      if (scene.materials[i].name == name) return i;
+    }
+    return std::nullopt;
+  }
+  std::optional<int> material_line(const std::string& name) const {
+    const auto it = material_lines_.find(name);
+    if (it == material_lines_.end()) return std::nullopt;
+    return it->second;
+  }
+  void add_material(const Material& m, int line) {
+    material_lines_.emplace(m.name, line);
+    scene.materials.push_back(m);
+  }
+
+  void add_light(const Light& light) {
+    scene.lights.push_back(light);
+    any_light_line_ = true;
+  }
+  bool any_light_line() const { return any_light_line_; }
+
+  // A new node under the innermost open group, with the statement's name, material and
+  // transform. The name, when given, must be new among its siblings.
+  std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape,
+                                     const Transform& parent_from_local) {
+    SceneNode node;
+    node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
+    node.parent_from_local = parent_from_local;
+    node.shape = std::move(shape);
+    if (const Entry* m = s.find("material")) {
+      const std::string name(m->values[0].text);
+      const std::optional<int> index = material_index(name);
+      if (!index) {
+        return error(s, m->values[0],
+                     "undefined material '" + name +
+                         "' (define it first with "
+                         "'material " +
+                         name + " …')");
+      }
+      node.material = *index;
+    }
+    if (const Entry* n = s.find("name")) {
+      node.name = std::string(n->values[0].text);
+      const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
+      if (!fresh) {
+        return error(
+            s, n->values[0],
+            "repeated name '" + node.name + "' (first on line " + std::to_string(it->second) + ")");
+      }
+    }
+    const int index = static_cast<int>(scene.nodes.size());
+    if (node.parent >= 0) scene.nodes[node.parent].children.push_back(index);
+    kinds_.emplace_back(s.keyword.text);
+    scene.nodes.push_back(std::move(node));
+    return std::nullopt;
+  }
+
+  void open_group(const Statement& s) {
+    open_groups_.push_back({static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword});
+  }
+  bool close_group() {
+    if (open_groups_.empty()) return false;
+    open_groups_.pop_back();
+    return true;
+  }
+
+  // The end of the text: every group closed, names and lights completed, primitives built.
+  std::variant<Scene, ParseError> finish() {
+    if (!open_groups_.empty()) {
+      const OpenGroup& g = open_groups_.back();
+      const std::string& name = scene.nodes[g.node].name;
+      const std::string which = name.empty() ? "this group" : "group '" + name + "'";
+      return error(g.line, g.keyword, "group: missing 'end' for " + which);
+    }
+    name_unnamed_nodes();
+    if (!any_light_line_) add_default_lights();
+    scene.update();
+    return std::move(scene);
+  }
+
+ private:
+  struct OpenGroup {
+    int node;
+    int line;
+    Token keyword;
+  };
+
+  // KIND + counter, counting each kind over the file and skipping names already used among
+  // the node's siblings (explicit names are all known by now, so none can clash later).
+  void name_unnamed_nodes() {
+    std::map<std::string, int> counters;
+    for (int i = 0; i < static_cast<int>(scene.nodes.size()); ++i) {
+      SceneNode& node = scene.nodes[i];
+      if (!node.name.empty()) continue;
+      int& counter = counters[kinds_[i]];
+      std::string candidate;
+      do {
+        candidate = kinds_[i] + std::to_string(++counter);
+      } while (names_.contains({node.parent, candidate}));
+      names_.emplace(std::pair{node.parent, candidate}, 0);
+      node.name = candidate;
+    }
+  }
+
+  void add_default_lights() {
+    Light ambient;
+    ambient.kind = LightKind::Ambient;
+    ambient.intensity = 0.1;
+    Light sun;
+    sun.kind = LightKind::Directional;
+    sun.direction = normalize(Vec3{-1, -1, -1});
+    sun.intensity = 1.0;
+    scene.lights = {ambient, sun};
+  }
+
+  std::string file_;
+  std::map<std::string, int> single_lines_;
+  std::map<std::string, int> material_lines_;
+  std::map<std::pair<int, std::string>, int> names_;  // (parent, name) -> line
+  std::vector<std::string> kinds_;                    // per node: its keyword
+  std::vector<OpenGroup> open_groups_;
+  bool any_light_line_ = false;
+};
+
+// ---------------------------------------------------------------------------------------
+// Transforms.
+
+// The transform keys of a line, composed in the order written: each step applies after the
+// ones before it, parent_from_local = step_n · … · step_1.
+Transform transform_of(const Statement& s) {
+  Transform parent_from_local;
+  for (std::size_t i = 0; i < s.entries.size(); ++i) {
+    const Entry& e = s.entries[i];
+    const std::vector<double>& n = e.numbers;
+    Transform step;
+    if (e.spec->name == "translate") {
+      step = Transform::translate({n[0], n[1], n[2]});
+    } else if (e.spec->name == "scale") {
+      step = Transform::scale(n.size() == 1 ? Vec3{n[0], n[0], n[0]} : Vec3{n[0], n[1], n[2]});
+    } else if (e.spec->name == "rotate") {
+      // Degrees at the edge, radians inside.
+      const Vec3 axis = rescaled({n[0], n[1], n[2]});
+      const Quaternion q = Quaternion::from_axis_angle(axis, n[3] * std::numbers::pi / 180.0);
+      Point3 about;
+      if (i + 1 < s.entries.size() && s.entries[i + 1].spec->name == "about") {
+        const std::vector<double>& p = s.entries[i + 1].numbers;
+        about = {p[0], p[1], p[2]};
+      }
+      step = Transform::rotate_about(q, about);
+    } else {
+      continue;
+    }
+    parent_from_local = step * parent_from_local;
+  }
+  return parent_from_local;
+}
+
+// ---------------------------------------------------------------------------------------
+// Handlers: the checks that involve several keys, then the scene update.
+
+std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
+  if (const std::optional<int> first = b.first_line_of("camera")) {
+    return b.error(
+        s, s.keyword,
+        "only one camera line is allowed (the first is on line " + std::to_string(*first) + ")");
+  }
+  CameraSpec c;
+  c.eye = s.vec3("eye", c.eye);
+  c.at = s.vec3("at", c.at);
+  c.up = s.vec3("up", c.up);
+  if (s.has("fov") && s.has("window")) {
+    const Entry* fov = s.find("fov");
+    const Entry* window = s.find("window");
+    const Token& later = fov->key.column > window->key.column ? fov->key : window->key;
+    return b.error(s, later, "give either 'fov DEG' or 'window W H', not both");
+  }
+  if (c.eye == c.at) {
+    return b.error(s, s.has("at") ? s.where("at") : s.where("eye"),
+                   "'eye' and 'at' are the same point (no view direction)");
+  }
+  // up must not be parallel to the view direction eye - at: |v × up| = 0.
+  const Vec3 view = normalize(rescaled(c.eye - c.at));
+  const Vec3 up = normalize(rescaled(c.up));
+  if (length(cross(view, up)) <= 1e-9) {
+    return b.error(s, s.where("up"), "'up' is parallel to the view direction (eye - at)");
+  }
+  if (const Entry* window = s.find("window")) {
+    c.projection = CameraSpec::Projection::Window;
+    c.window_width = window->numbers[0];
+    c.window_height = window->numbers[1];
+  }
+  c.fov_degrees = s.number("fov", c.fov_degrees);
+  c.distance = s.number("distance", c.distance);
+  b.scene.camera = c;
+  b.record_line_of("camera", s.line);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_background(Builder& b, const Statement& s) {
+  if (const std::optional<int> first = b.first_line_of("background")) {
+    return b.error(s, s.keyword,
+                   "only one background line is allowed (the first is on line " +
+                       std::to_string(*first) + ")");
+  }
+  const std::vector<double>& rgb = s.entries[0].numbers;
+  b.scene.background = {rgb[0], rgb[1], rgb[2]};
+  b.record_line_of("background", s.line);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_material(Builder& b, const Statement& s) {
+  Material m;
+  m.name = s.word("name");
+  if (b.material_index(m.name)) {
+    const std::optional<int> line = b.material_line(m.name);
+    return b.error(s, s.find("name")->values[0],
+                   "repeated material name '" + m.name + "' (" +
+                       (line ? "first on line " + std::to_string(*line) : "a built-in material") +
+                       ")");
+  }
+  m.color = s.vec3("color", m.color);
+  m.ambient = s.number("ambient", m.ambient);
+  m.diffuse = s.number("diffuse", m.diffuse);
+  m.specular = s.number("specular", m.specular);
+  m.shininess = s.number("shininess", m.shininess);
+  b.add_material(m, s.line);
+  return std::nullopt;
+}
+
+Light light_common(const Statement& s, LightKind kind) {
+  Light light;
+  light.kind = kind;
+  light.color = s.vec3("color", light.color);
+  light.intensity = s.number("intensity", light.intensity);
+  return light;
+}
+
+std::optional<ParseError> handle_ambient_light(Builder& b, const Statement& s) {
+  b.add_light(light_common(s, LightKind::Ambient));
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_point_light(Builder& b, const Statement& s) {
+  Light light = light_common(s, LightKind::Point);
+  light.position = s.vec3("position", {});
+  b.add_light(light);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_directional_light(Builder& b, const Statement& s) {
+  Light light = light_common(s, LightKind::Directional);
+  light.direction = normalize(rescaled(s.vec3("direction", {})));
+  b.add_light(light);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_plane(Builder& b, const Statement& s) {
+  const Vec3 normal = normalize(rescaled(s.vec3("normal", {})));
+  return b.add_node(s, std::make_shared<Plane>(s.vec3("point", {}), normal), transform_of(s));
+}
+
+std::optional<ParseError> handle_sphere(Builder& b, const Statement& s) {
+  const auto shape = std::make_shared<Sphere>(s.vec3("center", {}), s.number("radius", 1));
+  return b.add_node(s, shape, transform_of(s));
+}
+
+std::optional<ParseError> handle_ellipsoid(Builder& b, const Statement& s) {
+  const auto shape = std::make_shared<Ellipsoid>(s.vec3("center", {}), s.vec3("radii", {}));
+  return b.add_node(s, shape, transform_of(s));
+}
+
+std::optional<ParseError> handle_quadric(Builder& b, const Statement& s) {
+  const Entry& e = *s.find("coefficients");
+  std::array<double, 10> k{};
+  bool any_quadratic_or_linear = false;
+  for (int i = 0; i < 10; ++i) {
+    k[i] = e.numbers[i];
+    if (i < 9 && k[i] != 0) any_quadratic_or_linear = true;
+  }
+  if (!any_quadratic_or_linear) {
+    return b.error(s, e.key, "coefficients A to I are all zero (no surface)");
+  }
+  return b.add_node(s, std::make_shared<Quadric>(k), transform_of(s));
+}
+
+std::optional<ParseError> handle_triangle(Builder& b, const Statement& s) {
+  Point3 p[3];
+  int n = 0;
+  for (const Entry& e : s.entries) {
+    if (e.spec->name == "v") p[n++] = {e.numbers[0], e.numbers[1], e.numbers[2]};
+  }
+  // Zero area: |(P2-P1) × (P3-P1)| vanishes relative to the edge lengths (this also
+  // catches a repeated vertex).
+  const Vec3 e1 = rescaled(p[1] - p[0]);
+  const Vec3 e2 = rescaled(p[2] - p[0]);
+  if (length(cross(e1, e2)) <= 1e-12 * length(e1) * length(e2)) {
+    return b.error(s, s.keyword, "the three vertices are collinear (zero area)");
+  }
+  return b.add_node(s, std::make_shared<Triangle>(p[0], p[1], p[2]), transform_of(s));
+}
+
+std::optional<ParseError> handle_cylinder(Builder& b, const Statement& s) {
+  const Point3 base = s.vec3("base", {});
+  const Point3 top = s.vec3("top", {});
+  if (base == top)
+    return b.error(s, s.where("top"),
+                   "'base' and 'top' are the same point "
+                   "(zero-length axis)");
+  const auto shape = std::make_shared<Cylinder>(base, top, s.number("radius", 1), !s.has("open"));
+  return b.add_node(s, shape, transform_of(s));
+}
+
+std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
+  const Point3 base = s.vec3("base", {});
+  const Point3 apex = s.vec3("apex", {});
+  if (base == apex)
+    return b.error(s, s.where("apex"),
+                   "'base' and 'apex' are the same point "
+                   "(zero-length axis)");
+  const auto shape = std::make_shared<Cone>(base, apex, s.number("radius", 1), !s.has("open"));
+  return b.add_node(s, shape, transform_of(s));
+}
+
+std::optional<ParseError> handle_group(Builder& b, const Statement& s) {
+  if (std::optional<ParseError> e = b.add_node(s, nullptr, transform_of(s))) return e;
+  b.open_group(s);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_end(Builder& b, const Statement& s) {
+  if (!b.close_group()) return b.error(s, s.keyword, "'end' without an open 'group'");
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------
+// The keyword table. Rows with the same keyword are told apart by their kind word.
+
+const KeywordSpec kKeywords[] = {
+    {"camera", "", false, false, kCameraKeys, handle_camera},
+    {"background", "", false, false, kBackgroundKeys, handle_background},
+    {"material", "", true, false, kMaterialKeys, handle_material},
+    {"light", "ambient", false, false, kAmbientLightKeys, handle_ambient_light},
+    {"light", "point", false, false, kPointLightKeys, handle_point_light},
+    {"light", "directional", false, false, kDirectionalLightKeys, handle_directional_light},
+    {"plane", "", false, true, kPlaneKeys, handle_plane},
+    {"sphere", "", false, true, kSphereKeys, handle_sphere},
+    {"ellipsoid", "", false, true, kEllipsoidKeys, handle_ellipsoid},
+    {"quadric", "", false, true, kQuadricKeys, handle_quadric},
+    {"triangle", "", false, true, kTriangleKeys, handle_triangle},
+    {"cylinder", "", false, true, kCylinderKeys, handle_cylinder},
+    {"cone", "", false, true, kConeKeys, handle_cone},
+    {"group", "", false, true, kGroupKeys, handle_group},
+    {"end", "", false, false, {}, handle_end},
+};
+
+// "a, b or c": for the lists of accepted words in messages.
+std::string or_list(const std::vector<std::string_view>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += (i + 1 == words.size()) ? " or " : ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// The generic pass: one line read against its key table.
+
+class StatementReader {
+ public:
+  StatementReader(const Builder& b, const TokenLine& line, const KeywordSpec& spec, Statement& s)
+      : b_(b), tokens_(line.tokens), spec_(spec), s_(s) {}
+
+  std::optional<ParseError> read(std::size_t first) {
+    std::size_t i = first;
+    // background: the values follow the keyword directly.
+    if (!spec_.keys.empty() && spec_.keys[0].name.empty()) {
+      if (auto e = read_values(spec_.keys[0], s_.keyword, i)) return e;
+    }
+    // material NAME: the first word is the name unless it is one of the keys.
+    if (spec_.leading_name && i < tokens_.size() && !find_key(tokens_[i].text)) {
+      s_.entries.push_back({find_key("name"), tokens_[i], {tokens_[i]}, {}});
+      ++i;
+    }
+    while (i < tokens_.size()) {
+      const Token& key = tokens_[i];
+      const KeySpec* k = find_key(key.text);
+      if (!k)
+        return b_.error(s_, key, "unknown key '" + std::string(key.text) + "' " + expected_keys());
+      const int times = count_of(*k);
+      if (times == k->max_times) {
+        if (k->max_times == 1) {
+          return b_.error(s_, key, "repeated key '" + std::string(k->name) + "'");
+        }
+        return b_.error(s_, key,
+                        "'" + std::string(k->name) + "' may be given at most " +
+                            std::to_string(k->max_times) + " times");
+      }
+      if (k->name == "about" && (s_.entries.empty() || s_.entries.back().spec->name != "rotate")) {
+        return b_.error(s_, key, "'about' must directly follow the values of a 'rotate'");
+      }
+      if (auto e = read_values(*k, key, ++i)) return e;
+    }
+    return check_required();
+  }
+
+ private:
+  const KeySpec* find_key(std::string_view word) const {
+    for (const KeySpec& k : spec_.keys) {
+      if (!k.name.empty() && k.name == word) return &k;
+    }
+    if (spec_.transformable) {
+      for (const KeySpec& k : kTransformKeys) {
+        if (k.name == word) return &k;
+      }
+    }
+    return nullptr;
+  }
+
+  int count_of(const KeySpec& k) const {
+    int n = 0;
+    for (const Entry& e : s_.entries) n += (e.spec == &k);
+    return n;
+  }
+
+  std::string expected_keys() const {
+    std::vector<std::string_view> names;
+    for (const KeySpec& k : spec_.keys) {
+      if (!k.name.empty()) names.push_back(k.name);
+    }
+    if (spec_.transformable) {
+      for (const KeySpec& k : kTransformKeys) names.push_back(k.name);
+    }
+    if (names.empty()) return "(" + s_.label + " takes no keys)";
+    return "(expected " + or_list(names) + ")";
+  }
+
+  // The values of key `k` starting at tokens_[i]; advances i past them.
+  std::optional<ParseError> read_values(const KeySpec& k, const Token& key, std::size_t& i) {
+    const std::string shown = "'" + std::string(k.name.empty() ? s_.label : k.name) + "'";
+    Entry entry{&k, key, {}, {}};
+    if (k.values == Values::Word) {
+      // A name is exactly the next word, whatever it is.
+      if (i >= tokens_.size()) return b_.error(s_, key, shown + " takes 1 word, got 0");
+      entry.values.push_back(tokens_[i++]);
+      s_.entries.push_back(std::move(entry));
+      return std::nullopt;
+    }
+    // Numbers and flags: every word up to the next key of this line.
+    while (i < tokens_.size() && !find_key(tokens_[i].text)) entry.values.push_back(tokens_[i++]);
+    const int got = static_cast<int>(entry.values.size());
+    const int want = k.values == Values::Flag ? 0 : k.count;
+    if (got != want && got != k.alt_count) {
+      // Too many values, one of them a word: more likely a misspelt key than a bad number.
+      if (got > std::max(want, k.alt_count)) {
+        for (const Token& t : entry.values) {
+          if (parse_number(t.text).status == NumberStatus::NotANumber) {
+            return b_.error(s_, t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
+          }
+        }
+      }
+      std::string takes;
+      if (k.values == Values::Flag) {
+        takes = "takes no values";
+      } else if (k.alt_count >= 0) {
+        takes =
+            "takes " + std::to_string(k.count) + " or " + std::to_string(k.alt_count) + " numbers";
+      } else {
+        takes = "takes " + std::to_string(want) + (want == 1 ? " number" : " numbers");
+      }
+      return b_.error(s_, key, shown + " " + takes + ", got " + std::to_string(got));
+    }
+    for (const Token& t : entry.values) {
+      const ParsedNumber n = parse_number(t.text);
+      if (n.status == NumberStatus::NotANumber) {
+        return b_.error(s_, t, "'" + std::string(t.text) + "' is not a number");
+      }
+      if (n.status == NumberStatus::NotFinite) {
+        return b_.error(s_, t, "'" + std::string(t.text) + "' is not a finite number");
+      }
+      entry.numbers.push_back(n.value);
+    }
+    if (auto e = check_rule(k, entry, shown)) return e;
+    s_.entries.push_back(std::move(entry));
+    return std::nullopt;
+  }
+
+  std::optional<ParseError> check_rule(const KeySpec& k, const Entry& e,
+                                       const std::string& shown) const {
+    const std::vector<double>& n = e.numbers;
+    for (std::size_t j = 0; j < n.size(); ++j) {
+      const std::string value(e.values[j].text);
+      switch (k.rule) {
+        case Rule::Positive:
+          if (!(n[j] > 0))
+            return b_.error(s_, e.values[j], shown + " must be positive, got " + value);
+          break;
+        case Rule::NonNegative:
+          if (n[j] < 0) {
+            return b_.error(s_, e.values[j], shown + " must not be negative, got " + value);
+          }
+          break;
+        case Rule::NonZero:
+          if (n[j] == 0) return b_.error(s_, e.values[j], shown + " must not be zero");
+          break;
+        case Rule::FieldOfView:
+          if (!(n[j] > 0 && n[j] < 180)) {
+            return b_.error(s_, e.values[j],
+                            shown + " must be between 0 and 180 degrees (exclusive), got " + value);
+          }
+          break;
+        default:
+          break;
+      }
+    }
+    if (k.rule == Rule::NonZeroVector && n[0] == 0 && n[1] == 0 && n[2] == 0) {
+      return b_.error(s_, e.key, shown + " must not be the zero vector");
+    }
+    if (k.rule == Rule::RotateAxis && n[0] == 0 && n[1] == 0 && n[2] == 0) {
+      return b_.error(s_, e.key,
+                      shown +
+                          " axis must not be the zero vector (rotate AX AY AZ "
+                          "DEG)");
+    }
+    return std::nullopt;
+  }
+
+  std::optional<ParseError> check_required() const {
+    for (const KeySpec& k : spec_.keys) {
+      const int times = count_of(k);
+      if (times >= k.min_times) continue;
+      if (k.name.empty()) continue;  // positional values are always read
+      if (k.min_times == 1) {
+        return b_.error(s_, s_.keyword, "missing key '" + std::string(k.name) + "'");
+      }
+      return b_.error(s_, s_.keyword,
+                      "'" + std::string(k.name) + "' must be given " + std::to_string(k.min_times) +
+                          " times, got " + std::to_string(times));
+    }
+    return std::nullopt;
+  }
+
+  const Builder& b_;
+  const std::vector<Token>& tokens_;
+  const KeywordSpec& spec_;
+  Statement& s_;
+};
+
+// One line: find its keyword (and kind), read it, hand it to the handler.
+std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
+  const Token& keyword = line.tokens[0];
+  std::vector<const KeywordSpec*> rows;
+  for (const KeywordSpec& k : kKeywords) {
+    if (k.keyword == keyword.text) rows.push_back(&k);
+  }
+  if (rows.empty()) {
+    std::vector<std::string_view> known;
+    for (const KeywordSpec& k : kKeywords) {
+      if (known.empty() || known.back() != k.keyword) known.push_back(k.keyword);
+    }
+    return b.error(
+        line.number, keyword,
+        "unknown keyword '" + std::string(keyword.text) + "' (expected " + or_list(known) + ")");
+  }
+  Statement s;
+  s.line = line.number;
+  s.keyword = keyword;
+  s.label = std::string(keyword.text);
+  const KeywordSpec* spec = rows[0];
+  std::size_t first = 1;
+  if (!spec->kind.empty()) {
+    // light KIND: the second word picks the row.
+    std::vector<std::string_view> kinds;
+    for (const KeywordSpec* r : rows) kinds.push_back(r->kind);
+    if (line.tokens.size() < 2) {
+      return b.error(s, keyword, "missing kind (expected " + or_list(kinds) + ")");
+    }
+    const Token& kind = line.tokens[1];
+    spec = nullptr;
+    for (const KeywordSpec* r : rows) {
+      if (r->kind == kind.text) spec = r;
+    }
+    if (!spec) {
+      return b.error(
+          s, kind,
+          "unknown kind '" + std::string(kind.text) + "' (expected " + or_list(kinds) + ")");
+    }
+    s.label += " " + std::string(spec->kind);
+    first = 2;
+  }
+  if (std::optional<ParseError> e = StatementReader(b, line, *spec, s).read(first)) return e;
+  return spec->handler(b, s);
+}
+
+}  // namespace
+
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name) {
+  Builder b(file_name);
+  for (const TokenLine& line : tokenize(text)) {
+    if (std::optional<ParseError> e = parse_line(b, line)) return *e;
+  }
+  return b.finish();
+}
+
+std::variant<Scene, ParseError> load_scene_file(const std::string& path) {
+  const auto fail = [&](const std::string& what, int error) {
+    return ParseError{{path, 1, 1}, what + ": " + std::generic_category().message(error)};
+  };
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return fail("cannot open file", errno);
+  std::string text;
+  char buffer[1 << 14];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  const bool read_failed = std::ferror(f) != 0;
+  const int read_error = errno;
+  std::fclose(f);
+  if (read_failed) return fail("cannot read file", read_error);
+  return parse_scene(text, path);
+}
+
+}  // namespace rt
