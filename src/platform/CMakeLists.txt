@@ -1,0 +1,7 @@
+# The terminal as a POSIX device: termios, signals, ioctl, poll. The only non-portable code;
+# used only by app.
+add_library(rayterm_platform STATIC
+  tty.cpp
+)
+target_include_directories(rayterm_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rayterm_platform PUBLIC Threads::Threads)

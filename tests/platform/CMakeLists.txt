@@ -1,0 +1,1 @@
+rayterm_add_test(platform SOURCES tty_test.cpp LIBS rayterm_platform Threads::Threads)

@@ -1,0 +1,140 @@
+// The terminal as a POSIX device: raw mode, screen modes, size, signals, waiting and I/O.
+// The only non-portable code in rayterm (termios, signals, ioctl, poll).
+//
+// `TerminalSession` is a guard: its constructor saves the termios settings, enters raw mode,
+// then sets the DEC private modes of kSessionModes in order; its destructor undoes the modes
+// in reverse order and puts the saved termios back exactly. The same restore runs, async-
+// signal-safely, on every way out the process can take:
+//
+//   SIGINT SIGTERM SIGHUP SIGQUIT   restore, then die by the signal (the shell sees 128+sig)
+//   SIGSEGV SIGABRT SIGBUS SIGFPE   restore, then the default action (core dump), re-raised
+//   SIGILL
+//   SIGTSTP                         restore, then stop; on SIGCONT (`fg`) re-enter raw mode
+//                                   and the modes, and flag a redraw
+//   SIGWINCH                        flag a resize and wake wait_for_input
+//
+// Raw mode turns ISIG off, so Ctrl-C and Ctrl-Z arrive as the bytes 0x03 and 0x1A (the
+// decoder's Ctrl+c and Ctrl+z) instead of signals: the viewer quits on Ctrl+c and calls
+// suspend() on Ctrl+z. Output post-processing (OPOST) stays on, so "\n" still returns the
+// carriage.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rt {
+
+namespace tty {
+
+// DEC private modes, set with "CSI ? n h" and reset with "CSI ? n l".
+// (terminal/ansi.h names the same modes for the output encoders; these are the session's.)
+enum class DecMode : int {
+  CursorVisible = 25,  // the text cursor is shown
+  MouseButtons = 1000,  // report button press and release
+  MouseDrag = 1002,     // also report motion while a button is held
+  MouseAny = 1003,      // also report motion with no button held
+  MouseSgr = 1006,      // report as "CSI < b ; x ; y M/m" rather than X10 bytes
+  AltScreen = 1049,     // the alternate screen, saving and restoring the cursor
+  SyncOutput = 2026,    // synchronized output: show a frame only once it is complete
+};
+
+std::string dec_set(DecMode mode);    // CSI ? n h
+std::string dec_reset(DecMode mode);  // CSI ? n l
+
+// One step of entering a session: set or reset a mode. Leaving applies the inverse steps in
+// reverse order.
+struct ModeStep {
+  DecMode mode;
+  bool set;
+};
+
+// The alternate screen, the cursor hidden, mouse buttons, drag and SGR reports, in order.
+inline constexpr std::array kSessionModes{
+    ModeStep{DecMode::AltScreen, true},    ModeStep{DecMode::CursorVisible, false},
+    ModeStep{DecMode::MouseButtons, true}, ModeStep{DecMode::MouseDrag, true},
+    ModeStep{DecMode::MouseSgr, true},
+};
+
+// The bytes entering kSessionModes, and those leaving them (inverses, reverse order).
+std::string session_enter_sequence();
+std::string session_leave_sequence();
+
+}  // namespace tty
+
+struct TerminalSize {
+  int cols = 0;
+  int rows = 0;
+  friend constexpr bool operator==(const TerminalSize&, const TerminalSize&) = default;
+};
+
+// True when `fd` is a terminal.
+bool is_terminal(int fd);
+
+// The size of the terminal on `fd` in cells (ioctl TIOCGWINSZ); nullopt if `fd` is not a
+// terminal or reports a zero size.
+std::optional<TerminalSize> terminal_size(int fd);
+
+// Writes all of `bytes` to `fd`: one write() when the kernel takes it all, looping on
+// partial writes, EINTR and (for a non-blocking fd) EAGAIN. False on any other error.
+bool write_all(int fd, std::string_view bytes);
+
+// What is available on `fd` now, up to 4 KiB: the bytes (empty if interrupted or nothing is
+// ready on a non-blocking fd), or nullopt at end of input or on an error.
+std::optional<std::string> read_input(int fd);
+
+enum class WaitResult {
+  Input,    // `fd` is readable (or hung up: read_input then reports the end)
+  Signal,   // woken by a signal (the wake fd or EINTR) with no input
+  Timeout,  // `timeout` passed
+  Error,    // poll failed
+};
+
+// Sleeps in poll() until `fd` is readable, `wake_fd` (if >= 0) is readable, a signal arrives
+// or `timeout` passes (nullopt: no timeout). Bytes on `wake_fd` are drained.
+WaitResult wait_for_input(int fd, std::optional<std::chrono::milliseconds> timeout,
+                          int wake_fd = -1);
+
+struct SessionOptions {
+  // Install the signal handlers described at the top; off, only the destructor restores.
+  bool handle_signals = true;
+};
+
+// The terminal session guard (see the top of this file). One at a time per process: its
+// restore data lives in static storage for the signal handlers. The constructor throws
+// std::system_error when `input_fd` is not a terminal or a system call fails, and
+// std::logic_error when a session is already open; it then leaves everything as it was.
+class TerminalSession {
+ public:
+  TerminalSession(int input_fd, int output_fd, SessionOptions options = {});
+  ~TerminalSession();
+  TerminalSession(const TerminalSession&) = delete;
+  TerminalSession& operator=(const TerminalSession&) = delete;
+
+  int input_fd() const { return input_fd_; }
+  int output_fd() const { return output_fd_; }
+
+  // wait_for_input on the session's input, also woken by SIGWINCH and SIGCONT. After any
+  // result, check take_resized() and take_redraw().
+  WaitResult wait_for_input(std::optional<std::chrono::milliseconds> timeout);
+
+  // True once after each SIGWINCH: query terminal_size and re-render.
+  bool take_resized();
+
+  // True once after the process was continued (SIGCONT, e.g. `fg` after Ctrl-Z): the
+  // screen was lost, so redraw it in full.
+  bool take_redraw();
+
+  // Ctrl-Z: restores the terminal and stops the process (SIGTSTP); returns once continued,
+  // with raw mode and the screen modes back and take_redraw() set.
+  void suspend();
+
+ private:
+  int input_fd_;
+  int output_fd_;
+  bool handle_signals_;
+};
+
+}  // namespace rt
