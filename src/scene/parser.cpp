@@ -273,9 +273,6 @@ struct KeywordSpec {
   Handler handler = nullptr;
 };
 
-// ---------------------------------------------------------------------------------------
-// The scene under construction.
-
 // Some checks compare vectors of any magnitude; they divide by the largest component first
 // so that squaring neither overflows nor underflows.
 Vec3 rescaled(const Vec3& v) {
@@ -283,11 +280,17 @@ Vec3 rescaled(const Vec3& v) {
   return m > 0 ? v / m : v;
 }
 
+// ---------------------------------------------------------------------------------------
+// The scene under construction.
+
 class Builder {
  public:
   explicit Builder(const std::string& file) : file_(file) {}
 
   Scene scene;
+
+  // The scene file as the user named it (relative paths inside it start from its folder).
+  const std::string& file() const { return file_; }
 
   ParseError error(int line, const Token& at, std::string message) const {
     return {{file_, line, at.column}, std::move(message)};
@@ -327,7 +330,6 @@ class Builder {
     scene.lights.push_back(light);
     any_light_line_ = true;
   }
-  bool any_light_line() const { return any_light_line_; }
 
   // A new node under the innermost open group, with the statement's name, material and
   // transform. The name, when given, must be new among its siblings.
@@ -341,11 +343,8 @@ class Builder {
       const std::string name(m->values[0].text);
       const std::optional<int> index = material_index(name);
       if (!index) {
-        return error(s, m->values[0],
-                     "undefined material '" + name +
-                         "' (define it first with "
-                         "'material " +
-                         name + " …')");
+        const std::string hint = "(define it first with 'material " + name + " …')";
+        return error(s, m->values[0], "undefined material '" + name + "' " + hint);
       }
       node.material = *index;
     }
