@@ -1,0 +1,122 @@
+// Finite cylinder: base centre B, top centre T, radius R, axis d = (T - B)/||T - B||, height
+// H = ||T - B|| (the handout's "cilindro").
+//
+// Derivation (side). With U = P(t) - B, the part of U orthogonal to the axis is
+//     w = U - (U·d) d = M U,   M = I - d dᵀ,
+// and the side is w·w = R². With P(t) = O + tV, U = (O - B) + tV and M U = M(O-B) + t MV:
+//     (MV·MV) t² + 2 (M(O-B)·MV) t + (M(O-B)·M(O-B) - R²) = 0,
+//     α = (MV)·(MV),   β = 2 (M(O-B))·(MV),   γ = (M(O-B))·(M(O-B)) - R².
+// Δ = β² - 4αγ: Δ < 0 no hit, Δ = 0 tangent (a hit), Δ > 0 two points. A side hit counts
+// only when its height h = (P - B)·d = (O-B)·d + t (V·d) satisfies 0 <= h <= H.
+//
+// Derivation (caps). The caps are discs in the planes h = 0 (normal -d) and h = H (normal
+// +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) + t MV|² <= R² (the rim
+// included). No cap hit when V·d = 0; an open cylinder has no caps.
+//
+// Rays parallel to the axis. Then MV = 0 and α = 0: the side equation degenerates to γ = 0,
+// true for every t when the ray lies on the surface and for none otherwise. We never report
+// a side hit for such a ray (on the surface it touches a whole segment, with no nearest
+// point); it enters a capped cylinder through a cap, rim included. Because MV is rounded, α
+// below (8ε)²·(V·V) is treated as parallel too: such a ray would meet the side only
+// ~1e14 radii away, far past any real cylinder's height.
+//
+// The nearest valid candidate wins; on a cap rim the side and the cap tie, and the side
+// (tested first) is kept.
+#include "geometry/cylinder.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "math/quadratic.h"
+
+namespace rt {
+
+Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool capped)
+    : base_(base),
+      top_(top),
+      radius_(radius),
+      capped_(capped),
+      axis_(normalize(top - base)),
+      height_(length(top - base)) {
+  assert(radius > 0.0 && "a cylinder needs a positive radius");
+  assert(height_ > 0.0 && "a cylinder needs base != top");
+}
+
+std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
+  const Vec3& V = ray.direction;
+  const Vec3& d = axis_;
+  // U0 = O - B split along the axis: heights (O-B)·d and V·d, radial parts M(O-B) and MV.
+  const Vec3 u0 = ray.origin - base_;
+  const double u0_d = dot(u0, d), v_d = dot(V, d);
+  const Vec3 m_u0 = u0 - u0_d * d;
+  const Vec3 m_v = V - v_d * d;
+  const double r2 = radius_ * radius_;
+
+  std::optional<Hit> best;
+  const auto consider = [&](double t, const Vec3& n, std::uint32_t face) {
+    if (!t_range.contains(t) || (best && !(t < best->t))) return;
+    best = Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = face};
+  };
+
+  // The side: α t² + β t + γ = 0, kept where 0 <= h <= H; skipped when the ray is parallel.
+  const double alpha = dot(m_v, m_v);
+  constexpr double kParallel = 64.0 * std::numeric_limits<double>::epsilon() *
+                               std::numeric_limits<double>::epsilon();
+  if (alpha > kParallel * dot(V, V)) {
+    const double beta = 2.0 * dot(m_u0, m_v);
+    const double gamma = dot(m_u0, m_u0) - r2;
+    if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
+      for (const double t : {roots->t0, roots->t1}) {
+        const double h = u0_d + t * v_d;
+        if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
+        // The outward normal is the radial part M U at the hit, normalised.
+        consider(t, normalize(m_u0 + t * m_v), kSide);
+        break;
+      }
+    }
+  }
+
+  // The caps: the planes h = 0 and h = H, inside the disc |M U| <= R.
+  if (capped_ && v_d != 0.0) {
+    const struct {
+      double h;
+      Vec3 n;
+      std::uint32_t face;
+    } caps[] = {{0.0, -d, kBaseCap}, {height_, d, kTopCap}};
+    for (const auto& cap : caps) {
+      const double t = (cap.h - u0_d) / v_d;
+      const Vec3 radial = m_u0 + t * m_v;
+      if (dot(radial, radial) <= r2) consider(t, cap.n, cap.face);
+    }
+  }
+  return best;
+}
+
+// The part nearest to p decides: the side (normal M(p-B)/|M(p-B)|) or a cap (∓d).
+Vec3 Cylinder::normal(const Point3& p) const {
+  const Vec3 u = p - base_;
+  const double h = dot(u, axis_);
+  const Vec3 radial = u - h * axis_;
+  const double rho = length(radial);
+  if (capped_) {
+    const double to_side = std::fabs(rho - radius_);
+    if (std::fabs(h) < to_side && std::fabs(h) <= std::fabs(h - height_)) return -axis_;
+    if (std::fabs(h - height_) < to_side) return axis_;
+  }
+  // On the axis itself (not on the surface) any radial direction is as good: use the axis.
+  if (!(rho > 0.0)) return axis_;
+  return radial / rho;
+}
+
+// The box of the two rim circles. A circle of radius R about axis d reaches
+// R·sqrt(1 - d_i²) along axis i (the length of the i-th unit vector's part orthogonal to d).
+Aabb Cylinder::bounds() const {
+  const Vec3 d = axis_;
+  const auto reach = [&](double d_i) { return radius_ * std::sqrt(std::max(0.0, 1 - d_i * d_i)); };
+  const Vec3 e{reach(d.x), reach(d.y), reach(d.z)};
+  return {min(base_, top_) - e, max(base_, top_) + e};
+}
+
+}  // namespace rt

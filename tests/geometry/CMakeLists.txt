@@ -6,5 +6,6 @@ rayterm_add_test(geometry
     sphere_test.cpp
     ellipsoid_test.cpp
     quadric_test.cpp
+    cylinder_test.cpp
   LIBS rayterm_geometry
 )

@@ -134,6 +134,16 @@ inline Ray ray_to(Sampler& rng, const Point3& p, const Vec3& n, double distance)
   return {o, p - o};
 }
 
+// Two unit vectors that make an orthonormal basis with the unit vector `d`.
+struct Basis {
+  Vec3 u, w;
+};
+inline Basis orthonormal_basis(const Vec3& d) {
+  const Vec3 other = std::fabs(d.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = rt::normalize(rt::cross(d, other));
+  return {u, rt::cross(d, u)};
+}
+
 // Whether `p` lies in `box`, allowing `slack` for the rounding of sampled points.
 inline bool contains(const rt::Aabb& box, const Point3& p, double slack) {
   for (int i = 0; i < 3; ++i)
