@@ -463,6 +463,13 @@ TEST(Parser, NamesMayReuseKeyWords) {
   CHECK_EQ(scene.nodes[0].name, std::string("top"));
 }
 
+TEST(Parser, AMaterialNamedLikeAKeyUsesTheKeyedForm) {
+  const rt::Scene scene = parse("material name color color 1 0 0\n");
+  REQUIRE(scene.materials.size() == 2u);
+  CHECK_EQ(scene.materials[1].name, std::string("color"));
+  CHECK_EQ(scene.materials[1].color, (rt::Color{1, 0, 0}));
+}
+
 TEST(Parser, GeneratedNamesAreUniqueAmongSiblings) {
   const rt::Scene scene = parse(
       "sphere center 0 0 0 radius 1\n"
