@@ -7,5 +7,6 @@ add_library(rayterm_geometry STATIC
   quadric.cpp
   cylinder.cpp
   cone.cpp
+  bvh.cpp
 )
 target_link_libraries(rayterm_geometry PUBLIC rayterm_math)
