@@ -1,0 +1,125 @@
+// Finite cone: base centre C, apex A, base radius R (the handout's "cone"). Height
+// H = ||C - A||, axis v = (C - A)/H from the apex toward the base, half-angle θ with
+// tan θ = R/H, so cos²θ = H²/(H² + R²).
+//
+// Derivation (side). With W = P(t) - A, points of the (double) cone satisfy
+//     (W·v)² = cos²θ (W·W).
+// With P(t) = O + tV, W = W0 + tV, W0 = O - A:
+//     (W0·v + t V·v)² = cos²θ (W0·W0 + 2t W0·V + t² V·V),
+// and collecting powers of t,
+//     α = (V·v)² - cos²θ (V·V),
+//     β = 2 ((V·v)(W0·v) - cos²θ (V·W0)),
+//     γ = (W0·v)² - cos²θ (W0·W0),        α t² + β t + γ = 0.
+// A root is on the finite cone when its height h = W·v = W0·v + t (V·v) has 0 <= h <= H:
+// h < 0 is the mirror nappe past the apex (the handout's "wrong sign" check, done with the
+// dot product), h > H is past the base.
+//
+// Derivation (base). The base is the disc in the plane h = H with normal +v:
+// t = (H - W0·v)/(V·v), inside when the radial part |M W|² = |M W0 + t MV|² <= R²,
+// M = I - v vᵀ (the rim included). No base hit when V·v = 0, or when the cone is open.
+//
+// Hard cases. α = 0 (V parallel to a generating line) makes the equation linear, and
+// solve_quadratic returns t = -γ/β; when β = 0 as well, the ray misses the side or lies on
+// it along a whole line, and no side hit is reported. A ray through the apex has W = 0 there
+// and a double root (Δ = 0) at h = 0, which counts as a hit: the apex belongs to the cone.
+//
+// Normal. On the side at radial direction u (the unit part of W orthogonal to v), the
+// outward normal is cosθ u - sinθ v ∝ H u - R v: it leans back toward the apex by θ. At the
+// apex u is undefined and the normal is -v, the average of the side normals around it.
+#include "geometry/cone.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "math/quadratic.h"
+
+namespace rt {
+
+Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
+    : base_(base),
+      apex_(apex),
+      radius_(radius),
+      capped_(capped),
+      axis_(normalize(base - apex)),
+      height_(length(base - apex)),
+      cos2_theta_(height_ * height_ / (height_ * height_ + radius * radius)) {
+  assert(radius > 0.0 && "a cone needs a positive radius");
+  assert(height_ > 0.0 && "a cone needs base != apex");
+}
+
+namespace {
+
+// The outward side normal from the radial part of W: normalize(H u - R v), or -v at the apex.
+Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius) {
+  const double rho2 = length_squared(radial);
+  if (!(rho2 > 0.0)) return -v;
+  return normalize((height / std::sqrt(rho2)) * radial - radius * v);
+}
+
+}  // namespace
+
+std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
+  const Vec3& V = ray.direction;
+  const Vec3& v = axis_;
+  const double k = cos2_theta_;
+  // W0 = O - A, split along the axis: heights W0·v and V·v, radial parts M W0 and MV.
+  const Vec3 w0 = ray.origin - apex_;
+  const double w0_v = dot(w0, v), v_v = dot(V, v);
+  const Vec3 m_w0 = w0 - w0_v * v;
+  const Vec3 m_v = V - v_v * v;
+
+  std::optional<Hit> best;
+  const auto consider = [&](double t, const Vec3& n, std::uint32_t face) {
+    if (!t_range.contains(t) || (best && !(t < best->t))) return;
+    best = Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = face};
+  };
+
+  // The side: α t² + β t + γ = 0, kept on the real nappe below the base, 0 <= h <= H.
+  const double alpha = v_v * v_v - k * dot(V, V);
+  const double beta = 2.0 * (v_v * w0_v - k * dot(V, w0));
+  const double gamma = w0_v * w0_v - k * dot(w0, w0);
+  if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
+    // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
+    for (const double t : {roots->t0, roots->t1}) {
+      const double h = w0_v + t * v_v;
+      if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
+      consider(t, side_normal(m_w0 + t * m_v, v, height_, radius_), kSide);
+      break;
+    }
+  }
+
+  // The base: the plane h = H, inside the disc |M W| <= R.
+  if (capped_ && v_v != 0.0) {
+    const double t = (height_ - w0_v) / v_v;
+    const Vec3 radial = m_w0 + t * m_v;
+    if (dot(radial, radial) <= radius_ * radius_) consider(t, v, kBaseCap);
+  }
+  return best;
+}
+
+// The part nearest to p decides: the base (+v) or the side. The distance to the side is
+// measured in the meridian half-plane: |ρ cosθ - h sinθ| = |ρ H - h R| / sqrt(H² + R²).
+Vec3 Cone::normal(const Point3& p) const {
+  const Vec3 w = p - apex_;
+  const double h = dot(w, axis_);
+  const Vec3 radial = w - h * axis_;
+  if (capped_) {
+    const double to_side = std::fabs(length(radial) * height_ - h * radius_) /
+                           std::sqrt(height_ * height_ + radius_ * radius_);
+    if (std::fabs(h - height_) < to_side) return axis_;
+  }
+  return side_normal(radial, axis_, height_, radius_);
+}
+
+// The base disc reaches R·sqrt(1 - v_i²) along axis i around C; the apex closes the box.
+Aabb Cone::bounds() const {
+  const Vec3 v = axis_;
+  const auto reach = [&](double v_i) { return radius_ * std::sqrt(std::max(0.0, 1 - v_i * v_i)); };
+  const Vec3 e{reach(v.x), reach(v.y), reach(v.z)};
+  Aabb box{base_ - e, base_ + e};
+  box.expand(apex_);
+  return box;
+}
+
+}  // namespace rt

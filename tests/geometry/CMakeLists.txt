@@ -7,5 +7,6 @@ rayterm_add_test(geometry
     ellipsoid_test.cpp
     quadric_test.cpp
     cylinder_test.cpp
+    cone_test.cpp
   LIBS rayterm_geometry
 )
