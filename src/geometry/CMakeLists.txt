@@ -8,5 +8,6 @@ add_library(rayterm_geometry STATIC
   cylinder.cpp
   cone.cpp
   bvh.cpp
+  mesh.cpp
 )
 target_link_libraries(rayterm_geometry PUBLIC rayterm_math)

@@ -1,0 +1,291 @@
+// The watertight ray-triangle test, and the mesh built on it.
+//
+// Woop, Benthin and Wald (2013). Translate the triangle so the ray starts at the origin,
+// permute the axes so the ray's largest component is z, and shear so the ray becomes the
+// +z axis:
+//     x' = x - S_x z,  y' = y - S_y z,  z' = S_z z,   S_x = V_x/V_z, S_y = V_y/V_z, S_z = 1/V_z.
+// The ray now pierces the sheared xy-plane at (0, 0), and the question is 2-D: is the
+// origin inside the projected triangle A B C? The edge functions
+//     U = C_x B_y - C_y B_x   (edge B->C, the weight of A)
+//     V = A_x C_y - A_y C_x   (edge C->A, the weight of B)
+//     W = B_x A_y - B_y A_x   (edge A->B, the weight of C)
+// are twice the signed areas of the triangles (origin, edge); the origin is inside when
+// they share a sign. They are the unnormalised barycentrics of the hit, so with
+// det = U + V + W the hit distance is the interpolated z',
+//     t = (U A_z' + V B_z' + W C_z') / det.
+//
+// Why this is watertight: the sheared vertex depends only on the vertex and the ray, and
+// the edge function of an edge depends only on its two sheared endpoints. Two triangles
+// that share an edge traverse it in opposite directions, and rounding to nearest is
+// symmetric, so their edge functions are exactly negatives of each other: the origin
+// cannot be outside both. Two conditions keep that exact:
+//  - each product is its own statement, so no compiler contracts one side of a difference
+//    into a fused multiply-add and not the other (GCC in ISO mode does not contract anyway);
+//  - when an edge function rounds to exactly 0 the paper recomputes it in higher precision
+//    (double after float there; long double after double here). We recompute only the
+//    edges that are 0, so an edge's value still depends on the edge alone and both
+//    triangles that share it take the same branch.
+// An edge function that is still 0 puts the hit on that edge; the same-sign rule accepts
+// zeros, so both triangles may report the hit, at the same point.
+#include "geometry/mesh.h"
+
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace rt {
+
+WatertightRay::WatertightRay(const Ray& ray) : origin(ray.origin) {
+  const Vec3 a = abs(ray.direction);
+  kz = (a.x > a.y) ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  kx = (kz + 1) % 3;
+  ky = (kx + 1) % 3;
+  // Swapping x and y when V_z < 0 keeps the orientation of the sheared triangle (the sign
+  // of det) tied to the side the ray sees; no culling depends on it here, but it costs
+  // nothing and matches the paper.
+  if (ray.direction[kz] < 0.0) std::swap(kx, ky);
+  const double dz = ray.direction[kz];
+  sx = ray.direction[kx] / dz;
+  sy = ray.direction[ky] / dz;
+  sz = 1.0 / dz;
+  valid = dz != 0.0 && std::isfinite(sx) && std::isfinite(sy) && std::isfinite(sz) &&
+          is_finite(ray.origin);
+}
+
+namespace {
+
+// The edge function of the sheared edge P->Q: Q_x P_y - Q_y P_x. Swapping P and Q negates
+// it exactly (see the top of the file).
+template <typename Real>
+Real edge_function(Real px, Real py, Real qx, Real qy) {
+  const Real first = qx * py;
+  const Real second = qy * px;
+  return first - second;
+}
+
+// The same-sign decision and t, in the precision the edge functions were computed in.
+template <typename Real>
+std::optional<TriangleHit> finish(Real u, Real v, Real w, double az, double bz, double cz,
+                                  Interval t_range) {
+  // Inside, or on an edge, when no two edge functions have strictly opposite signs.
+  if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return std::nullopt;
+  const Real det = u + v + w;
+  // det = 0: the triangle is seen edge-on (all three edge functions are 0).
+  if (det == 0) return std::nullopt;
+  const Real t_scaled = u * Real(az) + v * Real(bz) + w * Real(cz);
+  const Real inv_det = Real(1) / det;
+  const double t = static_cast<double>(t_scaled * inv_det);
+  if (!t_range.contains(t)) return std::nullopt;
+  return TriangleHit{t, static_cast<double>(u * inv_det), static_cast<double>(v * inv_det),
+                     static_cast<double>(w * inv_det)};
+}
+
+}  // namespace
+
+std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const Point3& p0,
+                                                const Point3& p1, const Point3& p2,
+                                                Interval t_range) {
+  if (!ray.valid) return std::nullopt;
+  // Translate to the ray origin.
+  const Vec3 a = p0 - ray.origin;
+  const Vec3 b = p1 - ray.origin;
+  const Vec3 c = p2 - ray.origin;
+  // Shear x and y; z' = S_z z is needed only for t.
+  const double ax = a[ray.kx] - ray.sx * a[ray.kz];
+  const double ay = a[ray.ky] - ray.sy * a[ray.kz];
+  const double bx = b[ray.kx] - ray.sx * b[ray.kz];
+  const double by = b[ray.ky] - ray.sy * b[ray.kz];
+  const double cx = c[ray.kx] - ray.sx * c[ray.kz];
+  const double cy = c[ray.ky] - ray.sy * c[ray.kz];
+
+  const double u = edge_function(bx, by, cx, cy);
+  const double v = edge_function(cx, cy, ax, ay);
+  const double w = edge_function(ax, ay, bx, by);
+  const double az = ray.sz * a[ray.kz];
+  const double bz = ray.sz * b[ray.kz];
+  const double cz = ray.sz * c[ray.kz];
+  if (u != 0.0 && v != 0.0 && w != 0.0) return finish(u, v, w, az, bz, cz, t_range);
+
+  // Some edge function rounded to 0: recompute those edges, and only those, in long double.
+  using Long = long double;
+  const Long lu = u != 0.0 ? Long(u) : edge_function<Long>(bx, by, cx, cy);
+  const Long lv = v != 0.0 ? Long(v) : edge_function<Long>(cx, cy, ax, ay);
+  const Long lw = w != 0.0 ? Long(w) : edge_function<Long>(ax, ay, bx, by);
+  return finish(lu, lv, lw, az, bz, cz, t_range);
+}
+
+// ---- Mesh ------------------------------------------------------------------------------
+
+namespace {
+
+// Ericson's closest point on triangle ABC to P, by the Voronoi region P falls in
+// (Real-Time Collision Detection, 5.1.5).
+Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3& b,
+                                 const Point3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;  // vertex region A
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;  // vertex region B
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;  // edge AB
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;  // vertex region C
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;  // edge AC
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);  // edge BC
+  }
+  const double denom = 1.0 / (va + vb + vc);  // inside the face
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+bool nonzero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
+
+}  // namespace
+
+Mesh::Mesh(MeshData data, MeshShading shading)
+    : data_(std::move(data)), smooth_(shading != MeshShading::Flat) {
+  const auto& pos = data_.positions;
+  // Keep the triangles that can be hit: finite vertices and a non-zero area. The cross
+  // product is tested component-wise, not by its squared length, which could underflow.
+  std::vector<Aabb> boxes;
+  boxes.reserve(data_.triangles.size());
+  for (std::uint32_t f = 0; f < data_.triangles.size(); ++f) {
+    const MeshTriangle& tri = data_.triangles[f];
+    for (std::uint32_t i : tri.v) assert(i < pos.size());
+    const Point3 &p0 = pos[tri.v[0]], &p1 = pos[tri.v[1]], &p2 = pos[tri.v[2]];
+    if (!is_finite(p0) || !is_finite(p1) || !is_finite(p2) || !nonzero(cross(p1 - p0, p2 - p0))) {
+      ++degenerate_;
+      continue;
+    }
+    Aabb box = Aabb::of_points(p0, p1);
+    box.expand(p2);
+    if (!box.is_finite()) {  // an extent that overflows still poisons nothing: skip it
+      ++degenerate_;
+      continue;
+    }
+    live_.push_back(f);
+    boxes.push_back(box);
+    bounds_.expand(box);
+  }
+  bvh_ = Bvh(boxes);
+
+  // Unit shading normals: interpolating unequal lengths would bias the blend.
+  for (Vec3& n : data_.normals) {
+    if (is_finite(n) && nonzero(n)) n = normalize(n);
+  }
+  if (shading == MeshShading::Smooth) {
+    // Area-weighted vertex normals for the corners the file left without one: summing the
+    // unnormalised face normals (length = twice the area) weights each face by its area.
+    const std::uint32_t base = static_cast<std::uint32_t>(data_.normals.size());
+    std::vector<Vec3> sums(pos.size());
+    for (std::uint32_t f : live_) {
+      const MeshTriangle& tri = data_.triangles[f];
+      const Vec3 n = cross(pos[tri.v[1]] - pos[tri.v[0]], pos[tri.v[2]] - pos[tri.v[0]]);
+      for (std::uint32_t i : tri.v) sums[i] += n;
+    }
+    for (Vec3& s : sums) {
+      if (is_finite(s) && nonzero(s)) s = normalize(s);
+    }
+    data_.normals.insert(data_.normals.end(), sums.begin(), sums.end());
+    for (MeshTriangle& tri : data_.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        if (tri.n[k] == kNoNormal) tri.n[k] = base + tri.v[k];
+      }
+    }
+  }
+}
+
+Hit Mesh::make_hit(std::uint32_t face, const TriangleHit& th) const {
+  const MeshTriangle& tri = data_.triangles[face];
+  const Point3 &p0 = data_.positions[tri.v[0]], &p1 = data_.positions[tri.v[1]],
+               &p2 = data_.positions[tri.v[2]];
+  Hit hit;
+  hit.t = th.t;
+  // The point from the barycentrics lies on the triangle to within rounding, unlike
+  // O + t V, whose error grows with t: a better start for a shadow ray.
+  hit.point = th.b0 * p0 + th.b1 * p1 + th.b2 * p2;
+  hit.normal = normalize(cross(p1 - p0, p2 - p0));
+  hit.shading_normal = hit.normal;
+  hit.face = face;
+  if (smooth_ && tri.n[0] != kNoNormal && tri.n[1] != kNoNormal && tri.n[2] != kNoNormal) {
+    const Vec3 ns = th.b0 * data_.normals[tri.n[0]] + th.b1 * data_.normals[tri.n[1]] +
+                    th.b2 * data_.normals[tri.n[2]];
+    // Opposite corner normals can cancel; then the geometric normal is the only answer.
+    if (is_finite(ns) && nonzero(ns)) hit.shading_normal = normalize(ns);
+  }
+  return hit;
+}
+
+std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range, BvhStats* stats) const {
+  const WatertightRay wray(ray);
+  if (!wray.valid) return std::nullopt;
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t best = kNone;
+  TriangleHit best_hit{};
+  const auto& pos = data_.positions;
+  bvh_.intersect(
+      ray, t_range,
+      [&](std::uint32_t prim, const Ray&, Interval& range) {
+        const std::uint32_t face = live_[prim];
+        const MeshTriangle& tri = data_.triangles[face];
+        const auto th = intersect_watertight(wray, pos[tri.v[0]], pos[tri.v[1]],
+                                             pos[tri.v[2]], range);
+        if (!th) return false;
+        // A tie in t (a hit on a shared edge) goes to the lower face index, so the answer
+        // does not depend on the order the BVH visits triangles in.
+        if (best != kNone && th->t == range.max && face > best) return false;
+        range.max = th->t;
+        best = face;
+        best_hit = *th;
+        return true;
+      },
+      stats);
+  if (best == kNone) return std::nullopt;
+  return make_hit(best, best_hit);
+}
+
+bool Mesh::occluded(const Ray& ray, Interval t_range, BvhStats* stats) const {
+  const WatertightRay wray(ray);
+  if (!wray.valid) return false;
+  const auto& pos = data_.positions;
+  return bvh_.occluded(
+      ray, t_range,
+      [&](std::uint32_t prim, const Ray&, Interval& range) {
+        const MeshTriangle& tri = data_.triangles[live_[prim]];
+        return intersect_watertight(wray, pos[tri.v[0]], pos[tri.v[1]], pos[tri.v[2]], range)
+            .has_value();
+      },
+      stats);
+}
+
+std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range) const {
+  return intersect(ray, t_range, nullptr);
+}
+
+bool Mesh::occluded(const Ray& ray, Interval t_range) const {
+  return occluded(ray, t_range, nullptr);
+}
+
+Vec3 Mesh::normal(const Point3& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 n{0, 0, 1};  // a mesh with no live triangle has no normal; any unit vector will do
+  for (std::uint32_t f : live_) {
+    const MeshTriangle& tri = data_.triangles[f];
+    const Point3 &p0 = data_.positions[tri.v[0]], &p1 = data_.positions[tri.v[1]],
+                 &p2 = data_.positions[tri.v[2]];
+    const double d = length_squared(closest_point_on_triangle(p, p0, p1, p2) - p);
+    if (d < best) {
+      best = d;
+      n = normalize(cross(p1 - p0, p2 - p0));
+    }
+  }
+  return n;
+}
+
+}  // namespace rt

@@ -1,0 +1,124 @@
+// Mesh: a triangle mesh with its own BVH, intersected with the watertight ray-triangle test.
+//
+// The handout's same-sign test (geometry/triangle.h) decides "inside" from three cross
+// products evaluated per triangle, so a ray through an edge shared by two triangles can be
+// rounded outside both, leaving a crack. The watertight test of Woop, Benthin and Wald
+// ("Watertight Ray/Triangle Intersection", JCGT 2013) evaluates each edge by a formula that
+// depends only on the edge's two vertices and the ray, and gives exactly opposite values
+// for the two triangles that share it, so a ray through a closed mesh always hits it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/bvh.h"
+#include "geometry/shape.h"
+
+namespace rt {
+
+// ---- The watertight test -------------------------------------------------------------
+
+// What the watertight test needs from a ray, computed once per ray: the axes permuted so
+// that z is the dominant direction component, and the shear that maps the ray to +z.
+struct WatertightRay {
+  explicit WatertightRay(const Ray& ray);
+
+  Point3 origin;
+  int kx = 0, ky = 1, kz = 2;        // the permutation
+  double sx = 0, sy = 0, sz = 0;     // the shear constants V_kx/V_kz, V_ky/V_kz, 1/V_kz
+  bool valid = false;                // false for a zero (or non-finite) direction
+};
+
+// A hit on a triangle: t and the barycentric weights of p0, p1, p2 (summing to 1).
+struct TriangleHit {
+  double t;
+  double b0, b1, b2;
+};
+
+// The watertight ray-triangle test; a hit is reported only for t in t_range. Both sides of
+// the triangle are hit (no culling).
+std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const Point3& p0,
+                                                const Point3& p1, const Point3& p2,
+                                                Interval t_range);
+
+// ---- Mesh data ----------------------------------------------------------------------
+
+inline constexpr std::uint32_t kNoNormal = 0xffffffffu;
+
+struct MeshTriangle {
+  std::array<std::uint32_t, 3> v{};                            // into MeshData::positions
+  std::array<std::uint32_t, 3> n{kNoNormal, kNoNormal, kNoNormal};  // into MeshData::normals
+  std::uint32_t part = 0;      // into MeshData::part_names
+  std::uint32_t material = 0;  // into MeshData::material_names
+};
+
+// A mesh as a loader produces it. Triangles are wound counter-clockwise seen from outside:
+// the outward normal is (p1 - p0) x (p2 - p0). Index 0 of part_names and material_names
+// is the empty name, "none given" (triangles before any `o`/`g` or `usemtl`).
+struct MeshData {
+  std::vector<Point3> positions;
+  std::vector<Vec3> normals;  // per-corner shading normals (OBJ `vn`), not necessarily unit
+  std::vector<MeshTriangle> triangles;
+  std::vector<std::string> part_names{""};
+  std::vector<std::string> material_names{""};
+};
+
+// Where shading normals come from.
+//  - Auto: the file's normals for the triangles that give them, flat for the others
+//    (what a scene gets when its `mesh` line says nothing about `smooth`).
+//  - Flat: the geometric normal everywhere, the file's normals ignored (`smooth off`).
+//  - Smooth: the file's normals where given; elsewhere area-weighted vertex normals, the sum
+//    of the incident triangles' (p1 - p0) x (p2 - p0), whose length is twice the area
+//    (`smooth on`).
+enum class MeshShading { Auto, Flat, Smooth };
+
+// ---- The shape -------------------------------------------------------------------------
+
+class Mesh final : public Shape {
+ public:
+  // Triangles of zero area (collinear or coincident vertices) and triangles with a
+  // non-finite vertex are kept in data() but left out of the BVH, so they are never hit;
+  // degenerate_count() says how many, for the loader's single warning. Indices must be in
+  // range (the loader checks them).
+  explicit Mesh(MeshData data, MeshShading shading = MeshShading::Auto);
+
+  ShapeKind kind() const override { return ShapeKind::Mesh; }
+  // Hit.face is the index of the triangle in data().triangles; Hit.normal its geometric
+  // normal from the winding; Hit.shading_normal the interpolated normal (unit).
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  bool occluded(const Ray& ray, Interval t_range) const override;
+  // The same queries, adding to the BVH counters.
+  std::optional<Hit> intersect(const Ray& ray, Interval t_range, BvhStats* stats) const;
+  bool occluded(const Ray& ray, Interval t_range, BvhStats* stats) const;
+  // The geometric normal of the triangle nearest to p. A linear search: for tools and
+  // tests, not the render loop (hits carry their normal).
+  Vec3 normal(const Point3& p) const override;
+  Aabb bounds() const override { return bounds_; }
+
+  const MeshData& data() const { return data_; }
+  const Bvh& bvh() const { return bvh_; }
+  std::size_t triangle_count() const { return data_.triangles.size(); }
+  std::size_t degenerate_count() const { return degenerate_; }
+  std::string_view part_name(std::uint32_t face) const {
+    return data_.part_names[data_.triangles[face].part];
+  }
+  std::string_view material_name(std::uint32_t face) const {
+    return data_.material_names[data_.triangles[face].material];
+  }
+
+ private:
+  Hit make_hit(std::uint32_t face, const TriangleHit& th) const;
+
+  MeshData data_;
+  std::vector<std::uint32_t> live_;  // BVH primitive i is triangle live_[i]
+  Bvh bvh_;
+  Aabb bounds_;
+  std::size_t degenerate_ = 0;
+  bool smooth_ = true;  // whether per-corner normals are used at all
+};
+
+}  // namespace rt
