@@ -8,5 +8,7 @@ rayterm_add_test(geometry
     quadric_test.cpp
     cylinder_test.cpp
     cone_test.cpp
+    mesh_test.cpp
+    bvh_test.cpp
   LIBS rayterm_geometry
 )

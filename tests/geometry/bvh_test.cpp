@@ -1,0 +1,281 @@
+// Tests of src/geometry/bvh.cpp: on seeded random triangle soups the BVH's closest hit is
+// the brute-force loop's (same primitive, same t), any-hit agrees with closest-hit,
+// refitting after moving primitives answers as a rebuild does, and the flat layout keeps
+// its invariants.
+#include "geometry/bvh.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "harness/test.h"
+
+namespace {
+
+using rt::Aabb;
+using rt::Bvh;
+using rt::Interval;
+using rt::Point3;
+using rt::Ray;
+using rt::Vec3;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Soup {
+  std::vector<std::array<Point3, 3>> tris;
+  std::vector<Aabb> boxes() const {
+    std::vector<Aabb> out;
+    for (const auto& t : tris) {
+      Aabb b = Aabb::of_points(t[0], t[1]);
+      b.expand(t[2]);
+      out.push_back(b);
+    }
+    return out;
+  }
+};
+
+// n triangles of size about `size`, centred uniformly in the cube [-1, 1]^3.
+Soup random_soup(std::mt19937& rng, int n, double size) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Soup s;
+  for (int i = 0; i < n; ++i) {
+    const Point3 c{u(rng), u(rng), u(rng)};
+    s.tris.push_back({c + size * Vec3{u(rng), u(rng), u(rng)},
+                      c + size * Vec3{u(rng), u(rng), u(rng)},
+                      c + size * Vec3{u(rng), u(rng), u(rng)}});
+  }
+  return s;
+}
+
+Ray random_ray(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::normal_distribution<double> g;
+  Vec3 d{g(rng), g(rng), g(rng)};
+  // Some rays along an axis, so zero direction components (inf in 1/V) are exercised.
+  if (rng() % 8 == 0) {
+    d = {0, 0, 0};
+    d[static_cast<int>(rng() % 3)] = (rng() % 2) ? 1.0 : -1.0;
+  }
+  return {{u(rng), u(rng), u(rng)}, d};
+}
+
+struct Closest {
+  bool hit = false;
+  std::uint32_t prim = 0;
+  double t = 0.0;
+  bool operator==(const Closest&) const = default;
+};
+
+// The closest hit, ties to the lower index — the rule every query below follows, so that
+// the answer does not depend on the visiting order.
+struct ClosestFinder {
+  const Soup& soup;
+  const rt::WatertightRay wray;
+  Closest best;
+  bool operator()(std::uint32_t i, const Ray&, Interval& range) {
+    const auto& t = soup.tris[i];
+    const auto h = rt::intersect_watertight(wray, t[0], t[1], t[2], range);
+    if (!h) return false;
+    if (best.hit && h->t == range.max && i > best.prim) return false;
+    best = {true, i, h->t};
+    range.max = h->t;
+    return true;
+  }
+};
+
+Closest brute_force(const Soup& soup, const Ray& ray, Interval range) {
+  ClosestFinder f{soup, rt::WatertightRay(ray), {}};
+  for (std::uint32_t i = 0; i < soup.tris.size(); ++i) f(i, ray, range);
+  return f.best;
+}
+
+Closest with_bvh(const Bvh& bvh, const Soup& soup, const Ray& ray, Interval range,
+                 rt::BvhStats* stats = nullptr) {
+  ClosestFinder f{soup, rt::WatertightRay(ray), {}};
+  const bool any = bvh.intersect(ray, range, f, stats);
+  if (any != f.best.hit) return {true, 0xdeadbeef, -1.0};  // a contradiction: fails below
+  return f.best;
+}
+
+bool any_hit(const Bvh& bvh, const Soup& soup, const Ray& ray, Interval range) {
+  const rt::WatertightRay wray(ray);
+  return bvh.occluded(ray, range, [&](std::uint32_t i, const Ray&, Interval& r) {
+    const auto& t = soup.tris[i];
+    return rt::intersect_watertight(wray, t[0], t[1], t[2], r).has_value();
+  });
+}
+
+// Every node's box holds its children's (or its primitives'), leaves hold 1..4 primitives,
+// every primitive is in exactly one leaf, children follow their parents.
+void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
+  const auto& nodes = bvh.nodes();
+  REQUIRE(!nodes.empty());
+  std::vector<int> seen(boxes.size(), 0);
+  const auto inside = [](const Aabb& inner, const rt::BvhNode& outer) {
+    for (int a = 0; a < 3; ++a) {
+      if (inner.lo[a] < outer.lo[a] || inner.hi[a] > outer.hi[a]) return false;
+    }
+    return true;
+  };
+  const auto box_of = [](const rt::BvhNode& n) {
+    return Aabb{{n.lo[0], n.lo[1], n.lo[2]}, {n.hi[0], n.hi[1], n.hi[2]}};
+  };
+  int bad = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const rt::BvhNode& n = nodes[i];
+    if (n.is_leaf()) {
+      if (n.count > Bvh::kMaxLeafSize) ++bad;
+      for (std::uint32_t k = 0; k < n.count; ++k) {
+        const std::uint32_t prim = bvh.order()[n.offset + k];
+        ++seen[prim];
+        if (!inside(boxes[prim], n)) ++bad;
+      }
+    } else {
+      if (n.offset <= i + 1 || n.offset >= nodes.size()) ++bad;
+      if (!inside(box_of(nodes[i + 1]), n) || !inside(box_of(nodes[n.offset]), n)) ++bad;
+    }
+  }
+  CHECK_EQ(bad, 0);
+  CHECK(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+  CHECK(bvh.depth() <= Bvh::kMaxDepth);
+}
+
+TEST(Bvh, NodeIsThirtyTwoBytes) { CHECK_EQ(sizeof(rt::BvhNode), std::size_t{32}); }
+
+TEST(Bvh, ClosestHitEqualsBruteForceOnRandomSoups) {
+  std::mt19937 rng(1234);
+  int rays = 0, mismatches = 0, hits = 0;
+  for (int n : {1, 2, 3, 5, 17, 100, 1000, 5000}) {
+    for (double size : {0.02, 0.2, 1.0}) {
+      const Soup soup = random_soup(rng, n, size);
+      const std::vector<Aabb> boxes = soup.boxes();
+      const Bvh bvh(boxes);
+      check_structure(bvh, boxes);
+      for (int r = 0; r < 400; ++r) {
+        const Ray ray = random_ray(rng);
+        const Interval range{0.0, (r % 4 == 0) ? 0.5 : kInf};
+        const Closest expected = brute_force(soup, ray, range);
+        const Closest got = with_bvh(bvh, soup, ray, range);
+        ++rays;
+        hits += expected.hit;
+        if (!(got == expected)) ++mismatches;
+      }
+    }
+  }
+  std::printf("  %d rays, %d hits, %d mismatches against brute force\n", rays, hits,
+              mismatches);
+  CHECK_EQ(mismatches, 0);
+  CHECK(hits > 1000);  // the comparison must be about hits, not only misses
+}
+
+TEST(Bvh, AnyHitAgreesWithClosestHit) {
+  std::mt19937 rng(99);
+  int disagreements = 0, occluded = 0, rays = 0;
+  for (int n : {1, 10, 300, 3000}) {
+    const Soup soup = random_soup(rng, n, 0.1);
+    const Bvh bvh(soup.boxes());
+    std::uniform_real_distribution<double> len(0.0, 3.0);
+    for (int r = 0; r < 1000; ++r) {
+      const Ray ray = random_ray(rng);
+      const Interval range{0.0, len(rng)};  // a shadow ray to a light at distance len
+      const bool closest = with_bvh(bvh, soup, ray, range).hit;
+      const bool any = any_hit(bvh, soup, ray, range);
+      ++rays;
+      occluded += any;
+      if (closest != any) ++disagreements;
+    }
+  }
+  std::printf("  %d shadow rays, %d occluded, %d disagreements\n", rays, occluded,
+              disagreements);
+  CHECK_EQ(disagreements, 0);
+  CHECK(occluded > 0);
+}
+
+TEST(Bvh, RefitAfterMovingPrimitivesEqualsRebuild) {
+  std::mt19937 rng(4321);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  int mismatches = 0, rays = 0;
+  for (int n : {4, 64, 2000}) {
+    Soup soup = random_soup(rng, n, 0.1);
+    Bvh refitted(soup.boxes());
+    // Move every other triangle by a random offset, some far across the scene.
+    for (std::size_t i = 0; i < soup.tris.size(); i += 2) {
+      const Vec3 delta{u(rng), u(rng), u(rng)};
+      for (Point3& p : soup.tris[i]) p += (i % 6 == 0 ? 3.0 : 1.0) * delta;
+    }
+    const std::vector<Aabb> boxes = soup.boxes();
+    refitted.refit(boxes);
+    check_structure(refitted, boxes);
+    const Bvh rebuilt(boxes);
+    for (int r = 0; r < 1000; ++r) {
+      const Ray ray = random_ray(rng);
+      const Closest a = with_bvh(refitted, soup, ray, Interval::positive());
+      const Closest b = with_bvh(rebuilt, soup, ray, Interval::positive());
+      const Closest c = brute_force(soup, ray, Interval::positive());
+      ++rays;
+      if (!(a == b) || !(a == c)) ++mismatches;
+    }
+  }
+  CHECK_EQ(mismatches, 0);
+  CHECK(rays == 3000);
+}
+
+TEST(Bvh, CoincidentBoxesStillBuildAShallowTree) {
+  // Every centroid equal: no SAH plane separates them, so the build splits by count.
+  std::vector<Aabb> boxes(10000, Aabb{{0, 0, 0}, {1, 1, 1}});
+  const Bvh bvh(boxes);
+  check_structure(bvh, boxes);
+  CHECK(bvh.depth() <= 16);
+  int count = 0;
+  Interval range = Interval::positive();
+  bvh.intersect({{0.5, 0.5, -1}, {0, 0, 1}}, range, [&](std::uint32_t, const Ray&, Interval&) {
+    ++count;
+    return false;
+  });
+  CHECK_EQ(count, 10000);  // a ray through the common box meets every primitive
+}
+
+TEST(Bvh, CountsNodesVisitedAndSkipsWhatTheRayMisses) {
+  std::mt19937 rng(8);
+  const Soup soup = random_soup(rng, 4000, 0.02);
+  const Bvh bvh(soup.boxes());
+  rt::BvhStats stats;
+  // A ray that misses the root box visits one node and tests nothing.
+  with_bvh(bvh, soup, {{5, 5, 5}, {1, 0, 0}}, Interval::positive(), &stats);
+  CHECK_EQ(stats.nodes_visited, std::uint64_t{1});
+  CHECK_EQ(stats.primitives_tested, std::uint64_t{0});
+  // Rays through the soup test a small fraction of the primitives.
+  stats = {};
+  for (int r = 0; r < 1000; ++r) with_bvh(bvh, soup, random_ray(rng), Interval::positive(), &stats);
+  std::printf("  4000 triangles: %.1f nodes and %.1f triangles per ray\n",
+              stats.nodes_visited / 1000.0, stats.primitives_tested / 1000.0);
+  CHECK(stats.primitives_tested < 1000u * 400u);
+  CHECK(stats.nodes_visited > 1000u);
+}
+
+TEST(Bvh, EmptyTreeHitsNothing) {
+  const Bvh bvh(std::vector<Aabb>{});
+  CHECK(bvh.empty());
+  CHECK(bvh.bounds().empty());
+  Interval range = Interval::positive();
+  CHECK(!bvh.intersect({{0, 0, 0}, {1, 0, 0}}, range,
+                       [](std::uint32_t, const Ray&, Interval&) { return true; }));
+  CHECK(!bvh.occluded({{0, 0, 0}, {1, 0, 0}}, range,
+                      [](std::uint32_t, const Ray&, Interval&) { return true; }));
+}
+
+TEST(Bvh, BoundsAreConservativeFloats) {
+  // A box whose corners are not floats: the node must still contain it.
+  const std::vector<Aabb> boxes{{{0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}},
+                                {{1e-30, -1e300, 3.0}, {2e-30, 1e300, 3.0000000001}}};
+  const Bvh bvh(boxes);
+  check_structure(bvh, boxes);
+  const Aabb root = bvh.bounds();
+  CHECK(root.lo.x <= 0.1 && root.hi.z >= 3.0000000001);
+  CHECK(root.hi.y == kInf);  // beyond the float range: saturated outward
+}
+
+}  // namespace
