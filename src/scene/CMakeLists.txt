@@ -3,5 +3,6 @@ add_library(rayterm_scene STATIC
   scene.cpp
   tokenizer.cpp
   parser.cpp
+  obj_loader.cpp
 )
 target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)

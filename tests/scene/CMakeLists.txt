@@ -1,1 +1,2 @@
-rayterm_add_test(scene SOURCES parser_test.cpp tokenizer_test.cpp LIBS rayterm_scene)
+rayterm_add_test(scene SOURCES parser_test.cpp tokenizer_test.cpp obj_loader_test.cpp
+                 LIBS rayterm_scene)

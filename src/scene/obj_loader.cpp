@@ -1,0 +1,428 @@
+// The OBJ reader: physical lines joined into statements, statements into MeshData, and
+// polygons into triangles by ear clipping.
+#include "scene/obj_loader.h"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+namespace rt {
+
+namespace {
+
+// A word of a statement and where it starts. Words never span physical lines, so a view
+// into the text is enough.
+struct Token {
+  std::string_view text;
+  int line = 0;
+  int column = 0;  // 1-based, in bytes
+};
+
+// The statements the OBJ spec defines that a viewer of polygon meshes does not use.
+constexpr std::array<std::string_view, 31> kIgnored = {
+    "s",     "mtllib", "l",    "p",     "vp",       "cstype",   "deg",        "bmat",
+    "step",  "curv",   "curv2", "surf", "parm",     "trim",     "hole",       "scrv",
+    "sp",    "end",    "con",  "mg",    "bevel",    "c_interp", "d_interp",   "lod",
+    "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech", "call"};
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// One corner of a face: the position index and the normal index (kNoNormal if none),
+// 0-based.
+struct Corner {
+  std::uint32_t v = 0;
+  std::uint32_t n = kNoNormal;
+};
+
+// ---- Ear clipping ----------------------------------------------------------------------
+//
+// Newell's normal of a polygon p_0 … p_{n-1} (j = i+1 mod n),
+//     N_x = sum (y_i - y_j)(z_i + z_j),   N_y = sum (z_i - z_j)(x_i + x_j),
+//     N_z = sum (x_i - x_j)(y_i + y_j),
+// is twice the vector area; it is robust for non-planar and concave polygons. Dropping
+// the axis k where |N| is largest projects the polygon to the plane where it is largest,
+// with coordinates (u, v) = (p[k+1], p[k+2]) (indices mod 3); in that plane the polygon
+// turns counter-clockwise when N_k > 0. An "ear" is a corner b with neighbours a, c that
+// turns the same way as the polygon, orient(a, b, c)·sign(N_k) > 0, and whose triangle
+// holds no other corner; cutting it leaves a polygon with one corner fewer. Every simple
+// polygon has an ear (the two-ears theorem), so n corners give n-2 triangles.
+
+struct Point2 {
+  double u, v;
+};
+
+// Twice the signed area of a b c: positive when they turn counter-clockwise.
+double orient(const Point2& a, const Point2& b, const Point2& c) {
+  return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
+}
+
+// Triangles as triples of indices into `corners`, wound as the polygon is.
+std::vector<std::array<int, 3>> triangulate(const std::vector<Point3>& positions,
+                                            const std::vector<Corner>& corners) {
+  const int n = static_cast<int>(corners.size());
+  std::vector<std::array<int, 3>> out;
+  out.reserve(n - 2);
+  if (n == 3) {
+    out.push_back({0, 1, 2});
+    return out;
+  }
+  Vec3 normal;
+  for (int i = 0; i < n; ++i) {
+    const Point3& p = positions[corners[i].v];
+    const Point3& q = positions[corners[(i + 1) % n].v];
+    normal.x += (p.y - q.y) * (p.z + q.z);
+    normal.y += (p.z - q.z) * (p.x + q.x);
+    normal.z += (p.x - q.x) * (p.y + q.y);
+  }
+  const Vec3 a = abs(normal);
+  const int k = (a.x > a.y) ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  if (!(a[k] > 0.0) || !std::isfinite(a[k])) {
+    // No plane to project to (every corner on one line): a fan, whose zero-area triangles
+    // the Mesh will skip and count.
+    for (int i = 1; i + 1 < n; ++i) out.push_back({0, i, i + 1});
+    return out;
+  }
+  const double sign = normal[k] > 0.0 ? 1.0 : -1.0;
+  std::vector<Point2> p2(n);
+  for (int i = 0; i < n; ++i) {
+    const Point3& p = positions[corners[i].v];
+    p2[i] = {p[(k + 1) % 3], p[(k + 2) % 3]};
+  }
+
+  std::vector<int> ring(n);  // the corners still in the polygon, in order
+  for (int i = 0; i < n; ++i) ring[i] = i;
+  const auto is_ear = [&](int at) {
+    const int m = static_cast<int>(ring.size());
+    const int ia = ring[(at + m - 1) % m], ib = ring[at], ic = ring[(at + 1) % m];
+    const Point2 &pa = p2[ia], &pb = p2[ib], &pc = p2[ic];
+    if (!(sign * orient(pa, pb, pc) > 0.0)) return false;  // reflex or flat
+    for (int j = 0; j < m; ++j) {
+      const Point2& q = p2[ring[j]];
+      const bool same_as_corner = (q.u == pa.u && q.v == pa.v) || (q.u == pb.u && q.v == pb.v) ||
+                                  (q.u == pc.u && q.v == pc.v);
+      if (same_as_corner) continue;
+      // Inside or on the boundary of abc: cutting the ear would cross the polygon.
+      if (sign * orient(pa, pb, q) >= 0.0 && sign * orient(pb, pc, q) >= 0.0 &&
+          sign * orient(pc, pa, q) >= 0.0) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto cut = [&](int at) {
+    const int m = static_cast<int>(ring.size());
+    out.push_back({ring[(at + m - 1) % m], ring[at], ring[(at + 1) % m]});
+    ring.erase(ring.begin() + at);
+  };
+
+  while (ring.size() > 3) {
+    const int m = static_cast<int>(ring.size());
+    int ear = -1;
+    for (int i = 0; i < m && ear < 0; ++i) {
+      if (is_ear(i)) ear = i;
+    }
+    if (ear < 0) {
+      // A self-intersecting or degenerate polygon has no ear: cut any convex corner, or
+      // failing that the first, so the count stays n-2 and the loader never stalls.
+      ear = 0;
+      for (int i = 0; i < m; ++i) {
+        const Point2 &pa = p2[ring[(i + m - 1) % m]], &pb = p2[ring[i]],
+                     &pc = p2[ring[(i + 1) % m]];
+        if (sign * orient(pa, pb, pc) > 0.0) {
+          ear = i;
+          break;
+        }
+      }
+    }
+    cut(ear);
+  }
+  out.push_back({ring[0], ring[1], ring[2]});
+  return out;
+}
+
+// ---- Statements -------------------------------------------------------------------------
+
+class ObjParser {
+ public:
+  explicit ObjParser(const std::string& file_name) : file_(file_name) {}
+
+  std::optional<ParseError> run(std::string_view text);
+  MeshData take() { return std::move(mesh_); }
+
+ private:
+  ParseError error_at(const Token& at, std::string message) const {
+    return {{file_, at.line, at.column}, std::move(message)};
+  }
+  ParseError error_at(int line, int column, std::string message) const {
+    return {{file_, line, column}, std::move(message)};
+  }
+
+  std::optional<ParseError> statement(const std::vector<Token>& words);
+  std::optional<ParseError> number(const Token& word, double& out) const;
+  std::optional<ParseError> vertex(const std::vector<Token>& words);
+  std::optional<ParseError> face(const std::vector<Token>& words);
+  std::optional<ParseError> corner(const Token& word, Corner& out) const;
+  std::optional<ParseError> index(std::string_view text, const Token& word, int column,
+                                  std::size_t defined, const char* what,
+                                  std::uint32_t& out) const;
+  std::uint32_t name_index(std::vector<std::string>& names,
+                           std::unordered_map<std::string, std::uint32_t>& lookup,
+                           const std::string& name);
+
+  std::string file_;
+  MeshData mesh_;
+  std::size_t texcoords_ = 0;
+  std::uint32_t part_ = 0;
+  std::uint32_t material_ = 0;
+  std::unordered_map<std::string, std::uint32_t> part_lookup_{{"", 0}};
+  std::unordered_map<std::string, std::uint32_t> material_lookup_{{"", 0}};
+};
+
+std::optional<ParseError> ObjParser::run(std::string_view text) {
+  // A UTF-8 byte order mark is not part of the first statement.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::vector<Token> words;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view line = text.substr(pos, end - pos);
+    const std::size_t line_start = pos;
+    pos = end + 1;
+    ++line_no;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+      line = line.substr(0, hash);
+    }
+    // Trailing blanks (and the \r of \r\n) go; a final backslash continues the statement.
+    while (!line.empty() && is_blank(line.back())) line.remove_suffix(1);
+    bool continued = false;
+    if (!line.empty() && line.back() == '\\') {
+      continued = true;
+      line.remove_suffix(1);
+    }
+    // Split into words; a column counts bytes from the physical line's start.
+    for (std::size_t i = 0; i < line.size();) {
+      if (is_blank(line[i])) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < line.size() && !is_blank(line[j])) ++j;
+      words.push_back({text.substr(line_start + i, j - i), line_no, static_cast<int>(i) + 1});
+      i = j;
+    }
+    if (continued && pos < text.size()) continue;
+    if (!words.empty()) {
+      if (auto err = statement(words)) return err;
+      words.clear();
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> ObjParser::statement(const std::vector<Token>& words) {
+  const std::string_view keyword = words[0].text;
+  if (keyword == "v") return vertex(words);
+  if (keyword == "vn") {
+    if (words.size() != 4) {
+      return error_at(words[0], "a normal needs 3 numbers (vn x y z), got " +
+                                    std::to_string(words.size() - 1));
+    }
+    Vec3 n;
+    for (int i = 0; i < 3; ++i) {
+      if (auto err = number(words[i + 1], n[i])) return err;
+    }
+    mesh_.normals.push_back(n);
+    return std::nullopt;
+  }
+  if (keyword == "vt") {
+    if (words.size() < 2 || words.size() > 4) {
+      return error_at(words[0], "a texture coordinate needs 1 to 3 numbers (vt u [v [w]]), got " +
+                                    std::to_string(words.size() - 1));
+    }
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      double ignored = 0;
+      if (auto err = number(words[i], ignored)) return err;
+    }
+    ++texcoords_;
+    return std::nullopt;
+  }
+  if (keyword == "f") return face(words);
+  if (keyword == "o" || keyword == "g") {
+    std::string name;
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      if (i > 1) name += ' ';
+      name += words[i].text;
+    }
+    part_ = name_index(mesh_.part_names, part_lookup_, name);
+    return std::nullopt;
+  }
+  if (keyword == "usemtl") {
+    if (words.size() != 2) {
+      return error_at(words[0], "usemtl needs one material name");
+    }
+    material_ = name_index(mesh_.material_names, material_lookup_, std::string(words[1].text));
+    return std::nullopt;
+  }
+  for (std::string_view ignored : kIgnored) {
+    if (keyword == ignored) return std::nullopt;
+  }
+  return error_at(words[0], "unknown statement '" + std::string(keyword) + "'");
+}
+
+std::optional<ParseError> ObjParser::number(const Token& word, double& out) const {
+  std::string_view s = word.text;
+  // from_chars takes no leading '+', which some exporters write.
+  if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  if (ec == std::errc::result_out_of_range) {
+    return error_at(word, "number '" + std::string(word.text) + "' is not finite");
+  }
+  if (ec != std::errc{} || end != s.data() + s.size()) {
+    return error_at(word, "bad number '" + std::string(word.text) + "'");
+  }
+  if (!std::isfinite(out)) {
+    return error_at(word, "number '" + std::string(word.text) + "' is not finite");
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
+  if (words.size() < 4) {
+    return error_at(words[0], "a vertex needs 3 numbers (v x y z), got " +
+                                  std::to_string(words.size() - 1));
+  }
+  Point3 p;
+  for (int i = 0; i < 3; ++i) {
+    if (auto err = number(words[i + 1], p[i])) return err;
+  }
+  // A w, or vertex colours: checked, not used.
+  for (std::size_t i = 4; i < words.size(); ++i) {
+    double ignored = 0;
+    if (auto err = number(words[i], ignored)) return err;
+  }
+  mesh_.positions.push_back(p);
+  return std::nullopt;
+}
+
+// Resolves one index of a corner: 1-based, or negative counting back from the last of the
+// `defined` elements so far. `column` is where the index starts.
+std::optional<ParseError> ObjParser::index(std::string_view text, const Token& word,
+                                           int column, std::size_t defined, const char* what,
+                                           std::uint32_t& out) const {
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
+    return error_at(word.line, column, std::string("bad ") + what + " index '" +
+                                           std::string(text) + "' in '" +
+                                           std::string(word.text) + "'");
+  }
+  if (value == 0) {
+    return error_at(word.line, column, "face index 0 is not valid (indices start at 1)");
+  }
+  const long long count = static_cast<long long>(defined);
+  const long long resolved = value > 0 ? value - 1 : count + value;
+  if (resolved < 0 || resolved >= count) {
+    return error_at(word.line, column,
+                    std::string(what) + " index " + std::to_string(value) +
+                        " is out of range (" + std::to_string(defined) + " defined so far)");
+  }
+  out = static_cast<std::uint32_t>(resolved);
+  return std::nullopt;
+}
+
+std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) const {
+  // v, v/vt, v//vn or v/vt/vn.
+  const std::string_view s = word.text;
+  const std::size_t slash1 = s.find('/');
+  const std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : s.find('/', slash1 + 1);
+  if (slash2 != std::string_view::npos && s.find('/', slash2 + 1) != std::string_view::npos) {
+    return error_at(word, "bad face corner '" + std::string(s) + "' (expected v, v/vt, v//vn "
+                          "or v/vt/vn)");
+  }
+  const std::string_view v_text = s.substr(0, slash1);
+  if (auto err = index(v_text, word, word.column, mesh_.positions.size(), "vertex", out.v)) {
+    return err;
+  }
+  if (slash1 == std::string_view::npos) return std::nullopt;
+  const std::size_t vt_begin = slash1 + 1;
+  const std::size_t vt_end = slash2 == std::string_view::npos ? s.size() : slash2;
+  const std::string_view vt_text = s.substr(vt_begin, vt_end - vt_begin);
+  // The texture index may be left out only in the v//vn form.
+  if (!vt_text.empty() || slash2 == std::string_view::npos) {
+    std::uint32_t ignored = 0;
+    if (auto err = index(vt_text, word, word.column + static_cast<int>(vt_begin), texcoords_,
+                         "texture coordinate", ignored)) {
+      return err;
+    }
+  }
+  if (slash2 == std::string_view::npos) return std::nullopt;
+  const std::string_view vn_text = s.substr(slash2 + 1);
+  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1, mesh_.normals.size(),
+               "normal", out.n);
+}
+
+std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
+  if (words.size() < 4) {
+    return error_at(words[0], "a face needs at least 3 vertices, got " +
+                                  std::to_string(words.size() - 1));
+  }
+  std::vector<Corner> corners(words.size() - 1);
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (auto err = corner(words[i], corners[i - 1])) return err;
+  }
+  for (const std::array<int, 3>& tri : triangulate(mesh_.positions, corners)) {
+    MeshTriangle t;
+    for (int k = 0; k < 3; ++k) {
+      t.v[k] = corners[tri[k]].v;
+      t.n[k] = corners[tri[k]].n;
+    }
+    t.part = part_;
+    t.material = material_;
+    mesh_.triangles.push_back(t);
+  }
+  return std::nullopt;
+}
+
+std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
+                                    std::unordered_map<std::string, std::uint32_t>& lookup,
+                                    const std::string& name) {
+  const auto [it, inserted] = lookup.try_emplace(name, static_cast<std::uint32_t>(names.size()));
+  if (inserted) names.push_back(name);
+  return it->second;
+}
+
+}  // namespace
+
+std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name) {
+  ObjParser parser(file_name);
+  if (auto err = parser.run(text)) return *err;
+  return parser.take();
+}
+
+std::variant<MeshData, ParseError> load_obj(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return ParseError{{path, 1, 1}, "cannot open mesh file '" + path + "': it is a directory"};
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const std::string reason = errno != 0 ? std::strerror(errno) : "cannot be read";
+    return ParseError{{path, 1, 1}, "cannot open mesh file '" + path + "': " + reason};
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return ParseError{{path, 1, 1}, "error reading mesh file '" + path + "'"};
+  return parse_obj(buffer.str(), path);
+}
+
+}  // namespace rt
