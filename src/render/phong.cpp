@@ -1,0 +1,63 @@
+#include "render/phong.h"
+
+#include <cmath>
+
+#include "geometry/offset.h"
+
+namespace rt {
+
+ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& to_light,
+                          bool is_direction) {
+  // The hit was computed from O + t·V: its rounding error scales with |O| + t·|V|.
+  const double scale = max_component(abs(view_ray.origin)) +
+                       std::fabs(hit.hit.t) * max_component(abs(view_ray.direction));
+  const Vec3 toward = is_direction ? to_light : to_light - hit.hit.point;
+  const Point3 origin = offset_ray_origin(hit.hit.point, hit.hit.normal, toward, scale);
+  if (is_direction) return {{origin, to_light}, Interval::positive()};
+  // V = light - origin, so the light is at t = 1; a blocker must lie strictly before it.
+  return {{origin, to_light - origin}, {0.0, 1.0 - 1e-9}};
+}
+
+Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+            const ShadeOptions& options, ShadeCounters& counters) {
+  const Primitive& primitive = scene.primitives()[static_cast<size_t>(hit.primitive)];
+  const Material& m = scene.materials[static_cast<size_t>(primitive.material)];
+  const Point3& p = hit.hit.point;
+  // E: unit vector from P toward the eye.
+  const Vec3 e = -normalize(view_ray.direction);
+  // Surfaces are two-sided: turn both normals toward the viewer.
+  const bool flip = dot(hit.hit.normal, e) < 0.0;
+  const Vec3 n_geometric = flip ? -hit.hit.normal : hit.hit.normal;
+  Vec3 n = flip ? -hit.hit.shading_normal : hit.hit.shading_normal;
+  if (dot(n, e) < 0.0) n = n_geometric;  // an interpolated normal must not face away
+
+  Color result;
+  for (const Light& light : scene.lights) {
+    const Color radiance = light.intensity * light.color;
+    if (light.kind == LightKind::Ambient) {
+      result += m.ambient * hadamard(m.color, radiance);
+      continue;
+    }
+    const bool directional = light.kind == LightKind::Directional;
+    const Vec3 to_light = directional ? -light.direction : light.position - p;
+    const Vec3 l = normalize(to_light);
+    const double n_dot_l = dot(n, l);
+    // A light behind the surface: no contribution, no shadow ray.
+    if (n_dot_l <= 0.0 || dot(n_geometric, l) <= 0.0) continue;
+    if (options.shadows) {
+      ++counters.shadow_rays;
+      const ShadowRay shadow = make_shadow_ray(view_ray, hit, to_light, directional);
+      if (scene.occluded(shadow.ray, shadow.range)) continue;
+    }
+    result += (m.diffuse * n_dot_l) * hadamard(m.color, radiance);
+    if (m.specular > 0.0) {
+      ++counters.specular_terms;
+      const Vec3 r = 2.0 * n_dot_l * n - l;  // R = 2 (N·L) N - L
+      const double r_dot_e = dot(r, e);
+      if (r_dot_e > 0.0) result += (m.specular * std::pow(r_dot_e, m.shininess)) * radiance;
+    }
+  }
+  return result;
+}
+
+}  // namespace rt

@@ -1,0 +1,45 @@
+// Shading: the Phong reflection model with hard shadows.
+//
+// For a hit point P with unit normal N (turned to face the viewer), unit direction to the
+// eye E, and for each light of colour c and intensity I:
+//     ambient light:            k_a · color · c · I
+//     point / directional:      k_d · color · c · I · max(N·L, 0)             (diffuse)
+//                             + k_s · c · I · max(R·E, 0)^shininess            (specular)
+// with L the unit direction toward the light and R = 2 (N·L) N - L the mirror of L about N
+// (Phong's reflection vector, not Blinn's half vector). A light counts only when a shadow
+// ray from P toward it reaches it unblocked. A light behind the surface (N·L ≤ 0) adds
+// nothing and casts no shadow ray.
+#pragma once
+
+#include <cstdint>
+
+#include "math/ray.h"
+#include "scene/scene.h"
+
+namespace rt {
+
+struct ShadeOptions {
+  bool shadows = true;
+};
+
+// Counters of the work done, so skipped work can be seen (render --stats).
+struct ShadeCounters {
+  std::uint64_t shadow_rays = 0;
+  std::uint64_t specular_terms = 0;
+};
+
+// The colour seen along `view_ray` at `hit`.
+Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+            const ShadeOptions& options, ShadeCounters& counters);
+
+// The shadow ray from a hit toward a light position (point light) or along a direction
+// (directional light, `is_direction`), started off the surface by offset_ray_origin, and
+// the range of t in which a blocker counts. Shared with `trace --light`.
+struct ShadowRay {
+  Ray ray;
+  Interval range;
+};
+ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& to_light,
+                          bool is_direction);
+
+}  // namespace rt
