@@ -1,0 +1,22 @@
+# The command line and the viewer, and the rayterm executable.
+set(default_scene_cpp ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+add_custom_command(
+  OUTPUT ${default_scene_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/scenes/snowman.scene
+          -DOUTPUT=${default_scene_cpp} -DSYMBOL=kDefaultSceneText
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scene.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/scenes/snowman.scene ${CMAKE_CURRENT_SOURCE_DIR}/embed_scene.cmake
+  COMMENT "Embedding scenes/snowman.scene as the default scene")
+
+add_library(rayterm_app STATIC
+  cli.cpp
+  frame.cpp
+  trace.cpp
+  ${default_scene_cpp}
+)
+target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene)
+target_compile_definitions(rayterm_app PRIVATE RAYTERM_VERSION="${PROJECT_VERSION}")
+
+add_executable(rayterm main.cpp)
+target_link_libraries(rayterm PRIVATE rayterm_app)
+set_target_properties(rayterm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,179 @@
+#include "app/cli.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace rt {
+
+std::optional<double> parse_number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+namespace {
+
+std::optional<int> parse_int(const std::string& text) {
+  int value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<Size> parse_size(const std::string& text) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  const std::optional<int> cols = parse_int(text.substr(0, x));
+  const std::optional<int> rows = parse_int(text.substr(x + 1));
+  if (!cols || !rows || *cols < 1 || *rows < 1 || *cols > 10000 || *rows > 10000)
+    return std::nullopt;
+  return Size{*cols, *rows};
+}
+
+namespace {
+
+// Reads `count` numbers after option args[i]; advances i past them.
+std::variant<std::vector<double>, UsageError> take_numbers(const std::vector<std::string>& args,
+                                                           size_t& i, int count) {
+  const std::string& option = args[i];
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) {
+    if (i + 1 >= args.size())
+      return UsageError{"'" + option + "' takes " + std::to_string(count) + " numbers"};
+    const std::optional<double> x = parse_number(args[++i]);
+    if (!x) return UsageError{"'" + option + "': '" + args[i] + "' is not a finite number"};
+    values.push_back(*x);
+  }
+  return values;
+}
+
+bool accepts(CommandKind kind, std::initializer_list<CommandKind> kinds) {
+  for (CommandKind k : kinds)
+    if (k == kind) return true;
+  return false;
+}
+
+}  // namespace
+
+std::variant<Command, UsageError> parse_command_line(const std::vector<std::string>& args) {
+  Command cmd;
+  size_t i = 0;
+  if (!args.empty()) {
+    if (args[0] == "render") {
+      cmd.kind = CommandKind::Render;
+      i = 1;
+    } else if (args[0] == "trace") {
+      cmd.kind = CommandKind::Trace;
+      i = 1;
+    }
+  }
+  using K = CommandKind;
+  for (; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto wrong_command = [&]() {
+      return UsageError{"option '" + a + "' does not apply here (see rayterm --help)"};
+    };
+    if (a == "--help" || a == "-h") {
+      cmd.kind = K::Help;
+      return cmd;
+    }
+    if (a == "--version") {
+      cmd.kind = K::Version;
+      return cmd;
+    }
+    if (a == "--size") {
+      if (i + 1 >= args.size()) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
+      const std::optional<Size> s = parse_size(args[++i]);
+      if (!s) return UsageError{"'--size': '" + args[i] + "' is not COLSxROWS, e.g. 80x24"};
+      cmd.size = s;
+    } else if (a == "--cell-aspect") {
+      auto v = take_numbers(args, i, 1);
+      if (auto* e = std::get_if<UsageError>(&v)) return *e;
+      const double aspect = std::get<std::vector<double>>(v)[0];
+      if (!(aspect > 0.0)) return UsageError{"'--cell-aspect' must be greater than 0"};
+      cmd.cell_aspect = aspect;
+    } else if (a == "--out") {
+      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
+      if (i + 1 >= args.size()) return UsageError{"'--out' takes a file name"};
+      cmd.out_path = args[++i];
+    } else if (a == "--no-shadows") {
+      cmd.shadows = false;
+    } else if (a == "--ray") {
+      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
+      auto v = take_numbers(args, i, 6);
+      if (auto* e = std::get_if<UsageError>(&v)) return *e;
+      const auto& n = std::get<std::vector<double>>(v);
+      cmd.ray = Ray{{n[0], n[1], n[2]}, {n[3], n[4], n[5]}};
+      if (cmd.ray->direction == Vec3{}) return UsageError{"'--ray': the direction is zero"};
+    } else if (a == "--pixel") {
+      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
+      if (i + 2 >= args.size()) return UsageError{"'--pixel' takes COL ROW"};
+      const std::optional<int> col = parse_int(args[i + 1]);
+      const std::optional<int> row = parse_int(args[i + 2]);
+      if (!col || !row || *col < 0 || *row < 0)
+        return UsageError{"'--pixel' takes two whole numbers COL ROW, 0 or more"};
+      cmd.pixel = Size{*col, *row};
+      i += 2;
+    } else if (a == "--rays") {
+      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
+      if (i + 1 >= args.size()) return UsageError{"'--rays' takes a file name"};
+      cmd.rays_path = args[++i];
+    } else if (a == "--light") {
+      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
+      auto v = take_numbers(args, i, 3);
+      if (auto* e = std::get_if<UsageError>(&v)) return *e;
+      const auto& n = std::get<std::vector<double>>(v);
+      cmd.light = Point3{n[0], n[1], n[2]};
+    } else if (a.size() > 1 && a[0] == '-') {
+      return UsageError{"unknown option '" + a + "' (see rayterm --help)"};
+    } else if (!cmd.scene_path) {
+      cmd.scene_path = a;
+    } else {
+      return UsageError{"unexpected argument '" + a + "': one scene at a time"};
+    }
+  }
+  if (cmd.kind == K::Trace) {
+    const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
+    if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
+    if (cmd.pixel && !cmd.size) return UsageError{"'--pixel' needs '--size COLSxROWS'"};
+    if (cmd.pixel && (cmd.pixel->columns >= cmd.size->columns || cmd.pixel->rows >= cmd.size->rows))
+      return UsageError{"'--pixel' lies outside '--size'"};
+  }
+  return cmd;
+}
+
+std::string version_text() { return std::string("rayterm ") + RAYTERM_VERSION + "\n"; }
+
+std::string help_text() {
+  return R"(rayterm: a raycaster that draws 3-D scenes in the terminal
+
+usage:
+  rayterm [SCENE]                 draw SCENE (default: the embedded snowman)
+  rayterm render [SCENE] [--size COLSxROWS] [--out FILE]
+                                  write one frame and exit
+  rayterm trace SCENE --ray OX OY OZ DX DY DZ
+  rayterm trace SCENE --pixel COL ROW --size COLSxROWS
+  rayterm trace SCENE --rays FILE  one ray per line: OX OY OZ DX DY DZ
+                                  print the hit as JSON, one object per ray
+
+options:
+  --size COLSxROWS   frame size in cells (default: the terminal's, or 80x24 when
+                     stdout is not a terminal)
+  --cell-aspect A    a cell's height over its width (default 2.0)
+  --out FILE         write the frame to FILE instead of stdout
+  --no-shadows       do not cast shadow rays
+  --light X Y Z      (trace) also cast the shadow ray from the hit toward X Y Z
+  --help, --version
+
+exit status: 0 success, 2 bad input or usage, 1 other failures.
+)";
+}
+
+}  // namespace rt

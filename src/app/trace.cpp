@@ -1,0 +1,67 @@
+#include "app/trace.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "render/phong.h"
+#include "render/renderer.h"
+
+namespace rt {
+
+std::string json_number(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+namespace {
+
+std::string json_vec(const Vec3& v) {
+  return "[" + json_number(v.x) + ", " + json_number(v.y) + ", " + json_number(v.z) + "]";
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& options) {
+  const Interval t_range{std::nextafter(kPrimaryTMin, 1.0),
+                         std::numeric_limits<double>::infinity()};
+  const std::optional<SceneHit> hit = scene.intersect(ray, t_range);
+  if (!hit) return "{\"hit\": false}";
+  std::string out = "{\"hit\": true, \"t\": " + json_number(hit->hit.t) +
+                    ", \"object\": " + json_string(scene.path_name(hit->node)) +
+                    ", \"point\": " + json_vec(hit->hit.point) +
+                    ", \"normal\": " + json_vec(hit->hit.normal);
+  if (options.light) {
+    const ShadowRay shadow = make_shadow_ray(ray, *hit, *options.light, false);
+    const std::optional<SceneHit> blocker = scene.intersect(shadow.ray, shadow.range);
+    out += ", \"shadow\": {\"origin\": " + json_vec(shadow.ray.origin) +
+           ", \"blocked\": " + (blocker ? "true" : "false");
+    if (blocker) {
+      out += ", \"by\": " + json_string(scene.path_name(blocker->node)) +
+             ", \"t\": " + json_number(blocker->hit.t);
+    }
+    out += "}";
+  }
+  return out + "}";
+}
+
+}  // namespace rt

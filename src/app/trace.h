@@ -1,0 +1,25 @@
+// `rayterm trace`: one ray in, one JSON object out, every number with 17 significant digits.
+//     {"hit": true, "t": …, "object": "snowman/nose", "point": [x, y, z], "normal": [x, y, z]}
+// The normal is the outward geometric normal; t is for P(t) = O + t·V with V as given.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "math/ray.h"
+#include "scene/scene.h"
+
+namespace rt {
+
+struct TraceOptions {
+  // With a light position, the shadow ray from the hit toward it is cast with the
+  // renderer's own offset rule and reported as "shadow": {"blocked": …, "by": …}.
+  std::optional<Point3> light;
+};
+
+std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& options);
+
+// "%.17g" of a double (JSON has no inf or nan; those are written as null).
+std::string json_number(double x);
+
+}  // namespace rt

@@ -1,0 +1,72 @@
+// The command line as a data table: arguments in, a command or a usage error out.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "app/cli.h"
+#include "harness/test.h"
+
+namespace {
+
+struct UsageCase {
+  std::vector<std::string> args;
+  std::string error;  // empty: must parse
+};
+
+const UsageCase kUsage[] = {
+    {{}, ""},
+    {{"scenes/snowman.scene"}, ""},
+    {{"render", "x.scene", "--size", "100x30", "--out", "f.txt"}, ""},
+    {{"render", "--size", "80"}, "'--size': '80' is not COLSxROWS, e.g. 80x24"},
+    {{"render", "--size", "0x24"}, "'--size': '0x24' is not COLSxROWS, e.g. 80x24"},
+    {{"render", "--size"}, "'--size' takes COLSxROWS, e.g. 80x24"},
+    {{"render", "--bogus"}, "unknown option '--bogus' (see rayterm --help)"},
+    {{"render", "a.scene", "b.scene"}, "unexpected argument 'b.scene': one scene at a time"},
+    {{"render", "--cell-aspect", "0"}, "'--cell-aspect' must be greater than 0"},
+    {{"render", "--cell-aspect", "nan"}, "'--cell-aspect': 'nan' is not a finite number"},
+    {{"trace", "s.scene"}, "trace takes exactly one of --ray, --pixel or --rays"},
+    {{"trace", "s.scene", "--ray", "0", "0", "0", "0", "0"}, "'--ray' takes 6 numbers"},
+    {{"trace", "s.scene", "--ray", "0", "0", "0", "0", "0", "0"}, "'--ray': the direction is zero"},
+    {{"trace", "s.scene", "--pixel", "1", "2"}, "'--pixel' needs '--size COLSxROWS'"},
+    {{"trace", "s.scene", "--pixel", "80", "2", "--size", "80x24"}, "'--pixel' lies outside '--size'"},
+    {{"trace", "s.scene", "--pixel", "-1", "2", "--size", "80x24"},
+     "'--pixel' takes two whole numbers COL ROW, 0 or more"},
+    {{"render", "--ray", "0", "0", "0", "0", "0", "1"},
+     "option '--ray' does not apply here (see rayterm --help)"},
+};
+
+}  // namespace
+
+TEST(Cli, UsageTable) {
+  for (const UsageCase& c : kUsage) {
+    const auto r = rt::parse_command_line(c.args);
+    if (c.error.empty()) {
+      CHECK(std::holds_alternative<rt::Command>(r));
+    } else if (const auto* e = std::get_if<rt::UsageError>(&r)) {
+      CHECK_EQ(e->message, c.error);
+    } else {
+      test::report_failure(__FILE__, __LINE__, "expected usage error: " + c.error);
+    }
+  }
+}
+
+TEST(Cli, ValuesAreKept) {
+  const auto r = rt::parse_command_line(
+      {"trace", "s.scene", "--pixel", "3", "4", "--size", "10x5", "--cell-aspect", "1.5"});
+  REQUIRE(std::holds_alternative<rt::Command>(r));
+  const rt::Command& c = std::get<rt::Command>(r);
+  CHECK(c.kind == rt::CommandKind::Trace);
+  CHECK_EQ(*c.scene_path, std::string("s.scene"));
+  CHECK_EQ(c.pixel->columns, 3);
+  CHECK_EQ(c.pixel->rows, 4);
+  CHECK_EQ(c.size->columns, 10);
+  CHECK_EQ(c.size->rows, 5);
+  CHECK_EQ(c.cell_aspect, 1.5);
+}
+
+TEST(Cli, HelpAndVersion) {
+  CHECK(std::get<rt::Command>(rt::parse_command_line({"--help"})).kind == rt::CommandKind::Help);
+  CHECK(std::get<rt::Command>(rt::parse_command_line({"render", "--version"})).kind ==
+        rt::CommandKind::Version);
+  CHECK(rt::help_text().find("rayterm trace") != std::string::npos);
+}

@@ -1,0 +1,72 @@
+// `trace` against hand computation, on the embedded snowman and on small scenes.
+#include <string>
+#include <variant>
+
+#include "app/default_scene.h"
+#include "app/trace.h"
+#include "harness/test.h"
+#include "scene/parser.h"
+
+namespace {
+
+rt::Scene parse(const std::string& text) {
+  auto r = rt::parse_scene(text, "test.scene");
+  if (auto* e = std::get_if<rt::ParseError>(&r)) {
+    test::report_failure(__FILE__, __LINE__, e->to_string());
+    return {};
+  }
+  return std::get<rt::Scene>(std::move(r));
+}
+
+}  // namespace
+
+TEST(Trace, SphereHeadOn) {
+  // A unit sphere at (0,0,-10); the ray from the origin along -z hits it at z = -9, t = 9.
+  const rt::Scene s = parse("sphere name ball center 0 0 -10 radius 1\n");
+  CHECK_EQ(rt::trace_json(s, {{0, 0, 0}, {0, 0, -1}}, {}),
+           std::string("{\"hit\": true, \"t\": 9, \"object\": \"ball\", \"point\": [0, 0, -9], "
+                       "\"normal\": [0, 0, 1]}"));
+  // V = (0, 0, -2): the same point at t = 4.5 (t is for V as given).
+  CHECK(rt::trace_json(s, {{0, 0, 0}, {0, 0, -2}}, {}).find("\"t\": 4.5,") != std::string::npos);
+  CHECK_EQ(rt::trace_json(s, {{0, 0, 0}, {0, 1, 0}}, {}), std::string("{\"hit\": false}"));
+}
+
+TEST(Trace, NamesIncludeGroups) {
+  const rt::Scene s = parse(
+      "group name outer\n group name inner\n  sphere name ball center 0 0 -5 radius 1\n end\n"
+      "end\n");
+  CHECK(rt::trace_json(s, {{0, 0, 0}, {0, 0, -1}}, {}).find("\"object\": \"outer/inner/ball\"") !=
+        std::string::npos);
+}
+
+TEST(Trace, SnowmanNose) {
+  // The nose points toward the camera; a ray straight along -z into the carrot's tip region
+  // must name snowman/nose.
+  auto r = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
+  REQUIRE(std::holds_alternative<rt::Scene>(r));
+  const rt::Scene& s = std::get<rt::Scene>(r);
+  const int nose = s.find("snowman/nose");
+  REQUIRE(nose >= 0);
+  const rt::Point3 c = s.world_centre(nose);
+  const std::string json = rt::trace_json(s, {{c.x, c.y, c.z + 5}, {0, 0, -1}}, {});
+  CHECK(json.find("\"object\": \"snowman/nose\"") != std::string::npos);
+}
+
+TEST(Trace, ShadowRayReport) {
+  // Ground plane y = 0, a sphere above it at y = 2. From the hit at the origin toward a
+  // light straight above, the sphere blocks; toward a light off to the side, nothing does.
+  const rt::Scene s = parse(
+      "plane name ground point 0 0 0 normal 0 1 0\n"
+      "sphere name ball center 0 2 0 radius 0.5\n");
+  const rt::Ray down{{0, 1, 3}, {0, -1, -3}};  // reaches (0, 0, 0) at t = 1
+  const std::string blocked = rt::trace_json(s, down, {rt::Point3{0, 10, 0}});
+  CHECK(blocked.find("\"blocked\": true, \"by\": \"ball\"") != std::string::npos);
+  const std::string open = rt::trace_json(s, down, {rt::Point3{10, 10, 0}});
+  CHECK(open.find("\"blocked\": false") != std::string::npos);
+}
+
+TEST(Trace, JsonNumbersHave17Digits) {
+  CHECK_EQ(rt::json_number(0.1), std::string("0.10000000000000001"));
+  CHECK_EQ(rt::json_number(9), std::string("9"));
+  CHECK_EQ(rt::json_number(1.0 / 0.0), std::string("null"));
+}
