@@ -8,10 +8,12 @@
 
 namespace rt {
 
-// Dimmest (no ink) to brightest (most ink), one glyph per step. The order follows the
-// ink coverage of the glyphs in common monospace fonts; tests/terminal checks it against
-// our own 5x7 bitmaps of the same glyphs.
-inline constexpr std::string_view kGlyphRamp = " .,:-=+*#%@";
+// Dimmest (no ink) to brightest (most ink), one glyph per step, ordered by ink coverage.
+// tests/terminal/glyph_ramp_test.cpp draws each glyph as a 5x7 bitmap in the manner of
+// small terminal fonts and checks that the ink strictly increases along the ramp:
+//   ' ' 0, '.' 2, ',' 3, ':' 4, '-' 5, '+' 9, '=' 10, '*' 11, '%' 13, '#' 20, '@' 21
+// of 35 pixels. ('+' has less ink than '=', and '%' less than '#', in such fonts.)
+inline constexpr std::string_view kGlyphRamp = " .,:-+=*%#@";
 
 // Relative luminance of linear RGB (Rec. 709 / sRGB primaries).
 constexpr double luminance(const Color& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
