@@ -3,6 +3,9 @@
 add_library(rayterm_terminal STATIC
   glyph_ramp.cpp
   ascii.cpp
+  ansi.cpp
+  palette.cpp
+  detect.cpp
 )
 target_link_libraries(rayterm_terminal PUBLIC rayterm_math)
 target_include_directories(rayterm_terminal PUBLIC ${PROJECT_SOURCE_DIR}/src)

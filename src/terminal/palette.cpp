@@ -1,0 +1,272 @@
+#include "terminal/palette.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace rt {
+
+// OKLab from linear sRGB: M1 to cone-like responses, cube root, M2 to L, a, b.
+Oklab to_oklab(const Color& linear) {
+  const double l = 0.4122214708 * linear.x + 0.5363325363 * linear.y + 0.0514459929 * linear.z;
+  const double m = 0.2119034982 * linear.x + 0.6806995451 * linear.y + 0.1073969566 * linear.z;
+  const double s = 0.0883024619 * linear.x + 0.2817188376 * linear.y + 0.6299787005 * linear.z;
+  const double l_ = std::cbrt(l);
+  const double m_ = std::cbrt(m);
+  const double s_ = std::cbrt(s);
+  return {0.2104542553 * l_ + 0.7936177850 * m_ - 0.0040720468 * s_,
+          1.9779984951 * l_ - 2.4285922050 * m_ + 0.4505937099 * s_,
+          0.0259040371 * l_ + 0.7827717662 * m_ - 0.8086757660 * s_};
+}
+
+double oklab_distance_squared(const Oklab& p, const Oklab& q) {
+  const double dL = p.L - q.L;
+  const double da = p.a - q.a;
+  const double db = p.b - q.b;
+  return dL * dL + da * da + db * db;
+}
+
+Rgb8 ansi256_color(int index) {
+  assert(index >= 0 && index < 256);
+  if (index < 16) return kXterm16[static_cast<size_t>(index)];
+  if (index >= 232) {
+    const auto v = static_cast<std::uint8_t>(kGreyFirst + kGreyStep * (index - 232));
+    return {v, v, v};
+  }
+  const int i = index - 16;
+  const auto level = [](int k) { return static_cast<std::uint8_t>(kCubeLevels[size_t(k)]); };
+  return {level(i / 36), level(i / 6 % 6), level(i % 6)};
+}
+
+Rgb8 ansi16_color(int index) {
+  assert(index >= 0 && index < 16);
+  return kXterm16[static_cast<size_t>(index)];
+}
+
+namespace {
+
+// The OKLab coordinates of palette entries first..last, computed once.
+template <int First, int Last>
+const std::array<Oklab, Last - First + 1>& palette_oklab(Rgb8 (*color)(int)) {
+  static const std::array<Oklab, Last - First + 1> table = [color] {
+    std::array<Oklab, Last - First + 1> t{};
+    for (int i = First; i <= Last; ++i) t[size_t(i - First)] = to_oklab(to_linear(color(i)));
+    return t;
+  }();
+  return table;
+}
+
+// The nearest entry by OKLab distance. The entries are searched in order of L outward from
+// the query's L, stopping once the difference in L alone exceeds the best distance: exact,
+// and a few entries instead of all of them. Ties go to the lower index.
+template <size_t N>
+int nearest(const std::array<Oklab, N>& table, const Oklab& p) {
+  static const std::array<int, N> by_lightness = [&table] {
+    std::array<int, N> order{};
+    for (size_t i = 0; i < N; ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&table](int a, int b) { return table[size_t(a)].L < table[size_t(b)].L; });
+    return order;
+  }();
+  const auto first_not_darker =
+      std::lower_bound(by_lightness.begin(), by_lightness.end(), p.L,
+                       [&table](int i, double L) { return table[size_t(i)].L < L; });
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  const auto consider = [&](int i) {
+    const double d = oklab_distance_squared(table[size_t(i)], p);
+    if (d < best_d || (d == best_d && i < best)) {
+      best_d = d;
+      best = i;
+    }
+  };
+  auto up = first_not_darker;
+  auto down = first_not_darker;
+  while (up != by_lightness.end() || down != by_lightness.begin()) {
+    bool progressed = false;
+    if (up != by_lightness.end()) {
+      const double dL = table[size_t(*up)].L - p.L;
+      if (dL * dL <= best_d) {
+        consider(*up++);
+        progressed = true;
+      } else {
+        up = by_lightness.end();
+      }
+    }
+    if (down != by_lightness.begin()) {
+      const double dL = p.L - table[size_t(*(down - 1))].L;
+      if (dL * dL <= best_d) {
+        consider(*--down);
+        progressed = true;
+      } else {
+        down = by_lightness.begin();
+      }
+    }
+    if (!progressed) break;
+  }
+  return best;
+}
+
+Color clamp01(const Color& c) {
+  const auto f = [](double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; };
+  return {f(c.x), f(c.y), f(c.z)};
+}
+
+Color decode_encoded(const Color& encoded) {
+  const Color e = clamp01(encoded);
+  return {srgb_decode(e.x), srgb_decode(e.y), srgb_decode(e.z)};
+}
+
+// The exact index of a colour on the cube or the grey ramp, or -1.
+int exact_ansi256(Rgb8 c) {
+  const auto level_index = [](int v) {
+    for (size_t k = 0; k < kCubeLevels.size(); ++k)
+      if (kCubeLevels[k] == v) return static_cast<int>(k);
+    return -1;
+  };
+  const int r = level_index(c.r);
+  const int g = level_index(c.g);
+  const int b = level_index(c.b);
+  if (r >= 0 && g >= 0 && b >= 0) return 16 + 36 * r + 6 * g + b;
+  if (c.r == c.g && c.g == c.b && c.r >= kGreyFirst && (c.r - kGreyFirst) % kGreyStep == 0 &&
+      c.r <= kGreyFirst + 23 * kGreyStep)
+    return 232 + (c.r - kGreyFirst) / kGreyStep;
+  return -1;
+}
+
+}  // namespace
+
+int ansi256_index(const Color& encoded) {
+  return 16 + nearest(palette_oklab<16, 255>(ansi256_color), to_oklab(decode_encoded(encoded)));
+}
+
+namespace {
+
+// A small direct-mapped memo of nearest indices by 8-bit colour: a frame has few distinct
+// colours, and the search over 240 entries dominates encoding otherwise. Per thread, so it
+// needs no lock; it changes no result.
+template <typename Search>
+int memoized(Rgb8 c, Search search) {
+  struct Entry {
+    std::uint32_t key = 0xFFFFFFFFu;
+    int index = 0;
+  };
+  thread_local std::array<Entry, 4096> memo;
+  const std::uint32_t key = std::uint32_t{c.r} << 16 | std::uint32_t{c.g} << 8 | c.b;
+  Entry& e = memo[(key * 2654435761u) >> 20];  // Knuth's multiplicative hash, top 12 bits
+  if (e.key != key) e = {key, search(c)};
+  return e.index;
+}
+
+}  // namespace
+
+int ansi256_index(Rgb8 c) {
+  const int exact = exact_ansi256(c);
+  if (exact >= 0) return exact;
+  return memoized(c, [](Rgb8 k) { return ansi256_index(to_encoded(k)); });
+}
+
+int ansi16_index(const Color& encoded) {
+  return nearest(palette_oklab<0, 15>(ansi16_color), to_oklab(decode_encoded(encoded)));
+}
+
+int ansi16_index(Rgb8 c) {
+  for (size_t i = 0; i < kXterm16.size(); ++i)
+    if (kXterm16[i] == c) return static_cast<int>(i);
+  return memoized(c, [](Rgb8 k) { return ansi16_index(to_encoded(k)); });
+}
+
+// The classic recursive Bayer matrix, entries 0..63.
+double bayer8(int x, int y) {
+  static constexpr std::array<std::array<int, 8>, 8> kBayer = {{
+      {0, 32, 8, 40, 2, 34, 10, 42},
+      {48, 16, 56, 24, 50, 18, 58, 26},
+      {12, 44, 4, 36, 14, 46, 6, 38},
+      {60, 28, 52, 20, 62, 30, 54, 22},
+      {3, 35, 11, 43, 1, 33, 9, 41},
+      {51, 19, 59, 27, 49, 17, 57, 25},
+      {15, 47, 7, 39, 13, 45, 5, 37},
+      {63, 31, 55, 23, 61, 29, 53, 21},
+  }};
+  const auto wrap = [](int v) { return static_cast<size_t>(((v % 8) + 8) % 8); };
+  // (k + 0.5) / 64 - 0.5 keeps the offsets symmetric about zero.
+  return (kBayer[wrap(y)][wrap(x)] + 0.5) / 64.0 - 0.5;
+}
+
+double dither_spread(ColorMode mode) {
+  switch (mode) {
+    case ColorMode::Ansi256:
+      return 40.0 / 255.0;
+    case ColorMode::Ansi16:
+      return 96.0 / 255.0;
+    case ColorMode::Mono:
+    case ColorMode::Truecolor:
+      break;
+  }
+  return 0.0;
+}
+
+Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither) {
+  Color c = encoded;
+  if (dither) {
+    const double offset = bayer8(dither->x, dither->y) * dither_spread(mode);
+    c += Color{offset, offset, offset};
+  }
+  // The palettes are searched for the 8-bit colour: what a finer search could change is
+  // far below their steps.
+  switch (mode) {
+    case ColorMode::Ansi256:
+      return ansi256_color(ansi256_index(round_to_rgb8(c)));
+    case ColorMode::Ansi16:
+      return ansi16_color(ansi16_index(round_to_rgb8(c)));
+    case ColorMode::Mono:
+    case ColorMode::Truecolor:
+      break;
+  }
+  return round_to_rgb8(c);
+}
+
+TermColor term_color(Rgb8 c, ColorMode mode) {
+  switch (mode) {
+    case ColorMode::Truecolor:
+      return TermColor::rgb24(c);
+    case ColorMode::Ansi256:
+      return TermColor::ansi256(ansi256_index(c));
+    case ColorMode::Ansi16:
+      return TermColor::ansi16(ansi16_index(c));
+    case ColorMode::Mono:
+      break;
+  }
+  return TermColor::terminal_default();
+}
+
+namespace {
+struct ModeName {
+  std::string_view name;
+  ColorMode mode;
+};
+// The first name of each mode is the one to_string gives.
+constexpr std::array<ModeName, 6> kModeNames = {{
+    {"none", ColorMode::Mono},
+    {"mono", ColorMode::Mono},
+    {"16", ColorMode::Ansi16},
+    {"256", ColorMode::Ansi256},
+    {"truecolor", ColorMode::Truecolor},
+    {"24bit", ColorMode::Truecolor},
+}};
+}  // namespace
+
+std::optional<ColorMode> parse_color_mode(std::string_view name) {
+  for (const ModeName& m : kModeNames)
+    if (m.name == name) return m.mode;
+  return std::nullopt;
+}
+
+std::string_view to_string(ColorMode mode) {
+  for (const ModeName& m : kModeNames)
+    if (m.mode == mode) return m.name;
+  return "?";
+}
+
+}  // namespace rt

@@ -1,0 +1,93 @@
+// Colour modes and palettes: what a terminal can show, and the nearest of it to a colour.
+//
+// Distance: Euclidean in OKLab (Björn Ottosson, 2020), a perceptual space in which equal
+// distances look about equally different; plain RGB distance would, for instance, send dark
+// blues to grey. ansi256 uses only the 6x6x6 cube and the 24 greys (indices 16..255), never
+// 0..15: those sixteen are themed by users, so their colours are unknown.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "terminal/ansi.h"
+#include "terminal/rgb8.h"
+
+namespace rt {
+
+enum class ColorMode {
+  Mono,       // no SGR at all: the glyph ramp alone
+  Ansi16,     // the 16 standard colours, SGR 30-37/90-97 and 40-47/100-107
+  Ansi256,    // the cube and grey ramp, SGR 38;5;n / 48;5;n with n in 16..255
+  Truecolor,  // SGR 38;2;r;g;b / 48;2;r;g;b
+};
+
+struct Oklab {
+  double L = 0.0;
+  double a = 0.0;
+  double b = 0.0;
+};
+Oklab to_oklab(const Color& linear);
+double oklab_distance_squared(const Oklab& p, const Oklab& q);
+
+// The 6x6x6 cube's channel levels: index 16 + 36 r + 6 g + b.
+inline constexpr std::array<int, 6> kCubeLevels = {0, 95, 135, 175, 215, 255};
+// The grey ramp: index 232 + i is grey 8 + 10 i, i in 0..23.
+inline constexpr int kGreyFirst = 8;
+inline constexpr int kGreyStep = 10;
+
+// xterm's default 16 colours, the documented palette assumed for ansi16 (real terminals
+// differ; this is what "nearest" and the decoder mean).
+inline constexpr std::array<Rgb8, 16> kXterm16 = {{
+    {0, 0, 0},        //  0 black
+    {205, 0, 0},      //  1 red
+    {0, 205, 0},      //  2 green
+    {205, 205, 0},    //  3 yellow
+    {0, 0, 238},      //  4 blue
+    {205, 0, 205},    //  5 magenta
+    {0, 205, 205},    //  6 cyan
+    {229, 229, 229},  //  7 white
+    {127, 127, 127},  //  8 bright black
+    {255, 0, 0},      //  9 bright red
+    {0, 255, 0},      // 10 bright green
+    {255, 255, 0},    // 11 bright yellow
+    {92, 92, 255},    // 12 bright blue
+    {255, 0, 255},    // 13 bright magenta
+    {0, 255, 255},    // 14 bright cyan
+    {255, 255, 255},  // 15 bright white
+}};
+
+// The colour of a 256-palette index (0..15 as kXterm16).
+Rgb8 ansi256_color(int index);
+// The nearest index in 16..255 by OKLab distance; exact palette colours map to themselves.
+int ansi256_index(Rgb8 c);
+int ansi256_index(const Color& encoded);  // encoded sRGB 0..1, not rounded first
+Rgb8 ansi16_color(int index);
+int ansi16_index(Rgb8 c);
+int ansi16_index(const Color& encoded);
+
+// Ordered dithering: the 8x8 Bayer threshold at (x, y), in [-0.5, 0.5), mean zero.
+double bayer8(int x, int y);
+
+// Per-mode dither amplitude in encoded sRGB units, about one palette step: the cube's
+// upper levels are 40/255 apart; the 16 colours are much further apart.
+double dither_spread(ColorMode mode);
+
+// The colour the mode shows for an encoded sRGB colour (0..1): Truecolor rounds to 8 bits,
+// Ansi256 / Ansi16 take the nearest palette entry to it rounded to 8 bits (after adding the
+// Bayer offset at `dither` when given), Mono rounds (its colours are never sent).
+struct DitherAt {
+  int x = 0;
+  int y = 0;
+};
+Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {});
+
+// How a colour already quantised for `mode` is sent: Rgb, the palette index, or Default
+// for Mono.
+TermColor term_color(Rgb8 c, ColorMode mode);
+
+// Names for flags: "none" (also "mono"), "16", "256", "truecolor" (also "24bit").
+std::optional<ColorMode> parse_color_mode(std::string_view name);
+std::string_view to_string(ColorMode mode);
+
+}  // namespace rt
