@@ -6,6 +6,11 @@ add_library(rayterm_terminal STATIC
   ansi.cpp
   palette.cpp
   detect.cpp
+  cell_grid.cpp
+  mosaic.cpp
+  cell_encoder.cpp
+  frame_encoder.cpp
+  decode.cpp
 )
 target_link_libraries(rayterm_terminal PUBLIC rayterm_math)
 target_include_directories(rayterm_terminal PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -4,5 +4,9 @@ rayterm_add_test(terminal
     ansi_test.cpp
     palette_test.cpp
     detect_test.cpp
+    cell_encoder_test.cpp
+    frame_encoder_test.cpp
+    decode_test.cpp
+    terminal_model.cpp
   LIBS rayterm_terminal
 )

@@ -1,0 +1,80 @@
+// Cells: what a terminal grid holds, one glyph with a foreground and a background colour.
+// The encoders turn an Image into a CellGrid (cell_encoder.h) and a CellGrid into bytes
+// (frame_encoder.h).
+#pragma once
+
+#include <cassert>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "terminal/palette.h"
+#include "terminal/rgb8.h"
+
+namespace rt {
+
+// How the samples of one cell become one character with colours.
+enum class CellEncoding {
+  Glyphs,     // 1x1: a glyph of the luminance ramp, the colour as foreground
+  Blocks,     // 1x2: upper half block, foreground = upper sample, background = lower
+  Quadrants,  // 2x2: the best of the 16 quadrant symbols with a two-colour fit
+  Sextants,   // 2x3: the best of the 64 sextant symbols (U+1FB00..), two-colour fit
+};
+
+// Samples per cell across (sx) and down (sy): the renderer renders cols*sx x rows*sy.
+struct SamplesPerCell {
+  int sx = 1;
+  int sy = 1;
+};
+SamplesPerCell samples_per_cell(CellEncoding encoding);
+
+// Names for flags: "glyphs", "blocks", "quadrants", "sextants".
+std::optional<CellEncoding> parse_cell_encoding(std::string_view name);
+std::string_view to_string(CellEncoding encoding);
+
+// Cell::flags: which colours matter and which are the terminal's own.
+namespace cell_flag {
+inline constexpr std::uint8_t kFgDefault = 1;  // foreground is the terminal default (mono)
+inline constexpr std::uint8_t kBgDefault = 2;  // background is the terminal default
+inline constexpr std::uint8_t kFgUnused = 4;   // the glyph has no ink: fg does not matter
+// One colour fills the cell, held in `bg` (and copied in `fg`); written as a space on that
+// background or as a full block in that foreground, whichever the current SGR makes cheaper.
+inline constexpr std::uint8_t kSolid = 8;
+}  // namespace cell_flag
+
+struct Cell {
+  std::string glyph = " ";  // one character, UTF-8
+  Rgb8 fg;
+  Rgb8 bg;
+  std::uint8_t flags = cell_flag::kFgUnused | cell_flag::kBgDefault;
+
+  friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+// Whether two cells look the same on a terminal: colours that do not matter are ignored.
+bool same_look(const Cell& a, const Cell& b);
+
+struct CellGrid {
+  int cols = 0;
+  int rows = 0;
+  CellEncoding encoding = CellEncoding::Glyphs;
+  ColorMode mode = ColorMode::Mono;  // the colours of the cells are already quantised for it
+  std::vector<Cell> cells;           // row-major, top row first
+
+  CellGrid() = default;
+  CellGrid(int c, int r, CellEncoding e, ColorMode m)
+      : cols(c), rows(r), encoding(e), mode(m), cells(static_cast<size_t>(c) * size_t(r)) {}
+
+  Cell& at(int col, int row) { return cells[index(col, row)]; }
+  const Cell& at(int col, int row) const { return cells[index(col, row)]; }
+
+ private:
+  size_t index(int col, int row) const {
+    assert(col >= 0 && col < cols && row >= 0 && row < rows);
+    return static_cast<size_t>(row) * static_cast<size_t>(cols) + static_cast<size_t>(col);
+  }
+};
+
+}  // namespace rt
