@@ -9,6 +9,12 @@
 // Δ = β² - 4αγ: Δ < 0 no hit, Δ = 0 tangent (a hit), Δ > 0 two points. A side hit counts
 // only when its height h = (P - B)·d = (O-B)·d + t (V·d) satisfies 0 <= h <= H.
 //
+// Departure for robustness: this is the sphere's equation in the plane orthogonal to d, so
+// it gets the sphere's cure (sphere.cpp). Far from the axis γ cancels; moving the origin to
+// the ray's closest approach to the axis, t_c = -(M(O-B)·MV)/α, l = M(O-B) + t_c MV, gives
+//     α s² + 2 (l·MV) s + (l·l - R²) = 0,   t = t_c + s,
+// whose Δ = 4α (R² - l·l) keeps its digits.
+//
 // Derivation (caps). The caps are discs in the planes h = 0 (normal -d) and h = H (normal
 // +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) + t MV|² <= R² (the rim
 // included). No cap hit when V·d = 0; an open cylinder has no caps.
@@ -65,14 +71,18 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
   constexpr double kParallel = 64.0 * std::numeric_limits<double>::epsilon() *
                                std::numeric_limits<double>::epsilon();
   if (alpha > kParallel * dot(V, V)) {
-    const double beta = 2.0 * dot(m_u0, m_v);
-    const double gamma = dot(m_u0, m_u0) - r2;
+    // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
+    const double t_c = -dot(m_u0, m_v) / alpha;
+    const Vec3 l = m_u0 + t_c * m_v;
+    const double beta = 2.0 * dot(l, m_v);
+    const double gamma = dot(l, l) - r2;
     if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
-      for (const double t : {roots->t0, roots->t1}) {
+      for (const double s : {roots->t0, roots->t1}) {
+        const double t = t_c + s;
         const double h = u0_d + t * v_d;
         if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
-        // The outward normal is the radial part M U at the hit, normalised.
-        consider(t, normalize(m_u0 + t * m_v), kSide);
+        // The outward normal is the radial part M U = l + s MV at the hit, normalised.
+        consider(t, normalize(l + s * m_v), kSide);
         break;
       }
     }

@@ -121,6 +121,18 @@ TEST(Cylinder, TiltedAxis) {
   CHECK_CASES(c, cases);
 }
 
+// A vertical cylinder of radius 1 at distance D along x, met at z = 0.6: t = D - 0.8. The
+// unshifted γ = (D² + 0.36) - 1 loses the radius at D = 1e8; the shifted form does not.
+TEST(Cylinder, FarAwayKeepsPrecision) {
+  for (const double distance : {1e6, 1e8}) {
+    const Cylinder c({distance, -1, 0}, {distance, 1, 0}, 1);
+    const auto hit = c.intersect({{0, 0, 0.6}, {1, 0, 0}}, kAll);
+    REQUIRE(hit.has_value());
+    CHECK_NEAR(hit->t, distance - 0.8, 1e-6);
+    CHECK(geotest::near(hit->normal, Vec3{-0.8, 0, 0.6}, 1e-6));
+  }
+}
+
 TEST(Cylinder, NormalFunction) {
   const Cylinder c(kB, kT, kR);
   CHECK_EQ(c.normal({1, 1, 0}), (Vec3{1, 0, 0}));
