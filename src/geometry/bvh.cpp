@@ -51,6 +51,21 @@ void set_bounds(BvhNode& node, const Aabb& box) {
   }
 }
 
+// Aabb::expand uses fmin/fmax, which honour NaN and compile to library calls; the build's
+// boxes are finite (asserted), so plain comparisons give the same box several times faster.
+void grow(Aabb& box, const Point3& p) {
+  for (int a = 0; a < 3; ++a) {
+    box.lo[a] = std::min(box.lo[a], p[a]);
+    box.hi[a] = std::max(box.hi[a], p[a]);
+  }
+}
+void grow(Aabb& box, const Aabb& b) {
+  for (int a = 0; a < 3; ++a) {
+    box.lo[a] = std::min(box.lo[a], b.lo[a]);
+    box.hi[a] = std::max(box.hi[a], b.hi[a]);
+  }
+}
+
 Aabb node_box(const BvhNode& node) {
   return {{node.lo[0], node.lo[1], node.lo[2]}, {node.hi[0], node.hi[1], node.hi[2]}};
 }
@@ -95,8 +110,8 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
     // The node's box, and the box of its primitives' centroids.
     Aabb box, centroids;
     for (std::uint32_t i = task.begin; i < task.end; ++i) {
-      box.expand(prim_bounds[order_[i]]);
-      centroids.expand(centroid(order_[i]));
+      grow(box, prim_bounds[order_[i]]);
+      grow(centroids, centroid(order_[i]));
     }
     set_bounds(nodes_[index], box);
     const std::uint32_t count = task.end - task.begin;
@@ -128,7 +143,7 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
       Bin bins[kBins];
       for (std::uint32_t i = task.begin; i < task.end; ++i) {
         Bin& bin = bins[bin_of(order_[i])];
-        bin.box.expand(prim_bounds[order_[i]]);
+        grow(bin.box, prim_bounds[order_[i]]);
         ++bin.count;
       }
       // Sweep from the right to get SA(R)·N_R for every plane, then from the left.
@@ -136,7 +151,7 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
       Aabb acc;
       std::uint32_t acc_count = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        acc.expand(bins[b].box);
+        grow(acc, bins[b].box);
         acc_count += bins[b].count;
         right_cost[b] = acc_count ? acc.surface_area() * acc_count : -1.0;
       }
@@ -145,7 +160,7 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
       int best_plane = -1;  // the split puts bins < best_plane on the left
       double best_cost = std::numeric_limits<double>::infinity();
       for (int b = 1; b < kBins; ++b) {
-        acc.expand(bins[b - 1].box);
+        grow(acc, bins[b - 1].box);
         acc_count += bins[b - 1].count;
         if (acc_count == 0 || right_cost[b] < 0.0) continue;  // one side would be empty
         const double cost = acc.surface_area() * acc_count + right_cost[b];
@@ -198,11 +213,11 @@ void Bvh::refit(std::span<const Aabb> prim_bounds) {
       for (std::uint32_t k = 0; k < node.count; ++k) {
         const Aabb& prim = prim_bounds[order_[node.offset + k]];
         assert(prim.is_finite() && "unbounded primitives must be kept outside the BVH");
-        box.expand(prim);
+        grow(box, prim);
       }
     } else {
       box = node_box(nodes_[i + 1]);
-      box.expand(node_box(nodes_[node.offset]));
+      grow(box, node_box(nodes_[node.offset]));
     }
     set_bounds(node, box);
   }

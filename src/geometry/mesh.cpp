@@ -157,7 +157,7 @@ Mesh::Mesh(MeshData data, MeshShading shading)
   boxes.reserve(data_.triangles.size());
   for (std::uint32_t f = 0; f < data_.triangles.size(); ++f) {
     const MeshTriangle& tri = data_.triangles[f];
-    for (std::uint32_t i : tri.v) assert(i < pos.size());
+    assert(tri.v[0] < pos.size() && tri.v[1] < pos.size() && tri.v[2] < pos.size());
     const Point3 &p0 = pos[tri.v[0]], &p1 = pos[tri.v[1]], &p2 = pos[tri.v[2]];
     if (!is_finite(p0) || !is_finite(p1) || !is_finite(p2) || !nonzero(cross(p1 - p0, p2 - p0))) {
       ++degenerate_;
