@@ -9,12 +9,17 @@ add_custom_command(
   COMMENT "Embedding scenes/snowman.scene as the default scene")
 
 add_library(rayterm_app STATIC
+  bench.cpp
   cli.cpp
+  controls.cpp
   frame.cpp
+  script.cpp
   trace.cpp
+  viewer.cpp
   ${default_scene_cpp}
 )
-target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene)
+target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene rayterm_input
+                      rayterm_platform)
 target_compile_definitions(rayterm_app PRIVATE RAYTERM_VERSION="${PROJECT_VERSION}")
 
 add_executable(rayterm main.cpp)

@@ -72,6 +72,10 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     } else if (args[0] == "trace") {
       cmd.kind = CommandKind::Trace;
       i = 1;
+    } else if (args[0] == "bench") {
+      cmd.kind = CommandKind::Bench;
+      cmd.bench_args.assign(args.begin() + 1, args.end());
+      return cmd;
     }
   }
   using K = CommandKind;
@@ -105,6 +109,55 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       cmd.out_path = args[++i];
     } else if (a == "--no-shadows") {
       cmd.shadows = false;
+    } else if (a == "--threads") {
+      if (i + 1 >= args.size()) return UsageError{"'--threads' takes a number from 1 to 256"};
+      const std::optional<int> n = parse_int(args[++i]);
+      if (!n || *n < 1 || *n > 256)
+        return UsageError{"'--threads': '" + args[i] + "' is not a number from 1 to 256"};
+      cmd.threads = n;
+    } else if (a == "--quality") {
+      if (i + 1 >= args.size()) return UsageError{"'--quality' takes fast, balanced or best"};
+      const std::string& v = args[++i];
+      if (v != "fast" && v != "balanced" && v != "best")
+        return UsageError{"'--quality': '" + v + "' is not fast, balanced or best"};
+      cmd.quality = v;
+    } else if (a == "--spp") {
+      if (i + 1 >= args.size()) return UsageError{"'--spp' takes a number from 1 to 256"};
+      const std::optional<int> n = parse_int(args[++i]);
+      if (!n || *n < 1 || *n > 256)
+        return UsageError{"'--spp': '" + args[i] + "' is not a number from 1 to 256"};
+      cmd.spp = n;
+    } else if (a == "--adaptive") {
+      cmd.adaptive = true;
+    } else if (a == "--stats") {
+      cmd.stats = true;
+    } else if (a == "--dither") {
+      cmd.dither = true;
+    } else if (a == "--color" || a == "--colour") {
+      if (i + 1 >= args.size()) return UsageError{"'--color' takes auto, truecolor, 256, 16 or none"};
+      const std::string& v = args[++i];
+      if (v != "auto" && v != "truecolor" && v != "256" && v != "16" && v != "none")
+        return UsageError{"'--color': '" + v + "' is not auto, truecolor, 256, 16 or none"};
+      cmd.color = v;
+    } else if (a == "--cells") {
+      if (i + 1 >= args.size())
+        return UsageError{"'--cells' takes glyphs, blocks, quadrants or sextants"};
+      const std::string& v = args[++i];
+      if (v != "glyphs" && v != "blocks" && v != "quadrants" && v != "sextants")
+        return UsageError{"'--cells': '" + v + "' is not glyphs, blocks, quadrants or sextants"};
+      cmd.cells = v;
+    } else if (a == "--image") {
+      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
+      if (i + 1 >= args.size()) return UsageError{"'--image' takes a file name"};
+      cmd.image_path = args[++i];
+    } else if (a == "--events") {
+      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
+      if (i + 1 >= args.size()) return UsageError{"'--events' takes a file name"};
+      cmd.events_path = args[++i];
+    } else if (a == "--keys") {
+      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
+      if (i + 1 >= args.size()) return UsageError{"'--keys' takes a string of keys"};
+      cmd.keys = args[++i];
     } else if (a == "--ray") {
       if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
       auto v = take_numbers(args, i, 6);
@@ -139,6 +192,7 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       return UsageError{"unexpected argument '" + a + "': one scene at a time"};
     }
   }
+  if (cmd.events_path && cmd.keys) return UsageError{"give either '--events' or '--keys', not both"};
   if (cmd.kind == K::Trace) {
     const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
     if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
@@ -156,12 +210,15 @@ std::string help_text() {
 
 usage:
   rayterm [SCENE]                 draw SCENE (default: the embedded snowman)
-  rayterm render [SCENE] [--size COLSxROWS] [--out FILE]
+  rayterm render [SCENE] [--size COLSxROWS] [--out FILE] [--image FILE.ppm]
                                   write one frame and exit
+  rayterm render [SCENE] --events FILE | --keys STRING
+                                  play viewer interactions, a frame after each step
   rayterm trace SCENE --ray OX OY OZ DX DY DZ
   rayterm trace SCENE --pixel COL ROW --size COLSxROWS
   rayterm trace SCENE --rays FILE  one ray per line: OX OY OZ DX DY DZ
                                   print the hit as JSON, one object per ray
+  rayterm bench [WHAT] [...]      benchmarks (rayterm bench --help)
 
 options:
   --size COLSxROWS   frame size in cells (default: the terminal's, or 80x24 when
@@ -169,6 +226,20 @@ options:
   --cell-aspect A    a cell's height over its width (default 2.0)
   --out FILE         write the frame to FILE instead of stdout
   --no-shadows       do not cast shadow rays
+  --color MODE       auto, truecolor, 256, 16 or none (default: auto in a terminal,
+                     none when stdout is not a terminal)
+  --cells KIND       glyphs, blocks, quadrants or sextants: how samples become cells
+                     (default glyphs)
+  --dither           ordered dithering in 256 and 16 colours
+  --image FILE.ppm   (render) also write the rendered samples as a binary PPM
+  --events FILE      (render) a script of events: key names, click COL ROW,
+                     drag COL ROW COL ROW [STEPS], wheel up|down COL ROW, resize CxR
+  --keys STRING      (render) keys typed, as a terminal sends them
+  --threads N        render with N threads (default: one per core)
+  --quality Q        fast, balanced or best: the sampling preset
+  --spp N            N uniform stratified samples per sample-point
+  --adaptive         adaptive supersampling where neighbouring samples differ
+  --stats            (render) counters and times as one JSON object on stderr
   --light X Y Z      (trace) also cast the shadow ray from the hit toward X Y Z
   --help, --version
 

@@ -11,7 +11,7 @@
 
 namespace rt {
 
-enum class CommandKind { View, Render, Trace, Help, Version };
+enum class CommandKind { View, Render, Trace, Bench, Help, Version };
 
 struct Size {
   int columns = 0;
@@ -25,6 +25,20 @@ struct Command {
   double cell_aspect = 2.0;               // --cell-aspect A
   std::optional<std::string> out_path;    // --out FILE
   bool shadows = true;                    // --no-shadows
+  std::optional<std::string> color;       // --color auto|truecolor|256|16|none (as given)
+  std::optional<std::string> cells;       // --cells glyphs|blocks|quadrants|sextants
+  bool dither = false;                    // --dither (256 and 16 colours)
+  std::optional<std::string> image_path;  // --image FILE.ppm
+  std::optional<std::string> events_path; // --events FILE
+  std::optional<std::string> keys;        // --keys STRING
+  // sampling and performance
+  std::optional<int> threads;             // --threads N (default: hardware concurrency)
+  std::optional<std::string> quality;     // --quality fast|balanced|best
+  std::optional<int> spp;                 // --spp N: samples per sample-point (uniform)
+  bool adaptive = false;                  // --adaptive
+  bool stats = false;                     // --stats: counters and times as JSON on stderr
+  // bench: everything after `bench`, for the benchmark's own parser
+  std::vector<std::string> bench_args;
   // trace
   std::optional<Ray> ray;                 // --ray OX OY OZ DX DY DZ
   std::optional<Size> pixel;              // --pixel COL ROW (columns = COL, rows = ROW)

@@ -1,14 +1,35 @@
 #include "app/frame.h"
 
 #include "render/camera.h"
-#include "terminal/ascii.h"
+#include "terminal/cell_encoder.h"
+#include "terminal/frame_encoder.h"
+#include "terminal/rgb8.h"
 
 namespace rt {
 
-std::string render_frame(const Scene& scene, const FrameOptions& options) {
-  const Camera camera(scene.camera);
-  const Image image = render(scene, camera, options.render);
-  return encode_ascii(image);
+RenderedFrame render_full(const Scene& scene, const FrameRequest& request) {
+  RenderedFrame out;
+  RenderSettings settings = request.render;
+  const SamplesPerCell spc = samples_per_cell(request.cells);
+  settings.samples_x = spc.sx;
+  settings.samples_y = spc.sy;
+  out.image = render(scene, Camera(scene.camera), settings, &out.stats);
+  out.grid = encode_cells(out.image, request.cells, request.color, CellOptions{request.dither});
+  out.bytes = encode_frame(out.grid);
+  return out;
+}
+
+std::string encode_ppm(const Image& image) {
+  std::string out = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) +
+                    "\n255\n";
+  out.reserve(out.size() + image.color.size() * 3);
+  for (const Color& c : image.color) {
+    const Rgb8 p = to_rgb8(c);
+    out += static_cast<char>(p.r);
+    out += static_cast<char>(p.g);
+    out += static_cast<char>(p.b);
+  }
+  return out;
 }
 
 }  // namespace rt

@@ -3,16 +3,36 @@
 
 #include <string>
 
+#include "render/image.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "terminal/cell_grid.h"
+#include "terminal/palette.h"
 
 namespace rt {
 
-struct FrameOptions {
-  RenderSettings render;
+struct FrameRequest {
+  RenderSettings render;  // columns and rows in cells; samples per cell come from `cells`
+  ColorMode color = ColorMode::Mono;
+  CellEncoding cells = CellEncoding::Glyphs;
+  bool dither = false;
 };
 
-// The scene rendered from its own camera and encoded as a plain ASCII frame.
-std::string render_frame(const Scene& scene, const FrameOptions& options);
+struct RenderedFrame {
+  Image image;        // the samples, linear RGB
+  CellGrid grid;      // the cells
+  std::string bytes;  // the frame as written to a file (rows ended by '\n')
+  RenderStats stats;
+};
+
+// The scene rendered from its own camera at the cell encoding's sample resolution, turned
+// into cells and encoded. Mono glyphs is the plain ASCII frame.
+RenderedFrame render_full(const Scene& scene, const FrameRequest& request);
+inline std::string render_frame(const Scene& scene, const FrameRequest& request) {
+  return render_full(scene, request).bytes;
+}
+
+// The samples as a binary PPM (P6), 8-bit sRGB through to_rgb8.
+std::string encode_ppm(const Image& image);
 
 }  // namespace rt

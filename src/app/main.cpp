@@ -1,9 +1,10 @@
 // rayterm's entry point: the only place besides platform/ that touches files and the tty.
 // Exit status: 0 success, 2 bad input or usage, 1 other failures.
-#include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,13 +12,20 @@
 #include <variant>
 #include <vector>
 
+#include "app/bench.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
 #include "app/frame.h"
+#include "app/script.h"
 #include "app/trace.h"
+#include "app/viewer.h"
+#include "input/input_decoder.h"
+#include "platform/tty.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"
+#include "terminal/detect.h"
+#include "terminal/frame_encoder.h"
 
 namespace {
 
@@ -25,14 +33,49 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
+using Millis = std::chrono::duration<double, std::milli>;
+
 // The terminal's size in cells, or 80x24 when stdout is not a terminal.
 rt::Size output_size() {
-  winsize ws{};
-  if (isatty(STDOUT_FILENO) && ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0 &&
-      ws.ws_row > 0) {
-    return {ws.ws_col, ws.ws_row};
-  }
+  if (const auto size = rt::terminal_size(STDOUT_FILENO)) return {size->cols, size->rows};
   return {80, 24};
+}
+
+std::optional<std::string> env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? std::optional<std::string>(v) : std::nullopt;
+}
+
+// --color, or the terminal's own colours (COLORTERM, TERM, NO_COLOR); not a terminal: none.
+rt::ColorMode color_mode(const rt::Command& cmd) {
+  if (cmd.color && *cmd.color != "auto") return *rt::parse_color_mode(*cmd.color);
+  const rt::Environment e{env("COLORTERM"), env("TERM"), env("NO_COLOR"),
+                          rt::is_terminal(STDOUT_FILENO)};
+  return rt::detect_color_mode(e);
+}
+
+// --cells, or blocks when there is colour to show and glyphs when there is not.
+rt::CellEncoding cell_encoding(const rt::Command& cmd, rt::ColorMode mode) {
+  if (cmd.cells) return *rt::parse_cell_encoding(*cmd.cells);
+  return mode == rt::ColorMode::Mono ? rt::CellEncoding::Glyphs : rt::CellEncoding::Blocks;
+}
+
+std::string scene_label(const rt::Command& cmd) {
+  if (!cmd.scene_path) return "snowman";
+  const size_t slash = cmd.scene_path->find_last_of('/');
+  return slash == std::string::npos ? *cmd.scene_path : cmd.scene_path->substr(slash + 1);
+}
+
+rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
+  rt::ViewerSettings vs;
+  vs.columns = size.columns;
+  vs.rows = size.rows;
+  vs.cell_aspect = cmd.cell_aspect;
+  vs.color = color_mode(cmd);
+  vs.cells = cell_encoding(cmd, vs.color);
+  vs.shadows = cmd.shadows;
+  vs.scene_name = scene_label(cmd);
+  return vs;
 }
 
 std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
@@ -104,6 +147,99 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
   return write_output(out, std::nullopt) ? kExitOk : kExitFailure;
 }
 
+// `render --events FILE` / `--keys STRING`: the marker line, then the frame, after the start
+// and after each step, all through the viewer's own logic (status line included).
+int run_script(const rt::Scene& scene, const rt::Command& cmd) {
+  std::vector<rt::ScriptStep> steps;
+  if (cmd.events_path) {
+    std::ifstream in(*cmd.events_path, std::ios::binary);
+    if (!in) {
+      std::fprintf(stderr, "%s:1:1: error: cannot open file\n", cmd.events_path->c_str());
+      return kExitBadInput;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto parsed = rt::parse_event_script(text.str(), *cmd.events_path);
+    if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
+      std::fprintf(stderr, "%s\n", e->to_string().c_str());
+      return kExitBadInput;
+    }
+    steps = std::get<std::vector<rt::ScriptStep>>(std::move(parsed));
+  } else {
+    steps = rt::key_script(*cmd.keys);
+  }
+  rt::Viewer viewer(scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}));
+  std::string out = rt::step_marker(0, "start") + rt::encode_frame(viewer.frame());
+  for (size_t i = 0; i < steps.size() && !viewer.quit_requested(); ++i) {
+    const rt::ScriptStep& step = steps[i];
+    if (step.resize) viewer.resize(step.resize->columns, step.resize->rows);
+    for (const rt::Event& e : step.events) viewer.handle(e);
+    out += rt::step_marker(static_cast<int>(i) + 1, step.text) + rt::encode_frame(viewer.frame());
+  }
+  return write_output(out, cmd.out_path) ? kExitOk : kExitFailure;
+}
+
+// The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
+// sleep in poll until input, a resize or a pending Escape; render only when something
+// changed; send each frame as the difference from the last, in one write.
+int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
+  std::optional<rt::TerminalSession> session;
+  try {
+    session.emplace(STDIN_FILENO, STDOUT_FILENO);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rayterm: error: cannot start the viewer: %s\n", e.what());
+    return kExitFailure;
+  }
+  rt::Viewer viewer(scene, viewer_settings(cmd, output_size()));
+  rt::InputDecoder decoder;
+  rt::CellGrid shown;  // what the terminal shows; empty: repaint everything
+  while (!viewer.quit_requested()) {
+    if (session->take_resized()) {
+      const rt::Size size = output_size();
+      viewer.resize(size.columns, size.rows);
+    }
+    if (session->take_redraw()) {
+      shown = rt::CellGrid{};
+      viewer.mark_dirty();
+    }
+    if (viewer.dirty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::uint64_t before = viewer.frames_rendered();
+      const rt::CellGrid& grid = viewer.frame();
+      const double ms = Millis(std::chrono::steady_clock::now() - t0).count();
+      const std::string bytes = rt::encode_diff(shown, grid);
+      if (!rt::write_all(STDOUT_FILENO, bytes)) break;
+      shown = grid;
+      if (viewer.frames_rendered() != before) viewer.report_frame(ms, 0, bytes.size());
+    }
+    // Sleep until input arrives (or a pending lone ESC is due), then take everything that
+    // is ready before drawing again, so a burst of drag events costs one frame.
+    const rt::WaitResult r = session->wait_for_input(decoder.poll_timeout(rt::Clock::now()));
+    if (r == rt::WaitResult::Error) break;
+    bool ended = false;
+    for (int reads = 0; r == rt::WaitResult::Input && reads < 64; ++reads) {
+      const std::optional<std::string> bytes = rt::read_input(STDIN_FILENO);
+      if (!bytes) {
+        ended = true;  // end of input: quit like `q`
+        break;
+      }
+      decoder.feed(*bytes, rt::Clock::now());
+      if (session->wait_for_input(std::chrono::milliseconds(0)) != rt::WaitResult::Input) break;
+    }
+    decoder.timeout(rt::Clock::now());
+    for (const rt::Event& e : decoder.take_events()) {
+      viewer.handle(e);
+      if (viewer.suspend_requested()) {
+        session->suspend();
+        shown = rt::CellGrid{};
+        viewer.mark_dirty();
+      }
+    }
+    if (ended) break;
+  }
+  return kExitOk;
+}
+
 int run(const std::vector<std::string>& args) {
   const auto parsed = rt::parse_command_line(args);
   if (const auto* e = std::get_if<rt::UsageError>(&parsed)) {
@@ -114,7 +250,11 @@ int run(const std::vector<std::string>& args) {
   if (cmd.kind == rt::CommandKind::Help) return write_output(rt::help_text(), {}) ? 0 : 1;
   if (cmd.kind == rt::CommandKind::Version) return write_output(rt::version_text(), {}) ? 0 : 1;
 
+  if (cmd.kind == rt::CommandKind::Bench) return rt::run_bench(cmd.bench_args);
+
+  const auto parse_start = std::chrono::steady_clock::now();
   auto loaded = load(cmd);
+  const double parse_ms = Millis(std::chrono::steady_clock::now() - parse_start).count();
   if (const auto* e = std::get_if<rt::ParseError>(&loaded)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return kExitBadInput;
@@ -139,14 +279,39 @@ int run(const std::vector<std::string>& args) {
                                                                             : kExitFailure;
   }
 
-  // render, and for now the viewer: one frame at the requested or the terminal's size.
+  const bool interactive =
+      cmd.kind == rt::CommandKind::View && rt::is_terminal(STDIN_FILENO) &&
+      rt::is_terminal(STDOUT_FILENO);
+  if (cmd.kind == rt::CommandKind::View && !interactive) {
+    std::fprintf(stderr, "rayterm: %s is not a terminal, so the viewer needs no input: "
+                         "writing one frame (as `rayterm render`)\n",
+                 rt::is_terminal(STDIN_FILENO) ? "standard output" : "standard input");
+  }
+  if (interactive) return run_viewer(scene, cmd);
+  if (cmd.events_path || cmd.keys) return run_script(scene, cmd);
+
   const rt::Size size = cmd.size ? *cmd.size : output_size();
-  rt::FrameOptions options;
-  options.render.columns = size.columns;
-  options.render.rows = size.rows;
-  options.render.cell_aspect = cmd.cell_aspect;
-  options.render.shadows = cmd.shadows;
-  return write_output(rt::render_frame(scene, options), cmd.out_path) ? kExitOk : kExitFailure;
+  rt::FrameRequest request;
+  request.render.columns = size.columns;
+  request.render.rows = size.rows;
+  request.render.cell_aspect = cmd.cell_aspect;
+  request.render.shadows = cmd.shadows;
+  request.color = color_mode(cmd);
+  request.cells = cell_encoding(cmd, request.color);
+  request.dither = cmd.dither;
+  const auto t0 = std::chrono::steady_clock::now();
+  const rt::RenderedFrame frame = rt::render_full(scene, request);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (cmd.image_path && !write_output(rt::encode_ppm(frame.image), cmd.image_path)) return 1;
+  if (cmd.stats) {
+    std::fprintf(stderr,
+                 "{\"rays.primary\": %llu, \"rays.shadow\": %llu, \"ms.parse\": %.3f, "
+                 "\"ms.render\": %.3f}\n",
+                 static_cast<unsigned long long>(frame.stats.primary_rays),
+                 static_cast<unsigned long long>(frame.stats.shading.shadow_rays), parse_ms,
+                 Millis(t1 - t0).count());
+  }
+  return write_output(frame.bytes, cmd.out_path) ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+#include "app/script.h"
+
+#include <charconv>
+
+#include "input/input_decoder.h"
+
+namespace rt {
+
+namespace {
+
+struct Word {
+  std::string text;
+  int column;  // 1-based
+};
+
+std::vector<Word> split(std::string_view line) {
+  std::vector<Word> words;
+  size_t i = 0;
+  while (i < line.size()) {
+    if (line[i] == '#') break;
+    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
+      ++i;
+      continue;
+    }
+    const size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
+           line[i] != '#')
+      ++i;
+    words.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
+  }
+  return words;
+}
+
+std::optional<int> cell_number(const std::string& s) {
+  int v = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || v < 0 || v > 100000) return std::nullopt;
+  return v;
+}
+
+MouseEvent mouse(MouseButton b, MouseAction a, int col, int row) {
+  return MouseEvent{b, a, col, row, Modifiers::None};
+}
+
+}  // namespace
+
+std::string step_marker(int step, const std::string& text) {
+  return "=== step " + std::to_string(step) + ": " + text + " ===\n";
+}
+
+std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string_view text,
+                                                                     const std::string& file) {
+  std::vector<ScriptStep> steps;
+  int line_no = 0;
+  size_t pos = 0;
+  while (pos <= text.size()) {
+    const size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const std::vector<Word> w = split(line);
+    if (w.empty()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    const auto error = [&](const Word& at, const std::string& msg) {
+      return ParseError{{file, line_no, at.column}, msg};
+    };
+    // COL ROW numbers starting at word i.
+    int nums[4] = {0, 0, 0, 0};
+    const auto take = [&](size_t first, size_t count) -> std::optional<ParseError> {
+      for (size_t k = 0; k < count; ++k) {
+        const std::optional<int> v = cell_number(w[first + k].text);
+        if (!v) return error(w[first + k], "'" + w[first + k].text + "' is not a cell number");
+        nums[k] = *v;
+      }
+      return std::nullopt;
+    };
+    ScriptStep step;
+    for (size_t k = 0; k < w.size(); ++k) step.text += (k ? " " : "") + w[k].text;
+    const std::string& verb = w[0].text;
+    if (verb == "click") {
+      if (w.size() != 3) return error(w[0], "'click' takes COL ROW");
+      if (auto e = take(1, 2)) return *e;
+      step.events = {mouse(MouseButton::Left, MouseAction::Press, nums[0], nums[1]),
+                     mouse(MouseButton::Left, MouseAction::Release, nums[0], nums[1])};
+    } else if (verb == "drag") {
+      if (w.size() != 5 && w.size() != 6) return error(w[0], "'drag' takes COL ROW COL ROW [STEPS]");
+      if (auto e = take(1, 4)) return *e;
+      int n = 8;
+      if (w.size() == 6) {
+        const std::optional<int> v = cell_number(w[5].text);
+        if (!v || *v < 1 || *v > 1000) return error(w[5], "STEPS must be a number from 1 to 1000");
+        n = *v;
+      }
+      step.events.push_back(mouse(MouseButton::Left, MouseAction::Press, nums[0], nums[1]));
+      for (int i = 1; i <= n; ++i) {
+        // Evenly spaced cells along the straight line from the start to the end.
+        const int col = nums[0] + (nums[2] - nums[0]) * i / n;
+        const int row = nums[1] + (nums[3] - nums[1]) * i / n;
+        step.events.push_back(mouse(MouseButton::Left, MouseAction::Drag, col, row));
+      }
+      step.events.push_back(mouse(MouseButton::Left, MouseAction::Release, nums[2], nums[3]));
+    } else if (verb == "wheel") {
+      if (w.size() != 4 || (w[1].text != "up" && w[1].text != "down"))
+        return error(w[0], "'wheel' takes up|down COL ROW");
+      if (auto e = take(2, 2)) return *e;
+      step.events = {mouse(w[1].text == "up" ? MouseButton::WheelUp : MouseButton::WheelDown,
+                           MouseAction::Press, nums[0], nums[1])};
+    } else if (verb == "resize") {
+      if (w.size() != 2) return error(w[0], "'resize' takes COLSxROWS");
+      const std::optional<Size> s = parse_size(w[1].text);
+      if (!s) return error(w[1], "'" + w[1].text + "' is not COLSxROWS, e.g. 80x24");
+      step.resize = s;
+    } else {
+      if (w.size() != 1) return error(w[1], "a key step is one key name, e.g. 'Ctrl+Left'");
+      const std::optional<KeyEvent> k = parse_key_name(verb);
+      if (!k) return error(w[0], "unknown key or step '" + verb + "'");
+      step.events = {*k};
+    }
+    steps.push_back(std::move(step));
+    if (end == text.size()) break;
+  }
+  return steps;
+}
+
+std::vector<ScriptStep> key_script(std::string_view keys) {
+  InputDecoder decoder;
+  const Clock::time_point t0{};
+  decoder.feed(keys, t0);
+  decoder.timeout(t0 + 2 * kEscapeTimeout);  // a trailing ESC is the Escape key
+  std::vector<ScriptStep> steps;
+  for (const Event& e : decoder.take_events()) steps.push_back({event_name(e), {e}, {}});
+  return steps;
+}
+
+}  // namespace rt

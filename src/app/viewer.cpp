@@ -1,0 +1,475 @@
+#include "app/viewer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "app/controls.h"
+#include "terminal/cell_encoder.h"
+#include "terminal/rgb8.h"
+
+namespace rt {
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kOrbitStep = 5.0 * kDegree;    // arrows, h j k l
+constexpr double kRotateStep = 15.0 * kDegree;  // x y z, 1 2 3
+constexpr double kDollyStep = 0.9;              // w: 10% closer
+constexpr double kPanStep = 0.05;               // a d PgUp PgDn: 5% of the distance
+constexpr double kZoomStep = 1.1;               // + -: 10% magnification
+constexpr double kDragDegreesPerCell = 2.0;     // a drag without selection orbits
+const Color kHighlight{1.0, 0.75, 0.1};         // selection tint and outline (linear)
+
+// The event as a key, or nullopt for mouse events.
+const KeyEvent* as_key(const Event& e) { return std::get_if<KeyEvent>(&e); }
+
+bool is_char(const KeyEvent& k, char32_t c) {
+  return k.key == Key::Char && k.codepoint == c &&
+         !has(k.modifiers, Modifiers::Ctrl) && !has(k.modifiers, Modifiers::Alt);
+}
+
+ColorMode next_color_mode(ColorMode m) {
+  switch (m) {
+    case ColorMode::Mono: return ColorMode::Ansi16;
+    case ColorMode::Ansi16: return ColorMode::Ansi256;
+    case ColorMode::Ansi256: return ColorMode::Truecolor;
+    case ColorMode::Truecolor: return ColorMode::Mono;
+  }
+  return ColorMode::Mono;
+}
+
+CellEncoding next_encoding(CellEncoding e) {
+  switch (e) {
+    case CellEncoding::Glyphs: return CellEncoding::Blocks;
+    case CellEncoding::Blocks: return CellEncoding::Quadrants;
+    case CellEncoding::Quadrants: return CellEncoding::Sextants;
+    case CellEncoding::Sextants: return CellEncoding::Glyphs;
+  }
+  return CellEncoding::Glyphs;
+}
+
+std::string_view color_mode_name(ColorMode m) {
+  switch (m) {
+    case ColorMode::Mono: return "mono";
+    case ColorMode::Ansi16: return "16";
+    case ColorMode::Ansi256: return "256";
+    case ColorMode::Truecolor: return "truecolor";
+  }
+  return "?";
+}
+
+std::string format_vec(const Vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
+  return buf;
+}
+
+// The rotation q (world axes) expressed in the frame of `world_from_parent`: the axis is
+// carried by the inverse of the linear part (exact for rotations and uniform scales).
+Quaternion to_parent_frame(const Quaternion& q, const Transform& world_from_parent) {
+  const Vec3 axis = q.vector_part();
+  const double s = length(axis);
+  if (s == 0.0) return Quaternion::identity();
+  const double angle = 2.0 * std::atan2(s, q.w);
+  const Vec3 axis_parent = world_from_parent.inverse().apply_vector(axis / s);
+  return Quaternion::from_axis_angle(axis_parent, angle);
+}
+
+}  // namespace
+
+const std::vector<std::string>& control_help() {
+  static const std::vector<std::string> lines = {
+      "arrows, h j k l   orbit the camera around its target",
+      "w s               dolly in, out",
+      "a d PgUp PgDn     pan left, right, up, down",
+      "+ -  wheel        zoom in, out",
+      "r                 reset the camera",
+      "click             select the part under the mouse; again: its group",
+      "g                 select the group of the selection",
+      "Tab  Shift+Tab    select the next, previous object",
+      "Esc  click sky    clear the selection",
+      "drag              turn the selection (arcball); without one, orbit",
+      "x y z   X Y Z     turn the selection 15 deg about the world x y z (X: back)",
+      "1 2 3   ! @ #     turn the selection 15 deg about its own x y z (!: back)",
+      "o                 shadows on, off",
+      "c                 colour mode: mono, 16, 256, truecolor",
+      "e                 cells: glyphs, blocks, quadrants, sextants",
+      "f                 frame statistics: ms, rays, bytes sent",
+      "?                 this help         q  quit",
+  };
+  return lines;
+}
+
+Viewer::Viewer(Scene scene, const ViewerSettings& settings)
+    : scene_(std::move(scene)), initial_camera_(scene_.camera), settings_(settings) {
+  rotations_.resize(scene_.nodes.size());
+}
+
+void Viewer::resize(int columns, int rows) {
+  if (columns == settings_.columns && rows == settings_.rows) return;
+  settings_.columns = std::max(columns, 1);
+  settings_.rows = std::max(rows, 1);
+  press_.reset();
+  picture_dirty_ = dirty_ = true;
+}
+
+Window Viewer::cell_window() const {
+  const Camera camera(scene_.camera);
+  RenderSettings s;
+  s.columns = settings_.columns;
+  s.rows = picture_rows();
+  s.cell_aspect = settings_.cell_aspect;
+  return render_window(camera, s);
+}
+
+bool Viewer::in_selection(int node) const {
+  if (selection_ < 0) return false;
+  for (int n = node; n >= 0; n = scene_.nodes[static_cast<size_t>(n)].parent)
+    if (n == selection_) return true;
+  return false;
+}
+
+void Viewer::select(int node) {
+  if (node == selection_) return;
+  selection_ = node;
+  if (node < 0) pick_.reset();
+  picture_dirty_ = dirty_ = true;
+}
+
+void Viewer::select_parent() {
+  if (selection_ < 0) return;
+  const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
+  if (parent >= 0) select(parent);
+}
+
+void Viewer::cycle_selection(int step) {
+  const int n = static_cast<int>(scene_.nodes.size());
+  if (n == 0) return;
+  const int start = selection_ < 0 ? (step > 0 ? -1 : 0) : selection_;
+  pick_.reset();
+  select(((start + step) % n + n) % n);
+}
+
+void Viewer::pick(int col, int row) {
+  if (col < 0 || row < 0 || col >= settings_.columns || row >= picture_rows()) return;
+  const Camera camera(scene_.camera);
+  // The handout's formula: the ray through the centre of cell (col, row) of the window.
+  const Ray ray = camera.ray_through(cell_window(), col, row);
+  const Interval t_range{std::nextafter(kPrimaryTMin, 1.0), 1e300};
+  const std::optional<SceneHit> hit = scene_.intersect(ray, t_range);
+  if (!hit) {
+    select(-1);
+    return;
+  }
+  const int leaf = hit->node;
+  pick_ = PickInfo{leaf, hit->hit.t, hit->hit.point, hit->hit.normal};
+  // A second click on a part of the selection goes one group up.
+  if (in_selection(leaf)) {
+    const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
+    select(parent >= 0 ? parent : selection_);
+  } else {
+    select(leaf);
+  }
+  dirty_ = true;  // the status line changed even when the selection did not
+}
+
+Viewer::UserRotation& Viewer::user_rotation(int node) {
+  std::optional<UserRotation>& r = rotations_[static_cast<size_t>(node)];
+  if (!r) {
+    // The pivot is the node's centre when first turned, fixed from then on in the parent's
+    // frame, so turning never moves the object's centre.
+    const SceneNode& n = scene_.nodes[static_cast<size_t>(node)];
+    const Transform world_from_parent =
+        n.parent >= 0 ? scene_.world_from_node(n.parent) : Transform();
+    const Point3 pivot = world_from_parent.inverse().apply_point(scene_.world_centre(node));
+    r = UserRotation{Quaternion::identity(), pivot, n.parent_from_local};
+  }
+  return *r;
+}
+
+void Viewer::apply_rotation(int node) {
+  const UserRotation& r = *rotations_[static_cast<size_t>(node)];
+  scene_.nodes[static_cast<size_t>(node)].parent_from_local =
+      Transform::rotate_about(r.q, r.pivot) * r.original;
+  scene_.update();
+  picture_dirty_ = dirty_ = true;
+}
+
+void Viewer::rotate_selection(const Quaternion& q_world) {
+  if (selection_ < 0) return;
+  UserRotation& r = user_rotation(selection_);
+  const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
+  const Transform world_from_parent = parent >= 0 ? scene_.world_from_node(parent) : Transform();
+  r.q = (to_parent_frame(q_world, world_from_parent) * r.q).normalized();
+  apply_rotation(selection_);
+}
+
+void Viewer::rotate_selection_axis(int axis, double angle, bool local) {
+  if (selection_ < 0) return;
+  Vec3 a;
+  a[axis] = 1.0;
+  if (local) a = scene_.world_from_node(selection_).apply_vector(a);
+  rotate_selection(Quaternion::from_axis_angle(a, angle));
+}
+
+void Viewer::orbit_by_cells(int dcol, int drow) {
+  scene_.camera = orbit(scene_.camera, -dcol * kDragDegreesPerCell * kDegree,
+                        drow * kDragDegreesPerCell * kDegree * settings_.cell_aspect);
+  picture_dirty_ = dirty_ = true;
+}
+
+bool Viewer::handle(const Event& event) {
+  if (const KeyEvent* k = as_key(event)) {
+    const bool ctrl = has(k->modifiers, Modifiers::Ctrl);
+    if (k->key == Key::Char && ctrl) {
+      if (k->codepoint == U'c') quit_ = true;
+      if (k->codepoint == U'z') suspend_ = true;
+      if (k->codepoint == U'l') picture_dirty_ = dirty_ = true;  // redraw
+      return dirty_;
+    }
+    CameraSpec& cam = scene_.camera;
+    const CameraSpec before = cam;
+    switch (k->key) {
+      case Key::Left: cam = orbit(cam, -kOrbitStep, 0); break;
+      case Key::Right: cam = orbit(cam, kOrbitStep, 0); break;
+      case Key::Up: cam = orbit(cam, 0, kOrbitStep); break;
+      case Key::Down: cam = orbit(cam, 0, -kOrbitStep); break;
+      case Key::PageUp: cam = pan(cam, 0, kPanStep); break;
+      case Key::PageDown: cam = pan(cam, 0, -kPanStep); break;
+      case Key::Tab: cycle_selection(1); break;
+      case Key::BackTab: cycle_selection(-1); break;
+      case Key::Escape:
+        if (help_) {
+          help_ = false;
+          dirty_ = true;
+        } else {
+          select(-1);
+        }
+        break;
+      default: break;
+    }
+    if (k->key == Key::Char && !has(k->modifiers, Modifiers::Alt)) {
+      switch (k->codepoint) {
+        case U'q': quit_ = true; break;
+        case U'h': cam = orbit(cam, -kOrbitStep, 0); break;
+        case U'l': cam = orbit(cam, kOrbitStep, 0); break;
+        case U'k': cam = orbit(cam, 0, kOrbitStep); break;
+        case U'j': cam = orbit(cam, 0, -kOrbitStep); break;
+        case U'w': cam = dolly(cam, kDollyStep); break;
+        case U's': cam = dolly(cam, 1.0 / kDollyStep); break;
+        case U'a': cam = pan(cam, -kPanStep, 0); break;
+        case U'd': cam = pan(cam, kPanStep, 0); break;
+        case U'+': case U'=': cam = zoom(cam, kZoomStep); break;
+        case U'-': cam = zoom(cam, 1.0 / kZoomStep); break;
+        case U'r': cam = initial_camera_; break;
+        case U'g': select_parent(); break;
+        case U'x': rotate_selection_axis(0, kRotateStep, false); break;
+        case U'y': rotate_selection_axis(1, kRotateStep, false); break;
+        case U'z': rotate_selection_axis(2, kRotateStep, false); break;
+        case U'X': rotate_selection_axis(0, -kRotateStep, false); break;
+        case U'Y': rotate_selection_axis(1, -kRotateStep, false); break;
+        case U'Z': rotate_selection_axis(2, -kRotateStep, false); break;
+        case U'1': rotate_selection_axis(0, kRotateStep, true); break;
+        case U'2': rotate_selection_axis(1, kRotateStep, true); break;
+        case U'3': rotate_selection_axis(2, kRotateStep, true); break;
+        case U'!': rotate_selection_axis(0, -kRotateStep, true); break;
+        case U'@': rotate_selection_axis(1, -kRotateStep, true); break;
+        case U'#': rotate_selection_axis(2, -kRotateStep, true); break;
+        case U'o': settings_.shadows = !settings_.shadows; picture_dirty_ = dirty_ = true; break;
+        case U'c': settings_.color = next_color_mode(settings_.color); picture_dirty_ = dirty_ = true; break;
+        case U'e': settings_.cells = next_encoding(settings_.cells); picture_dirty_ = dirty_ = true; break;
+        case U'f': settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
+        case U'?': help_ = !help_; dirty_ = true; break;
+        default: break;
+      }
+      (void)is_char;
+    }
+    if (!(cam.eye == before.eye && cam.at == before.at && cam.fov_degrees == before.fov_degrees &&
+          cam.distance == before.distance)) {
+      picture_dirty_ = dirty_ = true;
+    }
+    return dirty_;
+  }
+
+  const MouseEvent& m = std::get<MouseEvent>(event);
+  switch (m.button) {
+    case MouseButton::WheelUp:
+      scene_.camera = zoom(scene_.camera, kZoomStep);
+      picture_dirty_ = dirty_ = true;
+      return true;
+    case MouseButton::WheelDown:
+      scene_.camera = zoom(scene_.camera, 1.0 / kZoomStep);
+      picture_dirty_ = dirty_ = true;
+      return true;
+    default: break;
+  }
+  if (m.action == MouseAction::Press && m.button == MouseButton::Left) {
+    Press p;
+    p.col = p.last_col = m.col;
+    p.row = p.last_row = m.row;
+    if (selection_ >= 0) p.q_at_press = user_rotation(selection_).q;
+    press_ = p;
+    return dirty_;
+  }
+  if (!press_) return dirty_;
+  if (m.action == MouseAction::Drag) {
+    if (m.col == press_->last_col && m.row == press_->last_row) return dirty_;
+    press_->dragged = true;
+    if (selection_ >= 0) {
+      // Arcball about the selection's pivot as seen on screen: both cells lifted onto a
+      // ball as high as the picture, in camera axes (x right, y up, z toward the viewer).
+      const Camera camera(scene_.camera);
+      const Window win = cell_window();
+      UserRotation& r = user_rotation(selection_);
+      const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
+      const Transform world_from_parent =
+          parent >= 0 ? scene_.world_from_node(parent) : Transform();
+      const Point3 pivot_cam =
+          camera.camera_from_world().apply_point(world_from_parent.apply_point(r.pivot));
+      double c_col = 0.5 * settings_.columns, c_row = 0.5 * picture_rows();
+      if (pivot_cam.z < 0.0) {  // in front of the eye: its window coordinates
+        const double x_j = -win.distance * pivot_cam.x / pivot_cam.z;
+        const double y_j = -win.distance * pivot_cam.y / pivot_cam.z;
+        c_col = (x_j + 0.5 * win.width) / win.dx;
+        c_row = (0.5 * win.height - y_j) / win.dy;
+      }
+      const double radius = 0.5 * picture_rows() * settings_.cell_aspect;  // in cell widths
+      const auto ball = [&](int col, int row) {
+        const Vec3 p = arcball_point((col + 0.5 - c_col) / radius,
+                                     -(row + 0.5 - c_row) * settings_.cell_aspect / radius);
+        return p.x * camera.u() + p.y * camera.v() + p.z * camera.w();
+      };
+      const Quaternion drag = arcball_rotation(ball(press_->col, press_->row), ball(m.col, m.row));
+      // From the rotation at the press, not from the last event: no accumulated drift.
+      r.q = (to_parent_frame(drag, world_from_parent) * press_->q_at_press).normalized();
+      apply_rotation(selection_);
+    } else {
+      orbit_by_cells(m.col - press_->last_col, m.row - press_->last_row);
+    }
+    press_->last_col = m.col;
+    press_->last_row = m.row;
+    return dirty_;
+  }
+  if (m.action == MouseAction::Release) {
+    const Press p = *press_;
+    press_.reset();
+    if (!p.dragged) pick(p.col, p.row);
+  }
+  return dirty_;
+}
+
+void Viewer::report_frame(double render_ms, std::uint64_t rays, std::size_t bytes_sent) {
+  stat_ms_ = render_ms;
+  stat_rays_ = rays;
+  stat_bytes_ = bytes_sent;
+  if (settings_.show_stats) dirty_ = true;
+}
+
+std::string Viewer::status_line() const {
+  std::string s;
+  if (selection_ >= 0) {
+    s = scene_.path_name(selection_);
+    if (pick_ && in_selection(pick_->leaf)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "  t=%.4f", pick_->t);
+      s += buf;
+      s += "  P=" + format_vec(pick_->point) + "  N=" + format_vec(pick_->normal);
+    } else {
+      s += "  centre " + format_vec(scene_.world_centre(selection_));
+    }
+  } else {
+    s = settings_.scene_name + "  ? help  q quit";
+  }
+  if (settings_.show_stats) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  | %.1f ms %llu rays %zu B %s %s", stat_ms_,
+                  static_cast<unsigned long long>(stat_rays_), stat_bytes_,
+                  std::string(color_mode_name(settings_.color)).c_str(),
+                  std::string(to_string(settings_.cells)).c_str());
+    s += buf;
+  }
+  return s;
+}
+
+namespace {
+
+// Text cells over the grid: default colours in mono, light on dark otherwise.
+void write_text(CellGrid& grid, int col, int row, const std::string& text, int width) {
+  const bool mono = grid.mode == ColorMode::Mono;
+  const Rgb8 fg = mono ? Rgb8{} : quantize({0.92, 0.92, 0.92}, grid.mode);
+  const Rgb8 bg = mono ? Rgb8{} : quantize({0.16, 0.17, 0.24}, grid.mode);
+  for (int i = 0; i < width && col + i < grid.cols; ++i) {
+    Cell& c = grid.at(col + i, row);
+    // ASCII only: the status line and help are written in ASCII.
+    const char ch = i < static_cast<int>(text.size()) ? text[static_cast<size_t>(i)] : ' ';
+    c.glyph = std::string(1, (ch >= 0x20 && ch < 0x7f) ? ch : '?');
+    c.fg = fg;
+    c.bg = bg;
+    c.flags = mono ? (cell_flag::kFgDefault | cell_flag::kBgDefault) : 0;
+  }
+}
+
+}  // namespace
+
+void Viewer::compose_overlay(CellGrid& grid) const {
+  write_text(grid, 0, grid.rows - 1, status_line(), grid.cols);
+  if (!help_) return;
+  const std::vector<std::string>& lines = control_help();
+  int width = 0;
+  for (const std::string& l : lines) width = std::max(width, static_cast<int>(l.size()));
+  width = std::min(width + 2, grid.cols);
+  const int height = std::min(static_cast<int>(lines.size()) + 2, grid.rows - 1);
+  const int left = (grid.cols - width) / 2, top = std::max(0, (grid.rows - 1 - height) / 2);
+  for (int i = 0; i < height; ++i) {
+    const int li = i - 1;
+    const std::string text =
+        (li >= 0 && li < static_cast<int>(lines.size())) ? " " + lines[static_cast<size_t>(li)] : "";
+    write_text(grid, left, top + i, text, width);
+  }
+}
+
+const CellGrid& Viewer::frame() {
+  if (picture_dirty_) {
+    const Camera camera(scene_.camera);
+    RenderSettings rs;
+    rs.columns = settings_.columns;
+    rs.rows = picture_rows();
+    rs.cell_aspect = settings_.cell_aspect;
+    const SamplesPerCell spc = samples_per_cell(settings_.cells);
+    rs.samples_x = spc.sx;
+    rs.samples_y = spc.sy;
+    rs.shadows = settings_.shadows;
+    Image image = render(scene_, camera, rs, &last_stats_);
+    if (selection_ >= 0) {
+      // Tint the selection and outline it where a neighbour sample is not part of it.
+      for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+          if (!in_selection(image.node[image.index(x, y)])) continue;
+          const bool edge =
+              x == 0 || y == 0 || x + 1 == image.width || y + 1 == image.height ||
+              !in_selection(image.node[image.index(x - 1, y)]) ||
+              !in_selection(image.node[image.index(x + 1, y)]) ||
+              !in_selection(image.node[image.index(x, y - 1)]) ||
+              !in_selection(image.node[image.index(x, y + 1)]);
+          Color& c = image.at(x, y);
+          c = edge ? kHighlight : 0.65 * c + 0.35 * kHighlight;
+        }
+      }
+    }
+    picture_ = encode_cells(image, settings_.cells, settings_.color);
+    stat_rays_ = last_stats_.primary_rays + last_stats_.shading.shadow_rays;
+    ++frames_rendered_;
+    picture_dirty_ = false;
+  }
+  grid_ = CellGrid(settings_.columns, settings_.rows, picture_.encoding, picture_.mode);
+  for (int row = 0; row < std::min(picture_.rows, settings_.rows); ++row)
+    for (int col = 0; col < std::min(picture_.cols, settings_.columns); ++col)
+      grid_.at(col, row) = picture_.at(col, row);
+  compose_overlay(grid_);
+  dirty_ = false;
+  return grid_;
+}
+
+}  // namespace rt

@@ -1,0 +1,134 @@
+// The interactive viewer's logic, without a terminal: events in, cell grids out.
+//
+// The terminal is `columns` x `rows` cells: the picture fills the top rows - 1, the status
+// line is the last row. handle() changes the state (camera, selection, rotations, toggles)
+// and marks the picture dirty only when something visible changed; frame() renders only
+// when dirty. The loop in main.cpp and the event scripts of `render --events` both drive
+// this same class, so every interaction can be tested as frames.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "input/event.h"
+#include "math/quaternion.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+#include "terminal/cell_grid.h"
+#include "terminal/palette.h"
+
+namespace rt {
+
+struct ViewerSettings {
+  int columns = 80;
+  int rows = 24;
+  double cell_aspect = 2.0;
+  ColorMode color = ColorMode::Mono;
+  CellEncoding cells = CellEncoding::Glyphs;
+  bool shadows = true;
+  bool show_stats = false;
+  std::string scene_name = "snowman";
+};
+
+// What the last pick found, shown in the status line.
+struct PickInfo {
+  int leaf = -1;  // the node that was hit
+  double t = 0.0;
+  Point3 point;
+  Vec3 normal;
+};
+
+class Viewer {
+ public:
+  Viewer(Scene scene, const ViewerSettings& settings);
+
+  // Applies one input event. Returns true when the picture must be redrawn.
+  bool handle(const Event& event);
+  void resize(int columns, int rows);
+
+  bool quit_requested() const { return quit_; }
+  bool suspend_requested() { return std::exchange(suspend_, false); }
+  bool dirty() const { return dirty_; }
+  void mark_dirty() { dirty_ = true; }
+
+  // The whole screen: picture, selection highlight, status line, help overlay. Renders the
+  // scene only when dirty (else returns the cached grid). `frames_rendered` counts renders.
+  const CellGrid& frame();
+  std::uint64_t frames_rendered() const { return frames_rendered_; }
+
+  // Figures for the statistics line, reported by the loop after a frame is sent.
+  void report_frame(double render_ms, std::uint64_t rays, std::size_t bytes_sent);
+
+  const Scene& scene() const { return scene_; }
+  const CameraSpec& camera() const { return scene_.camera; }
+  const ViewerSettings& settings() const { return settings_; }
+  int selection() const { return selection_; }
+  const std::optional<PickInfo>& pick_info() const { return pick_; }
+  std::string status_line() const;
+
+  // Actions, also reachable from keys and the mouse (public for the tests).
+  void pick(int col, int row);         // the handout's window formula at that cell's centre
+  void select(int node);               // -1 clears
+  void select_parent();                // `g`
+  void cycle_selection(int step);      // Tab / BackTab
+  // Turns the selection by q (world axes) about its fixed pivot, composing without drift.
+  void rotate_selection(const Quaternion& q_world);
+  // Turns the selection by `angle` about its own local axis (0 x, 1 y, 2 z) or a world axis.
+  void rotate_selection_axis(int axis, double angle, bool local);
+
+ private:
+  // A user rotation of one node, kept as a unit quaternion in its parent's frame about a
+  // pivot fixed in that frame; the node's transform is rebuilt from it each time, so many
+  // small rotations never drift: parent_from_local = T_back · Q · T_go · file transform.
+  struct UserRotation {
+    Quaternion q;        // in the parent's frame
+    Point3 pivot;        // in the parent's frame
+    Transform original;  // the node's own transform as loaded
+  };
+
+  int picture_rows() const { return settings_.rows > 1 ? settings_.rows - 1 : 1; }
+  Window cell_window() const;  // one sample per cell: the picking window
+  UserRotation& user_rotation(int node);
+  void apply_rotation(int node);
+  void orbit_by_cells(int dcol, int drow);
+  void compose_overlay(CellGrid& grid) const;
+  bool in_selection(int node) const;
+
+  Scene scene_;
+  CameraSpec initial_camera_;
+  ViewerSettings settings_;
+  int selection_ = -1;
+  std::optional<PickInfo> pick_;
+  std::vector<std::optional<UserRotation>> rotations_;  // by node
+
+  // Mouse state: a left press becomes a click on release unless it was dragged.
+  struct Press {
+    int col = 0, row = 0;    // where the button went down
+    int last_col = 0, last_row = 0;
+    bool dragged = false;
+    Quaternion q_at_press;   // the selection's rotation when the drag began
+  };
+  std::optional<Press> press_;
+
+  bool help_ = false;
+  bool quit_ = false;
+  bool suspend_ = false;
+  bool dirty_ = true;
+  std::uint64_t frames_rendered_ = 0;
+  CellGrid grid_;
+  CellGrid picture_;  // the last rendered picture, before the status line and overlay
+  bool picture_dirty_ = true;
+  RenderStats last_stats_;
+  double stat_ms_ = 0.0;
+  std::uint64_t stat_rays_ = 0;
+  std::size_t stat_bytes_ = 0;
+};
+
+// The controls, for `?` and the README: one line each, "keys  what they do".
+const std::vector<std::string>& control_help();
+
+}  // namespace rt
