@@ -10,6 +10,9 @@ add_custom_command(
 
 add_library(rayterm_app STATIC
   bench.cpp
+  bench_frames.cpp
+  bench_intersect.cpp
+  bench_render.cpp
   cli.cpp
   controls.cpp
   frame.cpp

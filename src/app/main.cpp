@@ -66,6 +66,18 @@ std::string scene_label(const rt::Command& cmd) {
   return slash == std::string::npos ? *cmd.scene_path : cmd.scene_path->substr(slash + 1);
 }
 
+// --threads, --quality, --spp, --adaptive into the render settings.
+void apply_sampling(const rt::Command& cmd, rt::RenderSettings& rs) {
+  if (cmd.quality) {
+    rt::apply_quality(rs, *cmd.quality == "fast"       ? rt::Quality::Fast
+                          : *cmd.quality == "balanced" ? rt::Quality::Balanced
+                                                       : rt::Quality::Best);
+  }
+  if (cmd.spp) rs.spp = *cmd.spp;
+  if (cmd.adaptive) rs.adaptive = true;
+  if (cmd.threads) rs.threads = *cmd.threads;
+}
+
 rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   rt::ViewerSettings vs;
   vs.columns = size.columns;
@@ -75,6 +87,7 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   vs.cells = cell_encoding(cmd, vs.color);
   vs.shadows = cmd.shadows;
   vs.scene_name = scene_label(cmd);
+  apply_sampling(cmd, vs.sampling);
   return vs;
 }
 
@@ -296,6 +309,7 @@ int run(const std::vector<std::string>& args) {
   request.render.rows = size.rows;
   request.render.cell_aspect = cmd.cell_aspect;
   request.render.shadows = cmd.shadows;
+  apply_sampling(cmd, request.render);
   request.color = color_mode(cmd);
   request.cells = cell_encoding(cmd, request.color);
   request.dither = cmd.dither;

@@ -433,7 +433,7 @@ void Viewer::compose_overlay(CellGrid& grid) const {
 const CellGrid& Viewer::frame() {
   if (picture_dirty_) {
     const Camera camera(scene_.camera);
-    RenderSettings rs;
+    RenderSettings rs = settings_.sampling;
     rs.columns = settings_.columns;
     rs.rows = picture_rows();
     rs.cell_aspect = settings_.cell_aspect;

@@ -32,6 +32,7 @@ struct ViewerSettings {
   bool shadows = true;
   bool show_stats = false;
   std::string scene_name = "snowman";
+  RenderSettings sampling;  // threads, spp, adaptive (its size fields are not used)
 };
 
 // What the last pick found, shown in the status line.

@@ -20,8 +20,7 @@ ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& 
 
 Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
             const ShadeOptions& options, ShadeCounters& counters) {
-  const Primitive& primitive = scene.primitives()[static_cast<size_t>(hit.primitive)];
-  const Material& m = scene.materials[static_cast<size_t>(primitive.material)];
+  const Material& m = scene.materials[static_cast<size_t>(hit.material)];
   const Point3& p = hit.hit.point;
   // E: unit vector from P toward the eye.
   const Vec3 e = -normalize(view_ray.direction);

@@ -5,6 +5,23 @@
 
 namespace rt {
 
+void apply_quality(RenderSettings& settings, Quality quality) {
+  switch (quality) {
+    case Quality::Fast:
+      settings.spp = 1;
+      settings.adaptive = false;
+      break;
+    case Quality::Balanced:
+      settings.adaptive = true;
+      settings.adaptive_max = 4;
+      break;
+    case Quality::Best:
+      settings.adaptive = true;
+      settings.adaptive_max = 16;
+      break;
+  }
+}
+
 Window render_window(const Camera& camera, const RenderSettings& s) {
   const double sample_aspect = s.cell_aspect * s.samples_x / s.samples_y;
   return camera.window(s.columns * s.samples_x, s.rows * s.samples_y, sample_aspect);

@@ -18,7 +18,16 @@ struct RenderSettings {
   int samples_x = 1;         // samples per cell across (from the cell encoding)
   int samples_y = 1;         // samples per cell down
   bool shadows = true;
+  // Sampling and threads (see README "Performance"):
+  int threads = 0;        // 0: std::thread::hardware_concurrency()
+  int spp = 1;            // uniform stratified samples per sample-point (spp = n², or any n)
+  bool adaptive = false;  // refine only where neighbouring samples differ
+  int adaptive_max = 16;  // the cap of samples per sample-point when adaptive
 };
+
+// --quality presets: fast (1 sample), balanced (adaptive, cap 4), best (adaptive, cap 16).
+enum class Quality { Fast, Balanced, Best };
+void apply_quality(RenderSettings& settings, Quality quality);
 
 struct RenderStats {
   std::uint64_t primary_rays = 0;

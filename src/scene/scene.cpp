@@ -27,6 +27,7 @@ void Scene::update() {
     p.world_bounds = p.identity ? n.shape->bounds()
                                 : n.shape->bounds().transformed(p.world_from_object.matrix());
     p.material = n.material;
+    if (!n.face_materials.empty()) p.face_materials = &n.face_materials;
     primitives_.push_back(p);
   }
 }
@@ -54,7 +55,9 @@ std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range) const
     const std::optional<Hit> hit = p.shape->intersect(object_ray(p, ray), t_range);
     if (!hit) continue;
     t_range.max = hit->t;  // Later primitives must be nearer to count.
-    SceneHit sh{*hit, i, p.node};
+    SceneHit sh{*hit, i, p.node, p.material};
+    if (p.face_materials && hit->face < p.face_materials->size())
+      sh.material = (*p.face_materials)[hit->face];
     if (!p.identity) {
       sh.hit.point = ray.at(hit->t);
       sh.hit.normal = normalize(p.world_from_object.apply_normal(hit->normal));

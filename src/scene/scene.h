@@ -39,6 +39,9 @@ struct SceneNode {
   Transform parent_from_local;        // this node's own transform
   std::shared_ptr<const Shape> shape; // null for a group
   int material = 0;                   // index into Scene::materials (leaves)
+  // Meshes: a material per face (index into Scene::materials, from `usemtl`); empty when
+  // every face uses `material`.
+  std::vector<int> face_materials;
   bool is_group() const { return !shape; }
 };
 
@@ -50,12 +53,14 @@ struct Primitive {
   bool identity = true;  // world_from_object is the identity: no ray transform needed
   Aabb world_bounds;     // infinite for unbounded shapes
   int material = 0;
+  const std::vector<int>* face_materials = nullptr;  // the node's, when not empty
 };
 
 struct SceneHit {
   Hit hit;            // in world space; normal and shading normal unit length
   int primitive = -1; // index into Scene::primitives()
   int node = -1;      // the leaf node that was hit
+  int material = 0;   // index into Scene::materials: the primitive's, or its face's
 };
 
 class Scene {

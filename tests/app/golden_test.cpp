@@ -61,8 +61,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
   return "lengths differ: " + std::to_string(a.size()) + " vs " + std::to_string(b.size());
 }
 
-rt::FrameOptions options_80x24() {
-  rt::FrameOptions o;
+rt::FrameRequest options_80x24() {
+  rt::FrameRequest o;
   o.render.columns = 80;
   o.render.rows = 24;
   return o;
