@@ -181,14 +181,8 @@ int run_script(const rt::Scene& scene, const rt::Command& cmd) {
   } else {
     steps = rt::key_script(*cmd.keys);
   }
-  rt::Viewer viewer(scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}));
-  std::string out = rt::step_marker(0, "start") + rt::encode_frame(viewer.frame());
-  for (size_t i = 0; i < steps.size() && !viewer.quit_requested(); ++i) {
-    const rt::ScriptStep& step = steps[i];
-    if (step.resize) viewer.resize(step.resize->columns, step.resize->rows);
-    for (const rt::Event& e : step.events) viewer.handle(e);
-    out += rt::step_marker(static_cast<int>(i) + 1, step.text) + rt::encode_frame(viewer.frame());
-  }
+  const std::string out = rt::play_script(
+      scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}), steps);
   return write_output(out, cmd.out_path) ? kExitOk : kExitFailure;
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "input/input_decoder.h"
+#include "terminal/frame_encoder.h"
 
 namespace rt {
 
@@ -122,6 +123,19 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
     if (end == text.size()) break;
   }
   return steps;
+}
+
+std::string play_script(const Scene& scene, const ViewerSettings& settings,
+                        const std::vector<ScriptStep>& steps) {
+  Viewer viewer(scene, settings);
+  std::string out = step_marker(0, "start") + encode_frame(viewer.frame());
+  for (size_t i = 0; i < steps.size() && !viewer.quit_requested(); ++i) {
+    const ScriptStep& step = steps[i];
+    if (step.resize) viewer.resize(step.resize->columns, step.resize->rows);
+    for (const Event& e : step.events) viewer.handle(e);
+    out += step_marker(static_cast<int>(i) + 1, step.text) + encode_frame(viewer.frame());
+  }
+  return out;
 }
 
 std::vector<ScriptStep> key_script(std::string_view keys) {

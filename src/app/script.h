@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "app/viewer.h"
 #include "input/event.h"
+#include "scene/scene.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -33,5 +35,10 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
 std::vector<ScriptStep> key_script(std::string_view keys);
 
 std::string step_marker(int step, const std::string& text);
+
+// Plays the steps through a Viewer: the marker and the frame (status line included, rows
+// ended by '\n') at the start and after each step; stops early when a step quits.
+std::string play_script(const Scene& scene, const ViewerSettings& settings,
+                        const std::vector<ScriptStep>& steps);
 
 }  // namespace rt
