@@ -150,6 +150,7 @@ bool nonzero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
 
 Mesh::Mesh(MeshData data, MeshShading shading)
     : data_(std::move(data)), smooth_(shading != MeshShading::Flat) {
+  const auto start = std::chrono::steady_clock::now();
   const auto& pos = data_.positions;
   // Keep the triangles that can be hit: finite vertices and a non-zero area. The cross
   // product is tested component-wise, not by its squared length, which could underflow.
@@ -174,6 +175,8 @@ Mesh::Mesh(MeshData data, MeshShading shading)
     bounds_.expand(box);
   }
   bvh_ = Bvh(boxes);
+  build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::steady_clock::now() - start);
 
   // Unit shading normals: interpolating unequal lengths would bias the blend.
   for (Vec3& n : data_.normals) {

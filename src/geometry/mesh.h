@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -103,6 +104,8 @@ class Mesh final : public Shape {
   const Bvh& bvh() const { return bvh_; }
   std::size_t triangle_count() const { return data_.triangles.size(); }
   std::size_t degenerate_count() const { return degenerate_; }
+  // How long the constructor took to build the BVH (for `render --stats`).
+  std::chrono::nanoseconds build_time() const { return build_time_; }
   std::string_view part_name(std::uint32_t face) const {
     return data_.part_names[data_.triangles[face].part];
   }
@@ -118,6 +121,7 @@ class Mesh final : public Shape {
   Bvh bvh_;
   Aabb bounds_;
   std::size_t degenerate_ = 0;
+  std::chrono::nanoseconds build_time_{0};
   bool smooth_ = true;  // whether per-corner normals are used at all
 };
 

@@ -1,8 +1,10 @@
-// The scene tree flattened into primitives, and the brute-force intersection over them.
+// The scene tree flattened into primitives, the top-level BVH over them, and its queries.
 #include "scene/scene.h"
 
 #include <cassert>
 #include <cmath>
+
+#include "geometry/mesh.h"
 
 namespace rt {
 
@@ -14,7 +16,58 @@ Transform Scene::world_from_node(int node) const {
   return world_from_local;
 }
 
-void Scene::update() {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The ray in the primitive's object frame. The direction is not renormalised, so t is the
+// same in both frames.
+Ray object_ray(const Primitive& p, const Ray& world_ray) {
+  if (p.identity) return world_ray;
+  const Mat4& object_from_world = p.world_from_object.inverse_matrix();
+  return {object_from_world.apply_point(world_ray.origin),
+          object_from_world.apply_vector(world_ray.direction)};
+}
+
+// Whether a primitive's world box may go into the tree: finite and not huge.
+bool fits_tree(const Aabb& box) {
+  if (!box.is_finite()) return false;
+  for (int a = 0; a < 3; ++a) {
+    if (std::fabs(box.lo[a]) > kHugeBound || std::fabs(box.hi[a]) > kHugeBound) return false;
+  }
+  return true;
+}
+
+// The exact test of one primitive, counted by kind; meshes add their own BVH counters.
+std::optional<Hit> exact_intersect(const Primitive& p, const Ray& object, Interval range,
+                                   TraceCounters* counters) {
+  const ShapeKind kind = p.shape->kind();
+  if (!counters) return p.shape->intersect(object, range);
+  ++counters->tests[static_cast<int>(kind)];
+  if (kind != ShapeKind::Mesh) return p.shape->intersect(object, range);
+  BvhStats bvh;
+  const auto hit = static_cast<const Mesh*>(p.shape)->intersect(object, range, &bvh);
+  counters->nodes_visited += bvh.nodes_visited;
+  counters->mesh_triangles += bvh.primitives_tested;
+  return hit;
+}
+
+bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
+                    TraceCounters* counters) {
+  const ShapeKind kind = p.shape->kind();
+  if (!counters) return p.shape->occluded(object, range);
+  ++counters->tests[static_cast<int>(kind)];
+  if (kind != ShapeKind::Mesh) return p.shape->occluded(object, range);
+  BvhStats bvh;
+  const bool hit = static_cast<const Mesh*>(p.shape)->occluded(object, range, &bvh);
+  counters->nodes_visited += bvh.nodes_visited;
+  counters->mesh_triangles += bvh.primitives_tested;
+  return hit;
+}
+
+}  // namespace
+
+void Scene::flatten() {
   primitives_.clear();
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
     const SceneNode& n = nodes[i];
@@ -32,49 +85,129 @@ void Scene::update() {
   }
 }
 
-namespace {
-
-// The ray in the primitive's object frame. The direction is not renormalised, so t is the
-// same in both frames.
-Ray object_ray(const Primitive& p, const Ray& world_ray) {
-  if (p.identity) return world_ray;
-  const Mat4& object_from_world = p.world_from_object.inverse_matrix();
-  return {object_from_world.apply_point(world_ray.origin),
-          object_from_world.apply_vector(world_ray.direction)};
-}
-
-}  // namespace
-
-std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range) const {
-  std::optional<SceneHit> best;
-  const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
-  for (int i = 0; i < static_cast<int>(primitives_.size()); ++i) {
-    const Primitive& p = primitives_[i];
-    // Bounding-box rejection before the exact test.
-    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, t_range)) continue;
-    const std::optional<Hit> hit = p.shape->intersect(object_ray(p, ray), t_range);
-    if (!hit) continue;
-    t_range.max = hit->t;  // Later primitives must be nearer to count.
-    SceneHit sh{*hit, i, p.node, p.material};
-    if (p.face_materials && hit->face < p.face_materials->size())
-      sh.material = (*p.face_materials)[hit->face];
-    if (!p.identity) {
-      sh.hit.point = ray.at(hit->t);
-      sh.hit.normal = normalize(p.world_from_object.apply_normal(hit->normal));
-      sh.hit.shading_normal = normalize(p.world_from_object.apply_normal(hit->shading_normal));
-    }
-    best = sh;
+void Scene::build_top_level(bool allow_refit) {
+  const auto start = Clock::now();
+  // Which primitives go into the tree. If they are the ones the tree was built over (same
+  // indices, same order), only their boxes moved and a refit keeps the tree correct.
+  std::vector<std::uint32_t> bounded, unbounded;
+  for (std::uint32_t i = 0; i < primitives_.size(); ++i) {
+    (fits_tree(primitives_[i].world_bounds) ? bounded : unbounded).push_back(i);
   }
-  return best;
+  std::vector<Aabb> boxes;
+  boxes.reserve(bounded.size());
+  for (std::uint32_t i : bounded) boxes.push_back(primitives_[i].world_bounds);
+  const bool same_leaves = bounded == bounded_ && top_.primitive_count() == bounded.size();
+  if (allow_refit && same_leaves) {
+    top_.refit(boxes);
+  } else {
+    top_ = Bvh(boxes);
+  }
+  bounded_ = std::move(bounded);
+  unbounded_ = std::move(unbounded);
+  // The meshes' own BVHs were built with them; count that work as part of the build.
+  std::chrono::nanoseconds meshes{0};
+  for (const Primitive& p : primitives_) {
+    if (p.shape->kind() == ShapeKind::Mesh)
+      meshes += static_cast<const Mesh*>(p.shape)->build_time();
+  }
+  build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start) +
+                meshes;
 }
 
-bool Scene::occluded(const Ray& ray, Interval t_range) const {
+void Scene::update() {
+  flatten();
+  build_top_level(true);
+}
+
+void Scene::rebuild() {
+  flatten();
+  build_top_level(false);
+}
+
+SceneHit Scene::make_scene_hit(const Ray& ray, int index, const Hit& hit) const {
+  const Primitive& p = primitives_[static_cast<size_t>(index)];
+  SceneHit sh{hit, index, p.node, p.material};
+  // The node's own list, not p.face_materials, so a copied Scene never reads its original.
+  const std::vector<int>& faces = nodes[static_cast<size_t>(p.node)].face_materials;
+  if (hit.face < faces.size()) sh.material = faces[hit.face];
+  if (!p.identity) {
+    sh.hit.point = ray.at(hit.t);
+    sh.hit.normal = normalize(p.world_from_object.apply_normal(hit.normal));
+    sh.hit.shading_normal = normalize(p.world_from_object.apply_normal(hit.shading_normal));
+  }
+  return sh;
+}
+
+std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range,
+                                         TraceCounters* counters) const {
+  int best = -1;
+  Hit best_hit;
   const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
-  for (const Primitive& p : primitives_) {
-    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, t_range)) continue;
-    if (p.shape->occluded(object_ray(p, ray), t_range)) return true;
+  // One primitive: the box test first (a box that the ray misses costs no exact test),
+  // then the exact test in the object frame. t_range.max is the best t so far; a hit at
+  // that same t replaces the best only from a higher index, which is what a loop over all
+  // primitives in order would keep, so the answer does not depend on the visiting order.
+  const auto test = [&](std::uint32_t index, Interval& range) {
+    const Primitive& p = primitives_[index];
+    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, range)) {
+      if (counters) ++counters->box_rejections;
+      return false;
+    }
+    const std::optional<Hit> hit = exact_intersect(p, object_ray(p, ray), range, counters);
+    if (!hit) return false;
+    if (best >= 0 && hit->t == range.max && static_cast<int>(index) < best) return false;
+    range.max = hit->t;
+    best = static_cast<int>(index);
+    best_hit = *hit;
+    return true;
+  };
+  for (std::uint32_t index : unbounded_) test(index, t_range);
+  BvhStats top_stats;
+  top_.intersect(
+      ray, t_range,
+      [&](std::uint32_t slot, const Ray&, Interval& range) { return test(bounded_[slot], range); },
+      counters ? &top_stats : nullptr);
+  if (counters) counters->nodes_visited += top_stats.nodes_visited;
+  if (best < 0) return std::nullopt;
+  return make_scene_hit(ray, best, best_hit);
+}
+
+bool Scene::occluded(const Ray& ray, Interval t_range, TraceCounters* counters) const {
+  const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
+  const auto test = [&](std::uint32_t index, const Interval& range) {
+    const Primitive& p = primitives_[index];
+    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, range)) {
+      if (counters) ++counters->box_rejections;
+      return false;
+    }
+    return exact_occluded(p, object_ray(p, ray), range, counters);
+  };
+  // The tree first: bounded blockers are the common case.
+  BvhStats top_stats;
+  const bool blocked = top_.occluded(
+      ray, t_range,
+      [&](std::uint32_t slot, const Ray&, Interval& range) { return test(bounded_[slot], range); },
+      counters ? &top_stats : nullptr);
+  if (counters) counters->nodes_visited += top_stats.nodes_visited;
+  if (blocked) return true;
+  for (std::uint32_t index : unbounded_) {
+    if (test(index, t_range)) return true;
   }
   return false;
+}
+
+std::optional<SceneHit> Scene::intersect_brute_force(const Ray& ray, Interval t_range) const {
+  std::optional<SceneHit> best;
+  for (int i = 0; i < static_cast<int>(primitives_.size()); ++i) {
+    const Primitive& p = primitives_[static_cast<size_t>(i)];
+    // The same box rejection as the tree's, so both give the same answers at grazing rays.
+    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, t_range)) continue;
+    const std::optional<Hit> hit = p.shape->intersect(object_ray(p, ray), t_range);
+    if (!hit) continue;
+    t_range.max = hit->t;  // Later primitives must be no farther to count.
+    best = make_scene_hit(ray, i, *hit);
+  }
+  return best;
 }
 
 std::string Scene::path_name(int node) const {

@@ -6,13 +6,25 @@
 //     world_from_object = parent_from_local(root group) · … · parent_from_local(leaf).
 // update() flattens the tree into primitives with their world transforms and bounds; call
 // it after changing any node's transform.
+//
+// Two levels of acceleration. Each mesh carries its own BVH over its triangles (the bottom
+// level, built once with the mesh, in the mesh's object frame). The scene keeps a top-level
+// BVH over the world bounds of its bounded primitives; a moved object changes only its box,
+// so update() refits the top level when the set of leaves is unchanged and rebuilds it
+// otherwise. Unbounded primitives (planes, open quadrics), and any whose world box is
+// non-finite or huge (see kHugeBound), are kept in a separate list tested on every ray, so
+// they never swell the tree's boxes.
 #pragma once
 
+#include <array>
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/bvh.h"
 #include "geometry/shape.h"
 #include "math/transform.h"
 #include "scene/light.h"
@@ -63,6 +75,27 @@ struct SceneHit {
   int material = 0;   // index into Scene::materials: the primitive's, or its face's
 };
 
+// Counters of the work one or many queries did (render --stats). Exact and deterministic:
+// each thread keeps its own and the sums are taken at the end.
+struct TraceCounters {
+  std::array<std::uint64_t, kShapeKindCount> tests{};  // exact shape tests, by ShapeKind
+  std::uint64_t mesh_triangles = 0;   // triangle tests inside meshes ("mesh/triangle")
+  std::uint64_t nodes_visited = 0;    // BVH node boxes tested, top level and meshes
+  std::uint64_t box_rejections = 0;   // primitives rejected by their box before an exact test
+
+  TraceCounters& operator+=(const TraceCounters& o) {
+    for (int k = 0; k < kShapeKindCount; ++k) tests[k] += o.tests[k];
+    mesh_triangles += o.mesh_triangles;
+    nodes_visited += o.nodes_visited;
+    box_rejections += o.box_rejections;
+    return *this;
+  }
+};
+
+// A finite box with a coordinate beyond this magnitude stays out of the top-level BVH: it
+// would make every box around it nearly infinite, and its float bounds would saturate.
+inline constexpr double kHugeBound = 1e12;
+
 class Scene {
  public:
   CameraSpec camera;
@@ -71,14 +104,28 @@ class Scene {
   std::vector<Light> lights;
   std::vector<SceneNode> nodes;
 
-  // Rebuilds the primitives from the node tree.
+  // Recomputes the primitives from the node tree: refits the top-level BVH when the leaves
+  // are the same as before (only transforms changed), rebuilds it otherwise.
   void update();
+  // As update(), but always rebuilds the top level.
+  void rebuild();
   const std::vector<Primitive>& primitives() const { return primitives_; }
+  // The top-level tree; its primitive i is primitives()[bounded()[i]].
+  const Bvh& top_level() const { return top_; }
+  const std::vector<std::uint32_t>& bounded() const { return bounded_; }
+  // The primitives kept outside the tree (unbounded or huge), tested on every ray.
+  const std::vector<std::uint32_t>& unbounded() const { return unbounded_; }
+  // The time the last update() or rebuild() took, plus the meshes' own BVH builds.
+  std::chrono::nanoseconds build_time() const { return build_time_; }
 
-  // The nearest hit with t in t_range over every primitive.
-  std::optional<SceneHit> intersect(const Ray& ray, Interval t_range) const;
-  // Whether anything is hit with t in t_range (shadow rays).
-  bool occluded(const Ray& ray, Interval t_range) const;
+  // The nearest hit with t in t_range over every primitive. Ties in t go to the primitive
+  // of higher index, as a loop over primitives() that accepts t <= the best would give.
+  std::optional<SceneHit> intersect(const Ray& ray, Interval t_range,
+                                    TraceCounters* counters = nullptr) const;
+  // Whether anything is hit with t in t_range (shadow rays): stops at the first blocker.
+  bool occluded(const Ray& ray, Interval t_range, TraceCounters* counters = nullptr) const;
+  // The same answers by a loop over every primitive, with no tree: the reference for tests.
+  std::optional<SceneHit> intersect_brute_force(const Ray& ray, Interval t_range) const;
 
   // "snowman/nose": the node's name preceded by the names of its groups.
   std::string path_name(int node) const;
@@ -91,7 +138,15 @@ class Scene {
   int find(const std::string& path) const;
 
  private:
+  void flatten();
+  void build_top_level(bool allow_refit);
+  SceneHit make_scene_hit(const Ray& ray, int index, const Hit& hit) const;
+
   std::vector<Primitive> primitives_;
+  std::vector<std::uint32_t> bounded_;    // primitives in the tree, by tree index
+  std::vector<std::uint32_t> unbounded_;  // primitives outside it
+  Bvh top_;
+  std::chrono::nanoseconds build_time_{0};
 };
 
 }  // namespace rt
