@@ -13,6 +13,7 @@ add_library(rayterm_app STATIC
   bench_frames.cpp
   bench_intersect.cpp
   bench_render.cpp
+  bench_viewer.cpp
   cli.cpp
   controls.cpp
   frame.cpp

@@ -18,6 +18,7 @@ constexpr BenchEntry kBenchmarks[] = {
     {"frames", bench_frames, "bytes, encode time and error of every colour mode and encoding"},
     {"intersect", bench_intersect, "ns per ray and error, textbook against stable formulas"},
     {"scaling", bench_scaling, "frame time of one view of a mesh at 10k, 100k, 1M triangles"},
+    {"viewer", bench_viewer, "ms and bytes per frame while dragging the snowman's hat"},
 };
 
 void usage() {

@@ -15,5 +15,6 @@ int bench_frames(const std::vector<std::string>& args);     // bench_frames.cpp:
 int bench_intersect(const std::vector<std::string>& args);  // bench_intersect.cpp: shapes
 int bench_render(const std::vector<std::string>& args);     // bench_render.cpp: time vs error
 int bench_scaling(const std::vector<std::string>& args);    // bench_render.cpp: mesh sizes
+int bench_viewer(const std::vector<std::string>& args);     // bench_viewer.cpp: dragging
 
 }  // namespace rt

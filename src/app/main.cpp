@@ -217,7 +217,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       const std::string bytes = rt::encode_diff(shown, grid);
       if (!rt::write_all(STDOUT_FILENO, bytes)) break;
       shown = grid;
-      if (viewer.frames_rendered() != before) viewer.report_frame(ms, 0, bytes.size());
+      if (viewer.frames_rendered() != before) viewer.report_frame(ms, bytes.size());
     }
     // Sleep until input arrives (or a pending lone ESC is due), then take everything that
     // is ready before drawing again, so a burst of drag events costs one frame.

@@ -360,11 +360,9 @@ bool Viewer::handle(const Event& event) {
   return dirty_;
 }
 
-void Viewer::report_frame(double render_ms, std::uint64_t rays, std::size_t bytes_sent) {
-  stat_ms_ = render_ms;
-  stat_rays_ = rays;
+void Viewer::report_frame(double frame_ms, std::size_t bytes_sent) {
+  stat_ms_ = frame_ms;
   stat_bytes_ = bytes_sent;
-  if (settings_.show_stats) dirty_ = true;
 }
 
 std::string Viewer::status_line() const {

@@ -61,8 +61,9 @@ class Viewer {
   const CellGrid& frame();
   std::uint64_t frames_rendered() const { return frames_rendered_; }
 
-  // Figures for the statistics line, reported by the loop after a frame is sent.
-  void report_frame(double render_ms, std::uint64_t rays, std::size_t bytes_sent);
+  // Figures for the statistics line, reported by the loop after a frame is sent; they show
+  // from the next frame on (reporting does not itself cause a redraw).
+  void report_frame(double frame_ms, std::size_t bytes_sent);
 
   const Scene& scene() const { return scene_; }
   const CameraSpec& camera() const { return scene_.camera; }
