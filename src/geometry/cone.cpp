@@ -18,6 +18,10 @@
 // t = (H - W0·v)/(V·v), inside when the radial part |M W|² = |M W0 + t MV|² <= R²,
 // M = I - v vᵀ (the rim included). No base hit when V·v = 0, or when the cone is open.
 //
+// Departure for robustness: the handout forms β and γ about the ray origin, and γ cancels
+// when the origin is far from the apex (t off by 1e-5 at 1e6). We form them about the ray's
+// closest approach to the apex, then refine each root once (see intersect()).
+//
 // Hard cases. α = 0 (V parallel to a generating line) makes the equation linear, and
 // solve_quadratic returns t = -γ/β; when β = 0 as well, the ray misses the side or lies on
 // it along a whole line, and no side hit is reported. A ray through the apex has W = 0 there
@@ -32,6 +36,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "geometry/offset.h"
 #include "math/quadratic.h"
 
 namespace rt {
@@ -43,7 +48,8 @@ Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
       capped_(capped),
       axis_(normalize(base - apex)),
       height_(length(base - apex)),
-      cos2_theta_(height_ * height_ / (height_ * height_ + radius * radius)) {
+      cos2_theta_(height_ * height_ / (height_ * height_ + radius * radius)),
+      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(apex))) + radius) {
   assert(radius > 0.0 && "a cone needs a positive radius");
   assert(height_ > 0.0 && "a cone needs base != apex");
 }
@@ -63,11 +69,23 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const Vec3& v = axis_;
   const double k = cos2_theta_;
-  // W0 = O - A, split along the axis: heights W0·v and V·v, radial parts M W0 and MV.
+  const double vv = dot(V, V);
+  if (!(vv > 0.0)) return std::nullopt;
+  t_range = clamp_t_min(t_range, ray, magnitude_);
+
+  // Shift the origin to the ray's closest approach to the apex, t_c = -(W0·V)/(V·V), so
+  // that γ is formed from |W_c| <= |W0| (the far ray no longer cancels); t = t_c + s.
   const Vec3 w0 = ray.origin - apex_;
-  const double w0_v = dot(w0, v), v_v = dot(V, v);
-  const Vec3 m_w0 = w0 - w0_v * v;
-  const Vec3 m_v = V - v_v * v;
+  const double t_c = -dot(w0, V) / vv;
+  const Vec3 w_c = w0 + t_c * V;
+  const double v_v = dot(V, v);
+  // The coefficients about a point W of the ray: α (independent of W), β(W), γ(W).
+  const double alpha = v_v * v_v - k * vv;
+  const auto beta_at = [&](const Vec3& w) { return 2.0 * (v_v * dot(w, v) - k * dot(V, w)); };
+  const auto gamma_at = [&](const Vec3& w) {
+    const double w_v = dot(w, v);
+    return w_v * w_v - k * dot(w, w);
+  };
 
   std::optional<Hit> best;
   const auto consider = [&](double t, const Vec3& n, std::uint32_t face) {
@@ -75,25 +93,35 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
     best = Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = face};
   };
 
-  // The side: α t² + β t + γ = 0, kept on the real nappe below the base, 0 <= h <= H.
-  const double alpha = v_v * v_v - k * dot(V, V);
-  const double beta = 2.0 * (v_v * w0_v - k * dot(V, w0));
-  const double gamma = w0_v * w0_v - k * dot(w0, w0);
-  if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
+  // The side: α s² + β s + γ = 0 about W_c, kept on the real nappe below the base,
+  // 0 <= h <= H.
+  if (const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c))) {
     // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
-    for (const double t : {roots->t0, roots->t1}) {
-      const double h = w0_v + t * v_v;
+    for (double s : {roots->t0, roots->t1}) {
+      // One refinement step: re-form the quadratic about W(s), where γ is nearly zero and
+      // accurate, and add the root nearest zero. Cheap (two dots), and it recovers the
+      // digits that γ(W_c) lost when |W_c| is large next to the cone.
+      const Vec3 w_s = w_c + s * V;
+      s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
+      const double t = t_c + s;
+      const Vec3 w = w_c + s * V;
+      const double h = dot(w, v);
       if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
-      consider(t, side_normal(m_w0 + t * m_v, v, height_, radius_), kSide);
+      consider(t, side_normal(w - h * v, v, height_, radius_), kSide);
       break;
     }
   }
 
-  // The base: the plane h = H, inside the disc |M W| <= R.
+  // The base: the plane h = H, inside the disc |M W| <= R. On the rim the base and the side
+  // are the same point: a base hit within rounding of the side hit (same_t) does not replace
+  // it, so the rim belongs to the side in every build, fma-contracted or not.
   if (capped_ && v_v != 0.0) {
+    const double w0_v = dot(w0, v);
     const double t = (height_ - w0_v) / v_v;
-    const Vec3 radial = m_w0 + t * m_v;
-    if (dot(radial, radial) <= radius_ * radius_) consider(t, v, kBaseCap);
+    const Vec3 w = w0 + t * V;
+    const Vec3 radial = w - dot(w, v) * v;
+    const bool tie = best && same_t(t, best->t, ray, magnitude_);
+    if (!tie && dot(radial, radial) <= radius_ * radius_) consider(t, v, kBaseCap);
   }
   return best;
 }

@@ -28,6 +28,7 @@ class Cone final : public Shape {
   Vec3 axis_;      // v, unit, from the apex toward the base
   double height_;  // H
   double cos2_theta_;  // cos²θ = H² / (H² + R²)
+  double magnitude_;   // largest coordinate plus R: the scale of t_min and ties
 };
 
 }  // namespace rt

@@ -27,7 +27,8 @@
 // ~1e14 radii away, far past any real cylinder's height.
 //
 // The nearest valid candidate wins; on a cap rim the side and the cap tie, and the side
-// (tested first) is kept.
+// (tested first) is kept: a cap hit within rounding of the side hit never replaces it (a
+// rule on t with a tolerance, not on the last bit, so it holds with or without fma).
 #include "geometry/cylinder.h"
 
 #include <algorithm>
@@ -35,6 +36,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/offset.h"
 #include "math/quadratic.h"
 
 namespace rt {
@@ -45,7 +47,8 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
       radius_(radius),
       capped_(capped),
       axis_(normalize(top - base)),
-      height_(length(top - base)) {
+      height_(length(top - base)),
+      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(top))) + radius) {
   assert(radius > 0.0 && "a cylinder needs a positive radius");
   assert(height_ > 0.0 && "a cylinder needs base != top");
 }
@@ -53,6 +56,7 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
 std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const Vec3& d = axis_;
+  t_range = clamp_t_min(t_range, ray, magnitude_);
   // U0 = O - B split along the axis: heights (O-B)·d and V·d, radial parts M(O-B) and MV.
   const Vec3 u0 = ray.origin - base_;
   const double u0_d = dot(u0, d), v_d = dot(V, d);
@@ -77,7 +81,11 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
     const double beta = 2.0 * dot(l, m_v);
     const double gamma = dot(l, l) - r2;
     if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
-      for (const double s : {roots->t0, roots->t1}) {
+      for (double s : {roots->t0, roots->t1}) {
+        // One refinement step about the estimate's radial point l + s MV, where γ is
+        // nearly zero: it corrects the rounding of t_c when the ray starts far away.
+        const Vec3 l_s = l + s * m_v;
+        s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
         const double t = t_c + s;
         const double h = u0_d + t * v_d;
         if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
@@ -98,7 +106,10 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
     for (const auto& cap : caps) {
       const double t = (cap.h - u0_d) / v_d;
       const Vec3 radial = m_u0 + t * m_v;
-      if (dot(radial, radial) <= r2) consider(t, cap.n, cap.face);
+      // On the rim the side and the cap are one point: a cap within rounding of the side
+      // hit (same_t) does not replace it, so every build gives the rim to the side.
+      const bool tie = best && best->face == kSide && same_t(t, best->t, ray, magnitude_);
+      if (!tie && dot(radial, radial) <= r2) consider(t, cap.n, cap.face);
     }
   }
   return best;

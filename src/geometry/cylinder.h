@@ -29,6 +29,7 @@ class Cylinder final : public Shape {
   bool capped_;
   Vec3 axis_;      // d, unit
   double height_;  // ||T - B||
+  double magnitude_;  // largest coordinate plus R: the scale of t_min and ties
 };
 
 }  // namespace rt

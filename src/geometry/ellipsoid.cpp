@@ -19,6 +19,7 @@
 
 #include <cassert>
 
+#include "geometry/offset.h"
 #include "math/quadratic.h"
 
 namespace rt {
@@ -39,6 +40,7 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
   const Vec3 v = divide(ray.direction, radii_);
   const double a = dot(v, v);
   if (!(a > 0.0)) return std::nullopt;
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + max_component(radii_));
 
   // The stable sphere form of sphere.cpp with r = 1.
   const double t_c = -dot(o, v) / a;
@@ -46,7 +48,10 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
   const auto roots = solve_quadratic(a, 2.0 * dot(l, v), dot(l, l) - 1.0);
   if (!roots) return std::nullopt;
 
-  for (const double s : {roots->t0, roots->t1}) {
+  for (double s : {roots->t0, roots->t1}) {
+    // One refinement step about the estimate l + sV' (see sphere.cpp).
+    const Vec3 l_s = l + s * v;
+    s += root_nearest_zero(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - 1.0);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     // u = l + s V' is the hit on the unit sphere; ∇F ∝ u ⊘ radii.

@@ -1,23 +1,52 @@
-// The one rule for where a secondary ray (a shadow ray) starts.
+// The one rule for where a secondary ray (a shadow ray) starts, and the scale-relative t_min
+// below which no shape reports a hit.
 //
 // A hit point computed in floating point lies off the true surface by an error that grows
-// with the magnitude of its coordinates. A ray started exactly there can hit the same
-// surface again at t ≈ 0 ("shadow acne"). Instead of a fixed epsilon, push the origin
-// along the geometric normal by a bound proportional to the largest coordinate magnitude
-// (the idea of pbrt-v4's OffsetRayOrigin): the offset scales with the scene, so a scene
-// scaled by 1e-4 or 1e6 behaves the same.
+// with the magnitude of the quantities it was computed from. A ray started exactly there can
+// hit the same surface again at t ≈ 0 ("shadow acne"). Instead of a fixed epsilon we follow
+// the idea of pbrt-v4's OffsetRayOrigin: bound the error of the hit point, then push the
+// origin along the geometric normal by that bound, so the pushed point is certainly on the
+// side of the surface the new ray leaves toward, at every scale.
+//
+// Error bounds, per shape, as a multiple of ε·m, m = the largest coordinate magnitude among
+// the ray origin, t·|V| and the point (the `scale` below). Each stable quadric (sphere,
+// ellipsoid, cylinder, cone, quadric: closest-approach shift, then one refinement step)
+// places its point within a few ε·m of the surface: O + tV is three roundings of a t
+// accurate to ~4ε, i.e. <= 8ε·m. Planes and triangles: t = (w·n)/(V·n) and O + tV, <= 8ε·m
+// along n. Mesh triangles (Woop's test, pbrt's bound γ7 ≈ 7ε per coordinate), <= 8ε·m. The
+// object-to-world transform adds, for a 4x4 affine map, about γ3 of |M||p| per coordinate,
+// i.e. 4ε·m for the unit-scale transforms a scene uses. Every shape is thus within 16ε·m of
+// its surface; kShapeErrorBound is that figure, and the offset takes a safety factor of 64
+// over it (for the normal's own error at grazing angles and for compound transforms).
+//
+// Where we depart from pbrt for simplicity: pbrt carries a per-point, per-axis error box
+// (pError) in every hit; our Hit has no such field, so one bound covering every shape is
+// used, derived from the table above. It costs a few ulps of offset, never acne.
+//
+// t_min. No shape reports a hit with t < self_hit_t_min(ray, magnitude): the parameter
+// of a distance kTMinRelative·m along V, m = the larger of |O| and the shape's coordinate
+// magnitude. It is 4x the point error bound (so a ray that starts exactly on a surface does
+// not rehit it at t ≈ 0 from rounding), and 16x smaller than the offset, so a shadow ray that
+// starts offset off one surface still sees a touching neighbour (no light leaks through
+// contacts).
 #pragma once
 
 #include <cmath>
 #include <limits>
 
+#include "math/interval.h"
+#include "math/ray.h"
 #include "math/vec3.h"
 
 namespace rt {
 
-// Relative size of the push, in units of the largest |coordinate| of the point (and of
-// the scene's scale through `scale`, the magnitude of the values that produced it).
-inline constexpr double kOffsetRelative = 1024.0 * std::numeric_limits<double>::epsilon();
+inline constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+// The worst hit-point error of any shape, relative to the magnitude m (table above).
+inline constexpr double kShapeErrorBound = 16.0 * kEpsilon;
+// The push off the surface, relative to m: 64x the bound (1024 ε ≈ 2.3e-13).
+inline constexpr double kOffsetRelative = 64.0 * kShapeErrorBound;
+// The closest reportable hit, as a distance relative to m: 4x the bound (64 ε ≈ 1.4e-14).
+inline constexpr double kTMinRelative = 4.0 * kShapeErrorBound;
 
 // The origin for a ray leaving `p` on the side of the surface that `toward` points to;
 // `normal` is the geometric normal at p (either orientation). `scale` is the magnitude of
@@ -29,6 +58,30 @@ inline Point3 offset_ray_origin(const Point3& p, const Vec3& normal, const Vec3&
   const double d = kOffsetRelative * std::fmax(magnitude, std::numeric_limits<double>::min());
   const Vec3 n = dot(normal, toward) < 0.0 ? -normal : normal;
   return p + d * n;
+}
+
+// The smallest t a shape may report for `ray`: kTMinRelative·m / |V|, m = max(|O|, the
+// shape's `magnitude`, its largest coordinate plus its size). 0 for a zero direction.
+inline double self_hit_t_min(const Ray& ray, double magnitude) {
+  const double v = max_component(abs(ray.direction));
+  if (!(v > 0.0)) return 0.0;
+  const double m = std::fmax(max_component(abs(ray.origin)), magnitude);
+  return kTMinRelative * m / v;
+}
+
+// t_range with its lower end raised to self_hit_t_min.
+inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) {
+  t_range.min = std::fmax(t_range.min, self_hit_t_min(ray, magnitude));
+  return t_range;
+}
+
+// Whether two candidate t of one ray on one shape are the same point up to rounding: used to
+// decide ties (a cylinder's or cone's rim, where side and cap meet) by a rule, not by the
+// last bit, so every build (fma-contracted or not) picks the same part.
+inline bool same_t(double t1, double t2, const Ray& ray, double magnitude) {
+  const double tol = 16.0 * self_hit_t_min(ray, magnitude) +
+                     64.0 * kEpsilon * std::fmax(std::fabs(t1), std::fabs(t2));
+  return std::fabs(t1 - t2) <= tol;
 }
 
 }  // namespace rt

@@ -11,6 +11,8 @@
 
 #include <cassert>
 
+#include "geometry/offset.h"
+
 namespace rt {
 
 Plane::Plane(const Point3& point, const Vec3& normal) : point_(point), normal_(normalize(normal)) {
@@ -21,6 +23,7 @@ std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
   // V·n = 0: parallel to the plane (or inside it), so no single hit.
   const double v_n = dot(ray.direction, normal_);
   if (v_n == 0.0) return std::nullopt;
+  t_range = clamp_t_min(t_range, ray, max_component(abs(point_)));
 
   // t = (w·n) / (V·n), w = P0 - O.
   const Vec3 w = point_ - ray.origin;

@@ -19,13 +19,16 @@
 // x² + y² - z² = 0) there is no normal; intersect() then reports -V/|V|, facing the ray, so
 // shading stays finite, and normal() reports the zero vector.
 //
-// Precision. c = F(O) cancels when the surface is far from O; issue 5 refines that.
+// Departure for robustness. c = F(O) cancels when the surface is far from O (t off by 1e-5
+// at 1e6, wrong at 1e8). We form a, b, c about the ray's closest approach to the quadric's
+// centre (F written about the centre), then refine each root once from its estimate.
 #include "geometry/quadric.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
+#include "geometry/offset.h"
 #include "math/mat3.h"
 #include "math/quadratic.h"
 
@@ -47,6 +50,9 @@ Vec3 linear_part(const std::array<double, 10>& k) { return {k[6], k[7], k[8]}; }
 Quadric::Quadric(const std::array<double, 10>& coefficients) : k_(coefficients) {
   assert(std::any_of(k_.begin(), k_.begin() + 9, [](double x) { return x != 0.0; }) &&
          "a quadric needs a non-zero coefficient among A..I");
+  centre_ = centre();
+  g0_ = apply_q(k_, centre_) + linear_part(k_);
+  f0_ = evaluate(centre_);
 }
 
 double Quadric::evaluate(const Point3& p) const {
@@ -56,23 +62,37 @@ double Quadric::evaluate(const Point3& p) const {
 
 std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
-  const Point3& O = ray.origin;
+  const double vv = dot(V, V);
+  if (!(vv > 0.0)) return std::nullopt;
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)));
 
-  // a = Vᵀ Q V, b = 2 V·(Q O + g), c = F(O).
+  // About the reference point P0 = centre_, u = P - P0 and g' = Q P0 + g (zero at a true
+  // centre): F(P) = uᵀ Q u + 2 g'·u + F(P0), ∇F/2 = Q u + g'. Forming F this way keeps the
+  // digits that Pᵀ Q P + 2 g·P + J cancels away when the surface is far from the origin.
+  const auto f_at = [&](const Vec3& u) { return dot(u, apply_q(k_, u)) + 2.0 * dot(g0_, u) + f0_; };
+  const auto half_b_at = [&](const Vec3& u) { return dot(V, apply_q(k_, u) + g0_); };
+
+  // Shift the origin to the ray's closest approach to P0, t_c = -(O - P0)·V / V·V, so c is
+  // formed from the smallest u on the ray; then a s² + b s + c = 0, t = t_c + s.
+  const Vec3 u0 = ray.origin - centre_;
+  const double t_c = -dot(u0, V) / vv;
+  const Vec3 u_c = u0 + t_c * V;
   const double a = dot(V, apply_q(k_, V));
-  const double b = 2.0 * dot(V, apply_q(k_, O) + linear_part(k_));
-  const double c = evaluate(O);
-  const auto roots = solve_quadratic(a, b, c);
+  const auto roots = solve_quadratic(a, 2.0 * half_b_at(u_c), f_at(u_c));
   if (!roots) return std::nullopt;
 
   // Sorted roots (a linear equation gives its root twice): the first in range is nearest.
-  for (const double t : {roots->t0, roots->t1}) {
+  for (double s : {roots->t0, roots->t1}) {
+    // One refinement step about the estimate u(s), where c = F(P(s)) is nearly zero.
+    const Vec3 u_s = u_c + s * V;
+    s += root_nearest_zero(a, 2.0 * half_b_at(u_s), f_at(u_s));
+    const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    const Point3 p = ray.at(t);
-    // ∇F/2 = Q P + g; at a singular point, face the ray instead.
-    const Vec3 gradient = apply_q(k_, p) + linear_part(k_);
+    const Vec3 u = u_c + s * V;
+    // ∇F/2 = Q u + g'; at a singular point, face the ray instead.
+    const Vec3 gradient = apply_q(k_, u) + g0_;
     const Vec3 n = length_squared(gradient) > 0.0 ? normalize(gradient) : -normalize(V);
-    return Hit{.t = t, .point = p, .normal = n, .shading_normal = n, .face = 0};
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
   }
   return std::nullopt;
 }

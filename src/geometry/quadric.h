@@ -25,6 +25,9 @@ class Quadric final : public Shape {
 
  private:
   std::array<double, 10> k_;  // A B C D E F G H I J
+  Point3 centre_;             // P0: the centre (or the frame origin), where F is expanded
+  Vec3 g0_;                   // Q P0 + g: the linear part about P0 (zero at a true centre)
+  double f0_ = 0.0;           // F(P0)
 };
 
 }  // namespace rt

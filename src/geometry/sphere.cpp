@@ -26,6 +26,7 @@
 
 #include <cassert>
 
+#include "geometry/offset.h"
 #include "math/quadratic.h"
 
 namespace rt {
@@ -38,6 +39,7 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + radius_);
 
   // f = O - C; the foot of the perpendicular t_c = b'/a, b' = -f·V; l = f + t_c V.
   const Vec3 f = ray.origin - centre_;
@@ -49,7 +51,11 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
   if (!roots) return std::nullopt;
 
   // The roots are sorted, so the first one in range is the nearest hit.
-  for (const double s : {roots->t0, roots->t1}) {
+  for (double s : {roots->t0, roots->t1}) {
+    // One refinement step about the estimate l + sV, where c = |l + sV|² - r² is nearly
+    // zero: it removes the error of s that l·l - r² carried for a tiny sphere.
+    const Vec3 l_s = l + s * V;
+    s += root_nearest_zero(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - radius_ * radius_);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     const Vec3 n = normalize(l + s * V);  // (P - C) / r, without forming P first

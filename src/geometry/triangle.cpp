@@ -20,6 +20,8 @@
 
 #include <cassert>
 
+#include "geometry/offset.h"
+
 namespace rt {
 
 Triangle::Triangle(const Point3& p1, const Point3& p2, const Point3& p3)
@@ -31,6 +33,10 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
   // The plane of the triangle: t = (w·n) / (V·n), no hit when V·n = 0.
   const double v_n = dot(ray.direction, normal_);
   if (v_n == 0.0) return std::nullopt;
+  t_range = clamp_t_min(
+      t_range, ray,
+      std::fmax(max_component(abs(p_[0])), std::fmax(max_component(abs(p_[1])),
+                                                     max_component(abs(p_[2])))));
   const double t = dot(p_[0] - ray.origin, normal_) / v_n;
   if (!t_range.contains(t)) return std::nullopt;
   const Point3 p = ray.at(t);

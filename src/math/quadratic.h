@@ -47,4 +47,18 @@ inline std::optional<QuadraticRoots> solve_quadratic(double a, double b, double 
   return QuadraticRoots{t0, t1};
 }
 
+// The root of a s² + b s + c = 0 nearest to s = 0, for one refinement step: after a first
+// estimate t̃ of a root, the quadratic is re-formed about the origin moved to P(t̃), where c
+// is small and accurate, and the exact root is t̃ + s. The nearest root is the small
+// correction (the other belongs to the far intersection). When rounding has pushed Δ just
+// below zero (a tangent ray), the vertex -b / 2a is the best correction there is; a == 0
+// gives the linear root -c / b. No finite correction: 0 (keep the estimate).
+inline double root_nearest_zero(double a, double b, double c) {
+  if (const auto roots = solve_quadratic(a, b, c)) {
+    return std::fabs(roots->t0) <= std::fabs(roots->t1) ? roots->t0 : roots->t1;
+  }
+  if (a != 0.0) return -b / (2.0 * a);
+  return 0.0;
+}
+
 }  // namespace rt

@@ -46,9 +46,10 @@ const std::vector<HitCase>& table() {
        {0, 0, -1}},
       {"t_max before the sphere", {{0, 0, 0}, {0, 0, -1}}, {0, 3.9}, false},
       {"range between the roots", {{0, 0, 0}, {0, 0, -1}}, {4.5, 5.9}, false},
-      // Starting on the surface: roots t = 0 and 2; [0, inf) is closed, [1e-9, inf) is not.
-      {"on the surface, t_min = 0", {{0, 0, -4}, {0, 0, -1}}, kAll, true, 0.0, {0, 0, -4},
-       {0, 0, 1}},
+      // Starting on the surface: roots t = 0 and 2. The root t = 0 lies below the documented
+      // scale-relative t_min (geometry/offset.h), so even [0, inf) reports the far side.
+      {"on the surface, t_min = 0", {{0, 0, -4}, {0, 0, -1}}, kAll, true, 2.0, {0, 0, -6},
+       {0, 0, -1}},
       {"on the surface, t_min > 0", {{0, 0, -4}, {0, 0, -1}}, {1e-9, kInf}, true, 2.0,
        {0, 0, -6}, {0, 0, -1}},
       // Parallel to the x axis through the centre: x = -1 at t = 4.
