@@ -31,22 +31,27 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
   if (dot(n, e) < 0.0) n = n_geometric;  // an interpolated normal must not face away
 
   Color result;
+  bool any_source = false;  // a point or directional light, the only ones with shadows
   for (const Light& light : scene.lights) {
     const Color radiance = light.intensity * light.color;
     if (light.kind == LightKind::Ambient) {
       result += m.ambient * hadamard(m.color, radiance);
       continue;
     }
+    any_source = true;
     const bool directional = light.kind == LightKind::Directional;
     const Vec3 to_light = directional ? -light.direction : light.position - p;
     const Vec3 l = normalize(to_light);
     const double n_dot_l = dot(n, l);
     // A light behind the surface: no contribution, no shadow ray.
-    if (n_dot_l <= 0.0 || dot(n_geometric, l) <= 0.0) continue;
+    if (n_dot_l <= 0.0 || dot(n_geometric, l) <= 0.0) {
+      ++counters.skipped_backfacing;
+      continue;
+    }
     if (options.shadows) {
       ++counters.shadow_rays;
       const ShadowRay shadow = make_shadow_ray(view_ray, hit, to_light, directional);
-      if (scene.occluded(shadow.ray, shadow.range)) continue;
+      if (scene.occluded(shadow.ray, shadow.range, &counters.shadow_trace)) continue;
     }
     result += (m.diffuse * n_dot_l) * hadamard(m.color, radiance);
     if (m.specular > 0.0) {
@@ -54,8 +59,12 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
       const Vec3 r = 2.0 * n_dot_l * n - l;  // R = 2 (N·L) N - L
       const double r_dot_e = dot(r, e);
       if (r_dot_e > 0.0) result += (m.specular * std::pow(r_dot_e, m.shininess)) * radiance;
+    } else {
+      ++counters.skipped_specular;
     }
   }
+  // No point or directional light: only ambient light, and no shadow ray was considered.
+  if (!any_source) ++counters.skipped_no_lights;
   return result;
 }
 

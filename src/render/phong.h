@@ -22,10 +22,26 @@ struct ShadeOptions {
   bool shadows = true;
 };
 
-// Counters of the work done, so skipped work can be seen (render --stats).
+// Counters of the work done, and of the work skipped by each rule, so skipped work can be
+// seen (render --stats).
 struct ShadeCounters {
   std::uint64_t shadow_rays = 0;
   std::uint64_t specular_terms = 0;
+  // Skipping rules, one count per (hit, light) pair or per hit:
+  std::uint64_t skipped_backfacing = 0;   // a light behind the surface: no shadow ray
+  std::uint64_t skipped_no_lights = 0;    // hits in a scene with no point/directional light
+  std::uint64_t skipped_specular = 0;     // lit terms with specular 0: no specular term
+  TraceCounters shadow_trace;             // the work of the shadow rays' any-hit queries
+
+  ShadeCounters& operator+=(const ShadeCounters& o) {
+    shadow_rays += o.shadow_rays;
+    specular_terms += o.specular_terms;
+    skipped_backfacing += o.skipped_backfacing;
+    skipped_no_lights += o.skipped_no_lights;
+    skipped_specular += o.skipped_specular;
+    shadow_trace += o.shadow_trace;
+    return *this;
+  }
 };
 
 // The colour seen along `view_ray` at `hit`.

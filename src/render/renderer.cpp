@@ -1,7 +1,11 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 namespace rt {
 
@@ -27,29 +31,178 @@ Window render_window(const Camera& camera, const RenderSettings& s) {
   return camera.window(s.columns * s.samples_x, s.rows * s.samples_y, sample_aspect);
 }
 
-Image render(const Scene& scene, const Camera& camera, const RenderSettings& settings,
-             RenderStats* stats) {
-  const Window win = render_window(camera, settings);
-  Image image(win.columns, win.rows);
-  RenderStats local;
-  const ShadeOptions shade_options{settings.shadows};
-  // t > 0 strictly: the smallest positive double above kPrimaryTMin.
-  const Interval t_range{std::nextafter(kPrimaryTMin, 1.0),
-                         std::numeric_limits<double>::infinity()};
-  for (int row = 0; row < win.rows; ++row) {
-    for (int col = 0; col < win.columns; ++col) {
-      const Ray ray = camera.ray_through(win, col, row);
-      ++local.primary_rays;
-      const std::optional<SceneHit> hit = scene.intersect(ray, t_range);
-      if (!hit) {
-        image.at(col, row) = scene.background;
-        continue;
-      }
-      image.at(col, row) = shade(scene, ray, *hit, shade_options, local.shading);
-      image.node[image.index(col, row)] = hit->node;
+int render_threads(const RenderSettings& settings) {
+  int n = settings.threads;
+  if (n <= 0) n = static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(n, 1, 256);
+}
+
+namespace {
+
+// The stratified pattern of n samples: an nx x ny grid of stratum centres, nx the largest
+// divisor of n with nx <= sqrt(n), and which stratum is nearest the centre.
+struct Pattern {
+  int nx = 1, ny = 1;
+  int central = 0;  // index (j·nx + i) of the stratum nearest (0.5, 0.5)
+  double ox(int k) const { return (k % nx + 0.5) / nx; }
+  double oy(int k) const { return (k / nx + 0.5) / ny; }
+  int count() const { return nx * ny; }
+};
+
+Pattern make_pattern(int n) {
+  n = std::max(n, 1);
+  Pattern p;
+  for (int d = 1; d * d <= n; ++d) {
+    if (n % d == 0) p.nx = d;
+  }
+  p.ny = n / p.nx;
+  // The first stratum whose centre is nearest (0.5, 0.5): for odd sizes the middle one.
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < p.count(); ++k) {
+    const double d = (p.ox(k) - 0.5) * (p.ox(k) - 0.5) + (p.oy(k) - 0.5) * (p.oy(k) - 0.5);
+    if (d < best) {
+      best = d;
+      p.central = k;
     }
   }
-  if (stats) *stats = local;
+  return p;
+}
+
+// sRGB encoding of a linear value clamped to [0, 1] (IEC 61966-2-1), for the contrast test.
+double srgb(double linear) {
+  const double c = std::clamp(linear, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+// What each thread needs: the frame's constants and its own counters.
+struct Tracer {
+  const Scene& scene;
+  const Camera& camera;
+  const Window& win;
+  ShadeOptions shade_options;
+  Interval t_range;
+
+  // The colour seen through window offsets (ox, oy) of sample-point (col, row).
+  Color sample(int col, int row, double ox, double oy, int& node, RenderStats& st) const {
+    const Ray ray = camera.ray_through(win, col, row, ox, oy);
+    ++st.primary_rays;
+    const std::optional<SceneHit> hit = scene.intersect(ray, t_range, &st.primary_trace);
+    if (!hit) {
+      node = -1;
+      return scene.background;
+    }
+    node = hit->node;
+    return shade(scene, ray, *hit, shade_options, st.shading);
+  }
+
+  // The mean over a pattern, and the node of its central stratum.
+  Color pattern_mean(int col, int row, const Pattern& p, int& node, RenderStats& st) const {
+    if (p.count() == 1) return sample(col, row, 0.5, 0.5, node, st);
+    Color sum;
+    for (int k = 0; k < p.count(); ++k) {
+      int seen = -1;
+      sum += sample(col, row, p.ox(k), p.oy(k), seen, st);
+      if (k == p.central) node = seen;
+    }
+    return (1.0 / p.count()) * sum;
+  }
+};
+
+// Runs row_task(row, stats) for every row on `threads` threads, rows handed out in order
+// from a shared counter; each thread's stats are summed into `total`.
+template <typename RowTask>
+void for_each_row(int rows, int threads, RowTask&& row_task, std::vector<RenderStats>& per) {
+  std::atomic<int> next{0};
+  const auto work = [&](RenderStats& st) {
+    for (int row = next.fetch_add(1); row < rows; row = next.fetch_add(1)) row_task(row, st);
+  };
+  if (threads == 1) {
+    work(per[0]);
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<size_t>(threads - 1));
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(per[t]));
+  work(per[0]);
+  for (std::thread& th : pool) th.join();
+}
+
+void add(RenderStats& total, const RenderStats& part) {
+  total.primary_rays += part.primary_rays;
+  total.refined_points += part.refined_points;
+  total.shading += part.shading;
+  total.primary_trace += part.primary_trace;
+}
+
+// Whether sample-points a and b of the first pass differ enough to refine both.
+bool differ(const Image& img, size_t a, size_t b) {
+  if (img.node[a] != img.node[b]) return true;
+  const Color& ca = img.color[a];
+  const Color& cb = img.color[b];
+  return std::fabs(srgb(ca.x) - srgb(cb.x)) > kAdaptiveContrast ||
+         std::fabs(srgb(ca.y) - srgb(cb.y)) > kAdaptiveContrast ||
+         std::fabs(srgb(ca.z) - srgb(cb.z)) > kAdaptiveContrast;
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+             RenderStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const Window win = render_window(camera, settings);
+  Image image(win.columns, win.rows);
+  // t > 0 strictly: the smallest positive double above kPrimaryTMin.
+  const Tracer tracer{scene, camera, win, ShadeOptions{settings.shadows},
+                      Interval{std::nextafter(kPrimaryTMin, 1.0),
+                               std::numeric_limits<double>::infinity()}};
+  const int threads = std::min(render_threads(settings), std::max(win.rows, 1));
+  std::vector<RenderStats> per(static_cast<size_t>(threads));
+
+  // Pass 1: the spp pattern at every sample-point.
+  const Pattern base = make_pattern(settings.spp);
+  for_each_row(
+      win.rows, threads,
+      [&](int row, RenderStats& st) {
+        for (int col = 0; col < win.columns; ++col) {
+          const size_t i = image.index(col, row);
+          image.color[i] = tracer.pattern_mean(col, row, base, image.node[i], st);
+        }
+      },
+      per);
+
+  // Pass 2 (adaptive): decide from the finished first pass, write into a copy, so no row
+  // reads a neighbour another thread is changing.
+  const Pattern dense = make_pattern(settings.adaptive_max);
+  if (settings.adaptive && dense.count() > base.count()) {
+    const Image first = image;
+    for_each_row(
+        win.rows, threads,
+        [&](int row, RenderStats& st) {
+          for (int col = 0; col < win.columns; ++col) {
+            const size_t i = first.index(col, row);
+            const bool refine =
+                (col > 0 && differ(first, i, i - 1)) ||
+                (col + 1 < win.columns && differ(first, i, i + 1)) ||
+                (row > 0 && differ(first, i, first.index(col, row - 1))) ||
+                (row + 1 < win.rows && differ(first, i, first.index(col, row + 1)));
+            if (!refine) continue;
+            ++st.refined_points;
+            int node = -1;  // the first pass's node stays: picking sees the same ids
+            image.color[i] = tracer.pattern_mean(col, row, dense, node, st);
+          }
+        },
+        per);
+  }
+
+  if (stats) {
+    RenderStats total;
+    for (const RenderStats& part : per) add(total, part);
+    total.sample_points = static_cast<std::uint64_t>(win.columns) * win.rows;
+    total.threads = threads;
+    total.elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::steady_clock::now() - start);
+    *stats = total;
+  }
   return image;
 }
 

@@ -1,7 +1,23 @@
-// The renderer: one primary ray per sample through the projection window, shaded with
-// Phong and hard shadows, into an Image of linear RGB.
+// The renderer: primary rays through the projection window, shaded with Phong and hard
+// shadows, into an Image of linear RGB with one entry per sample-point.
+//
+// Sampling. A sample-point (one entry of the image: a cell, or part of a cell) is a small
+// rectangle of the window. With spp = 1 its one ray goes through the centre, the handout's
+// formula. With spp = N > 1 the rectangle is cut into an nx x ny grid (nx·ny = N, nx the
+// largest divisor of N not above sqrt(N)) and one ray goes through each stratum's centre:
+// a fixed pattern, no randomness. The colour is the mean; the node is the one seen by the
+// stratum nearest the centre. Adaptive sampling first takes the spp pattern everywhere,
+// then re-samples with the adaptive_max pattern only the sample-points that differ from a
+// neighbour (4-neighbourhood): another node (a silhouette), or a colour contrast above
+// kAdaptiveContrast in sRGB (a shadow edge, a highlight).
+//
+// Threads. Rows are handed out to a pool of std::threads one at a time; every row is
+// computed by the same code whichever thread takes it, and adaptive refinement decides only
+// from the first pass's finished image, so the frame is the same for any thread count.
+// Counters are kept per thread and summed at the end.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 
 #include "render/camera.h"
@@ -29,10 +45,21 @@ struct RenderSettings {
 enum class Quality { Fast, Balanced, Best };
 void apply_quality(RenderSettings& settings, Quality quality);
 
+// Two sRGB-encoded colours whose channels differ by more than this (of 1) are refined.
+inline constexpr double kAdaptiveContrast = 0.04;
+
 struct RenderStats {
   std::uint64_t primary_rays = 0;
+  std::uint64_t sample_points = 0;    // entries of the image
+  std::uint64_t refined_points = 0;   // sample-points re-sampled by adaptive sampling
   ShadeCounters shading;
+  TraceCounters primary_trace;        // the work of the primary rays' closest-hit queries
+  int threads = 1;                    // threads used
+  std::chrono::nanoseconds elapsed{0};  // wall-clock time of render() (not for tests)
 };
+
+// The number of threads render() uses for these settings.
+int render_threads(const RenderSettings& settings);
 
 // The window the renderer uses for these settings: columns·samples_x by rows·samples_y
 // samples, each cell_aspect·samples_x/samples_y times as tall as wide.
