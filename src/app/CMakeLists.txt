@@ -18,6 +18,7 @@ add_library(rayterm_app STATIC
   controls.cpp
   frame.cpp
   script.cpp
+  stats.cpp
   trace.cpp
   viewer.cpp
   ${default_scene_cpp}

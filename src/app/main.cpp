@@ -17,6 +17,7 @@
 #include "app/default_scene.h"
 #include "app/frame.h"
 #include "app/script.h"
+#include "app/stats.h"
 #include "app/trace.h"
 #include "app/viewer.h"
 #include "input/input_decoder.h"
@@ -312,12 +313,11 @@ int run(const std::vector<std::string>& args) {
   const auto t1 = std::chrono::steady_clock::now();
   if (cmd.image_path && !write_output(rt::encode_ppm(frame.image), cmd.image_path)) return 1;
   if (cmd.stats) {
-    std::fprintf(stderr,
-                 "{\"rays.primary\": %llu, \"rays.shadow\": %llu, \"ms.parse\": %.3f, "
-                 "\"ms.render\": %.3f}\n",
-                 static_cast<unsigned long long>(frame.stats.primary_rays),
-                 static_cast<unsigned long long>(frame.stats.shading.shadow_rays), parse_ms,
-                 Millis(t1 - t0).count());
+    // The parse includes the BVH builds, and render_full both renders and encodes.
+    const rt::FrameTimes times = rt::split_times(Millis(parse_ms), scene.build_time(),
+                                                 Millis(t1 - t0), frame.stats.elapsed);
+    const long long cells = static_cast<long long>(size.columns) * size.rows;
+    std::fprintf(stderr, "%s\n", rt::stats_json(frame.stats, times, cells).c_str());
   }
   return write_output(frame.bytes, cmd.out_path) ? kExitOk : kExitFailure;
 }
