@@ -56,10 +56,13 @@ Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
 
 namespace {
 
-// The outward side normal from the radial part of W: normalize(H u - R v), or -v at the apex.
-Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius) {
+// The outward side normal from the radial part of W: normalize(H u - R v), or -v at the apex,
+// where the radial part is no larger than its rounding (`apex_radius`): its direction there
+// is noise, not geometry.
+Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius,
+                 double apex_radius = 0.0) {
   const double rho2 = length_squared(radial);
-  if (!(rho2 > 0.0)) return -v;
+  if (!(rho2 > apex_radius * apex_radius)) return -v;
   return normalize((height / std::sqrt(rho2)) * radial - radius * v);
 }
 
@@ -72,6 +75,9 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
   const double vv = dot(V, V);
   if (!(vv > 0.0)) return std::nullopt;
   t_range = clamp_t_min(t_range, ray, magnitude_);
+  // The nappe's height range and the base disc accept `slack` past the rim (no crack), and
+  // a radial part below it is the apex (its normal -v).
+  const double slack = rim_slack(ray, magnitude_);
 
   // Shift the origin to the ray's closest approach to the apex, t_c = -(W0·V)/(V·V), so
   // that γ is formed from |W_c| <= |W0| (the far ray no longer cancels); t = t_c + s.
@@ -106,8 +112,8 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
       const double t = t_c + s;
       const Vec3 w = w_c + s * V;
       const double h = dot(w, v);
-      if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
-      consider(t, side_normal(w - h * v, v, height_, radius_), kSide);
+      if (!(h >= -slack && h <= height_ + slack) || !t_range.contains(t)) continue;
+      consider(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
       break;
     }
   }
@@ -121,7 +127,8 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
     const Vec3 w = w0 + t * V;
     const Vec3 radial = w - dot(w, v) * v;
     const bool tie = best && same_t(t, best->t, ray, magnitude_);
-    if (!tie && dot(radial, radial) <= radius_ * radius_) consider(t, v, kBaseCap);
+    const double r_slack = radius_ + slack;
+    if (!tie && dot(radial, radial) <= r_slack * r_slack) consider(t, v, kBaseCap);
   }
   return best;
 }

@@ -17,7 +17,9 @@
 //
 // Derivation (caps). The caps are discs in the planes h = 0 (normal -d) and h = H (normal
 // +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) + t MV|² <= R² (the rim
-// included). No cap hit when V·d = 0; an open cylinder has no caps.
+// included). No cap hit when V·d = 0; an open cylinder has no caps. Departure for
+// robustness: both the height range and the disc accept a rounding slack past the rim
+// (offset.h, rim_slack), so a ray aimed at the rim cannot slip between side and cap.
 //
 // Rays parallel to the axis. Then MV = 0 and α = 0: the side equation degenerates to γ = 0,
 // true for every t when the ray lies on the surface and for none otherwise. We never report
@@ -57,6 +59,8 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const Vec3& d = axis_;
   t_range = clamp_t_min(t_range, ray, magnitude_);
+  // Both the side's height range and the caps' discs accept `slack` past the rim (no crack).
+  const double slack = rim_slack(ray, magnitude_);
   // U0 = O - B split along the axis: heights (O-B)·d and V·d, radial parts M(O-B) and MV.
   const Vec3 u0 = ray.origin - base_;
   const double u0_d = dot(u0, d), v_d = dot(V, d);
@@ -88,7 +92,7 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
         s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
         const double t = t_c + s;
         const double h = u0_d + t * v_d;
-        if (!(h >= 0.0 && h <= height_) || !t_range.contains(t)) continue;
+        if (!(h >= -slack && h <= height_ + slack) || !t_range.contains(t)) continue;
         // The outward normal is the radial part M U = l + s MV at the hit, normalised.
         consider(t, normalize(l + s * m_v), kSide);
         break;
@@ -109,7 +113,8 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
       // On the rim the side and the cap are one point: a cap within rounding of the side
       // hit (same_t) does not replace it, so every build gives the rim to the side.
       const bool tie = best && best->face == kSide && same_t(t, best->t, ray, magnitude_);
-      if (!tie && dot(radial, radial) <= r2) consider(t, cap.n, cap.face);
+      const double r_slack = radius_ + slack;
+      if (!tie && dot(radial, radial) <= r_slack * r_slack) consider(t, cap.n, cap.face);
     }
   }
   return best;

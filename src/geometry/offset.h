@@ -75,6 +75,14 @@ inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) 
   return t_range;
 }
 
+// The rounding slack of the tests that bound a shape's parts (a cylinder's height range, a
+// cap's disc): kTMinRelative·m, m = max(|O|, magnitude). A ray aimed at a rim must meet the
+// side or the cap; testing each exactly would let rounding reject both (a crack), so both
+// tests accept points this far past the exact edge.
+inline double rim_slack(const Ray& ray, double magnitude) {
+  return kTMinRelative * std::fmax(max_component(abs(ray.origin)), magnitude);
+}
+
 // Whether two candidate t of one ray on one shape are the same point up to rounding: used to
 // decide ties (a cylinder's or cone's rim, where side and cap meet) by a rule, not by the
 // last bit, so every build (fma-contracted or not) picks the same part.
