@@ -14,9 +14,12 @@ if ! command -v tmux >/dev/null 2>&1; then
 fi
 
 work=$(mktemp -d)
-socket="rayterm-e2e-$$"
+# Each run gets a tmux server of its own: reusing one socket right after kill-server races
+# with the old server's exit ("server exited unexpectedly").
+runs=0
+socket="rayterm-e2e-$$-0"
 cleanup() {
-  tmux -L "$socket" kill-server >/dev/null 2>&1
+  for i in $(seq 0 "$runs"); do tmux -L "rayterm-e2e-$$-$i" kill-server >/dev/null 2>&1; done
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -64,6 +67,8 @@ echo "e2e: rayterm ended"
 sleep 30
 SCRIPT
   tmux -L "$socket" kill-server >/dev/null 2>&1
+  runs=$((runs + 1))
+  socket="rayterm-e2e-$$-$runs"
   # A plain 256-colour terminal of 100x30; `-f /dev/null`: no user configuration.
   tmux -L "$socket" -f /dev/null new-session -d -s e2e -x 100 -y 30 \
     "TERM=screen-256color sh '$work/run.sh'"
