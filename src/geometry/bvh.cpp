@@ -18,7 +18,7 @@ namespace rt {
 namespace {
 
 // The relative cost of one node's box test against one primitive test.
-constexpr double kTraversalCost = 0.5;
+constexpr double kTraversalCost = 1.0;
 // Below this depth the split is the SAH's; from here on it is the centroid median, which
 // halves the count at every level, so no path exceeds kSahDepth + 32 <= kMaxDepth nodes
 // for fewer than 2^32 primitives.
@@ -221,6 +221,10 @@ void Bvh::refit(std::span<const Aabb> prim_bounds) {
     }
     set_bounds(node, box);
   }
+}
+
+void Bvh::use_slot_order() {
+  for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
 }
 
 Aabb Bvh::bounds() const { return nodes_.empty() ? Aabb{} : node_box(nodes_[0]); }

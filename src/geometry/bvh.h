@@ -64,6 +64,12 @@ class Bvh {
   // motions but it stays correct.
   void refit(std::span<const Aabb> prim_bounds);
 
+  // For a caller that has stored its primitives in order() (its primitive at slot s is the
+  // one the build knew as order()[s]): order() becomes the identity, so queries pass slots
+  // and the leaves' primitives are contiguous in the caller's memory. Boxes given to a
+  // later refit() must then be in slot order too.
+  void use_slot_order();
+
   bool empty() const { return nodes_.empty(); }
   std::size_t primitive_count() const { return order_.size(); }
   const std::vector<BvhNode>& nodes() const { return nodes_; }
@@ -111,10 +117,11 @@ struct BoxRay {
     }
   }
 
-  // Slab test against a node's box for t in [t_min, t_max]. A zero direction component
-  // with the origin on a slab plane gives 0·inf = NaN; the comparisons are written so
-  // that NaN keeps the current bound, i.e. the box is conservatively entered.
-  bool hits(const BvhNode& node, const Interval& t_range) const {
+  // Slab test against a node's box for t in t_range; on a hit, t_entry is where the ray
+  // enters the box (clamped to t_range.min). A zero direction component with the origin on
+  // a slab plane gives 0·inf = NaN; the comparisons are written so that NaN keeps the
+  // current bound, i.e. the box is conservatively entered.
+  bool hits(const BvhNode& node, const Interval& t_range, double& t_entry) const {
     double t0 = t_range.min;
     double t1 = t_range.max;
     for (int a = 0; a < 3; ++a) {
@@ -126,49 +133,83 @@ struct BoxRay {
       const double t_far = (far_plane - origin[a]) * inv_dir[a] * kFarWidening;
       t0 = t_near > t0 ? t_near : t0;
       t1 = t_far < t1 ? t_far : t1;
-      if (t0 > t1) return false;
     }
-    return true;
+    t_entry = t0;
+    return t0 <= t1;
   }
 };
 
+// One step of the traversal at an interior node: both children's boxes are tested, the
+// nearer one (by entry t) is returned in `next` and the farther one, if also entered, is
+// pushed with its entry t. Returns false when neither child is entered.
+inline bool descend(const std::vector<BvhNode>& nodes, const BoxRay& box_ray,
+                    const Interval& t_range, std::uint32_t current, std::uint32_t& next,
+                    std::uint32_t* stack, double* stack_t, int& top, std::uint64_t& visited) {
+  std::uint32_t a = current + 1;
+  std::uint32_t b = nodes[current].offset;
+  double ta = 0, tb = 0;
+  const bool hit_a = box_ray.hits(nodes[a], t_range, ta);
+  const bool hit_b = box_ray.hits(nodes[b], t_range, tb);
+  visited += 2;
+  if (hit_a && hit_b) {
+    if (tb < ta) {
+      std::swap(a, b);
+      std::swap(ta, tb);
+    }
+    stack[top] = b;
+    stack_t[top] = tb;
+    ++top;
+    next = a;
+    return true;
+  }
+  if (!hit_a && !hit_b) return false;
+  next = hit_a ? a : b;
+  return true;
+}
+
 }  // namespace bvh_detail
 
+// Both queries: the root box first; at an interior node both children are tested and the
+// nearer entered one is visited next (front to back by entry t, not by the split axis, so
+// the first leaves reached are the likeliest to hold the closest hit); the farther one
+// waits on the stack with its entry t and is dropped when popped if a hit nearer than that
+// entry has been found since.
 template <typename HitPrimitive>
 bool Bvh::intersect(const Ray& ray, Interval& t_range, HitPrimitive&& hit_primitive,
                     BvhStats* stats) const {
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
   std::uint32_t stack[kMaxDepth];  // the far children still to visit
+  double stack_t[kMaxDepth];       // and where the ray enters them
   int top = 0;
   std::uint32_t current = 0;
-  std::uint64_t visited = 0, tested = 0;
+  std::uint64_t visited = 1, tested = 0;
   bool any = false;
-  for (;;) {
+  double t_root = 0;
+  bool live = box_ray.hits(nodes_[0], t_range, t_root);
+  while (live) {
     const BvhNode& node = nodes_[current];
-    ++visited;
-    // The box test uses the current closest t, so a box entered beyond it is skipped.
-    if (box_ray.hits(node, t_range)) {
-      if (!node.is_leaf()) {
-        // Front to back: the child on the side the ray comes from along the split axis is
-        // nearer along the ray for most rays, so visit it first and defer the other.
-        assert(top < kMaxDepth);
-        if (box_ray.negative[node.axis]) {
-          stack[top++] = current + 1;
-          current = node.offset;
-        } else {
-          stack[top++] = node.offset;
-          current = current + 1;
-        }
+    if (!node.is_leaf()) {
+      assert(top < kMaxDepth);
+      if (bvh_detail::descend(nodes_, box_ray, t_range, current, current, stack, stack_t, top,
+                              visited))
         continue;
-      }
+    } else {
       for (std::uint32_t k = 0; k < node.count; ++k) {
         ++tested;
         if (hit_primitive(order_[node.offset + k], ray, t_range)) any = true;
       }
     }
-    if (top == 0) break;
-    current = stack[--top];
+    // The next deferred child that the ray still enters before the closest hit so far.
+    live = false;
+    while (top > 0) {
+      --top;
+      if (stack_t[top] <= t_range.max) {
+        current = stack[top];
+        live = true;
+        break;
+      }
+    }
   }
   if (stats) {
     stats->nodes_visited += visited;
@@ -183,26 +224,22 @@ bool Bvh::occluded(const Ray& ray, Interval t_range, HitPrimitive&& hit_primitiv
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
   std::uint32_t stack[kMaxDepth];
+  double stack_t[kMaxDepth];
   int top = 0;
   std::uint32_t current = 0;
-  std::uint64_t visited = 0, tested = 0;
+  std::uint64_t visited = 1, tested = 0;
   bool any = false;
-  for (;;) {
+  double t_root = 0;
+  bool live = box_ray.hits(nodes_[0], t_range, t_root);
+  while (live && !any) {
     const BvhNode& node = nodes_[current];
-    ++visited;
-    if (box_ray.hits(node, t_range)) {
-      if (!node.is_leaf()) {
-        // Any blocker will do, but the near child is still the likelier one to hold it.
-        assert(top < kMaxDepth);
-        if (box_ray.negative[node.axis]) {
-          stack[top++] = current + 1;
-          current = node.offset;
-        } else {
-          stack[top++] = node.offset;
-          current = current + 1;
-        }
+    if (!node.is_leaf()) {
+      // Any blocker will do, but the nearer child is still the likelier one to hold it.
+      assert(top < kMaxDepth);
+      if (bvh_detail::descend(nodes_, box_ray, t_range, current, current, stack, stack_t, top,
+                              visited))
         continue;
-      }
+    } else {
       for (std::uint32_t k = 0; k < node.count && !any; ++k) {
         ++tested;
         Interval range = t_range;
@@ -210,8 +247,8 @@ bool Bvh::occluded(const Ray& ray, Interval t_range, HitPrimitive&& hit_primitiv
       }
       if (any) break;  // The first blocker ends the query.
     }
-    if (top == 0) break;
-    current = stack[--top];
+    live = top > 0;
+    if (live) current = stack[--top];
   }
   if (stats) {
     stats->nodes_visited += visited;

@@ -155,7 +155,9 @@ Mesh::Mesh(MeshData data, MeshShading shading)
   // Keep the triangles that can be hit: finite vertices and a non-zero area. The cross
   // product is tested component-wise, not by its squared length, which could underflow.
   std::vector<Aabb> boxes;
+  std::vector<std::uint32_t> live;  // box i bounds triangle live[i]
   boxes.reserve(data_.triangles.size());
+  live.reserve(data_.triangles.size());
   for (std::uint32_t f = 0; f < data_.triangles.size(); ++f) {
     const MeshTriangle& tri = data_.triangles[f];
     assert(tri.v[0] < pos.size() && tri.v[1] < pos.size() && tri.v[2] < pos.size());
@@ -170,11 +172,20 @@ Mesh::Mesh(MeshData data, MeshShading shading)
       ++degenerate_;
       continue;
     }
-    live_.push_back(f);
+    live.push_back(f);
     boxes.push_back(box);
     bounds_.expand(box);
   }
   bvh_ = Bvh(boxes);
+  boxes = std::vector<Aabb>();  // free it before the slot arrays are made
+  // Store the live triangles in leaf order, so a leaf reads one run of memory.
+  slot_vertices_.reserve(live.size());
+  slot_face_.reserve(live.size());
+  for (std::uint32_t prim : bvh_.order()) {
+    slot_face_.push_back(live[prim]);
+    slot_vertices_.push_back(data_.triangles[live[prim]].v);
+  }
+  bvh_.use_slot_order();
   build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::steady_clock::now() - start);
 
@@ -187,7 +198,7 @@ Mesh::Mesh(MeshData data, MeshShading shading)
     // unnormalised face normals (length = twice the area) weights each face by its area.
     const std::uint32_t base = static_cast<std::uint32_t>(data_.normals.size());
     std::vector<Vec3> sums(pos.size());
-    for (std::uint32_t f : live_) {
+    for (std::uint32_t f : slot_face_) {
       const MeshTriangle& tri = data_.triangles[f];
       const Vec3 n = cross(pos[tri.v[1]] - pos[tri.v[0]], pos[tri.v[2]] - pos[tri.v[0]]);
       for (std::uint32_t i : tri.v) sums[i] += n;
@@ -234,12 +245,11 @@ std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range, BvhStats* s
   const auto& pos = data_.positions;
   bvh_.intersect(
       ray, t_range,
-      [&](std::uint32_t prim, const Ray&, Interval& range) {
-        const std::uint32_t face = live_[prim];
-        const MeshTriangle& tri = data_.triangles[face];
-        const auto th = intersect_watertight(wray, pos[tri.v[0]], pos[tri.v[1]],
-                                             pos[tri.v[2]], range);
+      [&](std::uint32_t slot, const Ray&, Interval& range) {
+        const std::array<std::uint32_t, 3>& v = slot_vertices_[slot];
+        const auto th = intersect_watertight(wray, pos[v[0]], pos[v[1]], pos[v[2]], range);
         if (!th) return false;
+        const std::uint32_t face = slot_face_[slot];
         // A tie in t (a hit on a shared edge) goes to the lower face index, so the answer
         // does not depend on the order the BVH visits triangles in.
         if (best != kNone && th->t == range.max && face > best) return false;
@@ -259,10 +269,9 @@ bool Mesh::occluded(const Ray& ray, Interval t_range, BvhStats* stats) const {
   const auto& pos = data_.positions;
   return bvh_.occluded(
       ray, t_range,
-      [&](std::uint32_t prim, const Ray&, Interval& range) {
-        const MeshTriangle& tri = data_.triangles[live_[prim]];
-        return intersect_watertight(wray, pos[tri.v[0]], pos[tri.v[1]], pos[tri.v[2]], range)
-            .has_value();
+      [&](std::uint32_t slot, const Ray&, Interval& range) {
+        const std::array<std::uint32_t, 3>& v = slot_vertices_[slot];
+        return intersect_watertight(wray, pos[v[0]], pos[v[1]], pos[v[2]], range).has_value();
       },
       stats);
 }
@@ -278,7 +287,7 @@ bool Mesh::occluded(const Ray& ray, Interval t_range) const {
 Vec3 Mesh::normal(const Point3& p) const {
   double best = std::numeric_limits<double>::infinity();
   Vec3 n{0, 0, 1};  // a mesh with no live triangle has no normal; any unit vector will do
-  for (std::uint32_t f : live_) {
+  for (std::uint32_t f : slot_face_) {
     const MeshTriangle& tri = data_.triangles[f];
     const Point3 &p0 = data_.positions[tri.v[0]], &p1 = data_.positions[tri.v[1]],
                  &p2 = data_.positions[tri.v[2]];

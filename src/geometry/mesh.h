@@ -117,7 +117,10 @@ class Mesh final : public Shape {
   Hit make_hit(std::uint32_t face, const TriangleHit& th) const;
 
   MeshData data_;
-  std::vector<std::uint32_t> live_;  // BVH primitive i is triangle live_[i]
+  // The triangles that can be hit, in the BVH's leaf order (slot s is BVH primitive s), so a
+  // leaf's triangles are contiguous: the vertex indices and the face in data().triangles.
+  std::vector<std::array<std::uint32_t, 3>> slot_vertices_;
+  std::vector<std::uint32_t> slot_face_;
   Bvh bvh_;
   Aabb bounds_;
   std::size_t degenerate_ = 0;
