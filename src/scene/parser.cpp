@@ -19,6 +19,7 @@
 //   triangle   name N  v X Y Z  v X Y Z  v X Y Z  material M
 //   cylinder   name N  base X Y Z  top X Y Z  radius R  material M  [open]
 //   cone       name N  base X Y Z  apex X Y Z  radius R  material M  [open]
+//   mesh       name N  file F.obj  material M  [smooth on|off]   (F relative to this file)
 //   group      name N
 //     …objects and groups…
 //   end
@@ -72,6 +73,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -84,10 +86,12 @@
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/ellipsoid.h"
+#include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
+#include "scene/obj_loader.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -215,6 +219,12 @@ constexpr KeySpec kConeKeys[] = {
     number_key("radius", 1, Rule::Positive, 1),
     word_key("material"),
     flag_key("open"),
+};
+constexpr KeySpec kMeshKeys[] = {
+    word_key("name"),
+    word_key("file", 1),
+    word_key("material"),
+    word_key("smooth"),
 };
 constexpr KeySpec kGroupKeys[] = {word_key("name")};
 
@@ -422,6 +432,11 @@ class Builder {
     scene.lights = {ambient, sun};
   }
 
+ public:
+  // Warnings (not errors): e.g. degenerate triangles skipped inside a mesh.
+  std::vector<ParseError> warnings;
+
+ private:
   std::string file_;
   std::map<std::string, int> single_lines_;
   std::map<std::string, int> material_lines_;
@@ -630,6 +645,55 @@ std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
   return b.add_node(s, shape, transform_of(s));
 }
 
+// mesh: an OBJ file, its path relative to the scene file's folder. A file that cannot be
+// opened is reported at the `file` value; errors inside it come back at OBJ-FILE:LINE:COL.
+// Faces whose `usemtl` names a scene material get it (SceneNode::face_materials); the others
+// use the line's `material`. Degenerate triangles are skipped by Mesh and counted in one
+// warning.
+std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
+  const Token& file = s.find("file")->values[0];
+  MeshShading shading = MeshShading::Auto;
+  if (const Entry* e = s.find("smooth")) {
+    const std::string_view v = e->values[0].text;
+    if (v != "on" && v != "off") {
+      return b.error(s, e->values[0], "'smooth' takes 'on' or 'off', got '" + std::string(v) + "'");
+    }
+    shading = v == "on" ? MeshShading::Smooth : MeshShading::Flat;
+  }
+  std::filesystem::path path(std::string(file.text));
+  if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
+  if (std::FILE* f = std::fopen(path.string().c_str(), "rb")) {
+    std::fclose(f);
+  } else {
+    const std::string reason = std::generic_category().message(errno);
+    return b.error(s, file, "cannot open mesh file '" + path.string() + "': " + reason);
+  }
+  auto loaded = load_obj(path.string());
+  if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
+  const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
+  if (std::optional<ParseError> e = b.add_node(s, mesh, transform_of(s))) return e;
+
+  // usemtl names -> scene materials, per face; kept only when some face differs.
+  SceneNode& node = b.scene.nodes.back();
+  const MeshData& data = mesh->data();
+  std::vector<int> by_name(data.material_names.size(), node.material);
+  for (std::size_t i = 1; i < by_name.size(); ++i) {
+    if (const auto index = b.material_index(data.material_names[i])) by_name[i] = *index;
+  }
+  bool any_differs = false;
+  std::vector<int> faces(data.triangles.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    faces[f] = by_name[data.triangles[f].material];
+    any_differs = any_differs || faces[f] != node.material;
+  }
+  if (any_differs) node.face_materials = std::move(faces);
+  if (const std::size_t n = mesh->degenerate_count()) {
+    b.warnings.push_back(b.error(s, file, std::to_string(n) + " degenerate triangle" +
+                                              (n == 1 ? "" : "s") + " skipped (zero area)"));
+  }
+  return std::nullopt;
+}
+
 std::optional<ParseError> handle_group(Builder& b, const Statement& s) {
   if (std::optional<ParseError> e = b.add_node(s, nullptr, transform_of(s))) return e;
   b.open_group(s);
@@ -658,6 +722,7 @@ const KeywordSpec kKeywords[] = {
     {"triangle", "", false, true, kTriangleKeys, handle_triangle},
     {"cylinder", "", false, true, kCylinderKeys, handle_cylinder},
     {"cone", "", false, true, kConeKeys, handle_cone},
+    {"mesh", "", false, true, kMeshKeys, handle_mesh},
     {"group", "", false, true, kGroupKeys, handle_group},
     {"end", "", false, false, {}, handle_end},
 };
@@ -904,10 +969,16 @@ std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
 }  // namespace
 
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name) {
+  return parse_scene(text, file_name, nullptr);
+}
+
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
+                                            std::vector<ParseError>* warnings) {
   Builder b(file_name);
   for (const TokenLine& line : tokenize(text)) {
     if (std::optional<ParseError> e = parse_line(b, line)) return *e;
   }
+  if (warnings) *warnings = b.warnings;
   return b.finish();
 }
 

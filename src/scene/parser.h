@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "scene/scene.h"
 #include "scene/source_location.h"
@@ -14,6 +15,10 @@ namespace rt {
 // Parses scene text; `file_name` is used in error locations and to resolve relative paths
 // (meshes). On success the scene has had update() called.
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name);
+// The same, also returning the warnings (not errors) in `warnings`, e.g. "12 degenerate
+// triangles skipped" for a mesh; the caller prints them as FILE:LINE:COL: warning: ….
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
+                                            std::vector<ParseError>* warnings);
 
 // Reads and parses a file. A file that cannot be read is a ParseError located at 1:1 of
 // that file, its message naming the reason.

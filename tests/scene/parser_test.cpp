@@ -65,7 +65,7 @@ struct ErrorCase {
 #define SPHERE_KEYS "(expected name, center, radius, material, translate, scale, rotate or about)"
 #define KEYWORDS                                                                       \
   "(expected camera, background, material, light, plane, sphere, ellipsoid, quadric, " \
-  "triangle, cylinder, cone, group or end)"
+  "triangle, cylinder, cone, mesh, group or end)"
 
 const ErrorCase kErrors[] = {
     // Unknown keyword, unknown key.
@@ -599,3 +599,65 @@ TEST(Parser, TheIssuesExampleParses) {
 }
 
 }  // namespace
+
+// --------------------------------------------------------------------------------------
+// `mesh`: an OBJ file relative to the scene file, usemtl -> face materials, one warning for
+// the degenerate triangles, errors at the `file` value or inside the OBJ.
+
+namespace {
+
+void write_file(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  REQUIRE(f != nullptr);
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+}
+
+}  // namespace
+
+TEST(ParserMesh, LoadsRelativeToTheSceneMapsUsemtlAndWarnsOnce) {
+  // A tetrahedron: two faces with `usemtl red` (a scene material), one with an unknown
+  // name, one with none; plus two zero-area triangles.
+  write_file("parser_mesh_tmp.obj",
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 2 0 0\n"
+             "f 1 3 2\nusemtl red\nf 1 2 4\nf 2 3 4\nusemtl nosuch\nf 1 4 3\n"
+             "f 1 2 5\nf 2 5 1\n");
+  const std::string scene_text = "material red color 1 0 0\nmaterial grey color 0.5 0.5 0.5\n"
+                                 "mesh name tet file parser_mesh_tmp.obj material grey smooth off\n";
+  std::vector<rt::ParseError> warnings;
+  const auto result = rt::parse_scene(scene_text, "./parser_mesh_tmp.scene", &warnings);
+  std::remove("parser_mesh_tmp.obj");
+  const auto* scene = std::get_if<rt::Scene>(&result);
+  REQUIRE(scene != nullptr);
+  const rt::SceneNode& node = scene->nodes.back();
+  CHECK_EQ(node.name, std::string("tet"));
+  CHECK(node.shape->kind() == rt::ShapeKind::Mesh);
+  const int red = 1, grey = 2;
+  CHECK_EQ(node.material, grey);
+  REQUIRE(node.face_materials.size() == 6u);
+  const int expected[] = {grey, red, red, grey, grey, grey};
+  for (int i = 0; i < 6; ++i) CHECK_EQ(node.face_materials[i], expected[i]);
+  REQUIRE(warnings.size() == 1u);
+  CHECK_EQ(warnings[0].to_string(),
+           std::string("./parser_mesh_tmp.scene:3:20: error: mesh: 2 degenerate triangles "
+                       "skipped (zero area)"));
+}
+
+TEST(ParserMesh, Errors) {
+  const auto missing = rt::parse_scene("mesh file nowhere.obj\n", "dir/a.scene");
+  const auto* e = std::get_if<rt::ParseError>(&missing);
+  REQUIRE(e != nullptr);
+  CHECK_EQ(e->to_string(), std::string("dir/a.scene:1:11: error: mesh: cannot open mesh file "
+                                       "'dir/nowhere.obj': No such file or directory"));
+  write_file("parser_mesh_bad_tmp.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  const auto bad = rt::parse_scene("mesh file parser_mesh_bad_tmp.obj\n", "b.scene");
+  std::remove("parser_mesh_bad_tmp.obj");
+  e = std::get_if<rt::ParseError>(&bad);
+  REQUIRE(e != nullptr);
+  CHECK(e->to_string().rfind("parser_mesh_bad_tmp.obj:3:", 0) == 0);
+  const auto smooth = rt::parse_scene("mesh file x.obj smooth maybe\n", "c.scene");
+  e = std::get_if<rt::ParseError>(&smooth);
+  REQUIRE(e != nullptr);
+  CHECK_EQ(e->to_string(),
+           std::string("c.scene:1:24: error: mesh: 'smooth' takes 'on' or 'off', got 'maybe'"));
+}
