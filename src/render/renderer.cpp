@@ -98,13 +98,19 @@ struct Tracer {
   // The mean over a pattern, and the node of its central stratum.
   Color pattern_mean(int col, int row, const Pattern& p, int& node, RenderStats& st) const {
     if (p.count() == 1) return sample(col, row, 0.5, 0.5, node, st);
-    Color sum;
+    Color sum, first;
+    bool uniform = true;
     for (int k = 0; k < p.count(); ++k) {
       int seen = -1;
-      sum += sample(col, row, p.ox(k), p.oy(k), seen, st);
+      const Color c = sample(col, row, p.ox(k), p.oy(k), seen, st);
+      if (k == 0) first = c;
+      uniform = uniform && c == first;
+      sum += c;
       if (k == p.central) node = seen;
     }
-    return (1.0 / p.count()) * sum;
+    // Samples that all agree give exactly their colour (a rounded mean of equal values need
+    // not be), so a flat region looks the same at every sampling rate.
+    return uniform ? first : (1.0 / p.count()) * sum;
   }
 };
 
