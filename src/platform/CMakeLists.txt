@@ -4,4 +4,5 @@ add_library(rayterm_platform STATIC
   tty.cpp
 )
 target_include_directories(rayterm_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rayterm_platform PUBLIC Threads::Threads)
+# It names the DEC modes with terminal/ansi.h, the one place escape sequences are built.
+target_link_libraries(rayterm_platform PUBLIC rayterm_terminal Threads::Threads)

@@ -26,21 +26,6 @@ namespace rt {
 
 namespace tty {
 
-namespace {
-constexpr std::string_view kCsi = "\x1b[";
-
-std::string dec_sequence(DecMode mode, char final_byte) {
-  std::string bytes(kCsi);
-  bytes += '?';
-  bytes += std::to_string(static_cast<int>(mode));
-  bytes += final_byte;
-  return bytes;
-}
-}  // namespace
-
-std::string dec_set(DecMode mode) { return dec_sequence(mode, 'h'); }
-std::string dec_reset(DecMode mode) { return dec_sequence(mode, 'l'); }
-
 std::string session_enter_sequence() {
   std::string bytes;
   for (const ModeStep& step : kSessionModes) {

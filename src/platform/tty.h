@@ -25,24 +25,14 @@
 #include <string>
 #include <string_view>
 
+#include "terminal/ansi.h"
+
 namespace rt {
 
 namespace tty {
 
-// DEC private modes, set with "CSI ? n h" and reset with "CSI ? n l".
-// (terminal/ansi.h names the same modes for the output encoders; these are the session's.)
-enum class DecMode : int {
-  CursorVisible = 25,  // the text cursor is shown
-  MouseButtons = 1000,  // report button press and release
-  MouseDrag = 1002,     // also report motion while a button is held
-  MouseAny = 1003,      // also report motion with no button held
-  MouseSgr = 1006,      // report as "CSI < b ; x ; y M/m" rather than X10 bytes
-  AltScreen = 1049,     // the alternate screen, saving and restoring the cursor
-  SyncOutput = 2026,    // synchronized output: show a frame only once it is complete
-};
-
-std::string dec_set(DecMode mode);    // CSI ? n h
-std::string dec_reset(DecMode mode);  // CSI ? n l
+// The DEC private modes are named once, in terminal/ansi.h (DecMode, dec_set, dec_reset).
+using rt::DecMode;
 
 // One step of entering a session: set or reset a mode. Leaving applies the inverse steps in
 // reverse order.

@@ -23,7 +23,7 @@
 namespace {
 
 using namespace std::chrono_literals;
-using rt::tty::DecMode;
+using rt::DecMode;
 
 const std::string kEsc = "\x1b";
 const std::string kCsi = kEsc + "[";
@@ -97,14 +97,14 @@ TEST(DecMode, SetAndResetSequences) {
       {DecMode::CursorVisible, kCsi + "?25h", kCsi + "?25l"},
       {DecMode::MouseButtons, kCsi + "?1000h", kCsi + "?1000l"},
       {DecMode::MouseDrag, kCsi + "?1002h", kCsi + "?1002l"},
-      {DecMode::MouseAny, kCsi + "?1003h", kCsi + "?1003l"},
+      {DecMode::MouseAnyMotion, kCsi + "?1003h", kCsi + "?1003l"},
       {DecMode::MouseSgr, kCsi + "?1006h", kCsi + "?1006l"},
       {DecMode::AltScreen, kCsi + "?1049h", kCsi + "?1049l"},
       {DecMode::SyncOutput, kCsi + "?2026h", kCsi + "?2026l"},
   };
   for (const ModeCase& c : cases) {
-    CHECK_EQ(show(rt::tty::dec_set(c.mode)), show(c.set));
-    CHECK_EQ(show(rt::tty::dec_reset(c.mode)), show(c.reset));
+    CHECK_EQ(show(rt::dec_set(c.mode)), show(c.set));
+    CHECK_EQ(show(rt::dec_reset(c.mode)), show(c.reset));
   }
 }
 
