@@ -68,11 +68,10 @@ Pattern make_pattern(int n) {
   return p;
 }
 
-// sRGB encoding of a linear value clamped to [0, 1] (IEC 61966-2-1), for the contrast test.
-double srgb(double linear) {
-  const double c = std::clamp(linear, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
+// The perceptual encoding the contrast test compares in: sqrt of the clamped linear value,
+// a gamma of 2, close to sRGB's curve and far cheaper than its pow (the test runs on every
+// pair of neighbours).
+double perceptual(double linear) { return std::sqrt(std::clamp(linear, 0.0, 1.0)); }
 
 // What each thread needs: the frame's constants and its own counters.
 struct Tracer {
@@ -140,14 +139,14 @@ void add(RenderStats& total, const RenderStats& part) {
   total.primary_trace += part.primary_trace;
 }
 
-// Whether sample-points a and b of the first pass differ enough to refine both.
-bool differ(const Image& img, size_t a, size_t b) {
+// Whether sample-points a and b of the first pass differ enough to refine both: another
+// node, or a channel whose perceptual values (precomputed in `enc`) differ by more than
+// kAdaptiveContrast.
+bool differ(const Image& img, const std::vector<Color>& enc, size_t a, size_t b) {
   if (img.node[a] != img.node[b]) return true;
-  const Color& ca = img.color[a];
-  const Color& cb = img.color[b];
-  return std::fabs(srgb(ca.x) - srgb(cb.x)) > kAdaptiveContrast ||
-         std::fabs(srgb(ca.y) - srgb(cb.y)) > kAdaptiveContrast ||
-         std::fabs(srgb(ca.z) - srgb(cb.z)) > kAdaptiveContrast;
+  return std::fabs(enc[a].x - enc[b].x) > kAdaptiveContrast ||
+         std::fabs(enc[a].y - enc[b].y) > kAdaptiveContrast ||
+         std::fabs(enc[a].z - enc[b].z) > kAdaptiveContrast;
 }
 
 }  // namespace
@@ -181,16 +180,21 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
   const Pattern dense = make_pattern(settings.adaptive_max);
   if (settings.adaptive && dense.count() > base.count()) {
     const Image first = image;
+    std::vector<Color> enc(first.color.size());
+    for (size_t i = 0; i < enc.size(); ++i) {
+      const Color& c = first.color[i];
+      enc[i] = {perceptual(c.x), perceptual(c.y), perceptual(c.z)};
+    }
     for_each_row(
         win.rows, threads,
         [&](int row, RenderStats& st) {
           for (int col = 0; col < win.columns; ++col) {
             const size_t i = first.index(col, row);
             const bool refine =
-                (col > 0 && differ(first, i, i - 1)) ||
-                (col + 1 < win.columns && differ(first, i, i + 1)) ||
-                (row > 0 && differ(first, i, first.index(col, row - 1))) ||
-                (row + 1 < win.rows && differ(first, i, first.index(col, row + 1)));
+                (col > 0 && differ(first, enc, i, i - 1)) ||
+                (col + 1 < win.columns && differ(first, enc, i, i + 1)) ||
+                (row > 0 && differ(first, enc, i, first.index(col, row - 1))) ||
+                (row + 1 < win.rows && differ(first, enc, i, first.index(col, row + 1)));
             if (!refine) continue;
             ++st.refined_points;
             int node = -1;  // the first pass's node stays: picking sees the same ids

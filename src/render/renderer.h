@@ -9,7 +9,8 @@
 // stratum nearest the centre. Adaptive sampling first takes the spp pattern everywhere,
 // then re-samples with the adaptive_max pattern only the sample-points that differ from a
 // neighbour (4-neighbourhood): another node (a silhouette), or a colour contrast above
-// kAdaptiveContrast in sRGB (a shadow edge, a highlight).
+// kAdaptiveContrast in a perceptual encoding (a shadow edge, a
+// highlight).
 //
 // Threads. Rows are handed out to a pool of std::threads one at a time; every row is
 // computed by the same code whichever thread takes it, and adaptive refinement decides only
@@ -45,7 +46,8 @@ struct RenderSettings {
 enum class Quality { Fast, Balanced, Best };
 void apply_quality(RenderSettings& settings, Quality quality);
 
-// Two sRGB-encoded colours whose channels differ by more than this (of 1) are refined.
+// Two colours whose channels differ by more than this (of 1) in a perceptual encoding (a
+// gamma of 2) are refined.
 inline constexpr double kAdaptiveContrast = 0.04;
 
 struct RenderStats {
