@@ -983,6 +983,11 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 }
 
 std::variant<Scene, ParseError> load_scene_file(const std::string& path) {
+  return load_scene_file(path, nullptr);
+}
+
+std::variant<Scene, ParseError> load_scene_file(const std::string& path,
+                                                std::vector<ParseError>* warnings) {
   const auto fail = [&](const std::string& what, int error) {
     return ParseError{{path, 1, 1}, what + ": " + std::generic_category().message(error)};
   };
@@ -997,7 +1002,7 @@ std::variant<Scene, ParseError> load_scene_file(const std::string& path) {
   const int read_error = errno;
   std::fclose(f);
   if (read_failed) return fail("cannot read file", read_error);
-  return parse_scene(text, path);
+  return parse_scene(text, path, warnings);
 }
 
 }  // namespace rt

@@ -23,5 +23,8 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 // Reads and parses a file. A file that cannot be read is a ParseError located at 1:1 of
 // that file, its message naming the reason.
 std::variant<Scene, ParseError> load_scene_file(const std::string& path);
+// The same, also returning the warnings (see parse_scene).
+std::variant<Scene, ParseError> load_scene_file(const std::string& path,
+                                                std::vector<ParseError>* warnings);
 
 }  // namespace rt
