@@ -1,6 +1,7 @@
 # Image -> character cells -> bytes. Pure: no terminal I/O. Knows images, not shapes: it uses
 # only render/image.h, a header over math, so it links math and not the renderer.
 add_library(rayterm_terminal STATIC
+  srgb.cpp
   glyph_ramp.cpp
   ascii.cpp
   ansi.cpp

@@ -1,6 +1,8 @@
 #include "terminal/ansi.h"
 
 #include <cassert>
+#include <charconv>
+#include <system_error>
 
 namespace rt {
 
@@ -8,37 +10,83 @@ namespace {
 
 std::string csi() { return std::string{kEsc, '['}; }
 
+// Appends to the SGR being built; never past its array, which holds the longest SGR.
+class SgrBuilder {
+ public:
+  explicit SgrBuilder(SgrBytes& out) : out_(out) {}
+  void put(char c) {
+    assert(out_.size < out_.bytes.size());
+    out_.bytes[out_.size++] = c;
+  }
+  void put(int n) {
+    char* const first = out_.bytes.data() + out_.size;
+    const std::to_chars_result r = std::to_chars(first, out_.bytes.data() + out_.bytes.size(), n);
+    assert(r.ec == std::errc{});
+    out_.size = static_cast<std::size_t>(r.ptr - out_.bytes.data());
+  }
+
+ private:
+  SgrBytes& out_;
+};
+
 // Appends the SGR parameters of one colour; `base` is 30 for foreground, 40 for background.
-void append_color(std::string& out, const TermColor& c, int base) {
-  if (!out.empty()) out += ';';
+void append_color(SgrBuilder& out, const TermColor& c, int base) {
   switch (c.kind) {
     case TermColor::Kind::Default:
-      out += std::to_string(base + 9);
+      out.put(base + 9);
       break;
     case TermColor::Kind::Ansi16:
       assert(c.index >= 0 && c.index < 16);
       // The bright eight have their own codes, 90-97 and 100-107 (aixterm).
-      out += std::to_string(c.index < 8 ? base + c.index : base + 60 + c.index - 8);
+      out.put(c.index < 8 ? base + c.index : base + 60 + c.index - 8);
       break;
     case TermColor::Kind::Ansi256:
       assert(c.index >= 0 && c.index < 256);
-      out += std::to_string(base + 8) + ";5;" + std::to_string(c.index);
+      out.put(base + 8);
+      out.put(';');
+      out.put(5);
+      out.put(';');
+      out.put(c.index);
       break;
     case TermColor::Kind::Rgb:
-      out += std::to_string(base + 8) + ";2;" + std::to_string(c.rgb.r) + ';' +
-             std::to_string(c.rgb.g) + ';' + std::to_string(c.rgb.b);
+      out.put(base + 8);
+      out.put(';');
+      out.put(2);
+      for (const int v : {int{c.rgb.r}, int{c.rgb.g}, int{c.rgb.b}}) {
+        out.put(';');
+        out.put(v);
+      }
       break;
   }
 }
 
 }  // namespace
 
+SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg) {
+  SgrBytes out;
+  if (!fg && !bg) return out;
+  SgrBuilder b(out);
+  b.put(kEsc);
+  b.put('[');
+  if (fg) append_color(b, *fg, 30);
+  if (fg && bg) b.put(';');
+  if (bg) append_color(b, *bg, 40);
+  b.put('m');
+  return out;
+}
+
+SgrBytes sgr_reset_bytes() {
+  SgrBytes out;
+  SgrBuilder b(out);
+  b.put(kEsc);
+  b.put('[');
+  b.put('0');
+  b.put('m');
+  return out;
+}
+
 std::string sgr(std::optional<TermColor> fg, std::optional<TermColor> bg) {
-  std::string params;
-  if (fg) append_color(params, *fg, 30);
-  if (bg) append_color(params, *bg, 40);
-  if (params.empty()) return {};
-  return csi() + params + 'm';
+  return std::string(sgr_bytes(fg, bg).view());
 }
 
 std::string sgr_reset() { return csi() + "0m"; }

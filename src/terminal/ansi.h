@@ -5,6 +5,8 @@
 // a change of foreground and background costs one sequence.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +36,17 @@ struct TermColor {
 //   Default 39 / 49; Ansi16 30-37, 90-97 / 40-47, 100-107; Ansi256 38;5;n / 48;5;n;
 //   Rgb 38;2;r;g;b / 48;2;r;g;b.
 std::string sgr(std::optional<TermColor> fg, std::optional<TermColor> bg);
+
+// The same bytes held in place, for the encoders' inner loop, which compares the lengths of
+// several candidate SGRs per cell and must not allocate for each. The longest SGR, both
+// colours as 38;2;r;g;b and 48;2;r;g;b, is 36 bytes.
+struct SgrBytes {
+  std::array<char, 40> bytes{};
+  std::size_t size = 0;
+  std::string_view view() const { return {bytes.data(), size}; }
+};
+SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg);
+SgrBytes sgr_reset_bytes();  // CSI 0 m
 
 std::string sgr_reset();  // CSI 0 m: default colours and attributes
 std::string sgr_fg(Rgb8 c);

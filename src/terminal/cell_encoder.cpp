@@ -23,10 +23,17 @@ struct Fit {
 // The two-colour fit. For a part P with n samples s_k and mean m = (sum s_k) / n, the squared
 // error sum |s_k - m|^2 = sum |s_k|^2 - n |m|^2, so only sums are needed per partition.
 // Masks with the last sample's bit clear list each partition once (the rest are the same
-// partitions with fg and bg swapped); mask 0 is the single-colour fit.
+// partitions with fg and bg swapped); mask 0 is the single-colour fit. The sums are rounded
+// differently per partition, so an error counts as lower only by more than kTie: partitions
+// that fit equally well (a flat cell fits every one exactly) keep the lowest mask.
 Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
+  constexpr double kTie = 1e-9;  // far below one 8-bit level squared, (1/255)^2 = 1.5e-5
   Color total;
-  for (int k = 0; k < n; ++k) total += s[size_t(k)];
+  double total_squares = 0.0;
+  for (int k = 0; k < n; ++k) {
+    total += s[size_t(k)];
+    total_squares += dot(s[size_t(k)], s[size_t(k)]);
+  }
   Fit best;
   double best_error = std::numeric_limits<double>::infinity();
   const unsigned partitions = 1u << (n - 1);
@@ -43,12 +50,8 @@ Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
     const int bg_count = n - ink_count;
     const Color fg = ink_count > 0 ? ink_sum / ink_count : Color{};
     const Color bg = bg_sum / bg_count;
-    double error = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const Color d = s[size_t(k)] - ((mask & (1u << k)) ? fg : bg);
-      error += dot(d, d);
-    }
-    if (error < best_error) {
+    const double error = total_squares - ink_count * dot(fg, fg) - bg_count * dot(bg, bg);
+    if (error < best_error - kTie) {
       best_error = error;
       best = {mask, fg, bg};
     }
@@ -82,7 +85,7 @@ Cell glyph_cell(const Color& linear, ColorMode mode, std::optional<DitherAt> dit
     cell.flags = kFgUnused | kBgDefault;
     return cell;
   }
-  cell.fg = quantize(srgb_encode(linear), mode, dither);
+  cell.fg = quantize(srgb_encode_tabulated(linear), mode, dither);
   cell.flags = kBgDefault;
   return cell;
 }
@@ -93,7 +96,7 @@ Cell mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, Colo
   std::array<Color, kMaxSamples> samples{};
   for (int j = 0; j < spc.sy; ++j)
     for (int i = 0; i < spc.sx; ++i)
-      samples[size_t(j * spc.sx + i)] = srgb_encode(image.at(x0 + i, y0 + j));
+      samples[size_t(j * spc.sx + i)] = srgb_encode_tabulated(image.at(x0 + i, y0 + j));
   const Fit fit = fit_two_colors(samples, spc.sx * spc.sy);
   const Rgb8 bg = quantize(fit.bg, mode, bg_dither);
   if (fit.mask == 0) return solid(bg);

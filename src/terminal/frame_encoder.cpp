@@ -49,19 +49,18 @@ class Writer {
     std::array<Choice, 2> choices;
     const size_t n = choices_for(cell, choices);
     size_t best = 0;
-    Pen best_pen;
-    std::string best_sgr;
-    for (size_t i = 0; i < n; ++i) {
+    Pen best_pen = pen;
+    SgrBytes best_sgr = transition(best_pen, choices[0]);
+    for (size_t i = 1; i < n; ++i) {
       Pen p = pen;
-      std::string s = transition(p, choices[i]);
-      if (i == 0 ||
-          s.size() + choices[i].glyph.size() < best_sgr.size() + choices[best].glyph.size()) {
+      const SgrBytes s = transition(p, choices[i]);
+      if (s.size + choices[i].glyph.size() < best_sgr.size + choices[best].glyph.size()) {
         best = i;
         best_pen = p;
-        best_sgr = std::move(s);
+        best_sgr = s;
       }
     }
-    out += best_sgr;
+    out += best_sgr.view();
     out += choices[best].glyph;
     pen = best_pen;
   }
@@ -116,12 +115,12 @@ class Writer {
 
   // The SGR that brings the pen to what the choice needs; a pen that ends all default is
   // reached with the shortest form, CSI 0 m.
-  std::string transition(Pen& pen, const Choice& choice) const {
+  SgrBytes transition(Pen& pen, const Choice& choice) const {
     const std::optional<TermColor> fg = change(pen.fg, choice.fg);
     const std::optional<TermColor> bg = change(pen.bg, choice.bg);
     if (!fg && !bg) return {};
-    if (!pen.fg && !pen.bg) return sgr_reset();
-    return sgr(fg, bg);
+    if (!pen.fg && !pen.bg) return sgr_reset_bytes();
+    return sgr_bytes(fg, bg);
   }
 
   ColorMode mode_;

@@ -28,6 +28,12 @@ inline Color srgb_encode(const Color& linear) {
   return {srgb_encode(linear.x), srgb_encode(linear.y), srgb_encode(linear.z)};
 }
 
+// The same through the tabulated curve (srgb.h), for loops over every sample of a frame.
+inline Color srgb_encode_tabulated(const Color& linear) {
+  return {srgb_encode_tabulated(linear.x), srgb_encode_tabulated(linear.y),
+          srgb_encode_tabulated(linear.z)};
+}
+
 // Rounds encoded sRGB values in 0..1 to 8 bits (clamped). Only for colours already encoded:
 // the cell fit averages encoded values, and the dither offsets them, before rounding.
 inline Rgb8 round_to_rgb8(const Color& encoded) {

@@ -12,6 +12,13 @@ inline double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
+// The same curve tabulated, for the encoders' loops over every sample of a frame, where pow
+// costs more than all the rest of a cell's two-colour fit: linear interpolation between
+// kSrgbTableSize + 1 exact points, within 1e-5 of srgb_encode (about 0.003 of an 8-bit
+// level; tests/terminal/palette_test.cpp checks it). Clamped to 0..1 like srgb_encode.
+inline constexpr int kSrgbTableSize = 8192;
+double srgb_encode_tabulated(double linear);
+
 inline double srgb_decode(double encoded) {
   if (!(encoded > 0.0)) return 0.0;
   if (encoded >= 1.0) return 1.0;

@@ -1,6 +1,9 @@
 // The sRGB curve, the one Rgb8 conversion, and the palettes with their nearest-colour search.
 #include "terminal/palette.h"
+#include "terminal/srgb.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <vector>
@@ -41,6 +44,27 @@ TEST(Srgb, CurveAtKnownValues) {
     if (c.linear >= 0.0 && c.linear <= 1.0) CHECK_NEAR(rt::srgb_decode(c.encoded), c.linear, 1e-9);
   }
   CHECK_NEAR(1.055 * std::pow(0.0031308, 1.0 / 2.4) - 0.055, 0.0031308 * 12.92, 1e-6);
+}
+
+// The tabulated curve the encoders use stays within 1e-5 of the exact one everywhere,
+// including the steep start of the power segment and the join at 0.0031308, and is exact
+// at the ends and outside 0..1.
+TEST(Srgb, TabulatedCurveIsCloseToTheExactOne) {
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double x = i / 200000.0;
+    worst = std::max(worst, std::abs(rt::srgb_encode_tabulated(x) - rt::srgb_encode(x)));
+  }
+  for (int i = 0; i <= 10000; ++i) {
+    const double x = 0.0025 + i * 1e-7;  // around the join
+    worst = std::max(worst, std::abs(rt::srgb_encode_tabulated(x) - rt::srgb_encode(x)));
+  }
+  CHECK(worst < 1e-5);
+  CHECK_EQ(rt::srgb_encode_tabulated(0.0), 0.0);
+  CHECK_EQ(rt::srgb_encode_tabulated(1.0), 1.0);
+  CHECK_EQ(rt::srgb_encode_tabulated(-3.0), 0.0);
+  CHECK_EQ(rt::srgb_encode_tabulated(7.0), 1.0);
+  CHECK_EQ(rt::srgb_encode_tabulated(std::nan("")), 0.0);
 }
 
 TEST(Srgb, ToRgb8RoundsTheEncodedValue) {
