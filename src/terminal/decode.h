@@ -10,6 +10,8 @@
 //     stands for, the centre of its bin (glyph i of n: (i + 0.5) / n in encoded sRGB).
 #pragma once
 
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "render/image.h"
@@ -35,5 +37,15 @@ DecodedImage decode_samples(const CellGrid& grid);
 // every sample, between the image's samples (sRGB encoded, not rounded) and what the grid
 // shows. The image must have at least the grid's samples; extra ones are ignored.
 double rms_error_srgb(const Image& image, const CellGrid& grid);
+
+// What a terminal shows after a File-layout frame (encode_frame): the glyph written into
+// each cell with the SGR colours in effect when it was written, as a grid of `cols` x `rows`
+// cells of `encoding` and `mode`. It reads what encode_frame writes and nothing more: SGR
+// (0, 39, 49, 30-37, 90-97, 40-47, 100-107, 38;5;n, 48;5;n, 38;2;r;g;b, 48;2;r;g;b), UTF-8
+// glyphs and '\n'; anything else, or a row of the wrong length, gives nullopt. With it the
+// error of the bytes themselves can be measured, e.g. of a frame sent with a colour
+// tolerance, where the terminal keeps a colour close to the one the cell asked for.
+std::optional<CellGrid> decode_frame(std::string_view bytes, int cols, int rows,
+                                     CellEncoding encoding, ColorMode mode);
 
 }  // namespace rt
