@@ -92,9 +92,17 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   return vs;
 }
 
+// The scene file (or the embedded snowman); warnings (e.g. degenerate mesh triangles
+// skipped) go to stderr as FILE:LINE:COL: warning: …
 std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
-  if (cmd.scene_path) return rt::load_scene_file(*cmd.scene_path);
-  return rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
+  if (!cmd.scene_path) return rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
+  std::vector<rt::ParseError> warnings;
+  auto scene = rt::load_scene_file(*cmd.scene_path, &warnings);
+  for (const rt::ParseError& w : warnings) {
+    std::fprintf(stderr, "%s:%d:%d: warning: %s\n", w.where.file.c_str(), w.where.line,
+                 w.where.column, w.message.c_str());
+  }
+  return scene;
 }
 
 bool write_output(const std::string& bytes, const std::optional<std::string>& path) {
