@@ -40,6 +40,8 @@ int run_bench(const std::vector<std::string>& args) {
   for (const BenchEntry& b : kBenchmarks) {
     if (args[0] == b.name) return b.run(std::vector<std::string>(args.begin() + 1, args.end()));
   }
+  // `rayterm bench SCENE…`: the default benchmark on the user's own scenes.
+  if (args[0].ends_with(".scene")) return bench_render(args);
   std::fprintf(stderr, "rayterm: error: unknown benchmark '%s' (see rayterm bench --help)\n",
                args[0].c_str());
   return 2;

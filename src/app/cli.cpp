@@ -131,6 +131,12 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       cmd.adaptive = true;
     } else if (a == "--stats") {
       cmd.stats = true;
+    } else if (a == "--tolerance") {
+      if (i + 1 >= args.size()) return UsageError{"'--tolerance' takes a number from 0 to 64"};
+      const std::optional<int> n = parse_int(args[++i]);
+      if (!n || *n < 0 || *n > 64)
+        return UsageError{"'--tolerance': '" + args[i] + "' is not a number from 0 to 64"};
+      cmd.tolerance = *n;
     } else if (a == "--dither") {
       cmd.dither = true;
     } else if (a == "--color" || a == "--colour") {
@@ -231,6 +237,8 @@ options:
   --cells KIND       glyphs, blocks, quadrants or sextants: how samples become cells
                      (default glyphs)
   --dither           ordered dithering in 256 and 16 colours
+  --tolerance N      keep the current colour when the next is within N units of
+                     8-bit sRGB in every channel: fewer bytes (default 0, exact)
   --image FILE.ppm   (render) also write the rendered samples as a binary PPM
   --events FILE      (render) a script of events: key names, click COL ROW,
                      drag COL ROW COL ROW [STEPS], wheel up|down COL ROW, resize CxR

@@ -28,6 +28,7 @@ struct Command {
   std::optional<std::string> color;       // --color auto|truecolor|256|16|none (as given)
   std::optional<std::string> cells;       // --cells glyphs|blocks|quadrants|sextants
   bool dither = false;                    // --dither (256 and 16 colours)
+  int tolerance = 0;                      // --tolerance N: reuse a colour within N units
   std::optional<std::string> image_path;  // --image FILE.ppm
   std::optional<std::string> events_path; // --events FILE
   std::optional<std::string> keys;        // --keys STRING

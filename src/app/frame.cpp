@@ -15,7 +15,9 @@ RenderedFrame render_full(const Scene& scene, const FrameRequest& request) {
   settings.samples_y = spc.sy;
   out.image = render(scene, Camera(scene.camera), settings, &out.stats);
   out.grid = encode_cells(out.image, request.cells, request.color, CellOptions{request.dither});
-  out.bytes = encode_frame(out.grid);
+  FrameOptions frame_options;
+  frame_options.color_tolerance = request.tolerance;
+  out.bytes = encode_frame(out.grid, frame_options);
   return out;
 }
 

@@ -16,6 +16,7 @@ struct FrameRequest {
   ColorMode color = ColorMode::Mono;
   CellEncoding cells = CellEncoding::Glyphs;
   bool dither = false;
+  int tolerance = 0;  // FrameOptions::color_tolerance: 0 is exact
 };
 
 struct RenderedFrame {

@@ -223,7 +223,9 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       const std::uint64_t before = viewer.frames_rendered();
       const rt::CellGrid& grid = viewer.frame();
       const double ms = Millis(std::chrono::steady_clock::now() - t0).count();
-      const std::string bytes = rt::encode_diff(shown, grid);
+      rt::FrameOptions frame_options;
+      frame_options.color_tolerance = cmd.tolerance;
+      const std::string bytes = rt::encode_diff(shown, grid, frame_options);
       if (!rt::write_all(STDOUT_FILENO, bytes)) break;
       shown = grid;
       if (viewer.frames_rendered() != before) viewer.report_frame(ms, bytes.size());
@@ -316,6 +318,7 @@ int run(const std::vector<std::string>& args) {
   request.color = color_mode(cmd);
   request.cells = cell_encoding(cmd, request.color);
   request.dither = cmd.dither;
+  request.tolerance = cmd.tolerance;
   const auto t0 = std::chrono::steady_clock::now();
   const rt::RenderedFrame frame = rt::render_full(scene, request);
   const auto t1 = std::chrono::steady_clock::now();
