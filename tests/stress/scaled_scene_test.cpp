@@ -10,6 +10,7 @@
 #include <string>
 #include <variant>
 
+#include "app/default_scene.h"
 #include "app/frame.h"
 #include "geometry/mesh.h"
 #include "harness/test.h"
@@ -18,32 +19,14 @@
 
 namespace {
 
-// The snowman of scenes/snowman.scene, written out with every length multiplied by `s`.
+// The snowman (the embedded scenes/snowman.scene, so the test follows the scene), written
+// out with every length multiplied by `s`.
 // Colours, coefficients, angles and directions are not lengths and stay as they are.
 std::string snowman_scaled(double s) {
-  constexpr const char* kText = R"(camera eye 0 2.0 8.5  at 0 1.85 0  up 0 1 0  fov 30
-background 0.004 0.005 0.02
-material snow   color 0.95 0.95 1     ambient 0.25 diffuse 0.8 specular 0.25 shininess 30
-material carrot color 1 0.38 0.05     ambient 0.3  diffuse 0.8 specular 0.1  shininess 10
-material coal   color 0.06 0.06 0.07  ambient 0.5  diffuse 0.6 specular 0.5  shininess 60
-material ground color 0.35 0.5 0.35   ambient 0.3  diffuse 0.9
-light ambient color 1 1 1 intensity 0.25
-light point position -4 7 6  color 1 1 1  intensity 0.95
-plane name ground point 0 0 0 normal 0 1 0 material ground
-group name snowman rotate 0 1 0 15 about 0 0 0
-sphere name body  center 0 0.8 0   radius 0.8  material snow
-sphere name belly center 0 2.0 0   radius 0.55 material snow
-sphere name head  center 0 2.86 0  radius 0.38 material snow
-sphere name left-eye  center -0.13 2.95 0.33 radius 0.05 material coal
-sphere name right-eye center 0.13 2.95 0.33  radius 0.05 material coal
-cone name nose base 0 2.84 0.3 apex 0 2.78 0.85 radius 0.1 material carrot
-cylinder name brim  base 0 3.16 0 top 0 3.21 0 radius 0.46 material coal
-cylinder name crown base 0 3.21 0 top 0 3.72 0 radius 0.28 material coal
-end
-)";
-  const std::set<std::string> lengths{"eye", "at", "position", "point", "center", "radius",
-                                      "base", "top", "apex", "about"};
-  std::istringstream lines(kText);
+  const std::set<std::string> lengths{"eye",  "at",   "position", "point", "center", "radius",
+                                      "base", "top",  "apex",     "about", "translate",
+                                      "window", "distance"};
+  std::istringstream lines(rt::kDefaultSceneText);
   std::ostringstream out;
   out.precision(17);
   std::string line;
