@@ -122,6 +122,32 @@ for sig in TERM INT HUP; do
   fi
 done
 
+# 5. Ctrl-Z under an interactive shell with job control: the terminal is restored while
+# rayterm is stopped; `fg` brings the viewer back (it redraws), and `q` restores it again.
+runs=$((runs + 1))
+socket="rayterm-e2e-$$-$runs"
+tmux -L "$socket" -f /dev/null new-session -d -s e2e -x 100 -y 30 "bash --norc --noprofile -i"
+sleep 0.5
+tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z0'; TERM=screen-256color '$rayterm' '$scene'" Enter
+if wait_for "? help  q quit"; then
+  tmux -L "$socket" send-keys -t e2e C-z
+  sleep 0.5
+  tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z1'; clear; fg" Enter
+  wait_file "$work/z1"
+  if cmp -s "$work/z0" "$work/z1"; then echo "ok: Ctrl-Z: stty -g is as before while stopped"
+  else fail "Ctrl-Z: terminal settings not restored while stopped"; fi
+  if wait_for "? help  q quit"; then echo "ok: fg: the viewer redrew"
+  else fail "fg: the viewer did not redraw"; fi
+  tmux -L "$socket" send-keys -t e2e q
+  sleep 0.5
+  tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z2'" Enter
+  wait_file "$work/z2"
+  if cmp -s "$work/z0" "$work/z2"; then echo "ok: Ctrl-Z, fg, q: stty -g is as before"
+  else fail "Ctrl-Z, fg, q: terminal settings changed"; fi
+else
+  fail "Ctrl-Z: the viewer did not start under bash"
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failed"
   exit 1
