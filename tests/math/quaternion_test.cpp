@@ -5,6 +5,7 @@
 #include <random>
 
 #include "harness/test.h"
+#include "harness/vec_check.h"
 #include "math/quaternion.h"
 #include "math/transform.h"
 
@@ -12,22 +13,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void check_vec_near(const rt::Vec3& a, const rt::Vec3& b, double tol) {
-  CHECK_NEAR(a.x, b.x, tol);
-  CHECK_NEAR(a.y, b.y, tol);
-  CHECK_NEAR(a.z, b.z, tol);
-}
-
 }  // namespace
 
 TEST(Quaternion, RightHandedAboutY) {
   // 90° about +y turns +x into -z and +z into +x.
   const auto q = rt::Quaternion::from_axis_angle({0, 1, 0}, kPi / 2);
-  check_vec_near(q.rotate({1, 0, 0}), {0, 0, -1}, 1e-15);
-  check_vec_near(q.rotate({0, 0, 1}), {1, 0, 0}, 1e-15);
+  CHECK_VEC_NEAR(q.rotate({1, 0, 0}), {0, 0, -1}, 1e-15);
+  CHECK_VEC_NEAR(q.rotate({0, 0, 1}), {1, 0, 0}, 1e-15);
   // 90° about +z turns +x into +y.
   const auto qz = rt::Quaternion::from_axis_angle({0, 0, 1}, kPi / 2);
-  check_vec_near(qz.rotate({1, 0, 0}), {0, 1, 0}, 1e-15);
+  CHECK_VEC_NEAR(qz.rotate({1, 0, 0}), {0, 1, 0}, 1e-15);
 }
 
 TEST(Quaternion, UnitLengthAndMatrixAgree) {
@@ -39,7 +34,7 @@ TEST(Quaternion, UnitLengthAndMatrixAgree) {
     const auto q = rt::Quaternion::from_axis_angle(axis, angle);
     CHECK_NEAR(q.norm(), 1.0, 1e-15);
     const rt::Vec3 v{u(rng), u(rng), u(rng)};
-    check_vec_near(q.rotate(v), q.to_mat3() * v, 1e-14);
+    CHECK_VEC_NEAR(q.rotate(v), q.to_mat3() * v, 1e-14);
     // Length is preserved.
     CHECK_NEAR(rt::length(q.rotate(v)), rt::length(v), 1e-14);
     // The matrix is orthonormal with determinant 1.
@@ -51,9 +46,9 @@ TEST(Quaternion, CompositionOrder) {
   // (qb * qa) rotates by qa first: x --(90° about z)--> y --(90° about x)--> z.
   const auto qa = rt::Quaternion::from_axis_angle({0, 0, 1}, kPi / 2);
   const auto qb = rt::Quaternion::from_axis_angle({1, 0, 0}, kPi / 2);
-  check_vec_near((qb * qa).rotate({1, 0, 0}), {0, 0, 1}, 1e-15);
+  CHECK_VEC_NEAR((qb * qa).rotate({1, 0, 0}), {0, 0, 1}, 1e-15);
   // The other order gives a different answer: x --(about x)--> x --(about z)--> y.
-  check_vec_near((qa * qb).rotate({1, 0, 0}), {0, 1, 0}, 1e-15);
+  CHECK_VEC_NEAR((qa * qb).rotate({1, 0, 0}), {0, 1, 0}, 1e-15);
   // And matches the product of the matrices in the same order.
   const rt::Mat3 m = qb.to_mat3() * qa.to_mat3();
   const rt::Mat3 mq = (qb * qa).to_mat3();
@@ -67,11 +62,11 @@ TEST(Quaternion, FullTurnIsIdentityInSteps) {
   rt::Quaternion q;
   for (int i = 0; i < 360; ++i) q = (step * q).normalized();
   const rt::Vec3 v{0.3, -1.2, 2.5};
-  check_vec_near(q.rotate(v), v, 1e-12);
+  CHECK_VEC_NEAR(q.rotate(v), v, 1e-12);
   // A single 2π turn: q = -1, the same rotation.
   const auto full = rt::Quaternion::from_axis_angle({0, 1, 0}, 2 * kPi);
   CHECK_NEAR(full.w, -1.0, 1e-15);
-  check_vec_near(full.rotate(v), v, 1e-14);
+  CHECK_VEC_NEAR(full.rotate(v), v, 1e-14);
 }
 
 TEST(Quaternion, RotationAboutOffOriginAxis) {
@@ -79,8 +74,8 @@ TEST(Quaternion, RotationAboutOffOriginAxis) {
   // unit along +x from it — goes to (2, 0, -1).
   const auto q = rt::Quaternion::from_axis_angle({0, 1, 0}, kPi / 2);
   const rt::Transform t = rt::Transform::rotate_about(q, {2, 0, 0});
-  check_vec_near(t.apply_point({2, 5, 0}), {2, 5, 0}, 1e-15);
-  check_vec_near(t.apply_point({3, 0, 0}), {2, 0, -1}, 1e-15);
+  CHECK_VEC_NEAR(t.apply_point({2, 5, 0}), {2, 5, 0}, 1e-15);
+  CHECK_VEC_NEAR(t.apply_point({3, 0, 0}), {2, 0, -1}, 1e-15);
   // The inverse undoes it.
-  check_vec_near(t.inverse().apply_point(t.apply_point({1, 2, 3})), {1, 2, 3}, 1e-14);
+  CHECK_VEC_NEAR(t.inverse().apply_point(t.apply_point({1, 2, 3})), {1, 2, 3}, 1e-14);
 }

@@ -1,31 +1,22 @@
 // Transforms: composition order, inverses, normals with the inverse transpose.
 #include "harness/test.h"
+#include "harness/vec_check.h"
 #include "math/transform.h"
-
-namespace {
-
-void check_vec_near(const rt::Vec3& a, const rt::Vec3& b, double tol) {
-  CHECK_NEAR(a.x, b.x, tol);
-  CHECK_NEAR(a.y, b.y, tol);
-  CHECK_NEAR(a.z, b.z, tol);
-}
-
-}  // namespace
 
 TEST(Transform, OrderOfComposition) {
   // translate * scale applies the scale first: (1,0,0) -> (2,0,0) -> (2,0,-10).
   const auto t = rt::Transform::translate({0, 0, -10}) * rt::Transform::scale({2, 2, 2});
-  check_vec_near(t.apply_point({1, 0, 0}), {2, 0, -10}, 0);
+  CHECK_VEC_NEAR(t.apply_point({1, 0, 0}), {2, 0, -10}, 0);
   const auto u = rt::Transform::scale({2, 2, 2}) * rt::Transform::translate({0, 0, -10});
-  check_vec_near(u.apply_point({1, 0, 0}), {2, 0, -20}, 0);
+  CHECK_VEC_NEAR(u.apply_point({1, 0, 0}), {2, 0, -20}, 0);
 }
 
 TEST(Transform, InverseAndDirections) {
   const auto t = rt::Transform::translate({1, 2, 3}) * rt::Transform::scale({2, 4, 0.5});
   const rt::Point3 p{0.5, -1, 7};
-  check_vec_near(t.inverse().apply_point(t.apply_point(p)), p, 1e-15);
+  CHECK_VEC_NEAR(t.inverse().apply_point(t.apply_point(p)), p, 1e-15);
   // Directions ignore the translation.
-  check_vec_near(t.apply_vector({1, 1, 1}), {2, 4, 0.5}, 0);
+  CHECK_VEC_NEAR(t.apply_vector({1, 1, 1}), {2, 4, 0.5}, 0);
   CHECK(rt::Transform().is_identity());
   CHECK(!t.is_identity());
 }
@@ -35,7 +26,7 @@ TEST(Transform, NormalsUseInverseTranspose) {
   // normal is (1/2, 1, 0): not the scaled normal (2, 1, 0).
   const auto t = rt::Transform::scale({2, 1, 1});
   const rt::Vec3 n = rt::normalize(t.apply_normal({1, 1, 0}));
-  check_vec_near(n, rt::normalize(rt::Vec3{0.5, 1, 0}), 1e-15);
+  CHECK_VEC_NEAR(n, rt::normalize(rt::Vec3{0.5, 1, 0}), 1e-15);
   // It stays orthogonal to transformed tangents.
   const rt::Vec3 tangent = t.apply_vector({1, -1, 0});
   CHECK_NEAR(rt::dot(n, tangent), 0.0, 1e-15);
@@ -46,5 +37,5 @@ TEST(Transform, RayKeepsT) {
   const rt::Ray r{{1, 2, 3}, {0.1, -0.4, 2}};
   const rt::Ray r_obj = t.inverse().apply_ray(r);
   for (double time : {0.0, 0.5, 2.0})
-    check_vec_near(t.apply_point(r_obj.at(time)), r.at(time), 1e-14);
+    CHECK_VEC_NEAR(t.apply_point(r_obj.at(time)), r.at(time), 1e-14);
 }

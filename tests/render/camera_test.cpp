@@ -2,15 +2,10 @@
 #include <cmath>
 
 #include "harness/test.h"
+#include "harness/vec_check.h"
 #include "render/camera.h"
 
 namespace {
-
-void check_vec_near(const rt::Vec3& a, const rt::Vec3& b, double tol) {
-  CHECK_NEAR(a.x, b.x, tol);
-  CHECK_NEAR(a.y, b.y, tol);
-  CHECK_NEAR(a.z, b.z, tol);
-}
 
 rt::CameraSpec window_spec(double wj, double hj, double d) {
   rt::CameraSpec s;
@@ -28,9 +23,9 @@ rt::CameraSpec window_spec(double wj, double hj, double d) {
 TEST(Camera, HandoutCameraIsTheIdentity) {
   // Eye at the origin looking down -z with y up: u = x, v = y, w = z (the handout's frame).
   const rt::Camera cam(window_spec(4, 2, 1));
-  check_vec_near(cam.u(), {1, 0, 0}, 0);
-  check_vec_near(cam.v(), {0, 1, 0}, 0);
-  check_vec_near(cam.w(), {0, 0, 1}, 0);
+  CHECK_VEC_NEAR(cam.u(), {1, 0, 0}, 0);
+  CHECK_VEC_NEAR(cam.v(), {0, 1, 0}, 0);
+  CHECK_VEC_NEAR(cam.w(), {0, 0, 1}, 0);
 }
 
 TEST(Camera, BasisIsOrthonormalAndRightHanded) {
@@ -43,13 +38,13 @@ TEST(Camera, BasisIsOrthonormalAndRightHanded) {
   CHECK_NEAR(rt::length(cam.v()), 1, 1e-15);
   CHECK_NEAR(rt::dot(cam.u(), cam.v()), 0, 1e-15);
   CHECK_NEAR(rt::dot(cam.u(), cam.w()), 0, 1e-15);
-  check_vec_near(rt::cross(cam.u(), cam.v()), cam.w(), 1e-15);
+  CHECK_VEC_NEAR(rt::cross(cam.u(), cam.v()), cam.w(), 1e-15);
   // w points from the target toward the eye.
-  check_vec_near(cam.w(), rt::normalize(s.eye - s.at), 1e-15);
+  CHECK_VEC_NEAR(cam.w(), rt::normalize(s.eye - s.at), 1e-15);
   // The change of basis maps the eye to the origin and the target onto -z.
   const rt::Point3 at_cam = cam.camera_from_world().apply_point(s.at);
-  check_vec_near(at_cam, {0, 0, -rt::length(s.eye - s.at)}, 1e-14);
-  check_vec_near(cam.world_from_camera().apply_point(at_cam), s.at, 1e-14);
+  CHECK_VEC_NEAR(at_cam, {0, 0, -rt::length(s.eye - s.at)}, 1e-14);
+  CHECK_VEC_NEAR(cam.world_from_camera().apply_point(at_cam), s.at, 1e-14);
 }
 
 TEST(Camera, HandoutWindowFormulas) {
@@ -59,12 +54,12 @@ TEST(Camera, HandoutWindowFormulas) {
   const rt::Window win = cam.window(4, 2, 1.0);
   CHECK_NEAR(win.dx, 1.0, 0);
   CHECK_NEAR(win.dy, 1.0, 0);
-  check_vec_near(rt::Camera::window_point(win, 0, 0), {-1.5, 0.5, -1}, 0);
-  check_vec_near(rt::Camera::window_point(win, 3, 1), {1.5, -0.5, -1}, 0);
+  CHECK_VEC_NEAR(rt::Camera::window_point(win, 0, 0), {-1.5, 0.5, -1}, 0);
+  CHECK_VEC_NEAR(rt::Camera::window_point(win, 3, 1), {1.5, -0.5, -1}, 0);
   // The ray goes from the eye through that point: V = (x_j, y_j, -d).
   const rt::Ray r = cam.ray_through(win, 3, 0);
-  check_vec_near(r.origin, {0, 0, 0}, 0);
-  check_vec_near(r.direction, {1.5, 0.5, -1}, 0);
+  CHECK_VEC_NEAR(r.origin, {0, 0, 0}, 0);
+  CHECK_VEC_NEAR(r.direction, {1.5, 0.5, -1}, 0);
 }
 
 TEST(Camera, CellAspectKeepsSamplesSquareInTheWorld) {
