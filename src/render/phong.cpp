@@ -6,16 +6,16 @@
 
 namespace rt {
 
-ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& to_light,
+ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& light,
                           bool is_direction) {
   // The hit was computed from O + t·V: its rounding error scales with |O| + t·|V|.
   const double scale = max_component(abs(view_ray.origin)) +
                        std::fabs(hit.hit.t) * max_component(abs(view_ray.direction));
-  const Vec3 toward = is_direction ? to_light : to_light - hit.hit.point;
+  const Vec3 toward = is_direction ? light : light - hit.hit.point;
   const Point3 origin = offset_ray_origin(hit.hit.point, hit.hit.normal, toward, scale);
-  if (is_direction) return {{origin, to_light}, Interval::positive()};
-  // V = light - origin, so the light is at t = 1; a blocker must lie strictly before it.
-  return {{origin, to_light - origin}, {0.0, 1.0 - 1e-9}};
+  if (is_direction) return {{origin, light}, Interval::positive()};
+  // V = light - origin puts the light at t = 1; a blocker must lie strictly before it.
+  return {{origin, light - origin}, {0.0, std::nextafter(1.0, 0.0)}};
 }
 
 Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
@@ -50,7 +50,8 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
     }
     if (options.shadows) {
       ++counters.shadow_rays;
-      const ShadowRay shadow = make_shadow_ray(view_ray, hit, to_light, directional);
+      const ShadowRay shadow =
+          make_shadow_ray(view_ray, hit, directional ? to_light : light.position, directional);
       if (scene.occluded(shadow.ray, shadow.range, &counters.shadow_trace)) continue;
     }
     result += (m.diffuse * n_dot_l) * hadamard(m.color, radiance);

@@ -48,9 +48,10 @@ struct ShadeCounters {
 Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
             const ShadeOptions& options, ShadeCounters& counters);
 
-// The shadow ray from a hit toward a light position (point light) or along a direction
-// (directional light, `is_direction`), started off the surface by offset_ray_origin, and
-// the range of t in which a blocker counts. Shared with `trace --light`.
+// The shadow ray from a hit toward `light`: the light's position for a point light, or the
+// direction toward the light (minus its travel direction) when `is_direction`. It starts
+// off the surface by offset_ray_origin; `range` is the t in which a blocker counts (for a
+// point light, strictly before the light at t = 1). Shared with `trace --light`.
 struct ShadowRay {
   Ray ray;
   Interval range;

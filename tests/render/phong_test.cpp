@@ -156,3 +156,33 @@ TEST(Phong, NoAcneOnALitPlane) {
     CHECK(c.x > 0.5);  // lit, not self-shadowed
   }
 }
+
+TEST(Phong, ShadowRayAimsAtThePointLight) {
+  // The ground y = 0 at P = (2, 0, 0), a light at (0, 4, 0) and a ball at (1, 2, 0) of
+  // radius 0.3 on the segment between them (P + 0.5 (L - P)): P is in shadow. With the
+  // ball moved off the segment, P is lit. Neither point is on the light's axis.
+  for (const bool on_segment : {true, false}) {
+    rt::Scene scene;
+    rt::SceneNode ground;
+    ground.name = "ground";
+    ground.shape = std::make_shared<rt::Plane>(rt::Point3{0, 0, 0}, rt::Vec3{0, 1, 0});
+    scene.nodes.push_back(ground);
+    rt::SceneNode ball;
+    ball.name = "ball";
+    ball.shape = std::make_shared<rt::Sphere>(
+        on_segment ? rt::Point3{1, 2, 0} : rt::Point3{-1.5, 2, 0}, 0.3);
+    scene.nodes.push_back(ball);
+    scene.lights.push_back(point_light({0, 4, 0}, 1.0));
+    scene.update();
+    const rt::Ray ray{{2, 1, 3}, {0, -1, -3}};  // reaches P = (2, 0, 0) at t = 1
+    const auto hit = scene.intersect(ray, {1e-9, 1e9});
+    REQUIRE(hit.has_value());
+    CHECK_EQ(scene.path_name(hit->node), std::string("ground"));
+    const rt::ShadowRay shadow = rt::make_shadow_ray(ray, *hit, {0, 4, 0}, false);
+    // The shadow ray leaves P toward L: at t = 1 it is at the light.
+    CHECK(rt::length(shadow.ray.at(1.0) - rt::Point3{0, 4, 0}) < 1e-9);
+    rt::ShadeCounters counters;
+    const rt::Color c = rt::shade(scene, ray, *hit, {true}, counters);
+    CHECK_EQ(c.x > 0.1, !on_segment);
+  }
+}
