@@ -32,9 +32,16 @@ std::optional<Size> parse_size(const std::string& text) {
   if (x == std::string::npos) return std::nullopt;
   const std::optional<int> cols = parse_int(text.substr(0, x));
   const std::optional<int> rows = parse_int(text.substr(x + 1));
-  if (!cols || !rows || *cols < 1 || *rows < 1 || *cols > 10000 || *rows > 10000)
-    return std::nullopt;
+  if (!cols || !rows || *cols < 1 || *rows < 1) return std::nullopt;
   return Size{*cols, *rows};
+}
+
+std::optional<std::string> size_too_large(const Size& size) {
+  if (size.columns <= kMaxColumns && size.rows <= kMaxRows &&
+      static_cast<long long>(size.columns) * size.rows <= kMaxCells)
+    return std::nullopt;
+  return "is too large (at most " + std::to_string(kMaxColumns) + " columns, " +
+         std::to_string(kMaxRows) + " rows and " + std::to_string(kMaxCells) + " cells)";
 }
 
 namespace {
@@ -96,6 +103,7 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       if (i + 1 >= args.size()) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
       const std::optional<Size> s = parse_size(args[++i]);
       if (!s) return UsageError{"'--size': '" + args[i] + "' is not COLSxROWS, e.g. 80x24"};
+      if (const auto why = size_too_large(*s)) return UsageError{"'--size': '" + args[i] + "' " + *why};
       cmd.size = s;
     } else if (a == "--cell-aspect") {
       auto v = take_numbers(args, i, 1);
@@ -130,6 +138,7 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     } else if (a == "--adaptive") {
       cmd.adaptive = true;
     } else if (a == "--stats") {
+      if (!accepts(cmd.kind, {K::Render, K::View})) return wrong_command();
       cmd.stats = true;
     } else if (a == "--tolerance") {
       if (i + 1 >= args.size()) return UsageError{"'--tolerance' takes a number from 0 to 64"};
@@ -235,7 +244,7 @@ options:
   --color MODE       auto, truecolor, 256, 16 or none (default: auto in a terminal,
                      none when stdout is not a terminal)
   --cells KIND       glyphs, blocks, quadrants or sextants: how samples become cells
-                     (default glyphs)
+                     (default: blocks in colour, glyphs without)
   --dither           ordered dithering in 256 and 16 colours
   --tolerance N      keep the current colour when the next is within N units of
                      8-bit sRGB in every channel: fewer bytes (default 0, exact)

@@ -53,8 +53,13 @@ struct UsageError {
 
 std::variant<Command, UsageError> parse_command_line(const std::vector<std::string>& args);
 
-// "80x24" -> {80, 24}; both at least 1 and at most 10000.
+// "80x24" -> {80, 24}: whole numbers, at least 1 each.
 std::optional<Size> parse_size(const std::string& text);
+// The largest frame: enough for any screen, small enough that the samples of the finest
+// cell encoding fit in memory (6 per cell: 6.3 M samples).
+inline constexpr int kMaxColumns = 4096, kMaxRows = 2048, kMaxCells = 1 << 20;
+// Why a parsed size is refused, or nullopt when it is within the limits.
+std::optional<std::string> size_too_large(const Size& size);
 // A finite double, the whole text.
 std::optional<double> parse_number(const std::string& text);
 

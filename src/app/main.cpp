@@ -2,8 +2,11 @@
 // Exit status: 0 success, 2 bad input or usage, 1 other failures.
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -87,6 +90,7 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   vs.color = color_mode(cmd);
   vs.cells = cell_encoding(cmd, vs.color);
   vs.shadows = cmd.shadows;
+  vs.dither = cmd.dither;
   vs.scene_name = scene_label(cmd);
   apply_sampling(cmd, vs.sampling);
   return vs;
@@ -105,6 +109,19 @@ std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   return scene;
 }
 
+// The whole of a user's file, or the FILE:1:1 error saying why it cannot be read (a
+// directory included, which an ifstream would open without complaint).
+std::variant<std::string, rt::ParseError> read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return rt::ParseError{{path, 1, 1}, "cannot read file: Is a directory"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return rt::ParseError{{path, 1, 1}, "cannot open file: " + std::string(std::strerror(errno))};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 bool write_output(const std::string& bytes, const std::optional<std::string>& path) {
   if (path) {
     std::ofstream out(*path, std::ios::binary);
@@ -116,18 +133,22 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
     }
     return true;
   }
-  std::fwrite(bytes.data(), 1, bytes.size(), stdout);
-  return std::fflush(stdout) == 0;
+  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), stdout) == bytes.size() &&
+                  std::fflush(stdout) == 0;
+  if (!ok) std::fprintf(stderr, "rayterm: error: cannot write to standard output: %s\n",
+                        std::strerror(errno));
+  return ok;
 }
 
 // `trace --rays FILE`: one ray per line (OX OY OZ DX DY DZ), blank lines and # comments
 // skipped. The whole file is checked before anything is printed.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
-  std::ifstream in(*cmd.rays_path, std::ios::binary);
-  if (!in) {
-    std::fprintf(stderr, "%s:1:1: error: cannot open file\n", cmd.rays_path->c_str());
+  auto file = read_text_file(*cmd.rays_path);
+  if (const auto* e = std::get_if<rt::ParseError>(&file)) {
+    std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return kExitBadInput;
   }
+  std::istringstream in(std::get<std::string>(file));
   std::vector<rt::Ray> rays;
   std::string line;
   for (int line_no = 1; std::getline(in, line); ++line_no) {
@@ -174,14 +195,12 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
 int run_script(const rt::Scene& scene, const rt::Command& cmd) {
   std::vector<rt::ScriptStep> steps;
   if (cmd.events_path) {
-    std::ifstream in(*cmd.events_path, std::ios::binary);
-    if (!in) {
-      std::fprintf(stderr, "%s:1:1: error: cannot open file\n", cmd.events_path->c_str());
+    auto file = read_text_file(*cmd.events_path);
+    if (const auto* e = std::get_if<rt::ParseError>(&file)) {
+      std::fprintf(stderr, "%s\n", e->to_string().c_str());
       return kExitBadInput;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto parsed = rt::parse_event_script(text.str(), *cmd.events_path);
+    auto parsed = rt::parse_event_script(std::get<std::string>(file), *cmd.events_path);
     if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
       std::fprintf(stderr, "%s\n", e->to_string().c_str());
       return kExitBadInput;
@@ -247,6 +266,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
     decoder.timeout(rt::Clock::now());
     for (const rt::Event& e : decoder.take_events()) {
       viewer.handle(e);
+      if (viewer.repaint_requested()) shown = rt::CellGrid{};
       if (viewer.suspend_requested()) {
         session->suspend();
         shown = rt::CellGrid{};

@@ -112,6 +112,7 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
       if (w.size() != 2) return error(w[0], "'resize' takes COLSxROWS");
       const std::optional<Size> s = parse_size(w[1].text);
       if (!s) return error(w[1], "'" + w[1].text + "' is not COLSxROWS, e.g. 80x24");
+      if (const auto why = size_too_large(*s)) return error(w[1], "'" + w[1].text + "' " + *why);
       step.resize = s;
     } else {
       if (w.size() != 1) return error(w[1], "a key step is one key name, e.g. 'Ctrl+Left'");

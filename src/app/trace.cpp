@@ -51,6 +51,12 @@ std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& o
                     ", \"point\": " + json_vec(hit->hit.point) +
                     ", \"normal\": " + json_vec(hit->hit.normal);
   if (options.light) {
+    // As the renderer does: with the light behind the surface (seen from the ray's side)
+    // no shadow ray is cast.
+    const Vec3 facing = dot(hit->hit.normal, ray.direction) > 0.0 ? -hit->hit.normal
+                                                                   : hit->hit.normal;
+    if (dot(facing, *options.light - hit->hit.point) <= 0.0)
+      return out + ", \"shadow\": {\"behind\": true}}";
     const ShadowRay shadow = make_shadow_ray(ray, *hit, *options.light, false);
     const std::optional<SceneHit> blocker = scene.intersect(shadow.ray, shadow.range);
     out += ", \"shadow\": {\"origin\": " + json_vec(shadow.ray.origin) +

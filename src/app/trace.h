@@ -13,7 +13,8 @@ namespace rt {
 
 struct TraceOptions {
   // With a light position, the shadow ray from the hit toward it is cast with the
-  // renderer's own offset rule and reported as "shadow": {"blocked": …, "by": …}.
+  // renderer's own offset rule and reported as "shadow": {"origin": …, "blocked": …,
+  // "by": …, "t": …}; a light behind the surface casts none: "shadow": {"behind": true}.
   std::optional<Point3> light;
 };
 

@@ -25,11 +25,6 @@ const Color kHighlight{1.0, 0.75, 0.1};         // selection tint and outline (l
 // The event as a key, or nullopt for mouse events.
 const KeyEvent* as_key(const Event& e) { return std::get_if<KeyEvent>(&e); }
 
-bool is_char(const KeyEvent& k, char32_t c) {
-  return k.key == Key::Char && k.codepoint == c &&
-         !has(k.modifiers, Modifiers::Ctrl) && !has(k.modifiers, Modifiers::Alt);
-}
-
 ColorMode next_color_mode(ColorMode m) {
   switch (m) {
     case ColorMode::Mono: return ColorMode::Ansi16;
@@ -84,7 +79,7 @@ const std::vector<std::string>& control_help() {
       "arrows, h j k l   orbit the camera around its target",
       "w s               dolly in, out",
       "a d PgUp PgDn     pan left, right, up, down",
-      "+ -  wheel        zoom in, out",
+      "+ = -  wheel      zoom in, in, out",
       "r                 reset the camera",
       "click             select the part under the mouse; again: its group",
       "g                 select the group of the selection",
@@ -97,6 +92,7 @@ const std::vector<std::string>& control_help() {
       "c                 colour mode: mono, 16, 256, truecolor",
       "e                 cells: glyphs, blocks, quadrants, sextants",
       "f                 frame statistics: ms, rays, bytes sent",
+      "Ctrl+L            redraw the whole screen",
       "?                 this help         q  quit",
   };
   return lines;
@@ -226,7 +222,7 @@ bool Viewer::handle(const Event& event) {
     if (k->key == Key::Char && ctrl) {
       if (k->codepoint == U'c') quit_ = true;
       if (k->codepoint == U'z') suspend_ = true;
-      if (k->codepoint == U'l') picture_dirty_ = dirty_ = true;  // redraw
+      if (k->codepoint == U'l') repaint_ = dirty_ = true;  // redraw the whole screen
       return dirty_;
     }
     CameraSpec& cam = scene_.camera;
@@ -284,7 +280,6 @@ bool Viewer::handle(const Event& event) {
         case U'?': help_ = !help_; dirty_ = true; break;
         default: break;
       }
-      (void)is_char;
     }
     if (!(cam.eye == before.eye && cam.at == before.at && cam.fov_degrees == before.fov_degrees &&
           cam.distance == before.distance)) {
@@ -456,7 +451,7 @@ const CellGrid& Viewer::frame() {
         }
       }
     }
-    picture_ = encode_cells(image, settings_.cells, settings_.color);
+    picture_ = encode_cells(image, settings_.cells, settings_.color, CellOptions{settings_.dither});
     stat_rays_ = last_stats_.primary_rays + last_stats_.shading.shadow_rays;
     ++frames_rendered_;
     picture_dirty_ = false;

@@ -30,6 +30,7 @@ struct ViewerSettings {
   ColorMode color = ColorMode::Mono;
   CellEncoding cells = CellEncoding::Glyphs;
   bool shadows = true;
+  bool dither = false;  // ordered dithering in 256 and 16 colours
   bool show_stats = false;
   std::string scene_name = "snowman";
   RenderSettings sampling;  // threads, spp, adaptive (its size fields are not used)
@@ -53,6 +54,8 @@ class Viewer {
 
   bool quit_requested() const { return quit_; }
   bool suspend_requested() { return std::exchange(suspend_, false); }
+  // Ctrl+L: the terminal's screen may be garbled; the loop repaints it in full.
+  bool repaint_requested() { return std::exchange(repaint_, false); }
   bool dirty() const { return dirty_; }
   void mark_dirty() { dirty_ = true; }
 
@@ -119,6 +122,7 @@ class Viewer {
   bool help_ = false;
   bool quit_ = false;
   bool suspend_ = false;
+  bool repaint_ = false;
   bool dirty_ = true;
   std::uint64_t frames_rendered_ = 0;
   CellGrid grid_;

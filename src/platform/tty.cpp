@@ -35,7 +35,9 @@ std::string session_enter_sequence() {
 }
 
 std::string session_leave_sequence() {
-  std::string bytes;
+  // First end a synchronized update and reset the colours, in case a signal arrived in the
+  // middle of writing a frame; then undo the session's modes in reverse order.
+  std::string bytes = sync_end() + sgr_reset();
   for (auto step = kSessionModes.rbegin(); step != kSessionModes.rend(); ++step) {
     bytes += step->set ? dec_reset(step->mode) : dec_set(step->mode);
   }

@@ -48,7 +48,8 @@ inline constexpr std::array kSessionModes{
     ModeStep{DecMode::MouseSgr, true},
 };
 
-// The bytes entering kSessionModes, and those leaving them (inverses, reverse order).
+// The bytes entering kSessionModes, and those leaving them: the end of any synchronized
+// update and an SGR reset (a signal may cut a frame short), then the inverses in reverse order.
 std::string session_enter_sequence();
 std::string session_leave_sequence();
 

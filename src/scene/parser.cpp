@@ -360,6 +360,9 @@ class Builder {
     }
     if (const Entry* n = s.find("name")) {
       node.name = std::string(n->values[0].text);
+      // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
+      if (node.name.find('/') != std::string::npos)
+        return error(s, n->values[0], "name '" + node.name + "' must not contain '/'");
       const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
       if (!fresh) {
         return error(

@@ -63,6 +63,9 @@ TEST(Trace, ShadowRayReport) {
   CHECK(blocked.find("\"blocked\": true, \"by\": \"ball\"") != std::string::npos);
   const std::string open = rt::trace_json(s, down, {rt::Point3{10, 10, 0}});
   CHECK(open.find("\"blocked\": false") != std::string::npos);
+  // A light under the ground is behind the surface seen from above: no shadow ray.
+  const std::string behind = rt::trace_json(s, down, {rt::Point3{0, -5, 0}});
+  CHECK(behind.find("\"shadow\": {\"behind\": true}}") != std::string::npos);
 }
 
 TEST(Trace, JsonNumbersHave17Digits) {

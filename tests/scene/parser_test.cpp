@@ -219,6 +219,8 @@ const ErrorCase kErrors[] = {
      "snow …')"},
     {"sphere name a center 0 0 0 radius 1\nsphere name a center 0 0 1 radius 1",
      "t.scene:2:13: error: sphere: repeated name 'a' (first on line 1)"},
+    {"sphere name a/b center 0 0 0 radius 1",
+     "t.scene:1:13: error: sphere: name 'a/b' must not contain '/'"},
     {"group name g\nend\ncone name g base 0 0 0 apex 0 1 0 radius 1",
      "t.scene:3:11: error: cone: repeated name 'g' (first on line 1)"},
     {"group name g\n  sphere name a center 0 0 0 radius 1\n  sphere name a center 0 0 0 radius 1",
