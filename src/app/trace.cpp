@@ -47,7 +47,7 @@ std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& o
   const std::optional<SceneHit> hit = scene.intersect(ray, t_range);
   if (!hit) return "{\"hit\": false}";
   std::string out = "{\"hit\": true, \"t\": " + json_number(hit->hit.t) +
-                    ", \"object\": " + json_string(scene.path_name(hit->node)) +
+                    ", \"object\": " + json_string(scene.hit_name(*hit)) +
                     ", \"point\": " + json_vec(hit->hit.point) +
                     ", \"normal\": " + json_vec(hit->hit.normal);
   if (options.light) {
@@ -62,7 +62,7 @@ std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& o
     out += ", \"shadow\": {\"origin\": " + json_vec(shadow.ray.origin) +
            ", \"blocked\": " + (blocker ? "true" : "false");
     if (blocker) {
-      out += ", \"by\": " + json_string(scene.path_name(blocker->node)) +
+      out += ", \"by\": " + json_string(scene.hit_name(*blocker)) +
              ", \"t\": " + json_number(blocker->hit.t);
     }
     out += "}";

@@ -160,7 +160,7 @@ void Viewer::pick(int col, int row) {
     return;
   }
   const int leaf = hit->node;
-  pick_ = PickInfo{leaf, hit->hit.t, hit->hit.point, hit->hit.normal};
+  pick_ = PickInfo{leaf, scene_.hit_name(*hit), hit->hit.t, hit->hit.point, hit->hit.normal};
   // A second click on a part of the selection goes one group up.
   if (in_selection(leaf)) {
     const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
@@ -363,7 +363,7 @@ void Viewer::report_frame(double frame_ms, std::size_t bytes_sent) {
 std::string Viewer::status_line() const {
   std::string s;
   if (selection_ >= 0) {
-    s = scene_.path_name(selection_);
+    s = pick_ && pick_->leaf == selection_ ? pick_->name : scene_.path_name(selection_);
     if (pick_ && in_selection(pick_->leaf)) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "  t=%.4f", pick_->t);

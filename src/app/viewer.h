@@ -39,6 +39,7 @@ struct ViewerSettings {
 // What the last pick found, shown in the status line.
 struct PickInfo {
   int leaf = -1;  // the node that was hit
+  std::string name;  // what was hit: the leaf's path, and a mesh part's name after it
   double t = 0.0;
   Point3 point;
   Vec3 normal;

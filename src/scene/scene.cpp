@@ -210,6 +210,16 @@ std::optional<SceneHit> Scene::intersect_brute_force(const Ray& ray, Interval t_
   return best;
 }
 
+std::string Scene::hit_name(const SceneHit& hit) const {
+  std::string name = path_name(hit.node);
+  const Shape* shape = nodes[static_cast<size_t>(hit.node)].shape.get();
+  if (shape && shape->kind() == ShapeKind::Mesh) {
+    const std::string_view part = static_cast<const Mesh*>(shape)->part_name(hit.hit.face);
+    if (!part.empty()) name += "/" + std::string(part);
+  }
+  return name;
+}
+
 std::string Scene::path_name(int node) const {
   std::string path = nodes[node].name;
   for (int n = nodes[node].parent; n >= 0; n = nodes[n].parent) path = nodes[n].name + "/" + path;

@@ -129,6 +129,9 @@ class Scene {
 
   // "snowman/nose": the node's name preceded by the names of its groups.
   std::string path_name(int node) const;
+  // The name of what a hit found: the node's path, and for a mesh face inside an OBJ `o` or
+  // `g` part, that part's name after it ("bunny/ears").
+  std::string hit_name(const SceneHit& hit) const;
   // The product of the transforms from the world down to (and including) the node.
   Transform world_from_node(int node) const;
   // The world-space centre of the node's bounds (a group's: of all its leaves), the point

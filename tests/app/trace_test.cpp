@@ -73,3 +73,15 @@ TEST(Trace, JsonNumbersHave17Digits) {
   CHECK_EQ(rt::json_number(9), std::string("9"));
   CHECK_EQ(rt::json_number(1.0 / 0.0), std::string("null"));
 }
+
+TEST(Trace, MeshFacesNameTheirObjPart) {
+  // scenes/models/cube.obj puts each face of [-1, 1]³ in a `g` group of its own.
+  auto r = rt::parse_scene("mesh name box file models/cube.obj\n",
+                           std::string(RAYTERM_SCENES_DIR) + "/t.scene");
+  REQUIRE(std::holds_alternative<rt::Scene>(r));
+  const rt::Scene& s = std::get<rt::Scene>(r);
+  const std::string front = rt::trace_json(s, {{0.2, 0.3, 5}, {0, 0, -1}}, {});
+  CHECK(front.find("\"t\": 4, \"object\": \"box/front\"") != std::string::npos);
+  const std::string right = rt::trace_json(s, {{5, 0.2, 0.1}, {-1, 0, 0}}, {});
+  CHECK(right.find("\"object\": \"box/right\"") != std::string::npos);
+}
