@@ -1,17 +1,18 @@
 #include "app/cli.h"
 
+#include "scene/tokenizer.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 
 namespace rt {
 
-std::optional<double> parse_number(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(x)) return std::nullopt;
-  return x;
+std::optional<double> parse_finite(const std::string& text) {
+  // The number grammar of the .scene format (no hex, no spaces, locale-independent).
+  const ParsedNumber n = parse_number(text);
+  if (n.status != NumberStatus::Ok) return std::nullopt;
+  return n.value;
 }
 
 namespace {
@@ -54,7 +55,7 @@ std::variant<std::vector<double>, UsageError> take_numbers(const std::vector<std
   for (int k = 0; k < count; ++k) {
     if (i + 1 >= args.size())
       return UsageError{"'" + option + "' takes " + std::to_string(count) + " numbers"};
-    const std::optional<double> x = parse_number(args[++i]);
+    const std::optional<double> x = parse_finite(args[++i]);
     if (!x) return UsageError{"'" + option + "': '" + args[i] + "' is not a finite number"};
     values.push_back(*x);
   }

@@ -60,8 +60,8 @@ std::optional<Size> parse_size(const std::string& text);
 inline constexpr int kMaxColumns = 4096, kMaxRows = 2048, kMaxCells = 1 << 20;
 // Why a parsed size is refused, or nullopt when it is within the limits.
 std::optional<std::string> size_too_large(const Size& size);
-// A finite double, the whole text.
-std::optional<double> parse_number(const std::string& text);
+// A finite number, the whole text, in the grammar of the .scene format.
+std::optional<double> parse_finite(const std::string& text);
 
 std::string help_text();
 std::string version_text();

@@ -140,50 +140,19 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
   return ok;
 }
 
-// `trace --rays FILE`: one ray per line (OX OY OZ DX DY DZ), blank lines and # comments
-// skipped. The whole file is checked before anything is printed.
+// `trace --rays FILE`: the whole file is checked before anything is printed.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
   auto file = read_text_file(*cmd.rays_path);
   if (const auto* e = std::get_if<rt::ParseError>(&file)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return kExitBadInput;
   }
-  std::istringstream in(std::get<std::string>(file));
-  std::vector<rt::Ray> rays;
-  std::string line;
-  for (int line_no = 1; std::getline(in, line); ++line_no) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::vector<std::pair<std::string, int>> words;  // word, 1-based column
-    for (size_t pos = 0; pos < line.size();) {
-      if (line[pos] == '#') break;
-      if (line[pos] == ' ' || line[pos] == '\t') {
-        ++pos;
-        continue;
-      }
-      const size_t end = line.find_first_of(" \t#", pos);
-      const size_t stop = end == std::string::npos ? line.size() : end;
-      words.emplace_back(line.substr(pos, stop - pos), static_cast<int>(pos) + 1);
-      pos = stop;
-    }
-    if (words.empty()) continue;
-    const auto fail = [&](int col, const std::string& msg) {
-      std::fprintf(stderr, "%s:%d:%d: error: %s\n", cmd.rays_path->c_str(), line_no, col,
-                   msg.c_str());
-      return kExitBadInput;
-    };
-    if (words.size() != 6)
-      return fail(words.front().second, "a ray takes 6 numbers (OX OY OZ DX DY DZ), got " +
-                                            std::to_string(words.size()));
-    double v[6];
-    for (int k = 0; k < 6; ++k) {
-      const std::optional<double> x = rt::parse_number(words[k].first);
-      if (!x) return fail(words[k].second, "'" + words[k].first + "' is not a finite number");
-      v[k] = *x;
-    }
-    if (v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0)
-      return fail(words[3].second, "the ray's direction is zero");
-    rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+  auto parsed = rt::parse_rays(std::get<std::string>(file), *cmd.rays_path);
+  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
+    std::fprintf(stderr, "%s\n", e->to_string().c_str());
+    return kExitBadInput;
   }
+  const std::vector<rt::Ray>& rays = std::get<std::vector<rt::Ray>>(parsed);
   std::string out;
   const rt::TraceOptions options{cmd.light};
   for (const rt::Ray& ray : rays) out += rt::trace_json(scene, ray, options) + "\n";

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "input/input_decoder.h"
+#include "scene/tokenizer.h"
 #include "terminal/frame_encoder.h"
 
 namespace rt {
@@ -13,24 +14,6 @@ struct Word {
   std::string text;
   int column;  // 1-based
 };
-
-std::vector<Word> split(std::string_view line) {
-  std::vector<Word> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    if (line[i] == '#') break;
-    if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
-      ++i;
-      continue;
-    }
-    const size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-           line[i] != '#')
-      ++i;
-    words.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
-  }
-  return words;
-}
 
 std::optional<int> cell_number(const std::string& s) {
   int v = 0;
@@ -52,18 +35,10 @@ std::string step_marker(int step, const std::string& text) {
 std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string_view text,
                                                                      const std::string& file) {
   std::vector<ScriptStep> steps;
-  int line_no = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    const std::vector<Word> w = split(line);
-    if (w.empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
+  for (const TokenLine& line : tokenize(text)) {
+    const int line_no = line.number;
+    std::vector<Word> w;
+    for (const Token& t : line.tokens) w.push_back({std::string(t.text), t.column});
     const auto error = [&](const Word& at, const std::string& msg) {
       return ParseError{{file, line_no, at.column}, msg};
     };
@@ -121,7 +96,6 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
       step.events = {*k};
     }
     steps.push_back(std::move(step));
-    if (end == text.size()) break;
   }
   return steps;
 }

@@ -6,6 +6,7 @@
 
 #include "render/phong.h"
 #include "render/renderer.h"
+#include "scene/tokenizer.h"
 
 namespace rt {
 
@@ -40,6 +41,34 @@ std::string json_string(const std::string& s) {
 }
 
 }  // namespace
+
+std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
+                                                      const std::string& file) {
+  std::vector<Ray> rays;
+  for (const TokenLine& line : tokenize(text)) {
+    const auto error = [&](const Token& at, const std::string& message) {
+      return ParseError{{file, line.number, at.column}, message};
+    };
+    if (line.tokens.size() != 6) {
+      return error(line.tokens.front(), "a ray takes 6 numbers (OX OY OZ DX DY DZ), got " +
+                                            std::to_string(line.tokens.size()));
+    }
+    double v[6];
+    for (int k = 0; k < 6; ++k) {
+      const Token& token = line.tokens[static_cast<size_t>(k)];
+      const ParsedNumber n = parse_number(token.text);
+      if (n.status == NumberStatus::NotANumber)
+        return error(token, "'" + std::string(token.text) + "' is not a number");
+      if (n.status == NumberStatus::NotFinite)
+        return error(token, "'" + std::string(token.text) + "' is not a finite number");
+      v[k] = n.value;
+    }
+    if (v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0)
+      return error(line.tokens[3], "the ray's direction is zero");
+    rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+  }
+  return rays;
+}
 
 std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& options) {
   const Interval t_range{std::nextafter(kPrimaryTMin, 1.0),

@@ -5,9 +5,13 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
 
 #include "math/ray.h"
 #include "scene/scene.h"
+#include "scene/source_location.h"
 
 namespace rt {
 
@@ -19,6 +23,11 @@ struct TraceOptions {
 };
 
 std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& options);
+
+// `trace --rays FILE`: one ray per line, OX OY OZ DX DY DZ; blank lines and `#` comments
+// skipped (the tokenizer of the .scene format). Errors: FILE:LINE:COL of the bad word.
+std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
+                                                      const std::string& file);
 
 // "%.17g" of a double (JSON has no inf or nan; those are written as null).
 std::string json_number(double x);

@@ -85,3 +85,29 @@ TEST(Trace, MeshFacesNameTheirObjPart) {
   const std::string right = rt::trace_json(s, {{5, 0.2, 0.1}, {-1, 0, 0}}, {});
   CHECK(right.find("\"object\": \"box/right\"") != std::string::npos);
 }
+
+TEST(Trace, RaysFileErrorsWithLineAndColumn) {
+  struct Case {
+    const char* text;
+    const char* error;  // empty: parses
+  };
+  const Case cases[] = {
+      {"# rays\n0 0 5 0 0 -1\n\n1 2 3 4 5 6  # a comment\r\n", ""},
+      {"0 0 5 0 0\n", "r.txt:1:1: error: a ray takes 6 numbers (OX OY OZ DX DY DZ), got 5"},
+      {"0 0 5 0 0 -1\n  0 0 5 0 x -1\n", "r.txt:2:11: error: 'x' is not a number"},
+      {"0 0 5 0 0 1e999\n", "r.txt:1:11: error: '1e999' is not a finite number"},
+      {"0 0 5 0x1 0 -1\n", "r.txt:1:7: error: '0x1' is not a number"},
+      {"1 2 3 0 0 0\n", "r.txt:1:7: error: the ray's direction is zero"},
+  };
+  for (const Case& c : cases) {
+    const auto r = rt::parse_rays(c.text, "r.txt");
+    if (*c.error == '\0') {
+      REQUIRE(std::holds_alternative<std::vector<rt::Ray>>(r));
+      CHECK_EQ(std::get<std::vector<rt::Ray>>(r).size(), size_t{2});
+    } else if (const auto* e = std::get_if<rt::ParseError>(&r)) {
+      CHECK_EQ(e->to_string(), std::string(c.error));
+    } else {
+      test::report_failure(__FILE__, __LINE__, std::string("no error for: ") + c.text);
+    }
+  }
+}
