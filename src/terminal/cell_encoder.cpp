@@ -26,6 +26,10 @@ struct Fit {
 // partitions with fg and bg swapped); mask 0 is the single-colour fit. The sums are rounded
 // differently per partition, so an error counts as lower only by more than kTie: partitions
 // that fit equally well (a flat cell fits every one exactly) keep the lowest mask.
+//
+// The ink sum of a mask is the sum of the mask without its highest bit plus that bit's
+// sample: the samples are added in increasing order, as a loop over the bits would add
+// them, but each partition costs one addition instead of n.
 Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
   constexpr double kTie = 1e-9;  // far below one 8-bit level squared, (1/255)^2 = 1.5e-5
   Color total;
@@ -34,22 +38,31 @@ Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
     total += s[size_t(k)];
     total_squares += dot(s[size_t(k)], s[size_t(k)]);
   }
+  // 1 / k, as v / k computes it (vec3.h: (1.0 / k) * v), without a division per part.
+  static constexpr std::array<double, kMaxSamples + 1> kReciprocal = {
+      0.0, 1.0 / 1, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6};
+  constexpr size_t kMaxPartitions = size_t{1} << (kMaxSamples - 1);
+  std::array<Color, kMaxPartitions> ink_sums;
+  std::array<int, kMaxPartitions> ink_counts;
+  ink_sums[0] = Color{};
+  ink_counts[0] = 0;
   Fit best;
   double best_error = std::numeric_limits<double>::infinity();
   const unsigned partitions = 1u << (n - 1);
+  int high = -1;  // the highest bit of mask
   for (unsigned mask = 0; mask < partitions; ++mask) {
-    Color ink_sum;
-    int ink_count = 0;
-    for (int k = 0; k < n; ++k) {
-      if (mask & (1u << k)) {
-        ink_sum += s[size_t(k)];
-        ++ink_count;
-      }
+    if (mask != 0 && (mask & (mask - 1)) == 0) ++high;
+    if (mask != 0) {
+      const unsigned rest = mask & ~(1u << high);
+      ink_sums[mask] = ink_sums[rest] + s[size_t(high)];
+      ink_counts[mask] = ink_counts[rest] + 1;
     }
+    const Color& ink_sum = ink_sums[mask];
+    const int ink_count = ink_counts[mask];
     const Color bg_sum = total - ink_sum;
     const int bg_count = n - ink_count;
-    const Color fg = ink_count > 0 ? ink_sum / ink_count : Color{};
-    const Color bg = bg_sum / bg_count;
+    const Color fg = ink_count > 0 ? kReciprocal[size_t(ink_count)] * ink_sum : Color{};
+    const Color bg = kReciprocal[size_t(bg_count)] * bg_sum;
     const double error = total_squares - ink_count * dot(fg, fg) - bg_count * dot(bg, bg);
     if (error < best_error - kTie) {
       best_error = error;
@@ -59,39 +72,40 @@ Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
   return best;
 }
 
-Cell solid(Rgb8 c) {
-  Cell cell;
-  cell.glyph = " ";
+// The cells are written in place: a grid's cells keep their glyph strings, so writing one
+// assigns a few bytes and allocates nothing.
+void solid(Rgb8 c, Cell& cell) {
+  cell.glyph.assign(" ");
   cell.fg = c;
   cell.bg = c;
   cell.flags = kSolid;
-  return cell;
 }
 
-Cell mono_cell(const Image& image, int x0, int y0, SamplesPerCell spc) {
+void mono_cell(const Image& image, int x0, int y0, SamplesPerCell spc, Cell& cell) {
   Color sum;
   for (int j = 0; j < spc.sy; ++j)
     for (int i = 0; i < spc.sx; ++i) sum += image.at(x0 + i, y0 + j);
-  Cell cell;
-  cell.glyph = std::string(1, glyph_for_luminance(luminance(sum / (spc.sx * spc.sy))));
+  cell.glyph.assign(1, glyph_for_luminance(luminance(sum / (spc.sx * spc.sy))));
+  cell.fg = {};
+  cell.bg = {};
   cell.flags = kFgDefault | kBgDefault;
-  return cell;
 }
 
-Cell glyph_cell(const Color& linear, ColorMode mode, std::optional<DitherAt> dither) {
-  Cell cell;
-  cell.glyph = std::string(1, glyph_for_luminance(luminance(linear)));
+void glyph_cell(const Color& linear, ColorMode mode, std::optional<DitherAt> dither, Cell& cell) {
+  cell.glyph.assign(1, glyph_for_luminance(luminance(linear)));
+  cell.bg = {};
   if (cell.glyph == " ") {
+    cell.fg = {};
     cell.flags = kFgUnused | kBgDefault;
-    return cell;
+    return;
   }
   cell.fg = quantize(srgb_encode_tabulated(linear), mode, dither);
   cell.flags = kBgDefault;
-  return cell;
 }
 
-Cell mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, ColorMode mode,
-                 std::optional<DitherAt> fg_dither, std::optional<DitherAt> bg_dither) {
+void mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, ColorMode mode,
+                 std::optional<DitherAt> fg_dither, std::optional<DitherAt> bg_dither,
+                 Cell& cell) {
   const SamplesPerCell spc = samples_per_cell(encoding);
   std::array<Color, kMaxSamples> samples{};
   for (int j = 0; j < spc.sy; ++j)
@@ -99,15 +113,13 @@ Cell mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, Colo
       samples[size_t(j * spc.sx + i)] = srgb_encode_tabulated(image.at(x0 + i, y0 + j));
   const Fit fit = fit_two_colors(samples, spc.sx * spc.sy);
   const Rgb8 bg = quantize(fit.bg, mode, bg_dither);
-  if (fit.mask == 0) return solid(bg);
+  if (fit.mask == 0) return solid(bg, cell);
   const Rgb8 fg = quantize(fit.fg, mode, fg_dither);
-  if (fg == bg) return solid(bg);
-  Cell cell;
-  cell.glyph = std::string(mosaic_glyph(encoding, fit.mask));
+  if (fg == bg) return solid(bg, cell);
+  cell.glyph.assign(mosaic_glyph(encoding, fit.mask));
   cell.fg = fg;
   cell.bg = bg;
   cell.flags = 0;
-  return cell;
 }
 
 }  // namespace
@@ -129,11 +141,11 @@ CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
       }
       Cell& cell = grid.at(col, row);
       if (mode == ColorMode::Mono) {
-        cell = mono_cell(image, x0, y0, spc);
+        mono_cell(image, x0, y0, spc, cell);
       } else if (encoding == CellEncoding::Glyphs) {
-        cell = glyph_cell(image.at(x0, y0), mode, fg_dither);
+        glyph_cell(image.at(x0, y0), mode, fg_dither, cell);
       } else {
-        cell = mosaic_cell(image, x0, y0, encoding, mode, fg_dither, bg_dither);
+        mosaic_cell(image, x0, y0, encoding, mode, fg_dither, bg_dither, cell);
       }
     }
   }

@@ -57,35 +57,36 @@ char32_t sextant_symbol(unsigned mask) {
   return static_cast<char32_t>(0x1FB00 + mask - 1 - skipped);
 }
 
-// The UTF-8 text of every symbol of a set, by mask, built once.
+// The UTF-8 text of every symbol of a set, by mask, built once (one guard for all sets:
+// the encoders ask for a symbol per cell).
+struct SymbolSets {
+  std::vector<std::string> blocks;
+  std::vector<std::string> quadrants;
+  std::vector<std::string> sextants;
+  std::vector<std::string> none;
+};
+
+SymbolSets make_symbol_sets() {
+  SymbolSets sets;
+  for (char32_t cp : kBlockSymbols) sets.blocks.push_back(utf8(cp));
+  for (char32_t cp : kQuadrantSymbols) sets.quadrants.push_back(utf8(cp));
+  for (unsigned m = 0; m < 64; ++m) sets.sextants.push_back(utf8(sextant_symbol(m)));
+  return sets;
+}
+
 const std::vector<std::string>& symbols(CellEncoding encoding) {
-  static const std::vector<std::string> blocks = [] {
-    std::vector<std::string> v;
-    for (char32_t cp : kBlockSymbols) v.push_back(utf8(cp));
-    return v;
-  }();
-  static const std::vector<std::string> quadrants = [] {
-    std::vector<std::string> v;
-    for (char32_t cp : kQuadrantSymbols) v.push_back(utf8(cp));
-    return v;
-  }();
-  static const std::vector<std::string> sextants = [] {
-    std::vector<std::string> v;
-    for (unsigned m = 0; m < 64; ++m) v.push_back(utf8(sextant_symbol(m)));
-    return v;
-  }();
+  static const SymbolSets sets = make_symbol_sets();
   switch (encoding) {
     case CellEncoding::Blocks:
-      return blocks;
+      return sets.blocks;
     case CellEncoding::Quadrants:
-      return quadrants;
+      return sets.quadrants;
     case CellEncoding::Sextants:
-      return sextants;
+      return sets.sextants;
     case CellEncoding::Glyphs:
       break;
   }
-  static const std::vector<std::string> none;
-  return none;
+  return sets.none;
 }
 
 }  // namespace
@@ -96,11 +97,62 @@ std::string_view mosaic_glyph(CellEncoding encoding, unsigned mask) {
   return set[mask];
 }
 
-std::optional<unsigned> mosaic_mask(CellEncoding encoding, std::string_view glyph) {
-  const std::vector<std::string>& set = symbols(encoding);
-  for (size_t m = 0; m < set.size(); ++m)
-    if (set[m] == glyph) return static_cast<unsigned>(m);
+namespace {
+
+// The code point a UTF-8 string starts with (the string's length is checked by the caller's
+// comparison with the symbol's text), or nullopt for no valid lead byte.
+std::optional<char32_t> first_code_point(std::string_view s) {
+  if (s.empty()) return std::nullopt;
+  const auto byte = [&s](size_t i) { return static_cast<char32_t>(static_cast<unsigned char>(s[i])); };
+  const char32_t b0 = byte(0);
+  const size_t length = b0 < 0x80 ? 1 : (b0 >> 5) == 0x6 ? 2 : (b0 >> 4) == 0xE ? 3 : (b0 >> 3) == 0x1E ? 4 : 0;
+  if (length == 0 || s.size() < length) return std::nullopt;
+  if (length == 1) return b0;
+  char32_t cp = b0 & (0x7Fu >> length);
+  for (size_t i = 1; i < length; ++i) cp = cp << 6 | (byte(i) & 0x3F);
+  return cp;
+}
+
+// The mask whose symbol is the code point, or nullopt.
+std::optional<unsigned> mask_of(CellEncoding encoding, char32_t cp) {
+  const auto find = [cp](const auto& table) -> std::optional<unsigned> {
+    for (size_t m = 0; m < table.size(); ++m)
+      if (table[m] == cp) return static_cast<unsigned>(m);
+    return std::nullopt;
+  };
+  switch (encoding) {
+    case CellEncoding::Blocks:
+      return find(kBlockSymbols);
+    case CellEncoding::Quadrants:
+      return find(kQuadrantSymbols);
+    case CellEncoding::Sextants: {
+      // The inverse of sextant_symbol: U+1FB00 + n is mask n + 1, skipping 21 and 42.
+      if (cp == kSpace) return 0u;
+      if (cp == kFullBlock) return 63u;
+      if (cp == U'\u258C') return 21u;
+      if (cp == U'\u2590') return 42u;
+      if (cp < 0x1FB00 || cp > 0x1FB3B) return std::nullopt;
+      unsigned mask = static_cast<unsigned>(cp - 0x1FB00) + 1;
+      if (mask >= 21) ++mask;
+      if (mask >= 42) ++mask;
+      return mask;
+    }
+    case CellEncoding::Glyphs:
+      break;
+  }
   return std::nullopt;
+}
+
+}  // namespace
+
+// Decoded rather than searched: the frame encoder asks this of every two-colour cell. The
+// final comparison with the symbol's own text keeps it exactly the inverse of mosaic_glyph.
+std::optional<unsigned> mosaic_mask(CellEncoding encoding, std::string_view glyph) {
+  const std::optional<char32_t> cp = first_code_point(glyph);
+  if (!cp) return std::nullopt;
+  const std::optional<unsigned> mask = mask_of(encoding, *cp);
+  if (!mask || mosaic_glyph(encoding, *mask) != glyph) return std::nullopt;
+  return mask;
 }
 
 }  // namespace rt

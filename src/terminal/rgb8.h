@@ -37,10 +37,14 @@ inline Color srgb_encode_tabulated(const Color& linear) {
 // Rounds encoded sRGB values in 0..1 to 8 bits (clamped). Only for colours already encoded:
 // the cell fit averages encoded values, and the dither offsets them, before rounding.
 inline Rgb8 round_to_rgb8(const Color& encoded) {
+  // Rounds half away from zero, as std::lround, without the call: x = v 255 is in (0, 255),
+  // so the integer part i is exact and so is the fraction x - i.
   const auto channel = [](double v) {
     if (!(v > 0.0)) return std::uint8_t{0};
     if (v >= 1.0) return std::uint8_t{255};
-    return static_cast<std::uint8_t>(std::lround(v * 255.0));
+    const double x = v * 255.0;
+    const int i = static_cast<int>(x);
+    return static_cast<std::uint8_t>(x - i >= 0.5 ? i + 1 : i);
   };
   return {channel(encoded.x), channel(encoded.y), channel(encoded.z)};
 }

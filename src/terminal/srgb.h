@@ -1,7 +1,9 @@
 // The sRGB transfer curve: linear light <-> encoded sRGB values, both in 0..1.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace rt {
 
@@ -17,7 +19,21 @@ inline double srgb_encode(double linear) {
 // kSrgbTableSize + 1 exact points, within 1e-5 of srgb_encode (about 0.003 of an 8-bit
 // level; tests/terminal/palette_test.cpp checks it). Clamped to 0..1 like srgb_encode.
 inline constexpr int kSrgbTableSize = 8192;
-double srgb_encode_tabulated(double linear);
+using SrgbTable = std::array<double, kSrgbTableSize + 2>;  // one spare entry for x = 1
+SrgbTable make_srgb_table();
+
+// Inline: the encoders call it three times per sample.
+inline double srgb_encode_tabulated(double linear) {
+  static const SrgbTable table = make_srgb_table();
+  if (!(linear > 0.0)) return 0.0;  // also maps NaN to 0
+  if (linear >= 1.0) return 1.0;
+  // x = linear * N = i + f, 0 <= f < 1: value = t[i] + f (t[i+1] - t[i]). x > 0, so the
+  // conversion to an integer is the floor (and needs no call to floor).
+  const double x = linear * kSrgbTableSize;
+  const std::size_t k = static_cast<std::size_t>(x);
+  const double i = static_cast<double>(k);
+  return table[k] + (x - i) * (table[k + 1] - table[k]);
+}
 
 inline double srgb_decode(double encoded) {
   if (!(encoded > 0.0)) return 0.0;
