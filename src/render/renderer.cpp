@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -139,14 +140,23 @@ void add(RenderStats& total, const RenderStats& part) {
   total.primary_trace += part.primary_trace;
 }
 
-// Whether sample-points a and b of the first pass differ enough to refine both: another
-// node, or a channel whose perceptual values (precomputed in `enc`) differ by more than
-// kAdaptiveContrast.
-bool differ(const Image& img, const std::vector<Color>& enc, size_t a, size_t b) {
-  if (img.node[a] != img.node[b]) return true;
-  return std::fabs(enc[a].x - enc[b].x) > kAdaptiveContrast ||
-         std::fabs(enc[a].y - enc[b].y) > kAdaptiveContrast ||
-         std::fabs(enc[a].z - enc[b].z) > kAdaptiveContrast;
+// Whether a perceptual difference exceeds kAdaptiveContrast in some channel.
+bool contrast(const Color& d) {
+  return std::fabs(d.x) > kAdaptiveContrast || std::fabs(d.y) > kAdaptiveContrast ||
+         std::fabs(d.z) > kAdaptiveContrast;
+}
+
+// Whether the first pass's perceptual values (`enc`) change abruptly at sample-point i along
+// one axis, its neighbours before (a) and after (b) either missing at the image's border.
+// A smooth gradient is not refined: the mean of a linear ramp over a sample-point is its
+// centre value, so only the second difference a - 2 i + b counts (a step between i and b
+// gives b - i, and refines both). At the border the first difference stands in for it.
+bool abrupt(const std::vector<Color>& enc, size_t i, std::optional<size_t> a,
+            std::optional<size_t> b) {
+  if (a && b) return contrast(enc[*a] - 2.0 * enc[i] + enc[*b]);
+  if (a) return contrast(enc[*a] - enc[i]);
+  if (b) return contrast(enc[*b] - enc[i]);
+  return false;
 }
 
 }  // namespace
@@ -190,11 +200,19 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
         [&](int row, RenderStats& st) {
           for (int col = 0; col < win.columns; ++col) {
             const size_t i = first.index(col, row);
-            const bool refine =
-                (col > 0 && differ(first, enc, i, i - 1)) ||
-                (col + 1 < win.columns && differ(first, enc, i, i + 1)) ||
-                (row > 0 && differ(first, enc, i, first.index(col, row - 1))) ||
-                (row + 1 < win.rows && differ(first, enc, i, first.index(col, row + 1)));
+            const auto at = [&](bool inside, int c, int r) {
+              return inside ? std::optional<size_t>(first.index(c, r)) : std::nullopt;
+            };
+            const std::optional<size_t> left = at(col > 0, col - 1, row);
+            const std::optional<size_t> right = at(col + 1 < win.columns, col + 1, row);
+            const std::optional<size_t> up = at(row > 0, col, row - 1);
+            const std::optional<size_t> down = at(row + 1 < win.rows, col, row + 1);
+            const auto other_node = [&](std::optional<size_t> j) {
+              return j && first.node[*j] != first.node[i];
+            };
+            const bool refine = other_node(left) || other_node(right) || other_node(up) ||
+                                other_node(down) || abrupt(enc, i, left, right) ||
+                                abrupt(enc, i, up, down);
             if (!refine) continue;
             ++st.refined_points;
             int node = -1;  // the first pass's node stays: picking sees the same ids

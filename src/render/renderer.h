@@ -8,9 +8,10 @@
 // a fixed pattern, no randomness. The colour is the mean; the node is the one seen by the
 // stratum nearest the centre. Adaptive sampling first takes the spp pattern everywhere,
 // then re-samples with the adaptive_max pattern only the sample-points that differ from a
-// neighbour (4-neighbourhood): another node (a silhouette), or a colour contrast above
-// kAdaptiveContrast in a perceptual encoding (a shadow edge, a
-// highlight).
+// neighbour (4-neighbourhood) by another node (a silhouette), or whose colour changes
+// abruptly: a second difference across the point, along a row or a column, above
+// kAdaptiveContrast in a perceptual encoding (a shadow edge, a highlight; a smooth
+// gradient, whose mean is its centre value, is left alone).
 //
 // Threads. Rows are handed out to a pool of std::threads one at a time; every row is
 // computed by the same code whichever thread takes it, and adaptive refinement decides only
@@ -46,8 +47,8 @@ struct RenderSettings {
 enum class Quality { Fast, Balanced, Best };
 void apply_quality(RenderSettings& settings, Quality quality);
 
-// Two colours whose channels differ by more than this (of 1) in a perceptual encoding (a
-// gamma of 2) are refined.
+// A second difference (or, at the border, a difference) of a channel above this (of 1) in
+// a perceptual encoding (a gamma of 2) is refined.
 inline constexpr double kAdaptiveContrast = 0.04;
 
 struct RenderStats {

@@ -168,3 +168,55 @@ TEST(Skipping, LightsBehindTheSurfaceCastNoShadowRays) {
   CHECK(stats.shading.skipped_backfacing > 0);
   CHECK(stats.shading.shadow_rays > 0);
 }
+
+TEST(Sampling, AdaptiveLeavesSmoothGradientsAlone) {
+  // A plane filling the view under a low lamp beside it, nothing to cast a shadow, no
+  // highlight: the colour ramps smoothly, and the mean of a ramp over a sample-point is its
+  // centre value, so adaptive sampling refines nothing.
+  rt::Scene scene;
+  scene.camera.eye = {0, 1, 0};
+  scene.camera.at = {0, 0, 0};
+  scene.camera.up = {0, 0, -1};
+  rt::Material m;
+  m.specular = 0;
+  scene.materials.push_back(m);
+  rt::SceneNode ground;
+  ground.name = "ground";
+  ground.shape = std::make_shared<rt::Plane>(rt::Point3{0, 0, 0}, rt::Vec3{0, 1, 0});
+  ground.material = 1;
+  scene.nodes.push_back(ground);
+  rt::Light lamp;
+  lamp.kind = rt::LightKind::Point;
+  lamp.position = {1.2, 0.05, 0};
+  scene.lights.push_back(lamp);
+  scene.update();
+  const rt::Camera camera(scene.camera);
+  const rt::Image fast = rt::render(scene, camera, settings(1));
+  rt::RenderSettings s = settings(2);
+  rt::apply_quality(s, rt::Quality::Best);
+  rt::RenderStats stats;
+  CHECK(same(rt::render(scene, camera, s, &stats), fast));
+  CHECK_EQ(stats.refined_points, 0u);
+}
+
+TEST(Sampling, AdaptiveRefinesBothSidesOfAShadowEdge) {
+  // The lit scene's shadows end abruptly on the ground: some refined points see only the
+  // ground (no silhouette next to them), so the contrast test, not the node test, chose them.
+  const rt::Scene scene = lit_scene(0.0);
+  rt::RenderSettings s = settings(1);
+  rt::apply_quality(s, rt::Quality::Best);
+  const rt::Image fast = rt::render(scene, rt::Camera(scene.camera), settings(1));
+  const rt::Image best = rt::render(scene, rt::Camera(scene.camera), s);
+  int ground_only_refined = 0;
+  for (int y = 1; y + 1 < fast.height; ++y) {
+    for (int x = 1; x + 1 < fast.width; ++x) {
+      const int n = fast.node[fast.index(x, y)];
+      const bool inside = n == fast.node[fast.index(x - 1, y)] &&
+                          n == fast.node[fast.index(x + 1, y)] &&
+                          n == fast.node[fast.index(x, y - 1)] &&
+                          n == fast.node[fast.index(x, y + 1)];
+      if (inside && n == 0 && !(best.at(x, y) == fast.at(x, y))) ++ground_only_refined;
+    }
+  }
+  CHECK(ground_only_refined > 0);
+}
