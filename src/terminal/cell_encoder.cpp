@@ -42,22 +42,26 @@ Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
   static constexpr std::array<double, kMaxSamples + 1> kReciprocal = {
       0.0, 1.0 / 1, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6};
   constexpr size_t kMaxPartitions = size_t{1} << (kMaxSamples - 1);
-  std::array<Color, kMaxPartitions> ink_sums;
-  std::array<int, kMaxPartitions> ink_counts;
-  ink_sums[0] = Color{};
+  // Plain arrays, left uninitialised: each entry is written before it is read.
+  double ink_sums[kMaxPartitions][3];
+  int ink_counts[kMaxPartitions];
+  ink_sums[0][0] = ink_sums[0][1] = ink_sums[0][2] = 0.0;
   ink_counts[0] = 0;
   Fit best;
   double best_error = std::numeric_limits<double>::infinity();
   const unsigned partitions = 1u << (n - 1);
   int high = -1;  // the highest bit of mask
   for (unsigned mask = 0; mask < partitions; ++mask) {
-    if (mask != 0 && (mask & (mask - 1)) == 0) ++high;
     if (mask != 0) {
+      if ((mask & (mask - 1)) == 0) ++high;
       const unsigned rest = mask & ~(1u << high);
-      ink_sums[mask] = ink_sums[rest] + s[size_t(high)];
+      const Color& add = s[size_t(high)];
+      ink_sums[mask][0] = ink_sums[rest][0] + add.x;
+      ink_sums[mask][1] = ink_sums[rest][1] + add.y;
+      ink_sums[mask][2] = ink_sums[rest][2] + add.z;
       ink_counts[mask] = ink_counts[rest] + 1;
     }
-    const Color& ink_sum = ink_sums[mask];
+    const Color ink_sum{ink_sums[mask][0], ink_sums[mask][1], ink_sums[mask][2]};
     const int ink_count = ink_counts[mask];
     const Color bg_sum = total - ink_sum;
     const int bg_count = n - ink_count;

@@ -120,11 +120,15 @@ Color decode_encoded(const Color& encoded) {
 
 // The exact index of a colour on the cube or the grey ramp, or -1.
 int exact_ansi256(Rgb8 c) {
-  const auto level_index = [](int v) {
+  // The cube level of each 8-bit value, or -1.
+  static constexpr std::array<std::int8_t, 256> kLevelOf = [] {
+    std::array<std::int8_t, 256> t{};
+    t.fill(-1);
     for (size_t k = 0; k < kCubeLevels.size(); ++k)
-      if (kCubeLevels[k] == v) return static_cast<int>(k);
-    return -1;
-  };
+      t[size_t(kCubeLevels[k])] = static_cast<std::int8_t>(k);
+    return t;
+  }();
+  const auto level_index = [](std::uint8_t v) { return int{kLevelOf[v]}; };
   const int r = level_index(c.r);
   const int g = level_index(c.g);
   const int b = level_index(c.b);
@@ -152,11 +156,24 @@ int memoized(Rgb8 c, Search search) {
     std::uint32_t key = 0xFFFFFFFFu;
     int index = 0;
   };
-  thread_local std::array<Entry, 4096> memo;
+  // 16384 entries, 128 KiB: dithered frames have tens of thousands of distinct colours.
+  thread_local std::array<Entry, 16384> memo;
   const std::uint32_t key = std::uint32_t{c.r} << 16 | std::uint32_t{c.g} << 8 | c.b;
-  Entry& e = memo[(key * 2654435761u) >> 20];  // Knuth's multiplicative hash, top 12 bits
+  Entry& e = memo[(key * 2654435761u) >> 18];  // Knuth's multiplicative hash, top 14 bits
   if (e.key != key) e = {key, search(c)};
   return e.index;
+}
+
+// OKLab of an 8-bit colour, the linear light of each channel from a table of
+// srgb_decode(v / 255): the very values decode_encoded(to_encoded(c)) computes, without
+// three pow calls per search.
+Oklab oklab_of(Rgb8 c) {
+  static const std::array<double, 256> linear = [] {
+    std::array<double, 256> t{};
+    for (int v = 0; v < 256; ++v) t[size_t(v)] = srgb_decode(v / 255.0);
+    return t;
+  }();
+  return to_oklab({linear[c.r], linear[c.g], linear[c.b]});
 }
 
 }  // namespace
@@ -164,7 +181,8 @@ int memoized(Rgb8 c, Search search) {
 int ansi256_index(Rgb8 c) {
   const int exact = exact_ansi256(c);
   if (exact >= 0) return exact;
-  return memoized(c, [](Rgb8 k) { return ansi256_index(to_encoded(k)); });
+  return memoized(
+      c, [](Rgb8 k) { return 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(k)); });
 }
 
 int ansi16_index(const Color& encoded) {
@@ -174,7 +192,8 @@ int ansi16_index(const Color& encoded) {
 int ansi16_index(Rgb8 c) {
   for (size_t i = 0; i < kXterm16.size(); ++i)
     if (kXterm16[i] == c) return static_cast<int>(i);
-  return memoized(c, [](Rgb8 k) { return ansi16_index(to_encoded(k)); });
+  return memoized(
+      c, [](Rgb8 k) { return nearest(palette_oklab<0, 15>(ansi16_color), oklab_of(k)); });
 }
 
 // The classic recursive Bayer matrix, entries 0..63.
