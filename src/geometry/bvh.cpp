@@ -201,6 +201,36 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
     tasks.push_back({mid, task.end, index, task.depth + 1});
     tasks.push_back({task.begin, mid, -1, task.depth + 1});
   }
+  make_pairs();
+}
+
+void Bvh::make_pairs() {
+  // Interior nodes are numbered in their depth-first order; pair_of[i] is node i's number.
+  std::vector<std::uint32_t> pair_of(nodes_.size(), 0);
+  std::uint32_t interior = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (!nodes_[i].is_leaf()) pair_of[i] = interior++;
+  }
+  const auto reference = [&](std::uint32_t i, std::uint32_t& ref, std::uint32_t& count) {
+    const BvhNode& node = nodes_[i];
+    ref = node.is_leaf() ? node.offset : pair_of[i];
+    count = node.count;
+  };
+  pairs_.assign(interior, BvhPairNode{});
+  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+    if (nodes_[i].is_leaf()) continue;
+    BvhPairNode& pair = pairs_[pair_of[i]];
+    const std::uint32_t children[2] = {i + 1, nodes_[i].offset};
+    for (int c = 0; c < 2; ++c) {
+      const BvhNode& child = nodes_[children[c]];
+      for (int a = 0; a < 3; ++a) {
+        pair.plane[a][0][c] = child.lo[a];
+        pair.plane[a][1][c] = child.hi[a];
+      }
+      reference(children[c], pair.ref[c], pair.count[c]);
+    }
+  }
+  if (!nodes_.empty()) reference(0, root_ref_, root_count_);
 }
 
 void Bvh::refit(std::span<const Aabb> prim_bounds) {
@@ -221,10 +251,12 @@ void Bvh::refit(std::span<const Aabb> prim_bounds) {
     }
     set_bounds(node, box);
   }
+  make_pairs();
 }
 
 void Bvh::use_slot_order() {
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  identity_order_ = true;
 }
 
 Aabb Bvh::bounds() const { return nodes_.empty() ? Aabb{} : node_box(nodes_[0]); }

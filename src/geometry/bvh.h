@@ -14,6 +14,11 @@
 // Bounds are floats rounded outward, so a node's box always contains the double-precision
 // boxes it was built from.
 //
+// Queries do not walk nodes() but a copy made for them (BvhPairNode): one 64-byte,
+// cache-line-aligned record per interior node holding both children's boxes and what they
+// are, so each step of the traversal reads one cache line instead of three scattered nodes.
+// It is derived from nodes() after every build and refit; the two describe the same tree.
+//
 // Every box given to the tree must be finite (Aabb::is_finite()); unbounded shapes such as
 // planes, and anything with NaN or infinite bounds, are the caller's to keep outside.
 #pragma once
@@ -47,6 +52,17 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should fill half a cache line");
 
+// An interior node as the traversal reads it: both children's boxes, plane[axis][0] their
+// lo and plane[axis][1] their hi along that axis (index [child] last, so the two children
+// are tested side by side), and for child c either a leaf (count[c] primitives from slot
+// ref[c] of order()) or, for count[c] == 0, the interior node pairs()[ref[c]].
+struct alignas(64) BvhPairNode {
+  float plane[3][2][2];
+  std::uint32_t ref[2];
+  std::uint32_t count[2];
+};
+static_assert(sizeof(BvhPairNode) == 64, "BvhPairNode should fill one cache line");
+
 class Bvh {
  public:
   static constexpr int kMaxLeafSize = 4;
@@ -73,6 +89,8 @@ class Bvh {
   bool empty() const { return nodes_.empty(); }
   std::size_t primitive_count() const { return order_.size(); }
   const std::vector<BvhNode>& nodes() const { return nodes_; }
+  // The interior nodes in the layout the queries use (see the top of the file).
+  const std::vector<BvhPairNode>& pairs() const { return pairs_; }
   const std::vector<std::uint32_t>& order() const { return order_; }
   // The root box (empty for an empty tree).
   Aabb bounds() const;
@@ -92,8 +110,19 @@ class Bvh {
                 BvhStats* stats = nullptr) const;
 
  private:
+  // Rebuilds pairs_ and the root's reference from nodes_.
+  void make_pairs();
+  // The primitive in slot s of order().
+  std::uint32_t primitive(std::uint32_t slot) const {
+    return identity_order_ ? slot : order_[slot];
+  }
+
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> order_;
+  std::vector<BvhPairNode> pairs_;
+  std::uint32_t root_ref_ = 0;    // what the root is, as BvhPairNode::ref and count say
+  std::uint32_t root_count_ = 0;
+  bool identity_order_ = false;  // order()[s] == s for every slot (after use_slot_order)
 };
 
 namespace bvh_detail {
@@ -102,31 +131,31 @@ namespace bvh_detail {
 inline constexpr double kFarWidening =
     1.0 + 2.0 * 3.0 * 0.5 * std::numeric_limits<double>::epsilon();
 
-// The ray as the slab test wants it: origin, 1/V per component and which components are
-// negative (so the near plane of each slab is known without a comparison).
+// The ray as the slab test wants it: origin, 1/V per component, and which side of each
+// slab is near (hi when V_a < 0), so the slab test has no comparison to choose it.
 struct BoxRay {
   double origin[3];
   double inv_dir[3];
-  bool negative[3];
+  int near_side[3];  // 0 for lo, 1 for hi
 
   explicit BoxRay(const Ray& ray) {
     for (int a = 0; a < 3; ++a) {
       origin[a] = ray.origin[a];
       inv_dir[a] = 1.0 / ray.direction[a];  // ±inf for a zero component
-      negative[a] = inv_dir[a] < 0.0;       // -0.0 gives -inf: treated as negative
+      near_side[a] = inv_dir[a] < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
     }
   }
 
-  // Slab test against a node's box for t in t_range; on a hit, t_entry is where the ray
-  // enters the box (clamped to t_range.min). A zero direction component with the origin on
-  // a slab plane gives 0·inf = NaN; the comparisons are written so that NaN keeps the
-  // current bound, i.e. the box is conservatively entered.
+  // Slab test for t in t_range; on a hit, t_entry is where the ray enters the box (clamped
+  // to t_range.min). A zero direction component with the origin on a slab plane gives
+  // 0·inf = NaN; the comparisons are written so that NaN keeps the current bound, i.e. the
+  // box is conservatively entered.
   bool hits(const BvhNode& node, const Interval& t_range, double& t_entry) const {
     double t0 = t_range.min;
     double t1 = t_range.max;
     for (int a = 0; a < 3; ++a) {
-      const double near_plane = negative[a] ? node.hi[a] : node.lo[a];
-      const double far_plane = negative[a] ? node.lo[a] : node.hi[a];
+      const double near_plane = near_side[a] ? node.hi[a] : node.lo[a];
+      const double far_plane = near_side[a] ? node.lo[a] : node.hi[a];
       const double t_near = (near_plane - origin[a]) * inv_dir[a];
       // Widen the exit by 2·gamma(3) (as pbrt does) so rounding in the subtraction and
       // product never rejects a ray that grazes the box.
@@ -137,33 +166,60 @@ struct BoxRay {
     t_entry = t0;
     return t0 <= t1;
   }
+
+  // The same test, with the same arithmetic, on both children of a pair node at once.
+  void hits(const BvhPairNode& node, const Interval& t_range, bool hit[2],
+            double t_entry[2]) const {
+    double t0[2] = {t_range.min, t_range.min};
+    double t1[2] = {t_range.max, t_range.max};
+    for (int a = 0; a < 3; ++a) {
+      const float* near_plane = node.plane[a][near_side[a]];
+      const float* far_plane = node.plane[a][1 - near_side[a]];
+      for (int c = 0; c < 2; ++c) {
+        const double t_near = (double(near_plane[c]) - origin[a]) * inv_dir[a];
+        const double t_far = (double(far_plane[c]) - origin[a]) * inv_dir[a] * kFarWidening;
+        t0[c] = t_near > t0[c] ? t_near : t0[c];
+        t1[c] = t_far < t1[c] ? t_far : t1[c];
+      }
+    }
+    for (int c = 0; c < 2; ++c) {
+      t_entry[c] = t0[c];
+      hit[c] = t0[c] <= t1[c];
+    }
+  }
 };
 
-// One step of the traversal at an interior node: both children's boxes are tested, the
-// nearer one (by entry t) is returned in `next` and the farther one, if also entered, is
-// pushed with its entry t. Returns false when neither child is entered.
-inline bool descend(const std::vector<BvhNode>& nodes, const BoxRay& box_ray,
-                    const Interval& t_range, std::uint32_t current, std::uint32_t& next,
-                    std::uint32_t* stack, double* stack_t, int& top, std::uint64_t& visited) {
-  std::uint32_t a = current + 1;
-  std::uint32_t b = nodes[current].offset;
-  double ta = 0, tb = 0;
-  const bool hit_a = box_ray.hits(nodes[a], t_range, ta);
-  const bool hit_b = box_ray.hits(nodes[b], t_range, tb);
-  visited += 2;
-  if (hit_a && hit_b) {
-    if (tb < ta) {
-      std::swap(a, b);
-      std::swap(ta, tb);
-    }
-    stack[top] = b;
-    stack_t[top] = tb;
+// A child still to visit: what it is (as BvhPairNode::ref and count) and where the ray
+// enters it.
+struct Deferred {
+  std::uint32_t ref;
+  std::uint32_t count;
+  double t_entry;
+};
+
+// One step of the traversal at an interior node: both children's boxes are tested; the
+// nearer entered one (by entry t; the first child on a tie) becomes (ref, count), and the
+// farther one, if also entered, is pushed with its entry t. Returns false when neither
+// child is entered.
+inline bool descend(const BvhPairNode& node, const BoxRay& box_ray, const Interval& t_range,
+                    std::uint32_t& ref, std::uint32_t& count, Deferred* stack, int& top) {
+  bool hit[2];
+  double t[2];
+  box_ray.hits(node, t_range, hit, t);
+  const bool hit_first = hit[0], hit_second = hit[1];
+  const double t_first = t[0], t_second = t[1];
+  if (hit_first && hit_second) {
+    const int near = t_second < t_first ? 1 : 0;
+    stack[top] = {node.ref[1 - near], node.count[1 - near], near ? t_first : t_second};
     ++top;
-    next = a;
+    ref = node.ref[near];
+    count = node.count[near];
     return true;
   }
-  if (!hit_a && !hit_b) return false;
-  next = hit_a ? a : b;
+  if (!hit_first && !hit_second) return false;
+  const int c = hit_first ? 0 : 1;
+  ref = node.ref[c];
+  count = node.count[c];
   return true;
 }
 
@@ -179,33 +235,31 @@ bool Bvh::intersect(const Ray& ray, Interval& t_range, HitPrimitive&& hit_primit
                     BvhStats* stats) const {
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
-  std::uint32_t stack[kMaxDepth];  // the far children still to visit
-  double stack_t[kMaxDepth];       // and where the ray enters them
+  bvh_detail::Deferred stack[kMaxDepth];  // the far children still to visit
   int top = 0;
-  std::uint32_t current = 0;
+  std::uint32_t ref = root_ref_, count = root_count_;
   std::uint64_t visited = 1, tested = 0;
   bool any = false;
   double t_root = 0;
   bool live = box_ray.hits(nodes_[0], t_range, t_root);
   while (live) {
-    const BvhNode& node = nodes_[current];
-    if (!node.is_leaf()) {
+    if (count == 0) {
       assert(top < kMaxDepth);
-      if (bvh_detail::descend(nodes_, box_ray, t_range, current, current, stack, stack_t, top,
-                              visited))
-        continue;
+      visited += 2;
+      if (bvh_detail::descend(pairs_[ref], box_ray, t_range, ref, count, stack, top)) continue;
     } else {
-      for (std::uint32_t k = 0; k < node.count; ++k) {
+      for (std::uint32_t k = 0; k < count; ++k) {
         ++tested;
-        if (hit_primitive(order_[node.offset + k], ray, t_range)) any = true;
+        if (hit_primitive(primitive(ref + k), ray, t_range)) any = true;
       }
     }
     // The next deferred child that the ray still enters before the closest hit so far.
     live = false;
     while (top > 0) {
       --top;
-      if (stack_t[top] <= t_range.max) {
-        current = stack[top];
+      if (stack[top].t_entry <= t_range.max) {
+        ref = stack[top].ref;
+        count = stack[top].count;
         live = true;
         break;
       }
@@ -223,32 +277,33 @@ bool Bvh::occluded(const Ray& ray, Interval t_range, HitPrimitive&& hit_primitiv
                    BvhStats* stats) const {
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
-  std::uint32_t stack[kMaxDepth];
-  double stack_t[kMaxDepth];
+  bvh_detail::Deferred stack[kMaxDepth];
   int top = 0;
-  std::uint32_t current = 0;
+  std::uint32_t ref = root_ref_, count = root_count_;
   std::uint64_t visited = 1, tested = 0;
   bool any = false;
   double t_root = 0;
   bool live = box_ray.hits(nodes_[0], t_range, t_root);
   while (live && !any) {
-    const BvhNode& node = nodes_[current];
-    if (!node.is_leaf()) {
+    if (count == 0) {
       // Any blocker will do, but the nearer child is still the likelier one to hold it.
       assert(top < kMaxDepth);
-      if (bvh_detail::descend(nodes_, box_ray, t_range, current, current, stack, stack_t, top,
-                              visited))
-        continue;
+      visited += 2;
+      if (bvh_detail::descend(pairs_[ref], box_ray, t_range, ref, count, stack, top)) continue;
     } else {
-      for (std::uint32_t k = 0; k < node.count && !any; ++k) {
+      for (std::uint32_t k = 0; k < count && !any; ++k) {
         ++tested;
         Interval range = t_range;
-        any = hit_primitive(order_[node.offset + k], ray, range);
+        any = hit_primitive(primitive(ref + k), ray, range);
       }
       if (any) break;  // The first blocker ends the query.
     }
     live = top > 0;
-    if (live) current = stack[--top];
+    if (live) {
+      --top;
+      ref = stack[top].ref;
+      count = stack[top].count;
+    }
   }
   if (stats) {
     stats->nodes_visited += visited;

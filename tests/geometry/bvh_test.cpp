@@ -141,9 +141,54 @@ void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
   CHECK_EQ(bad, 0);
   CHECK(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
   CHECK(bvh.depth() <= Bvh::kMaxDepth);
+
+  // The pair nodes the queries walk describe the same tree: from the root, every primitive
+  // is reached exactly once, inside every box on its way down.
+  const auto& pairs = bvh.pairs();
+  std::vector<int> reached(boxes.size(), 0);
+  int bad_pairs = 0;
+  struct Step {
+    std::uint32_t ref, count;
+    Aabb box;
+  };
+  const auto box_of_pair = [](const rt::BvhPairNode& p, int c) {
+    return Aabb{{p.plane[0][0][c], p.plane[1][0][c], p.plane[2][0][c]},
+                {p.plane[0][1][c], p.plane[1][1][c], p.plane[2][1][c]}};
+  };
+  std::vector<Step> todo;
+  todo.push_back({nodes[0].is_leaf() ? nodes[0].offset : 0u, nodes[0].count, box_of(nodes[0])});
+  while (!todo.empty()) {
+    const Step step = todo.back();
+    todo.pop_back();
+    if (step.count == 0) {
+      if (step.ref >= pairs.size()) {
+        ++bad_pairs;
+        continue;
+      }
+      for (int c = 0; c < 2; ++c) {
+        const Aabb child = box_of_pair(pairs[step.ref], c);
+        for (int a = 0; a < 3; ++a) {
+          if (child.lo[a] < step.box.lo[a] || child.hi[a] > step.box.hi[a]) ++bad_pairs;
+        }
+        todo.push_back({pairs[step.ref].ref[c], pairs[step.ref].count[c], child});
+      }
+    } else {
+      for (std::uint32_t k = 0; k < step.count; ++k) {
+        const std::uint32_t prim = bvh.order()[step.ref + k];
+        ++reached[prim];
+        for (int a = 0; a < 3; ++a) {
+          if (boxes[prim].lo[a] < step.box.lo[a] || boxes[prim].hi[a] > step.box.hi[a])
+            ++bad_pairs;
+        }
+      }
+    }
+  }
+  CHECK_EQ(bad_pairs, 0);
+  CHECK(std::all_of(reached.begin(), reached.end(), [](int c) { return c == 1; }));
 }
 
 TEST(Bvh, NodeIsThirtyTwoBytes) { CHECK_EQ(sizeof(rt::BvhNode), std::size_t{32}); }
+TEST(Bvh, PairNodeIsOneCacheLine) { CHECK_EQ(sizeof(rt::BvhPairNode), std::size_t{64}); }
 
 TEST(Bvh, ClosestHitEqualsBruteForceOnRandomSoups) {
   std::mt19937 rng(1234);
