@@ -8,16 +8,14 @@
 //     RAYTERM_UPDATE_GOLDEN=1 ctest --test-dir build -R app
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <variant>
 
 #include "app/default_scene.h"
 #include "app/frame.h"
+#include "golden.h"
 #include "harness/test.h"
 #include "scene/parser.h"
 #include "terminal/ansi.h"
@@ -41,33 +39,6 @@ constexpr std::array<ModeCase, 5> kModes = {{
 constexpr std::array<rt::CellEncoding, 4> kEncodings = {
     rt::CellEncoding::Glyphs, rt::CellEncoding::Blocks, rt::CellEncoding::Quadrants,
     rt::CellEncoding::Sextants};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool updating() {
-  const char* v = std::getenv("RAYTERM_UPDATE_GOLDEN");
-  return v && *v && std::string(v) != "0";
-}
-
-// "row R, column C" (1-based, columns in bytes of the stored text) of the first difference,
-// with the text from there on in both, for a readable failure.
-std::string first_difference(const std::string& got, const std::string& golden) {
-  size_t i = 0;
-  while (i < got.size() && i < golden.size() && got[i] == golden[i]) ++i;
-  if (i == got.size() && i == golden.size()) return "equal";
-  const size_t line_start = i == 0 ? 0 : golden.rfind('\n', i - 1) + 1;  // npos + 1 == 0
-  const long row = std::count(golden.begin(), golden.begin() + long(i), '\n') + 1;
-  const auto excerpt = [i](const std::string& s) {
-    return i >= s.size() ? std::string("(end)") : "'" + s.substr(i, 40) + "'";
-  };
-  return "row " + std::to_string(row) + ", column " + std::to_string(i - line_start + 1) +
-         ": got " + excerpt(got) + ", golden " + excerpt(golden);
-}
 
 const rt::Scene& snowman() {
   static const rt::Scene scene = [] {
@@ -100,21 +71,7 @@ TEST(GoldenColor, EveryModeAndEncoding80x24) {
       const std::string frame = rt::render_full(snowman(), request(m, cells)).bytes;
       CHECK_EQ(std::count(frame.begin(), frame.end(), '\n'), 24);
       const std::string shown = rt::show_escapes(frame);
-      const fs::path golden = golden_path(m, cells);
-      if (updating()) {
-        std::ofstream(golden, std::ios::binary) << shown;
-        continue;
-      }
-      if (!fs::exists(golden)) {
-        test::report_failure(__FILE__, __LINE__, "no golden frame " + golden.string());
-        continue;
-      }
-      const std::string expected = read_file(golden);
-      if (shown != expected) {
-        test::report_failure(__FILE__, __LINE__,
-                             golden.filename().string() + ": " +
-                                 first_difference(shown, expected));
-      }
+      CHECK_GOLDEN(golden_path(m, cells), shown);
     }
   }
 }
@@ -123,7 +80,7 @@ TEST(GoldenColor, EveryModeAndEncoding80x24) {
 TEST(GoldenColor, MonoGlyphsIsThePlainFrame) {
   const std::string frame =
       rt::render_full(snowman(), request(kModes[4], rt::CellEncoding::Glyphs)).bytes;
-  CHECK(frame == read_file(fs::path(RAYTERM_GOLDEN_DIR) / "snowman.txt"));
+  CHECK(frame == golden::read_file(fs::path(RAYTERM_GOLDEN_DIR) / "snowman.txt"));
 }
 
 // The same request twice gives the same bytes (threads, dithering and the fit are

@@ -1,20 +1,18 @@
 // Golden frames: every scene in scenes/ rendered at 80x24 through render_frame (the function
 // `rayterm render` uses) must equal tests/golden/NAME.txt byte for byte.
 //
-// To regenerate after an intended change of the picture (and commit it on its own, saying
+// To regenerate after an intended change of the picture (see golden.h; commit it on its own, saying
 // why the picture changed):
 //     RAYTERM_UPDATE_GOLDEN=1 ctest --test-dir build -R app
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "app/default_scene.h"
 #include "app/frame.h"
+#include "golden.h"
 #include "harness/test.h"
 #include "scene/parser.h"
 
@@ -29,36 +27,6 @@ std::vector<fs::path> scene_files() {
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool updating() {
-  const char* v = std::getenv("RAYTERM_UPDATE_GOLDEN");
-  return v && *v && std::string(v) != "0";
-}
-
-// "row R, column C" of the first difference (1-based), for a readable failure.
-std::string first_difference(const std::string& a, const std::string& b) {
-  int row = 1, col = 1;
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    if (a[i] != b[i]) {
-      return "row " + std::to_string(row) + ", column " + std::to_string(col) + ": got '" +
-             a[i] + "', golden '" + b[i] + "'";
-    }
-    if (a[i] == '\n') {
-      ++row;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return "lengths differ: " + std::to_string(a.size()) + " vs " + std::to_string(b.size());
 }
 
 rt::FrameRequest options_80x24() {
@@ -83,26 +51,13 @@ TEST(Golden, EveryScene80x24) {
     // Exactly 24 lines of 80 characters, '\n' endings.
     CHECK_EQ(frame.size(), size_t{81 * 24});
     CHECK_EQ(std::count(frame.begin(), frame.end(), '\n'), 24);
-    const fs::path golden = fs::path(RAYTERM_GOLDEN_DIR) / (file.stem().string() + ".txt");
-    if (updating()) {
-      std::ofstream(golden, std::ios::binary) << frame;
-      continue;
-    }
-    if (!fs::exists(golden)) {
-      test::report_failure(__FILE__, __LINE__, "no golden frame " + golden.string());
-      continue;
-    }
-    const std::string expected = read_file(golden);
-    if (frame != expected) {
-      test::report_failure(__FILE__, __LINE__,
-                           file.filename().string() + ": " + first_difference(frame, expected));
-    }
+    CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / (file.stem().string() + ".txt"), frame);
   }
 }
 
 TEST(Golden, EmbeddedSceneIsTheSnowmanFile) {
   CHECK_EQ(std::string(rt::kDefaultSceneText),
-           read_file(fs::path(RAYTERM_SCENES_DIR) / "snowman.scene"));
+           golden::read_file(fs::path(RAYTERM_SCENES_DIR) / "snowman.scene"));
 }
 
 TEST(Golden, SameFrameTwice) {

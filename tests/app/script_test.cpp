@@ -1,15 +1,13 @@
 // Scripted interaction: the script parser's errors, and golden frame sequences played
 // through the viewer (pick the nose, turn the hat by dragging, resize), the same function
 // `rayterm render --events` uses. Regenerate with RAYTERM_UPDATE_GOLDEN=1 (see golden_test).
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <variant>
 
 #include "app/default_scene.h"
 #include "app/script.h"
+#include "golden.h"
 #include "harness/test.h"
 #include "scene/parser.h"
 
@@ -32,13 +30,6 @@ const ScriptErrorCase kErrors[] = {
     {"q q\n", "s.events:1:3: error: a key step is one key name, e.g. 'Ctrl+Left'"},
 };
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void check_golden(const std::string& name, const std::string& script) {
   auto parsed = rt::parse_event_script(script, name + ".events");
   REQUIRE(std::holds_alternative<std::vector<rt::ScriptStep>>(parsed));
@@ -47,21 +38,7 @@ void check_golden(const std::string& name, const std::string& script) {
   rt::ViewerSettings settings;  // 80x24, plain text: a diff-friendly golden
   const std::string out = rt::play_script(std::get<rt::Scene>(scene), settings,
                                           std::get<std::vector<rt::ScriptStep>>(parsed));
-  const fs::path golden = fs::path(RAYTERM_GOLDEN_DIR) / ("script-" + name + ".txt");
-  const char* update = std::getenv("RAYTERM_UPDATE_GOLDEN");
-  if (update && *update && std::string(update) != "0") {
-    std::ofstream(golden, std::ios::binary) << out;
-    return;
-  }
-  const std::string expected = read_file(golden);
-  if (out == expected) return;
-  size_t i = 0;
-  while (i < out.size() && i < expected.size() && out[i] == expected[i]) ++i;
-  const std::string before = out.substr(0, i);
-  const long line = std::count(before.begin(), before.end(), '\n') + 1;
-  test::report_failure(__FILE__, __LINE__,
-                       golden.string() + " differs at line " + std::to_string(line) +
-                           ", column " + std::to_string(i - before.rfind('\n')));
+  CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / ("script-" + name + ".txt"), out);
 }
 
 }  // namespace
