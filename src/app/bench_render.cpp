@@ -107,7 +107,8 @@ MeshData bumpy_sphere(int stacks) {
       const double phi = 2 * pi * j / slices;
       const double r = 1.0 + 0.08 * std::sin(7 * theta) * std::sin(9 * phi);
       data.positions.push_back(
-          {r * std::sin(theta) * std::cos(phi), r * std::cos(theta), r * std::sin(theta) * std::sin(phi)});
+          {r * std::sin(theta) * std::cos(phi), r * std::cos(theta),
+           r * std::sin(theta) * std::sin(phi)});
     }
   }
   const auto at = [&](int i, int j) {

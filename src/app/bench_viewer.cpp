@@ -67,7 +67,8 @@ int bench_viewer(const std::vector<std::string>& args) {
   std::printf("%-10s %-10s %10s %10s %12s %12s %10s\n", "colour", "cells", "ms/frame",
               "ms render", "bytes/frame", "full frame", "idle");
   const std::pair<ColorMode, CellEncoding> modes[] = {
-      {ColorMode::Truecolor, CellEncoding::Blocks},  {ColorMode::Truecolor, CellEncoding::Quadrants},
+      {ColorMode::Truecolor, CellEncoding::Blocks},
+      {ColorMode::Truecolor, CellEncoding::Quadrants},
       {ColorMode::Ansi256, CellEncoding::Blocks},    {ColorMode::Mono, CellEncoding::Glyphs},
   };
   for (const auto& [mode, cells] : modes) {

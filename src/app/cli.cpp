@@ -104,7 +104,8 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       if (i + 1 >= args.size()) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
       const std::optional<Size> s = parse_size(args[++i]);
       if (!s) return UsageError{"'--size': '" + args[i] + "' is not COLSxROWS, e.g. 80x24"};
-      if (const auto why = size_too_large(*s)) return UsageError{"'--size': '" + args[i] + "' " + *why};
+      if (const auto why = size_too_large(*s))
+        return UsageError{"'--size': '" + args[i] + "' " + *why};
       cmd.size = s;
     } else if (a == "--cell-aspect") {
       auto v = take_numbers(args, i, 1);
@@ -150,7 +151,8 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     } else if (a == "--dither") {
       cmd.dither = true;
     } else if (a == "--color" || a == "--colour") {
-      if (i + 1 >= args.size()) return UsageError{"'--color' takes auto, truecolor, 256, 16 or none"};
+      if (i + 1 >= args.size())
+        return UsageError{"'--color' takes auto, truecolor, 256, 16 or none"};
       const std::string& v = args[++i];
       if (v != "auto" && v != "truecolor" && v != "256" && v != "16" && v != "none")
         return UsageError{"'--color': '" + v + "' is not auto, truecolor, 256, 16 or none"};
@@ -208,7 +210,8 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       return UsageError{"unexpected argument '" + a + "': one scene at a time"};
     }
   }
-  if (cmd.events_path && cmd.keys) return UsageError{"give either '--events' or '--keys', not both"};
+  if (cmd.events_path && cmd.keys)
+    return UsageError{"give either '--events' or '--keys', not both"};
   if (cmd.kind == K::Trace) {
     const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
     if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};

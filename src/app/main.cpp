@@ -116,7 +116,10 @@ std::variant<std::string, rt::ParseError> read_text_file(const std::string& path
   if (std::filesystem::is_directory(path, ec))
     return rt::ParseError{{path, 1, 1}, "cannot read file: Is a directory"};
   std::ifstream in(path, std::ios::binary);
-  if (!in) return rt::ParseError{{path, 1, 1}, "cannot open file: " + std::string(std::strerror(errno))};
+  if (!in) {
+    return rt::ParseError{{path, 1, 1},
+                          "cannot open file: " + std::string(std::strerror(errno))};
+  }
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

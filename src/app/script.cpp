@@ -61,7 +61,8 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
       step.events = {mouse(MouseButton::Left, MouseAction::Press, nums[0], nums[1]),
                      mouse(MouseButton::Left, MouseAction::Release, nums[0], nums[1])};
     } else if (verb == "drag") {
-      if (w.size() != 5 && w.size() != 6) return error(w[0], "'drag' takes COL ROW COL ROW [STEPS]");
+      if (w.size() != 5 && w.size() != 6)
+        return error(w[0], "'drag' takes COL ROW COL ROW [STEPS]");
       if (auto e = take(1, 4)) return *e;
       int n = 8;
       if (w.size() == 6) {

@@ -273,9 +273,18 @@ bool Viewer::handle(const Event& event) {
         case U'!': rotate_selection_axis(0, -kRotateStep, true); break;
         case U'@': rotate_selection_axis(1, -kRotateStep, true); break;
         case U'#': rotate_selection_axis(2, -kRotateStep, true); break;
-        case U'o': settings_.shadows = !settings_.shadows; picture_dirty_ = dirty_ = true; break;
-        case U'c': settings_.color = next_color_mode(settings_.color); picture_dirty_ = dirty_ = true; break;
-        case U'e': settings_.cells = next_encoding(settings_.cells); picture_dirty_ = dirty_ = true; break;
+        case U'o':
+          settings_.shadows = !settings_.shadows;
+          picture_dirty_ = dirty_ = true;
+          break;
+        case U'c':
+          settings_.color = next_color_mode(settings_.color);
+          picture_dirty_ = dirty_ = true;
+          break;
+        case U'e':
+          settings_.cells = next_encoding(settings_.cells);
+          picture_dirty_ = dirty_ = true;
+          break;
         case U'f': settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
         case U'?': help_ = !help_; dirty_ = true; break;
         default: break;
@@ -418,7 +427,8 @@ void Viewer::compose_overlay(CellGrid& grid) const {
   for (int i = 0; i < height; ++i) {
     const int li = i - 1;
     const std::string text =
-        (li >= 0 && li < static_cast<int>(lines.size())) ? " " + lines[static_cast<size_t>(li)] : "";
+        (li >= 0 && li < static_cast<int>(lines.size())) ? " " + lines[static_cast<size_t>(li)]
+                                                         : "";
     write_text(grid, left, top + i, text, width);
   }
 }

@@ -16,7 +16,8 @@ struct Image {
   std::vector<int> node;     // the scene node seen by the sample, -1 for the background
 
   Image() = default;
-  Image(int w, int h) : width(w), height(h), color(static_cast<size_t>(w) * h), node(color.size(), -1) {}
+  Image(int w, int h)
+      : width(w), height(h), color(static_cast<size_t>(w) * h), node(color.size(), -1) {}
 
   size_t index(int x, int y) const {
     assert(x >= 0 && x < width && y >= 0 && y < height);

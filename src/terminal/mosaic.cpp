@@ -103,9 +103,15 @@ namespace {
 // comparison with the symbol's text), or nullopt for no valid lead byte.
 std::optional<char32_t> first_code_point(std::string_view s) {
   if (s.empty()) return std::nullopt;
-  const auto byte = [&s](size_t i) { return static_cast<char32_t>(static_cast<unsigned char>(s[i])); };
+  const auto byte = [&s](size_t i) {
+    return static_cast<char32_t>(static_cast<unsigned char>(s[i]));
+  };
   const char32_t b0 = byte(0);
-  const size_t length = b0 < 0x80 ? 1 : (b0 >> 5) == 0x6 ? 2 : (b0 >> 4) == 0xE ? 3 : (b0 >> 3) == 0x1E ? 4 : 0;
+  const size_t length = b0 < 0x80             ? 1
+                        : (b0 >> 5) == 0x6    ? 2
+                        : (b0 >> 4) == 0xE    ? 3
+                        : (b0 >> 3) == 0x1E   ? 4
+                                              : 0;
   if (length == 0 || s.size() < length) return std::nullopt;
   if (length == 1) return b0;
   char32_t cp = b0 & (0x7Fu >> length);

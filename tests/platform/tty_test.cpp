@@ -113,7 +113,8 @@ TEST(DecMode, SessionLeavesTheModesInReverseOrder) {
            show(kCsi + "?1049h" + kCsi + "?25l" + kCsi + "?1000h" + kCsi + "?1002h" + kCsi +
                 "?1006h"));
   CHECK_EQ(show(rt::tty::session_leave_sequence()),
-           show(kCsi + "?2026l" + kCsi + "0m" + kCsi + "?1006l" + kCsi + "?1002l" + kCsi + "?1000l" + kCsi + "?25h" + kCsi +
+           show(kCsi + "?2026l" + kCsi + "0m" + kCsi + "?1006l" + kCsi + "?1002l" + kCsi +
+                "?1000l" + kCsi + "?25h" + kCsi +
                 "?1049l"));
 }
 

@@ -624,8 +624,9 @@ TEST(ParserMesh, LoadsRelativeToTheSceneMapsUsemtlAndWarnsOnce) {
              "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 2 0 0\n"
              "f 1 3 2\nusemtl red\nf 1 2 4\nf 2 3 4\nusemtl nosuch\nf 1 4 3\n"
              "f 1 2 5\nf 2 5 1\n");
-  const std::string scene_text = "material red color 1 0 0\nmaterial grey color 0.5 0.5 0.5\n"
-                                 "mesh name tet file parser_mesh_tmp.obj material grey smooth off\n";
+  const std::string scene_text =
+      "material red color 1 0 0\nmaterial grey color 0.5 0.5 0.5\n"
+      "mesh name tet file parser_mesh_tmp.obj material grey smooth off\n";
   std::vector<rt::ParseError> warnings;
   const auto result = rt::parse_scene(scene_text, "./parser_mesh_tmp.scene", &warnings);
   std::remove("parser_mesh_tmp.obj");
