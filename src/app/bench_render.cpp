@@ -63,20 +63,29 @@ void add_lights(Scene& scene) {
   scene.lights.push_back(lamp);
 }
 
-// A ground plane and an n x n grid of spheres of varied sizes, seen from above at an angle.
-Scene many_spheres(int n) {
+// The stage both generated scenes stand on: the camera, the ground plane (material 1) and
+// the lights; `object` becomes material 2.
+Scene stage(const Point3& eye, const Point3& at, const Material& object) {
   Scene scene;
-  scene.camera.eye = {0, 0.6 * n, 1.1 * n};
-  scene.camera.at = {0, 0, 0};
+  scene.camera.eye = eye;
+  scene.camera.at = at;
   scene.camera.fov_degrees = 40;
   scene.background = {0.02, 0.02, 0.05};
   scene.materials.push_back(make_material("ground", {0.35, 0.5, 0.35}, 0.0));
-  scene.materials.push_back(make_material("ball", {0.9, 0.4, 0.3}, 0.4));
+  scene.materials.push_back(object);
   SceneNode ground;
   ground.name = "ground";
   ground.shape = std::make_shared<Plane>(Point3{0, 0, 0}, Vec3{0, 1, 0});
   ground.material = 1;
   scene.nodes.push_back(ground);
+  add_lights(scene);
+  return scene;
+}
+
+// A ground plane and an n x n grid of spheres of varied sizes, seen from above at an angle.
+Scene many_spheres(int n) {
+  Scene scene = stage({0, 0.6 * n, 1.1 * n}, {0, 0, 0},
+                      make_material("ball", {0.9, 0.4, 0.3}, 0.4));
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       // A fixed, irregular radius from the indices: no random numbers needed.
@@ -88,7 +97,6 @@ Scene many_spheres(int n) {
       scene.nodes.push_back(ball);
     }
   }
-  add_lights(scene);
   scene.update();
   return scene;
 }
@@ -173,25 +181,13 @@ MeshData icosphere(int levels) {
 
 // One mesh on a ground plane in the lamp's light, the camera framing it.
 Scene mesh_scene(MeshData data) {
-  Scene scene;
-  scene.camera.eye = {0, 1.2, 4.2};
-  scene.camera.at = {0, 0.9, 0};
-  scene.camera.fov_degrees = 40;
-  scene.background = {0.02, 0.02, 0.05};
-  scene.materials.push_back(make_material("ground", {0.35, 0.5, 0.35}, 0.0));
-  scene.materials.push_back(make_material("clay", {0.8, 0.7, 0.6}, 0.3));
-  SceneNode ground;
-  ground.name = "ground";
-  ground.shape = std::make_shared<Plane>(Point3{0, 0, 0}, Vec3{0, 1, 0});
-  ground.material = 1;
-  scene.nodes.push_back(ground);
+  Scene scene = stage({0, 1.2, 4.2}, {0, 0.9, 0}, make_material("clay", {0.8, 0.7, 0.6}, 0.3));
   SceneNode mesh;
   mesh.name = "mesh";
   mesh.shape = std::make_shared<Mesh>(std::move(data), MeshShading::Flat);
   mesh.parent_from_local = Transform::translate({0, 1.1, 0});
   mesh.material = 2;
   scene.nodes.push_back(mesh);
-  add_lights(scene);
   scene.update();
   return scene;
 }
