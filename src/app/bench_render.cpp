@@ -24,8 +24,8 @@
 #include "app/cli.h"
 #include "app/default_scene.h"
 #include "geometry/mesh.h"
-#include "geometry/sphere.h"
 #include "geometry/plane.h"
+#include "geometry/sphere.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"
@@ -84,8 +84,8 @@ Scene stage(const Point3& eye, const Point3& at, const Material& object) {
 
 // A ground plane and an n x n grid of spheres of varied sizes, seen from above at an angle.
 Scene many_spheres(int n) {
-  Scene scene = stage({0, 0.6 * n, 1.1 * n}, {0, 0, 0},
-                      make_material("ball", {0.9, 0.4, 0.3}, 0.4));
+  Scene scene =
+      stage({0, 0.6 * n, 1.1 * n}, {0, 0, 0}, make_material("ball", {0.9, 0.4, 0.3}, 0.4));
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       // A fixed, irregular radius from the indices: no random numbers needed.
@@ -114,9 +114,8 @@ MeshData bumpy_sphere(int stacks) {
     for (int j = 0; j < slices; ++j) {
       const double phi = 2 * pi * j / slices;
       const double r = 1.0 + 0.08 * std::sin(7 * theta) * std::sin(9 * phi);
-      data.positions.push_back(
-          {r * std::sin(theta) * std::cos(phi), r * std::cos(theta),
-           r * std::sin(theta) * std::sin(phi)});
+      data.positions.push_back({r * std::sin(theta) * std::cos(phi), r * std::cos(theta),
+                                r * std::sin(theta) * std::sin(phi)});
     }
   }
   const auto at = [&](int i, int j) {
@@ -140,13 +139,13 @@ MeshData bumpy_sphere(int stacks) {
 MeshData icosphere(int levels) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   MeshData data;
-  data.positions = {{-1, g, 0}, {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+  data.positions = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
                     {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   for (Point3& p : data.positions) p = normalize(p);
   std::vector<std::array<std::uint32_t, 3>> tris = {
-      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int level = 0; level < levels; ++level) {
     std::unordered_map<std::uint64_t, std::uint32_t> midpoints;
     const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
@@ -291,8 +290,8 @@ struct Preset {
 };
 
 constexpr Preset kPresets[] = {
-    {"fast", '1', false, 1, 1},   {"balanced", '2', true, 1, 4}, {"best", '3', true, 1, 16},
-    {"spp4", '4', false, 4, 4},   {"spp16", '5', false, 16, 16},
+    {"fast", '1', false, 1, 1}, {"balanced", '2', true, 1, 4}, {"best", '3', true, 1, 16},
+    {"spp4", '4', false, 4, 4}, {"spp16", '5', false, 16, 16},
 };
 
 struct Row {
@@ -427,8 +426,9 @@ int bench_render(const std::vector<std::string>& args) {
   }
   mark_pareto(rows);
   if (options->csv) {
-    std::printf("scene,preset,ms_per_frame,mrays_per_s,samples_per_cell,rms_error,max_error,"
-                "pareto\n");
+    std::printf(
+        "scene,preset,ms_per_frame,mrays_per_s,samples_per_cell,rms_error,max_error,"
+        "pareto\n");
     for (const Row& r : rows)
       std::printf("%s,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%d\n", r.scene.c_str(), r.preset->name, r.ms,
                   r.mrays, r.per_cell, r.error.rms, r.error.max, r.pareto ? 1 : 0);

@@ -190,10 +190,9 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
     if (mid == task.begin || mid == task.end) {
       // No SAH split (coincident centroids, or past kSahDepth): the median along the axis.
       mid = task.begin + count / 2;
-      std::nth_element(order_.begin() + task.begin, order_.begin() + mid,
-                       order_.begin() + task.end, [&](std::uint32_t a, std::uint32_t b) {
-                         return centroid(a)[axis] < centroid(b)[axis];
-                       });
+      std::nth_element(
+          order_.begin() + task.begin, order_.begin() + mid, order_.begin() + task.end,
+          [&](std::uint32_t a, std::uint32_t b) { return centroid(a)[axis] < centroid(b)[axis]; });
     }
     nodes_[index].count = 0;
     nodes_[index].axis = static_cast<std::uint16_t>(axis);

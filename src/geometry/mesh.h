@@ -29,9 +29,9 @@ struct WatertightRay {
   explicit WatertightRay(const Ray& ray);
 
   Point3 origin;
-  int kx = 0, ky = 1, kz = 2;        // the permutation
-  double sx = 0, sy = 0, sz = 0;     // the shear constants V_kx/V_kz, V_ky/V_kz, 1/V_kz
-  bool valid = false;                // false for a zero (or non-finite) direction
+  int kx = 0, ky = 1, kz = 2;     // the permutation
+  double sx = 0, sy = 0, sz = 0;  // the shear constants V_kx/V_kz, V_ky/V_kz, 1/V_kz
+  bool valid = false;             // false for a zero (or non-finite) direction
 };
 
 // A hit on a triangle: t and the barycentric weights of p0, p1, p2 (summing to 1).
@@ -51,10 +51,10 @@ std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const 
 inline constexpr std::uint32_t kNoNormal = 0xffffffffu;
 
 struct MeshTriangle {
-  std::array<std::uint32_t, 3> v{};                            // into MeshData::positions
+  std::array<std::uint32_t, 3> v{};                                 // into MeshData::positions
   std::array<std::uint32_t, 3> n{kNoNormal, kNoNormal, kNoNormal};  // into MeshData::normals
-  std::uint32_t part = 0;      // into MeshData::part_names
-  std::uint32_t material = 0;  // into MeshData::material_names
+  std::uint32_t part = 0;                                           // into MeshData::part_names
+  std::uint32_t material = 0;                                       // into MeshData::material_names
 };
 
 // A mesh as a loader produces it. Triangles are wound counter-clockwise seen from outside:

@@ -28,10 +28,10 @@ struct Token {
 
 // The statements the OBJ spec defines that a viewer of polygon meshes does not use.
 constexpr std::array<std::string_view, 31> kIgnored = {
-    "s",     "mtllib", "l",    "p",     "vp",       "cstype",   "deg",        "bmat",
-    "step",  "curv",   "curv2", "surf", "parm",     "trim",     "hole",       "scrv",
-    "sp",    "end",    "con",  "mg",    "bevel",    "c_interp", "d_interp",   "lod",
-    "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech", "call"};
+    "s",      "mtllib", "l",          "p",         "vp",    "cstype",   "deg",      "bmat",
+    "step",   "curv",   "curv2",      "surf",      "parm",  "trim",     "hole",     "scrv",
+    "sp",     "end",    "con",        "mg",        "bevel", "c_interp", "d_interp", "lod",
+    "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech",    "call"};
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
@@ -171,8 +171,7 @@ class ObjParser {
   std::optional<ParseError> face(const std::vector<Token>& words);
   std::optional<ParseError> corner(const Token& word, Corner& out) const;
   std::optional<ParseError> index(std::string_view text, const Token& word, int column,
-                                  std::size_t defined, const char* what,
-                                  std::uint32_t& out) const;
+                                  std::size_t defined, const char* what, std::uint32_t& out) const;
   std::uint32_t name_index(std::vector<std::string>& names,
                            std::unordered_map<std::string, std::uint32_t>& lookup,
                            const std::string& name);
@@ -233,8 +232,8 @@ std::optional<ParseError> ObjParser::statement(const std::vector<Token>& words) 
   if (keyword == "v") return vertex(words);
   if (keyword == "vn") {
     if (words.size() != 4) {
-      return error_at(words[0], "a normal needs 3 numbers (vn x y z), got " +
-                                    std::to_string(words.size() - 1));
+      return error_at(
+          words[0], "a normal needs 3 numbers (vn x y z), got " + std::to_string(words.size() - 1));
     }
     Vec3 n;
     for (int i = 0; i < 3; ++i) {
@@ -297,8 +296,8 @@ std::optional<ParseError> ObjParser::number(const Token& word, double& out) cons
 
 std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
   if (words.size() < 4) {
-    return error_at(words[0], "a vertex needs 3 numbers (v x y z), got " +
-                                  std::to_string(words.size() - 1));
+    return error_at(words[0],
+                    "a vertex needs 3 numbers (v x y z), got " + std::to_string(words.size() - 1));
   }
   Point3 p;
   for (int i = 0; i < 3; ++i) {
@@ -315,15 +314,15 @@ std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
 
 // Resolves one index of a corner: 1-based, or negative counting back from the last of the
 // `defined` elements so far. `column` is where the index starts.
-std::optional<ParseError> ObjParser::index(std::string_view text, const Token& word,
-                                           int column, std::size_t defined, const char* what,
+std::optional<ParseError> ObjParser::index(std::string_view text, const Token& word, int column,
+                                           std::size_t defined, const char* what,
                                            std::uint32_t& out) const {
   long long value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
-    return error_at(word.line, column, std::string("bad ") + what + " index '" +
-                                           std::string(text) + "' in '" +
-                                           std::string(word.text) + "'");
+    return error_at(word.line, column,
+                    std::string("bad ") + what + " index '" + std::string(text) + "' in '" +
+                        std::string(word.text) + "'");
   }
   if (value == 0) {
     return error_at(word.line, column, "face index 0 is not valid (indices start at 1)");
@@ -332,8 +331,8 @@ std::optional<ParseError> ObjParser::index(std::string_view text, const Token& w
   const long long resolved = value > 0 ? value - 1 : count + value;
   if (resolved < 0 || resolved >= count) {
     return error_at(word.line, column,
-                    std::string(what) + " index " + std::to_string(value) +
-                        " is out of range (" + std::to_string(defined) + " defined so far)");
+                    std::string(what) + " index " + std::to_string(value) + " is out of range (" +
+                        std::to_string(defined) + " defined so far)");
   }
   out = static_cast<std::uint32_t>(resolved);
   return std::nullopt;
@@ -345,8 +344,9 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
   const std::size_t slash1 = s.find('/');
   const std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : s.find('/', slash1 + 1);
   if (slash2 != std::string_view::npos && s.find('/', slash2 + 1) != std::string_view::npos) {
-    return error_at(word, "bad face corner '" + std::string(s) + "' (expected v, v/vt, v//vn "
-                          "or v/vt/vn)");
+    return error_at(word, "bad face corner '" + std::string(s) +
+                              "' (expected v, v/vt, v//vn "
+                              "or v/vt/vn)");
   }
   const std::string_view v_text = s.substr(0, slash1);
   if (auto err = index(v_text, word, word.column, mesh_.positions.size(), "vertex", out.v)) {
@@ -372,8 +372,8 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
 
 std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
   if (words.size() < 4) {
-    return error_at(words[0], "a face needs at least 3 vertices, got " +
-                                  std::to_string(words.size() - 1));
+    return error_at(words[0],
+                    "a face needs at least 3 vertices, got " + std::to_string(words.size() - 1));
   }
   std::vector<Corner> corners(words.size() - 1);
   for (std::size_t i = 1; i < words.size(); ++i) {

@@ -177,8 +177,7 @@ void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
         const std::uint32_t prim = bvh.order()[step.ref + k];
         ++reached[prim];
         for (int a = 0; a < 3; ++a) {
-          if (boxes[prim].lo[a] < step.box.lo[a] || boxes[prim].hi[a] > step.box.hi[a])
-            ++bad_pairs;
+          if (boxes[prim].lo[a] < step.box.lo[a] || boxes[prim].hi[a] > step.box.hi[a]) ++bad_pairs;
         }
       }
     }
@@ -210,8 +209,7 @@ TEST(Bvh, ClosestHitEqualsBruteForceOnRandomSoups) {
       }
     }
   }
-  std::printf("  %d rays, %d hits, %d mismatches against brute force\n", rays, hits,
-              mismatches);
+  std::printf("  %d rays, %d hits, %d mismatches against brute force\n", rays, hits, mismatches);
   CHECK_EQ(mismatches, 0);
   CHECK(hits > 1000);  // the comparison must be about hits, not only misses
 }
@@ -233,8 +231,7 @@ TEST(Bvh, AnyHitAgreesWithClosestHit) {
       if (closest != any) ++disagreements;
     }
   }
-  std::printf("  %d shadow rays, %d occluded, %d disagreements\n", rays, occluded,
-              disagreements);
+  std::printf("  %d shadow rays, %d occluded, %d disagreements\n", rays, occluded, disagreements);
   CHECK_EQ(disagreements, 0);
   CHECK(occluded > 0);
 }

@@ -46,10 +46,10 @@ MeshData icosphere(int levels) {
                              {0, -1, phi}, {0, 1, phi}, {0, -1, -phi}, {0, 1, -phi},
                              {phi, 0, -1}, {phi, 0, 1}, {-phi, 0, -1}, {-phi, 0, 1}};
   for (const auto& p : raw) mesh.positions.push_back(rt::normalize({p[0], p[1], p[2]}));
-  const std::uint32_t faces[20][3] = {
-      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  const std::uint32_t faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                      {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                      {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                      {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (const auto& f : faces) mesh.triangles.push_back(tri(f[0], f[1], f[2]));
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
@@ -104,8 +104,8 @@ std::vector<double> all_hits(const MeshData& m, const Ray& ray, Interval range) 
   const rt::WatertightRay wray(ray);
   std::vector<double> ts;
   for (std::uint32_t f = 0; f < m.triangles.size(); ++f) {
-    if (auto h = rt::intersect_watertight(wray, vertex(m, f, 0), vertex(m, f, 1),
-                                          vertex(m, f, 2), range)) {
+    if (auto h = rt::intersect_watertight(wray, vertex(m, f, 0), vertex(m, f, 1), vertex(m, f, 2),
+                                          range)) {
       ts.push_back(h->t);
     }
   }
@@ -130,8 +130,12 @@ TEST(Watertight, HandComputedTable) {
   const std::array<TriangleCase, 12> cases{{
       {"inside", {{0.25, 0.25, 1}, down}, kPositive, true, 1.0, {0.5, 0.25, 0.25}},
       {"from behind", {{0.25, 0.25, -2}, {0, 0, 1}}, kPositive, true, 2.0, {0.5, 0.25, 0.25}},
-      {"unnormalised V: t in units of |V|", {{0.25, 0.25, 1}, {0, 0, -4}}, kPositive, true,
-       0.25, {0.5, 0.25, 0.25}},
+      {"unnormalised V: t in units of |V|",
+       {{0.25, 0.25, 1}, {0, 0, -4}},
+       kPositive,
+       true,
+       0.25,
+       {0.5, 0.25, 0.25}},
       {"vertex p1", {{1, 0, 1}, down}, kPositive, true, 1.0, {0, 1, 0}},
       {"edge p1-p2", {{0.5, 0.5, 1}, down}, kPositive, true, 1.0, {0, 0.5, 0.5}},
       {"just outside the hypotenuse", {{0.5, 0.5000001, 1}, down}, kPositive, false},
@@ -145,8 +149,9 @@ TEST(Watertight, HandComputedTable) {
   for (const TriangleCase& c : cases) {
     const auto h = rt::intersect_watertight(rt::WatertightRay(c.ray), p0, p1, p2, c.range);
     if (h.has_value() != c.hit) {
-      test::report_failure(__FILE__, __LINE__, std::string("case \"") + c.name + "\": " +
-                                                   (c.hit ? "no hit" : "unexpected hit"));
+      test::report_failure(
+          __FILE__, __LINE__,
+          std::string("case \"") + c.name + "\": " + (c.hit ? "no hit" : "unexpected hit"));
       continue;
     }
     if (!h) continue;
@@ -259,9 +264,10 @@ TEST(Watertight, MillionRaysFromInsideIcosphereAllHit) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("  icosphere (1280 triangles): %d rays from inside, %d misses, %.2f s, "
-              "%.1f nodes/ray\n",
-              kInsideRays, misses, seconds, double(stats.nodes_visited) / kInsideRays);
+  std::printf(
+      "  icosphere (1280 triangles): %d rays from inside, %d misses, %.2f s, "
+      "%.1f nodes/ray\n",
+      kInsideRays, misses, seconds, double(stats.nodes_visited) / kInsideRays);
   CHECK_EQ(misses, 0);
 }
 
@@ -297,8 +303,8 @@ TEST(Watertight, RaysAtSharedVerticesAndEdgeMidpointsHitOnce) {
       }
     }
   }
-  std::printf("  icosphere: %d rays at vertices and edges, %d misses, %d at two t\n", rays,
-              misses, spread);
+  std::printf("  icosphere: %d rays at vertices and edges, %d misses, %d at two t\n", rays, misses,
+              spread);
   CHECK_EQ(misses, 0);
   CHECK_EQ(mesh_misses, 0);
   CHECK_EQ(spread, 0);
@@ -312,8 +318,7 @@ TEST(Watertight, AgreesWithSameSignTriangleAwayFromEdges) {
   int compared = 0, disagreements = 0;
   double worst_t = 0.0;
   for (int i = 0; i < 20000; ++i) {
-    const Point3 p0{u(rng), u(rng), u(rng)}, p1{u(rng), u(rng), u(rng)},
-        p2{u(rng), u(rng), u(rng)};
+    const Point3 p0{u(rng), u(rng), u(rng)}, p1{u(rng), u(rng), u(rng)}, p2{u(rng), u(rng), u(rng)};
     const Vec3 n = rt::cross(p1 - p0, p2 - p0);
     if (rt::length(n) < 1e-3) continue;  // slivers are the stress suite's business
     const Ray ray{{3 * u(rng), 3 * u(rng), 3 * u(rng)}, any_direction(rng)};
@@ -326,8 +331,7 @@ TEST(Watertight, AgreesWithSameSignTriangleAwayFromEdges) {
     double edge_distance = kInf;
     for (int k = 0; k < 3; ++k) {
       const Vec3 e = v[(k + 1) % 3] - v[k];
-      edge_distance =
-          std::min(edge_distance, rt::length(rt::cross(e, p - v[k])) / rt::length(e));
+      edge_distance = std::min(edge_distance, rt::length(rt::cross(e, p - v[k])) / rt::length(e));
     }
     if (edge_distance < 1e-9) continue;
     const rt::Triangle same_sign(p0, p1, p2);

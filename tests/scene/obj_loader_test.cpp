@@ -78,8 +78,8 @@ Vec3 area2(const MeshData& m, const rt::MeshTriangle& t) {
 std::string polygon_text(const std::vector<Point3>& ring) {
   std::string text;
   for (const Point3& p : ring) {
-    text += "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) +
-            "\n";
+    text +=
+        "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
   }
   text += "f";
   for (std::size_t i = 1; i <= ring.size(); ++i) text += " " + std::to_string(i);
@@ -133,8 +133,18 @@ TEST(ObjLoader, EarClippingPreservesAreaOfConcavePolygons) {
   }
   check_triangulation(star, "tilted star");
   // A comb: deep notches, so most corners are not ears.
-  check_triangulation({{0, 0, 0}, {5, 0, 0}, {5, 3, 0}, {4, 3, 0}, {4, 1, 0}, {3, 1, 0},
-                       {3, 3, 0}, {2, 3, 0}, {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}},
+  check_triangulation({{0, 0, 0},
+                       {5, 0, 0},
+                       {5, 3, 0},
+                       {4, 3, 0},
+                       {4, 1, 0},
+                       {3, 1, 0},
+                       {3, 3, 0},
+                       {2, 3, 0},
+                       {2, 1, 0},
+                       {1, 1, 0},
+                       {1, 3, 0},
+                       {0, 3, 0}},
                       "comb");
   // Convex with collinear corners.
   check_triangulation({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}}, "collinear");
@@ -272,8 +282,7 @@ TEST(ObjLoader, MissingFileIsAnErrorAtOneOne) {
 
 // scenes/models/, found from this source file's path.
 std::string model(const char* name) {
-  return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "scenes" / "models" /
-          name)
+  return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "scenes" / "models" / name)
       .string();
 }
 
@@ -306,7 +315,7 @@ TEST(ObjLoader, ShippedModelsLoadClosedAndOutward) {
   };
   const double pi = std::numbers::pi;
   const std::array<Model, 3> models{{
-      {"icosphere.obj", 1280, 4.0 / 3.0 * pi, 0.03},  // inscribed: 2.5% short
+      {"icosphere.obj", 1280, 4.0 / 3.0 * pi, 0.03},                      // inscribed: 2.5% short
       {"torus.obj", 2 * 36 * 18, 2 * pi * pi * 1.0 * 0.35 * 0.35, 0.03},  // R = 1, r = 0.35
       {"cube.obj", 12, 8.0, 1e-12},
   }};
