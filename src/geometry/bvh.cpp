@@ -8,6 +8,9 @@
 // the kBins-1 planes between equal-width bins of the primitives' centroids along the axis
 // where the centroids spread most. A node becomes a leaf when it holds at most
 // kMaxLeafSize primitives and no split is cheaper; larger nodes are always split.
+//
+// The binary tree (float boxes, 32-byte nodes) lives only during the build: it is then
+// collapsed into the 4-wide nodes the queries read (see bvh.h) and freed.
 #include "geometry/bvh.h"
 
 #include <algorithm>
@@ -17,8 +20,22 @@ namespace rt {
 
 namespace {
 
+// A node of the binary tree the build makes: its box (floats rounded outward, so it contains
+// the double boxes it was built from), and for a leaf its first slot in order_ and count,
+// for an interior node (count 0) the index of its second child (the first is the next
+// node).
+struct BinaryNode {
+  float lo[3];
+  float hi[3];
+  std::uint32_t offset;
+  std::uint32_t count;
+  bool is_leaf() const { return count != 0; }
+};
+
 // The relative cost of one node's box test against one primitive test.
-constexpr double kTraversalCost = 1.0;
+// Measured (bench scaling, tests/tools/compare_embree.sh): 2 makes leaves fuller than 1
+// did, with a third fewer nodes for the same rays per second; 3 and up fill them no more.
+constexpr double kTraversalCost = 2.0;
 // Below this depth the split is the SAH's; from here on it is the centroid median, which
 // halves the count at every level, so no path exceeds kSahDepth + 32 <= kMaxDepth nodes
 // for fewer than 2^32 primitives.
@@ -44,7 +61,7 @@ float round_up(double x) {
   return f;
 }
 
-void set_bounds(BvhNode& node, const Aabb& box) {
+void set_bounds(BinaryNode& node, const Aabb& box) {
   for (int a = 0; a < 3; ++a) {
     node.lo[a] = round_down(box.lo[a]);
     node.hi[a] = round_up(box.hi[a]);
@@ -66,7 +83,7 @@ void grow(Aabb& box, const Aabb& b) {
   }
 }
 
-Aabb node_box(const BvhNode& node) {
+Aabb node_box(const BinaryNode& node) {
   return {{node.lo[0], node.lo[1], node.lo[2]}, {node.hi[0], node.hi[1], node.hi[2]}};
 }
 
@@ -86,26 +103,96 @@ struct Bin {
 
 }  // namespace
 
+// ---- Quantised 4-wide nodes -----------------------------------------------------------
+
+namespace {
+
+// Sets the boxes of children c < n, rounded outward to float; the rest are empty (lo =
+// +inf, hi = -inf: no slab test enters them, and their references are BvhRef::kEmpty).
+void set_child_boxes(BvhNode& node, const Aabb* boxes, int n) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  node.occupied = (1u << n) - 1;
+  for (int a = 0; a < 3; ++a) {
+    for (int c = 0; c < Bvh::kWidth; ++c) {
+      node.bound[a][0][c] = c < n ? round_down(boxes[c].lo[a]) : kInf;
+      node.bound[a][1][c] = c < n ? round_up(boxes[c].hi[a]) : -kInf;
+    }
+  }
+}
+
+double area(const BinaryNode& node) { return node_box(node).surface_area(); }
+
+// Makes the 4-wide node for the binary subtree at `root`, then its interior children's,
+// depth first; returns its index in `out`.
+std::uint32_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
+                       std::vector<BvhNode>& out) {
+  // The children: the binary node's two, then, while there is room, the interior child
+  // with the largest surface is replaced by its own two (kept in place, so the order of the
+  // binary tree survives). A binary leaf at the root is the one child of the root node.
+  std::uint32_t kids[Bvh::kWidth];
+  int n = 0;
+  if (binary[root].is_leaf()) {
+    kids[n++] = root;
+  } else {
+    kids[n++] = root + 1;
+    kids[n++] = binary[root].offset;
+    while (n < Bvh::kWidth) {
+      int open = -1;
+      for (int c = 0; c < n; ++c) {
+        if (!binary[kids[c]].is_leaf() &&
+            (open < 0 || area(binary[kids[c]]) > area(binary[kids[open]])))
+          open = c;
+      }
+      if (open < 0) break;
+      const std::uint32_t opened = kids[open];
+      for (int c = n; c > open + 1; --c) kids[c] = kids[c - 1];
+      kids[open] = opened + 1;
+      kids[open + 1] = binary[opened].offset;
+      ++n;
+    }
+  }
+  const std::uint32_t index = static_cast<std::uint32_t>(out.size());
+  out.emplace_back();
+  Aabb boxes[Bvh::kWidth];
+  for (int c = 0; c < n; ++c) boxes[c] = node_box(binary[kids[c]]);
+  set_child_boxes(out[index], boxes, n);
+  for (int c = 0; c < Bvh::kWidth; ++c) {
+    std::uint32_t ref = BvhRef::kEmpty;
+    if (c < n) {
+      const BinaryNode& kid = binary[kids[c]];
+      ref = kid.is_leaf() ? BvhRef::leaf(kid.offset, kid.count) : collapse(binary, kids[c], out);
+    }
+    out[index].child[c] = ref;  // after the recursion, which may move `out`
+  }
+  return index;
+}
+
+}  // namespace
+
+// ---- The build ---------------------------------------------------------------------
+
 Bvh::Bvh(std::span<const Aabb> prim_bounds) {
   const std::size_t n = prim_bounds.size();
   if (n == 0) return;
-  assert(n < (std::size_t{1} << 32));
+  assert(n <= kMaxPrimitives);
   order_.resize(n);
+  primitive_count_ = n;
   for (std::uint32_t i = 0; i < n; ++i) {
-    assert(prim_bounds[i].is_finite() && "unbounded primitives must be kept outside the BVH");
+    assert(accepts(prim_bounds[i]) && "unbounded or huge primitives must be kept outside");
     order_[i] = i;
   }
   // A binary tree with leaves of >= 1 primitive has at most 2N - 1 nodes.
-  nodes_.reserve(2 * n - 1);
+  std::vector<BinaryNode> nodes;
+  nodes.reserve(2 * n - 1);
 
   const auto centroid = [&](std::uint32_t prim) { return prim_bounds[prim].centre(); };
   std::vector<BuildTask> tasks{{0, static_cast<std::uint32_t>(n), -1, 1}};
   while (!tasks.empty()) {
     const BuildTask task = tasks.back();
     tasks.pop_back();
-    const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.push_back({});
-    if (task.parent_to_patch >= 0) nodes_[task.parent_to_patch].offset = index;
+    const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back({});
+    if (task.parent_to_patch >= 0) nodes[task.parent_to_patch].offset = index;
 
     // The node's box, and the box of its primitives' centroids.
     Aabb box, centroids;
@@ -113,11 +200,11 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
       grow(box, prim_bounds[order_[i]]);
       grow(centroids, centroid(order_[i]));
     }
-    set_bounds(nodes_[index], box);
+    set_bounds(nodes[index], box);
     const std::uint32_t count = task.end - task.begin;
     const auto make_leaf = [&] {
-      nodes_[index].offset = task.begin;
-      nodes_[index].count = static_cast<std::uint16_t>(count);
+      nodes[index].offset = task.begin;
+      nodes[index].count = count;
     };
     if (count == 1) {
       make_leaf();
@@ -194,71 +281,67 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
           order_.begin() + task.begin, order_.begin() + mid, order_.begin() + task.end,
           [&](std::uint32_t a, std::uint32_t b) { return centroid(a)[axis] < centroid(b)[axis]; });
     }
-    nodes_[index].count = 0;
-    nodes_[index].axis = static_cast<std::uint16_t>(axis);
+    nodes[index].count = 0;
     // Push the second child first so the first child is built next, right after its parent.
     tasks.push_back({mid, task.end, index, task.depth + 1});
     tasks.push_back({task.begin, mid, -1, task.depth + 1});
   }
-  make_pairs();
+  // The 4-wide tree has at most one node per binary interior node (fewer, as each takes up
+  // to three): reserving that much touches no memory it does not fill, and no growth copies.
+  nodes_.reserve(std::max<std::size_t>(
+      1,
+      std::count_if(nodes.begin(), nodes.end(), [](const BinaryNode& b) { return !b.is_leaf(); })));
+  collapse(nodes, 0, nodes_);
 }
 
-void Bvh::make_pairs() {
-  // Interior nodes are numbered in their depth-first order; pair_of[i] is node i's number.
-  std::vector<std::uint32_t> pair_of(nodes_.size(), 0);
-  std::uint32_t interior = 0;
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (!nodes_[i].is_leaf()) pair_of[i] = interior++;
+bool Bvh::accepts(const Aabb& box) {
+  if (!box.is_finite()) return false;
+  for (int a = 0; a < 3; ++a) {
+    if (std::fabs(box.lo[a]) > kMaxCoordinate || std::fabs(box.hi[a]) > kMaxCoordinate)
+      return false;
   }
-  const auto reference = [&](std::uint32_t i, std::uint32_t& ref, std::uint32_t& count) {
-    const BvhNode& node = nodes_[i];
-    ref = node.is_leaf() ? node.offset : pair_of[i];
-    count = node.count;
-  };
-  pairs_.assign(interior, BvhPairNode{});
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-    if (nodes_[i].is_leaf()) continue;
-    BvhPairNode& pair = pairs_[pair_of[i]];
-    const std::uint32_t children[2] = {i + 1, nodes_[i].offset};
-    for (int c = 0; c < 2; ++c) {
-      const BvhNode& child = nodes_[children[c]];
-      for (int a = 0; a < 3; ++a) {
-        pair.plane[a][0][c] = child.lo[a];
-        pair.plane[a][1][c] = child.hi[a];
-      }
-      reference(children[c], pair.ref[c], pair.count[c]);
-    }
-  }
-  if (!nodes_.empty()) reference(0, root_ref_, root_count_);
+  return true;
 }
 
 void Bvh::refit(std::span<const Aabb> prim_bounds) {
-  assert(prim_bounds.size() == order_.size());
-  // Children always come after their parent, so a backward sweep sees children first.
+  assert(prim_bounds.size() == primitive_count_);
+  // Children come after their parent, so a backward sweep sees them first; box[i] is the
+  // union of node i's children, in double.
+  std::vector<Aabb> box(nodes_.size());
   for (std::size_t i = nodes_.size(); i-- > 0;) {
     BvhNode& node = nodes_[i];
-    Aabb box;
-    if (node.is_leaf()) {
-      for (std::uint32_t k = 0; k < node.count; ++k) {
-        const Aabb& prim = prim_bounds[order_[node.offset + k]];
-        assert(prim.is_finite() && "unbounded primitives must be kept outside the BVH");
-        grow(box, prim);
+    Aabb boxes[kWidth];
+    int n = 0;
+    for (; n < kWidth && node.child[n] != BvhRef::kEmpty; ++n) {
+      const std::uint32_t ref = node.child[n];
+      if (!BvhRef::is_leaf(ref)) {
+        boxes[n] = box[ref];
+        continue;
       }
-    } else {
-      box = node_box(nodes_[i + 1]);
-      grow(box, node_box(nodes_[node.offset]));
+      for (std::uint32_t k = 0; k < BvhRef::count(ref); ++k) {
+        const Aabb& prim = prim_bounds[primitive(BvhRef::offset(ref) + k)];
+        assert(accepts(prim) && "unbounded or huge primitives must be kept outside");
+        grow(boxes[n], prim);
+      }
     }
-    set_bounds(node, box);
+    set_child_boxes(node, boxes, n);
+    for (int c = 0; c < n; ++c) grow(box[i], boxes[c]);
   }
-  make_pairs();
 }
 
 void Bvh::use_slot_order() {
-  for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  order_ = std::vector<std::uint32_t>();
   identity_order_ = true;
 }
 
-Aabb Bvh::bounds() const { return nodes_.empty() ? Aabb{} : node_box(nodes_[0]); }
+Aabb Bvh::bounds() const {
+  Aabb all;
+  if (nodes_.empty()) return all;
+  for (int c = 0; c < kWidth && nodes_[0].child[c] != BvhRef::kEmpty; ++c) {
+    grow(all, nodes_[0].child_box(c));
+  }
+  return all;
+}
 
 int Bvh::depth() const {
   if (nodes_.empty()) return 0;
@@ -269,9 +352,8 @@ int Bvh::depth() const {
     const auto [i, d] = stack.back();
     stack.pop_back();
     deepest = std::max(deepest, d);
-    if (!nodes_[i].is_leaf()) {
-      stack.push_back({i + 1, d + 1});
-      stack.push_back({nodes_[i].offset, d + 1});
+    for (const std::uint32_t ref : nodes_[i].child) {
+      if (ref != BvhRef::kEmpty && !BvhRef::is_leaf(ref)) stack.push_back({ref, d + 1});
     }
   }
   return deepest;

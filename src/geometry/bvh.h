@@ -1,29 +1,38 @@
 // Bvh: a bounding volume hierarchy over a list of boxes, built with the binned surface area
-// heuristic and stored as a flat array of 32-byte nodes.
+// heuristic and stored as a flat array of 4-wide, 128-byte nodes.
 //
-// The tree knows nothing about what the boxes bound. Queries take a functor that tests one
-// primitive,
+// The tree knows nothing about what the boxes bound. Both queries take a functor that tests
+// one primitive,
 //     bool hit_primitive(std::uint32_t index, const Ray& ray, Interval& t_range),
 // which for intersect() narrows t_range.max to the new closest t and returns true on a
 // hit, and for occluded() only answers whether the primitive is hit inside t_range.
-// Templates, not std::function, so the hot loop inlines the primitive test.
+// Templates, not std::function, so the hot loop inlines the primitive test. A functor that
+// also has `void prefetch(std::uint32_t slot, std::uint32_t count) const` (see
+// WithPrefetch) is told the slots of each leaf as soon as the ray enters its box, so a
+// caller that keeps its primitives in slot order (use_slot_order) can have their memory on
+// its way while the traversal looks at nearer children.
 //
-// Layout: nodes are in depth-first order. An interior node's first child is the next node
-// in the array and `offset` names the second; a leaf's `offset` is the first of its `count`
-// slots in order(), which lists primitive indices so that every leaf's are contiguous.
-// Bounds are floats rounded outward, so a node's box always contains the double-precision
-// boxes it was built from.
+// Layout. The build makes a binary tree (see bvh.cpp) and then collapses it: a stored node
+// holds up to four children, taken from the binary tree by opening, at most twice, the
+// child with the largest surface. A child is another node, a leaf of 1..kMaxLeafSize
+// primitives (a run of slots in order(), which lists primitive indices so that every
+// leaf's are contiguous), or empty. Nodes are in depth-first order, the root first, so a
+// node's first interior child is the next node in the array. A node stores its four
+// children's boxes side by side, one array of four floats per plane, so the slab test runs
+// on the four children at once (the compiler's vector instructions do that).
 //
-// Queries do not walk nodes() but a copy made for them (BvhPairNode): one 64-byte,
-// cache-line-aligned record per interior node holding both children's boxes and what they
-// are, so each step of the traversal reads one cache line instead of three scattered nodes.
-// It is derived from nodes() after every build and refit; the two describe the same tree.
+// Precision. Boxes are floats rounded outward, so each contains the double-precision box it
+// was made from, and the slab test runs in float with every rounding accounted for (see
+// BoxRay): no ray that meets a primitive's box is ever rejected.
 //
-// Every box given to the tree must be finite (Aabb::is_finite()); unbounded shapes such as
-// planes, and anything with NaN or infinite bounds, are the caller's to keep outside.
+// Every box given to the tree must be finite and inside ±kMaxCoordinate, well within the
+// float range the nodes are stored in. Unbounded shapes such as planes, and anything with
+// NaN, infinite or huge bounds, are the caller's to keep outside.
 #pragma once
 
+#include <bit>  // std::countr_zero
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -38,63 +47,80 @@ namespace rt {
 // Counters a caller may read after queries; `nodes_visited` is reported as
 // "bvh.nodes_visited" by `render --stats`.
 struct BvhStats {
-  std::uint64_t nodes_visited = 0;      // node boxes tested
+  std::uint64_t nodes_visited = 0;      // nodes whose (up to four) child boxes were tested
   std::uint64_t primitives_tested = 0;  // calls of the primitive functor
 };
 
-struct BvhNode {
-  float lo[3];
-  float hi[3];
-  std::uint32_t offset;  // leaf: first slot in Bvh::order(); interior: second child's index
-  std::uint16_t count;   // primitives in a leaf; 0 marks an interior node
-  std::uint16_t axis;    // interior: the split axis, which orders the traversal
-  bool is_leaf() const { return count != 0; }
-};
-static_assert(sizeof(BvhNode) == 32, "BvhNode should fill half a cache line");
+// A reference to a child, as BvhNode::child stores it: kEmpty; a leaf, kLeafBit set,
+// (count - 1) in the next three bits and the first slot of order() below them; or else the
+// index of a node.
+struct BvhRef {
+  static constexpr std::uint32_t kEmpty = 0x7fffffffu;
+  static constexpr std::uint32_t kLeafBit = 0x80000000u;
+  static constexpr int kCountShift = 28;
+  static constexpr std::uint32_t kOffsetMask = (1u << kCountShift) - 1;
 
-// An interior node as the traversal reads it: both children's boxes, plane[axis][0] their
-// lo and plane[axis][1] their hi along that axis (index [child] last, so the two children
-// are tested side by side), and for child c either a leaf (count[c] primitives from slot
-// ref[c] of order()) or, for count[c] == 0, the interior node pairs()[ref[c]].
-struct alignas(64) BvhPairNode {
-  float plane[3][2][2];
-  std::uint32_t ref[2];
-  std::uint32_t count[2];
+  static constexpr std::uint32_t leaf(std::uint32_t offset, std::uint32_t count) {
+    return kLeafBit | ((count - 1) << kCountShift) | offset;
+  }
+  static constexpr bool is_leaf(std::uint32_t ref) { return (ref & kLeafBit) != 0; }
+  static constexpr std::uint32_t offset(std::uint32_t ref) { return ref & kOffsetMask; }
+  static constexpr std::uint32_t count(std::uint32_t ref) {
+    return ((ref >> kCountShift) & 7u) + 1;
+  }
 };
-static_assert(sizeof(BvhPairNode) == 64, "BvhPairNode should fill one cache line");
+
+struct alignas(64) BvhNode {
+  float bound[3][2][4];    // [axis][0: lo, 1: hi][child]
+  std::uint32_t child[4];  // BvhRef encoding
+  std::uint32_t occupied;  // bit c set when child[c] is not empty
+
+  Aabb child_box(int c) const {
+    return {{bound[0][0][c], bound[1][0][c], bound[2][0][c]},
+            {bound[0][1][c], bound[1][1][c], bound[2][1][c]}};
+  }
+};
+static_assert(sizeof(BvhNode) == 128, "BvhNode should fill two cache lines");
 
 class Bvh {
  public:
   static constexpr int kMaxLeafSize = 4;
+  static constexpr int kWidth = 4;
   static constexpr int kBins = 16;
-  // No path from the root is longer than this (see the build), which sizes the traversal
-  // stack.
+  // No path from the root of the binary tree is longer than this (see the build), and the
+  // collapsed tree is no deeper, which sizes the traversal stack.
   static constexpr int kMaxDepth = 64;
+  // Boxes must lie inside ±kMaxCoordinate (see the top of the file).
+  static constexpr double kMaxCoordinate = 1e30;
+  // Primitives a tree can hold: slots must fit BvhRef's offset bits.
+  static constexpr std::size_t kMaxPrimitives = BvhRef::kOffsetMask;
+
+  // Whether a box may be given to the tree.
+  static bool accepts(const Aabb& box);
 
   Bvh() = default;
-  // Builds over prim_bounds[i] for i = 0..size-1; every box must be finite.
+  // Builds over prim_bounds[i] for i = 0..size-1; every box must be accepted.
   explicit Bvh(std::span<const Aabb> prim_bounds);
 
-  // Recomputes every node's box, bottom-up, from new primitive boxes (same count, same
-  // order, all finite). The topology is kept, so the tree may be less efficient after large
-  // motions but it stays correct.
+  // Recomputes every node's boxes, bottom-up, from new primitive boxes (same count, same
+  // order, all accepted). The topology is kept, so the tree may be less efficient after
+  // large motions but it stays correct.
   void refit(std::span<const Aabb> prim_bounds);
 
   // For a caller that has stored its primitives in order() (its primitive at slot s is the
-  // one the build knew as order()[s]): order() becomes the identity, so queries pass slots
-  // and the leaves' primitives are contiguous in the caller's memory. Boxes given to a
-  // later refit() must then be in slot order too.
+  // one the build knew as order()[s]): queries then pass slots, so the leaves' primitives
+  // are contiguous in the caller's memory, and order() is released (it would only say
+  // s -> s). Boxes given to a later refit() must then be in slot order too.
   void use_slot_order();
 
   bool empty() const { return nodes_.empty(); }
-  std::size_t primitive_count() const { return order_.size(); }
+  std::size_t primitive_count() const { return primitive_count_; }
   const std::vector<BvhNode>& nodes() const { return nodes_; }
-  // The interior nodes in the layout the queries use (see the top of the file).
-  const std::vector<BvhPairNode>& pairs() const { return pairs_; }
+  // Slot -> primitive index; empty after use_slot_order().
   const std::vector<std::uint32_t>& order() const { return order_; }
-  // The root box (empty for an empty tree).
+  // The root node's box: the union of its children's (empty for an empty tree).
   Aabb bounds() const;
-  // The number of nodes on the longest path from the root to a leaf.
+  // The number of nodes on the longest path from the root to a leaf's parent.
   int depth() const;
 
   // Closest hit: calls hit_primitive for every primitive whose leaf box the ray enters
@@ -102,16 +128,23 @@ class Bvh {
   // t_range.max is then the closest t.
   template <typename HitPrimitive>
   bool intersect(const Ray& ray, Interval& t_range, HitPrimitive&& hit_primitive,
-                 BvhStats* stats = nullptr) const;
+                 BvhStats* stats = nullptr) const {
+    return traverse<false>(ray, t_range, hit_primitive, stats);
+  }
 
   // Any hit: stops at the first primitive for which hit_primitive returns true.
   template <typename HitPrimitive>
   bool occluded(const Ray& ray, Interval t_range, HitPrimitive&& hit_primitive,
-                BvhStats* stats = nullptr) const;
+                BvhStats* stats = nullptr) const {
+    return traverse<true>(ray, t_range, hit_primitive, stats);
+  }
 
  private:
-  // Rebuilds pairs_ and the root's reference from nodes_.
-  void make_pairs();
+  // The one traversal both queries share; kAnyHit stops at the first hit and keeps
+  // t_range as given.
+  template <bool kAnyHit, typename HitPrimitive>
+  bool traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitive,
+                BvhStats* stats) const;
   // The primitive in slot s of order().
   std::uint32_t primitive(std::uint32_t slot) const {
     return identity_order_ ? slot : order_[slot];
@@ -119,191 +152,227 @@ class Bvh {
 
   std::vector<BvhNode> nodes_;
   std::vector<std::uint32_t> order_;
-  std::vector<BvhPairNode> pairs_;
-  std::uint32_t root_ref_ = 0;    // what the root is, as BvhPairNode::ref and count say
-  std::uint32_t root_count_ = 0;
-  bool identity_order_ = false;  // order()[s] == s for every slot (after use_slot_order)
+  std::size_t primitive_count_ = 0;
+  bool identity_order_ = false;  // slots are primitive indices (after use_slot_order)
+};
+
+// A primitive functor with a prefetch hook: `hit` is the test, `fetch(slot, count)` asks
+// the cache for the memory the tests of those slots will read.
+template <typename Hit, typename Fetch>
+struct WithPrefetch {
+  Hit hit;
+  Fetch fetch;
+  bool operator()(std::uint32_t index, const Ray& ray, Interval& t_range) {
+    return hit(index, ray, t_range);
+  }
+  void prefetch(std::uint32_t slot, std::uint32_t count) const { fetch(slot, count); }
+};
+
+template <typename F>
+concept PrefetchesPrimitives = requires(const F& f, std::uint32_t slot) {
+  f.prefetch(slot, slot);
 };
 
 namespace bvh_detail {
 
-// 1 + 2·gamma(3), gamma(n) ≈ n·u with u = epsilon/2 the unit roundoff of double.
-inline constexpr double kFarWidening =
-    1.0 + 2.0 * 3.0 * 0.5 * std::numeric_limits<double>::epsilon();
-
-// The ray as the slab test wants it: origin, 1/V per component, and which side of each
-// slab is near (hi when V_a < 0), so the slab test has no comparison to choose it.
+// The ray as the slab test wants it, in float: for each axis the origin O rounded to float
+// (o), 1/V rounded to float, which side of the slab is near (hi when V_a < 0), and a pad
+// for the origin's rounding.
+//
+// Why the float test never rejects a box the ray meets: t = (P - O)/V for a plane P.
+// Computing (P - o)·(1/V) in float differs from it by (1) the origin's rounding, at most
+// |O - o|·|1/V|, an absolute error that the pad adds to each side, and (2) the rounding of
+// the subtraction, of 1/V, of the product and of the pad's addition, each a relative error
+// of at most u = 2^-24; widening the entry down and the exit up by kWiden = 8u covers them
+// (a lower entry also keeps a deferred child from being culled by a hit at the same t).
+// A zero component of V makes 1/V infinite and the pad 0: the slab then only asks whether
+// o lies between the planes, and rounding to nearest keeps o >= P when O >= P for a float P;
+// 0·inf = NaN when o lies on a plane, and the comparisons keep the current bound for NaN,
+// i.e. enter the box. A component so small that only 1/V overflows float makes the pad
+// infinite (or NaN): the slab is then always entered, conservatively.
 struct BoxRay {
-  double origin[3];
-  double inv_dir[3];
+  static constexpr float kWiden = 8.0f * 0.5f * std::numeric_limits<float>::epsilon();
+  float origin[3];
+  float inv_dir[3];
+  float pad[3];
   int near_side[3];  // 0 for lo, 1 for hi
 
   explicit BoxRay(const Ray& ray) {
     for (int a = 0; a < 3; ++a) {
-      origin[a] = ray.origin[a];
-      inv_dir[a] = 1.0 / ray.direction[a];  // ±inf for a zero component
-      near_side[a] = inv_dir[a] < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
+      const double o = ray.origin[a];
+      const double inv = 1.0 / ray.direction[a];  // ±inf for a zero component
+      origin[a] = to_float(o);
+      inv_dir[a] = to_float(inv);
+      // |O - o| is exact in double; its product with |1/V| is rounded up a little.
+      const double off = std::fabs(o - static_cast<double>(origin[a]));
+      pad[a] = off == 0.0 || std::isinf(inv) ? 0.0f : to_float(off * std::fabs(inv) * (1.0 + 1e-6));
+      near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
     }
   }
 
-  // Slab test for t in t_range; on a hit, t_entry is where the ray enters the box (clamped
-  // to t_range.min). A zero direction component with the origin on a slab plane gives
-  // 0·inf = NaN; the comparisons are written so that NaN keeps the current bound, i.e. the
-  // box is conservatively entered.
-  bool hits(const BvhNode& node, const Interval& t_range, double& t_entry) const {
-    double t0 = t_range.min;
-    double t1 = t_range.max;
-    for (int a = 0; a < 3; ++a) {
-      const double near_plane = near_side[a] ? node.hi[a] : node.lo[a];
-      const double far_plane = near_side[a] ? node.lo[a] : node.hi[a];
-      const double t_near = (near_plane - origin[a]) * inv_dir[a];
-      // Widen the exit by 2·gamma(3) (as pbrt does) so rounding in the subtraction and
-      // product never rejects a ray that grazes the box.
-      const double t_far = (far_plane - origin[a]) * inv_dir[a] * kFarWidening;
-      t0 = t_near > t0 ? t_near : t0;
-      t1 = t_far < t1 ? t_far : t1;
-    }
-    t_entry = t0;
-    return t0 <= t1;
+  // A double to the nearest float, ±inf beyond the float range (a cast would be undefined).
+  static float to_float(double x) {
+    constexpr double kMax = std::numeric_limits<float>::max();
+    if (x > kMax) return std::numeric_limits<float>::infinity();
+    if (x < -kMax) return -std::numeric_limits<float>::infinity();
+    return static_cast<float>(x);  // NaN stays NaN
   }
 
-  // The same test, with the same arithmetic, on both children of a pair node at once.
-  void hits(const BvhPairNode& node, const Interval& t_range, bool hit[2],
-            double t_entry[2]) const {
-    double t0[2] = {t_range.min, t_range.min};
-    double t1[2] = {t_range.max, t_range.max};
-    for (int a = 0; a < 3; ++a) {
-      const float* near_plane = node.plane[a][near_side[a]];
-      const float* far_plane = node.plane[a][1 - near_side[a]];
-      for (int c = 0; c < 2; ++c) {
-        const double t_near = (double(near_plane[c]) - origin[a]) * inv_dir[a];
-        const double t_far = (double(far_plane[c]) - origin[a]) * inv_dir[a] * kFarWidening;
-        t0[c] = t_near > t0[c] ? t_near : t0[c];
-        t1[c] = t_far < t1[c] ? t_far : t1[c];
-      }
+  // Slab test of a node's four child boxes for t in [t_min, t_max] (floats, already rounded
+  // outward). Returns a mask with bit c set when the ray passes through child c's box;
+  // t_entry[c] is where it enters (clamped to t_min, never above the true entry). Loops
+  // over the children innermost, so the compiler tests them side by side.
+  unsigned hits(const BvhNode& node, float t_min, float t_max, float t_entry[4]) const {
+    float t0[4], t1[4];
+    for (int c = 0; c < 4; ++c) {
+      t0[c] = t_min;
+      t1[c] = t_max;
     }
-    for (int c = 0; c < 2; ++c) {
+    slab(node, 0, t0, t1);
+    slab(node, 1, t0, t1);
+    slab(node, 2, t0, t1);
+    int in[4];
+    for (int c = 0; c < 4; ++c) {
       t_entry[c] = t0[c];
-      hit[c] = t0[c] <= t1[c];
+      in[c] = t0[c] <= t1[c] ? 1 : 0;
+    }
+    // Empty slots are never entered (their boxes are inverted), except by a ray with a NaN
+    // component, which enters everything: `occupied` keeps those out too.
+    return (unsigned(in[0]) | unsigned(in[1]) << 1 | unsigned(in[2]) << 2 | unsigned(in[3]) << 3) &
+           node.occupied;
+  }
+
+  // One axis of the slab test, narrowing each child's [t0, t1].
+  void slab(const BvhNode& node, int a, float t0[4], float t1[4]) const {
+    constexpr float kLess = 1.0f - kWiden, kMore = 1.0f + kWiden;
+    const float* near_plane = node.bound[a][near_side[a]];
+    const float* far_plane = node.bound[a][1 - near_side[a]];
+    const float o = origin[a], inv = inv_dir[a], p = pad[a];
+    for (int c = 0; c < 4; ++c) {
+      const float near = (near_plane[c] - o) * inv - p;
+      const float far = (far_plane[c] - o) * inv + p;
+      // Moved down and up by kWiden whatever their signs (and kept infinite if infinite).
+      const float near_lo = near * kLess < near * kMore ? near * kLess : near * kMore;
+      const float far_hi = far * kLess > far * kMore ? far * kLess : far * kMore;
+      t0[c] = near_lo > t0[c] ? near_lo : t0[c];
+      t1[c] = far_hi < t1[c] ? far_hi : t1[c];
     }
   }
 };
 
-// A child still to visit: what it is (as BvhPairNode::ref and count) and where the ray
-// enters it.
+// A child still to visit, with the t where the ray enters its box.
 struct Deferred {
   std::uint32_t ref;
-  std::uint32_t count;
-  double t_entry;
+  float t_entry;
 };
 
-// One step of the traversal at an interior node: both children's boxes are tested; the
-// nearer entered one (by entry t; the first child on a tie) becomes (ref, count), and the
-// farther one, if also entered, is pushed with its entry t. Returns false when neither
-// child is entered.
-inline bool descend(const BvhPairNode& node, const BoxRay& box_ray, const Interval& t_range,
-                    std::uint32_t& ref, std::uint32_t& count, Deferred* stack, int& top) {
-  bool hit[2];
-  double t[2];
-  box_ray.hits(node, t_range, hit, t);
-  const bool hit_first = hit[0], hit_second = hit[1];
-  const double t_first = t[0], t_second = t[1];
-  if (hit_first && hit_second) {
-    const int near = t_second < t_first ? 1 : 0;
-    stack[top] = {node.ref[1 - near], node.count[1 - near], near ? t_first : t_second};
-    ++top;
-    ref = node.ref[near];
-    count = node.count[near];
-    return true;
-  }
-  if (!hit_first && !hit_second) return false;
-  const int c = hit_first ? 0 : 1;
-  ref = node.ref[c];
-  count = node.count[c];
-  return true;
+// Asks the cache for both lines of a node the traversal will likely read soon, so the
+// waits for memory overlap instead of following one another down the tree. Only a hint:
+// where the compiler has no such builtin it does nothing.
+inline void prefetch_node(const BvhNode& node) {
+#if defined(__GNUC__)
+  __builtin_prefetch(&node);
+  __builtin_prefetch(reinterpret_cast<const char*>(&node) + 64);
+#else
+  (void)node;
+#endif
+}
+
+// t_range's ends as floats rounded outward.
+inline float float_below(double x) {
+  const float f = BoxRay::to_float(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
+                                    : f;
+}
+inline float float_above(double x) {
+  const float f = BoxRay::to_float(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
 }  // namespace bvh_detail
 
-// Both queries: the root box first; at an interior node both children are tested and the
-// nearer entered one is visited next (front to back by entry t, not by the split axis, so
-// the first leaves reached are the likeliest to hold the closest hit); the farther one
-// waits on the stack with its entry t and is dropped when popped if a hit nearer than that
-// entry has been found since.
-template <typename HitPrimitive>
-bool Bvh::intersect(const Ray& ray, Interval& t_range, HitPrimitive&& hit_primitive,
-                    BvhStats* stats) const {
+// From the root down: at a node all four child boxes are tested; the entered children are
+// ordered by entry t, the nearest is visited next (front to back, so the first leaves
+// reached are the likeliest to hold the closest hit) and the others wait on the stack, the
+// farthest deepest. A waiting child is dropped when popped if a hit nearer than its entry
+// has been found since. The any-hit query keeps the order (the nearer child is still the
+// likelier to hold a blocker) and ends at the first hit.
+template <bool kAnyHit, typename HitPrimitive>
+bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitive,
+                   BvhStats* stats) const {
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
-  bvh_detail::Deferred stack[kMaxDepth];  // the far children still to visit
+  // Each node pushes at most kWidth - 1 children and no path is longer than kMaxDepth.
+  bvh_detail::Deferred stack[(kWidth - 1) * kMaxDepth];
   int top = 0;
-  std::uint32_t ref = root_ref_, count = root_count_;
-  std::uint64_t visited = 1, tested = 0;
+  const float t_min = bvh_detail::float_below(t_range.min);
+  double t_max = t_range.max;
+  float t_max_float = bvh_detail::float_above(t_max);
+  std::uint32_t ref = 0;  // the root node
+  std::uint64_t visited = 0, tested = 0;
   bool any = false;
-  double t_root = 0;
-  bool live = box_ray.hits(nodes_[0], t_range, t_root);
-  while (live) {
-    if (count == 0) {
-      assert(top < kMaxDepth);
-      visited += 2;
-      if (bvh_detail::descend(pairs_[ref], box_ray, t_range, ref, count, stack, top)) continue;
+  for (;;) {
+    if (!BvhRef::is_leaf(ref)) {
+      ++visited;
+      const BvhNode& node = nodes_[ref];
+      // t_range.max as a float, rounded up, again only when a hit has moved it.
+      if (t_range.max != t_max) {
+        t_max = t_range.max;
+        t_max_float = bvh_detail::float_above(t_max);
+      }
+      float t[4];
+      unsigned mask = box_ray.hits(node, t_min, t_max_float, t);
+      if (mask != 0 && (mask & (mask - 1)) == 0) {  // one child entered: nothing to order
+        ref = node.child[std::countr_zero(mask)];
+        continue;
+      }
+      if (mask != 0) {
+        // The entered children, sorted by entry t (insertion sort: ties keep child order);
+        // the nearest is next, the others wait, the farthest deepest in the stack.
+        bvh_detail::Deferred entered[4];
+        int n = 0;
+        for (; mask != 0; mask &= mask - 1) {
+          const int c = std::countr_zero(mask);
+          const std::uint32_t child = node.child[c];
+          if (!BvhRef::is_leaf(child)) {
+            bvh_detail::prefetch_node(nodes_[child]);
+          } else if constexpr (PrefetchesPrimitives<HitPrimitive>) {
+            hit_primitive.prefetch(BvhRef::offset(child), BvhRef::count(child));
+          }
+          int k = n++;
+          for (; k > 0 && entered[k - 1].t_entry > t[c]; --k) entered[k] = entered[k - 1];
+          entered[k] = {child, t[c]};
+        }
+        assert(top + n - 1 <= (kWidth - 1) * kMaxDepth);
+        for (int k = n - 1; k > 0; --k) stack[top++] = entered[k];
+        ref = entered[0].ref;
+        continue;
+      }
     } else {
+      const std::uint32_t first = BvhRef::offset(ref), count = BvhRef::count(ref);
       for (std::uint32_t k = 0; k < count; ++k) {
         ++tested;
-        if (hit_primitive(primitive(ref + k), ray, t_range)) any = true;
+        if constexpr (kAnyHit) {
+          Interval range = t_range;
+          any = hit_primitive(primitive(first + k), ray, range);
+          if (any) break;
+        } else {
+          if (hit_primitive(primitive(first + k), ray, t_range)) any = true;
+        }
       }
+      if (kAnyHit && any) break;  // The first blocker ends the query.
     }
-    // The next deferred child that the ray still enters before the closest hit so far.
-    live = false;
+    // The next waiting child that the ray still enters before the closest hit so far.
+    bool live = false;
     while (top > 0) {
       --top;
-      if (stack[top].t_entry <= t_range.max) {
+      if (kAnyHit || stack[top].t_entry <= t_range.max) {
         ref = stack[top].ref;
-        count = stack[top].count;
         live = true;
         break;
       }
     }
-  }
-  if (stats) {
-    stats->nodes_visited += visited;
-    stats->primitives_tested += tested;
-  }
-  return any;
-}
-
-template <typename HitPrimitive>
-bool Bvh::occluded(const Ray& ray, Interval t_range, HitPrimitive&& hit_primitive,
-                   BvhStats* stats) const {
-  if (nodes_.empty()) return false;
-  const bvh_detail::BoxRay box_ray(ray);
-  bvh_detail::Deferred stack[kMaxDepth];
-  int top = 0;
-  std::uint32_t ref = root_ref_, count = root_count_;
-  std::uint64_t visited = 1, tested = 0;
-  bool any = false;
-  double t_root = 0;
-  bool live = box_ray.hits(nodes_[0], t_range, t_root);
-  while (live && !any) {
-    if (count == 0) {
-      // Any blocker will do, but the nearer child is still the likelier one to hold it.
-      assert(top < kMaxDepth);
-      visited += 2;
-      if (bvh_detail::descend(pairs_[ref], box_ray, t_range, ref, count, stack, top)) continue;
-    } else {
-      for (std::uint32_t k = 0; k < count && !any; ++k) {
-        ++tested;
-        Interval range = t_range;
-        any = hit_primitive(primitive(ref + k), ray, range);
-      }
-      if (any) break;  // The first blocker ends the query.
-    }
-    live = top > 0;
-    if (live) {
-      --top;
-      ref = stack[top].ref;
-      count = stack[top].count;
-    }
+    if (!live) break;
   }
   if (stats) {
     stats->nodes_visited += visited;

@@ -29,6 +29,7 @@
 // zeros, so both triangles may report the hit, at the same point.
 #include "geometry/mesh.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -83,15 +84,31 @@ std::optional<TriangleHit> finish(Real u, Real v, Real w, double az, double bz, 
 
 }  // namespace
 
-std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const Point3& p0,
-                                                const Point3& p1, const Point3& p2,
-                                                Interval t_range) {
-  if (!ray.valid) return std::nullopt;
-  // Translate to the ray origin.
-  const Vec3 a = p0 - ray.origin;
-  const Vec3 b = p1 - ray.origin;
-  const Vec3 c = p2 - ray.origin;
-  // Shear x and y; z' = S_z z is needed only for t.
+namespace {
+
+// The rare case of an edge function that rounded to exactly 0: those edges, and only those,
+// are recomputed in long double (see the top of the file). Kept out of line so the common
+// path stays small enough to inline into the mesh's traversal.
+[[gnu::noinline]] std::optional<TriangleHit> on_an_edge(double u, double v, double w, double ax,
+                                                        double ay, double bx, double by, double cx,
+                                                        double cy, double az, double bz, double cz,
+                                                        Interval t_range) {
+  using Long = long double;
+  const Long lu = u != 0.0 ? Long(u) : edge_function<Long>(bx, by, cx, cy);
+  const Long lv = v != 0.0 ? Long(v) : edge_function<Long>(cx, cy, ax, ay);
+  const Long lw = w != 0.0 ? Long(w) : edge_function<Long>(ax, ay, bx, by);
+  return finish(lu, lv, lw, az, bz, cz, t_range);
+}
+
+// The test itself. The z' coordinates are needed only for t, so they are computed after
+// the same-sign decision, which rejects most triangles.
+inline std::optional<TriangleHit> watertight(const WatertightRay& ray, const Point3& p0,
+                                             const Point3& p1, const Point3& p2, Interval t_range) {
+  // Translate to the ray origin, into arrays so the permuted axes are plain indices.
+  const double a[3] = {p0.x - ray.origin.x, p0.y - ray.origin.y, p0.z - ray.origin.z};
+  const double b[3] = {p1.x - ray.origin.x, p1.y - ray.origin.y, p1.z - ray.origin.z};
+  const double c[3] = {p2.x - ray.origin.x, p2.y - ray.origin.y, p2.z - ray.origin.z};
+  // Shear x and y.
   const double ax = a[ray.kx] - ray.sx * a[ray.kz];
   const double ay = a[ray.ky] - ray.sy * a[ray.kz];
   const double bx = b[ray.kx] - ray.sx * b[ray.kz];
@@ -102,17 +119,22 @@ std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const 
   const double u = edge_function(bx, by, cx, cy);
   const double v = edge_function(cx, cy, ax, ay);
   const double w = edge_function(ax, ay, bx, by);
+  const bool zero = u == 0.0 || v == 0.0 || w == 0.0;
+  if (!zero && (u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return std::nullopt;
   const double az = ray.sz * a[ray.kz];
   const double bz = ray.sz * b[ray.kz];
   const double cz = ray.sz * c[ray.kz];
-  if (u != 0.0 && v != 0.0 && w != 0.0) return finish(u, v, w, az, bz, cz, t_range);
+  if (!zero) return finish(u, v, w, az, bz, cz, t_range);
+  return on_an_edge(u, v, w, ax, ay, bx, by, cx, cy, az, bz, cz, t_range);
+}
 
-  // Some edge function rounded to 0: recompute those edges, and only those, in long double.
-  using Long = long double;
-  const Long lu = u != 0.0 ? Long(u) : edge_function<Long>(bx, by, cx, cy);
-  const Long lv = v != 0.0 ? Long(v) : edge_function<Long>(cx, cy, ax, ay);
-  const Long lw = w != 0.0 ? Long(w) : edge_function<Long>(ax, ay, bx, by);
-  return finish(lu, lv, lw, az, bz, cz, t_range);
+}  // namespace
+
+std::optional<TriangleHit> intersect_watertight(const WatertightRay& ray, const Point3& p0,
+                                                const Point3& p1, const Point3& p2,
+                                                Interval t_range) {
+  if (!ray.valid) return std::nullopt;
+  return watertight(ray, p0, p1, p2, t_range);
 }
 
 // ---- Mesh ------------------------------------------------------------------------------
@@ -146,10 +168,24 @@ Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3&
 
 bool nonzero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
 
+// The BVH's prefetch hook (bvh.h): the cache lines of a leaf's corners, one run of memory.
+struct SlotPrefetch {
+  const std::array<Point3, 3>* corners;
+  void operator()(std::uint32_t slot, std::uint32_t count) const {
+#if defined(__GNUC__)
+    const char* first = reinterpret_cast<const char*>(corners + slot);
+    const char* end = reinterpret_cast<const char*>(corners + slot + count);
+    for (const char* line = first; line < end; line += 64) __builtin_prefetch(line);
+#else
+    (void)slot;
+    (void)count;
+#endif
+  }
+};
+
 }  // namespace
 
-Mesh::Mesh(MeshData data, MeshShading shading)
-    : data_(std::move(data)), smooth_(shading != MeshShading::Flat) {
+Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   const auto start = std::chrono::steady_clock::now();
   const auto& pos = data_.positions;
   // Keep the triangles that can be hit: finite vertices and a non-zero area. The cross
@@ -168,7 +204,7 @@ Mesh::Mesh(MeshData data, MeshShading shading)
     }
     Aabb box = Aabb::of_points(p0, p1);
     box.expand(p2);
-    if (!box.is_finite()) {  // an extent that overflows still poisons nothing: skip it
+    if (!Bvh::accepts(box)) {  // an extent that overflows, or huge: the tree takes neither
       ++degenerate_;
       continue;
     }
@@ -178,12 +214,15 @@ Mesh::Mesh(MeshData data, MeshShading shading)
   }
   bvh_ = Bvh(boxes);
   boxes = std::vector<Aabb>();  // free it before the slot arrays are made
-  // Store the live triangles in leaf order, so a leaf reads one run of memory.
-  slot_vertices_.reserve(live.size());
+  // Store the live triangles in leaf order, so a leaf reads one run of memory; `live` is
+  // released before the corners are made, which keeps the peak of memory lower.
   slot_face_.reserve(live.size());
-  for (std::uint32_t prim : bvh_.order()) {
-    slot_face_.push_back(live[prim]);
-    slot_vertices_.push_back(data_.triangles[live[prim]].v);
+  for (std::uint32_t prim : bvh_.order()) slot_face_.push_back(live[prim]);
+  live = std::vector<std::uint32_t>();
+  slot_corners_.reserve(slot_face_.size());
+  for (std::uint32_t face : slot_face_) {
+    const MeshTriangle& tri = data_.triangles[face];
+    slot_corners_.push_back({pos[tri.v[0]], pos[tri.v[1]], pos[tri.v[2]]});
   }
   bvh_.use_slot_order();
   build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -213,12 +252,16 @@ Mesh::Mesh(MeshData data, MeshShading shading)
       }
     }
   }
+  corner_normals_ = shading != MeshShading::Flat &&
+                    std::any_of(data_.triangles.begin(), data_.triangles.end(),
+                                [](const MeshTriangle& tri) { return tri.n[0] != kNoNormal; });
 }
 
-Hit Mesh::make_hit(std::uint32_t face, const TriangleHit& th) const {
-  const MeshTriangle& tri = data_.triangles[face];
-  const Point3 &p0 = data_.positions[tri.v[0]], &p1 = data_.positions[tri.v[1]],
-               &p2 = data_.positions[tri.v[2]];
+Hit Mesh::make_hit(std::uint32_t slot, const TriangleHit& th) const {
+  // The corners from the slot, already in cache after the test; data().triangles is read
+  // only for a mesh with corner normals.
+  const auto& [p0, p1, p2] = slot_corners_[slot];
+  const std::uint32_t face = slot_face_[slot];
   Hit hit;
   hit.t = th.t;
   // The point from the barycentrics lies on the triangle to within rounding, unlike
@@ -227,7 +270,9 @@ Hit Mesh::make_hit(std::uint32_t face, const TriangleHit& th) const {
   hit.normal = normalize(cross(p1 - p0, p2 - p0));
   hit.shading_normal = hit.normal;
   hit.face = face;
-  if (smooth_ && tri.n[0] != kNoNormal && tri.n[1] != kNoNormal && tri.n[2] != kNoNormal) {
+  if (!corner_normals_) return hit;
+  const MeshTriangle& tri = data_.triangles[face];
+  if (tri.n[0] != kNoNormal && tri.n[1] != kNoNormal && tri.n[2] != kNoNormal) {
     const Vec3 ns = th.b0 * data_.normals[tri.n[0]] + th.b1 * data_.normals[tri.n[1]] +
                     th.b2 * data_.normals[tri.n[2]];
     // Opposite corner normals can cancel; then the geometric normal is the only answer.
@@ -240,40 +285,35 @@ std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range, BvhStats* s
   const WatertightRay wray(ray);
   if (!wray.valid) return std::nullopt;
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  std::uint32_t best = kNone;
+  std::uint32_t best = kNone, best_slot = 0;
   TriangleHit best_hit{};
-  const auto& pos = data_.positions;
-  bvh_.intersect(
-      ray, t_range,
-      [&](std::uint32_t slot, const Ray&, Interval& range) {
-        const std::array<std::uint32_t, 3>& v = slot_vertices_[slot];
-        const auto th = intersect_watertight(wray, pos[v[0]], pos[v[1]], pos[v[2]], range);
-        if (!th) return false;
-        const std::uint32_t face = slot_face_[slot];
-        // A tie in t (a hit on a shared edge) goes to the lower face index, so the answer
-        // does not depend on the order the BVH visits triangles in.
-        if (best != kNone && th->t == range.max && face > best) return false;
-        range.max = th->t;
-        best = face;
-        best_hit = *th;
-        return true;
-      },
-      stats);
+  const auto test = [&](std::uint32_t slot, const Ray&, Interval& range) {
+    const std::array<Point3, 3>& p = slot_corners_[slot];
+    const auto th = watertight(wray, p[0], p[1], p[2], range);
+    if (!th) return false;
+    const std::uint32_t face = slot_face_[slot];
+    // A tie in t (a hit on a shared edge) goes to the lower face index, so the answer
+    // does not depend on the order the BVH visits triangles in.
+    if (best != kNone && th->t == range.max && face > best) return false;
+    range.max = th->t;
+    best = face;
+    best_slot = slot;
+    best_hit = *th;
+    return true;
+  };
+  bvh_.intersect(ray, t_range, WithPrefetch{test, SlotPrefetch{slot_corners_.data()}}, stats);
   if (best == kNone) return std::nullopt;
-  return make_hit(best, best_hit);
+  return make_hit(best_slot, best_hit);
 }
 
 bool Mesh::occluded(const Ray& ray, Interval t_range, BvhStats* stats) const {
   const WatertightRay wray(ray);
   if (!wray.valid) return false;
-  const auto& pos = data_.positions;
-  return bvh_.occluded(
-      ray, t_range,
-      [&](std::uint32_t slot, const Ray&, Interval& range) {
-        const std::array<std::uint32_t, 3>& v = slot_vertices_[slot];
-        return intersect_watertight(wray, pos[v[0]], pos[v[1]], pos[v[2]], range).has_value();
-      },
-      stats);
+  const auto test = [&](std::uint32_t slot, const Ray&, Interval& range) {
+    const std::array<Point3, 3>& p = slot_corners_[slot];
+    return watertight(wray, p[0], p[1], p[2], range).has_value();
+  };
+  return bvh_.occluded(ray, t_range, WithPrefetch{test, SlotPrefetch{slot_corners_.data()}}, stats);
 }
 
 std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range) const {

@@ -82,7 +82,8 @@ enum class MeshShading { Auto, Flat, Smooth };
 class Mesh final : public Shape {
  public:
   // Triangles of zero area (collinear or coincident vertices) and triangles with a
-  // non-finite vertex are kept in data() but left out of the BVH, so they are never hit;
+  // non-finite vertex or one beyond ±Bvh::kMaxCoordinate are kept in data() but left out of
+  // the BVH, so they are never hit;
   // degenerate_count() says how many, for the loader's single warning. Indices must be in
   // range (the loader checks them).
   explicit Mesh(MeshData data, MeshShading shading = MeshShading::Auto);
@@ -114,18 +115,19 @@ class Mesh final : public Shape {
   }
 
  private:
-  Hit make_hit(std::uint32_t face, const TriangleHit& th) const;
+  Hit make_hit(std::uint32_t slot, const TriangleHit& th) const;
 
   MeshData data_;
   // The triangles that can be hit, in the BVH's leaf order (slot s is BVH primitive s), so a
-  // leaf's triangles are contiguous: the vertex indices and the face in data().triangles.
-  std::vector<std::array<std::uint32_t, 3>> slot_vertices_;
+  // leaf's triangles are contiguous: their corners (copied, so the test reads one run of
+  // memory instead of three scattered vertices) and the face in data().triangles.
+  std::vector<std::array<Point3, 3>> slot_corners_;
   std::vector<std::uint32_t> slot_face_;
   Bvh bvh_;
   Aabb bounds_;
   std::size_t degenerate_ = 0;
   std::chrono::nanoseconds build_time_{0};
-  bool smooth_ = true;  // whether per-corner normals are used at all
+  bool corner_normals_ = false;  // whether any triangle has per-corner normals to use
 };
 
 }  // namespace rt

@@ -14,6 +14,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "geometry/bvh.h"
+
 namespace rt {
 
 namespace {
@@ -302,6 +304,11 @@ std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
   Point3 p;
   for (int i = 0; i < 3; ++i) {
     if (auto err = number(words[i + 1], p[i])) return err;
+    // The mesh's BVH stores its boxes as floats and takes nothing beyond this bound.
+    if (std::fabs(p[i]) > Bvh::kMaxCoordinate) {
+      return error_at(words[i + 1], "coordinate '" + std::string(words[i + 1].text) +
+                                        "' is beyond ±1e30, the largest a mesh may use");
+    }
   }
   // A w, or vertex colours: checked, not used.
   for (std::size_t i = 4; i < words.size(); ++i) {

@@ -108,86 +108,120 @@ bool any_hit(const Bvh& bvh, const Soup& soup, const Ray& ray, Interval range) {
   });
 }
 
-// Every node's box holds its children's (or its primitives'), leaves hold 1..4 primitives,
-// every primitive is in exactly one leaf, children follow their parents.
+// The invariants of the layout (bvh.h): from the root every primitive is reached exactly
+// once, inside the box of every child on its way down (boxes dequantised with
+// BvhNode::plane, the traversal's own expression; a child's box need not lie inside its
+// parent's, each is quantised on its own node's grid, but all must contain the primitive); leaves
+// hold 1..kMaxLeafSize primitives; interior children come after their parents; empty slots come
+// last.
 void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
   const auto& nodes = bvh.nodes();
   REQUIRE(!nodes.empty());
-  std::vector<int> seen(boxes.size(), 0);
-  const auto inside = [](const Aabb& inner, const rt::BvhNode& outer) {
+  const auto inside = [](const Aabb& inner, const Aabb& outer) {
     for (int a = 0; a < 3; ++a) {
       if (inner.lo[a] < outer.lo[a] || inner.hi[a] > outer.hi[a]) return false;
     }
     return true;
   };
-  const auto box_of = [](const rt::BvhNode& n) {
-    return Aabb{{n.lo[0], n.lo[1], n.lo[2]}, {n.hi[0], n.hi[1], n.hi[2]}};
-  };
-  int bad = 0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const rt::BvhNode& n = nodes[i];
-    if (n.is_leaf()) {
-      if (n.count > Bvh::kMaxLeafSize) ++bad;
-      for (std::uint32_t k = 0; k < n.count; ++k) {
-        const std::uint32_t prim = bvh.order()[n.offset + k];
-        ++seen[prim];
-        if (!inside(boxes[prim], n)) ++bad;
-      }
-    } else {
-      if (n.offset <= i + 1 || n.offset >= nodes.size()) ++bad;
-      if (!inside(box_of(nodes[i + 1]), n) || !inside(box_of(nodes[n.offset]), n)) ++bad;
-    }
-  }
-  CHECK_EQ(bad, 0);
-  CHECK(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
-  CHECK(bvh.depth() <= Bvh::kMaxDepth);
-
-  // The pair nodes the queries walk describe the same tree: from the root, every primitive
-  // is reached exactly once, inside every box on its way down.
-  const auto& pairs = bvh.pairs();
   std::vector<int> reached(boxes.size(), 0);
-  int bad_pairs = 0;
+  std::vector<int> node_seen(nodes.size(), 0);
+  int bad = 0;
   struct Step {
-    std::uint32_t ref, count;
-    Aabb box;
+    std::uint32_t node;
+    Aabb box;  // the intersection of the boxes on the path to this node
   };
-  const auto box_of_pair = [](const rt::BvhPairNode& p, int c) {
-    return Aabb{{p.plane[0][0][c], p.plane[1][0][c], p.plane[2][0][c]},
-                {p.plane[0][1][c], p.plane[1][1][c], p.plane[2][1][c]}};
+  const auto intersection = [](const Aabb& a, const Aabb& b) {
+    return Aabb{rt::max(a.lo, b.lo), rt::min(a.hi, b.hi)};
   };
-  std::vector<Step> todo;
-  todo.push_back({nodes[0].is_leaf() ? nodes[0].offset : 0u, nodes[0].count, box_of(nodes[0])});
+  std::vector<Step> todo{{0u, Aabb::infinite()}};
   while (!todo.empty()) {
     const Step step = todo.back();
     todo.pop_back();
-    if (step.count == 0) {
-      if (step.ref >= pairs.size()) {
-        ++bad_pairs;
+    ++node_seen[step.node];
+    const rt::BvhNode& node = nodes[step.node];
+    bool empty_seen = false;
+    for (int c = 0; c < Bvh::kWidth; ++c) {
+      const std::uint32_t ref = node.child[c];
+      const bool occupied = (node.occupied >> c) & 1u;
+      if (occupied != (ref != rt::BvhRef::kEmpty)) ++bad;
+      if (ref == rt::BvhRef::kEmpty) {
+        empty_seen = true;
         continue;
       }
-      for (int c = 0; c < 2; ++c) {
-        const Aabb child = box_of_pair(pairs[step.ref], c);
-        for (int a = 0; a < 3; ++a) {
-          if (child.lo[a] < step.box.lo[a] || child.hi[a] > step.box.hi[a]) ++bad_pairs;
+      if (empty_seen) ++bad;  // a child after an empty slot
+      const Aabb child = intersection(node.child_box(c), step.box);
+      if (rt::BvhRef::is_leaf(ref)) {
+        const std::uint32_t count = rt::BvhRef::count(ref);
+        if (count < 1 || count > static_cast<std::uint32_t>(Bvh::kMaxLeafSize)) ++bad;
+        for (std::uint32_t k = 0; k < count; ++k) {
+          const std::uint32_t prim = bvh.order()[rt::BvhRef::offset(ref) + k];
+          ++reached[prim];
+          if (!inside(boxes[prim], child)) ++bad;
         }
-        todo.push_back({pairs[step.ref].ref[c], pairs[step.ref].count[c], child});
-      }
-    } else {
-      for (std::uint32_t k = 0; k < step.count; ++k) {
-        const std::uint32_t prim = bvh.order()[step.ref + k];
-        ++reached[prim];
-        for (int a = 0; a < 3; ++a) {
-          if (boxes[prim].lo[a] < step.box.lo[a] || boxes[prim].hi[a] > step.box.hi[a]) ++bad_pairs;
+      } else {
+        if (ref <= step.node || ref >= nodes.size()) {
+          ++bad;
+          continue;
         }
+        todo.push_back({ref, child});
       }
     }
   }
-  CHECK_EQ(bad_pairs, 0);
+  CHECK_EQ(bad, 0);
   CHECK(std::all_of(reached.begin(), reached.end(), [](int c) { return c == 1; }));
+  CHECK(std::all_of(node_seen.begin(), node_seen.end(), [](int c) { return c == 1; }));
+  CHECK(bvh.depth() <= Bvh::kMaxDepth);
 }
 
-TEST(Bvh, NodeIsThirtyTwoBytes) { CHECK_EQ(sizeof(rt::BvhNode), std::size_t{32}); }
-TEST(Bvh, PairNodeIsOneCacheLine) { CHECK_EQ(sizeof(rt::BvhPairNode), std::size_t{64}); }
+TEST(Bvh, NodeIsTwoAlignedCacheLines) {
+  CHECK_EQ(sizeof(rt::BvhNode), std::size_t{128});
+  CHECK_EQ(alignof(rt::BvhNode), std::size_t{64});
+}
+
+// A child box is its contents' exact union rounded outward to float: never smaller, and
+// larger by at most one float step per side.
+TEST(Bvh, ChildBoxesAreTheirContentsRoundedOutward) {
+  std::mt19937 rng(77);
+  const Soup soup = random_soup(rng, 3000, 0.05);
+  const std::vector<Aabb> boxes = soup.boxes();
+  const Bvh bvh(boxes);
+  check_structure(bvh, boxes);
+  int leaves = 0, loose = 0;
+  for (const rt::BvhNode& node : bvh.nodes()) {
+    for (int c = 0; c < Bvh::kWidth; ++c) {
+      const std::uint32_t ref = node.child[c];
+      if (ref == rt::BvhRef::kEmpty || !rt::BvhRef::is_leaf(ref)) continue;
+      Aabb exact;
+      for (std::uint32_t k = 0; k < rt::BvhRef::count(ref); ++k)
+        exact.expand(boxes[bvh.order()[rt::BvhRef::offset(ref) + k]]);
+      const Aabb f = node.child_box(c);
+      ++leaves;
+      for (int a = 0; a < 3; ++a) {
+        const float lo = static_cast<float>(f.lo[a]), hi = static_cast<float>(f.hi[a]);
+        if (!(f.lo[a] <= exact.lo[a] && std::nextafter(lo, 1e30f) > exact.lo[a])) ++loose;
+        if (!(f.hi[a] >= exact.hi[a] && std::nextafter(hi, -1e30f) < exact.hi[a])) ++loose;
+      }
+    }
+  }
+  CHECK(leaves > 500);
+  CHECK_EQ(loose, 0);
+}
+
+// Boxes far from the origin and boxes of no extent on an axis keep their primitives.
+TEST(Bvh, FarAndFlatBoxesAreStillContained) {
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 40; ++i) {
+    const double x = 1e29 + i * 1e23;
+    boxes.push_back({{x, -1e-30, 5.0}, {x + 1e22, 1e-30, 5.0}});  // flat in z
+  }
+  boxes.push_back({{-Bvh::kMaxCoordinate, 0, 0}, {-Bvh::kMaxCoordinate, 0, 0}});  // a point
+  const Bvh bvh(boxes);
+  check_structure(bvh, boxes);
+  CHECK(Bvh::accepts(boxes.back()));
+  CHECK(!Bvh::accepts({{0, 0, 0}, {2e30, 1, 1}}));
+  CHECK(!Bvh::accepts(Aabb::infinite()));
+  CHECK(!Bvh::accepts(Aabb{}));
+}
 
 TEST(Bvh, ClosestHitEqualsBruteForceOnRandomSoups) {
   std::mt19937 rng(1234);
@@ -298,6 +332,54 @@ TEST(Bvh, CountsNodesVisitedAndSkipsWhatTheRayMisses) {
   CHECK(stats.nodes_visited > 1000u);
 }
 
+// The slab test runs in float with the ray's origin rounded (bvh.h): it must still enter
+// every box that the double-precision test enters. Rays start at points that are not
+// floats, far from the origin, and aim exactly at box corners (grazing two faces at once),
+// or run inside a box's face plane parallel to an axis.
+TEST(Bvh, FloatSlabTestEntersEveryBoxTheDoubleTestEnters) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec3 far{1000.3, -2000.7, 517.1};
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 2000; ++i) {
+    const Point3 c = far + Vec3{u(rng), u(rng), u(rng)};
+    const Vec3 half{0.01 + 0.02 * std::fabs(u(rng)), 0.01, 0.03 * std::fabs(u(rng))};
+    boxes.push_back({c - half, c + half});
+  }
+  const Bvh bvh(boxes);
+  int rays = 0, missed = 0, entered = 0;
+  for (int r = 0; r < 4000; ++r) {
+    const Aabb& target = boxes[rng() % boxes.size()];
+    Ray ray;
+    if (r % 4 == 3) {
+      // Inside the box's lo-x face plane, parallel to y.
+      ray.origin = {target.lo.x, far.y - 3.0 + 1e-9 * u(rng), target.centre().z};
+      ray.direction = {0, 1, 0};
+    } else {
+      ray.origin = far + Vec3{5 * u(rng), 5 * u(rng), 5 * u(rng)} + Vec3{1e-9, 1e-10, 1e-11};
+      const Point3 corner{(r & 1) ? target.hi.x : target.lo.x, (r & 2) ? target.hi.y : target.lo.y,
+                          target.lo.z};
+      ray.direction = corner - ray.origin;
+    }
+    std::vector<char> visited(boxes.size(), 0);
+    Interval range = Interval::positive();
+    bvh.intersect(ray, range, [&](std::uint32_t i, const Ray&, Interval&) {
+      visited[i] = 1;
+      return false;
+    });
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      if (!boxes[i].hit(ray, Interval::positive())) continue;
+      ++entered;
+      if (!visited[i]) ++missed;
+    }
+    ++rays;
+  }
+  std::printf("  %d rays, %d boxes entered in double, %d of them missed in float\n", rays, entered,
+              missed);
+  CHECK(entered >= rays);  // every ray meets at least its target
+  CHECK_EQ(missed, 0);
+}
+
 TEST(Bvh, EmptyTreeHitsNothing) {
   const Bvh bvh(std::vector<Aabb>{});
   CHECK(bvh.empty());
@@ -312,12 +394,12 @@ TEST(Bvh, EmptyTreeHitsNothing) {
 TEST(Bvh, BoundsAreConservativeFloats) {
   // A box whose corners are not floats: the node must still contain it.
   const std::vector<Aabb> boxes{{{0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}},
-                                {{1e-30, -1e300, 3.0}, {2e-30, 1e300, 3.0000000001}}};
+                                {{1e-30, -1e29, 3.0}, {2e-30, 1e29, 3.0000000001}}};
   const Bvh bvh(boxes);
   check_structure(bvh, boxes);
   const Aabb root = bvh.bounds();
   CHECK(root.lo.x <= 0.1 && root.hi.z >= 3.0000000001);
-  CHECK(root.hi.y == kInf);  // beyond the float range: saturated outward
+  CHECK(root.lo.y <= -1e29 && root.hi.y >= 1e29);
 }
 
 }  // namespace

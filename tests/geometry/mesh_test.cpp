@@ -419,12 +419,16 @@ TEST(Mesh, SmoothShadingInterpolatesNormals) {
 
 TEST(Mesh, DegenerateTrianglesAreSkippedAndCounted) {
   MeshData m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {kInf, 0, 0}};
-  m.triangles = {tri(0, 1, 2), tri(0, 1, 3) /* collinear */, tri(1, 1, 2) /* repeated */,
-                 tri(0, 4, 2) /* non-finite */, tri(2, 1, 0)};
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {kInf, 0, 0}, {0, 0, 2e30}};
+  m.triangles = {tri(0, 1, 2),
+                 tri(0, 1, 3) /* collinear */,
+                 tri(1, 1, 2) /* repeated */,
+                 tri(0, 4, 2) /* non-finite */,
+                 tri(2, 1, 0),
+                 tri(0, 1, 5) /* beyond what the BVH takes */};
   const Mesh mesh(m);
-  CHECK_EQ(mesh.degenerate_count(), std::size_t{3});
-  CHECK_EQ(mesh.triangle_count(), std::size_t{5});
+  CHECK_EQ(mesh.degenerate_count(), std::size_t{4});
+  CHECK_EQ(mesh.triangle_count(), std::size_t{6});
   CHECK_EQ(mesh.bvh().primitive_count(), std::size_t{2});
   CHECK(mesh.bounds().is_finite());
   CHECK(mesh.bounds().hi == (Point3{1, 1, 0}));

@@ -219,7 +219,7 @@ struct ErrorCase {
 };
 
 TEST(ObjLoader, ErrorsNameLineAndColumn) {
-  const std::array<ErrorCase, 22> cases{{
+  const std::array<ErrorCase, 24> cases{{
       {"v 1 2 x\n", 1, 7, "bad number 'x'"},
       {"v 1 2 x\r\n", 1, 7, "bad number 'x'"},
       {"v 1 2 3x\n", 1, 7, "bad number '3x'"},
@@ -227,6 +227,8 @@ TEST(ObjLoader, ErrorsNameLineAndColumn) {
       {"v 1 2 inf\n", 1, 7, "number 'inf' is not finite"},
       {"v 1 nan 2\n", 1, 5, "number 'nan' is not finite"},
       {"v 1e999 2 3\n", 1, 3, "number '1e999' is not finite"},
+      {"v 1 -2e30 3\n", 1, 5, "coordinate '-2e30' is beyond ±1e30, the largest a mesh may use"},
+      {"v 1 2 1e31 0.5\n", 1, 7, "coordinate '1e31' is beyond ±1e30, the largest a mesh may use"},
       {"vn 0 1\n", 1, 1, "a normal needs 3 numbers (vn x y z), got 2"},
       {"vt\n", 1, 1, "a texture coordinate needs 1 to 3 numbers (vt u [v [w]]), got 0"},
       {"# ok\n\nbogus 1 2\n", 3, 1, "unknown statement 'bogus'"},
