@@ -12,6 +12,7 @@ add_library(rayterm_app STATIC
   bench.cpp
   bench_frames.cpp
   bench_intersect.cpp
+  bench_meshes.cpp
   bench_render.cpp
   bench_viewer.cpp
   cli.cpp
