@@ -3,5 +3,6 @@ add_library(rayterm_render STATIC
   camera.cpp
   phong.cpp
   renderer.cpp
+  worker_pool.cpp
 )
 target_link_libraries(rayterm_render PUBLIC rayterm_scene Threads::Threads)

@@ -1,12 +1,13 @@
 #include "render/renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <thread>
 #include <vector>
+
+#include "render/worker_pool.h"
 
 namespace rt {
 
@@ -114,23 +115,12 @@ struct Tracer {
   }
 };
 
-// Runs row_task(row, stats) for every row on `threads` threads, rows handed out in order
-// from a shared counter; each thread's stats are summed into `total`.
+// Runs row_task(row, stats) for every row on up to `threads` workers of the shared pool,
+// rows handed out in order; worker w adds to per[w]. Returns the number of workers used.
 template <typename RowTask>
-void for_each_row(int rows, int threads, RowTask&& row_task, std::vector<RenderStats>& per) {
-  std::atomic<int> next{0};
-  const auto work = [&](RenderStats& st) {
-    for (int row = next.fetch_add(1); row < rows; row = next.fetch_add(1)) row_task(row, st);
-  };
-  if (threads == 1) {
-    work(per[0]);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<size_t>(threads - 1));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(per[t]));
-  work(per[0]);
-  for (std::thread& th : pool) th.join();
+int for_each_row(int rows, int threads, RowTask&& row_task, std::vector<RenderStats>& per) {
+  return WorkerPool::shared().run(rows, threads,
+                                  [&](int row, int worker) { row_task(row, per[worker]); });
 }
 
 void add(RenderStats& total, const RenderStats& part) {
@@ -175,7 +165,7 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
 
   // Pass 1: the spp pattern at every sample-point.
   const Pattern base = make_pattern(settings.spp);
-  for_each_row(
+  const int used = for_each_row(
       win.rows, threads,
       [&](int row, RenderStats& st) {
         for (int col = 0; col < win.columns; ++col) {
@@ -226,7 +216,7 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
     RenderStats total;
     for (const RenderStats& part : per) add(total, part);
     total.sample_points = static_cast<std::uint64_t>(win.columns) * win.rows;
-    total.threads = threads;
+    total.threads = used;  // fewer than asked only if the system refused threads
     total.elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::steady_clock::now() - start);
     *stats = total;

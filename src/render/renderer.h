@@ -13,7 +13,8 @@
 // kAdaptiveContrast in a perceptual encoding (a shadow edge, a highlight; a smooth
 // gradient, whose mean is its centre value, is left alone).
 //
-// Threads. Rows are handed out to a pool of std::threads one at a time; every row is
+// Threads. Rows are handed out one at a time to the threads of a pool started once and kept
+// (render/worker_pool.h), the calling thread among them; every row is
 // computed by the same code whichever thread takes it, and adaptive refinement decides only
 // from the first pass's finished image, so the frame is the same for any thread count.
 // Counters are kept per thread and summed at the end.

@@ -41,11 +41,14 @@ std::string sgr(std::optional<TermColor> fg, std::optional<TermColor> bg);
 // several candidate SGRs per cell and must not allocate for each. The longest SGR, both
 // colours as 38;2;r;g;b and 48;2;r;g;b, is 36 bytes.
 struct SgrBytes {
-  std::array<char, 40> bytes{};
+  std::array<char, 40> bytes;  // only the first `size` are written
   std::size_t size = 0;
   std::string_view view() const { return {bytes.data(), size}; }
 };
 SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg);
+// sgr_bytes(fg, bg).size, counted without writing: an encoder comparing ways of writing a
+// cell formats only the one it picks.
+std::size_t sgr_size(std::optional<TermColor> fg, std::optional<TermColor> bg);
 SgrBytes sgr_reset_bytes();  // CSI 0 m
 
 std::string sgr_reset();  // CSI 0 m: default colours and attributes

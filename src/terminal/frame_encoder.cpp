@@ -40,7 +40,8 @@ class Writer {
   Writer(ColorMode mode, CellEncoding encoding, int tolerance)
       : mode_(mode), encoding_(encoding), tolerance_(tolerance) {}
 
-  // Appends the cheapest way of writing `cell` with the pen `pen`, updating the pen.
+  // Appends the cheapest way of writing `cell` with the pen `pen`, updating the pen. The
+  // ways are compared by length first; only the one picked is formatted.
   void put(const Cell& cell, Pen& pen, std::string& out) const {
     if (mode_ == ColorMode::Mono) {
       out += cell.glyph;
@@ -48,21 +49,22 @@ class Writer {
     }
     std::array<Choice, 2> choices;
     const size_t n = choices_for(cell, choices);
+    std::array<Pen, 2> pens{pen, pen};  // the pen after each choice
+    std::array<Transition, 2> steps;
     size_t best = 0;
-    Pen best_pen = pen;
-    SgrBytes best_sgr = transition(best_pen, choices[0]);
-    for (size_t i = 1; i < n; ++i) {
-      Pen p = pen;
-      const SgrBytes s = transition(p, choices[i]);
-      if (s.size + choices[i].glyph.size() < best_sgr.size + choices[best].glyph.size()) {
+    for (size_t i = 0; i < n; ++i) {
+      steps[i] = transition(pens[i], choices[i]);
+      if (i > 0 && steps[i].size + choices[i].glyph.size() <
+                       steps[best].size + choices[best].glyph.size())
         best = i;
-        best_pen = p;
-        best_sgr = s;
-      }
     }
-    out += best_sgr.view();
+    if (steps[best].reset) {
+      out += sgr_reset_bytes().view();
+    } else if (steps[best].size > 0) {
+      out += sgr_bytes(steps[best].fg, steps[best].bg).view();
+    }
     out += choices[best].glyph;
-    pen = best_pen;
+    pen = pens[best];
   }
 
   // Back to default colours, if not there.
@@ -113,15 +115,28 @@ class Writer {
     return std::nullopt;
   }
 
-  // The SGR that brings the pen to what the choice needs; a pen that ends all default is
-  // reached with the shortest form, CSI 0 m.
-  SgrBytes transition(Pen& pen, const Choice& choice) const {
-    const std::optional<TermColor> fg = change(pen.fg, choice.fg);
-    const std::optional<TermColor> bg = change(pen.bg, choice.bg);
-    if (!fg && !bg) return {};
-    if (!pen.fg && !pen.bg) return sgr_reset_bytes();
-    return sgr_bytes(fg, bg);
+  // The SGR that brings the pen to what the choice needs, and its length; a pen that ends
+  // all default is reached with the shortest form, CSI 0 m.
+  struct Transition {
+    std::optional<TermColor> fg;
+    std::optional<TermColor> bg;
+    bool reset = false;
+    size_t size = 0;
+  };
+  Transition transition(Pen& pen, const Choice& choice) const {
+    Transition t;
+    t.fg = change(pen.fg, choice.fg);
+    t.bg = change(pen.bg, choice.bg);
+    if (!t.fg && !t.bg) return t;
+    if (!pen.fg && !pen.bg) {
+      t.reset = true;
+      t.size = kResetSize;
+      return t;
+    }
+    t.size = sgr_size(t.fg, t.bg);
+    return t;
   }
+  static constexpr size_t kResetSize = 4;  // ESC [ 0 m
 
   ColorMode mode_;
   CellEncoding encoding_;

@@ -54,3 +54,29 @@ TEST(Ansi, Sequences) {
 TEST(Ansi, ShowEscapesLeavesOtherBytes) {
   CHECK_EQ(rt::show_escapes(std::string("a") + rt::kEsc + "b\n"), std::string(R"(a\x1Bb)") + "\n");
 }
+
+namespace {
+
+// sgr_size counts what sgr_bytes writes, for every kind of colour and every number of
+// digits, foreground, background and both.
+TEST(Ansi, SgrSizeIsTheLengthOfTheSgr) {
+  std::vector<std::optional<rt::TermColor>> colors{std::nullopt,
+                                                   rt::TermColor::terminal_default()};
+  for (int i : {0, 7, 8, 15}) colors.push_back(rt::TermColor::ansi16(i));
+  for (int i : {0, 9, 10, 99, 100, 255}) colors.push_back(rt::TermColor::ansi256(i));
+  for (std::uint8_t v : {0, 5, 10, 99, 100, 255}) {
+    colors.push_back(rt::TermColor::rgb24({v, 7, 200}));
+    colors.push_back(rt::TermColor::rgb24({12, v, 3}));
+  }
+  int wrong = 0, compared = 0;
+  for (const auto& fg : colors) {
+    for (const auto& bg : colors) {
+      ++compared;
+      if (rt::sgr_size(fg, bg) != rt::sgr_bytes(fg, bg).size) ++wrong;
+    }
+  }
+  CHECK_EQ(wrong, 0);
+  CHECK_EQ(compared, 24 * 24);
+}
+
+}  // namespace

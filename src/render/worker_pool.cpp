@@ -1,0 +1,80 @@
+// The worker pool (see worker_pool.h). A job is published under the mutex with a new
+// generation number; each pool thread wakes, takes part if its number is below the job's
+// worker count, and the last one to finish wakes the caller.
+#include "render/worker_pool.h"
+
+#include <system_error>
+
+namespace rt {
+
+WorkerPool& WorkerPool::shared() {
+  static WorkerPool pool;
+  return pool;
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+int WorkerPool::started() const {
+  std::lock_guard lock(mutex_);
+  return static_cast<int>(threads_.size());
+}
+
+void WorkerPool::work(int worker, std::uint64_t seen) {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+    if (stop_) return;
+    seen = generation_;
+    if (worker >= workers_) continue;  // not needed for this job
+    const std::function<void(int, int)>& body = *body_;
+    const int tasks = tasks_;
+    lock.unlock();
+    for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, worker);
+    lock.lock();
+    if (--running_ == 0) done_.notify_one();
+  }
+}
+
+int WorkerPool::run(int tasks, int threads, const std::function<void(int, int)>& body) {
+  std::lock_guard serial(serial_);
+  int workers = 1;
+  {
+    std::lock_guard lock(mutex_);
+    while (static_cast<int>(threads_.size()) + 1 < threads) {
+      const int worker = static_cast<int>(threads_.size()) + 1;
+      try {
+        threads_.emplace_back([this, worker, g = generation_] { work(worker, g); });
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: make do with those started
+      }
+    }
+    workers = std::max(1, std::min(threads, static_cast<int>(threads_.size()) + 1));
+    if (workers > 1) {
+      body_ = &body;
+      tasks_ = tasks;
+      workers_ = workers;
+      next_.store(0);
+      running_ = workers - 1;
+      ++generation_;
+    }
+  }
+  if (workers == 1) {
+    for (int t = 0; t < tasks; ++t) body(t, 0);
+    return 1;
+  }
+  wake_.notify_all();
+  for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, 0);
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return running_ == 0; });
+  body_ = nullptr;
+  return workers;
+}
+
+}  // namespace rt
