@@ -17,9 +17,9 @@
 // common reference as well: step 0 rendered at 2x6 samples per cell (a multiple of every
 // encoding's), against which each sample an encoding shows stands for the reference
 // samples it covers.
-// Time: the median over the orbit, std::chrono::steady_clock, of render (with the default
-// threads), of encode (encode_cells + encode_frame: samples to bytes, one thread) and of
-// encode_diff alone.
+// Time: the median over the orbit, std::chrono::steady_clock, of render and of encode
+// (encode_cells + encode_frame: samples to bytes), both on the default threads as `rayterm
+// render` runs them, and of encode_diff alone (one thread, as the viewer runs it).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -37,6 +37,7 @@
 #include "app/bench.h"
 #include "app/controls.h"
 #include "app/default_scene.h"
+#include "app/frame.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"
@@ -165,8 +166,9 @@ double reference_error(const Image& reference, const CellGrid& grid) {
 void encode_step(const Image& image, const Image& reference, int step, CellEncoding encoding,
                  const ModeCase& m, ModeRun& run) {
   const auto t0 = std::chrono::steady_clock::now();
-  const CellGrid grid = encode_cells(image, encoding, m.mode, CellOptions{m.dither});
-  const std::string file = encode_frame(grid);
+  const ForRows rows = pool_rows(static_cast<int>(std::thread::hardware_concurrency()));
+  const CellGrid grid = encode_cells(image, encoding, m.mode, CellOptions{m.dither}, rows);
+  const std::string file = encode_frame(grid, FrameOptions{}, rows);
   const auto t1 = std::chrono::steady_clock::now();
   const std::string diff = encode_diff(run.previous, grid);
   const auto t2 = std::chrono::steady_clock::now();
@@ -235,7 +237,7 @@ void print_table(const std::vector<Row>& rows, int steps) {
     if (r.size.cols != current.cols || r.size.rows != current.rows) {
       current = r.size;
       std::printf("\nsnowman %dx%d: full frame, then bytes per frame over a %d-step orbit (5 deg "
-                  "yaw); tolerance %d; render on %u threads\n",
+                  "yaw); tolerance %d; render and enc on %u threads\n",
                   r.size.cols, r.size.rows, steps, kTolerance, threads);
       std::printf("%-10s %-9s %7s %7s %7s %7s %6s %6s | %7s %7s %6s | %6s %6s %6s | %5s %5s %5s\n",
                   "mode", "cells", "full", "diffs", "naive", "fulls", "d/nv", "d/full",

@@ -1,11 +1,19 @@
 #include "app/frame.h"
 
 #include "render/camera.h"
+#include "render/worker_pool.h"
 #include "terminal/cell_encoder.h"
 #include "terminal/frame_encoder.h"
 #include "terminal/rgb8.h"
 
 namespace rt {
+
+ForRows pool_rows(int threads) {
+  if (threads <= 1) return {};
+  return [threads](int rows, const std::function<void(int)>& body) {
+    WorkerPool::shared().run(rows, threads, [&](int row, int) { body(row); });
+  };
+}
 
 RenderedFrame render_full(const Scene& scene, const FrameRequest& request) {
   RenderedFrame out;
@@ -14,10 +22,12 @@ RenderedFrame render_full(const Scene& scene, const FrameRequest& request) {
   settings.samples_x = spc.sx;
   settings.samples_y = spc.sy;
   out.image = render(scene, Camera(scene.camera), settings, &out.stats);
-  out.grid = encode_cells(out.image, request.cells, request.color, CellOptions{request.dither});
+  const ForRows rows = pool_rows(render_threads(settings));
+  out.grid =
+      encode_cells(out.image, request.cells, request.color, CellOptions{request.dither}, rows);
   FrameOptions frame_options;
   frame_options.color_tolerance = request.tolerance;
-  out.bytes = encode_frame(out.grid, frame_options);
+  out.bytes = encode_frame(out.grid, frame_options, rows);
   return out;
 }
 

@@ -26,8 +26,12 @@ struct RenderedFrame {
   RenderStats stats;
 };
 
+// The rows of an encoder spread over up to `threads` workers of the renderer's pool.
+ForRows pool_rows(int threads);
+
 // The scene rendered from its own camera at the cell encoding's sample resolution, turned
-// into cells and encoded. Mono glyphs is the plain ASCII frame.
+// into cells and encoded (on as many threads as the render). Mono glyphs is the plain
+// ASCII frame.
 RenderedFrame render_full(const Scene& scene, const FrameRequest& request);
 inline std::string render_frame(const Scene& scene, const FrameRequest& request) {
   return render_full(scene, request).bytes;

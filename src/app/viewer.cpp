@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "app/controls.h"
+#include "app/frame.h"
 #include "terminal/cell_encoder.h"
 #include "terminal/rgb8.h"
 
@@ -461,7 +462,8 @@ const CellGrid& Viewer::frame() {
         }
       }
     }
-    picture_ = encode_cells(image, settings_.cells, settings_.color, CellOptions{settings_.dither});
+    picture_ = encode_cells(image, settings_.cells, settings_.color, CellOptions{settings_.dither},
+                            pool_rows(last_stats_.threads));
     stat_rays_ = last_stats_.primary_rays + last_stats_.shading.shadow_rays;
     ++frames_rendered_;
     picture_dirty_ = false;

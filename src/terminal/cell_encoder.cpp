@@ -32,6 +32,18 @@ struct Fit {
 // them, but each partition costs one addition instead of n.
 Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
   constexpr double kTie = 1e-9;  // far below one 8-bit level squared, (1/255)^2 = 1.5e-5
+  if (n == 2) {
+    // Blocks: the loop below for two samples, unrolled (the same operations in the same
+    // order, so the same choice and colours): mask 0, one colour, against mask 1, the split.
+    const Color total = s[0] + s[1];
+    const double total_squares = dot(s[0], s[0]) + dot(s[1], s[1]);
+    const Color one = 0.5 * total;
+    const double error_one = total_squares - 2 * dot(one, one);
+    const Color lower = total - s[0];
+    const double error_split = total_squares - dot(s[0], s[0]) - dot(lower, lower);
+    if (error_split < error_one - kTie) return {1, s[0], lower};
+    return {0, Color{}, one};
+  }
   Color total;
   double total_squares = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -111,7 +123,7 @@ void mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, Colo
                  std::optional<DitherAt> fg_dither, std::optional<DitherAt> bg_dither,
                  Cell& cell) {
   const SamplesPerCell spc = samples_per_cell(encoding);
-  std::array<Color, kMaxSamples> samples{};
+  std::array<Color, kMaxSamples> samples;  // the first sx·sy are written
   for (int j = 0; j < spc.sy; ++j)
     for (int i = 0; i < spc.sx; ++i)
       samples[size_t(j * spc.sx + i)] = srgb_encode_tabulated(image.at(x0 + i, y0 + j));
@@ -129,11 +141,11 @@ void mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, Colo
 }  // namespace
 
 CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
-                      const CellOptions& options) {
+                      const CellOptions& options, const ForRows& for_rows) {
   const SamplesPerCell spc = samples_per_cell(encoding);
   CellGrid grid(image.width / spc.sx, image.height / spc.sy, encoding, mode);
   const bool dither = options.dither && (mode == ColorMode::Ansi256 || mode == ColorMode::Ansi16);
-  for (int row = 0; row < grid.rows; ++row) {
+  const auto encode_row = [&](int row) {
     for (int col = 0; col < grid.cols; ++col) {
       const int x0 = col * spc.sx;
       const int y0 = row * spc.sy;
@@ -152,6 +164,11 @@ CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
         mosaic_cell(image, x0, y0, encoding, mode, fg_dither, bg_dither, cell);
       }
     }
+  };
+  if (for_rows && grid.cols * grid.rows >= kParallelMinCells) {
+    for_rows(grid.rows, encode_row);
+  } else {
+    for (int row = 0; row < grid.rows; ++row) encode_row(row);
   }
   return grid;
 }

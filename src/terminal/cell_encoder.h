@@ -31,7 +31,8 @@ struct CellOptions {
   bool dither = false;
 };
 
+// for_rows: how to spread the rows over threads (see cell_grid.h); the cells are the same.
 CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
-                      const CellOptions& options = {});
+                      const CellOptions& options = {}, const ForRows& for_rows = {});
 
 }  // namespace rt

@@ -5,6 +5,7 @@
 
 #include <cassert>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,16 @@
 #include "terminal/rgb8.h"
 
 namespace rt {
+
+// How an encoder may spread the rows of a grid over threads without knowing about threads:
+// for_rows(rows, body) must call body(row) once for every row in [0, rows), in any order on
+// any threads, and return when all are done. Rows are encoded independently (every row
+// starts and ends with default colours), so the bytes do not depend on it. Empty: the rows
+// are encoded in order on the calling thread.
+using ForRows = std::function<void(int rows, const std::function<void(int row)>& body)>;
+// Grids smaller than this are encoded on the calling thread even with a for_rows: waking
+// other threads would cost more than it saves (measured with `rayterm bench frames`).
+inline constexpr int kParallelMinCells = 2500;
 
 // How the samples of one cell become one character with colours.
 enum class CellEncoding {

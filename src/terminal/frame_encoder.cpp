@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <vector>
 
 #include "terminal/ansi.h"
 #include "terminal/mosaic.h"
@@ -12,27 +13,39 @@ namespace {
 
 using namespace cell_flag;
 
-// The terminal's current SGR colours; nullopt is the terminal default.
+// A colour as the writer handles it, packed into one integer so that comparing and copying
+// pens costs nothing: 0xRRGGBB for an 8-bit colour, or one of the marks above bit 23.
+using Code = std::uint32_t;
+constexpr Code kDefault = 1u << 24;  // the terminal's default colour
+constexpr Code kAny = 2u << 24;      // (a wish) whatever the pen holds
+constexpr Code kKeep = 4u << 24;     // (a step) no change to send
+
+Code pack(Rgb8 c) { return Code{c.r} << 16 | Code{c.g} << 8 | Code{c.b}; }
+Rgb8 unpack(Code c) {
+  return {static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
+          static_cast<std::uint8_t>(c)};
+}
+
+// The terminal's current SGR colours.
 struct Pen {
-  std::optional<Rgb8> fg;
-  std::optional<Rgb8> bg;
+  Code fg = kDefault;
+  Code bg = kDefault;
+  bool is_default() const { return fg == kDefault && bg == kDefault; }
 };
 
-// What a cell needs of one colour.
-struct Want {
-  enum class Kind { Any, Default, Color };
-  Kind kind = Kind::Any;
-  Rgb8 color;
-  static Want any() { return {}; }
-  static Want terminal_default() { return {Kind::Default, {}}; }
-  static Want rgb(Rgb8 c) { return {Kind::Color, c}; }
-};
-
-// One way of writing a cell: a glyph and the colours it needs.
+// One way of writing a cell: a glyph and the colours it needs (a colour, kDefault or kAny).
 struct Choice {
   std::string_view glyph;
-  Want fg;
-  Want bg;
+  Code fg;
+  Code bg;
+};
+
+// The SGR a choice needs from a pen: the colours to send (kKeep for none), and its length.
+struct Step {
+  Code fg = kKeep;
+  Code bg = kKeep;
+  bool reset = false;  // the pen ends all default: CSI 0 m, the shortest form
+  size_t size = 0;
 };
 
 class Writer {
@@ -47,13 +60,13 @@ class Writer {
       out += cell.glyph;
       return;
     }
-    std::array<Choice, 2> choices;
+    Choice choices[2];
     const size_t n = choices_for(cell, choices);
-    std::array<Pen, 2> pens{pen, pen};  // the pen after each choice
-    std::array<Transition, 2> steps;
+    Pen pens[2] = {pen, pen};  // the pen after each choice
+    Step steps[2];
     size_t best = 0;
     for (size_t i = 0; i < n; ++i) {
-      steps[i] = transition(pens[i], choices[i]);
+      steps[i] = step(pens[i], choices[i], n > 1);
       if (i > 0 && steps[i].size + choices[i].glyph.size() <
                        steps[best].size + choices[best].glyph.size())
         best = i;
@@ -61,7 +74,7 @@ class Writer {
     if (steps[best].reset) {
       out += sgr_reset_bytes().view();
     } else if (steps[best].size > 0) {
-      out += sgr_bytes(steps[best].fg, steps[best].bg).view();
+      out += sgr_bytes(term(steps[best].fg), term(steps[best].bg)).view();
     }
     out += choices[best].glyph;
     pen = pens[best];
@@ -69,21 +82,22 @@ class Writer {
 
   // Back to default colours, if not there.
   static void reset(Pen& pen, std::string& out) {
-    if (pen.fg || pen.bg) out += sgr_reset();
+    if (!pen.is_default()) out += sgr_reset();
     pen = {};
   }
 
  private:
-  size_t choices_for(const Cell& cell, std::array<Choice, 2>& choices) const {
+  size_t choices_for(const Cell& cell, Choice choices[2]) const {
     if (cell.flags & kSolid) {
-      choices[0] = {" ", Want::any(), Want::rgb(cell.bg)};
-      choices[1] = {mosaic_glyph(CellEncoding::Blocks, 3), Want::rgb(cell.bg), Want::any()};
+      const Code c = pack(cell.bg);
+      choices[0] = {" ", kAny, c};
+      choices[1] = {full_block_, c, kAny};
       return 2;
     }
-    const Want fg = (cell.flags & kFgUnused)    ? Want::any()
-                    : (cell.flags & kFgDefault) ? Want::terminal_default()
-                                                : Want::rgb(cell.fg);
-    const Want bg = (cell.flags & kBgDefault) ? Want::terminal_default() : Want::rgb(cell.bg);
+    const Code fg = (cell.flags & kFgUnused)    ? kAny
+                    : (cell.flags & kFgDefault) ? kDefault
+                                                : pack(cell.fg);
+    const Code bg = (cell.flags & kBgDefault) ? kDefault : pack(cell.bg);
     choices[0] = {cell.glyph, fg, bg};
     if (cell.flags != 0 || encoding_ == CellEncoding::Glyphs) return 1;
     // A two-colour mosaic cell looks the same as its complement with the colours swapped.
@@ -93,54 +107,55 @@ class Writer {
     return 2;
   }
 
-  bool close(Rgb8 a, Rgb8 b) const {
-    return std::abs(a.r - b.r) <= tolerance_ && std::abs(a.g - b.g) <= tolerance_ &&
-           std::abs(a.b - b.b) <= tolerance_;
+  // Whether two colours are within the tolerance in every channel.
+  bool close(Code a, Code b) const {
+    const auto near = [&](int shift) {
+      return std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF)) <= tolerance_;
+    };
+    return near(16) && near(8) && near(0);
   }
 
-  // The change of one pen colour a Want needs, or nullopt for none.
-  std::optional<TermColor> change(std::optional<Rgb8>& current, const Want& want) const {
-    switch (want.kind) {
-      case Want::Kind::Any:
-        return std::nullopt;
-      case Want::Kind::Default:
-        if (!current) return std::nullopt;
-        current.reset();
-        return TermColor::terminal_default();
-      case Want::Kind::Color:
-        if (current && close(*current, want.color)) return std::nullopt;
-        current = want.color;
-        return term_color(want.color, mode_);
+  // What one pen colour must be sent to satisfy a wish (kKeep: nothing); updates it.
+  Code change(Code& current, Code want) const {
+    if (want == kAny) return kKeep;
+    if (want == kDefault) {
+      if (current == kDefault) return kKeep;
+      current = kDefault;
+      return kDefault;
     }
-    return std::nullopt;
+    if (current != kDefault && (current == want || close(current, want))) return kKeep;
+    current = want;
+    return want;
   }
 
-  // The SGR that brings the pen to what the choice needs, and its length; a pen that ends
-  // all default is reached with the shortest form, CSI 0 m.
-  struct Transition {
-    std::optional<TermColor> fg;
-    std::optional<TermColor> bg;
-    bool reset = false;
-    size_t size = 0;
-  };
-  Transition transition(Pen& pen, const Choice& choice) const {
-    Transition t;
-    t.fg = change(pen.fg, choice.fg);
-    t.bg = change(pen.bg, choice.bg);
-    if (!t.fg && !t.bg) return t;
-    if (!pen.fg && !pen.bg) {
-      t.reset = true;
-      t.size = kResetSize;
-      return t;
+  // The step to a choice; its size is counted only when there are choices to compare
+  // (otherwise only whether it is empty matters).
+  Step step(Pen& pen, const Choice& choice, bool count) const {
+    Step s;
+    s.fg = change(pen.fg, choice.fg);
+    s.bg = change(pen.bg, choice.bg);
+    if (s.fg == kKeep && s.bg == kKeep) return s;
+    if (pen.is_default()) {
+      s.reset = true;
+      s.size = kResetSize;
+      return s;
     }
-    t.size = sgr_size(t.fg, t.bg);
-    return t;
+    s.size = count ? sgr_size(term(s.fg), term(s.bg)) : 1;
+    return s;
   }
   static constexpr size_t kResetSize = 4;  // ESC [ 0 m
+
+  // A colour to send as the SGR functions take it.
+  std::optional<TermColor> term(Code c) const {
+    if (c == kKeep) return std::nullopt;
+    if (c == kDefault) return TermColor::terminal_default();
+    return term_color(unpack(c), mode_);
+  }
 
   ColorMode mode_;
   CellEncoding encoding_;
   int tolerance_;
+  std::string_view full_block_ = mosaic_glyph(CellEncoding::Blocks, 3);
 };
 
 // Where the cursor is: col may equal cols after writing the last cell of a row, where the
@@ -153,23 +168,36 @@ struct Cursor {
 
 }  // namespace
 
-std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOptions& options) {
+std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOptions& options,
+                         const ForRows& for_rows) {
   const Writer writer(mode, grid.encoding, options.color_tolerance);
-  std::string out;
-  out.reserve(static_cast<size_t>(grid.cols + 8) * static_cast<size_t>(grid.rows) * 4);
-  if (options.layout == FrameLayout::Screen) out += cursor_home();
-  Pen pen;
-  for (int row = 0; row < grid.rows; ++row) {
+  // One row: its cells from default colours, back to them at the end, and its line end.
+  const auto encode_row = [&](int row, std::string& out) {
     if (options.layout == FrameLayout::Screen && row > 0) out += "\r\n";
+    Pen pen;
     for (int col = 0; col < grid.cols; ++col) writer.put(grid.at(col, row), pen, out);
     Writer::reset(pen, out);
     if (options.layout == FrameLayout::File) out += '\n';
+  };
+  std::string out;
+  if (options.layout == FrameLayout::Screen) out += cursor_home();
+  if (!for_rows || grid.cols * grid.rows < kParallelMinCells) {
+    out.reserve(static_cast<size_t>(grid.cols + 8) * static_cast<size_t>(grid.rows) * 4);
+    for (int row = 0; row < grid.rows; ++row) encode_row(row, out);
+    return out;
   }
+  std::vector<std::string> rows(static_cast<size_t>(grid.rows));
+  for_rows(grid.rows, [&](int row) { encode_row(row, rows[static_cast<size_t>(row)]); });
+  size_t size = out.size();
+  for (const std::string& r : rows) size += r.size();
+  out.reserve(size);
+  for (const std::string& r : rows) out += r;
   return out;
 }
 
-std::string encode_frame(const CellGrid& grid, const FrameOptions& options) {
-  return encode_frame(grid, grid.mode, options);
+std::string encode_frame(const CellGrid& grid, const FrameOptions& options,
+                         const ForRows& for_rows) {
+  return encode_frame(grid, grid.mode, options, for_rows);
 }
 
 std::string encode_diff(const CellGrid& previous, const CellGrid& next,

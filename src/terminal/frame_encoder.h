@@ -30,10 +30,13 @@ struct FrameOptions {
 
 // A full frame of the grid, coloured for grid.mode. Every row, and so the frame, ends with
 // default colours (CSI 0 m after the row when a colour was set).
-std::string encode_frame(const CellGrid& grid, const FrameOptions& options = {});
+// for_rows: how to spread the rows over threads (see cell_grid.h); the bytes are the same.
+std::string encode_frame(const CellGrid& grid, const FrameOptions& options = {},
+                         const ForRows& for_rows = {});
 // The same, with the cell colours sent in `mode` (nearest palette entry when they were
 // quantised for another mode).
-std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOptions& options = {});
+std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOptions& options = {},
+                         const ForRows& for_rows = {});
 
 // The bytes that turn a terminal showing `previous` (as encode_frame or encode_diff left it:
 // default colours) into one showing `next`: only the changed cells, reaching each run of

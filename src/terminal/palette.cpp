@@ -226,7 +226,7 @@ double dither_spread(ColorMode mode) {
   return 0.0;
 }
 
-Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither) {
+Rgb8 quantize_any(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither) {
   Color c = encoded;
   if (dither) {
     const double offset = bayer8(dither->x, dither->y) * dither_spread(mode);
@@ -246,7 +246,7 @@ Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dith
   return round_to_rgb8(c);
 }
 
-TermColor term_color(Rgb8 c, ColorMode mode) {
+TermColor palette_term_color(Rgb8 c, ColorMode mode) {
   switch (mode) {
     case ColorMode::Truecolor:
       return TermColor::rgb24(c);

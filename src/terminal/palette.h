@@ -80,11 +80,19 @@ struct DitherAt {
   int x = 0;
   int y = 0;
 };
-Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {});
+Rgb8 quantize_any(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither);
+inline Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {}) {
+  // The common case, truecolor without dithering, is a rounding: inline, without the call.
+  if (!dither && mode == ColorMode::Truecolor) return round_to_rgb8(encoded);
+  return quantize_any(encoded, mode, dither);
+}
 
 // How a colour already quantised for `mode` is sent: Rgb, the palette index, or Default
 // for Mono.
-TermColor term_color(Rgb8 c, ColorMode mode);
+TermColor palette_term_color(Rgb8 c, ColorMode mode);
+inline TermColor term_color(Rgb8 c, ColorMode mode) {
+  return mode == ColorMode::Truecolor ? TermColor::rgb24(c) : palette_term_color(c, mode);
+}
 
 // Names for flags: "none" (also "mono"), "16", "256", "truecolor" (also "24bit").
 std::optional<ColorMode> parse_color_mode(std::string_view name);

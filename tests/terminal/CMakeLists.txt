@@ -8,5 +8,5 @@ rayterm_add_test(terminal
     frame_encoder_test.cpp
     decode_test.cpp
     terminal_model.cpp
-  LIBS rayterm_terminal
+  LIBS rayterm_terminal Threads::Threads
 )

@@ -2,8 +2,10 @@
 // the terminal model on many random frames.
 #include "terminal/frame_encoder.h"
 
+#include <functional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "harness/test.h"
@@ -176,6 +178,42 @@ TEST(Frame, EveryLayoutAndModeReproducesTheGrid) {
       if (layout == rt::FrameLayout::File) CHECK_EQ(count(frame, "\n"), rows);
     }
   }
+}
+
+// Rows spread over threads (three std::threads taking every third row, last row first)
+// give the same cells and the same bytes as rows in order on one thread.
+TEST(Frame, RowsOnThreadsGiveTheSameCellsAndBytes) {
+  const rt::ForRows three_threads = [](int rows, const std::function<void(int)>& body) {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t) {
+      threads.emplace_back([&, t] {
+        for (int row = rows - 1 - t; row >= 0; row -= 3) body(row);
+      });
+    }
+    for (std::thread& th : threads) th.join();
+  };
+  std::mt19937 rng(77);
+  int differ = 0;
+  int parallel = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto encoding = static_cast<CellEncoding>(trial % 4);
+    const auto mode = static_cast<ColorMode>(trial / 4 % 4);
+    const rt::SamplesPerCell spc = rt::samples_per_cell(encoding);
+    // Grids on both sides of kParallelMinCells, below which the rows stay on one thread.
+    const int cols = 20 + static_cast<int>(rng() % 100);
+    const int rows = 10 + static_cast<int>(rng() % 40);
+    parallel += cols * rows >= rt::kParallelMinCells;
+    const rt::Image image = random_image(cols * spc.sx, rows * spc.sy, rng);
+    const rt::CellOptions options{trial % 3 == 0};
+    const rt::CellGrid one = rt::encode_cells(image, encoding, mode, options);
+    const rt::CellGrid many = rt::encode_cells(image, encoding, mode, options, three_threads);
+    for (const rt::FrameLayout layout : {rt::FrameLayout::File, rt::FrameLayout::Screen}) {
+      const rt::FrameOptions frame{layout, trial % 2 == 0 ? 0 : 3};
+      if (rt::encode_frame(one, frame) != rt::encode_frame(many, frame, three_threads)) ++differ;
+    }
+  }
+  CHECK_EQ(differ, 0);
+  CHECK(parallel >= 10);
 }
 
 TEST(Frame, EveryRowEndsInResetState) {
