@@ -108,13 +108,18 @@ enum class Rule {
   Any,
   Positive,       // every value > 0 (radius, radii, window, distance)
   NonNegative,    // every value >= 0 (colours, coefficients, intensity)
-  NonZero,        // no value is 0 (scale factors)
+  NonZero,        // no value is 0, nor below 1e-30 in magnitude (scale factors)
   NonZeroVector,  // not all values 0 (normal, direction, up)
   RotateAxis,     // the first three values are not all 0 (rotate)
   FieldOfView,    // 0 < value < 180
 };
 
 constexpr int kUnlimited = std::numeric_limits<int>::max();
+
+// No number in a scene may exceed this in magnitude (nor a scale factor be below its
+// inverse): the BVH keeps its boxes as floats inside ±1e30 (Bvh::kMaxCoordinate), and
+// transforms beyond it leave the quadrics' products to overflow or underflow.
+constexpr double kMaxSceneNumber = Bvh::kMaxCoordinate;
 
 struct KeySpec {
   std::string_view name;  // empty: the values directly after the keyword (background)
@@ -855,6 +860,10 @@ class StatementReader {
       if (n.status == NumberStatus::NotFinite) {
         return b_.error(s_, t, "'" + std::string(t.text) + "' is not a finite number");
       }
+      if (std::fabs(n.value) > kMaxSceneNumber) {
+        return b_.error(s_, t, "'" + std::string(t.text) +
+                                   "' is beyond ±1e30, the largest number a scene may use");
+      }
       entry.numbers.push_back(n.value);
     }
     if (auto e = check_rule(k, entry, shown)) return e;
@@ -879,6 +888,11 @@ class StatementReader {
           break;
         case Rule::NonZero:
           if (n[j] == 0) return b_.error(s_, e.values[j], shown + " must not be zero");
+          // 1/factor is the object-space ray's scale: beyond 1e30 its products underflow.
+          if (std::fabs(n[j]) < 1.0 / kMaxSceneNumber) {
+            return b_.error(s_, e.values[j],
+                            shown + " factor " + value + " is below 1e-30, the smallest allowed");
+          }
           break;
         case Rule::FieldOfView:
           if (!(n[j] > 0 && n[j] < 180)) {
