@@ -30,7 +30,7 @@
 // NaN, infinite or huge bounds, are the caller's to keep outside.
 #pragma once
 
-#include <bit>  // std::countr_zero
+#include <bit>  // std::bit_cast, std::countr_zero
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -198,14 +198,19 @@ struct BoxRay {
   int near_side[3];  // 0 for lo, 1 for hi
 
   explicit BoxRay(const Ray& ray) {
+    constexpr double kMax = std::numeric_limits<float>::max();
+    constexpr float kInf = std::numeric_limits<float>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double o = ray.origin[a];
       const double inv = 1.0 / ray.direction[a];  // ±inf for a zero component
-      origin[a] = to_float(o);
-      inv_dir[a] = to_float(inv);
+      // An origin beyond the float range is clamped: the pad below then covers the rest.
+      origin[a] = static_cast<float>(o < -kMax ? -kMax : (o > kMax ? kMax : o));
+      inv_dir[a] = std::fabs(inv) > kMax ? std::copysign(kInf, static_cast<float>(inv))
+                                         : static_cast<float>(inv);
       // |O - o| is exact in double; its product with |1/V| is rounded up a little.
       const double off = std::fabs(o - static_cast<double>(origin[a]));
-      pad[a] = off == 0.0 || std::isinf(inv) ? 0.0f : to_float(off * std::fabs(inv) * (1.0 + 1e-6));
+      const double p = off * std::fabs(inv) * (1.0 + 1e-6);
+      pad[a] = off == 0.0 || std::isinf(inv) ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
       near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
     }
   }
@@ -278,15 +283,24 @@ inline void prefetch_node(const BvhNode& node) {
 #endif
 }
 
+// The next float above f (f itself for +inf and NaN), by its bits: std::nextafter is a
+// library call, and the traversal needs it whenever a hit moves t_range.max.
+inline float next_up(float f) {
+  if (!(f < std::numeric_limits<float>::infinity())) return f;
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
+}
+inline float next_down(float f) { return -next_up(-f); }
+
 // t_range's ends as floats rounded outward.
 inline float float_below(double x) {
   const float f = BoxRay::to_float(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
-                                    : f;
+  return static_cast<double>(f) > x ? next_down(f) : f;
 }
 inline float float_above(double x) {
   const float f = BoxRay::to_float(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) < x ? next_up(f) : f;
 }
 
 }  // namespace bvh_detail

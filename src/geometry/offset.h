@@ -53,9 +53,10 @@ inline constexpr double kTMinRelative = 4.0 * kShapeErrorBound;
 // the quantities the hit was computed from (e.g. |ray origin| + t·|V|), at least |p|.
 inline Point3 offset_ray_origin(const Point3& p, const Vec3& normal, const Vec3& toward,
                                 double scale) {
-  const double magnitude = std::fmax(max_component(abs(p)), scale);
+  const double magnitude = nan_skipping_max(max_component(abs(p)), scale);
   // A floor keeps points at the origin from getting a zero offset.
-  const double d = kOffsetRelative * std::fmax(magnitude, std::numeric_limits<double>::min());
+  const double d =
+      kOffsetRelative * nan_skipping_max(magnitude, std::numeric_limits<double>::min());
   const Vec3 n = dot(normal, toward) < 0.0 ? -normal : normal;
   return p + d * n;
 }
@@ -65,13 +66,13 @@ inline Point3 offset_ray_origin(const Point3& p, const Vec3& normal, const Vec3&
 inline double self_hit_t_min(const Ray& ray, double magnitude) {
   const double v = max_component(abs(ray.direction));
   if (!(v > 0.0)) return 0.0;
-  const double m = std::fmax(max_component(abs(ray.origin)), magnitude);
+  const double m = nan_skipping_max(max_component(abs(ray.origin)), magnitude);
   return kTMinRelative * m / v;
 }
 
 // t_range with its lower end raised to self_hit_t_min.
 inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) {
-  t_range.min = std::fmax(t_range.min, self_hit_t_min(ray, magnitude));
+  t_range.min = nan_skipping_max(t_range.min, self_hit_t_min(ray, magnitude));
   return t_range;
 }
 
@@ -80,7 +81,7 @@ inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) 
 // side or the cap; testing each exactly would let rounding reject both (a crack), so both
 // tests accept points this far past the exact edge.
 inline double rim_slack(const Ray& ray, double magnitude) {
-  return kTMinRelative * std::fmax(max_component(abs(ray.origin)), magnitude);
+  return kTMinRelative * nan_skipping_max(max_component(abs(ray.origin)), magnitude);
 }
 
 // Whether two candidate t of one ray on one shape are the same point up to rounding: used to
@@ -88,7 +89,7 @@ inline double rim_slack(const Ray& ray, double magnitude) {
 // last bit, so every build (fma-contracted or not) picks the same part.
 inline bool same_t(double t1, double t2, const Ray& ray, double magnitude) {
   const double tol = 16.0 * self_hit_t_min(ray, magnitude) +
-                     64.0 * kEpsilon * std::fmax(std::fabs(t1), std::fabs(t2));
+                     64.0 * kEpsilon * nan_skipping_max(std::fabs(t1), std::fabs(t2));
   return std::fabs(t1 - t2) <= tol;
 }
 

@@ -67,13 +67,21 @@ inline double length(const Vec3& v) { return std::sqrt(dot(v, v)); }
 inline Vec3 normalize(const Vec3& v) { return v / length(v); }
 
 inline Vec3 abs(const Vec3& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
+// std::fmin / std::fmax as inline comparisons (without -ffast-math they are library calls,
+// and the offset rule calls them for every secondary ray): a NaN operand gives the other
+// one; the order of +0 and -0 is unspecified, as it is for std::fmax.
+constexpr double nan_skipping_min(double a, double b) { return (a < b || b != b) ? a : b; }
+constexpr double nan_skipping_max(double a, double b) { return (a > b || b != b) ? a : b; }
+
 inline Vec3 min(const Vec3& a, const Vec3& b) {
-  return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
+  return {nan_skipping_min(a.x, b.x), nan_skipping_min(a.y, b.y), nan_skipping_min(a.z, b.z)};
 }
 inline Vec3 max(const Vec3& a, const Vec3& b) {
-  return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+  return {nan_skipping_max(a.x, b.x), nan_skipping_max(a.y, b.y), nan_skipping_max(a.z, b.z)};
 }
-inline double max_component(const Vec3& v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
+inline double max_component(const Vec3& v) {
+  return nan_skipping_max(v.x, nan_skipping_max(v.y, v.z));
+}
 inline bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

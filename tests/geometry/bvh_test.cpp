@@ -403,3 +403,22 @@ TEST(Bvh, BoundsAreConservativeFloats) {
 }
 
 }  // namespace
+
+namespace {
+
+// next_up / next_down, which round t_range outward to float, agree with std::nextafter.
+TEST(Bvh, NextFloatAgreesWithNextafter) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const float values[] = {0.0f, -0.0f, 1.0f, -1.0f, 1e-45f, -1e-45f, 3.4e38f, -3.4e38f,
+                          std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+                          1.17549435e-38f, 0.1f, -7.5f, kInf, -kInf};
+  int wrong = 0;
+  for (const float f : values) {
+    if (rt::bvh_detail::next_up(f) != std::nextafter(f, kInf)) ++wrong;
+    if (rt::bvh_detail::next_down(f) != std::nextafter(f, -kInf)) ++wrong;
+  }
+  CHECK_EQ(wrong, 0);
+  CHECK(std::isnan(rt::bvh_detail::next_up(std::nanf(""))));
+}
+
+}  // namespace

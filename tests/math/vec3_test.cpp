@@ -1,4 +1,7 @@
 // Vector products and matrix inverses against hand-computed values.
+#include <cmath>
+#include <limits>
+
 #include "harness/test.h"
 #include "math/mat3.h"
 #include "math/vec3.h"
@@ -23,4 +26,21 @@ TEST(Mat3, InverseAndDeterminant) {
   const rt::Mat3 proj = rt::Mat3::identity() - rt::Mat3::outer(d, d);
   const rt::Vec3 md = proj * d;
   CHECK_NEAR(rt::length(md), 0.0, 1e-15);
+}
+
+// nan_skipping_min / _max behave as std::fmin / std::fmax: a NaN operand gives the other.
+TEST(Vec3, NanSkippingMinAndMaxAgreeWithFminFmax) {
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  const double values[] = {-inf, -2.5, -1e-300, 0.0, 1.0, 3.0, inf, nan};
+  int wrong = 0;
+  const auto same = [](double a, double b) { return (a != a && b != b) || a == b; };
+  for (double a : values) {
+    for (double b : values) {
+      if (!same(rt::nan_skipping_min(a, b), std::fmin(a, b))) ++wrong;
+      if (!same(rt::nan_skipping_max(a, b), std::fmax(a, b))) ++wrong;
+    }
+  }
+  CHECK_EQ(wrong, 0);
+  CHECK_EQ(rt::max_component({1.0, nan, -4.0}), 1.0);
 }
