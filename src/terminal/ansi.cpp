@@ -60,30 +60,13 @@ void append_color(SgrBuilder& out, const TermColor& c, int base) {
   }
 }
 
-// The digits of a non-negative parameter.
-std::size_t digits(int n) { return n < 10 ? 1 : n < 100 ? 2 : 3; }
-
-// What append_color writes, counted.
-std::size_t color_size(const TermColor& c, int base) {
-  switch (c.kind) {
-    case TermColor::Kind::Default:
-      return 2;
-    case TermColor::Kind::Ansi16:
-      return digits(c.index < 8 ? base + c.index : base + 60 + c.index - 8);
-    case TermColor::Kind::Ansi256:
-      return 5 + digits(c.index);  // "38;5;" + n
-    case TermColor::Kind::Rgb:
-      return 7 + digits(c.rgb.r) + digits(c.rgb.g) + digits(c.rgb.b);  // "38;2" ";r;g;b"
-  }
-  return 0;
-}
-
 }  // namespace
 
 std::size_t sgr_size(std::optional<TermColor> fg, std::optional<TermColor> bg) {
   if (!fg && !bg) return 0;
   // ESC [ ... m, and a ';' between the two colours.
-  return 3 + (fg ? color_size(*fg, 30) : 0) + (fg && bg ? 1 : 0) + (bg ? color_size(*bg, 40) : 0);
+  return 3 + (fg ? sgr_color_size(*fg, 30) : 0) + (fg && bg ? 1 : 0) +
+         (bg ? sgr_color_size(*bg, 40) : 0);
 }
 
 SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg) {

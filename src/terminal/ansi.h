@@ -49,6 +49,23 @@ SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg);
 // sgr_bytes(fg, bg).size, counted without writing: an encoder comparing ways of writing a
 // cell formats only the one it picks.
 std::size_t sgr_size(std::optional<TermColor> fg, std::optional<TermColor> bg);
+
+// The length of one colour's parameters in an SGR (`base` 30 for the foreground, 40 for
+// the background), as sgr_bytes writes them; inline for encoders that count per cell.
+constexpr std::size_t sgr_color_size(const TermColor& c, int base) {
+  const auto digits = [](int n) -> std::size_t { return n < 10 ? 1 : n < 100 ? 2 : 3; };
+  switch (c.kind) {
+    case TermColor::Kind::Default:
+      return 2;  // 39 / 49
+    case TermColor::Kind::Ansi16:
+      return digits(c.index < 8 ? base + c.index : base + 60 + c.index - 8);
+    case TermColor::Kind::Ansi256:
+      return 5 + digits(c.index);  // 38;5;n
+    case TermColor::Kind::Rgb:
+      return 7 + digits(c.rgb.r) + digits(c.rgb.g) + digits(c.rgb.b);  // 38;2;r;g;b
+  }
+  return 0;
+}
 SgrBytes sgr_reset_bytes();  // CSI 0 m
 
 std::string sgr_reset();  // CSI 0 m: default colours and attributes

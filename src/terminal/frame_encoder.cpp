@@ -123,7 +123,8 @@ class Writer {
       current = kDefault;
       return kDefault;
     }
-    if (current != kDefault && (current == want || close(current, want))) return kKeep;
+    if (current != kDefault && (current == want || (tolerance_ > 0 && close(current, want))))
+      return kKeep;
     current = want;
     return want;
   }
@@ -140,16 +141,25 @@ class Writer {
       s.size = kResetSize;
       return s;
     }
-    s.size = count ? sgr_size(term(s.fg), term(s.bg)) : 1;
+    if (!count) {
+      s.size = 1;
+      return s;
+    }
+    // ESC [ ... m, the colours' parameters, and a ';' between the two.
+    s.size = 3 + (s.fg != kKeep ? sgr_color_size(term_of(s.fg), 30) : 0) +
+             (s.fg != kKeep && s.bg != kKeep ? 1 : 0) +
+             (s.bg != kKeep ? sgr_color_size(term_of(s.bg), 40) : 0);
     return s;
   }
   static constexpr size_t kResetSize = 4;  // ESC [ 0 m
 
   // A colour to send as the SGR functions take it.
+  TermColor term_of(Code c) const {
+    return c == kDefault ? TermColor::terminal_default() : term_color(unpack(c), mode_);
+  }
   std::optional<TermColor> term(Code c) const {
     if (c == kKeep) return std::nullopt;
-    if (c == kDefault) return TermColor::terminal_default();
-    return term_color(unpack(c), mode_);
+    return term_of(c);
   }
 
   ColorMode mode_;
