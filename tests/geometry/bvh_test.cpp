@@ -380,6 +380,34 @@ TEST(Bvh, FloatSlabTestEntersEveryBoxTheDoubleTestEnters) {
   CHECK_EQ(missed, 0);
 }
 
+// Rays that touch a box only along an edge, entering and leaving at the same t. The box
+// [0, 255]^3 is stored exactly (its corners are floats), so only the slab test's widening
+// (bvh.h, BoxRay) keeps these rays in: from far off, the float differences and products
+// round by far more than the double test does.
+TEST(Bvh, RaysGrazingAnEdgeOfAStoredPlaneStillEnter) {
+  const std::vector<Aabb> boxes{{{0, 0, 0}, {255, 255, 255}}};
+  const Bvh bvh(boxes);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int rays = 0, missed = 0;
+  for (int r = 0; r < 20000; ++r) {
+    // From (255 + a, y, k·a) along (-1, 0, -k): through the edge x = 255, z = 0 at t = a.
+    const double a = 10.0 + 5000.0 * u(rng), k = 0.2 + 3.0 * u(rng), y = 10.0 + 200.0 * u(rng);
+    const Ray ray{{255.0 + a, y, k * a}, {-1.0, 0.0, -k}};
+    if (!boxes[0].hit(ray, Interval::positive())) continue;  // the double test enters it
+    ++rays;
+    bool entered = false;
+    Interval range = Interval::positive();
+    bvh.intersect(ray, range, [&](std::uint32_t, const Ray&, Interval&) {
+      entered = true;
+      return false;
+    });
+    missed += !entered;
+  }
+  CHECK(rays > 15000);
+  CHECK_EQ(missed, 0);
+}
+
 TEST(Bvh, EmptyTreeHitsNothing) {
   const Bvh bvh(std::vector<Aabb>{});
   CHECK(bvh.empty());
