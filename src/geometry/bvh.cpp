@@ -122,10 +122,11 @@ void set_child_boxes(BvhNode& node, const Aabb* boxes, int n) {
 
 double area(const BinaryNode& node) { return node_box(node).surface_area(); }
 
-// Makes the 4-wide node for the binary subtree at `root`, then its interior children's,
-// depth first; returns its index in `out`.
-std::uint32_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
-                       std::vector<BvhNode>& out) {
+// Fills node `index` of `out` (already there) from the binary subtree at `root`, then its
+// interior children, which are placed next to each other (a node's children share cache
+// lines and one prefetch run) and filled depth first.
+void collapse(const std::vector<BinaryNode>& binary, std::uint32_t root, std::uint32_t index,
+              std::vector<BvhNode>& out) {
   // The children: the binary node's two, then, while there is room, the interior child
   // with the largest surface is replaced by its own two (kept in place, so the order of the
   // binary tree survives). A binary leaf at the root is the one child of the root node.
@@ -151,20 +152,23 @@ std::uint32_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root
       ++n;
     }
   }
-  const std::uint32_t index = static_cast<std::uint32_t>(out.size());
-  out.emplace_back();
   Aabb boxes[Bvh::kWidth];
   for (int c = 0; c < n; ++c) boxes[c] = node_box(binary[kids[c]]);
   set_child_boxes(out[index], boxes, n);
+  // The interior children get the next free indices, side by side.
+  std::uint32_t next = static_cast<std::uint32_t>(out.size());
   for (int c = 0; c < Bvh::kWidth; ++c) {
     std::uint32_t ref = BvhRef::kEmpty;
     if (c < n) {
       const BinaryNode& kid = binary[kids[c]];
-      ref = kid.is_leaf() ? BvhRef::leaf(kid.offset, kid.count) : collapse(binary, kids[c], out);
+      ref = kid.is_leaf() ? BvhRef::leaf(kid.offset, kid.count) : next++;
     }
-    out[index].child[c] = ref;  // after the recursion, which may move `out`
+    out[index].child[c] = ref;
   }
-  return index;
+  out.resize(next);
+  for (int c = 0; c < n; ++c) {
+    if (!binary[kids[c]].is_leaf()) collapse(binary, kids[c], out[index].child[c], out);
+  }
 }
 
 }  // namespace
@@ -291,7 +295,8 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
   nodes_.reserve(std::max<std::size_t>(
       1,
       std::count_if(nodes.begin(), nodes.end(), [](const BinaryNode& b) { return !b.is_leaf(); })));
-  collapse(nodes, 0, nodes_);
+  nodes_.emplace_back();
+  collapse(nodes, 0, 0, nodes_);
 }
 
 bool Bvh::accepts(const Aabb& box) {
