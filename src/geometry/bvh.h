@@ -17,9 +17,8 @@
 // child with the largest surface. A child is another node, a leaf of 1..kMaxLeafSize
 // primitives (a run of slots in order(), which lists primitive indices so that every
 // leaf's are contiguous), or empty. The root is node 0; a node's interior children sit
-// next to each other in the array (they share cache lines, and a prefetch of one brings
-// its siblings' lines closer), after their parent, and the subtrees are laid out depth
-// first. A node stores its four
+// next to each other in the array, after their parent (entering two of them reads
+// neighbouring lines), and the subtrees are laid out depth first. A node stores its four
 // children's boxes side by side, one array of four floats per plane, so the slab test runs
 // on the four children at once (the compiler's vector instructions do that).
 //
