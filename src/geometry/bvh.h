@@ -189,8 +189,11 @@ namespace bvh_detail {
 // A zero component of V makes 1/V infinite and the pad 0: the slab then only asks whether
 // o lies between the planes, and rounding to nearest keeps o >= P when O >= P for a float P;
 // 0·inf = NaN when o lies on a plane, and the comparisons keep the current bound for NaN,
-// i.e. enter the box. A component so small that only 1/V overflows float makes the pad
-// infinite (or NaN): the slab is then always entered, conservatively.
+// i.e. enter the box. A component whose 1/V is finite but not a normal float (|V| below
+// about 3e-39 or above 2^126) gets an infinite pad: that slab is always entered,
+// conservatively. Entries beyond the float range are +inf; a waiting child is culled
+// only against t_range.max rounded up to float, so such a child is never dropped for a
+// hit at a finite but larger t.
 struct BoxRay {
   static constexpr float kWiden = 8.0f * 0.5f * std::numeric_limits<float>::epsilon();
   float origin[3];
@@ -200,6 +203,7 @@ struct BoxRay {
 
   explicit BoxRay(const Ray& ray) {
     constexpr double kMax = std::numeric_limits<float>::max();
+    constexpr double kMinNormal = std::numeric_limits<float>::min();
     constexpr float kInf = std::numeric_limits<float>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double o = ray.origin[a];
@@ -208,10 +212,20 @@ struct BoxRay {
       origin[a] = static_cast<float>(o < -kMax ? -kMax : (o > kMax ? kMax : o));
       inv_dir[a] = std::fabs(inv) > kMax ? std::copysign(kInf, static_cast<float>(inv))
                                          : static_cast<float>(inv);
-      // |O - o| is exact in double; its product with |1/V| is rounded up a little.
+      // |O - o| is exact in double; its product with |1/V| is rounded up a little. A 1/V
+      // that is finite but outside float's normal range (|V| below about 3e-39: infinite
+      // as a float; above 2^126: subnormal or 0, with a large relative error) gets an
+      // infinite pad: that slab is always entered.
       const double off = std::fabs(o - static_cast<double>(origin[a]));
       const double p = off * std::fabs(inv) * (1.0 + 1e-6);
-      pad[a] = off == 0.0 || std::isinf(inv) ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
+      const bool abnormal = !(std::fabs(inv) >= kMinNormal && std::fabs(inv) <= kMax);
+      if (std::isinf(inv)) {
+        pad[a] = 0.0f;  // a zero component: see above
+      } else if (abnormal) {
+        pad[a] = kInf;
+      } else {
+        pad[a] = off == 0.0 ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
+      }
       near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
     }
   }
@@ -321,6 +335,8 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
   bvh_detail::Deferred stack[(kWidth - 1) * kMaxDepth];
   int top = 0;
   const float t_min = bvh_detail::float_below(t_range.min);
+  // t_range.max as a float, rounded up; only primitive tests move it, so it is refreshed
+  // after a leaf.
   double t_max = t_range.max;
   float t_max_float = bvh_detail::float_above(t_max);
   std::uint32_t ref = 0;  // the root node
@@ -330,11 +346,6 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
     if (!BvhRef::is_leaf(ref)) {
       ++visited;
       const BvhNode& node = nodes_[ref];
-      // t_range.max as a float, rounded up, again only when a hit has moved it.
-      if (t_range.max != t_max) {
-        t_max = t_range.max;
-        t_max_float = bvh_detail::float_above(t_max);
-      }
       float t[4];
       unsigned mask = box_ray.hits(node, t_min, t_max_float, t);
       if (mask != 0 && (mask & (mask - 1)) == 0) {  // one child entered: nothing to order
@@ -377,11 +388,16 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
       }
       if (kAnyHit && any) break;  // The first blocker ends the query.
     }
-    // The next waiting child that the ray still enters before the closest hit so far.
+    // The next waiting child that the ray still enters before the closest hit so far
+    // (compared in float, t_range.max rounded up: see BoxRay).
+    if (t_range.max != t_max) {
+      t_max = t_range.max;
+      t_max_float = bvh_detail::float_above(t_max);
+    }
     bool live = false;
     while (top > 0) {
       --top;
-      if (kAnyHit || stack[top].t_entry <= t_range.max) {
+      if (kAnyHit || stack[top].t_entry <= t_max_float) {
         ref = stack[top].ref;
         live = true;
         break;

@@ -450,3 +450,60 @@ TEST(Bvh, NextFloatAgreesWithNextafter) {
 }
 
 }  // namespace
+
+namespace {
+
+// Directions whose 1/V is finite but not a normal float (tiny or huge components), and
+// entries beyond the float range: the double test enters these boxes, so must the BVH
+// (found by review: the float test used to reject them).
+TEST(Bvh, DirectionsAndDistancesBeyondFloatStillEnter) {
+  struct Case {
+    Aabb box;
+    Ray ray;
+  };
+  const std::vector<Case> cases{
+      // V_y = 1e-40: 1/V_y = 1e40 overflows float; the box starts at y = 0.5 > O_y.
+      {{{1, 0.5e-40, -1}, {2, 3e-40, 1}}, {{0, 0, 0}, {1, 1e-40, 0}}},
+      // |V| = 1e46: 1/V rounds to 0 in float.
+      {{{1e46, -1, -1}, {3e46, 1, 1}}, {{0, 0, 0}, {1e46, 0, 0}}},
+      // |V| = 2^127: 1/V is subnormal in float.
+      {{{1e38, -1, -1}, {4e38, 1, 1}}, {{0, 0, 0}, {1.7014118346046923e38, 0, 0}}},
+  };
+  int missed = 0;
+  for (const Case& c : cases) {
+    REQUIRE(c.box.hit(c.ray, Interval::positive()));
+    const Bvh bvh(std::vector<Aabb>{c.box});
+    bool entered = false;
+    Interval range = Interval::positive();
+    bvh.intersect(c.ray, range, [&](std::uint32_t, const Ray&, Interval&) {
+      entered = true;
+      return false;
+    });
+    missed += !entered;
+  }
+  CHECK_EQ(missed, 0);
+
+  // A far leaf waits with an entry beyond FLT_MAX (+inf as a float) while a nearer hit is
+  // found at a t beyond that entry but finite: the far leaf must still be tested. Four
+  // boxes near x = 1e29 and four near 2e29 (more than a leaf holds, so two leaves);
+  // V_x = 1e-10 puts the entries at 1e39 and 2e39, both beyond float; the near boxes
+  // report a hit at 3e39.
+  std::vector<Aabb> eight;
+  for (int i = 0; i < 4; ++i) eight.push_back({{1e29, -1.0 - i, -1}, {1.5e29, 1.0 + i, 1}});
+  for (int i = 0; i < 4; ++i) eight.push_back({{2e29, -1.0 - i, -1}, {2.5e29, 1.0 + i, 1}});
+  const Bvh bvh(eight);
+  const Ray slow{{0, 0, 0}, {1e-10, 0, 0}};
+  bool far_tested = false;
+  Interval range = Interval::positive();
+  bvh.intersect(slow, range, [&](std::uint32_t i, const Ray&, Interval& r) {
+    if (i >= 4) {
+      far_tested = true;
+      return false;
+    }
+    r.max = 3e39;
+    return true;
+  });
+  CHECK(far_tested);
+}
+
+}  // namespace
