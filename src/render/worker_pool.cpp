@@ -3,7 +3,9 @@
 // worker count, and the last one to finish wakes the caller.
 #include "render/worker_pool.h"
 
+#include <exception>
 #include <system_error>
+#include <utility>
 
 namespace rt {
 
@@ -36,8 +38,15 @@ void WorkerPool::work(int worker, std::uint64_t seen) {
     const std::function<void(int, int)>& body = *body_;
     const int tasks = tasks_;
     lock.unlock();
-    for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, worker);
+    std::exception_ptr failure;
+    try {
+      for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, worker);
+    } catch (...) {
+      failure = std::current_exception();
+      next_.store(tasks);  // hand out no more tasks
+    }
     lock.lock();
+    if (failure && !failure_) failure_ = failure;
     if (--running_ == 0) done_.notify_one();
   }
 }
@@ -70,10 +79,20 @@ int WorkerPool::run(int tasks, int threads, const std::function<void(int, int)>&
     return 1;
   }
   wake_.notify_all();
-  for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, 0);
+  std::exception_ptr failure;
+  try {
+    for (int t = next_.fetch_add(1); t < tasks; t = next_.fetch_add(1)) body(t, 0);
+  } catch (...) {
+    failure = std::current_exception();
+    next_.store(tasks);
+  }
+  // Whatever happened, the pool's threads are done with `body` before run() returns.
   std::unique_lock lock(mutex_);
   done_.wait(lock, [&] { return running_ == 0; });
   body_ = nullptr;
+  if (!failure) failure = std::exchange(failure_, nullptr);
+  failure_ = nullptr;
+  if (failure) std::rethrow_exception(failure);
   return workers;
 }
 

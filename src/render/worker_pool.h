@@ -7,12 +7,14 @@
 // workers took part. If the system refuses to start a thread (std::thread throws
 // std::system_error), the pool carries on with the threads it has, down to the caller
 // alone: the work is the same, only slower. Calls of run() from several threads at once
-// are served one after another.
+// are served one after another. If body throws, no more tasks are handed out, run() waits
+// for the tasks already running and rethrows the first exception.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -50,6 +52,7 @@ class WorkerPool {
   std::atomic<int> next_{0};
   int running_ = 0;  // pool threads still working on this job
   std::uint64_t generation_ = 0;
+  std::exception_ptr failure_;  // the first exception a pool thread caught in this job
   bool stop_ = false;
   std::mutex serial_;  // one run() at a time
 };

@@ -4,6 +4,8 @@
 #include "render/worker_pool.h"
 
 #include <atomic>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -55,6 +57,29 @@ TEST(WorkerPool, ConcurrentCallersAreServedInTurn) {
   }
   for (std::thread& t : callers) t.join();
   CHECK_EQ(sum.load(), 4L * 20 * (49 * 50 / 2));
+}
+
+}  // namespace
+
+namespace {
+
+// A task that throws: run() waits for the others, rethrows, and the pool works after it.
+TEST(WorkerPool, AnExceptionReachesTheCallerAndThePoolGoesOn) {
+  rt::WorkerPool pool;
+  for (int thrower : {0, 37, 999}) {
+    bool caught = false;
+    try {
+      pool.run(1000, 4, [&](int task, int) {
+        if (task == thrower) throw std::runtime_error("task failed");
+      });
+    } catch (const std::runtime_error& e) {
+      caught = std::string(e.what()) == "task failed";
+    }
+    CHECK(caught);
+    std::atomic<int> ran{0};
+    pool.run(500, 4, [&](int, int) { ran.fetch_add(1); });
+    CHECK_EQ(ran.load(), 500);
+  }
 }
 
 }  // namespace
