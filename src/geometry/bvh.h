@@ -191,9 +191,8 @@ namespace bvh_detail {
 // 0·inf = NaN when o lies on a plane, and the comparisons keep the current bound for NaN,
 // i.e. enter the box. A component whose 1/V is finite but not a normal float (|V| below
 // about 3e-39 or above 2^126) gets an infinite pad: that slab is always entered,
-// conservatively. Entries beyond the float range are +inf; a waiting child is culled
-// only against t_range.max rounded up to float, so such a child is never dropped for a
-// hit at a finite but larger t.
+// conservatively. Entries beyond the float range are +inf; a waiting child with such an
+// entry is never culled (the traversal below).
 struct BoxRay {
   static constexpr float kWiden = 8.0f * 0.5f * std::numeric_limits<float>::epsilon();
   float origin[3];
@@ -208,25 +207,28 @@ struct BoxRay {
     for (int a = 0; a < 3; ++a) {
       const double o = ray.origin[a];
       const double inv = 1.0 / ray.direction[a];  // ±inf for a zero component
+      const double abs_inv = std::fabs(inv);
       // An origin beyond the float range is clamped: the pad below then covers the rest.
       origin[a] = static_cast<float>(o < -kMax ? -kMax : (o > kMax ? kMax : o));
-      inv_dir[a] = std::fabs(inv) > kMax ? std::copysign(kInf, static_cast<float>(inv))
-                                         : static_cast<float>(inv);
-      // |O - o| is exact in double; its product with |1/V| is rounded up a little. A 1/V
-      // that is finite but outside float's normal range (|V| below about 3e-39: infinite
-      // as a float; above 2^126: subnormal or 0, with a large relative error) gets an
-      // infinite pad: that slab is always entered.
-      const double off = std::fabs(o - static_cast<double>(origin[a]));
-      const double p = off * std::fabs(inv) * (1.0 + 1e-6);
-      const bool abnormal = !(std::fabs(inv) >= kMinNormal && std::fabs(inv) <= kMax);
-      if (std::isinf(inv)) {
-        pad[a] = 0.0f;  // a zero component: see above
-      } else if (abnormal) {
-        pad[a] = kInf;
-      } else {
-        pad[a] = off == 0.0 ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
-      }
       near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
+      if (abs_inv >= kMinNormal && abs_inv <= kMax) {
+        // The usual case. |O - o| is exact in double; its product with |1/V| is rounded
+        // up a little.
+        inv_dir[a] = static_cast<float>(inv);
+        const double off = std::fabs(o - static_cast<double>(origin[a]));
+        const double p = off * abs_inv * (1.0 + 1e-6);
+        pad[a] = off == 0.0 ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
+      } else if (std::isinf(inv)) {
+        inv_dir[a] = std::copysign(kInf, static_cast<float>(inv));  // a zero component
+        pad[a] = 0.0f;
+      } else {
+        // 1/V finite but not a normal float (|V| below about 3e-39: infinite as a float;
+        // above 2^126: subnormal or 0, with a large relative error), or NaN: an infinite
+        // pad, so that slab is always entered.
+        inv_dir[a] =
+            abs_inv > kMax ? std::copysign(kInf, static_cast<float>(inv)) : static_cast<float>(inv);
+        pad[a] = kInf;
+      }
     }
   }
 
@@ -335,8 +337,7 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
   bvh_detail::Deferred stack[(kWidth - 1) * kMaxDepth];
   int top = 0;
   const float t_min = bvh_detail::float_below(t_range.min);
-  // t_range.max as a float, rounded up; only primitive tests move it, so it is refreshed
-  // after a leaf.
+  // t_range.max as a float, rounded up.
   double t_max = t_range.max;
   float t_max_float = bvh_detail::float_above(t_max);
   std::uint32_t ref = 0;  // the root node
@@ -346,6 +347,10 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
     if (!BvhRef::is_leaf(ref)) {
       ++visited;
       const BvhNode& node = nodes_[ref];
+      if (t_range.max != t_max) {  // a hit has moved it
+        t_max = t_range.max;
+        t_max_float = bvh_detail::float_above(t_max);
+      }
       float t[4];
       unsigned mask = box_ray.hits(node, t_min, t_max_float, t);
       if (mask != 0 && (mask & (mask - 1)) == 0) {  // one child entered: nothing to order
@@ -388,16 +393,13 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
       }
       if (kAnyHit && any) break;  // The first blocker ends the query.
     }
-    // The next waiting child that the ray still enters before the closest hit so far
-    // (compared in float, t_range.max rounded up: see BoxRay).
-    if (t_range.max != t_max) {
-      t_max = t_range.max;
-      t_max_float = bvh_detail::float_above(t_max);
-    }
+    // The next waiting child that the ray still enters before the closest hit so far. An
+    // entry beyond the float range is +inf and says nothing: such a child is kept.
     bool live = false;
     while (top > 0) {
       --top;
-      if (kAnyHit || stack[top].t_entry <= t_max_float) {
+      if (kAnyHit || stack[top].t_entry <= t_range.max ||
+          stack[top].t_entry == std::numeric_limits<float>::infinity()) {
         ref = stack[top].ref;
         live = true;
         break;

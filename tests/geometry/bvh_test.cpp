@@ -464,10 +464,10 @@ TEST(Bvh, DirectionsAndDistancesBeyondFloatStillEnter) {
   const std::vector<Case> cases{
       // V_y = 1e-40: 1/V_y = 1e40 overflows float; the box starts at y = 0.5 > O_y.
       {{{1, 0.5e-40, -1}, {2, 3e-40, 1}}, {{0, 0, 0}, {1, 1e-40, 0}}},
-      // |V| = 1e46: 1/V rounds to 0 in float.
-      {{{1e46, -1, -1}, {3e46, 1, 1}}, {{0, 0, 0}, {1e46, 0, 0}}},
+      // |V| = 1e46: 1/V rounds to 0 in float (boxes stay inside ±kMaxCoordinate).
+      {{{1, -1, -1}, {3, 1, 1}}, {{0, 0, 0}, {1e46, 0, 0}}},
       // |V| = 2^127: 1/V is subnormal in float.
-      {{{1e38, -1, -1}, {4e38, 1, 1}}, {{0, 0, 0}, {1.7014118346046923e38, 0, 0}}},
+      {{{1, -1, -1}, {4, 1, 1}}, {{0, 0, 0}, {1.7014118346046923e38, 0, 0}}},
   };
   int missed = 0;
   for (const Case& c : cases) {
