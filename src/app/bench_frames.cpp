@@ -95,7 +95,7 @@ std::string naive_frame(const CellGrid& grid) {
                                                        : term_color(cell.bg, grid.mode);
         out += sgr(fg, bg);
       }
-      out += cell.glyph;
+      out += cell.glyph.view();
     }
     if (grid.mode != ColorMode::Mono) out += sgr_reset();
   }

@@ -407,7 +407,7 @@ void write_text(CellGrid& grid, int col, int row, const std::string& text, int w
     Cell& c = grid.at(col + i, row);
     // ASCII only: the status line and help are written in ASCII.
     const char ch = i < static_cast<int>(text.size()) ? text[static_cast<size_t>(i)] : ' ';
-    c.glyph = std::string(1, (ch >= 0x20 && ch < 0x7f) ? ch : '?');
+    c.glyph = Glyph((ch >= 0x20 && ch < 0x7f) ? ch : '?');
     c.fg = fg;
     c.bg = bg;
     c.flags = mono ? (cell_flag::kFgDefault | cell_flag::kBgDefault) : 0;

@@ -1,8 +1,9 @@
 #include "terminal/ansi.h"
 
+#include <array>
 #include <cassert>
-#include <charconv>
-#include <system_error>
+#include <cstdint>
+#include <cstring>
 
 namespace rt {
 
@@ -10,54 +11,55 @@ namespace {
 
 std::string csi() { return std::string{kEsc, '['}; }
 
-// Appends to the SGR being built; never past its array, which holds the longest SGR.
-class SgrBuilder {
- public:
-  explicit SgrBuilder(SgrBytes& out) : out_(out) {}
-  void put(char c) {
-    assert(out_.size < out_.bytes.size());
-    out_.bytes[out_.size++] = c;
-  }
-  void put(int n) {
-    char* const first = out_.bytes.data() + out_.size;
-    const std::to_chars_result r = std::to_chars(first, out_.bytes.data() + out_.bytes.size(), n);
-    assert(r.ec == std::errc{});
-    out_.size = static_cast<std::size_t>(r.ptr - out_.bytes.data());
-  }
-
- private:
-  SgrBytes& out_;
+// The decimal text of 0..255, every number an SGR parameter can be, three bytes each
+// (unused ones zero) so that one fixed-size copy writes any of them.
+struct Decimal {
+  std::array<char, 3> text;
+  std::uint8_t size;
 };
+constexpr std::array<Decimal, 256> kDecimal = [] {
+  std::array<Decimal, 256> t{};
+  for (int n = 0; n < 256; ++n) {
+    Decimal& d = t[static_cast<std::size_t>(n)];
+    d.size = kDecimalDigits[static_cast<std::size_t>(n)];
+    for (int i = d.size - 1, v = n; i >= 0; --i, v /= 10)
+      d.text[static_cast<std::size_t>(i)] = static_cast<char>('0' + v % 10);
+  }
+  return t;
+}();
 
-// Appends the SGR parameters of one colour; `base` is 30 for foreground, 40 for background.
-void append_color(SgrBuilder& out, const TermColor& c, int base) {
+// Writes the number and returns the end. The caller leaves room for 3 bytes.
+char* put_number(char* out, int n) {
+  assert(n >= 0 && n < 256);
+  const Decimal& d = kDecimal[static_cast<std::size_t>(n)];
+  std::memcpy(out, d.text.data(), 3);
+  return out + d.size;
+}
+
+// Writes the SGR parameters of one colour; `base` is 30 for foreground, 40 for background.
+char* put_color(char* out, const TermColor& c, int base) {
   switch (c.kind) {
     case TermColor::Kind::Default:
-      out.put(base + 9);
-      break;
+      return put_number(out, base + 9);
     case TermColor::Kind::Ansi16:
       assert(c.index >= 0 && c.index < 16);
       // The bright eight have their own codes, 90-97 and 100-107 (aixterm).
-      out.put(c.index < 8 ? base + c.index : base + 60 + c.index - 8);
-      break;
+      return put_number(out, c.index < 8 ? base + c.index : base + 60 + c.index - 8);
     case TermColor::Kind::Ansi256:
       assert(c.index >= 0 && c.index < 256);
-      out.put(base + 8);
-      out.put(';');
-      out.put(5);
-      out.put(';');
-      out.put(c.index);
-      break;
+      out = put_number(out, base + 8);
+      std::memcpy(out, ";5;", 3);
+      return put_number(out + 3, c.index);
     case TermColor::Kind::Rgb:
-      out.put(base + 8);
-      out.put(';');
-      out.put(2);
-      for (const int v : {int{c.rgb.r}, int{c.rgb.g}, int{c.rgb.b}}) {
-        out.put(';');
-        out.put(v);
-      }
-      break;
+      out = put_number(out, base + 8);
+      std::memcpy(out, ";2;", 3);
+      out = put_number(out + 3, c.rgb.r);
+      *out++ = ';';
+      out = put_number(out, c.rgb.g);
+      *out++ = ';';
+      return put_number(out, c.rgb.b);
   }
+  return out;
 }
 
 }  // namespace
@@ -69,26 +71,32 @@ std::size_t sgr_size(std::optional<TermColor> fg, std::optional<TermColor> bg) {
          (bg ? sgr_color_size(*bg, 40) : 0);
 }
 
+char* write_sgr(char* out, const TermColor* fg, const TermColor* bg) {
+  if (!fg && !bg) return out;
+  *out++ = kEsc;
+  *out++ = '[';
+  if (fg) out = put_color(out, *fg, 30);
+  if (fg && bg) *out++ = ';';
+  if (bg) out = put_color(out, *bg, 40);
+  *out++ = 'm';
+  return out;
+}
+
+char* write_sgr_reset(char* out) {
+  std::memcpy(out, "\x1b[0m", kSgrResetSize);
+  return out + kSgrResetSize;
+}
+
 SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg) {
   SgrBytes out;
-  if (!fg && !bg) return out;
-  SgrBuilder b(out);
-  b.put(kEsc);
-  b.put('[');
-  if (fg) append_color(b, *fg, 30);
-  if (fg && bg) b.put(';');
-  if (bg) append_color(b, *bg, 40);
-  b.put('m');
+  const char* end = write_sgr(out.bytes.data(), fg ? &*fg : nullptr, bg ? &*bg : nullptr);
+  out.size = static_cast<std::size_t>(end - out.bytes.data());
   return out;
 }
 
 SgrBytes sgr_reset_bytes() {
   SgrBytes out;
-  SgrBuilder b(out);
-  b.put(kEsc);
-  b.put('[');
-  b.put('0');
-  b.put('m');
+  out.size = static_cast<std::size_t>(write_sgr_reset(out.bytes.data()) - out.bytes.data());
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,8 +53,16 @@ std::size_t sgr_size(std::optional<TermColor> fg, std::optional<TermColor> bg);
 
 // The length of one colour's parameters in an SGR (`base` 30 for the foreground, 40 for
 // the background), as sgr_bytes writes them; inline for encoders that count per cell.
+// The number of decimal digits of 0..255, every number an SGR parameter can be.
+inline constexpr std::array<std::uint8_t, 256> kDecimalDigits = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (int n = 0; n < 256; ++n) t[static_cast<std::size_t>(n)] = n < 10 ? 1 : n < 100 ? 2 : 3;
+  return t;
+}();
 constexpr std::size_t sgr_color_size(const TermColor& c, int base) {
-  const auto digits = [](int n) -> std::size_t { return n < 10 ? 1 : n < 100 ? 2 : 3; };
+  const auto digits = [](int n) -> std::size_t {
+    return kDecimalDigits[static_cast<std::size_t>(n) & 0xFF];
+  };
   switch (c.kind) {
     case TermColor::Kind::Default:
       return 2;  // 39 / 49
@@ -67,6 +76,14 @@ constexpr std::size_t sgr_color_size(const TermColor& c, int base) {
   return 0;
 }
 SgrBytes sgr_reset_bytes();  // CSI 0 m
+
+// The same bytes written straight into an encoder's buffer, returning their end (null: leave
+// that colour as it is). The buffer must have room for kSgrRoom bytes: the writer copies
+// whole 3-byte digit groups, some bytes past the end it returns.
+inline constexpr std::size_t kSgrRoom = 40;
+inline constexpr std::size_t kSgrResetSize = 4;  // ESC [ 0 m
+char* write_sgr(char* out, const TermColor* fg, const TermColor* bg);
+char* write_sgr_reset(char* out);
 
 std::string sgr_reset();  // CSI 0 m: default colours and attributes
 std::string sgr_fg(Rgb8 c);

@@ -1,6 +1,8 @@
 #include "terminal/cell_encoder.h"
 
 #include <array>
+#include <bit>
+#include <cstddef>
 #include <limits>
 
 #include "terminal/glyph_ramp.h"
@@ -20,122 +22,193 @@ struct Fit {
   Color bg;           // encoded sRGB, mean of the other samples
 };
 
-// The two-colour fit. For a part P with n samples s_k and mean m = (sum s_k) / n, the squared
-// error sum |s_k - m|^2 = sum |s_k|^2 - n |m|^2, so only sums are needed per partition.
-// Masks with the last sample's bit clear list each partition once (the rest are the same
-// partitions with fg and bg swapped); mask 0 is the single-colour fit. The sums are rounded
-// differently per partition, so an error counts as lower only by more than kTie: partitions
-// that fit equally well (a flat cell fits every one exactly) keep the lowest mask.
+// 1 / k, as v / k computes it (vec3.h: (1.0 / k) * v), without a division per part.
+constexpr std::array<double, kMaxSamples + 1> kReciprocal = {0.0,     1.0 / 1, 1.0 / 2, 1.0 / 3,
+                                                             1.0 / 4, 1.0 / 5, 1.0 / 6};
+
+// The sum of a cell's samples, added in order (the fit and the flat cell's shortcut add
+// them alike, so both give the same mean).
+template <std::size_t n>
+Color sum_of(const std::array<Color, n>& s) {
+  Color total;
+  for (const Color& c : s) total += c;
+  return total;
+}
+
+// The two-colour fit of a cell's n samples s[0..n). For a part P with k samples s_i and sum
+// S, mean m = S / k, the squared error sum |s_i - m|^2 = sum |s_i|^2 - |S|^2 / k. Over the
+// two parts (ink S with k samples, the rest T - S with n - k, T the sum of all) the first
+// terms add up to the same sum for every partition, so the best partition is the one with
+// the largest
+//     g = |S|^2 / k + |T - S|^2 / (n - k),
+// and only sums are needed per partition. Masks with the last sample's bit clear list each
+// partition once (the rest are the same partitions with fg and bg swapped); mask 0 is the
+// single-colour fit. The sums are rounded differently per partition, so a g counts as
+// larger only by more than kTie: partitions that fit equally well (a flat cell fits every
+// one exactly) keep the lowest mask.
 //
 // The ink sum of a mask is the sum of the mask without its highest bit plus that bit's
 // sample: the samples are added in increasing order, as a loop over the bits would add
 // them, but each partition costs one addition instead of n.
-Fit fit_two_colors(const std::array<Color, kMaxSamples>& s, int n) {
+template <int n>
+Fit fit_two_colors(const std::array<Color, n>& s) {
   constexpr double kTie = 1e-9;  // far below one 8-bit level squared, (1/255)^2 = 1.5e-5
-  if (n == 2) {
-    // Blocks: the loop below for two samples, unrolled (the same operations in the same
-    // order, so the same choice and colours): mask 0, one colour, against mask 1, the split.
-    const Color total = s[0] + s[1];
-    const double total_squares = dot(s[0], s[0]) + dot(s[1], s[1]);
-    const Color one = 0.5 * total;
-    const double error_one = total_squares - 2 * dot(one, one);
+  const Color total = sum_of(s);
+  if constexpr (n == 2) {
+    // Blocks: mask 0, one colour, against mask 1, the split (g = |s0|^2 + |s1|^2).
     const Color lower = total - s[0];
-    const double error_split = total_squares - dot(s[0], s[0]) - dot(lower, lower);
-    if (error_split < error_one - kTie) return {1, s[0], lower};
-    return {0, Color{}, one};
-  }
-  Color total;
-  double total_squares = 0.0;
-  for (int k = 0; k < n; ++k) {
-    total += s[size_t(k)];
-    total_squares += dot(s[size_t(k)], s[size_t(k)]);
-  }
-  // 1 / k, as v / k computes it (vec3.h: (1.0 / k) * v), without a division per part.
-  static constexpr std::array<double, kMaxSamples + 1> kReciprocal = {
-      0.0, 1.0 / 1, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6};
-  constexpr size_t kMaxPartitions = size_t{1} << (kMaxSamples - 1);
-  // Plain arrays, left uninitialised: each entry is written before it is read.
-  double ink_sums[kMaxPartitions][3];
-  int ink_counts[kMaxPartitions];
-  ink_sums[0][0] = ink_sums[0][1] = ink_sums[0][2] = 0.0;
-  ink_counts[0] = 0;
-  Fit best;
-  double best_error = std::numeric_limits<double>::infinity();
-  const unsigned partitions = 1u << (n - 1);
-  int high = -1;  // the highest bit of mask
-  for (unsigned mask = 0; mask < partitions; ++mask) {
-    if (mask != 0) {
-      if ((mask & (mask - 1)) == 0) ++high;
-      const unsigned rest = mask & ~(1u << high);
-      const Color& add = s[size_t(high)];
-      ink_sums[mask][0] = ink_sums[rest][0] + add.x;
-      ink_sums[mask][1] = ink_sums[rest][1] + add.y;
-      ink_sums[mask][2] = ink_sums[rest][2] + add.z;
-      ink_counts[mask] = ink_counts[rest] + 1;
+    const double g_one = 0.5 * dot(total, total);
+    const double g_split = dot(s[0], s[0]) + dot(lower, lower);
+    if (g_split > g_one + kTie) return {1, s[0], lower};
+    return {0, Color{}, kReciprocal[2] * total};
+  } else {
+    constexpr unsigned kPartitions = 1u << (n - 1);
+    // Per mask, 1 / k for the ink part (0 for mask 0, whose ink sum is zero anyway) and
+    // 1 / (n - k) for the rest.
+    static constexpr auto kWeights = [] {
+      std::array<std::array<double, 2>, kPartitions> w{};
+      for (unsigned mask = 0; mask < kPartitions; ++mask) {
+        const int k = std::popcount(mask);
+        w[mask] = {kReciprocal[size_t(k)], kReciprocal[size_t(n - k)]};
+      }
+      return w;
+    }();
+    // A plain array, left uninitialised: each entry is written before it is read.
+    double ink_sums[kPartitions][3];
+    ink_sums[0][0] = ink_sums[0][1] = ink_sums[0][2] = 0.0;
+    unsigned best_mask = 0;
+    double best_g = -std::numeric_limits<double>::infinity();
+    int high = -1;  // the highest bit of mask
+    for (unsigned mask = 0; mask < kPartitions; ++mask) {
+      if (mask != 0) {
+        if ((mask & (mask - 1)) == 0) ++high;
+        const unsigned rest = mask & ~(1u << high);
+        const Color& add = s[size_t(high)];
+        ink_sums[mask][0] = ink_sums[rest][0] + add.x;
+        ink_sums[mask][1] = ink_sums[rest][1] + add.y;
+        ink_sums[mask][2] = ink_sums[rest][2] + add.z;
+      }
+      const double* ink = ink_sums[mask];
+      const double dx = total.x - ink[0];
+      const double dy = total.y - ink[1];
+      const double dz = total.z - ink[2];
+      const double g = (ink[0] * ink[0] + ink[1] * ink[1] + ink[2] * ink[2]) * kWeights[mask][0] +
+                       (dx * dx + dy * dy + dz * dz) * kWeights[mask][1];
+      if (g > best_g + kTie) {
+        best_g = g;
+        best_mask = mask;
+      }
     }
-    const Color ink_sum{ink_sums[mask][0], ink_sums[mask][1], ink_sums[mask][2]};
-    const int ink_count = ink_counts[mask];
-    const Color bg_sum = total - ink_sum;
-    const int bg_count = n - ink_count;
-    const Color fg = ink_count > 0 ? kReciprocal[size_t(ink_count)] * ink_sum : Color{};
-    const Color bg = kReciprocal[size_t(bg_count)] * bg_sum;
-    const double error = total_squares - ink_count * dot(fg, fg) - bg_count * dot(bg, bg);
-    if (error < best_error - kTie) {
-      best_error = error;
-      best = {mask, fg, bg};
-    }
+    const Color ink_sum{ink_sums[best_mask][0], ink_sums[best_mask][1], ink_sums[best_mask][2]};
+    const int ink_count = std::popcount(best_mask);
+    if (ink_count == 0) return {0, Color{}, kReciprocal[size_t(n)] * total};
+    return {best_mask, kReciprocal[size_t(ink_count)] * ink_sum,
+            kReciprocal[size_t(n - ink_count)] * (total - ink_sum)};
   }
-  return best;
 }
 
-// The cells are written in place: a grid's cells keep their glyph strings, so writing one
-// assigns a few bytes and allocates nothing.
+// The cells are written in place, each from scratch.
 void solid(Rgb8 c, Cell& cell) {
-  cell.glyph.assign(" ");
+  cell.glyph = Glyph(' ');
   cell.fg = c;
   cell.bg = c;
   cell.flags = kSolid;
 }
 
-void mono_cell(const Image& image, int x0, int y0, SamplesPerCell spc, Cell& cell) {
-  Color sum;
-  for (int j = 0; j < spc.sy; ++j)
-    for (int i = 0; i < spc.sx; ++i) sum += image.at(x0 + i, y0 + j);
-  cell.glyph.assign(1, glyph_for_luminance(luminance(sum / (spc.sx * spc.sy))));
-  cell.fg = {};
-  cell.bg = {};
-  cell.flags = kFgDefault | kBgDefault;
+// Where dithering takes the thresholds of cell (col, row) (see cell_encoder.h).
+std::optional<DitherAt> fg_dither_at(bool dither, int col, int row) {
+  if (!dither) return std::nullopt;
+  return DitherAt{col, 2 * row};
+}
+std::optional<DitherAt> bg_dither_at(bool dither, int col, int row) {
+  if (!dither) return std::nullopt;
+  return DitherAt{col, 2 * row + 1};
 }
 
-void glyph_cell(const Color& linear, ColorMode mode, std::optional<DitherAt> dither, Cell& cell) {
-  cell.glyph.assign(1, glyph_for_luminance(luminance(linear)));
-  cell.bg = {};
-  if (cell.glyph == " ") {
+// Whether all samples of a cell are the same colour.
+template <std::size_t n>
+bool flat(const std::array<Color, n>& s) {
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(s[k].x == s[0].x && s[k].y == s[0].y && s[k].z == s[0].z)) return false;
+  return true;
+}
+
+// One row of cells per function, with the encoding's sample counts known at compile time:
+// the loops over a cell's samples unroll, and nothing is decided per cell that is the same
+// for the whole row.
+template <int kSx, int kSy>
+void mono_row(const Image& image, int row, Cell* cells, int cols) {
+  const Color* lines[kSy];
+  for (int j = 0; j < kSy; ++j) lines[j] = &image.at(0, row * kSy + j);
+  for (int col = 0; col < cols; ++col) {
+    Color sum;
+    for (int j = 0; j < kSy; ++j)
+      for (int i = 0; i < kSx; ++i) sum += lines[j][col * kSx + i];
+    Cell& cell = cells[col];
+    cell.glyph = Glyph(glyph_for_luminance(luminance(sum / (kSx * kSy))));
     cell.fg = {};
-    cell.flags = kFgUnused | kBgDefault;
-    return;
+    cell.bg = {};
+    cell.flags = kFgDefault | kBgDefault;
   }
-  cell.fg = quantize(srgb_encode_tabulated(linear), mode, dither);
-  cell.flags = kBgDefault;
 }
 
-void mosaic_cell(const Image& image, int x0, int y0, CellEncoding encoding, ColorMode mode,
-                 std::optional<DitherAt> fg_dither, std::optional<DitherAt> bg_dither,
-                 Cell& cell) {
-  const SamplesPerCell spc = samples_per_cell(encoding);
-  std::array<Color, kMaxSamples> samples;  // the first sx·sy are written
-  for (int j = 0; j < spc.sy; ++j)
-    for (int i = 0; i < spc.sx; ++i)
-      samples[size_t(j * spc.sx + i)] = srgb_encode_tabulated(image.at(x0 + i, y0 + j));
-  const Fit fit = fit_two_colors(samples, spc.sx * spc.sy);
-  const Rgb8 bg = quantize(fit.bg, mode, bg_dither);
-  if (fit.mask == 0) return solid(bg, cell);
-  const Rgb8 fg = quantize(fit.fg, mode, fg_dither);
-  if (fg == bg) return solid(bg, cell);
-  cell.glyph.assign(mosaic_glyph(encoding, fit.mask));
-  cell.fg = fg;
-  cell.bg = bg;
-  cell.flags = 0;
+void glyph_row(const Image& image, int row, ColorMode mode, bool dither, Cell* cells, int cols) {
+  const SrgbTable& srgb = srgb_table();
+  const Color* line = &image.at(0, row);
+  for (int col = 0; col < cols; ++col) {
+    const Color& linear = line[col];
+    Cell& cell = cells[col];
+    const char glyph = glyph_for_luminance(luminance(linear));
+    cell.glyph = Glyph(glyph);
+    cell.bg = {};
+    if (glyph == ' ') {
+      cell.fg = {};
+      cell.flags = kFgUnused | kBgDefault;
+      continue;
+    }
+    cell.fg = quantize(srgb_encode_tabulated(srgb, linear), mode, fg_dither_at(dither, col, row));
+    cell.flags = kBgDefault;
+  }
+}
+
+template <int kSx, int kSy>
+void mosaic_row(const Image& image, int row, CellEncoding encoding, ColorMode mode, bool dither,
+                Cell* cells, int cols) {
+  const SrgbTable& srgb = srgb_table();
+  const Color* lines[kSy];
+  for (int j = 0; j < kSy; ++j) lines[j] = &image.at(0, row * kSy + j);
+  for (int col = 0; col < cols; ++col) {
+    std::array<Color, kSx * kSy> linear;
+    for (int j = 0; j < kSy; ++j)
+      for (int i = 0; i < kSx; ++i) linear[size_t(j * kSx + i)] = lines[j][col * kSx + i];
+    Fit fit;
+    std::array<Color, kSx * kSy> samples;
+    if (flat(linear)) {
+      // One colour (the background, say): every partition fits it exactly, so the fit
+      // would pick mask 0 with the mean of the samples; encode one of them, not all.
+      samples.fill(srgb_encode_tabulated(srgb, linear[0]));
+      fit = {0, Color{}, kReciprocal[size_t(kSx * kSy)] * sum_of(samples)};
+    } else {
+      for (size_t k = 0; k < samples.size(); ++k)
+        samples[k] = srgb_encode_tabulated(srgb, linear[k]);
+      fit = fit_two_colors<kSx * kSy>(samples);
+    }
+    Cell& cell = cells[col];
+    const Rgb8 bg = quantize(fit.bg, mode, bg_dither_at(dither, col, row));
+    if (fit.mask == 0) {
+      solid(bg, cell);
+      continue;
+    }
+    const Rgb8 fg = quantize(fit.fg, mode, fg_dither_at(dither, col, row));
+    if (fg == bg) {
+      solid(bg, cell);
+      continue;
+    }
+    cell.glyph = mosaic_glyph(encoding, fit.mask);
+    cell.fg = fg;
+    cell.bg = bg;
+    cell.flags = 0;
+  }
 }
 
 }  // namespace
@@ -144,25 +217,24 @@ CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
                       const CellOptions& options, const ForRows& for_rows) {
   const SamplesPerCell spc = samples_per_cell(encoding);
   CellGrid grid(image.width / spc.sx, image.height / spc.sy, encoding, mode);
+  if (grid.cols == 0 || grid.rows == 0) return grid;
   const bool dither = options.dither && (mode == ColorMode::Ansi256 || mode == ColorMode::Ansi16);
   const auto encode_row = [&](int row) {
-    for (int col = 0; col < grid.cols; ++col) {
-      const int x0 = col * spc.sx;
-      const int y0 = row * spc.sy;
-      std::optional<DitherAt> fg_dither;
-      std::optional<DitherAt> bg_dither;
-      if (dither) {
-        fg_dither = DitherAt{col, 2 * row};
-        bg_dither = DitherAt{col, 2 * row + 1};
-      }
-      Cell& cell = grid.at(col, row);
-      if (mode == ColorMode::Mono) {
-        mono_cell(image, x0, y0, spc, cell);
-      } else if (encoding == CellEncoding::Glyphs) {
-        glyph_cell(image.at(x0, y0), mode, fg_dither, cell);
-      } else {
-        mosaic_cell(image, x0, y0, encoding, mode, fg_dither, bg_dither, cell);
-      }
+    Cell* cells = &grid.at(0, row);
+    const int cols = grid.cols;
+    switch (encoding) {
+      case CellEncoding::Glyphs:
+        if (mode == ColorMode::Mono) return mono_row<1, 1>(image, row, cells, cols);
+        return glyph_row(image, row, mode, dither, cells, cols);
+      case CellEncoding::Blocks:
+        if (mode == ColorMode::Mono) return mono_row<1, 2>(image, row, cells, cols);
+        return mosaic_row<1, 2>(image, row, encoding, mode, dither, cells, cols);
+      case CellEncoding::Quadrants:
+        if (mode == ColorMode::Mono) return mono_row<2, 2>(image, row, cells, cols);
+        return mosaic_row<2, 2>(image, row, encoding, mode, dither, cells, cols);
+      case CellEncoding::Sextants:
+        if (mode == ColorMode::Mono) return mono_row<2, 3>(image, row, cells, cols);
+        return mosaic_row<2, 3>(image, row, encoding, mode, dither, cells, cols);
     }
   };
   if (for_rows && grid.cols * grid.rows >= kParallelMinCells) {

@@ -3,10 +3,13 @@
 // (frame_encoder.h).
 #pragma once
 
+#include <array>
 #include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,8 +58,40 @@ inline constexpr std::uint8_t kFgUnused = 4;   // the glyph has no ink: fg does 
 inline constexpr std::uint8_t kSolid = 8;
 }  // namespace cell_flag
 
+// One character as UTF-8 (one code point, at most 4 bytes), held in place: the encoders copy
+// and compare a cell's glyph in their inner loops, where a std::string would cost a call
+// and a branch on its length for each. Made from its text; view() reads it back.
+class Glyph {
+ public:
+  static constexpr std::size_t kMaxBytes = 4;
+
+  constexpr Glyph() : Glyph(" ") {}
+  constexpr Glyph(std::string_view utf8) {  // NOLINT: implicit, a glyph is its text
+    assert(utf8.size() <= kMaxBytes);
+    size_ = static_cast<std::uint8_t>(utf8.size() < kMaxBytes ? utf8.size() : kMaxBytes);
+    for (std::size_t i = 0; i < size_; ++i) bytes_[i] = utf8[i];
+  }
+  constexpr Glyph(const char* utf8) : Glyph(std::string_view(utf8)) {}  // NOLINT
+  Glyph(const std::string& utf8) : Glyph(std::string_view(utf8)) {}     // NOLINT
+  explicit constexpr Glyph(char ascii) : size_(1) { bytes_[0] = ascii; }
+
+  constexpr std::string_view view() const { return {bytes_.data(), size_}; }
+  constexpr std::size_t size() const { return size_; }
+  // The bytes, zero past size(): a glyph of up to 4 bytes is written with one 4-byte copy.
+  constexpr const char* data() const { return bytes_.data(); }
+
+  // Unused bytes are zero, so comparing all of them compares the text (with any text of at
+  // most 4 bytes, made a Glyph).
+  friend constexpr bool operator==(const Glyph&, const Glyph&) = default;
+  friend std::ostream& operator<<(std::ostream& out, const Glyph& g) { return out << g.view(); }
+
+ private:
+  std::array<char, kMaxBytes> bytes_{};
+  std::uint8_t size_ = 0;
+};
+
 struct Cell {
-  std::string glyph = " ";  // one character, UTF-8
+  Glyph glyph;  // one character, UTF-8
   Rgb8 fg;
   Rgb8 bg;
   std::uint8_t flags = cell_flag::kFgUnused | cell_flag::kBgDefault;

@@ -13,7 +13,7 @@ namespace {
 
 using namespace cell_flag;
 
-Rgb8 ramp_grey(const std::string& glyph) {
+Rgb8 ramp_grey(std::string_view glyph) {
   const size_t i = glyph.size() == 1 ? kGlyphRamp.find(glyph[0]) : std::string_view::npos;
   if (i == std::string_view::npos) return kDefaultFg;
   const double lightness = (static_cast<double>(i) + 0.5) / static_cast<double>(kGlyphRamp.size());
@@ -38,7 +38,7 @@ DecodedImage decode_samples(const CellGrid& grid) {
       if (cell.flags & kSolid) {
         fg = bg;
       } else if ((cell.flags & kFgDefault) && (cell.flags & kBgDefault)) {
-        fg = ramp_grey(cell.glyph);
+        fg = ramp_grey(cell.glyph.view());
       } else if (grid.encoding != CellEncoding::Glyphs) {
         const std::optional<unsigned> m = mosaic_mask(grid.encoding, cell.glyph);
         mask = m ? *m : (cell.glyph == " " ? 0u : full);
@@ -141,7 +141,7 @@ size_t utf8_length(unsigned char lead) {
 Cell seen_cell(std::string_view glyph, const Pen& pen, ColorMode mode) {
   using namespace cell_flag;
   Cell cell;
-  cell.glyph = std::string(glyph);
+  cell.glyph = Glyph(glyph);
   cell.flags = 0;
   if (mode == ColorMode::Mono) {
     cell.flags = kFgDefault | kBgDefault;

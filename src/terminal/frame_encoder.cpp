@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "terminal/ansi.h"
@@ -35,7 +36,7 @@ struct Pen {
 
 // One way of writing a cell: a glyph and the colours it needs (a colour, kDefault or kAny).
 struct Choice {
-  std::string_view glyph;
+  const Glyph* glyph;
   Code fg;
   Code bg;
 };
@@ -48,63 +49,111 @@ struct Step {
   size_t size = 0;
 };
 
+// Where the writer puts bytes: a buffer on the stack, appended to the string whenever it
+// might not hold another cell, and at the end. The writer checks for room once per cell,
+// not once per byte.
+class Sink {
+ public:
+  // The most one cell can take: an SGR (with the room write_sgr needs) and a glyph.
+  static constexpr size_t kMaxCell = kSgrRoom + Glyph::kMaxBytes;
+
+  explicit Sink(std::string& out) : out_(out) {}
+  Sink(const Sink&) = delete;
+  Sink& operator=(const Sink&) = delete;
+  ~Sink() { flush(); }
+
+  // A pointer with room for kMaxCell bytes; `advance` says how many were written.
+  char* room() {
+    if (static_cast<size_t>(buffer_.data() + buffer_.size() - end_) < kMaxCell) flush();
+    return end_;
+  }
+  void advance(char* end) { end_ = end; }
+  void flush() {
+    out_.append(buffer_.data(), static_cast<size_t>(end_ - buffer_.data()));
+    end_ = buffer_.data();
+  }
+
+ private:
+  std::string& out_;
+  std::array<char, 4096> buffer_;
+  char* end_ = buffer_.data();
+};
+
+// Writes the glyph's bytes and returns their end. The glyph's unused bytes are zero, so the
+// fixed-size copy writes at most Glyph::kMaxBytes, within the room of a cell.
+char* put_glyph(char* out, const Glyph& glyph) {
+  std::memcpy(out, glyph.data(), Glyph::kMaxBytes);
+  return out + glyph.size();
+}
+
 class Writer {
  public:
   Writer(ColorMode mode, CellEncoding encoding, int tolerance)
       : mode_(mode), encoding_(encoding), tolerance_(tolerance) {}
 
-  // Appends the cheapest way of writing `cell` with the pen `pen`, updating the pen. The
+  // Writes the cheapest way of writing `cell` with the pen `pen`, updating the pen. The
   // ways are compared by length first; only the one picked is formatted.
-  void put(const Cell& cell, Pen& pen, std::string& out) const {
-    if (mode_ == ColorMode::Mono) {
-      out += cell.glyph;
-      return;
-    }
+  void put(const Cell& cell, Pen& pen, Sink& sink) const {
+    char* out = sink.room();
+    if (mode_ == ColorMode::Mono) return sink.advance(put_glyph(out, cell.glyph));
     Choice choices[2];
-    const size_t n = choices_for(cell, choices);
+    choices[0] = first_choice(cell);
+    // Most cells need no SGR at all: their colours are the pen's. Such a first choice is the
+    // cheapest unless the other has a shorter glyph, which only the complement of a full
+    // block has (a space); a full block's cell from the encoders is kSolid, whose first
+    // choice, a space, is the shorter one.
+    if (satisfied(pen.fg, choices[0].fg) && satisfied(pen.bg, choices[0].bg) &&
+        (cell.flags != 0 || !(cell.glyph == full_block_)))
+      return sink.advance(put_glyph(out, *choices[0].glyph));
+    const size_t n = other_choice(cell, choices[0], choices[1]) ? 2 : 1;
     Pen pens[2] = {pen, pen};  // the pen after each choice
     Step steps[2];
     size_t best = 0;
     for (size_t i = 0; i < n; ++i) {
       steps[i] = step(pens[i], choices[i], n > 1);
-      if (i > 0 && steps[i].size + choices[i].glyph.size() <
-                       steps[best].size + choices[best].glyph.size())
+      if (i > 0 &&
+          steps[i].size + choices[i].glyph->size() < steps[best].size + choices[best].glyph->size())
         best = i;
     }
-    if (steps[best].reset) {
-      out += sgr_reset_bytes().view();
-    } else if (steps[best].size > 0) {
-      out += sgr_bytes(term(steps[best].fg), term(steps[best].bg)).view();
+    const Step& s = steps[best];
+    if (s.reset) {
+      out = write_sgr_reset(out);
+    } else if (s.size > 0) {
+      const TermColor fg = s.fg != kKeep ? term_of(s.fg) : TermColor{};
+      const TermColor bg = s.bg != kKeep ? term_of(s.bg) : TermColor{};
+      out = write_sgr(out, s.fg != kKeep ? &fg : nullptr, s.bg != kKeep ? &bg : nullptr);
     }
-    out += choices[best].glyph;
+    sink.advance(put_glyph(out, *choices[best].glyph));
     pen = pens[best];
   }
 
   // Back to default colours, if not there.
-  static void reset(Pen& pen, std::string& out) {
-    if (!pen.is_default()) out += sgr_reset();
+  static void reset(Pen& pen, Sink& sink) {
+    if (!pen.is_default()) sink.advance(write_sgr_reset(sink.room()));
     pen = {};
   }
 
  private:
-  size_t choices_for(const Cell& cell, Choice choices[2]) const {
-    if (cell.flags & kSolid) {
-      const Code c = pack(cell.bg);
-      choices[0] = {" ", kAny, c};
-      choices[1] = {full_block_, c, kAny};
-      return 2;
-    }
+  // The ways of writing the cell: the first as the cell has it, and perhaps another.
+  Choice first_choice(const Cell& cell) const {
+    if (cell.flags & kSolid) return {&space_, kAny, pack(cell.bg)};
     const Code fg = (cell.flags & kFgUnused)    ? kAny
                     : (cell.flags & kFgDefault) ? kDefault
                                                 : pack(cell.fg);
     const Code bg = (cell.flags & kBgDefault) ? kDefault : pack(cell.bg);
-    choices[0] = {cell.glyph, fg, bg};
-    if (cell.flags != 0 || encoding_ == CellEncoding::Glyphs) return 1;
+    return {&cell.glyph, fg, bg};
+  }
+  bool other_choice(const Cell& cell, const Choice& first, Choice& other) const {
+    if (cell.flags & kSolid) {
+      other = {&full_block_, first.bg, kAny};
+      return true;
+    }
+    if (cell.flags != 0 || encoding_ == CellEncoding::Glyphs) return false;
     // A two-colour mosaic cell looks the same as its complement with the colours swapped.
     const std::optional<unsigned> mask = mosaic_mask(encoding_, cell.glyph);
-    if (!mask) return 1;
-    choices[1] = {mosaic_glyph(encoding_, full_mask(encoding_) & ~*mask), bg, fg};
-    return 2;
+    if (!mask) return false;
+    other = {&mosaic_glyph(encoding_, full_mask(encoding_) & ~*mask), first.bg, first.fg};
+    return true;
   }
 
   // Whether two colours are within the tolerance in every channel.
@@ -113,6 +162,12 @@ class Writer {
       return std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF)) <= tolerance_;
     };
     return near(16) && near(8) && near(0);
+  }
+
+  // Whether a pen colour satisfies a wish as it is: change() would send nothing.
+  bool satisfied(Code current, Code want) const {
+    return want == kAny || want == current ||
+           (tolerance_ > 0 && want != kDefault && current != kDefault && close(current, want));
   }
 
   // What one pen colour must be sent to satisfy a wish (kKeep: nothing); updates it.
@@ -138,7 +193,7 @@ class Writer {
     if (s.fg == kKeep && s.bg == kKeep) return s;
     if (pen.is_default()) {
       s.reset = true;
-      s.size = kResetSize;
+      s.size = kSgrResetSize;
       return s;
     }
     if (!count) {
@@ -146,26 +201,28 @@ class Writer {
       return s;
     }
     // ESC [ ... m, the colours' parameters, and a ';' between the two.
-    s.size = 3 + (s.fg != kKeep ? sgr_color_size(term_of(s.fg), 30) : 0) +
-             (s.fg != kKeep && s.bg != kKeep ? 1 : 0) +
-             (s.bg != kKeep ? sgr_color_size(term_of(s.bg), 40) : 0);
+    s.size = 3 + (s.fg != kKeep ? color_size(s.fg, 30) : 0) +
+             (s.fg != kKeep && s.bg != kKeep ? 1 : 0) + (s.bg != kKeep ? color_size(s.bg, 40) : 0);
     return s;
   }
-  static constexpr size_t kResetSize = 4;  // ESC [ 0 m
+
+  // sgr_color_size(term_of(c), base), counted from the code itself for the 24-bit colours.
+  size_t color_size(Code c, int base) const {
+    if (mode_ != ColorMode::Truecolor || c == kDefault) return sgr_color_size(term_of(c), base);
+    return 7 + size_t{kDecimalDigits[c >> 16]} + kDecimalDigits[(c >> 8) & 0xFF] +
+           kDecimalDigits[c & 0xFF];  // 38;2;r;g;b
+  }
 
   // A colour to send as the SGR functions take it.
   TermColor term_of(Code c) const {
     return c == kDefault ? TermColor::terminal_default() : term_color(unpack(c), mode_);
   }
-  std::optional<TermColor> term(Code c) const {
-    if (c == kKeep) return std::nullopt;
-    return term_of(c);
-  }
 
   ColorMode mode_;
   CellEncoding encoding_;
   int tolerance_;
-  std::string_view full_block_ = mosaic_glyph(CellEncoding::Blocks, 3);
+  Glyph space_ = Glyph(' ');
+  Glyph full_block_ = mosaic_glyph(CellEncoding::Blocks, 3);
 };
 
 // Where the cursor is: col may equal cols after writing the last cell of a row, where the
@@ -185,8 +242,11 @@ std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOption
   const auto encode_row = [&](int row, std::string& out) {
     if (options.layout == FrameLayout::Screen && row > 0) out += "\r\n";
     Pen pen;
-    for (int col = 0; col < grid.cols; ++col) writer.put(grid.at(col, row), pen, out);
-    Writer::reset(pen, out);
+    {
+      Sink sink(out);
+      for (int col = 0; col < grid.cols; ++col) writer.put(grid.at(col, row), pen, sink);
+      Writer::reset(pen, sink);
+    }
     if (options.layout == FrameLayout::File) out += '\n';
   };
   std::string out;
@@ -231,8 +291,10 @@ std::string encode_diff(const CellGrid& previous, const CellGrid& next,
     Pen p = pen;
     std::string rewrite;
     // Rewriting is abandoned as soon as it is no shorter than the move.
-    for (int c = col; c < col + cells && rewrite.size() < move.size(); ++c)
-      writer.put(next.at(c, row), p, rewrite);
+    for (int c = col; c < col + cells && rewrite.size() < move.size(); ++c) {
+      Sink sink(rewrite);
+      writer.put(next.at(c, row), p, sink);
+    }
     if (rewrite.size() < move.size()) {
       out += rewrite;
       pen = p;
@@ -268,12 +330,16 @@ std::string encode_diff(const CellGrid& previous, const CellGrid& next,
     for (int col = 0; col < next.cols; ++col) {
       if (same_look(previous.at(col, row), next.at(col, row))) continue;
       move_to(col, row);
-      writer.put(next.at(col, row), pen, out);
+      Sink sink(out);
+      writer.put(next.at(col, row), pen, sink);
       cursor = {true, col + 1, row};
     }
   }
   if (out.empty()) return out;
-  Writer::reset(pen, out);
+  {
+    Sink sink(out);
+    Writer::reset(pen, sink);
+  }
   return sync_begin() + out + sync_end();
 }
 

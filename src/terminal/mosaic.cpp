@@ -2,29 +2,10 @@
 
 #include <array>
 #include <cassert>
-#include <vector>
+#include <cstddef>
+#include <cstdint>
 
 namespace rt {
-
-std::string utf8(char32_t cp) {
-  std::string out;
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-  return out;
-}
 
 int mask_bits(CellEncoding encoding) {
   const SamplesPerCell s = samples_per_cell(encoding);
@@ -47,8 +28,7 @@ constexpr std::array<char32_t, 16> kQuadrantSymbols = {
 
 // Sextants: U+1FB00 + n lists the masks 1..62 in order, except the two columns, which are
 // the older half blocks U+258C (mask 1+4+16 = 21) and U+2590 (mask 2+8+32 = 42).
-char32_t sextant_symbol(unsigned mask) {
-  assert(mask < 64);
+constexpr char32_t sextant_symbol(unsigned mask) {
   if (mask == 0) return kSpace;
   if (mask == 63) return kFullBlock;
   if (mask == 21) return U'\u258C';
@@ -57,108 +37,119 @@ char32_t sextant_symbol(unsigned mask) {
   return static_cast<char32_t>(0x1FB00 + mask - 1 - skipped);
 }
 
-// The UTF-8 text of every symbol of a set, by mask, built once (one guard for all sets:
-// the encoders ask for a symbol per cell).
-struct SymbolSets {
-  std::vector<std::string> blocks;
-  std::vector<std::string> quadrants;
-  std::vector<std::string> sextants;
-  std::vector<std::string> none;
-};
-
-SymbolSets make_symbol_sets() {
-  SymbolSets sets;
-  for (char32_t cp : kBlockSymbols) sets.blocks.push_back(utf8(cp));
-  for (char32_t cp : kQuadrantSymbols) sets.quadrants.push_back(utf8(cp));
-  for (unsigned m = 0; m < 64; ++m) sets.sextants.push_back(utf8(sextant_symbol(m)));
-  return sets;
+// The UTF-8 text of one code point, as a Glyph (constexpr: the symbol sets are tables).
+constexpr Glyph glyph_of(char32_t cp) {
+  std::array<char, 4> b{};
+  std::size_t n = 0;
+  if (cp < 0x80) {
+    b[n++] = static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    b[n++] = static_cast<char>(0xC0 | (cp >> 6));
+    b[n++] = static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    b[n++] = static_cast<char>(0xE0 | (cp >> 12));
+    b[n++] = static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    b[n++] = static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    b[n++] = static_cast<char>(0xF0 | (cp >> 18));
+    b[n++] = static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    b[n++] = static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    b[n++] = static_cast<char>(0x80 | (cp & 0x3F));
+  }
+  return Glyph(std::string_view(b.data(), n));
 }
 
-const std::vector<std::string>& symbols(CellEncoding encoding) {
-  static const SymbolSets sets = make_symbol_sets();
+// Every symbol of a set as a Glyph, by mask, computed at compile time: the encoders ask for
+// a symbol per cell.
+template <std::size_t N>
+constexpr std::array<Glyph, N> glyph_table(const std::array<char32_t, N>& symbols) {
+  std::array<Glyph, N> t{};
+  for (std::size_t m = 0; m < N; ++m) t[m] = glyph_of(symbols[m]);
+  return t;
+}
+constexpr std::array<char32_t, 64> sextant_symbols() {
+  std::array<char32_t, 64> t{};
+  for (unsigned m = 0; m < 64; ++m) t[m] = sextant_symbol(m);
+  return t;
+}
+constexpr std::array<Glyph, 4> kBlockGlyphs = glyph_table(kBlockSymbols);
+constexpr std::array<Glyph, 16> kQuadrantGlyphs = glyph_table(kQuadrantSymbols);
+constexpr std::array<Glyph, 64> kSextantGlyphs = glyph_table(sextant_symbols());
+
+}  // namespace
+
+const Glyph& mosaic_glyph(CellEncoding encoding, unsigned mask) {
   switch (encoding) {
     case CellEncoding::Blocks:
-      return sets.blocks;
+      assert(mask < kBlockGlyphs.size());
+      return kBlockGlyphs[mask];
     case CellEncoding::Quadrants:
-      return sets.quadrants;
+      assert(mask < kQuadrantGlyphs.size());
+      return kQuadrantGlyphs[mask];
     case CellEncoding::Sextants:
-      return sets.sextants;
+      assert(mask < kSextantGlyphs.size());
+      return kSextantGlyphs[mask];
     case CellEncoding::Glyphs:
       break;
   }
-  return sets.none;
+  assert(false && "mosaic_glyph: Glyphs has no symbol set");
+  return kBlockGlyphs[0];
+}
+
+std::string utf8(char32_t code_point) { return std::string(glyph_of(code_point).view()); }
+
+namespace {
+
+// A glyph's slot in a 128-entry inverse table: the low six bits of its last byte, plus 64
+// for four-byte glyphs. Every symbol of every set has its own slot: the block elements
+// U+2580..U+259F end in bytes 0x80..0x9F (slots 0..31), the space is 0x20 (slot 32), and
+// the sextants U+1FB00..U+1FB3B end in 0x80..0xBB (slots 64..123).
+constexpr std::size_t slot_of(const Glyph& g) {
+  if (g.size() == 0) return 127;  // no symbol; the check below rejects it
+  const auto last = static_cast<unsigned char>(g.data()[g.size() - 1]);
+  return (last & 0x3Fu) | (g.size() == 4 ? 64u : 0u);
+}
+
+template <std::size_t N>
+constexpr std::array<std::int8_t, 128> inverse_table(const std::array<Glyph, N>& glyphs) {
+  std::array<std::int8_t, 128> t{};
+  t.fill(-1);
+  for (std::size_t m = 0; m < N; ++m) {
+    std::int8_t& slot = t[slot_of(glyphs[m])];
+    // Evaluated at compile time: two symbols in one slot stop the build here.
+    if (slot >= 0) throw "two symbols of a set share a slot";
+    slot = static_cast<std::int8_t>(m);
+  }
+  return t;
+}
+constexpr std::array<std::int8_t, 128> kBlockMasks = inverse_table(kBlockGlyphs);
+constexpr std::array<std::int8_t, 128> kQuadrantMasks = inverse_table(kQuadrantGlyphs);
+constexpr std::array<std::int8_t, 128> kSextantMasks = inverse_table(kSextantGlyphs);
+
+template <std::size_t N>
+std::optional<unsigned> find_mask(const std::array<std::int8_t, 128>& inverse,
+                                  const std::array<Glyph, N>& glyphs, const Glyph& glyph) {
+  const int m = inverse[slot_of(glyph)];
+  // Other text can share a slot with a symbol: the comparison rejects it.
+  if (m < 0 || !(glyphs[static_cast<std::size_t>(m)] == glyph)) return std::nullopt;
+  return static_cast<unsigned>(m);
 }
 
 }  // namespace
 
-std::string_view mosaic_glyph(CellEncoding encoding, unsigned mask) {
-  const std::vector<std::string>& set = symbols(encoding);
-  assert(mask < set.size());
-  return set[mask];
-}
-
-namespace {
-
-// The code point a UTF-8 string starts with (the string's length is checked by the caller's
-// comparison with the symbol's text), or nullopt for no valid lead byte.
-std::optional<char32_t> first_code_point(std::string_view s) {
-  if (s.empty()) return std::nullopt;
-  const auto byte = [&s](size_t i) {
-    return static_cast<char32_t>(static_cast<unsigned char>(s[i]));
-  };
-  const char32_t b0 = byte(0);
-  const size_t length = b0 < 0x80             ? 1
-                        : (b0 >> 5) == 0x6    ? 2
-                        : (b0 >> 4) == 0xE    ? 3
-                        : (b0 >> 3) == 0x1E   ? 4
-                                              : 0;
-  if (length == 0 || s.size() < length) return std::nullopt;
-  if (length == 1) return b0;
-  char32_t cp = b0 & (0x7Fu >> length);
-  for (size_t i = 1; i < length; ++i) cp = cp << 6 | (byte(i) & 0x3F);
-  return cp;
-}
-
-// The mask whose symbol is the code point, or nullopt.
-std::optional<unsigned> mask_of(CellEncoding encoding, char32_t cp) {
-  const auto find = [cp](const auto& table) -> std::optional<unsigned> {
-    for (size_t m = 0; m < table.size(); ++m)
-      if (table[m] == cp) return static_cast<unsigned>(m);
-    return std::nullopt;
-  };
+// Looked up rather than searched: the frame encoder asks this of every two-colour cell.
+std::optional<unsigned> mosaic_mask(CellEncoding encoding, const Glyph& glyph) {
   switch (encoding) {
     case CellEncoding::Blocks:
-      return find(kBlockSymbols);
+      return find_mask(kBlockMasks, kBlockGlyphs, glyph);
     case CellEncoding::Quadrants:
-      return find(kQuadrantSymbols);
-    case CellEncoding::Sextants: {
-      // The inverse of sextant_symbol: U+1FB00 + n is mask n + 1, skipping 21 and 42.
-      if (cp == kSpace) return 0u;
-      if (cp == kFullBlock) return 63u;
-      if (cp == U'\u258C') return 21u;
-      if (cp == U'\u2590') return 42u;
-      if (cp < 0x1FB00 || cp > 0x1FB3B) return std::nullopt;
-      unsigned mask = static_cast<unsigned>(cp - 0x1FB00) + 1;
-      if (mask >= 21) ++mask;
-      if (mask >= 42) ++mask;
-      return mask;
-    }
+      return find_mask(kQuadrantMasks, kQuadrantGlyphs, glyph);
+    case CellEncoding::Sextants:
+      return find_mask(kSextantMasks, kSextantGlyphs, glyph);
     case CellEncoding::Glyphs:
       break;
   }
   return std::nullopt;
-}
-
-}  // namespace
-
-// Decoded rather than searched: the frame encoder asks this of every two-colour cell. The
-// final comparison with the symbol's own text keeps it exactly the inverse of mosaic_glyph.
-std::optional<unsigned> mosaic_mask(CellEncoding encoding, std::string_view glyph) {
-  const std::optional<char32_t> cp = first_code_point(glyph);
-  if (!cp) return std::nullopt;
-  const std::optional<unsigned> mask = mask_of(encoding, *cp);
-  if (!mask || mosaic_glyph(encoding, *mask) != glyph) return std::nullopt;
-  return mask;
 }
 
 }  // namespace rt

@@ -24,9 +24,9 @@ inline unsigned full_mask(CellEncoding encoding) { return (1u << mask_bits(encod
 
 // The symbol of a mask for Blocks, Quadrants or Sextants (mask 0 is a space, the full mask
 // U+2588 FULL BLOCK). Not for Glyphs.
-std::string_view mosaic_glyph(CellEncoding encoding, unsigned mask);
+const Glyph& mosaic_glyph(CellEncoding encoding, unsigned mask);
 
 // The mask of a glyph in the encoding's symbol set, or nullopt when it is not one of them.
-std::optional<unsigned> mosaic_mask(CellEncoding encoding, std::string_view glyph);
+std::optional<unsigned> mosaic_mask(CellEncoding encoding, const Glyph& glyph);
 
 }  // namespace rt

@@ -118,27 +118,6 @@ Color decode_encoded(const Color& encoded) {
   return {srgb_decode(e.x), srgb_decode(e.y), srgb_decode(e.z)};
 }
 
-// The exact index of a colour on the cube or the grey ramp, or -1.
-int exact_ansi256(Rgb8 c) {
-  // The cube level of each 8-bit value, or -1.
-  static constexpr std::array<std::int8_t, 256> kLevelOf = [] {
-    std::array<std::int8_t, 256> t{};
-    t.fill(-1);
-    for (size_t k = 0; k < kCubeLevels.size(); ++k)
-      t[size_t(kCubeLevels[k])] = static_cast<std::int8_t>(k);
-    return t;
-  }();
-  const auto level_index = [](std::uint8_t v) { return int{kLevelOf[v]}; };
-  const int r = level_index(c.r);
-  const int g = level_index(c.g);
-  const int b = level_index(c.b);
-  if (r >= 0 && g >= 0 && b >= 0) return 16 + 36 * r + 6 * g + b;
-  if (c.r == c.g && c.g == c.b && c.r >= kGreyFirst && (c.r - kGreyFirst) % kGreyStep == 0 &&
-      c.r <= kGreyFirst + 23 * kGreyStep)
-    return 232 + (c.r - kGreyFirst) / kGreyStep;
-  return -1;
-}
-
 }  // namespace
 
 int ansi256_index(const Color& encoded) {
@@ -179,7 +158,7 @@ Oklab oklab_of(Rgb8 c) {
 }  // namespace
 
 int ansi256_index(Rgb8 c) {
-  const int exact = exact_ansi256(c);
+  const int exact = ansi256_exact_index(c);
   if (exact >= 0) return exact;
   return memoized(
       c, [](Rgb8 k) { return 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(k)); });

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -57,6 +59,27 @@ inline constexpr std::array<Rgb8, 16> kXterm16 = {{
     {255, 255, 255},  // 15 bright white
 }};
 
+// The index of a colour that is exactly on the cube or the grey ramp, or -1. Inline: the
+// frame encoder asks it of every colour it sends in 256-colour mode.
+inline int ansi256_exact_index(Rgb8 c) {
+  // The cube level of each 8-bit value, or -1.
+  static constexpr std::array<std::int8_t, 256> kLevelOf = [] {
+    std::array<std::int8_t, 256> t{};
+    t.fill(-1);
+    for (std::size_t k = 0; k < kCubeLevels.size(); ++k)
+      t[static_cast<std::size_t>(kCubeLevels[k])] = static_cast<std::int8_t>(k);
+    return t;
+  }();
+  const int r = kLevelOf[c.r];
+  const int g = kLevelOf[c.g];
+  const int b = kLevelOf[c.b];
+  if ((r | g | b) >= 0) return 16 + 36 * r + 6 * g + b;
+  if (c.r == c.g && c.g == c.b && c.r >= kGreyFirst && (c.r - kGreyFirst) % kGreyStep == 0 &&
+      c.r <= kGreyFirst + 23 * kGreyStep)
+    return 232 + (c.r - kGreyFirst) / kGreyStep;
+  return -1;
+}
+
 // The colour of a 256-palette index (0..15 as kXterm16).
 Rgb8 ansi256_color(int index);
 // The nearest index in 16..255 by OKLab distance; exact palette colours map to themselves.
@@ -91,7 +114,12 @@ inline Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherA
 // for Mono.
 TermColor palette_term_color(Rgb8 c, ColorMode mode);
 inline TermColor term_color(Rgb8 c, ColorMode mode) {
-  return mode == ColorMode::Truecolor ? TermColor::rgb24(c) : palette_term_color(c, mode);
+  if (mode == ColorMode::Truecolor) return TermColor::rgb24(c);
+  if (mode == ColorMode::Ansi256) {
+    const int exact = ansi256_exact_index(c);
+    if (exact >= 0) return TermColor::ansi256(exact);
+  }
+  return palette_term_color(c, mode);
 }
 
 // Names for flags: "none" (also "mono"), "16", "256", "truecolor" (also "24bit").

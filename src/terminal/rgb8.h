@@ -29,22 +29,24 @@ inline Color srgb_encode(const Color& linear) {
 }
 
 // The same through the tabulated curve (srgb.h), for loops over every sample of a frame.
+inline Color srgb_encode_tabulated(const SrgbTable& table, const Color& linear) {
+  return {srgb_encode_tabulated(table, linear.x), srgb_encode_tabulated(table, linear.y),
+          srgb_encode_tabulated(table, linear.z)};
+}
 inline Color srgb_encode_tabulated(const Color& linear) {
-  return {srgb_encode_tabulated(linear.x), srgb_encode_tabulated(linear.y),
-          srgb_encode_tabulated(linear.z)};
+  return srgb_encode_tabulated(srgb_table(), linear);
 }
 
 // Rounds encoded sRGB values in 0..1 to 8 bits (clamped). Only for colours already encoded:
 // the cell fit averages encoded values, and the dither offsets them, before rounding.
 inline Rgb8 round_to_rgb8(const Color& encoded) {
-  // Rounds half away from zero, as std::lround, without the call: x = v 255 is in (0, 255),
-  // so the integer part i is exact and so is the fraction x - i.
+  // Rounds half away from zero, as std::lround, without the call: x = v 255 is in [0, 255],
+  // so the integer part i is exact and so is the fraction x - i. The clamp has no branches,
+  // which colour values would mispredict: NaN and v <= 0 give 0, v >= 1 give 255.
   const auto channel = [](double v) {
-    if (!(v > 0.0)) return std::uint8_t{0};
-    if (v >= 1.0) return std::uint8_t{255};
-    const double x = v * 255.0;
+    const double x = (v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0) * 255.0;
     const int i = static_cast<int>(x);
-    return static_cast<std::uint8_t>(x - i >= 0.5 ? i + 1 : i);
+    return static_cast<std::uint8_t>(i + static_cast<int>(x - i >= 0.5));
   };
   return {channel(encoded.x), channel(encoded.y), channel(encoded.z)};
 }

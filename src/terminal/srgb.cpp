@@ -12,4 +12,9 @@ SrgbTable make_srgb_table() {
   return t;
 }
 
+const SrgbTable& srgb_table() {
+  static const SrgbTable table = make_srgb_table();
+  return table;
+}
+
 }  // namespace rt

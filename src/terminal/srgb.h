@@ -21,18 +21,22 @@ inline double srgb_encode(double linear) {
 inline constexpr int kSrgbTableSize = 8192;
 using SrgbTable = std::array<double, kSrgbTableSize + 2>;  // one spare entry for x = 1
 SrgbTable make_srgb_table();
+const SrgbTable& srgb_table();  // made once
 
-// Inline: the encoders call it three times per sample.
-inline double srgb_encode_tabulated(double linear) {
-  static const SrgbTable table = make_srgb_table();
-  if (!(linear > 0.0)) return 0.0;  // also maps NaN to 0
-  if (linear >= 1.0) return 1.0;
-  // x = linear * N = i + f, 0 <= f < 1: value = t[i] + f (t[i+1] - t[i]). x > 0, so the
+// With the table at hand: loops fetch it once, not once per value (a static's guard).
+inline double srgb_encode_tabulated(const SrgbTable& table, double linear) {
+  // Clamped without branches (colour values are not predictable): NaN and values <= 0 give
+  // x = 0 and so table[0] = 0; values >= 1 give x = N, f = 0 and so table[N] = 1.
+  const double c = linear > 0.0 ? (linear < 1.0 ? linear : 1.0) : 0.0;
+  // x = c * N = i + f, 0 <= f < 1: value = t[i] + f (t[i+1] - t[i]). x >= 0, so the
   // conversion to an integer is the floor (and needs no call to floor).
-  const double x = linear * kSrgbTableSize;
+  const double x = c * kSrgbTableSize;
   const std::size_t k = static_cast<std::size_t>(x);
   const double i = static_cast<double>(k);
   return table[k] + (x - i) * (table[k + 1] - table[k]);
+}
+inline double srgb_encode_tabulated(double linear) {
+  return srgb_encode_tabulated(srgb_table(), linear);
 }
 
 inline double srgb_decode(double encoded) {

@@ -1,6 +1,7 @@
 rayterm_add_test(terminal
   SOURCES
     glyph_ramp_test.cpp
+    cell_grid_test.cpp
     ansi_test.cpp
     palette_test.cpp
     detect_test.cpp

@@ -107,13 +107,13 @@ TEST(SymbolFit, EveryBlockAndSextantPatternIsExact) {
 TEST(SymbolFit, SextantSymbolsAreDistinctAndInTheirBlock) {
   std::vector<std::string> seen;
   for (unsigned mask = 0; mask < 64; ++mask) {
-    const std::string glyph(rt::mosaic_glyph(CellEncoding::Sextants, mask));
+    const std::string glyph(rt::mosaic_glyph(CellEncoding::Sextants, mask).view());
     for (const std::string& s : seen) CHECK(s != glyph);
     seen.push_back(glyph);
     CHECK_EQ(rt::mosaic_mask(CellEncoding::Sextants, glyph), std::optional<unsigned>(mask));
   }
-  CHECK_EQ(std::string(rt::mosaic_glyph(CellEncoding::Sextants, 1)), rt::utf8(0x1FB00));
-  CHECK_EQ(std::string(rt::mosaic_glyph(CellEncoding::Sextants, 62)), rt::utf8(0x1FB3B));
+  CHECK_EQ(std::string(rt::mosaic_glyph(CellEncoding::Sextants, 1).view()), rt::utf8(0x1FB00));
+  CHECK_EQ(std::string(rt::mosaic_glyph(CellEncoding::Sextants, 62).view()), rt::utf8(0x1FB3B));
   CHECK_EQ(rt::mosaic_glyph(CellEncoding::Sextants, 21), std::string_view("\u258C"));
   CHECK_EQ(rt::mosaic_glyph(CellEncoding::Sextants, 42), std::string_view("\u2590"));
 }

@@ -1,14 +1,15 @@
 // The sRGB curve, the one Rgb8 conversion, and the palettes with their nearest-colour search.
 #include "terminal/palette.h"
-#include "terminal/srgb.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <vector>
 
 #include "harness/test.h"
+#include "terminal/srgb.h"
 
 namespace {
 
@@ -78,6 +79,15 @@ TEST(Srgb, ToRgb8RoundsTheEncodedValue) {
       {{2, -1, 0.0031308}, {255, 0, 10}},  // clamped; 0.04045 * 255 = 10.3
   };
   for (const Rgb8Case& c : cases) CHECK_EQ(rt::to_rgb8(c.linear), c.expected);
+  // round_to_rgb8 itself: halves round up, and what is not in 0..1 (NaN too) is clamped.
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Rgb8Case> encoded = {
+      {{0.5 / 255, 1.5 / 255, 254.5 / 255}, {1, 2, 255}},
+      {{0.49 / 255, 1.49 / 255, 254.49 / 255}, {0, 1, 254}},
+      {{std::nan(""), inf, -inf}, {0, 255, 0}},
+      {{-0.0, 1.0, 1e300}, {0, 255, 255}},
+  };
+  for (const Rgb8Case& c : encoded) CHECK_EQ(rt::round_to_rgb8(c.linear), c.expected);
   for (int v = 0; v < 256; ++v) {
     const rt::Rgb8 c{std::uint8_t(v), std::uint8_t(v), std::uint8_t(v)};
     CHECK_EQ(rt::to_rgb8(rt::to_linear(c)), c);  // round trip of every level

@@ -222,9 +222,9 @@ std::string mismatch(const TerminalModel& screen, const rt::CellGrid& grid, int 
       const rt::Cell& c = grid.at(col, row);
       if (!looks_same(m, c, grid.encoding, grid.mode, tolerance)) {
         return "cell " + std::to_string(col) + "," + std::to_string(row) + ": screen \"" + m.glyph +
-               "\" " + show(m.fg) + " on " + show(m.bg) + ", grid \"" + c.glyph + "\" " +
-               test::to_text(c.fg) + " on " + test::to_text(c.bg) + " flags " +
-               std::to_string(c.flags);
+               "\" " + show(m.fg) + " on " + show(m.bg) + ", grid \"" +
+               std::string(c.glyph.view()) + "\" " + test::to_text(c.fg) + " on " +
+               test::to_text(c.bg) + " flags " + std::to_string(c.flags);
       }
     }
   }
