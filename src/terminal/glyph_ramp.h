@@ -19,7 +19,10 @@ inline constexpr std::string_view kGlyphRamp = " .,:-+=*%#@";
 constexpr double luminance(const Color& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
 // The glyph for a linear luminance. The luminance is first encoded with the sRGB transfer
-// curve, so that equal steps of the ramp are equal steps of perceived lightness.
+// curve, so that equal steps of the ramp are equal steps of perceived lightness: glyph i of
+// n for lightness in [i / n, (i + 1) / n), the last also for 1. Computed by comparing the
+// luminance with the first luminance of each bin, found once, so no curve is evaluated per
+// glyph (exactly the same glyphs: tests/terminal/glyph_ramp_test.cpp).
 char glyph_for_luminance(double linear_luminance);
 
 }  // namespace rt

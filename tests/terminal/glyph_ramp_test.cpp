@@ -3,10 +3,13 @@
 #include "terminal/glyph_ramp.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "harness/test.h"
 #include "terminal/ascii.h"
+#include "terminal/srgb.h"
 
 namespace {
 
@@ -74,6 +77,38 @@ TEST(GlyphRamp, MonotoneInLuminanceAndUsesEveryGlyph) {
     seen[i] = true;
   }
   for (bool s : seen) CHECK(s);
+}
+
+// The definition the thresholds stand for: the bin of the sRGB-encoded luminance.
+char glyph_by_definition(double linear_luminance) {
+  const int steps = static_cast<int>(rt::kGlyphRamp.size());
+  const int i = static_cast<int>(rt::srgb_encode(linear_luminance) * steps);
+  return rt::kGlyphRamp[static_cast<size_t>(i < steps ? i : steps - 1)];
+}
+
+TEST(GlyphRamp, ThresholdsGiveTheBinsOfTheDefinition) {
+  int wrong = 0;
+  const auto check = [&](double l) {
+    if (rt::glyph_for_luminance(l) != glyph_by_definition(l)) ++wrong;
+  };
+  for (int k = 0; k <= 200000; ++k) check(k / 200000.0);
+  // At each bin edge, the luminances on either side of it to the last bit.
+  const int steps = static_cast<int>(rt::kGlyphRamp.size());
+  for (int i = 1; i < steps; ++i) {
+    const double edge = rt::srgb_decode(double(i) / steps);
+    double below = edge;
+    double above = edge;
+    for (int ulp = 0; ulp < 64; ++ulp) {
+      check(below);
+      check(above);
+      below = std::nextafter(below, 0.0);
+      above = std::nextafter(above, 1.0);
+    }
+  }
+  for (double l : {-1.0, -0.0, 1e-300, 1.0, 1.5, std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity(), std::nan("")})
+    check(l);
+  CHECK_EQ(wrong, 0);
 }
 
 TEST(Ascii, RowsOfColumnsWithNewlines) {
