@@ -15,7 +15,9 @@ namespace {
 using namespace cell_flag;
 
 // A colour as the writer handles it, packed into one integer so that comparing and copying
-// pens costs nothing: 0xRRGGBB for an 8-bit colour, or one of the marks above bit 23.
+// pens costs nothing: 0xRRGGBB in truecolor, the palette index in 256 and 16 colours (found
+// once per cell colour, not again for each SGR counted and written), or one of the marks
+// above bit 23.
 using Code = std::uint32_t;
 constexpr Code kDefault = 1u << 24;  // the terminal's default colour
 constexpr Code kAny = 2u << 24;      // (a wish) whatever the pen holds
@@ -36,9 +38,9 @@ struct Pen {
 
 // One way of writing a cell: a glyph and the colours it needs (a colour, kDefault or kAny).
 struct Choice {
-  const Glyph* glyph;
-  Code fg;
-  Code bg;
+  const Glyph* glyph = nullptr;
+  Code fg = kAny;
+  Code bg = kAny;
 };
 
 // The SGR a choice needs from a pen: the colours to send (kKeep for none), and its length.
@@ -86,18 +88,23 @@ char* put_glyph(char* out, const Glyph& glyph) {
   return out + glyph.size();
 }
 
+const Glyph kSpace(' ');
+const Glyph& full_block() { return mosaic_glyph(CellEncoding::Blocks, 3); }
+
+// Writes cells for one colour mode. One class per mode (a template), so that what depends
+// on the mode is settled at compile time rather than tested for every colour of every cell.
+template <ColorMode kMode>
 class Writer {
+  static_assert(kMode != ColorMode::Mono, "Mono cells are written without a Writer");
+
  public:
-  Writer(ColorMode mode, CellEncoding encoding, int tolerance)
-      : mode_(mode), encoding_(encoding), tolerance_(tolerance) {}
+  Writer(CellEncoding encoding, int tolerance) : encoding_(encoding), tolerance_(tolerance) {}
 
   // Writes the cheapest way of writing `cell` with the pen `pen`, updating the pen. The
   // ways are compared by length first; only the one picked is formatted.
   void put(const Cell& cell, Pen& pen, Sink& sink) const {
     char* out = sink.room();
-    if (mode_ == ColorMode::Mono) return sink.advance(put_glyph(out, cell.glyph));
-    Choice choices[2];
-    choices[0] = first_choice(cell);
+    Choice choices[2] = {first_choice(cell), {}};
     // Most cells need no SGR at all: their colours are the pen's. Such a first choice is the
     // cheapest unless the other has a shorter glyph, which only the complement of a full
     // block has (a space); a full block's cell from the encoders is kSolid, whose first
@@ -134,13 +141,29 @@ class Writer {
   }
 
  private:
+  // The code of a cell's colour (the nearest palette entry if the grid's colours were
+  // quantised for another mode).
+  static Code code_of(Rgb8 c) {
+    if constexpr (kMode == ColorMode::Truecolor) {
+      return pack(c);
+    } else {
+      return static_cast<Code>(term_color(c, kMode).index);
+    }
+  }
+  // The 8-bit colour a code shows.
+  static Rgb8 rgb_of(Code c) {
+    if constexpr (kMode == ColorMode::Truecolor) return unpack(c);
+    if constexpr (kMode == ColorMode::Ansi256) return ansi256_color(int(c));
+    return ansi16_color(int(c));
+  }
+
   // The ways of writing the cell: the first as the cell has it, and perhaps another.
   Choice first_choice(const Cell& cell) const {
-    if (cell.flags & kSolid) return {&space_, kAny, pack(cell.bg)};
+    if (cell.flags & kSolid) return {&kSpace, kAny, code_of(cell.bg)};
     const Code fg = (cell.flags & kFgUnused)    ? kAny
                     : (cell.flags & kFgDefault) ? kDefault
-                                                : pack(cell.fg);
-    const Code bg = (cell.flags & kBgDefault) ? kDefault : pack(cell.bg);
+                                                : code_of(cell.fg);
+    const Code bg = (cell.flags & kBgDefault) ? kDefault : code_of(cell.bg);
     return {&cell.glyph, fg, bg};
   }
   bool other_choice(const Cell& cell, const Choice& first, Choice& other) const {
@@ -158,10 +181,10 @@ class Writer {
 
   // Whether two colours are within the tolerance in every channel.
   bool close(Code a, Code b) const {
-    const auto near = [&](int shift) {
-      return std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF)) <= tolerance_;
-    };
-    return near(16) && near(8) && near(0);
+    const Rgb8 p = rgb_of(a);
+    const Rgb8 q = rgb_of(b);
+    return std::abs(p.r - q.r) <= tolerance_ && std::abs(p.g - q.g) <= tolerance_ &&
+           std::abs(p.b - q.b) <= tolerance_;
   }
 
   // Whether a pen colour satisfies a wish as it is: change() would send nothing.
@@ -172,14 +195,7 @@ class Writer {
 
   // What one pen colour must be sent to satisfy a wish (kKeep: nothing); updates it.
   Code change(Code& current, Code want) const {
-    if (want == kAny) return kKeep;
-    if (want == kDefault) {
-      if (current == kDefault) return kKeep;
-      current = kDefault;
-      return kDefault;
-    }
-    if (current != kDefault && (current == want || (tolerance_ > 0 && close(current, want))))
-      return kKeep;
+    if (satisfied(current, want)) return kKeep;
     current = want;
     return want;
   }
@@ -206,24 +222,56 @@ class Writer {
     return s;
   }
 
-  // sgr_color_size(term_of(c), base), counted from the code itself for the 24-bit colours.
-  size_t color_size(Code c, int base) const {
-    if (mode_ != ColorMode::Truecolor || c == kDefault) return sgr_color_size(term_of(c), base);
-    return 7 + size_t{kDecimalDigits[c >> 16]} + kDecimalDigits[(c >> 8) & 0xFF] +
-           kDecimalDigits[c & 0xFF];  // 38;2;r;g;b
+  // sgr_color_size(term_of(c), base), counted from the code itself.
+  static size_t color_size(Code c, int base) {
+    if (c == kDefault) return 2;  // 39 / 49
+    if constexpr (kMode == ColorMode::Truecolor) {
+      return 7 + size_t{kDecimalDigits[c >> 16]} + kDecimalDigits[(c >> 8) & 0xFF] +
+             kDecimalDigits[c & 0xFF];  // 38;2;r;g;b
+    } else if constexpr (kMode == ColorMode::Ansi256) {
+      return 5 + size_t{kDecimalDigits[c & 0xFF]};  // 38;5;n
+    } else {
+      return c >= 8 && base == 40 ? 3 : 2;  // 30-37, 90-97 / 40-47, 100-107
+    }
   }
 
   // A colour to send as the SGR functions take it.
-  TermColor term_of(Code c) const {
-    return c == kDefault ? TermColor::terminal_default() : term_color(unpack(c), mode_);
+  static TermColor term_of(Code c) {
+    if (c == kDefault) return TermColor::terminal_default();
+    if constexpr (kMode == ColorMode::Truecolor) return TermColor::rgb24(unpack(c));
+    if constexpr (kMode == ColorMode::Ansi256) return TermColor::ansi256(int(c));
+    return TermColor::ansi16(int(c));
   }
 
-  ColorMode mode_;
   CellEncoding encoding_;
   int tolerance_;
-  Glyph space_ = Glyph(' ');
-  Glyph full_block_ = mosaic_glyph(CellEncoding::Blocks, 3);
+  Glyph full_block_ = full_block();
 };
+
+// Mono: the glyphs alone.
+class MonoWriter {
+ public:
+  void put(const Cell& cell, Pen&, Sink& sink) const {
+    sink.advance(put_glyph(sink.room(), cell.glyph));
+  }
+  static void reset(Pen&, Sink&) {}
+};
+
+// Calls body(writer) with the writer for the mode.
+template <typename Body>
+decltype(auto) with_writer(ColorMode mode, CellEncoding encoding, int tolerance, Body&& body) {
+  switch (mode) {
+    case ColorMode::Truecolor:
+      return body(Writer<ColorMode::Truecolor>(encoding, tolerance));
+    case ColorMode::Ansi256:
+      return body(Writer<ColorMode::Ansi256>(encoding, tolerance));
+    case ColorMode::Ansi16:
+      return body(Writer<ColorMode::Ansi16>(encoding, tolerance));
+    case ColorMode::Mono:
+      break;
+  }
+  return body(MonoWriter());
+}
 
 // Where the cursor is: col may equal cols after writing the last cell of a row, where the
 // terminal waits to wrap; only a carriage return or an absolute move is safe from there.
@@ -237,16 +285,15 @@ struct Cursor {
 
 std::string encode_frame(const CellGrid& grid, ColorMode mode, const FrameOptions& options,
                          const ForRows& for_rows) {
-  const Writer writer(mode, grid.encoding, options.color_tolerance);
   // One row: its cells from default colours, back to them at the end, and its line end.
   const auto encode_row = [&](int row, std::string& out) {
     if (options.layout == FrameLayout::Screen && row > 0) out += "\r\n";
-    Pen pen;
-    {
+    with_writer(mode, grid.encoding, options.color_tolerance, [&](const auto& writer) {
+      Pen pen;
       Sink sink(out);
       for (int col = 0; col < grid.cols; ++col) writer.put(grid.at(col, row), pen, sink);
-      Writer::reset(pen, sink);
-    }
+      writer.reset(pen, sink);
+    });
     if (options.layout == FrameLayout::File) out += '\n';
   };
   std::string out;
@@ -278,68 +325,68 @@ std::string encode_diff(const CellGrid& previous, const CellGrid& next,
     screen.layout = FrameLayout::Screen;
     return sync_begin() + clear_screen() + encode_frame(next, screen) + sync_end();
   }
-  const Writer writer(next.mode, next.encoding, options.color_tolerance);
   std::string out;
-  Pen pen;
-  Cursor cursor;
+  with_writer(next.mode, next.encoding, options.color_tolerance, [&](const auto& writer) {
+    Pen pen;
+    Cursor cursor;
 
-  // Appends the cheaper of moving right over `cells` unchanged cells of `row` from `col` and
-  // rewriting them.
-  const auto skip = [&](int row, int col, int cells) {
-    if (cells <= 0) return;
-    const std::string move = cursor_forward(cells);
-    Pen p = pen;
-    std::string rewrite;
-    // Rewriting is abandoned as soon as it is no shorter than the move.
-    for (int c = col; c < col + cells && rewrite.size() < move.size(); ++c) {
-      Sink sink(rewrite);
-      writer.put(next.at(c, row), p, sink);
-    }
-    if (rewrite.size() < move.size()) {
-      out += rewrite;
-      pen = p;
-    } else {
-      out += move;
-    }
-  };
+    // Appends the cheaper of moving right over `cells` unchanged cells of `row` from `col` and
+    // rewriting them.
+    const auto skip = [&](int row, int col, int cells) {
+      if (cells <= 0) return;
+      const std::string move = cursor_forward(cells);
+      Pen p = pen;
+      std::string rewrite;
+      // Rewriting is abandoned as soon as it is no shorter than the move.
+      for (int c = col; c < col + cells && rewrite.size() < move.size(); ++c) {
+        Sink sink(rewrite);
+        writer.put(next.at(c, row), p, sink);
+      }
+      if (rewrite.size() < move.size()) {
+        out += rewrite;
+        pen = p;
+      } else {
+        out += move;
+      }
+    };
 
-  // Moves the cursor to (col, row) by the cheapest of: an absolute move; moving right in
-  // the same row; carriage return and line feeds, then moving right.
-  const auto move_to = [&](int col, int row) {
-    if (cursor.known && cursor.row == row && cursor.col == col) return;
-    const std::string absolute = cursor_to(col, row);
-    if (cursor.known && cursor.row == row && cursor.col < col) {
-      skip(row, cursor.col, col - cursor.col);
-      return;
-    }
-    if (cursor.known && cursor.row < row) {
-      const int feeds = row - cursor.row;
-      const size_t relative =
-          1 + static_cast<size_t>(feeds) + (col == 0 ? 0 : cursor_forward(col).size());
-      if (relative < absolute.size()) {
-        out += '\r';
-        out.append(static_cast<size_t>(feeds), '\n');
-        skip(row, 0, col);
+    // Moves the cursor to (col, row) by the cheapest of: an absolute move; moving right in
+    // the same row; carriage return and line feeds, then moving right.
+    const auto move_to = [&](int col, int row) {
+      if (cursor.known && cursor.row == row && cursor.col == col) return;
+      const std::string absolute = cursor_to(col, row);
+      if (cursor.known && cursor.row == row && cursor.col < col) {
+        skip(row, cursor.col, col - cursor.col);
         return;
       }
-    }
-    out += absolute;
-  };
+      if (cursor.known && cursor.row < row) {
+        const int feeds = row - cursor.row;
+        const size_t relative =
+            1 + static_cast<size_t>(feeds) + (col == 0 ? 0 : cursor_forward(col).size());
+        if (relative < absolute.size()) {
+          out += '\r';
+          out.append(static_cast<size_t>(feeds), '\n');
+          skip(row, 0, col);
+          return;
+        }
+      }
+      out += absolute;
+    };
 
-  for (int row = 0; row < next.rows; ++row) {
-    for (int col = 0; col < next.cols; ++col) {
-      if (same_look(previous.at(col, row), next.at(col, row))) continue;
-      move_to(col, row);
-      Sink sink(out);
-      writer.put(next.at(col, row), pen, sink);
-      cursor = {true, col + 1, row};
+    for (int row = 0; row < next.rows; ++row) {
+      for (int col = 0; col < next.cols; ++col) {
+        if (same_look(previous.at(col, row), next.at(col, row))) continue;
+        move_to(col, row);
+        Sink sink(out);
+        writer.put(next.at(col, row), pen, sink);
+        cursor = {true, col + 1, row};
+      }
     }
-  }
-  if (out.empty()) return out;
-  {
+    if (out.empty()) return;
     Sink sink(out);
-    Writer::reset(pen, sink);
-  }
+    writer.reset(pen, sink);
+  });
+  if (out.empty()) return out;
   return sync_begin() + out + sync_end();
 }
 

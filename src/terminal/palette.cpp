@@ -27,23 +27,6 @@ double oklab_distance_squared(const Oklab& p, const Oklab& q) {
   return dL * dL + da * da + db * db;
 }
 
-Rgb8 ansi256_color(int index) {
-  assert(index >= 0 && index < 256);
-  if (index < 16) return kXterm16[static_cast<size_t>(index)];
-  if (index >= 232) {
-    const auto v = static_cast<std::uint8_t>(kGreyFirst + kGreyStep * (index - 232));
-    return {v, v, v};
-  }
-  const int i = index - 16;
-  const auto level = [](int k) { return static_cast<std::uint8_t>(kCubeLevels[size_t(k)]); };
-  return {level(i / 36), level(i / 6 % 6), level(i % 6)};
-}
-
-Rgb8 ansi16_color(int index) {
-  assert(index >= 0 && index < 16);
-  return kXterm16[static_cast<size_t>(index)];
-}
-
 namespace {
 
 // The OKLab coordinates of palette entries first..last, computed once.
@@ -169,8 +152,8 @@ int ansi16_index(const Color& encoded) {
 }
 
 int ansi16_index(Rgb8 c) {
-  for (size_t i = 0; i < kXterm16.size(); ++i)
-    if (kXterm16[i] == c) return static_cast<int>(i);
+  const int exact = ansi16_exact_index(c);
+  if (exact >= 0) return exact;
   return memoized(
       c, [](Rgb8 k) { return nearest(palette_oklab<0, 15>(ansi16_color), oklab_of(k)); });
 }
@@ -187,9 +170,10 @@ double bayer8(int x, int y) {
       {15, 47, 7, 39, 13, 45, 5, 37},
       {63, 31, 55, 23, 61, 29, 53, 21},
   }};
-  const auto wrap = [](int v) { return static_cast<size_t>(((v % 8) + 8) % 8); };
-  // (k + 0.5) / 64 - 0.5 keeps the offsets symmetric about zero.
-  return (kBayer[wrap(y)][wrap(x)] + 0.5) / 64.0 - 0.5;
+  // v mod 8 in 0..7, for negative v too (two's complement).
+  const auto wrap = [](int v) { return static_cast<size_t>(static_cast<unsigned>(v) & 7u); };
+  // (k + 0.5) / 64 - 0.5 keeps the offsets symmetric about zero (1 / 64 is exact).
+  return (kBayer[wrap(y)][wrap(x)] + 0.5) * (1.0 / 64.0) - 0.5;
 }
 
 double dither_spread(ColorMode mode) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -80,12 +81,51 @@ inline int ansi256_exact_index(Rgb8 c) {
   return -1;
 }
 
-// The colour of a 256-palette index (0..15 as kXterm16).
-Rgb8 ansi256_color(int index);
+// The index of a colour that is exactly one of kXterm16, or -1. Inline, for the frame
+// encoder: the sixteen colours differ in the high four bits of some channel, so those
+// twelve bits find the only candidate.
+inline int ansi16_exact_index(Rgb8 c) {
+  static constexpr std::array<std::int8_t, 4096> kCandidate = [] {
+    std::array<std::int8_t, 4096> t{};
+    t.fill(-1);
+    for (std::size_t i = 0; i < kXterm16.size(); ++i) {
+      const Rgb8 x = kXterm16[i];
+      std::int8_t& slot = t[std::size_t(x.r >> 4) << 8 | std::size_t(x.g >> 4) << 4 | (x.b >> 4)];
+      if (slot >= 0) throw "two of the sixteen colours share their high bits";
+      slot = static_cast<std::int8_t>(i);
+    }
+    return t;
+  }();
+  const int i = kCandidate[std::size_t(c.r >> 4) << 8 | std::size_t(c.g >> 4) << 4 | (c.b >> 4)];
+  return i >= 0 && kXterm16[static_cast<std::size_t>(i)] == c ? i : -1;
+}
+
+// The colour of every 256-palette index (0..15 as kXterm16).
+inline constexpr std::array<Rgb8, 256> kAnsi256Colors = [] {
+  std::array<Rgb8, 256> t{};
+  for (std::size_t i = 0; i < 16; ++i) t[i] = kXterm16[i];
+  for (int i = 16; i < 232; ++i) {
+    const auto level = [](int k) { return static_cast<std::uint8_t>(kCubeLevels[size_t(k)]); };
+    const int c = i - 16;  // 36 r + 6 g + b
+    t[size_t(i)] = {level(c / 36), level(c / 6 % 6), level(c % 6)};
+  }
+  for (int i = 232; i < 256; ++i) {
+    const auto v = static_cast<std::uint8_t>(kGreyFirst + kGreyStep * (i - 232));
+    t[size_t(i)] = {v, v, v};
+  }
+  return t;
+}();
+inline Rgb8 ansi256_color(int index) {
+  assert(index >= 0 && index < 256);
+  return kAnsi256Colors[static_cast<std::size_t>(index)];
+}
 // The nearest index in 16..255 by OKLab distance; exact palette colours map to themselves.
 int ansi256_index(Rgb8 c);
 int ansi256_index(const Color& encoded);  // encoded sRGB 0..1, not rounded first
-Rgb8 ansi16_color(int index);
+inline Rgb8 ansi16_color(int index) {
+  assert(index >= 0 && index < 16);
+  return kXterm16[static_cast<std::size_t>(index)];
+}
 int ansi16_index(Rgb8 c);
 int ansi16_index(const Color& encoded);
 
@@ -118,6 +158,9 @@ inline TermColor term_color(Rgb8 c, ColorMode mode) {
   if (mode == ColorMode::Ansi256) {
     const int exact = ansi256_exact_index(c);
     if (exact >= 0) return TermColor::ansi256(exact);
+  } else if (mode == ColorMode::Ansi16) {
+    const int exact = ansi16_exact_index(c);
+    if (exact >= 0) return TermColor::ansi16(exact);
   }
   return palette_term_color(c, mode);
 }
