@@ -111,19 +111,22 @@ namespace {
 
 // A small direct-mapped memo of nearest indices by 8-bit colour: a frame has few distinct
 // colours, and the search over 240 entries dominates encoding otherwise. Per thread, so it
-// needs no lock; it changes no result.
+// needs no lock; it changes no result. An entry packs the colour and its index into one
+// word, 0xRRGGBB << 8 | index, stored inverted so that the zeros the memo starts with read
+// as 0xFFFFFFFF: white with index 255, which no search gives (white is 231, or 15).
 template <typename Search>
 int memoized(Rgb8 c, Search search) {
-  struct Entry {
-    std::uint32_t key = 0xFFFFFFFFu;
-    int index = 0;
-  };
-  // 16384 entries, 128 KiB: dithered frames have tens of thousands of distinct colours.
-  thread_local std::array<Entry, 16384> memo;
+  // 16384 entries, 64 KiB: dithered frames have tens of thousands of distinct colours.
+  // Zero-initialised, so a thread's first use runs no initialiser.
+  thread_local std::array<std::uint32_t, 16384> memo{};
   const std::uint32_t key = std::uint32_t{c.r} << 16 | std::uint32_t{c.g} << 8 | c.b;
-  Entry& e = memo[(key * 2654435761u) >> 18];  // Knuth's multiplicative hash, top 14 bits
-  if (e.key != key) e = {key, search(c)};
-  return e.index;
+  std::uint32_t& e = memo[(key * 2654435761u) >> 18];  // Knuth's multiplicative hash, 14 bits
+  std::uint32_t entry = ~e;
+  if ((entry >> 8) != key || entry == 0xFFFFFFFFu) {
+    entry = key << 8 | static_cast<std::uint32_t>(search(c));
+    e = ~entry;
+  }
+  return static_cast<int>(entry & 0xFF);
 }
 
 // OKLab of an 8-bit colour, the linear light of each channel from a table of
@@ -141,8 +144,8 @@ Oklab oklab_of(Rgb8 c) {
 }  // namespace
 
 int ansi256_index(Rgb8 c) {
-  const int exact = ansi256_exact_index(c);
-  if (exact >= 0) return exact;
+  // No test for an exact palette colour first: the memo answers it as fast, and its search
+  // finds the colour itself (at distance 0).
   return memoized(
       c, [](Rgb8 k) { return 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(k)); });
 }
