@@ -1,8 +1,13 @@
 // The worker pool (see worker_pool.h). A job is published under the mutex with a new
-// generation number; each pool thread wakes, takes part if its number is below the job's
-// worker count, and the last one to finish wakes the caller.
+// generation number; each pool thread wakes, joins it if its number is below the job's
+// worker count and the job is still open, and the last one to finish wakes the caller.
+// The caller closes the job once every task has been taken and waits only for the threads
+// that joined: a thread the scheduler wakes late (tens of microseconds on a busy machine,
+// more than a small frame's whole encoding) finds the job closed and does not hold the
+// caller up.
 #include "render/worker_pool.h"
 
+#include <chrono>
 #include <exception>
 #include <system_error>
 #include <utility>
@@ -31,10 +36,20 @@ int WorkerPool::started() const {
 void WorkerPool::work(int worker, std::uint64_t seen) {
   std::unique_lock lock(mutex_);
   for (;;) {
+    // Before sleeping, watch for the next job a little while, yielding the processor in
+    // between: a frame is a few jobs in a row (render, cells, bytes), and a thread woken
+    // from sleep starts tens of microseconds late, which is all of a small job.
+    lock.unlock();
+    const auto watch_until = std::chrono::steady_clock::now() + kWatch;
+    while (published_.load(std::memory_order_acquire) == seen &&
+           std::chrono::steady_clock::now() < watch_until)
+      std::this_thread::yield();
+    lock.lock();
     wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
     seen = generation_;
-    if (worker >= workers_) continue;  // not needed for this job
+    if (worker >= workers_ || !open_) continue;  // not needed, or too late for this job
+    ++running_;
     const std::function<void(int, int)>& body = *body_;
     const int tasks = tasks_;
     lock.unlock();
@@ -70,8 +85,10 @@ int WorkerPool::run(int tasks, int threads, const std::function<void(int, int)>&
       tasks_ = tasks;
       workers_ = workers;
       next_.store(0);
-      running_ = workers - 1;
+      running_ = 0;
+      open_ = true;
       ++generation_;
+      published_.store(generation_, std::memory_order_release);
     }
   }
   if (workers == 1) {
@@ -86,8 +103,10 @@ int WorkerPool::run(int tasks, int threads, const std::function<void(int, int)>&
     failure = std::current_exception();
     next_.store(tasks);
   }
-  // Whatever happened, the pool's threads are done with `body` before run() returns.
+  // Every task has been taken. Whatever happened, the threads that joined are done with
+  // `body` before run() returns; those yet to wake will not join.
   std::unique_lock lock(mutex_);
+  open_ = false;
   done_.wait(lock, [&] { return running_ == 0; });
   body_ = nullptr;
   if (!failure) failure = std::exchange(failure_, nullptr);

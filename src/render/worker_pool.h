@@ -4,14 +4,16 @@
 // run(tasks, threads, body) calls body(task, worker) once for every task in [0, tasks), on
 // up to `threads` threads: the calling thread is worker 0, the pool's threads are workers
 // 1, 2, ...; tasks are handed out in order from a shared counter. It returns how many
-// workers took part. If the system refuses to start a thread (std::thread throws
-// std::system_error), the pool carries on with the threads it has, down to the caller
-// alone: the work is the same, only slower. Calls of run() from several threads at once
-// are served one after another. If body throws, no more tasks are handed out, run() waits
-// for the tasks already running and rethrows the first exception.
+// workers the tasks were offered to; a pool thread that wakes only after every task has
+// been taken sits the job out, and run() does not wait for it. If the system refuses to start a
+// thread (std::thread throws std::system_error), the pool carries on with the threads it has, down
+// to the caller alone: the work is the same, only slower. Calls of run() from several threads at
+// once are served one after another. If body throws, no more tasks are handed out, run() waits for
+// the tasks already running and rethrows the first exception.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -50,8 +52,12 @@ class WorkerPool {
   int tasks_ = 0;
   int workers_ = 0;  // workers of this job, the caller included
   std::atomic<int> next_{0};
-  int running_ = 0;  // pool threads still working on this job
+  int running_ = 0;    // pool threads that joined this job and are still working on it
+  bool open_ = false;  // whether pool threads may still join the current job
   std::uint64_t generation_ = 0;
+  std::atomic<std::uint64_t> published_{0};  // generation_, for threads watching unlocked
+  // How long a pool thread watches for a new job before it sleeps.
+  static constexpr std::chrono::microseconds kWatch{200};
   std::exception_ptr failure_;  // the first exception a pool thread caught in this job
   bool stop_ = false;
   std::mutex serial_;  // one run() at a time
