@@ -165,8 +165,12 @@ double reference_error(const Image& reference, const CellGrid& grid) {
 // Encodes one orbit step in one mode into the run.
 void encode_step(const Image& image, const Image& reference, int step, CellEncoding encoding,
                  const ModeCase& m, ModeRun& run) {
-  const auto t0 = std::chrono::steady_clock::now();
   const ForRows rows = pool_rows(static_cast<int>(std::thread::hardware_concurrency()));
+  // In `rayterm render` and the viewer the encoding follows the render at once, while the
+  // pool's threads still watch for work; here other work came between, so an empty job
+  // wakes them first, as the render would have left them.
+  if (rows) rows(1, [](int) {});
+  const auto t0 = std::chrono::steady_clock::now();
   const CellGrid grid = encode_cells(image, encoding, m.mode, CellOptions{m.dither}, rows);
   const std::string file = encode_frame(grid, FrameOptions{}, rows);
   const auto t1 = std::chrono::steady_clock::now();

@@ -237,7 +237,7 @@ CellGrid encode_cells(const Image& image, CellEncoding encoding, ColorMode mode,
         return mosaic_row<2, 3>(image, row, encoding, mode, dither, cells, cols);
     }
   };
-  if (for_rows && grid.cols * grid.rows >= kParallelMinCells) {
+  if (for_rows && grid.cols * grid.rows * spc.sx * spc.sy >= kParallelMinSamples) {
     for_rows(grid.rows, encode_row);
   } else {
     for (int row = 0; row < grid.rows; ++row) encode_row(row);

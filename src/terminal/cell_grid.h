@@ -27,7 +27,10 @@ namespace rt {
 using ForRows = std::function<void(int rows, const std::function<void(int row)>& body)>;
 // Grids smaller than this are encoded on the calling thread even with a for_rows: waking
 // other threads would cost more than it saves (measured with `rayterm bench frames`).
+// Cells into bytes: cells; samples into cells, whose work grows with the samples per cell:
+// samples.
 inline constexpr int kParallelMinCells = 2500;
+inline constexpr int kParallelMinSamples = 6000;
 
 // How the samples of one cell become one character with colours.
 enum class CellEncoding {
