@@ -104,34 +104,34 @@ class Writer {
   // ways are compared by length first; only the one picked is formatted.
   void put(const Cell& cell, Pen& pen, Sink& sink) const {
     char* out = sink.room();
-    Choice choices[2] = {first_choice(cell), {}};
+    const Choice first = first_choice(cell);
     // Most cells need no SGR at all: their colours are the pen's. Such a first choice is the
     // cheapest unless the other has a shorter glyph, which only the complement of a full
     // block has (a space); a full block's cell from the encoders is kSolid, whose first
     // choice, a space, is the shorter one.
-    if (satisfied(pen.fg, choices[0].fg) && satisfied(pen.bg, choices[0].bg) &&
+    if (satisfied(pen.fg, first.fg) && satisfied(pen.bg, first.bg) &&
         (cell.flags != 0 || !(cell.glyph == full_block_)))
-      return sink.advance(put_glyph(out, *choices[0].glyph));
-    const size_t n = other_choice(cell, choices[0], choices[1]) ? 2 : 1;
-    Pen pens[2] = {pen, pen};  // the pen after each choice
-    Step steps[2];
-    size_t best = 0;
-    for (size_t i = 0; i < n; ++i) {
-      steps[i] = step(pens[i], choices[i], n > 1);
-      if (i > 0 &&
-          steps[i].size + choices[i].glyph->size() < steps[best].size + choices[best].glyph->size())
-        best = i;
-    }
-    const Step& s = steps[best];
+      return sink.advance(put_glyph(out, *first.glyph));
+    Choice other;
+    const bool two = other_choice(cell, first, other);
+    // With one way, only whether it needs an SGR matters; with two, the shorter one wins,
+    // the first on a tie.
+    const Step first_step = step(pen, first, two);
+    const Step other_step = two ? step(pen, other, true) : Step{};
+    const bool take_other =
+        two && other_step.size + other.glyph->size() < first_step.size + first.glyph->size();
+    const Choice& c = take_other ? other : first;
+    const Step& s = take_other ? other_step : first_step;
     if (s.reset) {
       out = write_sgr_reset(out);
-    } else if (s.size > 0) {
+    } else if (s.fg != kKeep || s.bg != kKeep) {
       const TermColor fg = s.fg != kKeep ? term_of(s.fg) : TermColor{};
       const TermColor bg = s.bg != kKeep ? term_of(s.bg) : TermColor{};
       out = write_sgr(out, s.fg != kKeep ? &fg : nullptr, s.bg != kKeep ? &bg : nullptr);
     }
-    sink.advance(put_glyph(out, *choices[best].glyph));
-    pen = pens[best];
+    if (s.fg != kKeep) pen.fg = s.fg;
+    if (s.bg != kKeep) pen.bg = s.bg;
+    sink.advance(put_glyph(out, *c.glyph));
   }
 
   // Back to default colours, if not there.
@@ -193,21 +193,17 @@ class Writer {
            (tolerance_ > 0 && want != kDefault && current != kDefault && close(current, want));
   }
 
-  // What one pen colour must be sent to satisfy a wish (kKeep: nothing); updates it.
-  Code change(Code& current, Code want) const {
-    if (satisfied(current, want)) return kKeep;
-    current = want;
-    return want;
-  }
-
-  // The step to a choice; its size is counted only when there are choices to compare
-  // (otherwise only whether it is empty matters).
-  Step step(Pen& pen, const Choice& choice, bool count) const {
+  // The SGR that turns the pen into one that satisfies a choice: the colours to send, and
+  // its length, counted only when there are choices to compare (otherwise only whether it
+  // is empty matters).
+  Step step(const Pen& pen, const Choice& choice, bool count) const {
     Step s;
-    s.fg = change(pen.fg, choice.fg);
-    s.bg = change(pen.bg, choice.bg);
+    if (!satisfied(pen.fg, choice.fg)) s.fg = choice.fg;
+    if (!satisfied(pen.bg, choice.bg)) s.bg = choice.bg;
     if (s.fg == kKeep && s.bg == kKeep) return s;
-    if (pen.is_default()) {
+    // A pen that ends all default is sent as CSI 0 m, the shortest form.
+    if ((s.fg != kKeep ? s.fg : pen.fg) == kDefault &&
+        (s.bg != kKeep ? s.bg : pen.bg) == kDefault) {
       s.reset = true;
       s.size = kSgrResetSize;
       return s;

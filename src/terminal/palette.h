@@ -71,13 +71,19 @@ inline int ansi256_exact_index(Rgb8 c) {
       t[static_cast<std::size_t>(kCubeLevels[k])] = static_cast<std::int8_t>(k);
     return t;
   }();
+  // The grey ramp's step of each 8-bit value, or -1.
+  static constexpr std::array<std::int8_t, 256> kGreyOf = [] {
+    std::array<std::int8_t, 256> t{};
+    t.fill(-1);
+    for (int i = 0; i < 24; ++i)
+      t[static_cast<std::size_t>(kGreyFirst + kGreyStep * i)] = static_cast<std::int8_t>(i);
+    return t;
+  }();
   const int r = kLevelOf[c.r];
   const int g = kLevelOf[c.g];
   const int b = kLevelOf[c.b];
   if ((r | g | b) >= 0) return 16 + 36 * r + 6 * g + b;
-  if (c.r == c.g && c.g == c.b && c.r >= kGreyFirst && (c.r - kGreyFirst) % kGreyStep == 0 &&
-      c.r <= kGreyFirst + 23 * kGreyStep)
-    return 232 + (c.r - kGreyFirst) / kGreyStep;
+  if (c.r == c.g && c.g == c.b && kGreyOf[c.r] >= 0) return 232 + kGreyOf[c.r];
   return -1;
 }
 
