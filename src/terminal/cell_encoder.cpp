@@ -64,43 +64,50 @@ Fit fit_two_colors(const std::array<Color, n>& s) {
   } else {
     constexpr unsigned kPartitions = 1u << (n - 1);
     // Per mask, 1 / k for the ink part (0 for mask 0, whose ink sum is zero anyway) and
-    // 1 / (n - k) for the rest.
-    static constexpr auto kWeights = [] {
-      std::array<std::array<double, 2>, kPartitions> w{};
+    // 1 / (n - k) for the rest, and k itself.
+    struct Weights {
+      std::array<double, kPartitions> ink;
+      std::array<double, kPartitions> rest;
+      std::array<int, kPartitions> count;
+    };
+    static constexpr Weights kWeights = [] {
+      Weights w{};
       for (unsigned mask = 0; mask < kPartitions; ++mask) {
         const int k = std::popcount(mask);
-        w[mask] = {kReciprocal[size_t(k)], kReciprocal[size_t(n - k)]};
+        w.ink[mask] = kReciprocal[size_t(k)];
+        w.rest[mask] = kReciprocal[size_t(n - k)];
+        w.count[mask] = k;
       }
       return w;
     }();
-    // A plain array, left uninitialised: each entry is written before it is read.
-    double ink_sums[kPartitions][3];
-    ink_sums[0][0] = ink_sums[0][1] = ink_sums[0][2] = 0.0;
-    unsigned best_mask = 0;
-    double best_g = -std::numeric_limits<double>::infinity();
-    int high = -1;  // the highest bit of mask
-    for (unsigned mask = 0; mask < kPartitions; ++mask) {
-      if (mask != 0) {
-        if ((mask & (mask - 1)) == 0) ++high;
-        const unsigned rest = mask & ~(1u << high);
-        const Color& add = s[size_t(high)];
-        ink_sums[mask][0] = ink_sums[rest][0] + add.x;
-        ink_sums[mask][1] = ink_sums[rest][1] + add.y;
-        ink_sums[mask][2] = ink_sums[rest][2] + add.z;
-      }
-      const double* ink = ink_sums[mask];
-      const double dx = total.x - ink[0];
-      const double dy = total.y - ink[1];
-      const double dz = total.z - ink[2];
-      const double g = (ink[0] * ink[0] + ink[1] * ink[1] + ink[2] * ink[2]) * kWeights[mask][0] +
-                       (dx * dx + dy * dy + dz * dz) * kWeights[mask][1];
-      if (g > best_g + kTie) {
-        best_g = g;
-        best_mask = mask;
+    // The ink sums of all masks, one array per channel, so that the loop over the masks
+    // below works on whole arrays. The masks from 2^b to 2^(b+1) - 1 have b as their
+    // highest bit.
+    alignas(16) double x[kPartitions];
+    alignas(16) double y[kPartitions];
+    alignas(16) double z[kPartitions];
+    x[0] = y[0] = z[0] = 0.0;
+    for (unsigned b = 0; b + 1 < n; ++b) {
+      const unsigned first = 1u << b;
+      for (unsigned mask = first; mask < 2 * first; ++mask) {
+        x[mask] = x[mask - first] + s[b].x;
+        y[mask] = y[mask - first] + s[b].y;
+        z[mask] = z[mask - first] + s[b].z;
       }
     }
-    const Color ink_sum{ink_sums[best_mask][0], ink_sums[best_mask][1], ink_sums[best_mask][2]};
-    const int ink_count = std::popcount(best_mask);
+    alignas(16) double g[kPartitions];
+    for (unsigned mask = 0; mask < kPartitions; ++mask) {
+      const double dx = total.x - x[mask];
+      const double dy = total.y - y[mask];
+      const double dz = total.z - z[mask];
+      g[mask] = (x[mask] * x[mask] + y[mask] * y[mask] + z[mask] * z[mask]) * kWeights.ink[mask] +
+                (dx * dx + dy * dy + dz * dz) * kWeights.rest[mask];
+    }
+    unsigned best_mask = 0;
+    for (unsigned mask = 1; mask < kPartitions; ++mask)
+      if (g[mask] > g[best_mask] + kTie) best_mask = mask;
+    const Color ink_sum{x[best_mask], y[best_mask], z[best_mask]};
+    const int ink_count = kWeights.count[best_mask];
     if (ink_count == 0) return {0, Color{}, kReciprocal[size_t(n)] * total};
     return {best_mask, kReciprocal[size_t(ink_count)] * ink_sum,
             kReciprocal[size_t(n - ink_count)] * (total - ink_sum)};
