@@ -109,18 +109,13 @@ int ansi256_index(const Color& encoded) {
 
 namespace {
 
-// A small direct-mapped memo of nearest indices by 8-bit colour: a frame has few distinct
-// colours, and the search over 240 entries dominates encoding otherwise. Per thread, so it
-// needs no lock; it changes no result. An entry packs the colour and its index into one
-// word, 0xRRGGBB << 8 | index, stored inverted so that the zeros the memo starts with read
-// as 0xFFFFFFFF: white with index 255, which no search gives (white is 231, or 15).
+// The 16-colour memo, as the 256-colour one (palette.h), probed here: 16 colours are found
+// by a search over 16 entries, not 240.
 template <typename Search>
 int memoized(Rgb8 c, Search search) {
-  // 16384 entries, 64 KiB: dithered frames have tens of thousands of distinct colours.
-  // Zero-initialised, so a thread's first use runs no initialiser.
-  thread_local std::array<std::uint32_t, 16384> memo{};
-  const std::uint32_t key = std::uint32_t{c.r} << 16 | std::uint32_t{c.g} << 8 | c.b;
-  std::uint32_t& e = memo[(key * 2654435761u) >> 18];  // Knuth's multiplicative hash, 14 bits
+  thread_local std::array<std::uint32_t, std::size_t{1} << palette_detail::kMemoBits> memo{};
+  const std::uint32_t key = palette_detail::memo_key(c);
+  std::uint32_t& e = memo[palette_detail::memo_slot(key)];
   std::uint32_t entry = ~e;
   if ((entry >> 8) != key || entry == 0xFFFFFFFFu) {
     entry = key << 8 | static_cast<std::uint32_t>(search(c));
@@ -143,12 +138,20 @@ Oklab oklab_of(Rgb8 c) {
 
 }  // namespace
 
-int ansi256_index(Rgb8 c) {
-  // No test for an exact palette colour first: the memo answers it as fast, and its search
+namespace palette_detail {
+
+constinit thread_local std::array<std::uint32_t, std::size_t{1} << kMemoBits> ansi256_memo{};
+
+int ansi256_search(Rgb8 c) {
+  // No test for an exact palette colour first: the memo answers it as fast, and the search
   // finds the colour itself (at distance 0).
-  return memoized(
-      c, [](Rgb8 k) { return 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(k)); });
+  const int index = 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(c));
+  const std::uint32_t key = memo_key(c);
+  ansi256_memo[memo_slot(key)] = ~(key << 8 | static_cast<std::uint32_t>(index));
+  return index;
 }
+
+}  // namespace palette_detail
 
 int ansi16_index(const Color& encoded) {
   return nearest(palette_oklab<0, 15>(ansi16_color), to_oklab(decode_encoded(encoded)));

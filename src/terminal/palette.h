@@ -126,7 +126,32 @@ inline Rgb8 ansi256_color(int index) {
   return kAnsi256Colors[static_cast<std::size_t>(index)];
 }
 // The nearest index in 16..255 by OKLab distance; exact palette colours map to themselves.
-int ansi256_index(Rgb8 c);
+namespace palette_detail {
+// A small direct-mapped memo of nearest 256-colour indices by 8-bit colour, per thread (so it
+// needs no lock; it changes no result): a frame has few distinct colours, and the search
+// over 240 entries dominates encoding otherwise. 16384 entries, 64 KiB: dithered frames
+// have tens of thousands of distinct colours. An entry packs a colour and its index into
+// one word, 0xRRGGBB << 8 | index, stored inverted so that the zeros the memo starts with
+// read as 0xFFFFFFFF: white with index 255, which no search gives (white is 231). Probed
+// inline; a miss searches and fills the entry (palette.cpp).
+inline constexpr int kMemoBits = 14;
+extern constinit thread_local std::array<std::uint32_t, std::size_t{1} << kMemoBits> ansi256_memo;
+inline std::uint32_t memo_key(Rgb8 c) {
+  return std::uint32_t{c.r} << 16 | std::uint32_t{c.g} << 8 | c.b;
+}
+inline std::size_t memo_slot(std::uint32_t key) {
+  return (key * 2654435761u) >> (32 - kMemoBits);  // Knuth's multiplicative hash
+}
+int ansi256_search(Rgb8 c);  // a miss: searches, fills the memo's entry
+}  // namespace palette_detail
+
+inline int ansi256_index(Rgb8 c) {
+  using namespace palette_detail;
+  const std::uint32_t key = memo_key(c);
+  const std::uint32_t entry = ~ansi256_memo[memo_slot(key)];
+  if ((entry >> 8) == key && entry != 0xFFFFFFFFu) return static_cast<int>(entry & 0xFF);
+  return ansi256_search(c);
+}
 int ansi256_index(const Color& encoded);  // encoded sRGB 0..1, not rounded first
 inline Rgb8 ansi16_color(int index) {
   assert(index >= 0 && index < 16);
@@ -151,8 +176,10 @@ struct DitherAt {
 };
 Rgb8 quantize_any(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither);
 inline Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {}) {
-  // The common case, truecolor without dithering, is a rounding: inline, without the call.
+  // The common cases inline: truecolor is a rounding, 256 colours a probe of the memo.
   if (!dither && mode == ColorMode::Truecolor) return round_to_rgb8(encoded);
+  if (!dither && mode == ColorMode::Ansi256)
+    return ansi256_color(ansi256_index(round_to_rgb8(encoded)));
   return quantize_any(encoded, mode, dither);
 }
 
