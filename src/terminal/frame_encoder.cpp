@@ -112,6 +112,12 @@ class Writer {
     if (satisfied(pen.fg, first.fg) && satisfied(pen.bg, first.bg) &&
         (cell.flags != 0 || !(cell.glyph == full_block_)))
       return sink.advance(put_glyph(out, *first.glyph));
+    if (cell.flags & kSolid) return put_solid(first.bg, pen, out, sink);
+    if (cell.flags == 0 && encoding_ != CellEncoding::Glyphs) {
+      const std::optional<unsigned> mask = mosaic_mask(encoding_, cell.glyph);
+      if (mask && *mask != 0 && *mask != full_mask(encoding_))
+        return put_two_colors(cell.glyph, *mask, first.fg, first.bg, pen, out, sink);
+    }
     Choice other;
     const bool two = other_choice(cell, first, other);
     // With one way, only whether it needs an SGR matters; with two, the shorter one wins,
@@ -132,6 +138,46 @@ class Writer {
     if (s.fg != kKeep) pen.fg = s.fg;
     if (s.bg != kKeep) pen.bg = s.bg;
     sink.advance(put_glyph(out, *c.glyph));
+  }
+
+  // The two common cases that need an SGR, costed directly (the same choice as step()
+  // would make for them, without its generality). A one-colour cell c whose background
+  // the pen does not have: a full block if the foreground is c already, otherwise a space
+  // after setting the background (the full block's SGR, for the foreground, is never
+  // shorter by the two bytes its glyph is longer).
+  void put_solid(Code c, Pen& pen, char* out, Sink& sink) const {
+    if (satisfied(pen.fg, c)) return sink.advance(put_glyph(out, full_block_));
+    const TermColor bg = term_of(c);
+    out = write_sgr(out, nullptr, &bg);
+    pen.bg = c;
+    sink.advance(put_glyph(out, kSpace));
+  }
+  // A symbol with colours fg on bg (neither default), or its complement with bg on fg,
+  // whose glyph is as long: whichever needs the shorter SGR, the symbol on a tie.
+  void put_two_colors(const Glyph& glyph, unsigned mask, Code fg, Code bg, Pen& pen, char* out,
+                      Sink& sink) const {
+    const bool fg0 = !satisfied(pen.fg, fg);
+    const bool bg0 = !satisfied(pen.bg, bg);
+    const bool fg1 = !satisfied(pen.fg, bg);
+    const bool bg1 = !satisfied(pen.bg, fg);
+    const auto size = [](bool f, Code fc, bool b, Code bc) -> size_t {
+      if (!f && !b) return 0;
+      return 3 + (f ? color_size(fc, 30) : 0) + (f && b ? 1 : 0) + (b ? color_size(bc, 40) : 0);
+    };
+    const bool swap = size(fg1, bg, bg1, fg) < size(fg0, fg, bg0, bg);
+    const Code f = swap ? bg : fg;
+    const Code b = swap ? fg : bg;
+    const bool send_f = swap ? fg1 : fg0;
+    const bool send_b = swap ? bg1 : bg0;
+    if (send_f || send_b) {
+      const TermColor tf = term_of(f);
+      const TermColor tb = term_of(b);
+      out = write_sgr(out, send_f ? &tf : nullptr, send_b ? &tb : nullptr);
+      if (send_f) pen.fg = f;
+      if (send_b) pen.bg = b;
+    }
+    sink.advance(
+        put_glyph(out, swap ? mosaic_glyph(encoding_, full_mask(encoding_) & ~mask) : glyph));
   }
 
   // Back to default colours, if not there.

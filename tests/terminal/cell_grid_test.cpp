@@ -49,6 +49,17 @@ TEST(MosaicMask, EverySymbolOfEverySetRoundTrips) {
   }
 }
 
+// The frame writer chooses between a symbol and its complement by the SGR alone, as their
+// glyphs are equally long for every mask but the empty and the full one.
+TEST(MosaicMask, ComplementsAreAsLong) {
+  for (const CellEncoding e :
+       {CellEncoding::Blocks, CellEncoding::Quadrants, CellEncoding::Sextants}) {
+    const unsigned full = rt::full_mask(e);
+    for (unsigned mask = 1; mask < full; ++mask)
+      CHECK_EQ(rt::mosaic_glyph(e, mask).size(), rt::mosaic_glyph(e, full & ~mask).size());
+  }
+}
+
 TEST(MosaicMask, OtherTextIsNoSymbol) {
   struct Case {
     CellEncoding encoding;
