@@ -122,15 +122,33 @@ void solid(Rgb8 c, Cell& cell) {
   cell.flags = kSolid;
 }
 
-// Where dithering takes the thresholds of cell (col, row) (see cell_encoder.h).
-std::optional<DitherAt> fg_dither_at(bool dither, int col, int row) {
-  if (!dither) return std::nullopt;
-  return DitherAt{col, 2 * row};
-}
-std::optional<DitherAt> bg_dither_at(bool dither, int col, int row) {
-  if (!dither) return std::nullopt;
-  return DitherAt{col, 2 * row + 1};
-}
+// Quantises the colours of one row of cells. Dithering takes the thresholds of cell
+// (col, row) at (col, 2 row) for the foreground and (col, 2 row + 1) for the background
+// (see cell_encoder.h); the row's offsets, which repeat every 8 columns, are taken once.
+class RowQuantizer {
+ public:
+  RowQuantizer(ColorMode mode, bool dither, int row) : mode_(mode), dither_(dither) {
+    if (!dither) return;
+    for (int x = 0; x < 8; ++x) {
+      fg_[size_t(x)] = dither_offset(mode, {x, 2 * row});
+      bg_[size_t(x)] = dither_offset(mode, {x, 2 * row + 1});
+    }
+  }
+  Rgb8 fg(const Color& encoded, int col) const {
+    return dither_ ? quantize_moved(encoded, mode_, fg_[size_t(col & 7)])
+                   : quantize(encoded, mode_);
+  }
+  Rgb8 bg(const Color& encoded, int col) const {
+    return dither_ ? quantize_moved(encoded, mode_, bg_[size_t(col & 7)])
+                   : quantize(encoded, mode_);
+  }
+
+ private:
+  ColorMode mode_;
+  bool dither_;
+  std::array<double, 8> fg_{};
+  std::array<double, 8> bg_{};
+};
 
 // Whether all samples of a cell are the same colour.
 template <std::size_t n>
@@ -161,6 +179,7 @@ void mono_row(const Image& image, int row, Cell* cells, int cols) {
 
 void glyph_row(const Image& image, int row, ColorMode mode, bool dither, Cell* cells, int cols) {
   const SrgbTable& srgb = srgb_table();
+  const RowQuantizer quantizer(mode, dither, row);
   const Color* line = &image.at(0, row);
   for (int col = 0; col < cols; ++col) {
     const Color& linear = line[col];
@@ -173,7 +192,7 @@ void glyph_row(const Image& image, int row, ColorMode mode, bool dither, Cell* c
       cell.flags = kFgUnused | kBgDefault;
       continue;
     }
-    cell.fg = quantize(srgb_encode_tabulated(srgb, linear), mode, fg_dither_at(dither, col, row));
+    cell.fg = quantizer.fg(srgb_encode_tabulated(srgb, linear), col);
     cell.flags = kBgDefault;
   }
 }
@@ -182,6 +201,7 @@ template <int kSx, int kSy>
 void mosaic_row(const Image& image, int row, CellEncoding encoding, ColorMode mode, bool dither,
                 Cell* cells, int cols) {
   const SrgbTable& srgb = srgb_table();
+  const RowQuantizer quantizer(mode, dither, row);
   const Color* lines[kSy];
   for (int j = 0; j < kSy; ++j) lines[j] = &image.at(0, row * kSy + j);
   for (int col = 0; col < cols; ++col) {
@@ -201,12 +221,12 @@ void mosaic_row(const Image& image, int row, CellEncoding encoding, ColorMode mo
       fit = fit_two_colors<kSx * kSy>(samples);
     }
     Cell& cell = cells[col];
-    const Rgb8 bg = quantize(fit.bg, mode, bg_dither_at(dither, col, row));
+    const Rgb8 bg = quantizer.bg(fit.bg, col);
     if (fit.mask == 0) {
       solid(bg, cell);
       continue;
     }
-    const Rgb8 fg = quantize(fit.fg, mode, fg_dither_at(dither, col, row));
+    const Rgb8 fg = quantizer.fg(fit.fg, col);
     if (fg == bg) {
       solid(bg, cell);
       continue;

@@ -195,12 +195,13 @@ double dither_spread(ColorMode mode) {
   return 0.0;
 }
 
+double dither_offset(ColorMode mode, DitherAt at) {
+  return bayer8(at.x, at.y) * dither_spread(mode);
+}
+
 Rgb8 quantize_any(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither) {
-  Color c = encoded;
-  if (dither) {
-    const double offset = bayer8(dither->x, dither->y) * dither_spread(mode);
-    c += Color{offset, offset, offset};
-  }
+  if (dither) return quantize_moved(encoded, mode, dither_offset(mode, *dither));
+  const Color& c = encoded;
   // The palettes are searched for the 8-bit colour: what a finer search could change is
   // far below their steps.
   switch (mode) {

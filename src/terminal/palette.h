@@ -175,6 +175,17 @@ struct DitherAt {
   int y = 0;
 };
 Rgb8 quantize_any(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither);
+
+// The Bayer offset dithering adds to every channel at (x, y): bayer8(x, y) dither_spread(mode).
+double dither_offset(ColorMode mode, DitherAt at);
+// quantize() of a colour dithered by a given offset (dither_offset), for loops that take
+// the offsets of a row once; 256 colours inline.
+inline Rgb8 quantize_moved(const Color& encoded, ColorMode mode, double offset) {
+  const Color c = encoded + Color{offset, offset, offset};
+  if (mode == ColorMode::Ansi256) return ansi256_color(ansi256_index(round_to_rgb8(c)));
+  return quantize_any(c, mode, std::nullopt);
+}
+
 inline Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {}) {
   // The common cases inline: truecolor is a rounding, 256 colours a probe of the memo.
   if (!dither && mode == ColorMode::Truecolor) return round_to_rgb8(encoded);
