@@ -113,6 +113,7 @@ class Writer {
         (cell.flags != 0 || !(cell.glyph == full_block_)))
       return sink.advance(put_glyph(out, *first.glyph));
     if (cell.flags & kSolid) return put_solid(first.bg, pen, out, sink);
+    if (cell.flags == kBgDefault) return put_on_default(first.fg, pen, out, sink, *first.glyph);
     if (cell.flags == 0 && encoding_ != CellEncoding::Glyphs) {
       const std::optional<unsigned> mask = mosaic_mask(encoding_, cell.glyph);
       if (mask && *mask != 0 && *mask != full_mask(encoding_))
@@ -151,6 +152,18 @@ class Writer {
     out = write_sgr(out, nullptr, &bg);
     pen.bg = c;
     sink.advance(put_glyph(out, kSpace));
+  }
+  // A glyph in colour c on the default background (the glyphs encoding): one way only, and
+  // no reset, as the foreground is a colour.
+  void put_on_default(Code c, Pen& pen, char* out, Sink& sink, const Glyph& glyph) const {
+    const bool send_fg = !satisfied(pen.fg, c);
+    const bool send_bg = pen.bg != kDefault;
+    const TermColor fg = term_of(c);
+    const TermColor bg = TermColor::terminal_default();
+    out = write_sgr(out, send_fg ? &fg : nullptr, send_bg ? &bg : nullptr);
+    if (send_fg) pen.fg = c;
+    pen.bg = kDefault;
+    sink.advance(put_glyph(out, glyph));
   }
   // A symbol with colours fg on bg (neither default), or its complement with bg on fg,
   // whose glyph is as long: whichever needs the shorter SGR, the symbol on a tie.
