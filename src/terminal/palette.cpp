@@ -109,21 +109,6 @@ int ansi256_index(const Color& encoded) {
 
 namespace {
 
-// The 16-colour memo, as the 256-colour one (palette.h), probed here: 16 colours are found
-// by a search over 16 entries, not 240.
-template <typename Search>
-int memoized(Rgb8 c, Search search) {
-  thread_local std::array<std::uint32_t, std::size_t{1} << palette_detail::kMemoBits> memo{};
-  const std::uint32_t key = palette_detail::memo_key(c);
-  std::uint32_t& e = memo[palette_detail::memo_slot(key)];
-  std::uint32_t entry = ~e;
-  if ((entry >> 8) != key || entry == 0xFFFFFFFFu) {
-    entry = key << 8 | static_cast<std::uint32_t>(search(c));
-    e = ~entry;
-  }
-  return static_cast<int>(entry & 0xFF);
-}
-
 // OKLab of an 8-bit colour, the linear light of each channel from a table of
 // srgb_decode(v / 255): the very values decode_encoded(to_encoded(c)) computes, without
 // three pow calls per search.
@@ -141,27 +126,31 @@ Oklab oklab_of(Rgb8 c) {
 namespace palette_detail {
 
 constinit thread_local std::array<std::uint32_t, std::size_t{1} << kMemoBits> ansi256_memo{};
+constinit thread_local std::array<std::uint32_t, std::size_t{1} << kMemoBits> ansi16_memo{};
 
-int ansi256_search(Rgb8 c) {
-  // No test for an exact palette colour first: the memo answers it as fast, and the search
-  // finds the colour itself (at distance 0).
-  const int index = 16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(c));
+namespace {
+// Stores a search's answer in its memo entry, and returns it.
+int remember(std::array<std::uint32_t, std::size_t{1} << kMemoBits>& memo, Rgb8 c, int index) {
   const std::uint32_t key = memo_key(c);
-  ansi256_memo[memo_slot(key)] = ~(key << 8 | static_cast<std::uint32_t>(index));
+  memo[memo_slot(key)] = ~(key << 8 | static_cast<std::uint32_t>(index));
   return index;
+}
+}  // namespace
+
+// No test for an exact palette colour first: the memo answers it as fast, and the search
+// finds the colour itself (at distance 0).
+int ansi256_search(Rgb8 c) {
+  return remember(ansi256_memo, c,
+                  16 + nearest(palette_oklab<16, 255>(ansi256_color), oklab_of(c)));
+}
+int ansi16_search(Rgb8 c) {
+  return remember(ansi16_memo, c, nearest(palette_oklab<0, 15>(ansi16_color), oklab_of(c)));
 }
 
 }  // namespace palette_detail
 
 int ansi16_index(const Color& encoded) {
   return nearest(palette_oklab<0, 15>(ansi16_color), to_oklab(decode_encoded(encoded)));
-}
-
-int ansi16_index(Rgb8 c) {
-  const int exact = ansi16_exact_index(c);
-  if (exact >= 0) return exact;
-  return memoized(
-      c, [](Rgb8 k) { return nearest(palette_oklab<0, 15>(ansi16_color), oklab_of(k)); });
 }
 
 // The classic recursive Bayer matrix, entries 0..63.

@@ -143,21 +143,30 @@ inline std::size_t memo_slot(std::uint32_t key) {
   return (key * 2654435761u) >> (32 - kMemoBits);  // Knuth's multiplicative hash
 }
 int ansi256_search(Rgb8 c);  // a miss: searches, fills the memo's entry
+// The same for the 16 colours (no search gives index 255 there either).
+extern constinit thread_local std::array<std::uint32_t, std::size_t{1} << kMemoBits> ansi16_memo;
+int ansi16_search(Rgb8 c);
+inline int probe(const std::array<std::uint32_t, std::size_t{1} << kMemoBits>& memo, Rgb8 c) {
+  const std::uint32_t key = memo_key(c);
+  const std::uint32_t entry = ~memo[memo_slot(key)];
+  return (entry >> 8) == key && entry != 0xFFFFFFFFu ? static_cast<int>(entry & 0xFF) : -1;
+}
 }  // namespace palette_detail
 
 inline int ansi256_index(Rgb8 c) {
-  using namespace palette_detail;
-  const std::uint32_t key = memo_key(c);
-  const std::uint32_t entry = ~ansi256_memo[memo_slot(key)];
-  if ((entry >> 8) == key && entry != 0xFFFFFFFFu) return static_cast<int>(entry & 0xFF);
-  return ansi256_search(c);
+  const int known = palette_detail::probe(palette_detail::ansi256_memo, c);
+  return known >= 0 ? known : palette_detail::ansi256_search(c);
 }
 int ansi256_index(const Color& encoded);  // encoded sRGB 0..1, not rounded first
 inline Rgb8 ansi16_color(int index) {
   assert(index >= 0 && index < 16);
   return kXterm16[static_cast<std::size_t>(index)];
 }
-int ansi16_index(Rgb8 c);
+// The nearest of the 16 by OKLab distance; exact palette colours map to themselves.
+inline int ansi16_index(Rgb8 c) {
+  const int known = palette_detail::probe(palette_detail::ansi16_memo, c);
+  return known >= 0 ? known : palette_detail::ansi16_search(c);
+}
 int ansi16_index(const Color& encoded);
 
 // Ordered dithering: the 8x8 Bayer threshold at (x, y), in [-0.5, 0.5), mean zero.
@@ -183,14 +192,17 @@ double dither_offset(ColorMode mode, DitherAt at);
 inline Rgb8 quantize_moved(const Color& encoded, ColorMode mode, double offset) {
   const Color c = encoded + Color{offset, offset, offset};
   if (mode == ColorMode::Ansi256) return ansi256_color(ansi256_index(round_to_rgb8(c)));
+  if (mode == ColorMode::Ansi16) return ansi16_color(ansi16_index(round_to_rgb8(c)));
   return quantize_any(c, mode, std::nullopt);
 }
 
 inline Rgb8 quantize(const Color& encoded, ColorMode mode, std::optional<DitherAt> dither = {}) {
-  // The common cases inline: truecolor is a rounding, 256 colours a probe of the memo.
+  // The common cases inline: truecolor is a rounding, the palettes a probe of their memo.
   if (!dither && mode == ColorMode::Truecolor) return round_to_rgb8(encoded);
   if (!dither && mode == ColorMode::Ansi256)
     return ansi256_color(ansi256_index(round_to_rgb8(encoded)));
+  if (!dither && mode == ColorMode::Ansi16)
+    return ansi16_color(ansi16_index(round_to_rgb8(encoded)));
   return quantize_any(encoded, mode, dither);
 }
 
