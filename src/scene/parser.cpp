@@ -71,6 +71,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,6 +81,7 @@
 #include <numbers>
 #include <optional>
 #include <span>
+#include <string>
 #include <system_error>
 #include <utility>
 
@@ -120,6 +122,27 @@ constexpr int kUnlimited = std::numeric_limits<int>::max();
 // inverse): the BVH keeps its boxes as floats inside ±1e30 (Bvh::kMaxCoordinate), and
 // transforms beyond it leave the quadrics' products to overflow or underflow.
 constexpr double kMaxSceneNumber = Bvh::kMaxCoordinate;
+
+// The largest magnitude among the entries of an affine matrix (its last row is 0 0 0 1);
+// NaN if one is NaN.
+double largest_entry(const Mat4& a) {
+  double largest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const double e = std::fabs(a.m[i][j]);
+      if (std::isnan(e)) return e;
+      largest = std::max(largest, e);
+    }
+  }
+  return largest;
+}
+
+// A number in the shortest form that reads back the same, for messages.
+std::string shortest(double v) {
+  std::array<char, 32> text{};
+  const std::to_chars_result r = std::to_chars(text.data(), text.data() + text.size(), v);
+  return std::string(text.data(), r.ptr);
+}
 
 struct KeySpec {
   std::string_view name;  // empty: the values directly after the keyword (background)
@@ -374,6 +397,23 @@ class Builder {
             s, n->values[0],
             "repeated name '" + node.name + "' (first on line " + std::to_string(it->second) + ")");
       }
+    }
+    // Each number of a line is within ±1e30 and each scale factor at least 1e-30, but the
+    // steps of a line and of its groups multiply. The transform the node ends with must keep
+    // to the same bounds, and so must its inverse (it scales the object-space rays), or the
+    // intersections over- or underflow.
+    const Transform world = node.parent >= 0
+                                ? scene.world_from_node(node.parent) * parent_from_local
+                                : parent_from_local;
+    if (const double e = largest_entry(world.matrix()); !(e <= kMaxSceneNumber)) {
+      return error(s, s.keyword,
+                   "with its groups' transforms, its transform reaches " + shortest(e) +
+                       ", beyond ±1e30 (keep the composed scales and moves within it)");
+    }
+    if (const double e = largest_entry(world.inverse_matrix()); !(e <= kMaxSceneNumber)) {
+      return error(s, s.keyword,
+                   "with its groups' transforms, its transform scales by about " +
+                       shortest(1.0 / e) + ", below 1e-30 (keep the composed scales above it)");
     }
     const int index = static_cast<int>(scene.nodes.size());
     if (node.parent >= 0) scene.nodes[node.parent].children.push_back(index);

@@ -178,6 +178,19 @@ const ErrorCase kErrors[] = {
      "t.scene:1:17: error: sphere: '-2e30' is beyond ±1e30, the largest number a scene may use"},
     {"sphere center 0 0 0 radius 1 scale 1 0 1",
      "t.scene:1:38: error: sphere: 'scale' must not be zero"},
+    // Each number within bounds, their product not: within a line, and with its groups.
+    {"sphere center 0 0 0 radius 1 scale 1e-20 scale 1e-20",
+     "t.scene:1:1: error: sphere: with its groups' transforms, its transform scales by about "
+     "1e-40, below 1e-30 (keep the composed scales above it)"},
+    {"group scale 1e-20\n  sphere center 0 0 0 radius 1 scale 1e-20\nend",
+     "t.scene:2:3: error: sphere: with its groups' transforms, its transform scales by about "
+     "1e-40, below 1e-30 (keep the composed scales above it)"},
+    {"group translate 1e30 0 0\n  sphere center 0 0 0 radius 1 translate 1e30 0 0\nend",
+     "t.scene:2:3: error: sphere: with its groups' transforms, its transform reaches 2e+30, "
+     "beyond ±1e30 (keep the composed scales and moves within it)"},
+    {"group scale 1e20\n  group scale 1e20\n    sphere center 0 0 0 radius 1\n  end\nend",
+     "t.scene:2:3: error: group: with its groups' transforms, its transform reaches 1e+40, "
+     "beyond ±1e30 (keep the composed scales and moves within it)"},
 
     // Zero-length vectors and axes, degenerate shapes.
     {"plane point 0 0 0 normal 0 0 0",
