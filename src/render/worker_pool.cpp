@@ -35,20 +35,25 @@ int WorkerPool::started() const {
 
 void WorkerPool::work(int worker, std::uint64_t seen) {
   std::unique_lock lock(mutex_);
+  bool wanted = false;  // whether the last job asked for this thread (joined or too late)
   for (;;) {
-    // Before sleeping, watch for the next job a little while, yielding the processor in
-    // between: a frame is a few jobs in a row (render, cells, bytes), and a thread woken
-    // from sleep starts tens of microseconds late, which is all of a small job.
-    lock.unlock();
-    const auto watch_until = std::chrono::steady_clock::now() + kWatch;
-    while (published_.load(std::memory_order_acquire) == seen &&
-           std::chrono::steady_clock::now() < watch_until)
-      std::this_thread::yield();
-    lock.lock();
+    // After a job that asked for it, watch for the next one a little while before
+    // sleeping, yielding the processor in between: a frame is a few jobs in a row (render,
+    // cells, bytes), and a thread woken from sleep starts tens of microseconds late, which
+    // is all of a small job. A thread the jobs do not ask for sleeps at once.
+    if (wanted) {
+      lock.unlock();
+      const auto watch_until = std::chrono::steady_clock::now() + kWatch;
+      while (published_.load(std::memory_order_acquire) == seen &&
+             std::chrono::steady_clock::now() < watch_until)
+        std::this_thread::yield();
+      lock.lock();
+    }
     wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
     seen = generation_;
-    if (worker >= workers_ || !open_) continue;  // not needed, or too late for this job
+    wanted = worker < workers_;
+    if (!wanted || !open_) continue;  // not needed, or too late for this job
     ++running_;
     const std::function<void(int, int)>& body = *body_;
     const int tasks = tasks_;

@@ -28,10 +28,12 @@ constexpr std::array<Decimal, 256> kDecimal = [] {
   return t;
 }();
 
-// Writes the number and returns the end. The caller leaves room for 3 bytes.
+// Writes the number and returns the end. The caller leaves room for 3 bytes. Numbers beyond
+// 0..255 are bugs (asserted); without asserts they are taken mod 256, as sgr_color_size
+// counts them, rather than read past the table.
 char* put_number(char* out, int n) {
   assert(n >= 0 && n < 256);
-  const Decimal& d = kDecimal[static_cast<std::size_t>(n)];
+  const Decimal& d = kDecimal[static_cast<std::size_t>(n) & 0xFF];
   std::memcpy(out, d.text.data(), 3);
   return out + d.size;
 }

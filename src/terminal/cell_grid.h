@@ -69,9 +69,15 @@ class Glyph {
   static constexpr std::size_t kMaxBytes = 4;
 
   constexpr Glyph() : Glyph(" ") {}
+  // Longer text (a character with combining marks, say) keeps only its first code point's
+  // bytes, so that the glyph stays one whole character of valid UTF-8.
   constexpr Glyph(std::string_view utf8) {  // NOLINT: implicit, a glyph is its text
-    assert(utf8.size() <= kMaxBytes);
-    size_ = static_cast<std::uint8_t>(utf8.size() < kMaxBytes ? utf8.size() : kMaxBytes);
+    std::size_t n = utf8.size();
+    if (n > kMaxBytes) {
+      const auto lead = static_cast<unsigned char>(utf8[0]);
+      n = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : 4;
+    }
+    size_ = static_cast<std::uint8_t>(n);
     for (std::size_t i = 0; i < size_; ++i) bytes_[i] = utf8[i];
   }
   constexpr Glyph(const char* utf8) : Glyph(std::string_view(utf8)) {}  // NOLINT

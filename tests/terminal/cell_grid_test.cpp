@@ -30,6 +30,20 @@ TEST(Glyph, HoldsItsTextInPlace) {
   CHECK(Glyph('#') == "#");
 }
 
+TEST(Glyph, LongerTextKeepsItsFirstCharacter) {
+  struct Case {
+    std::string text;
+    std::string kept;
+  };
+  const Case cases[] = {
+      {"e\u0301\u0301", "e"},                  // combining accents
+      {"\u2764\uFE0F", "\u2764"},              // a symbol with its emoji selector
+      {"\U0001F600\U0001F600", "\U0001F600"},  // two emoji
+      {"abcde", "a"},
+  };
+  for (const Case& c : cases) CHECK_EQ(std::string(Glyph(c.text).view()), c.kept);
+}
+
 TEST(Glyph, ComparesByText) {
   CHECK(Glyph("\u2580") == Glyph(std::string("\u2580")));
   CHECK(Glyph("\u2580") == "\u2580");
