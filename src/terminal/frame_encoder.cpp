@@ -141,11 +141,11 @@ class Writer {
     sink.advance(put_glyph(out, *c.glyph));
   }
 
-  // The two common cases that need an SGR, costed directly (the same choice as step()
-  // would make for them, without its generality). A one-colour cell c whose background
-  // the pen does not have: a full block if the foreground is c already, otherwise a space
-  // after setting the background (the full block's SGR, for the foreground, is never
-  // shorter by the two bytes its glyph is longer).
+  // The common cells that need an SGR, costed directly (the same choice as the general
+  // path above would make for them, without its generality). A one-colour cell c whose
+  // background the pen does not have: a full block if the foreground is c already,
+  // otherwise a space after setting the background (the full block's SGR, for the
+  // foreground, is never shorter by the two bytes its glyph is longer).
   void put_solid(Code c, Pen& pen, char* out, Sink& sink) const {
     if (satisfied(pen.fg, c)) return sink.advance(put_glyph(out, full_block_));
     const TermColor bg = term_of(c);
@@ -225,11 +225,8 @@ class Writer {
     const Code bg = (cell.flags & kBgDefault) ? kDefault : code_of(cell.bg);
     return {&cell.glyph, fg, bg};
   }
+  // (One-colour cells never get here: put_solid writes them.)
   bool other_choice(const Cell& cell, const Choice& first, Choice& other) const {
-    if (cell.flags & kSolid) {
-      other = {&full_block_, first.bg, kAny};
-      return true;
-    }
     if (cell.flags != 0 || encoding_ == CellEncoding::Glyphs) return false;
     // A two-colour mosaic cell looks the same as its complement with the colours swapped.
     const std::optional<unsigned> mask = mosaic_mask(encoding_, cell.glyph);
