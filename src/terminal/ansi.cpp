@@ -96,12 +96,6 @@ SgrBytes sgr_bytes(std::optional<TermColor> fg, std::optional<TermColor> bg) {
   return out;
 }
 
-SgrBytes sgr_reset_bytes() {
-  SgrBytes out;
-  out.size = static_cast<std::size_t>(write_sgr_reset(out.bytes.data()) - out.bytes.data());
-  return out;
-}
-
 std::string sgr(std::optional<TermColor> fg, std::optional<TermColor> bg) {
   return std::string(sgr_bytes(fg, bg).view());
 }

@@ -75,7 +75,6 @@ constexpr std::size_t sgr_color_size(const TermColor& c, int base) {
   }
   return 0;
 }
-SgrBytes sgr_reset_bytes();  // CSI 0 m
 
 // The same bytes written straight into an encoder's buffer, returning their end (null: leave
 // that colour as it is). The buffer must have room for kSgrRoom bytes: the writer copies

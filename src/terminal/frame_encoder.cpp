@@ -274,18 +274,9 @@ class Writer {
     return s;
   }
 
-  // sgr_color_size(term_of(c), base), counted from the code itself.
-  static size_t color_size(Code c, int base) {
-    if (c == kDefault) return 2;  // 39 / 49
-    if constexpr (kMode == ColorMode::Truecolor) {
-      return 7 + size_t{kDecimalDigits[c >> 16]} + kDecimalDigits[(c >> 8) & 0xFF] +
-             kDecimalDigits[c & 0xFF];  // 38;2;r;g;b
-    } else if constexpr (kMode == ColorMode::Ansi256) {
-      return 5 + size_t{kDecimalDigits[c & 0xFF]};  // 38;5;n
-    } else {
-      return c >= 8 && base == 40 ? 3 : 2;  // 30-37, 90-97 / 40-47, 100-107
-    }
-  }
+  // The length of a colour's SGR parameters. Inline, the mode known: the compiler folds
+  // sgr_color_size's switch on the kind.
+  static size_t color_size(Code c, int base) { return sgr_color_size(term_of(c), base); }
 
   // A colour to send as the SGR functions take it.
   static TermColor term_of(Code c) {
