@@ -3,7 +3,6 @@
 #include <array>
 #include <bit>
 #include <cstddef>
-#include <limits>
 
 #include "terminal/glyph_ramp.h"
 #include "terminal/mosaic.h"
