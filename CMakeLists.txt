@@ -21,7 +21,8 @@ endif()
 find_package(Threads REQUIRED)
 
 # One static library per folder under src/; dependencies point one way:
-# math <- geometry <- scene <- render <- terminal <- app; input and platform only for app.
+# math <- geometry <- scene <- render <- terminal <- app; input and platform only for app;
+# bench (the benchmarks) beside app, using its viewer; main.cpp links app and bench.
 add_subdirectory(src/math)
 add_subdirectory(src/geometry)
 add_subdirectory(src/scene)
@@ -30,6 +31,7 @@ add_subdirectory(src/terminal)
 add_subdirectory(src/input)
 add_subdirectory(src/platform)
 add_subdirectory(src/app)
+add_subdirectory(src/bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -9,12 +9,6 @@ add_custom_command(
   COMMENT "Embedding scenes/snowman.scene as the default scene")
 
 add_library(rayterm_app STATIC
-  bench.cpp
-  bench_frames.cpp
-  bench_intersect.cpp
-  bench_meshes.cpp
-  bench_render.cpp
-  bench_viewer.cpp
   cli.cpp
   controls.cpp
   frame.cpp
@@ -29,5 +23,5 @@ target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm
 target_compile_definitions(rayterm_app PRIVATE RAYTERM_VERSION="${PROJECT_VERSION}")
 
 add_executable(rayterm main.cpp)
-target_link_libraries(rayterm PRIVATE rayterm_app)
+target_link_libraries(rayterm PRIVATE rayterm_app rayterm_bench)
 set_target_properties(rayterm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,7 +15,6 @@
 #include <variant>
 #include <vector>
 
-#include "app/bench.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
 #include "app/frame.h"
@@ -23,6 +22,7 @@
 #include "app/stats.h"
 #include "app/trace.h"
 #include "app/viewer.h"
+#include "bench/bench.h"
 #include "input/input_decoder.h"
 #include "platform/tty.h"
 #include "render/camera.h"

@@ -15,7 +15,7 @@
 #include <limits>
 #include <vector>
 
-#include "app/bench_meshes.h"
+#include "bench/bench_meshes.h"
 #include "geometry/mesh.h"
 
 namespace {

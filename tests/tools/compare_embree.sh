@@ -13,12 +13,12 @@ root="$here/../.."
 build="${1:-$root/build}"
 [ -f /usr/include/embree3/rtcore.h ] ||
   { echo "compare_embree: needs libembree-dev (apt-get install -y libembree-dev)" >&2; exit 1; }
-[ -f "$build/src/app/librayterm_app.a" ] ||
+[ -f "$build/src/bench/librayterm_bench.a" ] ||
   { echo "compare_embree: no rayterm build in $build (cmake --build it first)" >&2; exit 1; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 g++ -std=c++20 -O2 -DNDEBUG -I"$root/src" "$here/compare_embree.cpp" \
-  "$build/src/app/librayterm_app.a" "$build/src/render/librayterm_render.a" \
+  "$build/src/bench/librayterm_bench.a" "$build/src/render/librayterm_render.a" \
   "$build/src/scene/librayterm_scene.a" "$build/src/geometry/librayterm_geometry.a" \
   -lembree3 -lpthread -o "$work/compare_embree"
 "$work/compare_embree"

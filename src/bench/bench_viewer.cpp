@@ -8,10 +8,10 @@
 #include <variant>
 #include <vector>
 
-#include "app/bench.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
 #include "app/viewer.h"
+#include "bench/bench.h"
 #include "scene/parser.h"
 #include "terminal/frame_encoder.h"
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
+#include "bench/bench.h"
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/ellipsoid.h"

@@ -1,5 +1,5 @@
 // The benchmarks' generated meshes and rays (see bench_meshes.h).
-#include "app/bench_meshes.h"
+#include "bench/bench_meshes.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "app/bench.h"
+#include "bench/bench.h"
 
 #include <cstdio>
 #include <string_view>

@@ -34,10 +34,10 @@
 #include <variant>
 #include <vector>
 
-#include "app/bench.h"
 #include "app/controls.h"
 #include "app/default_scene.h"
 #include "app/frame.h"
+#include "bench/bench.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"

@@ -19,10 +19,10 @@
 #include <variant>
 #include <vector>
 
-#include "app/bench.h"
-#include "app/bench_meshes.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
+#include "bench/bench.h"
+#include "bench/bench_meshes.h"
 #include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/sphere.h"
