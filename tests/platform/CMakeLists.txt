@@ -1,1 +1,2 @@
-rayterm_add_test(platform SOURCES tty_test.cpp LIBS rayterm_platform Threads::Threads)
+rayterm_add_test(platform SOURCES tty_test.cpp resources_test.cpp
+                 LIBS rayterm_platform Threads::Threads)
