@@ -11,4 +11,5 @@ add_library(rayterm_bench STATIC
   bench_viewer.cpp
 )
 target_include_directories(rayterm_bench PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rayterm_bench PRIVATE rayterm_app)
+# The peak memory figure comes from platform/resources.h.
+target_link_libraries(rayterm_bench PRIVATE rayterm_app rayterm_platform)

@@ -6,8 +6,6 @@
 // luminance of the linear colour, sRGB-encoded, in units of 0..255; the RMS and the maximum
 // of the difference. Times are medians over --runs renders, one thread unless --threads.
 // Figures only: the benchmark never passes or fails.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +24,7 @@
 #include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/sphere.h"
+#include "platform/resources.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"
@@ -306,10 +305,9 @@ void usage_render() {
       "in sRGB units 0..255. Blocks at 100x30 cells by default (1x2 samples per cell).\n");
 }
 
+// Whole mebibytes, rounded down; 0 when the system cannot tell.
 long peak_rss_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;  // Linux reports kilobytes
+  return static_cast<long>(peak_resident_bytes().value_or(0) / (1024 * 1024));
 }
 
 }  // namespace
