@@ -21,8 +21,8 @@ endif()
 find_package(Threads REQUIRED)
 
 # One static library per folder under src/; dependencies point one way:
-# math <- geometry <- scene <- render <- terminal <- app; input and platform only for app;
-# bench (the benchmarks) beside app, using its viewer; main.cpp links app and bench.
+# math <- geometry <- scene <- render <- terminal <- app; input and platform only for app
+# and bench. bench (the benchmarks) sits beside app and drives its viewer; main.cpp links both.
 add_subdirectory(src/math)
 add_subdirectory(src/geometry)
 add_subdirectory(src/scene)
