@@ -10,6 +10,7 @@ function(rayterm_add_test name)
   add_test(NAME ${name} COMMAND ${name}_test)
 endfunction()
 
+add_subdirectory(harness)
 add_subdirectory(math)
 add_subdirectory(geometry)
 add_subdirectory(scene)

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "harness/test.h"
 
@@ -15,12 +16,81 @@ std::vector<Case>& registry() {
 }
 
 namespace {
+
 int failures_in_current = 0;
+
+// This thread's active contexts, outermost first.
+thread_local std::vector<std::string> contexts;
+// The contexts that were active where the last exception was thrown, saved by the innermost
+// Context it unwound, since they are gone by the time the runner catches it. Any context
+// entered or left normally afterwards means that exception was caught, and forgets them.
+thread_local std::vector<std::string> contexts_at_throw;
+thread_local bool saved_at_throw = false;
+
+void forget_throw() {
+  contexts_at_throw.clear();
+  saved_at_throw = false;
+}
+
+// "outer: inner: " for the contexts, or "" when there are none.
+std::string context_prefix(const std::vector<std::string>& stack) {
+  std::string out;
+  for (const std::string& c : stack) out += c + ": ";
+  return out;
+}
+
+}  // namespace
+
+Context::Context(const ContextText& text) : uncaught_(std::uncaught_exceptions()) {
+  forget_throw();
+  contexts.push_back(text.str());
+}
+
+Context::~Context() {
+  if (std::uncaught_exceptions() <= uncaught_) {
+    forget_throw();
+  } else if (!saved_at_throw) {
+    contexts_at_throw = contexts;
+    saved_at_throw = true;
+  }
+  contexts.pop_back();
 }
 
 void report_failure(const char* file, int line, const std::string& message) {
   ++failures_in_current;
-  std::fprintf(stderr, "%s:%d: failure: %s\n", file, line, message.c_str());
+  std::fprintf(stderr, "%s:%d: failure: %s%s\n", file, line, context_prefix(contexts).c_str(),
+               message.c_str());
+}
+
+namespace {
+
+// A test's exception that is not REQUIRE's: its name, where it was thrown, and what.
+void report_exception(const std::string& test_name, const std::string& what) {
+  ++failures_in_current;
+  std::fprintf(stderr, "%s: failure: %sunexpected exception: %s\n", test_name.c_str(),
+               context_prefix(contexts_at_throw).c_str(), what.c_str());
+}
+
+}  // namespace
+
+bool run_case(const Case& c) {
+  const std::string full = std::string(c.suite) + "." + c.name;
+  // A test of the harness runs cases from inside its own: keep its count aside.
+  const int outer_failures = std::exchange(failures_in_current, 0);
+  forget_throw();
+  try {
+    c.body();
+  } catch (const RequireFailed&) {
+    // Already reported.
+  } catch (const std::exception& e) {
+    report_exception(full, e.what());
+  } catch (...) {
+    report_exception(full, "unknown exception");
+  }
+  const bool passed = failures_in_current == 0;
+  if (!passed) std::fprintf(stderr, "FAILED %s\n", full.c_str());
+  failures_in_current = outer_failures;
+  return passed;
 }
 
 }  // namespace test
@@ -45,21 +115,10 @@ int main(int argc, char** argv) {
     if (!filter.empty() && full.find(filter) == std::string::npos) continue;
     if (list) {
       std::printf("%s\n", full.c_str());
-      continue;
-    }
-    test::failures_in_current = 0;
-    try {
-      c.body();
-    } catch (const test::RequireFailed&) {
-      // Already reported.
-    } catch (const std::exception& e) {
-      test::report_failure(c.suite, 0, std::string("unexpected exception: ") + e.what());
-    }
-    if (test::failures_in_current == 0) {
+    } else if (test::run_case(c)) {
       ++passed;
     } else {
       ++failed;
-      std::fprintf(stderr, "FAILED %s\n", full.c_str());
     }
   }
   if (!list) std::printf("%d passed, %d failed\n", passed, failed);
