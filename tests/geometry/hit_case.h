@@ -46,37 +46,26 @@ inline bool near(const Vec3& a, const Vec3& b, double tol, double floor = 1.0) {
 inline std::string text(const Vec3& v) { return ::test::to_text(v); }
 
 // Checks every row: hit or miss, and for hits t, the point, the unit outward normal, the
-// shading normal and the face. Failures name the row, since the line is this helper's.
+// shading normal and the face. The checks' line is this helper's, so the contexts name the
+// table's line (and scale), the row, and what the shape returned.
 // `scale` is the length scale of the scene (points are compared relative to it).
 inline void check_cases(const rt::Shape& shape, std::span<const HitCase> cases,
                         const char* file, int line, double tol = 1e-12, double scale = 1.0) {
+  TEST_CONTEXT("CHECK_CASES at " << file << ":" << line << ", scale " << scale);
   for (const HitCase& c : cases) {
+    TEST_CONTEXT("case \"" << c.name << "\"");
     const std::optional<rt::Hit> hit = shape.intersect(c.ray, c.range);
-    const std::string where = std::string("case \"") + c.name + "\": ";
-    if (hit.has_value() != c.hit) {
-      ::test::report_failure(file, line,
-                             where + (c.hit ? "expected a hit, got none"
-                                            : "expected no hit, got t = " +
-                                                  ::test::to_text(hit->t)));
-      continue;
-    }
-    if (!hit) continue;
-    if (!near(hit->t, c.t, tol))
-      ::test::report_failure(file, line, where + "t = " + ::test::to_text(hit->t) +
-                                             ", expected " + ::test::to_text(c.t));
-    if (!near(hit->point, c.point, tol, scale))
-      ::test::report_failure(file, line,
-                             where + "point " + text(hit->point) + ", expected " + text(c.point));
-    if (!near(hit->normal, c.normal, tol))
-      ::test::report_failure(file, line, where + "normal " + text(hit->normal) + ", expected " +
-                                             text(c.normal));
-    if (!near(rt::length(hit->normal), 1.0, 1e-14))
-      ::test::report_failure(file, line, where + "normal not unit: " + text(hit->normal));
-    if (!(hit->shading_normal == hit->normal))
-      ::test::report_failure(file, line, where + "shading normal differs from the normal");
-    if (hit->face != c.face)
-      ::test::report_failure(file, line, where + "face " + ::test::to_text(hit->face) +
-                                             ", expected " + ::test::to_text(c.face));
+    TEST_CONTEXT((hit ? "hit at t = " + ::test::to_text(hit->t) + ", point " + text(hit->point) +
+                            ", normal " + text(hit->normal)
+                      : std::string("no hit")));
+    CHECK_EQ(hit.has_value(), c.hit);
+    if (!hit || !c.hit) continue;
+    CHECK(near(hit->t, c.t, tol));
+    CHECK(near(hit->point, c.point, tol, scale));
+    CHECK(near(hit->normal, c.normal, tol));
+    CHECK(near(rt::length(hit->normal), 1.0, 1e-14));
+    CHECK(hit->shading_normal == hit->normal);
+    CHECK_EQ(hit->face, c.face);
   }
 }
 

@@ -147,14 +147,10 @@ TEST(Watertight, HandComputedTable) {
       {"oblique", {{0, 0, 1}, {0.25, 0.25, -1}}, kPositive, true, 1.0, {0.5, 0.25, 0.25}},
   }};
   for (const TriangleCase& c : cases) {
+    TEST_CONTEXT("case \"" << c.name << "\"");
     const auto h = rt::intersect_watertight(rt::WatertightRay(c.ray), p0, p1, p2, c.range);
-    if (h.has_value() != c.hit) {
-      test::report_failure(
-          __FILE__, __LINE__,
-          std::string("case \"") + c.name + "\": " + (c.hit ? "no hit" : "unexpected hit"));
-      continue;
-    }
-    if (!h) continue;
+    CHECK_EQ(h.has_value(), c.hit);
+    if (!h || !c.hit) continue;
     CHECK_NEAR(h->t, c.t, 1e-15);
     CHECK_NEAR(h->b0, c.b[0], 1e-15);
     CHECK_NEAR(h->b1, c.b[1], 1e-15);
