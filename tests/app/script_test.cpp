@@ -45,12 +45,11 @@ void check_golden(const std::string& name, const std::string& script) {
 
 TEST(Script, ErrorsWithLineAndColumn) {
   for (const ScriptErrorCase& c : kErrors) {
+    TEST_CONTEXT("script " << test::to_text(c.text));
     auto r = rt::parse_event_script(c.text, "s.events");
-    if (const auto* e = std::get_if<rt::ParseError>(&r)) {
-      CHECK_EQ(e->to_string(), std::string(c.error));
-    } else {
-      test::report_failure(__FILE__, __LINE__, std::string("no error for: ") + c.text);
-    }
+    const auto* e = std::get_if<rt::ParseError>(&r);
+    CHECK(e != nullptr);
+    if (e) CHECK_EQ(e->to_string(), std::string(c.error));
   }
 }
 

@@ -100,14 +100,15 @@ TEST(Trace, RaysFileErrorsWithLineAndColumn) {
       {"1 2 3 0 0 0\n", "r.txt:1:7: error: the ray's direction is zero"},
   };
   for (const Case& c : cases) {
+    TEST_CONTEXT("rays " << test::to_text(c.text));
     const auto r = rt::parse_rays(c.text, "r.txt");
     if (*c.error == '\0') {
       REQUIRE(std::holds_alternative<std::vector<rt::Ray>>(r));
       CHECK_EQ(std::get<std::vector<rt::Ray>>(r).size(), size_t{2});
-    } else if (const auto* e = std::get_if<rt::ParseError>(&r)) {
-      CHECK_EQ(e->to_string(), std::string(c.error));
     } else {
-      test::report_failure(__FILE__, __LINE__, std::string("no error for: ") + c.text);
+      const auto* e = std::get_if<rt::ParseError>(&r);
+      CHECK(e != nullptr);
+      if (e) CHECK_EQ(e->to_string(), std::string(c.error));
     }
   }
 }

@@ -68,12 +68,12 @@ TEST(Viewer, PickEveryPartThenItsGroups) {
                                "snowman/left-eye",  "snowman/right-eye", "snowman/nose",
                                "snowman/hat/brim",  "snowman/hat/crown", "ground"};
   for (const std::string& part : parts) {
+    TEST_CONTEXT("part " << part);
     rt::Viewer v = make_viewer();
     int col = 0, row = 0;
-    if (!find_cell(v, part, col, row)) {
-      test::report_failure(__FILE__, __LINE__, "no cell shows " + part);
-      continue;
-    }
+    const bool shown = find_cell(v, part, col, row);
+    CHECK(shown);
+    if (!shown) continue;
     click(v, col, row);
     CHECK_EQ(v.scene().path_name(v.selection()), part);
     REQUIRE(v.pick_info().has_value());

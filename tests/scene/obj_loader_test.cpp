@@ -90,12 +90,10 @@ std::string polygon_text(const std::vector<Point3>& ring) {
 // add up to the polygon's, with no triangle flipped) — which holds only if no triangle
 // lies outside the polygon or overlaps another.
 void check_triangulation(const std::vector<Point3>& ring, const char* name) {
+  TEST_CONTEXT("polygon \"" << name << "\"");
   const MeshData m = parse_ok(polygon_text(ring));
-  const std::string where = std::string("polygon \"") + name + "\": ";
-  if (m.triangles.size() != ring.size() - 2) {
-    test::report_failure(__FILE__, __LINE__, where + "wrong triangle count");
-    return;
-  }
+  CHECK_EQ(m.triangles.size(), ring.size() - 2);
+  if (m.triangles.size() != ring.size() - 2) return;
   // The polygon's vector area (Newell), from the parsed positions.
   Vec3 polygon;
   for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -105,17 +103,13 @@ void check_triangulation(const std::vector<Point3>& ring, const char* name) {
   double abs_sum = 0.0;
   for (const auto& t : m.triangles) {
     const Vec3 a = area2(m, t);
-    if (rt::dot(a, polygon) < 0.0) {
-      test::report_failure(__FILE__, __LINE__, where + "a triangle is flipped");
-    }
+    CHECK(rt::dot(a, polygon) >= 0.0);  // no triangle flipped
     sum += a;
     abs_sum += rt::length(a);
   }
   // Same total area, and no cancellation (overlapping or outside triangles would need it).
-  if (rt::length(sum - polygon) > 1e-9 * rt::length(polygon) ||
-      std::fabs(abs_sum - rt::length(polygon)) > 1e-9 * rt::length(polygon)) {
-    test::report_failure(__FILE__, __LINE__, where + "area not preserved");
-  }
+  CHECK_NEAR(rt::length(sum - polygon), 0.0, 1e-9 * rt::length(polygon));
+  CHECK_NEAR(abs_sum, rt::length(polygon), 1e-9 * rt::length(polygon));
 }
 
 TEST(ObjLoader, EarClippingPreservesAreaOfConcavePolygons) {
@@ -255,12 +249,11 @@ TEST(ObjLoader, ErrorsNameLineAndColumn) {
        "vertex index 99 is out of range (3 defined so far)"},
   }};
   for (const ErrorCase& c : cases) {
+    TEST_CONTEXT("obj " << test::to_text(c.text));
     const auto result = rt::parse_obj(c.text, "m.obj");
     const auto* err = std::get_if<ParseError>(&result);
-    if (!err) {
-      test::report_failure(__FILE__, __LINE__, std::string("no error for: ") + c.text);
-      continue;
-    }
+    CHECK(err != nullptr);
+    if (!err) continue;
     CHECK_EQ(err->where.file, std::string("m.obj"));
     CHECK_EQ(err->where.line, c.line);
     CHECK_EQ(err->where.column, c.column);
