@@ -94,6 +94,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "scene/obj_loader.h"
+#include "scene/source_file.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -1045,21 +1046,9 @@ std::variant<Scene, ParseError> load_scene_file(const std::string& path) {
 
 std::variant<Scene, ParseError> load_scene_file(const std::string& path,
                                                 std::vector<ParseError>* warnings) {
-  const auto fail = [&](const std::string& what, int error) {
-    return ParseError{{path, 1, 1}, what + ": " + std::generic_category().message(error)};
-  };
-  errno = 0;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail("cannot open file", errno);
-  std::string text;
-  char buffer[1 << 14];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-  const bool read_failed = std::ferror(f) != 0;
-  const int read_error = errno;
-  std::fclose(f);
-  if (read_failed) return fail("cannot read file", read_error);
-  return parse_scene(text, path, warnings);
+  std::variant<std::string, ParseError> text = read_source_file(path);
+  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+  return parse_scene(std::get<std::string>(text), path, warnings);
 }
 
 }  // namespace rt
