@@ -3,18 +3,14 @@
 #include "scene/obj_loader.h"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <unordered_map>
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "scene/source_file.h"
 
 namespace rt {
 
@@ -416,20 +412,9 @@ std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::s
 }
 
 std::variant<MeshData, ParseError> load_obj(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    return ParseError{{path, 1, 1}, "cannot open mesh file '" + path + "': it is a directory"};
-  }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const std::string reason = errno != 0 ? std::strerror(errno) : "cannot be read";
-    return ParseError{{path, 1, 1}, "cannot open mesh file '" + path + "': " + reason};
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return ParseError{{path, 1, 1}, "error reading mesh file '" + path + "'"};
-  return parse_obj(buffer.str(), path);
+  std::variant<std::string, ParseError> text = read_source_file(path, "mesh file '" + path + "'");
+  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+  return parse_obj(std::get<std::string>(text), path);
 }
 
 }  // namespace rt

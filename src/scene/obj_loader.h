@@ -37,7 +37,7 @@ namespace rt {
 std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name);
 
 // Reads and parses the file at `path` (used as given, and as the file name in errors). A file
-// that cannot be read is a ParseError at 1:1 of that path, its message naming the reason.
+// that cannot be read is a ParseError at 1:1 of that path, worded by read_source_file.
 std::variant<MeshData, ParseError> load_obj(const std::string& path);
 
 }  // namespace rt

@@ -711,13 +711,11 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   }
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
-  if (std::FILE* f = std::fopen(path.string().c_str(), "rb")) {
-    std::fclose(f);
-  } else {
-    const std::string reason = std::generic_category().message(errno);
-    return b.error(s, file, "cannot open mesh file '" + path.string() + "': " + reason);
-  }
-  auto loaded = load_obj(path.string());
+  // A file that cannot be read is reported at the `file` value; errors inside it at
+  // OBJ-FILE:LINE:COL.
+  const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'");
+  if (auto* e = std::get_if<ParseError>(&text)) return b.error(s, file, e->message);
+  auto loaded = parse_obj(std::get<std::string>(text), path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
   const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh, transform_of(s))) return e;

@@ -275,6 +275,13 @@ TEST(ObjLoader, MissingFileIsAnErrorAtOneOne) {
   CHECK(err.message.find("No such file") != std::string::npos);
 }
 
+TEST(ObjLoader, DirectoryIsAnErrorAtOneOne) {
+  const auto result = rt::load_obj("/");
+  REQUIRE(std::holds_alternative<ParseError>(result));
+  CHECK_EQ(std::get<ParseError>(result).to_string(),
+           std::string("/:1:1: error: cannot read mesh file '/': Is a directory"));
+}
+
 // scenes/models/, found from this source file's path.
 std::string model(const char* name) {
   return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "scenes" / "models" / name)

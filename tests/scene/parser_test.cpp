@@ -673,6 +673,12 @@ TEST(ParserMesh, Errors) {
   REQUIRE(e != nullptr);
   CHECK_EQ(e->to_string(), std::string("dir/a.scene:1:11: error: mesh: cannot open mesh file "
                                        "'dir/nowhere.obj': No such file or directory"));
+  // A directory is reported at the `file` value too, in read_source_file's words.
+  const auto directory = rt::parse_scene("mesh file /\n", "dir/a.scene");
+  e = std::get_if<rt::ParseError>(&directory);
+  REQUIRE(e != nullptr);
+  CHECK_EQ(e->to_string(),
+           std::string("dir/a.scene:1:11: error: mesh: cannot read mesh file '/': Is a directory"));
   write_file("parser_mesh_bad_tmp.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
   const auto bad = rt::parse_scene("mesh file parser_mesh_bad_tmp.obj\n", "b.scene");
   std::remove("parser_mesh_bad_tmp.obj");
