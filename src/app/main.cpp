@@ -6,11 +6,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -28,6 +26,7 @@
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/parser.h"
+#include "scene/source_file.h"
 #include "terminal/detect.h"
 #include "terminal/frame_encoder.h"
 
@@ -109,22 +108,6 @@ std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   return scene;
 }
 
-// The whole of a user's file, or the FILE:1:1 error saying why it cannot be read (a
-// directory included, which an ifstream would open without complaint).
-std::variant<std::string, rt::ParseError> read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    return rt::ParseError{{path, 1, 1}, "cannot read file: Is a directory"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return rt::ParseError{{path, 1, 1},
-                          "cannot open file: " + std::string(std::strerror(errno))};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 bool write_output(const std::string& bytes, const std::optional<std::string>& path) {
   if (path) {
     std::ofstream out(*path, std::ios::binary);
@@ -145,7 +128,7 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
 
 // `trace --rays FILE`: the whole file is checked before anything is printed.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
-  auto file = read_text_file(*cmd.rays_path);
+  auto file = rt::read_source_file(*cmd.rays_path);
   if (const auto* e = std::get_if<rt::ParseError>(&file)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return kExitBadInput;
@@ -167,7 +150,7 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
 int run_script(const rt::Scene& scene, const rt::Command& cmd) {
   std::vector<rt::ScriptStep> steps;
   if (cmd.events_path) {
-    auto file = read_text_file(*cmd.events_path);
+    auto file = rt::read_source_file(*cmd.events_path);
     if (const auto* e = std::get_if<rt::ParseError>(&file)) {
       std::fprintf(stderr, "%s\n", e->to_string().c_str());
       return kExitBadInput;
