@@ -2,6 +2,7 @@
 add_library(rayterm_scene STATIC
   scene.cpp
   source_file.cpp
+  statement.cpp
   tokenizer.cpp
   parser.cpp
   obj_loader.cpp

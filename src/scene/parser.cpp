@@ -95,6 +95,7 @@
 #include "geometry/triangle.h"
 #include "scene/obj_loader.h"
 #include "scene/source_file.h"
+#include "scene/statement.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -103,26 +104,6 @@ namespace {
 
 // ---------------------------------------------------------------------------------------
 // Key tables.
-
-enum class Values { Numbers, Word, Flag };
-
-// The check each value of a key must pass, applied by the generic pass.
-enum class Rule {
-  Any,
-  Positive,       // every value > 0 (radius, radii, window, distance)
-  NonNegative,    // every value >= 0 (colours, coefficients, intensity)
-  NonZero,        // no value is 0, nor below 1e-30 in magnitude (scale factors)
-  NonZeroVector,  // not all values 0 (normal, direction, up)
-  RotateAxis,     // the first three values are not all 0 (rotate)
-  FieldOfView,    // 0 < value < 180
-};
-
-constexpr int kUnlimited = std::numeric_limits<int>::max();
-
-// No number in a scene may exceed this in magnitude (nor a scale factor be below its
-// inverse): the BVH keeps its boxes as floats inside ±1e30 (Bvh::kMaxCoordinate), and
-// transforms beyond it leave the quadrics' products to overflow or underflow.
-constexpr double kMaxSceneNumber = Bvh::kMaxCoordinate;
 
 // The largest magnitude among the entries of an affine matrix (its last row is 0 0 0 1);
 // NaN if one is NaN.
@@ -145,33 +126,12 @@ std::string shortest(double v) {
   return std::string(text.data(), r.ptr);
 }
 
-struct KeySpec {
-  std::string_view name;  // empty: the values directly after the keyword (background)
-  Values values = Values::Numbers;
-  int count = 0;       // how many numbers
-  int alt_count = -1;  // a second allowed count (scale: 1 or 3), or -1
-  Rule rule = Rule::Any;
-  int min_times = 0;  // 1: required
-  int max_times = 1;
-};
-
-constexpr KeySpec number_key(std::string_view name, int count, Rule rule = Rule::Any,
-                             int min_times = 0) {
-  return {name, Values::Numbers, count, -1, rule, min_times, 1};
-}
-constexpr KeySpec word_key(std::string_view name, int min_times = 0) {
-  return {name, Values::Word, 0, -1, Rule::Any, min_times, 1};
-}
-constexpr KeySpec flag_key(std::string_view name) {
-  return {name, Values::Flag, 0, -1, Rule::Any, 0, 1};
-}
-
 // Accepted by every keyword whose spec says `transformable`, in any number.
 constexpr KeySpec kTransformKeys[] = {
-    {"translate", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited},
-    {"scale", Values::Numbers, 1, 3, Rule::NonZero, 0, kUnlimited},
-    {"rotate", Values::Numbers, 4, -1, Rule::RotateAxis, 0, kUnlimited},
-    {"about", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited},  // right after a rotate
+    {"translate", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, {}},
+    {"scale", Values::Numbers, 1, 3, Rule::NonZero, 0, kUnlimited, {}},
+    {"rotate", Values::Numbers, 4, -1, Rule::RotateAxis, 0, kUnlimited, {}},
+    {"about", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, "rotate"},
 };
 
 constexpr KeySpec kCameraKeys[] = {
@@ -230,7 +190,7 @@ constexpr KeySpec kQuadricKeys[] = {
 };
 constexpr KeySpec kTriangleKeys[] = {
     word_key("name"),
-    {"v", Values::Numbers, 3, -1, Rule::Any, 3, 3},
+    {"v", Values::Numbers, 3, -1, Rule::Any, 3, 3, {}},
     word_key("material"),
 };
 constexpr KeySpec kCylinderKeys[] = {
@@ -256,49 +216,6 @@ constexpr KeySpec kMeshKeys[] = {
     word_key("smooth"),
 };
 constexpr KeySpec kGroupKeys[] = {word_key("name")};
-
-// ---------------------------------------------------------------------------------------
-// A line read against its key table.
-
-struct Entry {
-  const KeySpec* spec = nullptr;
-  Token key;  // the key (for background's values and a material's leading
-              // name: the keyword or the name itself)
-  std::vector<Token> values;
-  std::vector<double> numbers;  // the values read as numbers (Numbers keys)
-};
-
-struct Statement {
-  int line = 0;
-  Token keyword;
-  std::string label;           // "sphere", "light point": the prefix of this line's messages
-  std::vector<Entry> entries;  // in the order written
-
-  const Entry* find(std::string_view key) const {
-    for (const Entry& e : entries) {
-      if (e.spec->name == key) return &e;
-    }
-    return nullptr;
-  }
-  bool has(std::string_view key) const { return find(key) != nullptr; }
-  Vec3 vec3(std::string_view key, const Vec3& fallback) const {
-    const Entry* e = find(key);
-    return e ? Vec3{e->numbers[0], e->numbers[1], e->numbers[2]} : fallback;
-  }
-  double number(std::string_view key, double fallback) const {
-    const Entry* e = find(key);
-    return e ? e->numbers[0] : fallback;
-  }
-  std::string word(std::string_view key) const {
-    const Entry* e = find(key);
-    return e ? std::string(e->values[0].text) : std::string();
-  }
-  // Where to point for something about `key`: its key word if written, else the keyword.
-  const Token& where(std::string_view key) const {
-    const Entry* e = find(key);
-    return e ? e->key : keyword;
-  }
-};
 
 class Builder;
 using Handler = std::optional<ParseError> (*)(Builder&, const Statement&);
@@ -334,10 +251,6 @@ class Builder {
   ParseError error(int line, const Token& at, std::string message) const {
     return {{file_, line, at.column}, std::move(message)};
   }
-  ParseError error(const Statement& s, const Token& at, const std::string& message) const {
-    return error(s.line, at, s.label + ": " + message);
-  }
-
   // The first `camera` / `background` line, or nullopt.
   std::optional<int> first_line_of(std::string_view keyword) const {
     const auto it = single_lines_.find(std::string(keyword));
@@ -383,7 +296,7 @@ class Builder {
       const std::optional<int> index = material_index(name);
       if (!index) {
         const std::string hint = "(define it first with 'material " + name + " …')";
-        return error(s, m->values[0], "undefined material '" + name + "' " + hint);
+        return s.error(m->values[0], "undefined material '" + name + "' " + hint);
       }
       node.material = *index;
     }
@@ -391,11 +304,11 @@ class Builder {
       node.name = std::string(n->values[0].text);
       // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
       if (node.name.find('/') != std::string::npos)
-        return error(s, n->values[0], "name '" + node.name + "' must not contain '/'");
+        return s.error(n->values[0], "name '" + node.name + "' must not contain '/'");
       const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
       if (!fresh) {
-        return error(
-            s, n->values[0],
+        return s.error(
+            n->values[0],
             "repeated name '" + node.name + "' (first on line " + std::to_string(it->second) + ")");
       }
     }
@@ -407,12 +320,12 @@ class Builder {
                                 ? scene.world_from_node(node.parent) * parent_from_local
                                 : parent_from_local;
     if (const double e = largest_entry(world.matrix()); !(e <= kMaxSceneNumber)) {
-      return error(s, s.keyword,
+      return s.error(s.keyword,
                    "with its groups' transforms, its transform reaches " + shortest(e) +
                        ", beyond ±1e30 (keep the composed scales and moves within it)");
     }
     if (const double e = largest_entry(world.inverse_matrix()); !(e <= kMaxSceneNumber)) {
-      return error(s, s.keyword,
+      return s.error(s.keyword,
                    "with its groups' transforms, its transform scales by about " +
                        shortest(1.0 / e) + ", below 1e-30 (keep the composed scales above it)");
     }
@@ -533,8 +446,8 @@ Transform transform_of(const Statement& s) {
 
 std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
   if (const std::optional<int> first = b.first_line_of("camera")) {
-    return b.error(
-        s, s.keyword,
+    return s.error(
+        s.keyword,
         "only one camera line is allowed (the first is on line " + std::to_string(*first) + ")");
   }
   CameraSpec c;
@@ -545,17 +458,17 @@ std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
     const Entry* fov = s.find("fov");
     const Entry* window = s.find("window");
     const Token& later = fov->key.column > window->key.column ? fov->key : window->key;
-    return b.error(s, later, "give either 'fov DEG' or 'window W H', not both");
+    return s.error(later, "give either 'fov DEG' or 'window W H', not both");
   }
   if (c.eye == c.at) {
-    return b.error(s, s.has("at") ? s.where("at") : s.where("eye"),
+    return s.error(s.has("at") ? s.where("at") : s.where("eye"),
                    "'eye' and 'at' are the same point (no view direction)");
   }
   // up must not be parallel to the view direction eye - at: |v × up| = 0.
   const Vec3 view = normalize(rescaled(c.eye - c.at));
   const Vec3 up = normalize(rescaled(c.up));
   if (length(cross(view, up)) <= 1e-9) {
-    return b.error(s, s.where("up"), "'up' is parallel to the view direction (eye - at)");
+    return s.error(s.where("up"), "'up' is parallel to the view direction (eye - at)");
   }
   if (const Entry* window = s.find("window")) {
     c.projection = CameraSpec::Projection::Window;
@@ -571,7 +484,7 @@ std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
 
 std::optional<ParseError> handle_background(Builder& b, const Statement& s) {
   if (const std::optional<int> first = b.first_line_of("background")) {
-    return b.error(s, s.keyword,
+    return s.error(s.keyword,
                    "only one background line is allowed (the first is on line " +
                        std::to_string(*first) + ")");
   }
@@ -586,7 +499,7 @@ std::optional<ParseError> handle_material(Builder& b, const Statement& s) {
   m.name = s.word("name");
   if (b.material_index(m.name)) {
     const std::optional<int> line = b.material_line(m.name);
-    return b.error(s, s.find("name")->values[0],
+    return s.error(s.find("name")->values[0],
                    "repeated material name '" + m.name + "' (" +
                        (line ? "first on line " + std::to_string(*line) : "a built-in material") +
                        ")");
@@ -651,7 +564,7 @@ std::optional<ParseError> handle_quadric(Builder& b, const Statement& s) {
     if (i < 9 && k[i] != 0) any_quadratic_or_linear = true;
   }
   if (!any_quadratic_or_linear) {
-    return b.error(s, e.key, "coefficients A to I are all zero (no surface)");
+    return s.error(e.key, "coefficients A to I are all zero (no surface)");
   }
   return b.add_node(s, std::make_shared<Quadric>(k), transform_of(s));
 }
@@ -667,7 +580,7 @@ std::optional<ParseError> handle_triangle(Builder& b, const Statement& s) {
   const Vec3 e1 = rescaled(p[1] - p[0]);
   const Vec3 e2 = rescaled(p[2] - p[0]);
   if (length(cross(e1, e2)) <= 1e-12 * length(e1) * length(e2)) {
-    return b.error(s, s.keyword, "the three vertices are collinear (zero area)");
+    return s.error(s.keyword, "the three vertices are collinear (zero area)");
   }
   return b.add_node(s, std::make_shared<Triangle>(p[0], p[1], p[2]), transform_of(s));
 }
@@ -676,7 +589,7 @@ std::optional<ParseError> handle_cylinder(Builder& b, const Statement& s) {
   const Point3 base = s.vec3("base", {});
   const Point3 top = s.vec3("top", {});
   if (base == top)
-    return b.error(s, s.where("top"),
+    return s.error(s.where("top"),
                    "'base' and 'top' are the same point "
                    "(zero-length axis)");
   const auto shape = std::make_shared<Cylinder>(base, top, s.number("radius", 1), !s.has("open"));
@@ -687,7 +600,7 @@ std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
   const Point3 base = s.vec3("base", {});
   const Point3 apex = s.vec3("apex", {});
   if (base == apex)
-    return b.error(s, s.where("apex"),
+    return s.error(s.where("apex"),
                    "'base' and 'apex' are the same point "
                    "(zero-length axis)");
   const auto shape = std::make_shared<Cone>(base, apex, s.number("radius", 1), !s.has("open"));
@@ -705,7 +618,7 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   if (const Entry* e = s.find("smooth")) {
     const std::string_view v = e->values[0].text;
     if (v != "on" && v != "off") {
-      return b.error(s, e->values[0], "'smooth' takes 'on' or 'off', got '" + std::string(v) + "'");
+      return s.error(e->values[0], "'smooth' takes 'on' or 'off', got '" + std::string(v) + "'");
     }
     shading = v == "on" ? MeshShading::Smooth : MeshShading::Flat;
   }
@@ -714,7 +627,7 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   // A file that cannot be read is reported at the `file` value; errors inside it at
   // OBJ-FILE:LINE:COL.
   const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'");
-  if (auto* e = std::get_if<ParseError>(&text)) return b.error(s, file, e->message);
+  if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   auto loaded = parse_obj(std::get<std::string>(text), path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
   const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
@@ -735,7 +648,7 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   }
   if (any_differs) node.face_materials = std::move(faces);
   if (const std::size_t n = mesh->degenerate_count()) {
-    b.warnings.push_back(b.error(s, file, std::to_string(n) + " degenerate triangle" +
+    b.warnings.push_back(s.error(file, std::to_string(n) + " degenerate triangle" +
                                               (n == 1 ? "" : "s") + " skipped (zero area)"));
   }
   return std::nullopt;
@@ -748,7 +661,7 @@ std::optional<ParseError> handle_group(Builder& b, const Statement& s) {
 }
 
 std::optional<ParseError> handle_end(Builder& b, const Statement& s) {
-  if (!b.close_group()) return b.error(s, s.keyword, "'end' without an open 'group'");
+  if (!b.close_group()) return s.error(s.keyword, "'end' without an open 'group'");
   return std::nullopt;
 }
 
@@ -774,208 +687,6 @@ const KeywordSpec kKeywords[] = {
     {"end", "", false, false, {}, handle_end},
 };
 
-// "a, b or c": for the lists of accepted words in messages.
-std::string or_list(const std::vector<std::string_view>& words) {
-  std::string out;
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    if (i > 0) out += (i + 1 == words.size()) ? " or " : ", ";
-    out += words[i];
-  }
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------
-// The generic pass: one line read against its key table.
-
-class StatementReader {
- public:
-  StatementReader(const Builder& b, const TokenLine& line, const KeywordSpec& spec, Statement& s)
-      : b_(b), tokens_(line.tokens), spec_(spec), s_(s) {}
-
-  std::optional<ParseError> read(std::size_t first) {
-    std::size_t i = first;
-    // background: the values follow the keyword directly.
-    if (!spec_.keys.empty() && spec_.keys[0].name.empty()) {
-      if (auto e = read_values(spec_.keys[0], s_.keyword, i)) return e;
-    }
-    // material NAME: the first word is the name unless it is one of the keys.
-    if (spec_.leading_name && i < tokens_.size() && !find_key(tokens_[i].text)) {
-      s_.entries.push_back({find_key("name"), tokens_[i], {tokens_[i]}, {}});
-      ++i;
-    }
-    while (i < tokens_.size()) {
-      const Token& key = tokens_[i];
-      const KeySpec* k = find_key(key.text);
-      if (!k)
-        return b_.error(s_, key, "unknown key '" + std::string(key.text) + "' " + expected_keys());
-      const int times = count_of(*k);
-      if (times == k->max_times) {
-        if (k->max_times == 1) {
-          return b_.error(s_, key, "repeated key '" + std::string(k->name) + "'");
-        }
-        return b_.error(s_, key,
-                        "'" + std::string(k->name) + "' may be given at most " +
-                            std::to_string(k->max_times) + " times");
-      }
-      if (k->name == "about" && (s_.entries.empty() || s_.entries.back().spec->name != "rotate")) {
-        return b_.error(s_, key, "'about' must directly follow the values of a 'rotate'");
-      }
-      if (auto e = read_values(*k, key, ++i)) return e;
-    }
-    return check_required();
-  }
-
- private:
-  const KeySpec* find_key(std::string_view word) const {
-    for (const KeySpec& k : spec_.keys) {
-      if (!k.name.empty() && k.name == word) return &k;
-    }
-    if (spec_.transformable) {
-      for (const KeySpec& k : kTransformKeys) {
-        if (k.name == word) return &k;
-      }
-    }
-    return nullptr;
-  }
-
-  int count_of(const KeySpec& k) const {
-    int n = 0;
-    for (const Entry& e : s_.entries) n += (e.spec == &k);
-    return n;
-  }
-
-  std::string expected_keys() const {
-    std::vector<std::string_view> names;
-    for (const KeySpec& k : spec_.keys) {
-      if (!k.name.empty()) names.push_back(k.name);
-    }
-    if (spec_.transformable) {
-      for (const KeySpec& k : kTransformKeys) names.push_back(k.name);
-    }
-    if (names.empty()) return "(" + s_.label + " takes no keys)";
-    return "(expected " + or_list(names) + ")";
-  }
-
-  // The values of key `k` starting at tokens_[i]; advances i past them.
-  std::optional<ParseError> read_values(const KeySpec& k, const Token& key, std::size_t& i) {
-    const std::string shown = "'" + std::string(k.name.empty() ? s_.label : k.name) + "'";
-    Entry entry{&k, key, {}, {}};
-    if (k.values == Values::Word) {
-      // A name is exactly the next word, whatever it is.
-      if (i >= tokens_.size()) return b_.error(s_, key, shown + " takes 1 word, got 0");
-      entry.values.push_back(tokens_[i++]);
-      s_.entries.push_back(std::move(entry));
-      return std::nullopt;
-    }
-    // Numbers and flags: every word up to the next key of this line.
-    while (i < tokens_.size() && !find_key(tokens_[i].text)) entry.values.push_back(tokens_[i++]);
-    const int got = static_cast<int>(entry.values.size());
-    const int want = k.values == Values::Flag ? 0 : k.count;
-    if (got != want && got != k.alt_count) {
-      // Too many values, one of them a word: more likely a misspelt key than a bad number.
-      if (got > std::max(want, k.alt_count)) {
-        for (const Token& t : entry.values) {
-          if (parse_number(t.text).status == NumberStatus::NotANumber) {
-            return b_.error(s_, t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
-          }
-        }
-      }
-      std::string takes;
-      if (k.values == Values::Flag) {
-        takes = "takes no values";
-      } else if (k.alt_count >= 0) {
-        takes =
-            "takes " + std::to_string(k.count) + " or " + std::to_string(k.alt_count) + " numbers";
-      } else {
-        takes = "takes " + std::to_string(want) + (want == 1 ? " number" : " numbers");
-      }
-      return b_.error(s_, key, shown + " " + takes + ", got " + std::to_string(got));
-    }
-    for (const Token& t : entry.values) {
-      const ParsedNumber n = parse_number(t.text);
-      if (n.status == NumberStatus::NotANumber) {
-        return b_.error(s_, t, "'" + std::string(t.text) + "' is not a number");
-      }
-      if (n.status == NumberStatus::NotFinite) {
-        return b_.error(s_, t, "'" + std::string(t.text) + "' is not a finite number");
-      }
-      if (std::fabs(n.value) > kMaxSceneNumber) {
-        return b_.error(s_, t, "'" + std::string(t.text) +
-                                   "' is beyond ±1e30, the largest number a scene may use");
-      }
-      entry.numbers.push_back(n.value);
-    }
-    if (auto e = check_rule(k, entry, shown)) return e;
-    s_.entries.push_back(std::move(entry));
-    return std::nullopt;
-  }
-
-  std::optional<ParseError> check_rule(const KeySpec& k, const Entry& e,
-                                       const std::string& shown) const {
-    const std::vector<double>& n = e.numbers;
-    for (std::size_t j = 0; j < n.size(); ++j) {
-      const std::string value(e.values[j].text);
-      switch (k.rule) {
-        case Rule::Positive:
-          if (!(n[j] > 0))
-            return b_.error(s_, e.values[j], shown + " must be positive, got " + value);
-          break;
-        case Rule::NonNegative:
-          if (n[j] < 0) {
-            return b_.error(s_, e.values[j], shown + " must not be negative, got " + value);
-          }
-          break;
-        case Rule::NonZero:
-          if (n[j] == 0) return b_.error(s_, e.values[j], shown + " must not be zero");
-          // 1/factor is the object-space ray's scale: beyond 1e30 its products underflow.
-          if (std::fabs(n[j]) < 1.0 / kMaxSceneNumber) {
-            return b_.error(s_, e.values[j],
-                            shown + " factor " + value + " is below 1e-30, the smallest allowed");
-          }
-          break;
-        case Rule::FieldOfView:
-          if (!(n[j] > 0 && n[j] < 180)) {
-            return b_.error(s_, e.values[j],
-                            shown + " must be between 0 and 180 degrees (exclusive), got " + value);
-          }
-          break;
-        default:
-          break;
-      }
-    }
-    if (k.rule == Rule::NonZeroVector && n[0] == 0 && n[1] == 0 && n[2] == 0) {
-      return b_.error(s_, e.key, shown + " must not be the zero vector");
-    }
-    if (k.rule == Rule::RotateAxis && n[0] == 0 && n[1] == 0 && n[2] == 0) {
-      return b_.error(s_, e.key,
-                      shown +
-                          " axis must not be the zero vector (rotate AX AY AZ "
-                          "DEG)");
-    }
-    return std::nullopt;
-  }
-
-  std::optional<ParseError> check_required() const {
-    for (const KeySpec& k : spec_.keys) {
-      const int times = count_of(k);
-      if (times >= k.min_times) continue;
-      if (k.name.empty()) continue;  // positional values are always read
-      if (k.min_times == 1) {
-        return b_.error(s_, s_.keyword, "missing key '" + std::string(k.name) + "'");
-      }
-      return b_.error(s_, s_.keyword,
-                      "'" + std::string(k.name) + "' must be given " + std::to_string(k.min_times) +
-                          " times, got " + std::to_string(times));
-    }
-    return std::nullopt;
-  }
-
-  const Builder& b_;
-  const std::vector<Token>& tokens_;
-  const KeywordSpec& spec_;
-  Statement& s_;
-};
-
 // One line: find its keyword (and kind), read it, hand it to the handler.
 std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
   const Token& keyword = line.tokens[0];
@@ -993,6 +704,7 @@ std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
         "unknown keyword '" + std::string(keyword.text) + "' (expected " + or_list(known) + ")");
   }
   Statement s;
+  s.file = b.file();
   s.line = line.number;
   s.keyword = keyword;
   s.label = std::string(keyword.text);
@@ -1003,7 +715,7 @@ std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
     std::vector<std::string_view> kinds;
     for (const KeywordSpec* r : rows) kinds.push_back(r->kind);
     if (line.tokens.size() < 2) {
-      return b.error(s, keyword, "missing kind (expected " + or_list(kinds) + ")");
+      return s.error(keyword, "missing kind (expected " + or_list(kinds) + ")");
     }
     const Token& kind = line.tokens[1];
     spec = nullptr;
@@ -1011,14 +723,18 @@ std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
       if (r->kind == kind.text) spec = r;
     }
     if (!spec) {
-      return b.error(
-          s, kind,
+      return s.error(
+          kind,
           "unknown kind '" + std::string(kind.text) + "' (expected " + or_list(kinds) + ")");
     }
     s.label += " " + std::string(spec->kind);
     first = 2;
   }
-  if (std::optional<ParseError> e = StatementReader(b, line, *spec, s).read(first)) return e;
+  const StatementForm form{spec->keys, spec->transformable ? std::span<const KeySpec>(kTransformKeys)
+                                                           : std::span<const KeySpec>(),
+                           spec->leading_name};
+  const std::span<const Token> words = std::span<const Token>(line.tokens).subspan(first);
+  if (std::optional<ParseError> e = read_keys(words, form, s)) return e;
   return spec->handler(b, s);
 }
 

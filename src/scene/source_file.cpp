@@ -11,8 +11,8 @@ namespace rt {
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what) {
   const auto fail = [&](std::string_view step, std::error_code reason) {
-    return ParseError{{path, 1, 1}, std::string(step) + " " + std::string(what) + ": " +
-                                        reason.message()};
+    return ParseError{{path, 1, 1},
+                      std::string(step) + " " + std::string(what) + ": " + reason.message()};
   };
   // A directory opens without complaint on some systems and fails only when read: say so
   // before opening, the same way everywhere.

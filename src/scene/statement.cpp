@@ -1,0 +1,243 @@
+// The grammar of a statement: one generic pass over a line's words, driven by its key table.
+#include "scene/statement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace rt {
+
+const Entry* Statement::find(std::string_view key) const {
+  for (const Entry& e : entries) {
+    if (e.spec->name == key) return &e;
+  }
+  return nullptr;
+}
+
+Vec3 Statement::vec3(std::string_view key, const Vec3& fallback) const {
+  const Entry* e = find(key);
+  return e ? Vec3{e->numbers[0], e->numbers[1], e->numbers[2]} : fallback;
+}
+
+double Statement::number(std::string_view key, double fallback) const {
+  const Entry* e = find(key);
+  return e ? e->numbers[0] : fallback;
+}
+
+std::string Statement::word(std::string_view key) const {
+  const Entry* e = find(key);
+  return e ? std::string(e->values[0].text) : std::string();
+}
+
+const Token& Statement::where(std::string_view key) const {
+  const Entry* e = find(key);
+  return e ? e->key : keyword;
+}
+
+ParseError Statement::error(const Token& at, const std::string& message) const {
+  return {{file, line, at.column}, label + ": " + message};
+}
+
+std::string or_list(const std::vector<std::string_view>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += (i + 1 == words.size()) ? " or " : ", ";
+    out += words[i];
+  }
+  return out;
+}
+
+namespace {
+
+class StatementReader {
+ public:
+  StatementReader(std::span<const Token> tokens, const StatementForm& form, Statement& s)
+      : tokens_(tokens), form_(form), s_(s) {}
+
+  std::optional<ParseError> read() {
+    std::size_t i = 0;
+    // background: the values follow the keyword directly.
+    if (!form_.keys.empty() && form_.keys[0].name.empty()) {
+      if (auto e = read_values(form_.keys[0], s_.keyword, i)) return e;
+    }
+    // material NAME: the first word is the name unless it is one of the keys.
+    if (form_.leading_name && i < tokens_.size() && !find_key(tokens_[i].text)) {
+      s_.entries.push_back({find_key("name"), tokens_[i], {tokens_[i]}, {}});
+      ++i;
+    }
+    while (i < tokens_.size()) {
+      const Token& key = tokens_[i];
+      const KeySpec* k = find_key(key.text);
+      if (!k)
+        return s_.error(key, "unknown key '" + std::string(key.text) + "' " + expected_keys());
+      const int times = count_of(*k);
+      if (times == k->max_times) {
+        if (k->max_times == 1) {
+          return s_.error(key, "repeated key '" + std::string(k->name) + "'");
+        }
+        return s_.error(key, "'" + std::string(k->name) + "' may be given at most " +
+                                 std::to_string(k->max_times) + " times");
+      }
+      if (!k->follows.empty() &&
+          (s_.entries.empty() || s_.entries.back().spec->name != k->follows)) {
+        return s_.error(key, "'" + std::string(k->name) +
+                                 "' must directly follow the values of a '" +
+                                 std::string(k->follows) + "'");
+      }
+      if (auto e = read_values(*k, key, ++i)) return e;
+    }
+    return check_required();
+  }
+
+ private:
+  const KeySpec* find_key(std::string_view word) const {
+    for (const KeySpec& k : form_.keys) {
+      if (!k.name.empty() && k.name == word) return &k;
+    }
+    for (const KeySpec& k : form_.shared_keys) {
+      if (k.name == word) return &k;
+    }
+    return nullptr;
+  }
+
+  int count_of(const KeySpec& k) const {
+    int n = 0;
+    for (const Entry& e : s_.entries) n += (e.spec == &k);
+    return n;
+  }
+
+  std::string expected_keys() const {
+    std::vector<std::string_view> names;
+    for (const KeySpec& k : form_.keys) {
+      if (!k.name.empty()) names.push_back(k.name);
+    }
+    for (const KeySpec& k : form_.shared_keys) names.push_back(k.name);
+    if (names.empty()) return "(" + s_.label + " takes no keys)";
+    return "(expected " + or_list(names) + ")";
+  }
+
+  // The values of key `k` starting at tokens_[i]; advances i past them.
+  std::optional<ParseError> read_values(const KeySpec& k, const Token& key, std::size_t& i) {
+    const std::string shown = "'" + std::string(k.name.empty() ? s_.label : k.name) + "'";
+    Entry entry{&k, key, {}, {}};
+    if (k.values == Values::Word) {
+      // A name is exactly the next word, whatever it is.
+      if (i >= tokens_.size()) return s_.error(key, shown + " takes 1 word, got 0");
+      entry.values.push_back(tokens_[i++]);
+      s_.entries.push_back(std::move(entry));
+      return std::nullopt;
+    }
+    // Numbers and flags: every word up to the next key of this line.
+    while (i < tokens_.size() && !find_key(tokens_[i].text)) entry.values.push_back(tokens_[i++]);
+    const int got = static_cast<int>(entry.values.size());
+    const int want = k.values == Values::Flag ? 0 : k.count;
+    if (got != want && got != k.alt_count) {
+      // Too many values, one of them a word: more likely a misspelt key than a bad number.
+      if (got > std::max(want, k.alt_count)) {
+        for (const Token& t : entry.values) {
+          if (parse_number(t.text).status == NumberStatus::NotANumber) {
+            return s_.error(t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
+          }
+        }
+      }
+      std::string takes;
+      if (k.values == Values::Flag) {
+        takes = "takes no values";
+      } else if (k.alt_count >= 0) {
+        takes =
+            "takes " + std::to_string(k.count) + " or " + std::to_string(k.alt_count) + " numbers";
+      } else {
+        takes = "takes " + std::to_string(want) + (want == 1 ? " number" : " numbers");
+      }
+      return s_.error(key, shown + " " + takes + ", got " + std::to_string(got));
+    }
+    for (const Token& t : entry.values) {
+      const ParsedNumber n = parse_number(t.text);
+      if (n.status == NumberStatus::NotANumber) {
+        return s_.error(t, "'" + std::string(t.text) + "' is not a number");
+      }
+      if (n.status == NumberStatus::NotFinite) {
+        return s_.error(t, "'" + std::string(t.text) + "' is not a finite number");
+      }
+      if (std::fabs(n.value) > kMaxSceneNumber) {
+        return s_.error(
+            t, "'" + std::string(t.text) + "' is beyond ±1e30, the largest number a scene may use");
+      }
+      entry.numbers.push_back(n.value);
+    }
+    if (auto e = check_rule(k, entry, shown)) return e;
+    s_.entries.push_back(std::move(entry));
+    return std::nullopt;
+  }
+
+  std::optional<ParseError> check_rule(const KeySpec& k, const Entry& e,
+                                       const std::string& shown) const {
+    const std::vector<double>& n = e.numbers;
+    for (std::size_t j = 0; j < n.size(); ++j) {
+      const std::string value(e.values[j].text);
+      switch (k.rule) {
+        case Rule::Positive:
+          if (!(n[j] > 0)) return s_.error(e.values[j], shown + " must be positive, got " + value);
+          break;
+        case Rule::NonNegative:
+          if (n[j] < 0) {
+            return s_.error(e.values[j], shown + " must not be negative, got " + value);
+          }
+          break;
+        case Rule::NonZero:
+          if (n[j] == 0) return s_.error(e.values[j], shown + " must not be zero");
+          // 1/factor is the object-space ray's scale: beyond 1e30 its products underflow.
+          if (std::fabs(n[j]) < 1.0 / kMaxSceneNumber) {
+            return s_.error(e.values[j],
+                            shown + " factor " + value + " is below 1e-30, the smallest allowed");
+          }
+          break;
+        case Rule::FieldOfView:
+          if (!(n[j] > 0 && n[j] < 180)) {
+            return s_.error(e.values[j],
+                            shown + " must be between 0 and 180 degrees (exclusive), got " + value);
+          }
+          break;
+        default:
+          break;
+      }
+    }
+    if (k.rule == Rule::NonZeroVector && n[0] == 0 && n[1] == 0 && n[2] == 0) {
+      return s_.error(e.key, shown + " must not be the zero vector");
+    }
+    if (k.rule == Rule::RotateAxis && n[0] == 0 && n[1] == 0 && n[2] == 0) {
+      return s_.error(e.key, shown +
+                                 " axis must not be the zero vector (rotate AX AY AZ "
+                                 "DEG)");
+    }
+    return std::nullopt;
+  }
+
+  std::optional<ParseError> check_required() const {
+    for (const KeySpec& k : form_.keys) {
+      const int times = count_of(k);
+      if (times >= k.min_times) continue;
+      if (k.name.empty()) continue;  // positional values are always read
+      if (k.min_times == 1) {
+        return s_.error(s_.keyword, "missing key '" + std::string(k.name) + "'");
+      }
+      return s_.error(s_.keyword, "'" + std::string(k.name) + "' must be given " +
+                                      std::to_string(k.min_times) + " times, got " +
+                                      std::to_string(times));
+    }
+    return std::nullopt;
+  }
+
+  std::span<const Token> tokens_;
+  const StatementForm& form_;
+  Statement& s_;
+};
+
+}  // namespace
+
+std::optional<ParseError> read_keys(std::span<const Token> tokens, const StatementForm& form,
+                                    Statement& s) {
+  return StatementReader(tokens, form, s).read();
+}
+
+}  // namespace rt
