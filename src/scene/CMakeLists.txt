@@ -1,6 +1,7 @@
 # The scene model and its loaders. Uses geometry and math.
 add_library(rayterm_scene STATIC
   scene.cpp
+  scene_builder.cpp
   source_file.cpp
   statement.cpp
   tokenizer.cpp

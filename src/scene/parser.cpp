@@ -94,6 +94,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "scene/obj_loader.h"
+#include "scene/scene_builder.h"
 #include "scene/source_file.h"
 #include "scene/statement.h"
 #include "scene/tokenizer.h"
@@ -104,35 +105,6 @@ namespace {
 
 // ---------------------------------------------------------------------------------------
 // Key tables.
-
-// The largest magnitude among the entries of an affine matrix (its last row is 0 0 0 1);
-// NaN if one is NaN.
-double largest_entry(const Mat4& a) {
-  double largest = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      const double e = std::fabs(a.m[i][j]);
-      if (std::isnan(e)) return e;
-      largest = std::max(largest, e);
-    }
-  }
-  return largest;
-}
-
-// A number in the shortest form that reads back the same, for messages.
-std::string shortest(double v) {
-  std::array<char, 32> text{};
-  const std::to_chars_result r = std::to_chars(text.data(), text.data() + text.size(), v);
-  return std::string(text.data(), r.ptr);
-}
-
-// Accepted by every keyword whose spec says `transformable`, in any number.
-constexpr KeySpec kTransformKeys[] = {
-    {"translate", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, {}},
-    {"scale", Values::Numbers, 1, 3, Rule::NonZero, 0, kUnlimited, {}},
-    {"rotate", Values::Numbers, 4, -1, Rule::RotateAxis, 0, kUnlimited, {}},
-    {"about", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, "rotate"},
-};
 
 constexpr KeySpec kCameraKeys[] = {
     number_key("eye", 3),
@@ -217,8 +189,7 @@ constexpr KeySpec kMeshKeys[] = {
 };
 constexpr KeySpec kGroupKeys[] = {word_key("name")};
 
-class Builder;
-using Handler = std::optional<ParseError> (*)(Builder&, const Statement&);
+using Handler = std::optional<ParseError> (*)(SceneBuilder&, const Statement&);
 
 struct KeywordSpec {
   std::string_view keyword;
@@ -229,222 +200,10 @@ struct KeywordSpec {
   Handler handler = nullptr;
 };
 
-// Some checks compare vectors of any magnitude; they divide by the largest component first
-// so that squaring neither overflows nor underflows.
-Vec3 rescaled(const Vec3& v) {
-  const double m = max_component(abs(v));
-  return m > 0 ? v / m : v;
-}
-
-// ---------------------------------------------------------------------------------------
-// The scene under construction.
-
-class Builder {
- public:
-  explicit Builder(const std::string& file) : file_(file) {}
-
-  Scene scene;
-
-  // The scene file as the user named it (relative paths inside it start from its folder).
-  const std::string& file() const { return file_; }
-
-  ParseError error(int line, const Token& at, std::string message) const {
-    return {{file_, line, at.column}, std::move(message)};
-  }
-  // The first `camera` / `background` line, or nullopt.
-  std::optional<int> first_line_of(std::string_view keyword) const {
-    const auto it = single_lines_.find(std::string(keyword));
-    if (it == single_lines_.end()) return std::nullopt;
-    return it->second;
-  }
-  void record_line_of(std::string_view keyword, int line) {
-    single_lines_.emplace(std::string(keyword), line);
-  }
-
-  // Materials by name; "default" is index 0.
-  std::optional<int> material_index(const std::string& name) const {
-    for (int i = 0; i < static_cast<int>(scene.materials.size()); ++i) {
-      if (scene.materials[i].name == name) return i;
-    }
-    return std::nullopt;
-  }
-  std::optional<int> material_line(const std::string& name) const {
-    const auto it = material_lines_.find(name);
-    if (it == material_lines_.end()) return std::nullopt;
-    return it->second;
-  }
-  void add_material(const Material& m, int line) {
-    material_lines_.emplace(m.name, line);
-    scene.materials.push_back(m);
-  }
-
-  void add_light(const Light& light) {
-    scene.lights.push_back(light);
-    any_light_line_ = true;
-  }
-
-  // A new node under the innermost open group, with the statement's name, material and
-  // transform. The name, when given, must be new among its siblings.
-  std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape,
-                                     const Transform& parent_from_local) {
-    SceneNode node;
-    node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
-    node.parent_from_local = parent_from_local;
-    node.shape = std::move(shape);
-    if (const Entry* m = s.find("material")) {
-      const std::string name(m->values[0].text);
-      const std::optional<int> index = material_index(name);
-      if (!index) {
-        const std::string hint = "(define it first with 'material " + name + " …')";
-        return s.error(m->values[0], "undefined material '" + name + "' " + hint);
-      }
-      node.material = *index;
-    }
-    if (const Entry* n = s.find("name")) {
-      node.name = std::string(n->values[0].text);
-      // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
-      if (node.name.find('/') != std::string::npos)
-        return s.error(n->values[0], "name '" + node.name + "' must not contain '/'");
-      const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
-      if (!fresh) {
-        return s.error(
-            n->values[0],
-            "repeated name '" + node.name + "' (first on line " + std::to_string(it->second) + ")");
-      }
-    }
-    // Each number of a line is within ±1e30 and each scale factor at least 1e-30, but the
-    // steps of a line and of its groups multiply. The transform the node ends with must keep
-    // to the same bounds, and so must its inverse (it scales the object-space rays), or the
-    // intersections over- or underflow.
-    const Transform world = node.parent >= 0
-                                ? scene.world_from_node(node.parent) * parent_from_local
-                                : parent_from_local;
-    if (const double e = largest_entry(world.matrix()); !(e <= kMaxSceneNumber)) {
-      return s.error(s.keyword,
-                   "with its groups' transforms, its transform reaches " + shortest(e) +
-                       ", beyond ±1e30 (keep the composed scales and moves within it)");
-    }
-    if (const double e = largest_entry(world.inverse_matrix()); !(e <= kMaxSceneNumber)) {
-      return s.error(s.keyword,
-                   "with its groups' transforms, its transform scales by about " +
-                       shortest(1.0 / e) + ", below 1e-30 (keep the composed scales above it)");
-    }
-    const int index = static_cast<int>(scene.nodes.size());
-    if (node.parent >= 0) scene.nodes[node.parent].children.push_back(index);
-    kinds_.emplace_back(s.keyword.text);
-    scene.nodes.push_back(std::move(node));
-    return std::nullopt;
-  }
-
-  void open_group(const Statement& s) {
-    open_groups_.push_back({static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword});
-  }
-  bool close_group() {
-    if (open_groups_.empty()) return false;
-    open_groups_.pop_back();
-    return true;
-  }
-
-  // The end of the text: every group closed, names and lights completed, primitives built.
-  std::variant<Scene, ParseError> finish() {
-    if (!open_groups_.empty()) {
-      const OpenGroup& g = open_groups_.back();
-      const std::string& name = scene.nodes[g.node].name;
-      const std::string which = name.empty() ? "this group" : "group '" + name + "'";
-      return error(g.line, g.keyword, "group: missing 'end' for " + which);
-    }
-    name_unnamed_nodes();
-    if (!any_light_line_) add_default_lights();
-    scene.update();
-    return std::move(scene);
-  }
-
- private:
-  struct OpenGroup {
-    int node;
-    int line;
-    Token keyword;
-  };
-
-  // KIND + counter, counting each kind over the file and skipping names already used among
-  // the node's siblings (explicit names are all known by now, so none can clash later).
-  void name_unnamed_nodes() {
-    std::map<std::string, int> counters;
-    for (int i = 0; i < static_cast<int>(scene.nodes.size()); ++i) {
-      SceneNode& node = scene.nodes[i];
-      if (!node.name.empty()) continue;
-      int& counter = counters[kinds_[i]];
-      std::string candidate;
-      do {
-        candidate = kinds_[i] + std::to_string(++counter);
-      } while (names_.contains({node.parent, candidate}));
-      names_.emplace(std::pair{node.parent, candidate}, 0);
-      node.name = candidate;
-    }
-  }
-
-  void add_default_lights() {
-    Light ambient;
-    ambient.kind = LightKind::Ambient;
-    ambient.intensity = 0.1;
-    Light sun;
-    sun.kind = LightKind::Directional;
-    sun.direction = normalize(Vec3{-1, -1, -1});
-    sun.intensity = 1.0;
-    scene.lights = {ambient, sun};
-  }
-
- public:
-  // Warnings (not errors): e.g. degenerate triangles skipped inside a mesh.
-  std::vector<ParseError> warnings;
-
- private:
-  std::string file_;
-  std::map<std::string, int> single_lines_;
-  std::map<std::string, int> material_lines_;
-  std::map<std::pair<int, std::string>, int> names_;  // (parent, name) -> line
-  std::vector<std::string> kinds_;                    // per node: its keyword
-  std::vector<OpenGroup> open_groups_;
-  bool any_light_line_ = false;
-};
-
-// ---------------------------------------------------------------------------------------
-// Transforms.
-
-// The transform keys of a line, composed in the order written: each step applies after the
-// ones before it, parent_from_local = step_n · … · step_1.
-Transform transform_of(const Statement& s) {
-  Transform parent_from_local;
-  for (std::size_t i = 0; i < s.entries.size(); ++i) {
-    const Entry& e = s.entries[i];
-    const std::vector<double>& n = e.numbers;
-    Transform step;
-    if (e.spec->name == "translate") {
-      step = Transform::translate({n[0], n[1], n[2]});
-    } else if (e.spec->name == "scale") {
-      step = Transform::scale(n.size() == 1 ? Vec3{n[0], n[0], n[0]} : Vec3{n[0], n[1], n[2]});
-    } else if (e.spec->name == "rotate") {
-      // Degrees at the edge, radians inside.
-      const Vec3 axis = rescaled({n[0], n[1], n[2]});
-      const Quaternion q = Quaternion::from_axis_angle(axis, n[3] * std::numbers::pi / 180.0);
-      Point3 about;
-      if (i + 1 < s.entries.size() && s.entries[i + 1].spec->name == "about") {
-        const std::vector<double>& p = s.entries[i + 1].numbers;
-        about = {p[0], p[1], p[2]};
-      }
-      step = Transform::rotate_about(q, about);
-    } else {
-      continue;
-    }
-    parent_from_local = step * parent_from_local;
-  }
-  return parent_from_local;
-}
-
 // ---------------------------------------------------------------------------------------
 // Handlers: the checks that involve several keys, then the scene update.
 
-std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_camera(SceneBuilder& b, const Statement& s) {
   if (const std::optional<int> first = b.first_line_of("camera")) {
     return s.error(
         s.keyword,
@@ -482,7 +241,7 @@ std::optional<ParseError> handle_camera(Builder& b, const Statement& s) {
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_background(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_background(SceneBuilder& b, const Statement& s) {
   if (const std::optional<int> first = b.first_line_of("background")) {
     return s.error(s.keyword,
                    "only one background line is allowed (the first is on line " +
@@ -494,7 +253,7 @@ std::optional<ParseError> handle_background(Builder& b, const Statement& s) {
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_material(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_material(SceneBuilder& b, const Statement& s) {
   Material m;
   m.name = s.word("name");
   if (b.material_index(m.name)) {
@@ -521,41 +280,41 @@ Light light_common(const Statement& s, LightKind kind) {
   return light;
 }
 
-std::optional<ParseError> handle_ambient_light(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_ambient_light(SceneBuilder& b, const Statement& s) {
   b.add_light(light_common(s, LightKind::Ambient));
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_point_light(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_point_light(SceneBuilder& b, const Statement& s) {
   Light light = light_common(s, LightKind::Point);
   light.position = s.vec3("position", {});
   b.add_light(light);
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_directional_light(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_directional_light(SceneBuilder& b, const Statement& s) {
   Light light = light_common(s, LightKind::Directional);
   light.direction = normalize(rescaled(s.vec3("direction", {})));
   b.add_light(light);
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_plane(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_plane(SceneBuilder& b, const Statement& s) {
   const Vec3 normal = normalize(rescaled(s.vec3("normal", {})));
-  return b.add_node(s, std::make_shared<Plane>(s.vec3("point", {}), normal), transform_of(s));
+  return b.add_node(s, std::make_shared<Plane>(s.vec3("point", {}), normal));
 }
 
-std::optional<ParseError> handle_sphere(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_sphere(SceneBuilder& b, const Statement& s) {
   const auto shape = std::make_shared<Sphere>(s.vec3("center", {}), s.number("radius", 1));
-  return b.add_node(s, shape, transform_of(s));
+  return b.add_node(s, shape);
 }
 
-std::optional<ParseError> handle_ellipsoid(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_ellipsoid(SceneBuilder& b, const Statement& s) {
   const auto shape = std::make_shared<Ellipsoid>(s.vec3("center", {}), s.vec3("radii", {}));
-  return b.add_node(s, shape, transform_of(s));
+  return b.add_node(s, shape);
 }
 
-std::optional<ParseError> handle_quadric(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_quadric(SceneBuilder& b, const Statement& s) {
   const Entry& e = *s.find("coefficients");
   std::array<double, 10> k{};
   bool any_quadratic_or_linear = false;
@@ -566,10 +325,10 @@ std::optional<ParseError> handle_quadric(Builder& b, const Statement& s) {
   if (!any_quadratic_or_linear) {
     return s.error(e.key, "coefficients A to I are all zero (no surface)");
   }
-  return b.add_node(s, std::make_shared<Quadric>(k), transform_of(s));
+  return b.add_node(s, std::make_shared<Quadric>(k));
 }
 
-std::optional<ParseError> handle_triangle(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_triangle(SceneBuilder& b, const Statement& s) {
   Point3 p[3];
   int n = 0;
   for (const Entry& e : s.entries) {
@@ -582,10 +341,10 @@ std::optional<ParseError> handle_triangle(Builder& b, const Statement& s) {
   if (length(cross(e1, e2)) <= 1e-12 * length(e1) * length(e2)) {
     return s.error(s.keyword, "the three vertices are collinear (zero area)");
   }
-  return b.add_node(s, std::make_shared<Triangle>(p[0], p[1], p[2]), transform_of(s));
+  return b.add_node(s, std::make_shared<Triangle>(p[0], p[1], p[2]));
 }
 
-std::optional<ParseError> handle_cylinder(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_cylinder(SceneBuilder& b, const Statement& s) {
   const Point3 base = s.vec3("base", {});
   const Point3 top = s.vec3("top", {});
   if (base == top)
@@ -593,10 +352,10 @@ std::optional<ParseError> handle_cylinder(Builder& b, const Statement& s) {
                    "'base' and 'top' are the same point "
                    "(zero-length axis)");
   const auto shape = std::make_shared<Cylinder>(base, top, s.number("radius", 1), !s.has("open"));
-  return b.add_node(s, shape, transform_of(s));
+  return b.add_node(s, shape);
 }
 
-std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_cone(SceneBuilder& b, const Statement& s) {
   const Point3 base = s.vec3("base", {});
   const Point3 apex = s.vec3("apex", {});
   if (base == apex)
@@ -604,7 +363,7 @@ std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
                    "'base' and 'apex' are the same point "
                    "(zero-length axis)");
   const auto shape = std::make_shared<Cone>(base, apex, s.number("radius", 1), !s.has("open"));
-  return b.add_node(s, shape, transform_of(s));
+  return b.add_node(s, shape);
 }
 
 // mesh: an OBJ file, its path relative to the scene file's folder. A file that cannot be
@@ -612,7 +371,7 @@ std::optional<ParseError> handle_cone(Builder& b, const Statement& s) {
 // Faces whose `usemtl` names a scene material get it (SceneNode::face_materials); the others
 // use the line's `material`. Degenerate triangles are skipped by Mesh and counted in one
 // warning.
-std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s) {
   const Token& file = s.find("file")->values[0];
   MeshShading shading = MeshShading::Auto;
   if (const Entry* e = s.find("smooth")) {
@@ -631,7 +390,7 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   auto loaded = parse_obj(std::get<std::string>(text), path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
   const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
-  if (std::optional<ParseError> e = b.add_node(s, mesh, transform_of(s))) return e;
+  if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
 
   // usemtl names -> scene materials, per face; kept only when some face differs.
   SceneNode& node = b.scene.nodes.back();
@@ -654,13 +413,13 @@ std::optional<ParseError> handle_mesh(Builder& b, const Statement& s) {
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_group(Builder& b, const Statement& s) {
-  if (std::optional<ParseError> e = b.add_node(s, nullptr, transform_of(s))) return e;
+std::optional<ParseError> handle_group(SceneBuilder& b, const Statement& s) {
+  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
   b.open_group(s);
   return std::nullopt;
 }
 
-std::optional<ParseError> handle_end(Builder& b, const Statement& s) {
+std::optional<ParseError> handle_end(SceneBuilder& b, const Statement& s) {
   if (!b.close_group()) return s.error(s.keyword, "'end' without an open 'group'");
   return std::nullopt;
 }
@@ -688,7 +447,7 @@ const KeywordSpec kKeywords[] = {
 };
 
 // One line: find its keyword (and kind), read it, hand it to the handler.
-std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
+std::optional<ParseError> parse_line(SceneBuilder& b, const TokenLine& line) {
   const Token& keyword = line.tokens[0];
   std::vector<const KeywordSpec*> rows;
   for (const KeywordSpec& k : kKeywords) {
@@ -730,7 +489,7 @@ std::optional<ParseError> parse_line(Builder& b, const TokenLine& line) {
     s.label += " " + std::string(spec->kind);
     first = 2;
   }
-  const StatementForm form{spec->keys, spec->transformable ? std::span<const KeySpec>(kTransformKeys)
+  const StatementForm form{spec->keys, spec->transformable ? transform_keys()
                                                            : std::span<const KeySpec>(),
                            spec->leading_name};
   const std::span<const Token> words = std::span<const Token>(line.tokens).subspan(first);
@@ -746,7 +505,7 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
                                             std::vector<ParseError>* warnings) {
-  Builder b(file_name);
+  SceneBuilder b(file_name);
   for (const TokenLine& line : tokenize(text)) {
     if (std::optional<ParseError> e = parse_line(b, line)) return *e;
   }

@@ -1,3 +1,3 @@
-rayterm_add_test(scene SOURCES parser_test.cpp statement_test.cpp tokenizer_test.cpp
-                 source_file_test.cpp obj_loader_test.cpp scene_bvh_test.cpp
+rayterm_add_test(scene SOURCES parser_test.cpp statement_test.cpp scene_builder_test.cpp
+                 tokenizer_test.cpp source_file_test.cpp obj_loader_test.cpp scene_bvh_test.cpp
                  LIBS rayterm_scene)

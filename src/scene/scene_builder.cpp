@@ -1,0 +1,219 @@
+// Statements into a Scene: the bookkeeping every keyword shares.
+#include "scene/scene_builder.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+namespace rt {
+
+namespace {
+
+constexpr KeySpec kTransformKeys[] = {
+    {"translate", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, {}},
+    {"scale", Values::Numbers, 1, 3, Rule::NonZero, 0, kUnlimited, {}},
+    {"rotate", Values::Numbers, 4, -1, Rule::RotateAxis, 0, kUnlimited, {}},
+    {"about", Values::Numbers, 3, -1, Rule::Any, 0, kUnlimited, "rotate"},
+};
+
+// The largest magnitude among the entries of an affine matrix (its last row is 0 0 0 1);
+// NaN if one is NaN.
+double largest_entry(const Mat4& a) {
+  double largest = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const double e = std::fabs(a.m[i][j]);
+      if (std::isnan(e)) return e;
+      largest = std::max(largest, e);
+    }
+  }
+  return largest;
+}
+
+// A number in the shortest form that reads back the same, for messages.
+std::string shortest(double v) {
+  std::array<char, 32> text{};
+  const std::to_chars_result r = std::to_chars(text.data(), text.data() + text.size(), v);
+  return std::string(text.data(), r.ptr);
+}
+
+// The transform keys of a line, composed in the order written: each step applies after the
+// ones before it, parent_from_local = step_n · … · step_1.
+Transform transform_of(const Statement& s) {
+  Transform parent_from_local;
+  for (std::size_t i = 0; i < s.entries.size(); ++i) {
+    const Entry& e = s.entries[i];
+    const std::vector<double>& n = e.numbers;
+    Transform step;
+    if (e.spec->name == "translate") {
+      step = Transform::translate({n[0], n[1], n[2]});
+    } else if (e.spec->name == "scale") {
+      step = Transform::scale(n.size() == 1 ? Vec3{n[0], n[0], n[0]} : Vec3{n[0], n[1], n[2]});
+    } else if (e.spec->name == "rotate") {
+      // Degrees at the edge, radians inside.
+      const Vec3 axis = rescaled({n[0], n[1], n[2]});
+      const Quaternion q = Quaternion::from_axis_angle(axis, n[3] * std::numbers::pi / 180.0);
+      Point3 about;
+      if (i + 1 < s.entries.size() && s.entries[i + 1].spec->name == "about") {
+        const std::vector<double>& p = s.entries[i + 1].numbers;
+        about = {p[0], p[1], p[2]};
+      }
+      step = Transform::rotate_about(q, about);
+    } else {
+      continue;
+    }
+    parent_from_local = step * parent_from_local;
+  }
+  return parent_from_local;
+}
+
+// Each number of a line is within ±1e30 and each scale factor at least 1e-30, but the steps
+// of a line and of its groups multiply. The transform a node ends with must keep to the same
+// bounds, and so must its inverse (it scales the object-space rays), or the intersections
+// over- or underflow.
+std::optional<ParseError> check_composed(const Statement& s, const Transform& world) {
+  if (const double e = largest_entry(world.matrix()); !(e <= kMaxSceneNumber)) {
+    return s.error(s.keyword, "with its groups' transforms, its transform reaches " + shortest(e) +
+                                  ", beyond ±1e30 (keep the composed scales and moves within it)");
+  }
+  if (const double e = largest_entry(world.inverse_matrix()); !(e <= kMaxSceneNumber)) {
+    return s.error(s.keyword, "with its groups' transforms, its transform scales by about " +
+                                  shortest(1.0 / e) +
+                                  ", below 1e-30 (keep the composed scales above it)");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::span<const KeySpec> transform_keys() { return kTransformKeys; }
+
+Vec3 rescaled(const Vec3& v) {
+  const double m = max_component(abs(v));
+  return m > 0 ? v / m : v;
+}
+
+std::optional<int> SceneBuilder::first_line_of(std::string_view keyword) const {
+  const auto it = single_lines_.find(std::string(keyword));
+  if (it == single_lines_.end()) return std::nullopt;
+  return it->second;
+}
+
+void SceneBuilder::record_line_of(std::string_view keyword, int line) {
+  single_lines_.emplace(std::string(keyword), line);
+}
+
+std::optional<int> SceneBuilder::material_index(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(scene.materials.size()); ++i) {
+    if (scene.materials[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> SceneBuilder::material_line(const std::string& name) const {
+  const auto it = material_lines_.find(name);
+  if (it == material_lines_.end()) return std::nullopt;
+  return it->second;
+}
+
+void SceneBuilder::add_material(const Material& m, int line) {
+  material_lines_.emplace(m.name, line);
+  scene.materials.push_back(m);
+}
+
+void SceneBuilder::add_light(const Light& light) {
+  scene.lights.push_back(light);
+  any_light_line_ = true;
+}
+
+std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
+                                                 std::shared_ptr<const Shape> shape) {
+  SceneNode node;
+  node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
+  node.parent_from_local = transform_of(s);
+  node.shape = std::move(shape);
+  if (const Entry* m = s.find("material")) {
+    const std::string name(m->values[0].text);
+    const std::optional<int> index = material_index(name);
+    if (!index) {
+      const std::string hint = "(define it first with 'material " + name + " …')";
+      return s.error(m->values[0], "undefined material '" + name + "' " + hint);
+    }
+    node.material = *index;
+  }
+  if (const Entry* n = s.find("name")) {
+    node.name = std::string(n->values[0].text);
+    // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
+    if (node.name.find('/') != std::string::npos)
+      return s.error(n->values[0], "name '" + node.name + "' must not contain '/'");
+    const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
+    if (!fresh) {
+      return s.error(n->values[0], "repeated name '" + node.name + "' (first on line " +
+                                       std::to_string(it->second) + ")");
+    }
+  }
+  const Transform world = node.parent >= 0
+                              ? scene.world_from_node(node.parent) * node.parent_from_local
+                              : node.parent_from_local;
+  if (std::optional<ParseError> e = check_composed(s, world)) return e;
+  const int index = static_cast<int>(scene.nodes.size());
+  if (node.parent >= 0) scene.nodes[node.parent].children.push_back(index);
+  kinds_.emplace_back(s.keyword.text);
+  scene.nodes.push_back(std::move(node));
+  return std::nullopt;
+}
+
+void SceneBuilder::open_group(const Statement& s) {
+  open_groups_.push_back({static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword});
+}
+
+bool SceneBuilder::close_group() {
+  if (open_groups_.empty()) return false;
+  open_groups_.pop_back();
+  return true;
+}
+
+std::variant<Scene, ParseError> SceneBuilder::finish() {
+  if (!open_groups_.empty()) {
+    const OpenGroup& g = open_groups_.back();
+    const std::string& name = scene.nodes[g.node].name;
+    const std::string which = name.empty() ? "this group" : "group '" + name + "'";
+    return error(g.line, g.keyword, "group: missing 'end' for " + which);
+  }
+  name_unnamed_nodes();
+  if (!any_light_line_) add_default_lights();
+  scene.update();
+  return std::move(scene);
+}
+
+// KIND + counter, counting each kind over the file and skipping names already used among the
+// node's siblings (explicit names are all known by now, so none can clash later).
+void SceneBuilder::name_unnamed_nodes() {
+  std::map<std::string, int> counters;
+  for (int i = 0; i < static_cast<int>(scene.nodes.size()); ++i) {
+    SceneNode& node = scene.nodes[i];
+    if (!node.name.empty()) continue;
+    int& counter = counters[kinds_[i]];
+    std::string candidate;
+    do {
+      candidate = kinds_[i] + std::to_string(++counter);
+    } while (names_.contains({node.parent, candidate}));
+    names_.emplace(std::pair{node.parent, candidate}, 0);
+    node.name = candidate;
+  }
+}
+
+void SceneBuilder::add_default_lights() {
+  Light ambient;
+  ambient.kind = LightKind::Ambient;
+  ambient.intensity = 0.1;
+  Light sun;
+  sun.kind = LightKind::Directional;
+  sun.direction = normalize(Vec3{-1, -1, -1});
+  sun.intensity = 1.0;
+  scene.lights = {ambient, sun};
+}
+
+}  // namespace rt

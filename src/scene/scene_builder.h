@@ -1,0 +1,89 @@
+// The scene under construction, one statement at a time: names, materials, lights, groups and
+// each node's transform, composed from the line's transform keys and range-checked here alone.
+// The keyword handlers (keywords.cpp) call it; it knows no keyword's own keys.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "geometry/shape.h"
+#include "math/vec3.h"
+#include "scene/scene.h"
+#include "scene/source_location.h"
+#include "scene/statement.h"
+
+namespace rt {
+
+// The transform keys every object and group line takes, in any number, applied in the order
+// written: translate, scale, rotate and the `about` point that may follow a rotate.
+std::span<const KeySpec> transform_keys();
+
+// Some checks compare vectors of any magnitude; they divide by the largest component first
+// so that squaring neither overflows nor underflows.
+Vec3 rescaled(const Vec3& v);
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(std::string file) : file_(std::move(file)) {}
+
+  Scene scene;
+  // Warnings (not errors): e.g. degenerate triangles skipped inside a mesh.
+  std::vector<ParseError> warnings;
+
+  // The scene file as the user named it (relative paths inside it start from its folder).
+  const std::string& file() const { return file_; }
+  // An error at `at` on line `line` of the file, for what is not part of one statement.
+  ParseError error(int line, const Token& at, std::string message) const {
+    return {{file_, line, at.column}, std::move(message)};
+  }
+
+  // The first line of a keyword that may appear once (camera, background), or nullopt.
+  std::optional<int> first_line_of(std::string_view keyword) const;
+  void record_line_of(std::string_view keyword, int line);
+
+  // Materials by name; "default" is index 0.
+  std::optional<int> material_index(const std::string& name) const;
+  std::optional<int> material_line(const std::string& name) const;  // nullopt: built in
+  void add_material(const Material& m, int line);
+
+  void add_light(const Light& light);
+
+  // A new node under the innermost open group, with the statement's name, material and
+  // transform keys. The name, when given, must be new among its siblings; the transform,
+  // composed with its groups', must stay within ±1e30 and so must its inverse.
+  std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape);
+
+  // The node just added becomes the group the following nodes go into, until close_group().
+  void open_group(const Statement& s);
+  bool close_group();  // false: no group is open
+
+  // The end of the text: every group closed, names and lights completed, primitives built.
+  std::variant<Scene, ParseError> finish();
+
+ private:
+  struct OpenGroup {
+    int node;
+    int line;
+    Token keyword;
+  };
+
+  void name_unnamed_nodes();
+  void add_default_lights();
+
+  std::string file_;
+  std::map<std::string, int> single_lines_;
+  std::map<std::string, int> material_lines_;
+  std::map<std::pair<int, std::string>, int> names_;  // (parent, name) -> line
+  std::vector<std::string> kinds_;                    // per node: its keyword
+  std::vector<OpenGroup> open_groups_;
+  bool any_light_line_ = false;
+};
+
+}  // namespace rt

@@ -1,0 +1,112 @@
+// Tests of src/scene/scene_builder.cpp alone: nodes added from hand-read statements, with no
+// keyword handler, so the names, groups and the composed-transform check are tested apart.
+#include "scene/scene_builder.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/test.h"
+
+namespace {
+
+// A made-up node keyword: `node [name N] [material M] [transforms]`.
+constexpr rt::KeySpec kNodeKeys[] = {rt::word_key("name"), rt::word_key("material")};
+
+// The lines of a text, each read as a `node` statement; `text` must outlive them.
+std::vector<rt::Statement> statements(std::string_view text) {
+  const rt::StatementForm form{kNodeKeys, rt::transform_keys(), false};
+  std::vector<rt::Statement> out;
+  for (const rt::TokenLine& line : rt::tokenize(text)) {
+    rt::Statement s;
+    s.file = "b.scene";
+    s.line = line.number;
+    s.keyword = line.tokens[0];
+    s.label = std::string(line.tokens[0].text);
+    const auto words = std::span<const rt::Token>(line.tokens).subspan(1);
+    if (auto e = rt::read_keys(words, form, s)) {
+      test::report_failure(__FILE__, __LINE__, e->to_string());
+      throw test::RequireFailed{};
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Adds every statement as a node (a `group` line also opens a group, `end` closes one) and
+// returns the first error, or "" when there is none.
+std::string build(std::string_view text) {
+  rt::SceneBuilder b("b.scene");
+  for (const rt::Statement& s : statements(text)) {
+    if (s.keyword.text == "end") {
+      b.close_group();
+      continue;
+    }
+    if (auto e = b.add_node(s, nullptr)) return e->to_string();
+    if (s.keyword.text == "group") b.open_group(s);
+  }
+  const auto done = b.finish();
+  if (const auto* e = std::get_if<rt::ParseError>(&done)) return e->to_string();
+  return "";
+}
+
+TEST(SceneBuilder, ComposedTransformTooSmall) {
+  // Each factor alone is allowed; the product of the group's and the part's is not.
+  CHECK_EQ(build("group scale 1e-20\n  part scale 1e-20\nend\n"),
+           std::string("b.scene:2:3: error: part: with its groups' transforms, its transform "
+                       "scales by about 1e-40, below 1e-30 (keep the composed scales above it)"));
+  CHECK_EQ(build("part scale 1e-15 scale 1e-15\n"), std::string(""));
+}
+
+TEST(SceneBuilder, ComposedTransformTooLarge) {
+  CHECK_EQ(build("group scale 1e20\n  group scale 1e20\n  end\nend\n"),
+           std::string("b.scene:2:3: error: group: with its groups' transforms, its transform "
+                       "reaches 1e+40, beyond ±1e30 (keep the composed scales and moves within "
+                       "it)"));
+  // A move is scaled by the groups around it.
+  CHECK(build("group scale 1e10\n  part translate 1e21 0 0\nend\n").find("reaches 1e+31") !=
+        std::string::npos);
+}
+
+TEST(SceneBuilder, TransformsComposeInTheOrderWritten) {
+  rt::SceneBuilder b("b.scene");
+  const auto s = statements("group translate 1 0 0\n  part scale 2 translate 0 0 -10\nend\n");
+  REQUIRE(!b.add_node(s[0], nullptr));
+  b.open_group(s[0]);
+  REQUIRE(!b.add_node(s[1], nullptr));
+  // Scale, then move, then the group's move: (1,1,1) -> (2,2,2) -> (2,2,-8) -> (3,2,-8).
+  const rt::Point3 p = b.scene.world_from_node(1).apply_point({1, 1, 1});
+  CHECK_EQ(p.x, 3.0);
+  CHECK_EQ(p.y, 2.0);
+  CHECK_EQ(p.z, -8.0);
+}
+
+TEST(SceneBuilder, NamesAreUniqueAmongSiblings) {
+  CHECK_EQ(build("a name x\nb name x\n"),
+           std::string("b.scene:2:8: error: b: repeated name 'x' (first on line 1)"));
+  CHECK_EQ(build("group name g\n  a name x\nend\na name x\n"), std::string(""));
+  CHECK_EQ(build("a name p/q\n"), std::string("b.scene:1:8: error: a: name 'p/q' must not "
+                                              "contain '/'"));
+  CHECK_EQ(build("a material m\n"),
+           std::string("b.scene:1:12: error: a: undefined material 'm' (define it first with "
+                       "'material m …')"));
+}
+
+TEST(SceneBuilder, UnnamedNodesGetKindAndCounterSkippingUsedNames) {
+  rt::SceneBuilder b("b.scene");
+  for (const rt::Statement& s : statements("ball name ball2\nball\nball\n")) {
+    REQUIRE(!b.add_node(s, nullptr));
+  }
+  auto done = b.finish();
+  REQUIRE(std::holds_alternative<rt::Scene>(done));
+  const rt::Scene& scene = std::get<rt::Scene>(done);
+  CHECK_EQ(scene.nodes[1].name, std::string("ball1"));
+  CHECK_EQ(scene.nodes[2].name, std::string("ball3"));
+}
+
+TEST(SceneBuilder, AnOpenGroupAtTheEnd) {
+  CHECK_EQ(build("group name g\n  a\n"),
+           std::string("b.scene:1:1: error: group: missing 'end' for group 'g'"));
+}
+
+}  // namespace
