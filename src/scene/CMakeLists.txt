@@ -5,6 +5,7 @@ add_library(rayterm_scene STATIC
   source_file.cpp
   statement.cpp
   tokenizer.cpp
+  keywords.cpp
   parser.cpp
   obj_loader.cpp
 )

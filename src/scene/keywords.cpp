@@ -1,0 +1,375 @@
+// The keyword table and its handlers: each handler checks what involves several keys of its
+// statement, then adds to the scene through the SceneBuilder.
+#include "scene/keywords.h"
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geometry/cone.h"
+#include "geometry/cylinder.h"
+#include "geometry/ellipsoid.h"
+#include "geometry/mesh.h"
+#include "geometry/plane.h"
+#include "geometry/quadric.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle.h"
+#include "scene/obj_loader.h"
+#include "scene/scene_builder.h"
+#include "scene/source_file.h"
+
+namespace rt {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Key tables.
+
+constexpr KeySpec kCameraKeys[] = {
+    number_key("eye", 3),
+    number_key("at", 3),
+    number_key("up", 3, Rule::NonZeroVector),
+    number_key("fov", 1, Rule::FieldOfView),
+    number_key("window", 2, Rule::Positive),
+    number_key("distance", 1, Rule::Positive),
+};
+constexpr KeySpec kBackgroundKeys[] = {number_key("", 3, Rule::NonNegative, 1)};
+constexpr KeySpec kMaterialKeys[] = {
+    word_key("name", 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("ambient", 1, Rule::NonNegative),
+    number_key("diffuse", 1, Rule::NonNegative),
+    number_key("specular", 1, Rule::NonNegative),
+    number_key("shininess", 1, Rule::NonNegative),
+};
+constexpr KeySpec kAmbientLightKeys[] = {
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kPointLightKeys[] = {
+    number_key("position", 3, Rule::Any, 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kDirectionalLightKeys[] = {
+    number_key("direction", 3, Rule::NonZeroVector, 1),
+    number_key("color", 3, Rule::NonNegative),
+    number_key("intensity", 1, Rule::NonNegative),
+};
+constexpr KeySpec kPlaneKeys[] = {
+    word_key("name"),
+    number_key("point", 3, Rule::Any, 1),
+    number_key("normal", 3, Rule::NonZeroVector, 1),
+    word_key("material"),
+};
+constexpr KeySpec kSphereKeys[] = {
+    word_key("name"),
+    number_key("center", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+};
+constexpr KeySpec kEllipsoidKeys[] = {
+    word_key("name"),
+    number_key("center", 3, Rule::Any, 1),
+    number_key("radii", 3, Rule::Positive, 1),
+    word_key("material"),
+};
+constexpr KeySpec kQuadricKeys[] = {
+    word_key("name"),
+    number_key("coefficients", 10, Rule::Any, 1),
+    word_key("material"),
+};
+constexpr KeySpec kTriangleKeys[] = {
+    word_key("name"),
+    {"v", Values::Numbers, 3, -1, Rule::Any, 3, 3, {}},
+    word_key("material"),
+};
+constexpr KeySpec kCylinderKeys[] = {
+    word_key("name"),
+    number_key("base", 3, Rule::Any, 1),
+    number_key("top", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+    flag_key("open"),
+};
+constexpr KeySpec kConeKeys[] = {
+    word_key("name"),
+    number_key("base", 3, Rule::Any, 1),
+    number_key("apex", 3, Rule::Any, 1),
+    number_key("radius", 1, Rule::Positive, 1),
+    word_key("material"),
+    flag_key("open"),
+};
+// An axial shape's keys: name, base, then the far end of its axis.
+constexpr std::size_t kAxisEndKey = 2;
+static_assert(kCylinderKeys[kAxisEndKey].name == "top" && kConeKeys[kAxisEndKey].name == "apex");
+
+constexpr KeySpec kMeshKeys[] = {
+    word_key("name"),
+    word_key("file", 1),
+    word_key("material"),
+    word_key("smooth"),
+};
+constexpr KeySpec kGroupKeys[] = {word_key("name")};
+
+// ---------------------------------------------------------------------------------------
+// Handlers.
+
+std::optional<ParseError> handle_camera(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  if (const std::optional<int> first = b.first_line_of("camera")) {
+    return s.error(s.keyword, "only one camera line is allowed (the first is on line " +
+                                  std::to_string(*first) + ")");
+  }
+  CameraSpec c;
+  c.eye = s.vec3("eye", c.eye);
+  c.at = s.vec3("at", c.at);
+  c.up = s.vec3("up", c.up);
+  if (s.has("fov") && s.has("window")) {
+    const Entry* fov = s.find("fov");
+    const Entry* window = s.find("window");
+    const Token& later = fov->key.column > window->key.column ? fov->key : window->key;
+    return s.error(later, "give either 'fov DEG' or 'window W H', not both");
+  }
+  if (c.eye == c.at) {
+    return s.error(s.has("at") ? s.where("at") : s.where("eye"),
+                   "'eye' and 'at' are the same point (no view direction)");
+  }
+  // up must not be parallel to the view direction eye - at: |v × up| = 0.
+  const Vec3 view = normalize(rescaled(c.eye - c.at));
+  const Vec3 up = normalize(rescaled(c.up));
+  if (length(cross(view, up)) <= 1e-9) {
+    return s.error(s.where("up"), "'up' is parallel to the view direction (eye - at)");
+  }
+  if (const Entry* window = s.find("window")) {
+    c.projection = CameraSpec::Projection::Window;
+    c.window_width = window->numbers[0];
+    c.window_height = window->numbers[1];
+  }
+  c.fov_degrees = s.number("fov", c.fov_degrees);
+  c.distance = s.number("distance", c.distance);
+  b.scene.camera = c;
+  b.record_line_of("camera", s.line);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_background(SceneBuilder& b, const Statement& s,
+                                            const KeywordRow&) {
+  if (const std::optional<int> first = b.first_line_of("background")) {
+    return s.error(s.keyword, "only one background line is allowed (the first is on line " +
+                                  std::to_string(*first) + ")");
+  }
+  const std::vector<double>& rgb = s.entries[0].numbers;
+  b.scene.background = {rgb[0], rgb[1], rgb[2]};
+  b.record_line_of("background", s.line);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_material(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  Material m;
+  m.name = s.word("name");
+  if (b.material_index(m.name)) {
+    const std::optional<int> line = b.material_line(m.name);
+    return s.error(s.find("name")->values[0],
+                   "repeated material name '" + m.name + "' (" +
+                       (line ? "first on line " + std::to_string(*line) : "a built-in material") +
+                       ")");
+  }
+  m.color = s.vec3("color", m.color);
+  m.ambient = s.number("ambient", m.ambient);
+  m.diffuse = s.number("diffuse", m.diffuse);
+  m.specular = s.number("specular", m.specular);
+  m.shininess = s.number("shininess", m.shininess);
+  b.add_material(m, s.line);
+  return std::nullopt;
+}
+
+Light light_common(const Statement& s, LightKind kind) {
+  Light light;
+  light.kind = kind;
+  light.color = s.vec3("color", light.color);
+  light.intensity = s.number("intensity", light.intensity);
+  return light;
+}
+
+std::optional<ParseError> handle_ambient_light(SceneBuilder& b, const Statement& s,
+                                               const KeywordRow&) {
+  b.add_light(light_common(s, LightKind::Ambient));
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_point_light(SceneBuilder& b, const Statement& s,
+                                             const KeywordRow&) {
+  Light light = light_common(s, LightKind::Point);
+  light.position = s.vec3("position", {});
+  b.add_light(light);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_directional_light(SceneBuilder& b, const Statement& s,
+                                                   const KeywordRow&) {
+  Light light = light_common(s, LightKind::Directional);
+  light.direction = normalize(rescaled(s.vec3("direction", {})));
+  b.add_light(light);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_plane(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  const Vec3 normal = normalize(rescaled(s.vec3("normal", {})));
+  return b.add_node(s, std::make_shared<Plane>(s.vec3("point", {}), normal));
+}
+
+std::optional<ParseError> handle_sphere(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  const auto shape = std::make_shared<Sphere>(s.vec3("center", {}), s.number("radius", 1));
+  return b.add_node(s, shape);
+}
+
+std::optional<ParseError> handle_ellipsoid(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  const auto shape = std::make_shared<Ellipsoid>(s.vec3("center", {}), s.vec3("radii", {}));
+  return b.add_node(s, shape);
+}
+
+std::optional<ParseError> handle_quadric(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  const Entry& e = *s.find("coefficients");
+  std::array<double, 10> k{};
+  bool any_quadratic_or_linear = false;
+  for (int i = 0; i < 10; ++i) {
+    k[i] = e.numbers[i];
+    if (i < 9 && k[i] != 0) any_quadratic_or_linear = true;
+  }
+  if (!any_quadratic_or_linear) {
+    return s.error(e.key, "coefficients A to I are all zero (no surface)");
+  }
+  return b.add_node(s, std::make_shared<Quadric>(k));
+}
+
+std::optional<ParseError> handle_triangle(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  Point3 p[3];
+  int n = 0;
+  for (const Entry& e : s.entries) {
+    if (e.spec->name == "v") p[n++] = {e.numbers[0], e.numbers[1], e.numbers[2]};
+  }
+  // Zero area: |(P2-P1) × (P3-P1)| vanishes relative to the edge lengths (this also
+  // catches a repeated vertex).
+  const Vec3 e1 = rescaled(p[1] - p[0]);
+  const Vec3 e2 = rescaled(p[2] - p[0]);
+  if (length(cross(e1, e2)) <= 1e-12 * length(e1) * length(e2)) {
+    return s.error(s.keyword, "the three vertices are collinear (zero area)");
+  }
+  return b.add_node(s, std::make_shared<Triangle>(p[0], p[1], p[2]));
+}
+
+// cylinder and cone: an axis from `base` to the far end the row names (`top`, `apex`), a
+// radius, and caps unless `open`.
+template <typename AxialShape>
+std::optional<ParseError> handle_axial(SceneBuilder& b, const Statement& s, const KeywordRow& row) {
+  const std::string_view end = row.keys[kAxisEndKey].name;
+  const Point3 base = s.vec3("base", {});
+  const Point3 far_end = s.vec3(end, {});
+  if (base == far_end) {
+    return s.error(s.where(end),
+                   "'base' and '" + std::string(end) + "' are the same point (zero-length axis)");
+  }
+  return b.add_node(
+      s, std::make_shared<AxialShape>(base, far_end, s.number("radius", 1), !s.has("open")));
+}
+
+// usemtl names -> scene materials, per face; kept only when some face differs from the
+// node's own material.
+void map_face_materials(const SceneBuilder& b, const MeshData& data, SceneNode& node) {
+  std::vector<int> by_name(data.material_names.size(), node.material);
+  for (std::size_t i = 1; i < by_name.size(); ++i) {
+    if (const auto index = b.material_index(data.material_names[i])) by_name[i] = *index;
+  }
+  bool any_differs = false;
+  std::vector<int> faces(data.triangles.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    faces[f] = by_name[data.triangles[f].material];
+    any_differs = any_differs || faces[f] != node.material;
+  }
+  if (any_differs) node.face_materials = std::move(faces);
+}
+
+// mesh: an OBJ file, its path relative to the scene file's folder. A file that cannot be
+// read is reported at the `file` value; errors inside it come back at OBJ-FILE:LINE:COL.
+// Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
+// Mesh and counted in one warning.
+std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  const Token& file = s.find("file")->values[0];
+  MeshShading shading = MeshShading::Auto;
+  if (const Entry* e = s.find("smooth")) {
+    const std::string_view v = e->values[0].text;
+    if (v != "on" && v != "off") {
+      return s.error(e->values[0], "'smooth' takes 'on' or 'off', got '" + std::string(v) + "'");
+    }
+    shading = v == "on" ? MeshShading::Smooth : MeshShading::Flat;
+  }
+  std::filesystem::path path(std::string(file.text));
+  if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
+  const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'");
+  if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
+  auto loaded = parse_obj(std::get<std::string>(text), path.string());
+  if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
+  const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
+  if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
+  map_face_materials(b, mesh->data(), b.scene.nodes.back());
+  if (const std::size_t n = mesh->degenerate_count()) {
+    b.warnings.push_back(s.error(file, std::to_string(n) + " degenerate triangle" +
+                                           (n == 1 ? "" : "s") + " skipped (zero area)"));
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_group(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
+  b.open_group(s);
+  return std::nullopt;
+}
+
+std::optional<ParseError> handle_end(SceneBuilder& b, const Statement& s, const KeywordRow&) {
+  if (!b.close_group()) return s.error(s.keyword, "'end' without an open 'group'");
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------
+// The keyword table.
+
+constexpr KeywordRow kKeywords[] = {
+    {"camera", "", false, false, kCameraKeys, handle_camera, "", "the camera (one line at most)"},
+    {"background", "", false, false, kBackgroundKeys, handle_background, "",
+     "the colour of rays that hit nothing (one line at most)"},
+    {"material", "", true, false, kMaterialKeys, handle_material, "", "a named material"},
+    {"light", "ambient", false, false, kAmbientLightKeys, handle_ambient_light, "",
+     "an ambient light"},
+    {"light", "point", false, false, kPointLightKeys, handle_point_light, "", "a point light"},
+    {"light", "directional", false, false, kDirectionalLightKeys, handle_directional_light, "",
+     "a directional light"},
+    {"plane", "", false, true, kPlaneKeys, handle_plane, "plane", "an infinite plane"},
+    {"sphere", "", false, true, kSphereKeys, handle_sphere, "sphere", "a sphere"},
+    {"ellipsoid", "", false, true, kEllipsoidKeys, handle_ellipsoid, "ellipsoid",
+     "an ellipsoid with axis-aligned radii"},
+    {"quadric", "", false, true, kQuadricKeys, handle_quadric, "quadric",
+     "a general quadric surface"},
+    {"triangle", "", false, true, kTriangleKeys, handle_triangle, "triangle", "a triangle"},
+    {"cylinder", "", false, true, kCylinderKeys, handle_axial<Cylinder>, "cylinder",
+     "a cylinder, capped unless open"},
+    {"cone", "", false, true, kConeKeys, handle_axial<Cone>, "cone",
+     "a cone, its base capped unless open"},
+    {"mesh", "", false, true, kMeshKeys, handle_mesh, "mesh",
+     "a triangle mesh from a Wavefront OBJ file"},
+    {"group", "", false, true, kGroupKeys, handle_group, "",
+     "a group: the lines up to its `end` are its parts"},
+    {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group"},
+};
+
+}  // namespace
+
+StatementForm KeywordRow::form() const {
+  return {keys, transformable ? transform_keys() : std::span<const KeySpec>(), leading_name};
+}
+
+std::span<const KeywordRow> keyword_table() { return kKeywords; }
+
+}  // namespace rt
