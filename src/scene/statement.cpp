@@ -132,24 +132,7 @@ class StatementReader {
     const int got = static_cast<int>(entry.values.size());
     const int want = k.values == Values::Flag ? 0 : k.count;
     if (got != want && got != k.alt_count) {
-      // Too many values, one of them a word: more likely a misspelt key than a bad number.
-      if (got > std::max(want, k.alt_count)) {
-        for (const Token& t : entry.values) {
-          if (parse_number(t.text).status == NumberStatus::NotANumber) {
-            return s_.error(t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
-          }
-        }
-      }
-      std::string takes;
-      if (k.values == Values::Flag) {
-        takes = "takes no values";
-      } else if (k.alt_count >= 0) {
-        takes =
-            "takes " + std::to_string(k.count) + " or " + std::to_string(k.alt_count) + " numbers";
-      } else {
-        takes = "takes " + std::to_string(want) + (want == 1 ? " number" : " numbers");
-      }
-      return s_.error(key, shown + " " + takes + ", got " + std::to_string(got));
+      return count_error(k, key, entry.values, shown);
     }
     for (const Token& t : entry.values) {
       const ParsedNumber n = parse_number(t.text);
@@ -168,6 +151,31 @@ class StatementReader {
     if (auto e = check_rule(k, entry, shown)) return e;
     s_.entries.push_back(std::move(entry));
     return std::nullopt;
+  }
+
+  // A key given the wrong number of values.
+  ParseError count_error(const KeySpec& k, const Token& key, const std::vector<Token>& values,
+                         const std::string& shown) const {
+    const int got = static_cast<int>(values.size());
+    const int want = k.values == Values::Flag ? 0 : k.count;
+    // Too many values, one of them a word: more likely a misspelt key than a bad number.
+    if (got > std::max(want, k.alt_count)) {
+      for (const Token& t : values) {
+        if (parse_number(t.text).status == NumberStatus::NotANumber) {
+          return s_.error(t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
+        }
+      }
+    }
+    std::string takes;
+    if (k.values == Values::Flag) {
+      takes = "takes no values";
+    } else if (k.alt_count >= 0) {
+      takes =
+          "takes " + std::to_string(k.count) + " or " + std::to_string(k.alt_count) + " numbers";
+    } else {
+      takes = "takes " + std::to_string(want) + (want == 1 ? " number" : " numbers");
+    }
+    return s_.error(key, shown + " " + takes + ", got " + std::to_string(got));
   }
 
   std::optional<ParseError> check_rule(const KeySpec& k, const Entry& e,
