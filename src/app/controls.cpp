@@ -69,12 +69,4 @@ Quaternion arcball_rotation(const Vec3& from, const Vec3& to) {
   return q.normalized();
 }
 
-Transform rotate_node_about(const Scene& scene, int node, const Transform& original,
-                            const Quaternion& q_world, const Point3& centre) {
-  const int parent = scene.nodes[static_cast<size_t>(node)].parent;
-  const Transform world_from_parent = parent >= 0 ? scene.world_from_node(parent) : Transform();
-  const Transform turn = Transform::rotate_about(q_world.normalized(), centre);
-  return world_from_parent.inverse() * turn * world_from_parent * original;
-}
-
 }  // namespace rt

@@ -28,10 +28,4 @@ Vec3 arcball_point(double x, double y);
 // as a unit quaternion in the same frame as the points.
 Quaternion arcball_rotation(const Vec3& from, const Vec3& to);
 
-// The node's own transform after turning it by `q_world` (a rotation expressed in world
-// axes) about the world point `centre`:  parent_from_local' =
-//   parent_from_world · T_back · Q · T_go · world_from_parent · parent_from_local.
-Transform rotate_node_about(const Scene& scene, int node, const Transform& original,
-                            const Quaternion& q_world, const Point3& centre);
-
 }  // namespace rt
