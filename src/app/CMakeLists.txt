@@ -11,6 +11,7 @@ add_custom_command(
 add_library(rayterm_app STATIC
   cli.cpp
   controls.cpp
+  key_bindings.cpp
   frame.cpp
   script.cpp
   stats.cpp

@@ -7,6 +7,7 @@
 
 #include "app/controls.h"
 #include "app/frame.h"
+#include "app/key_bindings.h"
 #include "terminal/cell_encoder.h"
 #include "terminal/rgb8.h"
 
@@ -22,9 +23,6 @@ constexpr double kPanStep = 0.05;               // a d PgUp PgDn: 5% of the dist
 constexpr double kZoomStep = 1.1;               // + -: 10% magnification
 constexpr double kDragDegreesPerCell = 2.0;     // a drag without selection orbits
 const Color kHighlight{1.0, 0.75, 0.1};         // selection tint and outline (linear)
-
-// The event as a key, or nullopt for mouse events.
-const KeyEvent* as_key(const Event& e) { return std::get_if<KeyEvent>(&e); }
 
 ColorMode next_color_mode(ColorMode m) {
   switch (m) {
@@ -74,30 +72,6 @@ Quaternion to_parent_frame(const Quaternion& q, const Transform& world_from_pare
 }
 
 }  // namespace
-
-const std::vector<std::string>& control_help() {
-  static const std::vector<std::string> lines = {
-      "arrows, h j k l   orbit the camera around its target",
-      "w s               dolly in, out",
-      "a d PgUp PgDn     pan left, right, up, down",
-      "+ = -  wheel      zoom in, in, out",
-      "r                 reset the camera",
-      "click             select the part under the mouse; again: its group",
-      "g                 select the group of the selection",
-      "Tab  Shift+Tab    select the next, previous object",
-      "Esc  click sky    clear the selection",
-      "drag              turn the selection (arcball); without one, orbit",
-      "x y z   X Y Z     turn the selection 15 deg about the world x y z (X: back)",
-      "1 2 3   ! @ #     turn the selection 15 deg about its own x y z (!: back)",
-      "o                 shadows on, off",
-      "c                 colour mode: mono, 16, 256, truecolor",
-      "e                 cells: glyphs, blocks, quadrants, sextants",
-      "f                 frame statistics: ms, rays, bytes sent",
-      "Ctrl+L            redraw the whole screen",
-      "?                 this help         q  quit",
-  };
-  return lines;
-}
 
 Viewer::Viewer(Scene scene, const ViewerSettings& settings)
     : scene_(std::move(scene)), initial_camera_(scene_.camera), settings_(settings) {
@@ -218,151 +192,132 @@ void Viewer::orbit_by_cells(int dcol, int drow) {
 }
 
 bool Viewer::handle(const Event& event) {
-  if (const KeyEvent* k = as_key(event)) {
-    const bool ctrl = has(k->modifiers, Modifiers::Ctrl);
-    if (k->key == Key::Char && ctrl) {
-      if (k->codepoint == U'c') quit_ = true;
-      if (k->codepoint == U'z') suspend_ = true;
-      if (k->codepoint == U'l') repaint_ = dirty_ = true;  // redraw the whole screen
-      return dirty_;
-    }
-    CameraSpec& cam = scene_.camera;
-    const CameraSpec before = cam;
-    switch (k->key) {
-      case Key::Left: cam = orbit(cam, -kOrbitStep, 0); break;
-      case Key::Right: cam = orbit(cam, kOrbitStep, 0); break;
-      case Key::Up: cam = orbit(cam, 0, kOrbitStep); break;
-      case Key::Down: cam = orbit(cam, 0, -kOrbitStep); break;
-      case Key::PageUp: cam = pan(cam, 0, kPanStep); break;
-      case Key::PageDown: cam = pan(cam, 0, -kPanStep); break;
-      case Key::Tab: cycle_selection(1); break;
-      case Key::BackTab: cycle_selection(-1); break;
-      case Key::Escape:
-        if (help_) {
-          help_ = false;
-          dirty_ = true;
-        } else {
-          select(-1);
-        }
-        break;
-      default: break;
-    }
-    if (k->key == Key::Char && !has(k->modifiers, Modifiers::Alt)) {
-      switch (k->codepoint) {
-        case U'q': quit_ = true; break;
-        case U'h': cam = orbit(cam, -kOrbitStep, 0); break;
-        case U'l': cam = orbit(cam, kOrbitStep, 0); break;
-        case U'k': cam = orbit(cam, 0, kOrbitStep); break;
-        case U'j': cam = orbit(cam, 0, -kOrbitStep); break;
-        case U'w': cam = dolly(cam, kDollyStep); break;
-        case U's': cam = dolly(cam, 1.0 / kDollyStep); break;
-        case U'a': cam = pan(cam, -kPanStep, 0); break;
-        case U'd': cam = pan(cam, kPanStep, 0); break;
-        case U'+': case U'=': cam = zoom(cam, kZoomStep); break;
-        case U'-': cam = zoom(cam, 1.0 / kZoomStep); break;
-        case U'r': cam = initial_camera_; break;
-        case U'g': select_parent(); break;
-        case U'x': rotate_selection_axis(0, kRotateStep, false); break;
-        case U'y': rotate_selection_axis(1, kRotateStep, false); break;
-        case U'z': rotate_selection_axis(2, kRotateStep, false); break;
-        case U'X': rotate_selection_axis(0, -kRotateStep, false); break;
-        case U'Y': rotate_selection_axis(1, -kRotateStep, false); break;
-        case U'Z': rotate_selection_axis(2, -kRotateStep, false); break;
-        case U'1': rotate_selection_axis(0, kRotateStep, true); break;
-        case U'2': rotate_selection_axis(1, kRotateStep, true); break;
-        case U'3': rotate_selection_axis(2, kRotateStep, true); break;
-        case U'!': rotate_selection_axis(0, -kRotateStep, true); break;
-        case U'@': rotate_selection_axis(1, -kRotateStep, true); break;
-        case U'#': rotate_selection_axis(2, -kRotateStep, true); break;
-        case U'o':
-          settings_.shadows = !settings_.shadows;
-          picture_dirty_ = dirty_ = true;
-          break;
-        case U'c':
-          settings_.color = next_color_mode(settings_.color);
-          picture_dirty_ = dirty_ = true;
-          break;
-        case U'e':
-          settings_.cells = next_encoding(settings_.cells);
-          picture_dirty_ = dirty_ = true;
-          break;
-        case U'f': settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
-        case U'?': help_ = !help_; dirty_ = true; break;
-        default: break;
-      }
-    }
-    if (!(cam.eye == before.eye && cam.at == before.at && cam.fov_degrees == before.fov_degrees &&
-          cam.distance == before.distance)) {
-      picture_dirty_ = dirty_ = true;
-    }
-    return dirty_;
+  if (const Binding* b = find_binding(event)) {
+    perform(*b);
+  } else if (const MouseEvent* m = std::get_if<MouseEvent>(&event)) {
+    handle_mouse(*m);
   }
+  return dirty_;
+}
 
-  const MouseEvent& m = std::get<MouseEvent>(event);
-  switch (m.button) {
-    case MouseButton::WheelUp:
-      scene_.camera = zoom(scene_.camera, kZoomStep);
+void Viewer::perform(const Binding& b) {
+  const CameraSpec& cam = scene_.camera;
+  const double sign = b.step;
+  switch (b.action) {
+    case Action::Orbit:
+      move_camera(b.axis == 0 ? orbit(cam, sign * kOrbitStep, 0)
+                              : orbit(cam, 0, sign * kOrbitStep));
+      break;
+    case Action::Dolly: move_camera(dolly(cam, b.step > 0 ? kDollyStep : 1.0 / kDollyStep)); break;
+    case Action::Pan:
+      move_camera(b.axis == 0 ? pan(cam, sign * kPanStep, 0) : pan(cam, 0, sign * kPanStep));
+      break;
+    case Action::Zoom: move_camera(zoom(cam, b.step > 0 ? kZoomStep : 1.0 / kZoomStep)); break;
+    case Action::WheelZoom:
+      scene_.camera = zoom(cam, b.step > 0 ? kZoomStep : 1.0 / kZoomStep);
       picture_dirty_ = dirty_ = true;
-      return true;
-    case MouseButton::WheelDown:
-      scene_.camera = zoom(scene_.camera, 1.0 / kZoomStep);
+      break;
+    case Action::ResetCamera: move_camera(initial_camera_); break;
+    case Action::SelectParent: select_parent(); break;
+    case Action::CycleSelection: cycle_selection(b.step); break;
+    case Action::Escape:
+      if (help_) {
+        help_ = false;
+        dirty_ = true;
+      } else {
+        select(-1);
+      }
+      break;
+    case Action::TurnWorld: rotate_selection_axis(b.axis, sign * kRotateStep, false); break;
+    case Action::TurnLocal: rotate_selection_axis(b.axis, sign * kRotateStep, true); break;
+    case Action::ToggleShadows:
+      settings_.shadows = !settings_.shadows;
       picture_dirty_ = dirty_ = true;
-      return true;
-    default: break;
+      break;
+    case Action::NextColorMode:
+      settings_.color = next_color_mode(settings_.color);
+      picture_dirty_ = dirty_ = true;
+      break;
+    case Action::NextCells:
+      settings_.cells = next_encoding(settings_.cells);
+      picture_dirty_ = dirty_ = true;
+      break;
+    case Action::ToggleStats: settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
+    case Action::ToggleHelp: help_ = !help_; dirty_ = true; break;
+    case Action::Repaint: repaint_ = dirty_ = true; break;
+    case Action::Quit: quit_ = true; break;
+    case Action::Suspend: suspend_ = true; break;
   }
+}
+
+// A camera move: the picture is redrawn only when the camera really moved (a zoom at its
+// limit, or a reset of an unmoved camera, changes nothing).
+void Viewer::move_camera(const CameraSpec& next) {
+  const CameraSpec& cam = scene_.camera;
+  const bool same = cam.eye == next.eye && cam.at == next.at &&
+                    cam.fov_degrees == next.fov_degrees && cam.distance == next.distance;
+  scene_.camera = next;
+  if (!same) picture_dirty_ = dirty_ = true;
+}
+
+// The left button: a press becomes a click (a pick) on release unless it was dragged; a drag
+// turns the selection, or orbits the camera when nothing is selected.
+void Viewer::handle_mouse(const MouseEvent& m) {
   if (m.action == MouseAction::Press && m.button == MouseButton::Left) {
     Press p;
     p.col = p.last_col = m.col;
     p.row = p.last_row = m.row;
     if (selection_ >= 0) p.q_at_press = user_rotation(selection_).q;
     press_ = p;
-    return dirty_;
+    return;
   }
-  if (!press_) return dirty_;
+  if (!press_) return;
   if (m.action == MouseAction::Drag) {
-    if (m.col == press_->last_col && m.row == press_->last_row) return dirty_;
+    if (m.col == press_->last_col && m.row == press_->last_row) return;
     press_->dragged = true;
     if (selection_ >= 0) {
-      // Arcball about the selection's pivot as seen on screen: both cells lifted onto a
-      // ball as high as the picture, in camera axes (x right, y up, z toward the viewer).
-      const Camera camera(scene_.camera);
-      const Window win = cell_window();
-      UserRotation& r = user_rotation(selection_);
-      const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
-      const Transform world_from_parent =
-          parent >= 0 ? scene_.world_from_node(parent) : Transform();
-      const Point3 pivot_cam =
-          camera.camera_from_world().apply_point(world_from_parent.apply_point(r.pivot));
-      double c_col = 0.5 * settings_.columns, c_row = 0.5 * picture_rows();
-      if (pivot_cam.z < 0.0) {  // in front of the eye: its window coordinates
-        const double x_j = -win.distance * pivot_cam.x / pivot_cam.z;
-        const double y_j = -win.distance * pivot_cam.y / pivot_cam.z;
-        c_col = (x_j + 0.5 * win.width) / win.dx;
-        c_row = (0.5 * win.height - y_j) / win.dy;
-      }
-      const double radius = 0.5 * picture_rows() * settings_.cell_aspect;  // in cell widths
-      const auto ball = [&](int col, int row) {
-        const Vec3 p = arcball_point((col + 0.5 - c_col) / radius,
-                                     -(row + 0.5 - c_row) * settings_.cell_aspect / radius);
-        return p.x * camera.u() + p.y * camera.v() + p.z * camera.w();
-      };
-      const Quaternion drag = arcball_rotation(ball(press_->col, press_->row), ball(m.col, m.row));
-      // From the rotation at the press, not from the last event: no accumulated drift.
-      r.q = (to_parent_frame(drag, world_from_parent) * press_->q_at_press).normalized();
-      apply_rotation(selection_);
+      turn_by_drag(m.col, m.row);
     } else {
       orbit_by_cells(m.col - press_->last_col, m.row - press_->last_row);
     }
     press_->last_col = m.col;
     press_->last_row = m.row;
-    return dirty_;
+    return;
   }
   if (m.action == MouseAction::Release) {
     const Press p = *press_;
     press_.reset();
     if (!p.dragged) pick(p.col, p.row);
   }
-  return dirty_;
+}
+
+void Viewer::turn_by_drag(int to_col, int to_row) {
+  // Arcball about the selection's pivot as seen on screen: both cells lifted onto a ball as
+  // high as the picture, in camera axes (x right, y up, z toward the viewer).
+  const Camera camera(scene_.camera);
+  const Window win = cell_window();
+  UserRotation& r = user_rotation(selection_);
+  const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
+  const Transform world_from_parent = parent >= 0 ? scene_.world_from_node(parent) : Transform();
+  const Point3 pivot_cam =
+      camera.camera_from_world().apply_point(world_from_parent.apply_point(r.pivot));
+  double c_col = 0.5 * settings_.columns, c_row = 0.5 * picture_rows();
+  if (pivot_cam.z < 0.0) {  // in front of the eye: its window coordinates
+    const double x_j = -win.distance * pivot_cam.x / pivot_cam.z;
+    const double y_j = -win.distance * pivot_cam.y / pivot_cam.z;
+    c_col = (x_j + 0.5 * win.width) / win.dx;
+    c_row = (0.5 * win.height - y_j) / win.dy;
+  }
+  const double radius = 0.5 * picture_rows() * settings_.cell_aspect;  // in cell widths
+  const auto ball = [&](int col, int row) {
+    const Vec3 p = arcball_point((col + 0.5 - c_col) / radius,
+                                 -(row + 0.5 - c_row) * settings_.cell_aspect / radius);
+    return p.x * camera.u() + p.y * camera.v() + p.z * camera.w();
+  };
+  const Quaternion drag = arcball_rotation(ball(press_->col, press_->row), ball(to_col, to_row));
+  // From the rotation at the press, not from the last event: no accumulated drift.
+  r.q = (to_parent_frame(drag, world_from_parent) * press_->q_at_press).normalized();
+  apply_rotation(selection_);
 }
 
 void Viewer::report_frame(double frame_ms, std::size_t bytes_sent) {

@@ -23,6 +23,8 @@
 
 namespace rt {
 
+struct Binding;
+
 struct ViewerSettings {
   int columns = 80;
   int rows = 24;
@@ -49,7 +51,8 @@ class Viewer {
  public:
   Viewer(Scene scene, const ViewerSettings& settings);
 
-  // Applies one input event. Returns true when the picture must be redrawn.
+  // Applies one input event: a binding of key_bindings.h, or a click or drag of the left
+  // button. Returns true when the picture must be redrawn.
   bool handle(const Event& event);
   void resize(int columns, int rows);
 
@@ -100,6 +103,10 @@ class Viewer {
   Window cell_window() const;  // one sample per cell: the picking window
   UserRotation& user_rotation(int node);
   void apply_rotation(int node);
+  void perform(const Binding& binding);
+  void move_camera(const CameraSpec& next);
+  void handle_mouse(const MouseEvent& m);
+  void turn_by_drag(int to_col, int to_row);  // the arcball, from the press to this cell
   void orbit_by_cells(int dcol, int drow);
   void compose_overlay(CellGrid& grid) const;
   bool in_selection(int node) const;
@@ -134,8 +141,5 @@ class Viewer {
   std::uint64_t stat_rays_ = 0;
   std::size_t stat_bytes_ = 0;
 };
-
-// The controls, for `?` and the README: one line each, "keys  what they do".
-const std::vector<std::string>& control_help();
 
 }  // namespace rt
