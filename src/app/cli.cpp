@@ -62,6 +62,13 @@ std::variant<std::vector<double>, UsageError> take_numbers(const std::vector<std
   return values;
 }
 
+template <class T, size_t N>
+std::optional<T> find_choice(const Choice<T> (&choices)[N], std::string_view name) {
+  for (const Choice<T>& c : choices)
+    if (c.name == name) return c.value;
+  return std::nullopt;
+}
+
 bool accepts(CommandKind kind, std::initializer_list<CommandKind> kinds) {
   for (CommandKind k : kinds)
     if (k == kind) return true;
@@ -128,9 +135,9 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     } else if (a == "--quality") {
       if (i + 1 >= args.size()) return UsageError{"'--quality' takes fast, balanced or best"};
       const std::string& v = args[++i];
-      if (v != "fast" && v != "balanced" && v != "best")
-        return UsageError{"'--quality': '" + v + "' is not fast, balanced or best"};
-      cmd.quality = v;
+      const auto q = find_choice(kQualityChoices, v);
+      if (!q) return UsageError{"'--quality': '" + v + "' is not fast, balanced or best"};
+      cmd.quality = *q;
     } else if (a == "--spp") {
       if (i + 1 >= args.size()) return UsageError{"'--spp' takes a number from 1 to 256"};
       const std::optional<int> n = parse_int(args[++i]);
@@ -154,16 +161,17 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       if (i + 1 >= args.size())
         return UsageError{"'--color' takes auto, truecolor, 256, 16 or none"};
       const std::string& v = args[++i];
-      if (v != "auto" && v != "truecolor" && v != "256" && v != "16" && v != "none")
-        return UsageError{"'--color': '" + v + "' is not auto, truecolor, 256, 16 or none"};
-      cmd.color = v;
+      const auto mode = find_choice(kColorChoices, v);
+      if (!mode) return UsageError{"'--color': '" + v + "' is not auto, truecolor, 256, 16 or none"};
+      cmd.color = *mode;
     } else if (a == "--cells") {
       if (i + 1 >= args.size())
         return UsageError{"'--cells' takes glyphs, blocks, quadrants or sextants"};
       const std::string& v = args[++i];
-      if (v != "glyphs" && v != "blocks" && v != "quadrants" && v != "sextants")
+      const auto cells = find_choice(kCellChoices, v);
+      if (!cells)
         return UsageError{"'--cells': '" + v + "' is not glyphs, blocks, quadrants or sextants"};
-      cmd.cells = v;
+      cmd.cells = *cells;
     } else if (a == "--image") {
       if (!accepts(cmd.kind, {K::Render})) return wrong_command();
       if (i + 1 >= args.size()) return UsageError{"'--image' takes a file name"};

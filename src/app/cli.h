@@ -4,10 +4,14 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 #include "math/ray.h"
+#include "render/renderer.h"
+#include "terminal/cell_grid.h"
+#include "terminal/palette.h"
 
 namespace rt {
 
@@ -25,8 +29,8 @@ struct Command {
   double cell_aspect = 2.0;               // --cell-aspect A
   std::optional<std::string> out_path;    // --out FILE
   bool shadows = true;                    // --no-shadows
-  std::optional<std::string> color;       // --color auto|truecolor|256|16|none (as given)
-  std::optional<std::string> cells;       // --cells glyphs|blocks|quadrants|sextants
+  std::optional<ColorMode> color;         // --color; none (or `auto`): from the terminal
+  std::optional<CellEncoding> cells;      // --cells; none: blocks in colour, glyphs without
   bool dither = false;                    // --dither (256 and 16 colours)
   int tolerance = 0;                      // --tolerance N: reuse a colour within N units
   std::optional<std::string> image_path;  // --image FILE.ppm
@@ -34,7 +38,7 @@ struct Command {
   std::optional<std::string> keys;        // --keys STRING
   // sampling and performance
   std::optional<int> threads;             // --threads N (default: hardware concurrency)
-  std::optional<std::string> quality;     // --quality fast|balanced|best
+  std::optional<Quality> quality;         // --quality fast|balanced|best
   std::optional<int> spp;                 // --spp N: samples per sample-point (uniform)
   bool adaptive = false;                  // --adaptive
   bool stats = false;                     // --stats: counters and times as JSON on stderr
@@ -45,6 +49,32 @@ struct Command {
   std::optional<Size> pixel;              // --pixel COL ROW (columns = COL, rows = ROW)
   std::optional<std::string> rays_path;   // --rays FILE
   std::optional<Point3> light;            // --light X Y Z
+};
+
+// The named values of --color, --cells and --quality, in the order their messages list them.
+template <class T>
+struct Choice {
+  std::string_view name;
+  T value;
+};
+// `auto` leaves the mode to the terminal (see terminal/detect.h).
+inline constexpr Choice<std::optional<ColorMode>> kColorChoices[] = {
+    {"auto", std::nullopt},
+    {"truecolor", ColorMode::Truecolor},
+    {"256", ColorMode::Ansi256},
+    {"16", ColorMode::Ansi16},
+    {"none", ColorMode::Mono},
+};
+inline constexpr Choice<CellEncoding> kCellChoices[] = {
+    {"glyphs", CellEncoding::Glyphs},
+    {"blocks", CellEncoding::Blocks},
+    {"quadrants", CellEncoding::Quadrants},
+    {"sextants", CellEncoding::Sextants},
+};
+inline constexpr Choice<Quality> kQualityChoices[] = {
+    {"fast", Quality::Fast},
+    {"balanced", Quality::Balanced},
+    {"best", Quality::Best},
 };
 
 struct UsageError {

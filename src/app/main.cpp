@@ -51,7 +51,7 @@ std::optional<std::string> env(const char* name) {
 
 // --color, or the terminal's own colours (COLORTERM, TERM, NO_COLOR); not a terminal: none.
 rt::ColorMode color_mode(const rt::Command& cmd) {
-  if (cmd.color && *cmd.color != "auto") return *rt::parse_color_mode(*cmd.color);
+  if (cmd.color) return *cmd.color;
   const rt::Environment e{env("COLORTERM"), env("TERM"), env("NO_COLOR"),
                           rt::is_terminal(STDOUT_FILENO)};
   return rt::detect_color_mode(e);
@@ -59,7 +59,7 @@ rt::ColorMode color_mode(const rt::Command& cmd) {
 
 // --cells, or blocks when there is colour to show and glyphs when there is not.
 rt::CellEncoding cell_encoding(const rt::Command& cmd, rt::ColorMode mode) {
-  if (cmd.cells) return *rt::parse_cell_encoding(*cmd.cells);
+  if (cmd.cells) return *cmd.cells;
   return mode == rt::ColorMode::Mono ? rt::CellEncoding::Glyphs : rt::CellEncoding::Blocks;
 }
 
@@ -71,11 +71,7 @@ std::string scene_label(const rt::Command& cmd) {
 
 // --threads, --quality, --spp, --adaptive into the render settings.
 void apply_sampling(const rt::Command& cmd, rt::RenderSettings& rs) {
-  if (cmd.quality) {
-    rt::apply_quality(rs, *cmd.quality == "fast"       ? rt::Quality::Fast
-                          : *cmd.quality == "balanced" ? rt::Quality::Balanced
-                                                       : rt::Quality::Best);
-  }
+  if (cmd.quality) rt::apply_quality(rs, *cmd.quality);
   if (cmd.spp) rs.spp = *cmd.spp;
   if (cmd.adaptive) rs.adaptive = true;
   if (cmd.threads) rs.threads = *cmd.threads;

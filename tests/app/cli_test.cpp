@@ -1,9 +1,10 @@
 // The command line as a data table: arguments in, a command or a usage error out.
+#include "app/cli.h"
+
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "app/cli.h"
 #include "harness/test.h"
 
 namespace {
@@ -39,6 +40,12 @@ const UsageCase kUsage[] = {
      "'--pixel' lies outside '--size'"},
     {{"trace", "s.scene", "--pixel", "-1", "2", "--size", "80x24"},
      "'--pixel' takes two whole numbers COL ROW, 0 or more"},
+    {{"render", "--color", "purple"},
+     "'--color': 'purple' is not auto, truecolor, 256, 16 or none"},
+    {{"render", "--colour"}, "'--color' takes auto, truecolor, 256, 16 or none"},
+    {{"render", "--cells", "hex"}, "'--cells': 'hex' is not glyphs, blocks, quadrants or sextants"},
+    {{"render", "--quality"}, "'--quality' takes fast, balanced or best"},
+    {{"render", "--quality", "ok"}, "'--quality': 'ok' is not fast, balanced or best"},
     {{"render", "--ray", "0", "0", "0", "0", "0", "1"},
      "option '--ray' does not apply here (see rayterm --help)"},
 };
@@ -77,4 +84,39 @@ TEST(Cli, HelpAndVersion) {
   CHECK(std::get<rt::Command>(rt::parse_command_line({"render", "--version"})).kind ==
         rt::CommandKind::Version);
   CHECK(rt::help_text().find("rayterm trace") != std::string::npos);
+}
+
+// Every name of --color, --cells and --quality becomes its value in the Command, and every
+// value of the enums has a name.
+TEST(Cli, ChoicesRoundTrip) {
+  for (const auto& c : rt::kColorChoices) {
+    const auto r = rt::parse_command_line({"render", "--color", std::string(c.name)});
+    REQUIRE(std::holds_alternative<rt::Command>(r));
+    CHECK(std::get<rt::Command>(r).color == c.value);
+  }
+  for (const auto& c : rt::kCellChoices) {
+    const auto r = rt::parse_command_line({"render", "--cells", std::string(c.name)});
+    REQUIRE(std::holds_alternative<rt::Command>(r));
+    CHECK(std::get<rt::Command>(r).cells == c.value);
+  }
+  for (const auto& c : rt::kQualityChoices) {
+    const auto r = rt::parse_command_line({"render", "--quality", std::string(c.name)});
+    REQUIRE(std::holds_alternative<rt::Command>(r));
+    CHECK(std::get<rt::Command>(r).quality == c.value);
+  }
+  const auto named = [](const auto& choices, auto value) {
+    for (const auto& c : choices)
+      if (c.value == value) return true;
+    return false;
+  };
+  using rt::ColorMode, rt::CellEncoding, rt::Quality;
+  for (ColorMode m : {ColorMode::Mono, ColorMode::Ansi16, ColorMode::Ansi256, ColorMode::Truecolor})
+    CHECK(named(rt::kColorChoices, std::optional<ColorMode>(m)));
+  for (CellEncoding e : {CellEncoding::Glyphs, CellEncoding::Blocks, CellEncoding::Quadrants,
+                         CellEncoding::Sextants})
+    CHECK(named(rt::kCellChoices, e));
+  for (Quality q : {Quality::Fast, Quality::Balanced, Quality::Best})
+    CHECK(named(rt::kQualityChoices, q));
+  // Given or not, `auto` leaves the colours to the terminal.
+  CHECK(!std::get<rt::Command>(rt::parse_command_line({"--colour", "auto"})).color);
 }
