@@ -3,8 +3,8 @@
 #include "scene/tokenizer.h"
 
 #include <charconv>
-#include <cmath>
-#include <cstdlib>
+#include <string_view>
+#include <utility>
 
 namespace rt {
 
@@ -47,32 +47,250 @@ std::optional<std::string> size_too_large(const Size& size) {
 
 namespace {
 
-// Reads `count` numbers after option args[i]; advances i past them.
-std::variant<std::vector<double>, UsageError> take_numbers(const std::vector<std::string>& args,
-                                                           size_t& i, int count) {
-  const std::string& option = args[i];
-  std::vector<double> values;
-  for (int k = 0; k < count; ++k) {
-    if (i + 1 >= args.size())
-      return UsageError{"'" + option + "' takes " + std::to_string(count) + " numbers"};
-    const std::optional<double> x = parse_finite(args[++i]);
-    if (!x) return UsageError{"'" + option + "': '" + args[i] + "' is not a finite number"};
-    values.push_back(*x);
+using Result = std::optional<UsageError>;
+
+// The subcommands an option applies to, as a bit set.
+constexpr unsigned kView = 1, kRender = 2, kTrace = 4, kAll = kView | kRender | kTrace;
+
+unsigned command_bit(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::View: return kView;
+    case CommandKind::Render: return kRender;
+    case CommandKind::Trace: return kTrace;
+    default: return 0;
   }
-  return values;
 }
 
-template <class T, size_t N>
-std::optional<T> find_choice(const Choice<T> (&choices)[N], std::string_view name) {
-  for (const Choice<T>& c : choices)
-    if (c.name == name) return c.value;
+// The arguments after an option, taken one at a time.
+class Values {
+ public:
+  Values(const std::vector<std::string>& args, size_t& i) : args_(args), i_(i) {}
+  size_t left() const { return args_.size() - 1 - i_; }
+  const std::string& take() { return args_[++i_]; }
+
+ private:
+  const std::vector<std::string>& args_;
+  size_t& i_;  // the option's index, advanced past each value taken
+};
+
+// Where --help lists an option: on a line of its own, after the option above it ("--help,
+// --version"), or not at all, because the usage lines at the top show it.
+enum class Listed { Own, Beside, InUsage };
+
+struct Option {
+  std::string_view name;
+  std::string_view value;  // the value's name in --help and the README ("COLSxROWS"); none: a flag
+  unsigned commands;       // where it applies: kView, kRender, kTrace
+  std::string_view help;   // --help's text; each '\n' starts an indented line
+  Listed listed;
+  Result (*set)(const Option&, Values&, Command&);
+};
+
+std::string quoted(std::string_view name) { return "'" + std::string(name) + "'"; }
+
+// A file name or a string: the next argument as it is.
+template <class Out>
+Result take_text(const Option& o, Values& v, std::string_view what, Out& out) {
+  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + std::string(what)};
+  out = v.take();
   return std::nullopt;
 }
 
-bool accepts(CommandKind kind, std::initializer_list<CommandKind> kinds) {
-  for (CommandKind k : kinds)
-    if (k == kind) return true;
-  return false;
+template <class Out>
+Result take_int(const Option& o, Values& v, int lo, int hi, Out& out) {
+  const std::string range = "a number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + range};
+  const std::string& text = v.take();
+  const std::optional<int> n = parse_int(text);
+  if (!n || *n < lo || *n > hi)
+    return UsageError{quoted(o.name) + ": '" + text + "' is not " + range};
+  out = *n;
+  return std::nullopt;
+}
+
+// "a, b, c or d": the names of the choices as the messages list them.
+template <class T, size_t N>
+std::string choice_list(const Choice<T> (&choices)[N]) {
+  std::string list;
+  for (size_t k = 0; k < N; ++k)
+    list.append(k == 0 ? "" : k + 1 == N ? " or " : ", ").append(choices[k].name);
+  return list;
+}
+
+template <class T, size_t N, class Out>
+Result take_choice(const Option& o, Values& v, const Choice<T> (&choices)[N], Out& out) {
+  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + choice_list(choices)};
+  const std::string& text = v.take();
+  for (const Choice<T>& c : choices) {
+    if (c.name == text) {
+      out = c.value;
+      return std::nullopt;
+    }
+  }
+  return UsageError{quoted(o.name) + ": '" + text + "' is not " + choice_list(choices)};
+}
+
+// `count` finite numbers.
+Result take_numbers(const Option& o, Values& v, int count, std::vector<double>& out) {
+  for (int k = 0; k < count; ++k) {
+    if (v.left() < 1)
+      return UsageError{quoted(o.name) + " takes " + std::to_string(count) + " numbers"};
+    const std::string& text = v.take();
+    const std::optional<double> x = parse_finite(text);
+    if (!x) return UsageError{quoted(o.name) + ": '" + text + "' is not a finite number"};
+    out.push_back(*x);
+  }
+  return std::nullopt;
+}
+
+// The setters of the table: which field of the Command an option sets, and how.
+template <auto Field, auto Value>
+Result flag(const Option&, Values&, Command& c) {
+  c.*Field = Value;
+  return std::nullopt;
+}
+
+template <auto Field>
+Result file(const Option& o, Values& v, Command& c) {
+  return take_text(o, v, "a file name", c.*Field);
+}
+
+template <auto Field, int Lo, int Hi>
+Result number(const Option& o, Values& v, Command& c) {
+  return take_int(o, v, Lo, Hi, c.*Field);
+}
+
+template <auto Field, const auto& Choices>
+Result choice(const Option& o, Values& v, Command& c) {
+  return take_choice(o, v, Choices, c.*Field);
+}
+
+Result set_keys(const Option& o, Values& v, Command& c) {
+  return take_text(o, v, "a string of keys", c.keys);
+}
+
+Result set_size(const Option& o, Values& v, Command& c) {
+  if (v.left() < 1) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
+  const std::string& text = v.take();
+  const std::optional<Size> s = parse_size(text);
+  if (!s) return UsageError{quoted(o.name) + ": '" + text + "' is not COLSxROWS, e.g. 80x24"};
+  if (const auto why = size_too_large(*s))
+    return UsageError{quoted(o.name) + ": '" + text + "' " + *why};
+  c.size = s;
+  return std::nullopt;
+}
+
+Result set_cell_aspect(const Option& o, Values& v, Command& c) {
+  std::vector<double> n;
+  if (Result e = take_numbers(o, v, 1, n)) return e;
+  if (!(n[0] > 0.0)) return UsageError{"'--cell-aspect' must be greater than 0"};
+  c.cell_aspect = n[0];
+  return std::nullopt;
+}
+
+Result set_ray(const Option& o, Values& v, Command& c) {
+  std::vector<double> n;
+  if (Result e = take_numbers(o, v, 6, n)) return e;
+  c.ray = Ray{{n[0], n[1], n[2]}, {n[3], n[4], n[5]}};
+  if (c.ray->direction == Vec3{}) return UsageError{"'--ray': the direction is zero"};
+  return std::nullopt;
+}
+
+Result set_pixel(const Option&, Values& v, Command& c) {
+  if (v.left() < 2) return UsageError{"'--pixel' takes COL ROW"};
+  const std::optional<int> col = parse_int(v.take());
+  const std::optional<int> row = parse_int(v.take());
+  if (!col || !row || *col < 0 || *row < 0)
+    return UsageError{"'--pixel' takes two whole numbers COL ROW, 0 or more"};
+  c.pixel = Size{*col, *row};
+  return std::nullopt;
+}
+
+Result set_light(const Option& o, Values& v, Command& c) {
+  std::vector<double> n;
+  if (Result e = take_numbers(o, v, 3, n)) return e;
+  c.light = Point3{n[0], n[1], n[2]};
+  return std::nullopt;
+}
+
+// The options in the order --help lists them.
+constexpr Option kOptions[] = {
+    {"--size", "COLSxROWS", kAll,
+     "frame size in cells (default: the terminal's, or 80x24 when\n"
+     "stdout is not a terminal)",
+     Listed::Own, set_size},
+    {"--cell-aspect", "A", kAll, "a cell's height over its width (default 2.0)", Listed::Own,
+     set_cell_aspect},
+    {"--out", "FILE", kRender, "write the frame to FILE instead of stdout", Listed::Own,
+     file<&Command::out_path>},
+    {"--no-shadows", "", kAll, "do not cast shadow rays", Listed::Own,
+     flag<&Command::shadows, false>},
+    {"--color", "MODE", kAll,
+     "auto, truecolor, 256, 16 or none (default: auto in a terminal,\n"
+     "none when stdout is not a terminal)",
+     Listed::Own, choice<&Command::color, kColorChoices>},
+    {"--cells", "KIND", kAll,
+     "glyphs, blocks, quadrants or sextants: how samples become cells\n"
+     "(default: blocks in colour, glyphs without)",
+     Listed::Own, choice<&Command::cells, kCellChoices>},
+    {"--dither", "", kAll, "ordered dithering in 256 and 16 colours", Listed::Own,
+     flag<&Command::dither, true>},
+    {"--tolerance", "N", kAll,
+     "keep the current colour when the next is within N units of\n"
+     "8-bit sRGB in every channel: fewer bytes (default 0, exact)",
+     Listed::Own, number<&Command::tolerance, 0, 64>},
+    {"--image", "FILE.ppm", kRender, "(render) also write the rendered samples as a binary PPM",
+     Listed::Own, file<&Command::image_path>},
+    {"--events", "FILE", kRender,
+     "(render) a script of events: key names, click COL ROW,\n"
+     "drag COL ROW COL ROW [STEPS], wheel up|down COL ROW, resize CxR",
+     Listed::Own, file<&Command::events_path>},
+    {"--keys", "STRING", kRender, "(render) keys typed, as a terminal sends them", Listed::Own,
+     set_keys},
+    {"--threads", "N", kAll, "render with N threads (default: one per core)", Listed::Own,
+     number<&Command::threads, 1, 256>},
+    {"--quality", "Q", kAll, "fast, balanced or best: the sampling preset", Listed::Own,
+     choice<&Command::quality, kQualityChoices>},
+    {"--spp", "N", kAll, "N uniform stratified samples per sample-point", Listed::Own,
+     number<&Command::spp, 1, 256>},
+    {"--adaptive", "", kAll, "adaptive supersampling where neighbouring samples differ",
+     Listed::Own, flag<&Command::adaptive, true>},
+    {"--stats", "", kRender | kView, "(render) counters and times as one JSON object on stderr",
+     Listed::Own, flag<&Command::stats, true>},
+    {"--ray", "OX OY OZ DX DY DZ", kTrace, "", Listed::InUsage, set_ray},
+    {"--pixel", "COL ROW", kTrace, "", Listed::InUsage, set_pixel},
+    {"--rays", "FILE", kTrace, "", Listed::InUsage, file<&Command::rays_path>},
+    {"--light", "X Y Z", kTrace, "(trace) also cast the shadow ray from the hit toward X Y Z",
+     Listed::Own, set_light},
+    {"--help", "", kAll, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
+    {"--version", "", kAll, "", Listed::Beside, flag<&Command::kind, CommandKind::Version>},
+};
+
+// Other spellings of some options.
+constexpr std::pair<std::string_view, std::string_view> kAliases[] = {
+    {"-h", "--help"},
+    {"--colour", "--color"},
+};
+
+const Option* find_option(std::string_view name) {
+  for (const auto& [alias, option] : kAliases)
+    if (name == alias) name = option;
+  for (const Option& o : kOptions)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+// The checks that concern several options at once.
+Result check_combination(const Command& cmd) {
+  if (cmd.events_path && cmd.keys)
+    return UsageError{"give either '--events' or '--keys', not both"};
+  if (cmd.kind != CommandKind::Trace) return std::nullopt;
+  const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
+  if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
+  if (cmd.pixel && !cmd.size) return UsageError{"'--pixel' needs '--size COLSxROWS'"};
+  if (cmd.pixel && (cmd.pixel->columns >= cmd.size->columns || cmd.pixel->rows >= cmd.size->rows))
+    return UsageError{"'--pixel' lies outside '--size'"};
+  return std::nullopt;
 }
 
 }  // namespace
@@ -80,136 +298,23 @@ bool accepts(CommandKind kind, std::initializer_list<CommandKind> kinds) {
 std::variant<Command, UsageError> parse_command_line(const std::vector<std::string>& args) {
   Command cmd;
   size_t i = 0;
-  if (!args.empty()) {
-    if (args[0] == "render") {
-      cmd.kind = CommandKind::Render;
-      i = 1;
-    } else if (args[0] == "trace") {
-      cmd.kind = CommandKind::Trace;
-      i = 1;
-    } else if (args[0] == "bench") {
-      cmd.kind = CommandKind::Bench;
-      cmd.bench_args.assign(args.begin() + 1, args.end());
-      return cmd;
-    }
+  if (!args.empty() && args[0] == "bench") {
+    cmd.kind = CommandKind::Bench;  // the benchmark parses its own options
+    cmd.bench_args.assign(args.begin() + 1, args.end());
+    return cmd;
   }
-  using K = CommandKind;
+  if (!args.empty() && (args[0] == "render" || args[0] == "trace")) {
+    cmd.kind = args[0] == "render" ? CommandKind::Render : CommandKind::Trace;
+    i = 1;
+  }
   for (; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const auto wrong_command = [&]() {
-      return UsageError{"option '" + a + "' does not apply here (see rayterm --help)"};
-    };
-    if (a == "--help" || a == "-h") {
-      cmd.kind = K::Help;
-      return cmd;
-    }
-    if (a == "--version") {
-      cmd.kind = K::Version;
-      return cmd;
-    }
-    if (a == "--size") {
-      if (i + 1 >= args.size()) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
-      const std::optional<Size> s = parse_size(args[++i]);
-      if (!s) return UsageError{"'--size': '" + args[i] + "' is not COLSxROWS, e.g. 80x24"};
-      if (const auto why = size_too_large(*s))
-        return UsageError{"'--size': '" + args[i] + "' " + *why};
-      cmd.size = s;
-    } else if (a == "--cell-aspect") {
-      auto v = take_numbers(args, i, 1);
-      if (auto* e = std::get_if<UsageError>(&v)) return *e;
-      const double aspect = std::get<std::vector<double>>(v)[0];
-      if (!(aspect > 0.0)) return UsageError{"'--cell-aspect' must be greater than 0"};
-      cmd.cell_aspect = aspect;
-    } else if (a == "--out") {
-      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
-      if (i + 1 >= args.size()) return UsageError{"'--out' takes a file name"};
-      cmd.out_path = args[++i];
-    } else if (a == "--no-shadows") {
-      cmd.shadows = false;
-    } else if (a == "--threads") {
-      if (i + 1 >= args.size()) return UsageError{"'--threads' takes a number from 1 to 256"};
-      const std::optional<int> n = parse_int(args[++i]);
-      if (!n || *n < 1 || *n > 256)
-        return UsageError{"'--threads': '" + args[i] + "' is not a number from 1 to 256"};
-      cmd.threads = n;
-    } else if (a == "--quality") {
-      if (i + 1 >= args.size()) return UsageError{"'--quality' takes fast, balanced or best"};
-      const std::string& v = args[++i];
-      const auto q = find_choice(kQualityChoices, v);
-      if (!q) return UsageError{"'--quality': '" + v + "' is not fast, balanced or best"};
-      cmd.quality = *q;
-    } else if (a == "--spp") {
-      if (i + 1 >= args.size()) return UsageError{"'--spp' takes a number from 1 to 256"};
-      const std::optional<int> n = parse_int(args[++i]);
-      if (!n || *n < 1 || *n > 256)
-        return UsageError{"'--spp': '" + args[i] + "' is not a number from 1 to 256"};
-      cmd.spp = n;
-    } else if (a == "--adaptive") {
-      cmd.adaptive = true;
-    } else if (a == "--stats") {
-      if (!accepts(cmd.kind, {K::Render, K::View})) return wrong_command();
-      cmd.stats = true;
-    } else if (a == "--tolerance") {
-      if (i + 1 >= args.size()) return UsageError{"'--tolerance' takes a number from 0 to 64"};
-      const std::optional<int> n = parse_int(args[++i]);
-      if (!n || *n < 0 || *n > 64)
-        return UsageError{"'--tolerance': '" + args[i] + "' is not a number from 0 to 64"};
-      cmd.tolerance = *n;
-    } else if (a == "--dither") {
-      cmd.dither = true;
-    } else if (a == "--color" || a == "--colour") {
-      if (i + 1 >= args.size())
-        return UsageError{"'--color' takes auto, truecolor, 256, 16 or none"};
-      const std::string& v = args[++i];
-      const auto mode = find_choice(kColorChoices, v);
-      if (!mode) return UsageError{"'--color': '" + v + "' is not auto, truecolor, 256, 16 or none"};
-      cmd.color = *mode;
-    } else if (a == "--cells") {
-      if (i + 1 >= args.size())
-        return UsageError{"'--cells' takes glyphs, blocks, quadrants or sextants"};
-      const std::string& v = args[++i];
-      const auto cells = find_choice(kCellChoices, v);
-      if (!cells)
-        return UsageError{"'--cells': '" + v + "' is not glyphs, blocks, quadrants or sextants"};
-      cmd.cells = *cells;
-    } else if (a == "--image") {
-      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
-      if (i + 1 >= args.size()) return UsageError{"'--image' takes a file name"};
-      cmd.image_path = args[++i];
-    } else if (a == "--events") {
-      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
-      if (i + 1 >= args.size()) return UsageError{"'--events' takes a file name"};
-      cmd.events_path = args[++i];
-    } else if (a == "--keys") {
-      if (!accepts(cmd.kind, {K::Render})) return wrong_command();
-      if (i + 1 >= args.size()) return UsageError{"'--keys' takes a string of keys"};
-      cmd.keys = args[++i];
-    } else if (a == "--ray") {
-      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
-      auto v = take_numbers(args, i, 6);
-      if (auto* e = std::get_if<UsageError>(&v)) return *e;
-      const auto& n = std::get<std::vector<double>>(v);
-      cmd.ray = Ray{{n[0], n[1], n[2]}, {n[3], n[4], n[5]}};
-      if (cmd.ray->direction == Vec3{}) return UsageError{"'--ray': the direction is zero"};
-    } else if (a == "--pixel") {
-      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
-      if (i + 2 >= args.size()) return UsageError{"'--pixel' takes COL ROW"};
-      const std::optional<int> col = parse_int(args[i + 1]);
-      const std::optional<int> row = parse_int(args[i + 2]);
-      if (!col || !row || *col < 0 || *row < 0)
-        return UsageError{"'--pixel' takes two whole numbers COL ROW, 0 or more"};
-      cmd.pixel = Size{*col, *row};
-      i += 2;
-    } else if (a == "--rays") {
-      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
-      if (i + 1 >= args.size()) return UsageError{"'--rays' takes a file name"};
-      cmd.rays_path = args[++i];
-    } else if (a == "--light") {
-      if (!accepts(cmd.kind, {K::Trace})) return wrong_command();
-      auto v = take_numbers(args, i, 3);
-      if (auto* e = std::get_if<UsageError>(&v)) return *e;
-      const auto& n = std::get<std::vector<double>>(v);
-      cmd.light = Point3{n[0], n[1], n[2]};
+    if (const Option* o = find_option(a)) {
+      if (!(o->commands & command_bit(cmd.kind)))
+        return UsageError{"option '" + a + "' does not apply here (see rayterm --help)"};
+      Values values(args, i);
+      if (Result e = o->set(*o, values, cmd)) return *e;
+      if (cmd.kind == CommandKind::Help || cmd.kind == CommandKind::Version) return cmd;
     } else if (a.size() > 1 && a[0] == '-') {
       return UsageError{"unknown option '" + a + "' (see rayterm --help)"};
     } else if (!cmd.scene_path) {
@@ -218,19 +323,43 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
       return UsageError{"unexpected argument '" + a + "': one scene at a time"};
     }
   }
-  if (cmd.events_path && cmd.keys)
-    return UsageError{"give either '--events' or '--keys', not both"};
-  if (cmd.kind == K::Trace) {
-    const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
-    if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
-    if (cmd.pixel && !cmd.size) return UsageError{"'--pixel' needs '--size COLSxROWS'"};
-    if (cmd.pixel && (cmd.pixel->columns >= cmd.size->columns || cmd.pixel->rows >= cmd.size->rows))
-      return UsageError{"'--pixel' lies outside '--size'"};
-  }
+  if (Result e = check_combination(cmd)) return *e;
   return cmd;
 }
 
+std::vector<OptionName> option_names() {
+  std::vector<OptionName> names;
+  for (const Option& o : kOptions) names.push_back({o.name, o.value});
+  return names;
+}
+
 std::string version_text() { return std::string("rayterm ") + RAYTERM_VERSION + "\n"; }
+
+namespace {
+
+// --help's options: the option and its value, then the text from column 21.
+std::string options_help() {
+  constexpr size_t kTextColumn = 21;
+  std::string out;
+  for (const Option& o : kOptions) {
+    if (o.listed == Listed::InUsage) continue;
+    if (o.listed == Listed::Beside) {
+      out.insert(out.size() - 1, ", " + std::string(o.name));
+      continue;
+    }
+    std::string line = "  " + std::string(o.name);
+    if (!o.value.empty()) line.append(" ").append(o.value);
+    if (!o.help.empty()) {
+      line.append(line.size() + 2 < kTextColumn ? kTextColumn - line.size() : 2, ' ');
+      for (const char ch : o.help)
+        line += ch == '\n' ? "\n" + std::string(kTextColumn, ' ') : std::string(1, ch);
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string help_text() {
   return R"(rayterm: a raycaster that draws 3-D scenes in the terminal
@@ -248,30 +377,8 @@ usage:
   rayterm bench [WHAT] [...]      benchmarks (rayterm bench --help)
 
 options:
-  --size COLSxROWS   frame size in cells (default: the terminal's, or 80x24 when
-                     stdout is not a terminal)
-  --cell-aspect A    a cell's height over its width (default 2.0)
-  --out FILE         write the frame to FILE instead of stdout
-  --no-shadows       do not cast shadow rays
-  --color MODE       auto, truecolor, 256, 16 or none (default: auto in a terminal,
-                     none when stdout is not a terminal)
-  --cells KIND       glyphs, blocks, quadrants or sextants: how samples become cells
-                     (default: blocks in colour, glyphs without)
-  --dither           ordered dithering in 256 and 16 colours
-  --tolerance N      keep the current colour when the next is within N units of
-                     8-bit sRGB in every channel: fewer bytes (default 0, exact)
-  --image FILE.ppm   (render) also write the rendered samples as a binary PPM
-  --events FILE      (render) a script of events: key names, click COL ROW,
-                     drag COL ROW COL ROW [STEPS], wheel up|down COL ROW, resize CxR
-  --keys STRING      (render) keys typed, as a terminal sends them
-  --threads N        render with N threads (default: one per core)
-  --quality Q        fast, balanced or best: the sampling preset
-  --spp N            N uniform stratified samples per sample-point
-  --adaptive         adaptive supersampling where neighbouring samples differ
-  --stats            (render) counters and times as one JSON object on stderr
-  --light X Y Z      (trace) also cast the shadow ray from the hit toward X Y Z
-  --help, --version
-
+)" + options_help() +
+         R"(
 exit status: 0 success, 2 bad input or usage, 1 other failures.
 )";
 }

@@ -1,5 +1,8 @@
 // The command line: `rayterm [SCENE]`, `rayterm render …`, `rayterm trace …`.
-// parse_command_line is pure: arguments in, a Command or a usage error out.
+// parse_command_line is pure: arguments in, a Command or a usage error out. It walks one
+// table of options (cli.cpp: name, value, subcommands, help text, how it sets the Command),
+// which also writes the options of --help; a test checks README's table of options
+// against option_names().
 #pragma once
 
 #include <optional>
@@ -82,6 +85,14 @@ struct UsageError {
 };
 
 std::variant<Command, UsageError> parse_command_line(const std::vector<std::string>& args);
+
+// Every option of the table, as "--size" and the name of its value, "COLSxROWS" (empty for
+// a flag); aliases (-h, --colour) are not listed.
+struct OptionName {
+  std::string_view name;
+  std::string_view value;
+};
+std::vector<OptionName> option_names();
 
 // "80x24" -> {80, 24}: whole numbers, at least 1 each.
 std::optional<Size> parse_size(const std::string& text);

@@ -1,6 +1,9 @@
 // The command line as a data table: arguments in, a command or a usage error out.
 #include "app/cli.h"
 
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -119,4 +122,86 @@ TEST(Cli, ChoicesRoundTrip) {
     CHECK(named(rt::kQualityChoices, q));
   // Given or not, `auto` leaves the colours to the terminal.
   CHECK(!std::get<rt::Command>(rt::parse_command_line({"--colour", "auto"})).color);
+}
+
+namespace {
+
+std::string readme_text() {
+  std::ifstream in(RAYTERM_README);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The `code` spans of the first cell of each row of the README's table that starts with
+// `header`: "--size COLSxROWS", "--spp N", "--adaptive", ...
+std::vector<std::string> readme_first_column(const std::string& header) {
+  const std::string readme = readme_text();
+  const size_t start = readme.find("\n" + header + "\n");
+  if (start == std::string::npos) return {};
+  std::istringstream lines(readme.substr(start + 1));
+  std::string line;
+  std::getline(lines, line);  // the header
+  std::getline(lines, line);  // |---|---|
+  std::vector<std::string> spans;
+  while (std::getline(lines, line) && line.size() > 1 && line[0] == '|') {
+    const std::string cell = line.substr(1, line.find('|', 1) - 1);
+    for (size_t open = cell.find('`'); open != std::string::npos; open = cell.find('`', open)) {
+      const size_t close = cell.find('`', open + 1);
+      spans.push_back(cell.substr(open + 1, close - open - 1));
+      open = close + 1;
+    }
+  }
+  return spans;
+}
+
+}  // namespace
+
+// README's table of options names every option of the table once, with its value's name.
+TEST(Cli, ReadmeListsEveryOption) {
+  std::set<std::string> in_table;
+  for (const rt::OptionName& o : rt::option_names()) {
+    in_table.insert(std::string(o.name) + (o.value.empty() ? "" : " ") + std::string(o.value));
+  }
+  std::set<std::string> in_readme;
+  for (const std::string& span : readme_first_column("| option | meaning (default) |")) {
+    if (!in_readme.insert(span).second) CHECK_EQ(span, std::string("listed once"));
+  }
+  REQUIRE(!in_readme.empty());
+  for (const std::string& o : in_table)
+    if (!in_readme.count(o)) CHECK_EQ(o, std::string("in the README"));
+  for (const std::string& o : in_readme)
+    if (!in_table.count(o)) CHECK_EQ(o, std::string("in the option table"));
+}
+
+// --help shows every option, in its list or in the usage lines.
+TEST(Cli, HelpShowsEveryOption) {
+  const std::string help = rt::help_text();
+  for (const rt::OptionName& o : rt::option_names()) {
+    const std::string with_value =
+        std::string(o.name) + (o.value.empty() ? "" : " ") + std::string(o.value);
+    if (help.find(with_value) == std::string::npos) CHECK_EQ(with_value, std::string("in --help"));
+  }
+}
+
+// Every option applies to some subcommand, and one that takes a value says so when the
+// value is missing, naming itself.
+TEST(Cli, EveryOptionParses) {
+  for (const rt::OptionName& o : rt::option_names()) {
+    const std::string name(o.name);
+    bool applies = false;
+    for (const char* sub : {"render", "trace"}) {
+      const auto r = rt::parse_command_line({sub, name});
+      const auto* e = std::get_if<rt::UsageError>(&r);
+      if (e && e->message == "option '" + name + "' does not apply here (see rayterm --help)")
+        continue;
+      applies = true;
+      if (!o.value.empty()) {
+        REQUIRE(e != nullptr);
+        CHECK_EQ(e->message.substr(0, name.size() + 8), "'" + name + "' takes");
+      }
+    }
+    if (!applies) CHECK_EQ(name, std::string("applies somewhere"));
+  }
+  CHECK(std::get<rt::Command>(rt::parse_command_line({"-h"})).kind == rt::CommandKind::Help);
 }
