@@ -165,13 +165,18 @@ TEST(Cli, ReadmeListsEveryOption) {
   }
   std::set<std::string> in_readme;
   for (const std::string& span : readme_first_column("| option | meaning (default) |")) {
-    if (!in_readme.insert(span).second) CHECK_EQ(span, std::string("listed once"));
+    TEST_CONTEXT("README lists " << span << " twice");
+    CHECK(in_readme.insert(span).second);
   }
   REQUIRE(!in_readme.empty());
-  for (const std::string& o : in_table)
-    if (!in_readme.count(o)) CHECK_EQ(o, std::string("in the README"));
-  for (const std::string& o : in_readme)
-    if (!in_table.count(o)) CHECK_EQ(o, std::string("in the option table"));
+  for (const std::string& o : in_table) {
+    TEST_CONTEXT("README lacks " << o);
+    CHECK(in_readme.count(o) == 1);
+  }
+  for (const std::string& o : in_readme) {
+    TEST_CONTEXT("the option table lacks " << o);
+    CHECK(in_table.count(o) == 1);
+  }
 }
 
 // --help shows every option, in its list or in the usage lines.
@@ -180,7 +185,8 @@ TEST(Cli, HelpShowsEveryOption) {
   for (const rt::OptionName& o : rt::option_names()) {
     const std::string with_value =
         std::string(o.name) + (o.value.empty() ? "" : " ") + std::string(o.value);
-    if (help.find(with_value) == std::string::npos) CHECK_EQ(with_value, std::string("in --help"));
+    TEST_CONTEXT("--help lacks " << with_value);
+    CHECK(help.find(with_value) != std::string::npos);
   }
 }
 
@@ -189,6 +195,7 @@ TEST(Cli, HelpShowsEveryOption) {
 TEST(Cli, EveryOptionParses) {
   for (const rt::OptionName& o : rt::option_names()) {
     const std::string name(o.name);
+    TEST_CONTEXT("option " << name);
     bool applies = false;
     for (const char* sub : {"render", "trace"}) {
       const auto r = rt::parse_command_line({sub, name});
@@ -201,7 +208,7 @@ TEST(Cli, EveryOptionParses) {
         CHECK_EQ(e->message.substr(0, name.size() + 8), "'" + name + "' takes");
       }
     }
-    if (!applies) CHECK_EQ(name, std::string("applies somewhere"));
+    CHECK(applies);
   }
   CHECK(std::get<rt::Command>(rt::parse_command_line({"-h"})).kind == rt::CommandKind::Help);
 }

@@ -78,9 +78,9 @@ TEST(KeyBindings, EveryBindingReachesHandleAndShows) {
   for (const rt::Control& c : rt::controls()) {
     for (const rt::Binding& b : c.bindings) {
       const rt::Event e = event_for(b.trigger);
-      const std::string name = rt::event_name(e);
+      TEST_CONTEXT(rt::event_name(e) << " (" << std::string(c.keys) << ")");
       // The lookup finds this very binding: no row above takes its event.
-      if (rt::find_binding(e) != &b) test::report_failure(__FILE__, __LINE__, name + ": shadowed");
+      CHECK(rt::find_binding(e) == &b);
       rt::Viewer v = prepared_viewer();
       const rt::CellGrid before = v.frame();
       const rt::Mat4 turned_from = v.scene().world_from_node(v.selection()).matrix();
@@ -90,10 +90,7 @@ TEST(KeyBindings, EveryBindingReachesHandleAndShows) {
       const bool turned =
           v.selection() >= 0 && !(v.scene().world_from_node(v.selection()).matrix() == turned_from);
       const bool shows = v.dirty() && (turned || !same_cells(before, v.frame()));
-      if (!requested && !shows) {
-        test::report_failure(__FILE__, __LINE__,
-                             name + " (" + std::string(c.keys) + ") did nothing");
-      }
+      CHECK(requested || shows);
     }
   }
 }
