@@ -42,29 +42,10 @@ constexpr double kTraversalCost = 2.0;
 constexpr int kSahDepth = 32;
 static_assert(kSahDepth + 32 <= Bvh::kMaxDepth);
 
-// Outward rounding of a double to float, so a float box contains the double box. Values
-// beyond the float range saturate to ±inf on the outer side and to ±FLT_MAX on the inner.
-float round_down(double x) {
-  constexpr double kMax = std::numeric_limits<float>::max();
-  if (x > kMax) return std::numeric_limits<float>::max();
-  if (x < -kMax) return -std::numeric_limits<float>::infinity();
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-float round_up(double x) {
-  constexpr double kMax = std::numeric_limits<float>::max();
-  if (x < -kMax) return -std::numeric_limits<float>::max();
-  if (x > kMax) return std::numeric_limits<float>::infinity();
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
-}
-
 void set_bounds(BinaryNode& node, const Aabb& box) {
   for (int a = 0; a < 3; ++a) {
-    node.lo[a] = round_down(box.lo[a]);
-    node.hi[a] = round_up(box.hi[a]);
+    node.lo[a] = bvh_detail::float_below(box.lo[a]);
+    node.hi[a] = bvh_detail::float_above(box.hi[a]);
   }
 }
 
@@ -114,8 +95,8 @@ void set_child_boxes(BvhNode& node, const Aabb* boxes, int n) {
   node.occupied = (1u << n) - 1;
   for (int a = 0; a < 3; ++a) {
     for (int c = 0; c < Bvh::kWidth; ++c) {
-      node.bound[a][0][c] = c < n ? round_down(boxes[c].lo[a]) : kInf;
-      node.bound[a][1][c] = c < n ? round_up(boxes[c].hi[a]) : -kInf;
+      node.bound[a][0][c] = c < n ? bvh_detail::float_below(boxes[c].lo[a]) : kInf;
+      node.bound[a][1][c] = c < n ? bvh_detail::float_above(boxes[c].hi[a]) : -kInf;
     }
   }
 }

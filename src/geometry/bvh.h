@@ -176,6 +176,44 @@ concept PrefetchesPrimitives = requires(const F& f, std::uint32_t slot) {
 
 namespace bvh_detail {
 
+// ---- Floats: the one place for their range and their outward rounding -------------------
+//
+// The nodes store boxes as floats and the traversal compares t in float. Both round a
+// double outward the same way, with the functions below: a node's box (the build and
+// refit) is rounded down at lo and up at hi, so it contains the double box it was made
+// from; the traversal's t_range is rounded down at t_min and up at t_max, so it contains
+// the double range. A finite value beyond the float range becomes ±FLT_MAX on the inner side
+// and ±inf on the outer (boxes never get there: they lie inside ±Bvh::kMaxCoordinate).
+
+inline constexpr double kFloatMax = std::numeric_limits<float>::max();
+
+// A double to the nearest float, ±inf beyond the float range (a cast would be undefined).
+inline float to_float(double x) {
+  if (x > kFloatMax) return std::numeric_limits<float>::infinity();
+  if (x < -kFloatMax) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(x);  // NaN stays NaN
+}
+
+// The next float above f (f itself for +inf and NaN), by its bits: std::nextafter is a
+// library call, and the traversal needs it whenever a hit moves t_range.max.
+inline float next_up(float f) {
+  if (!(f < std::numeric_limits<float>::infinity())) return f;
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
+}
+inline float next_down(float f) { return -next_up(-f); }
+
+// The largest float <= x and the smallest float >= x (NaN stays NaN).
+inline float float_below(double x) {
+  const float f = to_float(x);
+  return static_cast<double>(f) > x ? next_down(f) : f;
+}
+inline float float_above(double x) {
+  const float f = to_float(x);
+  return static_cast<double>(f) < x ? next_up(f) : f;
+}
+
 // The ray as the slab test wants it, in float: for each axis the origin O rounded to float
 // (o), 1/V rounded to float, which side of the slab is near (hi when V_a < 0), and a pad
 // for the origin's rounding.
@@ -201,7 +239,7 @@ struct BoxRay {
   int near_side[3];  // 0 for lo, 1 for hi
 
   explicit BoxRay(const Ray& ray) {
-    constexpr double kMax = std::numeric_limits<float>::max();
+    constexpr double kMax = kFloatMax;
     constexpr double kMinNormal = std::numeric_limits<float>::min();
     constexpr float kInf = std::numeric_limits<float>::infinity();
     for (int a = 0; a < 3; ++a) {
@@ -230,14 +268,6 @@ struct BoxRay {
         pad[a] = kInf;
       }
     }
-  }
-
-  // A double to the nearest float, ±inf beyond the float range (a cast would be undefined).
-  static float to_float(double x) {
-    constexpr double kMax = std::numeric_limits<float>::max();
-    if (x > kMax) return std::numeric_limits<float>::infinity();
-    if (x < -kMax) return -std::numeric_limits<float>::infinity();
-    return static_cast<float>(x);  // NaN stays NaN
   }
 
   // Slab test of a node's four child boxes for t in [t_min, t_max] (floats, already rounded
@@ -298,26 +328,6 @@ inline void prefetch_node(const BvhNode& node) {
 #else
   (void)node;
 #endif
-}
-
-// The next float above f (f itself for +inf and NaN), by its bits: std::nextafter is a
-// library call, and the traversal needs it whenever a hit moves t_range.max.
-inline float next_up(float f) {
-  if (!(f < std::numeric_limits<float>::infinity())) return f;
-  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(f);
-  return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
-}
-inline float next_down(float f) { return -next_up(-f); }
-
-// t_range's ends as floats rounded outward.
-inline float float_below(double x) {
-  const float f = BoxRay::to_float(x);
-  return static_cast<double>(f) > x ? next_down(f) : f;
-}
-inline float float_above(double x) {
-  const float f = BoxRay::to_float(x);
-  return static_cast<double>(f) < x ? next_up(f) : f;
 }
 
 }  // namespace bvh_detail

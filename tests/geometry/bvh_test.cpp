@@ -449,6 +449,30 @@ TEST(Bvh, NextFloatAgreesWithNextafter) {
   CHECK(std::isnan(rt::bvh_detail::next_up(std::nanf(""))));
 }
 
+// float_below / float_above, the one outward rounding of node boxes and of t_range: the
+// nearest floats on either side, exact floats kept, FLT_MAX inside and inf outside beyond
+// the float range.
+TEST(Bvh, OutwardFloatRounding) {
+  using rt::bvh_detail::float_above;
+  using rt::bvh_detail::float_below;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr float kMax = std::numeric_limits<float>::max();
+  CHECK_EQ(float_below(0.5), 0.5f);
+  CHECK_EQ(float_above(0.5), 0.5f);
+  // 0.1 is not a float: 0.1f = 0.100000001490116..., above 0.1.
+  CHECK_EQ(float_above(0.1), 0.1f);
+  CHECK_EQ(float_below(0.1), std::nextafter(0.1f, 0.0f));
+  CHECK_EQ(float_below(-0.1), -0.1f);
+  CHECK_EQ(float_above(1e-300), 1e-45f);  // the smallest subnormal float
+  CHECK_EQ(float_below(1e-300), 0.0f);
+  CHECK_EQ(float_below(1e300), kMax);
+  CHECK_EQ(float_above(1e300), kInf);
+  CHECK_EQ(float_below(-1e300), -kInf);
+  CHECK_EQ(float_above(-1e300), -kMax);
+  CHECK_EQ(float_below(std::numeric_limits<double>::infinity()), kInf);
+  CHECK(std::isnan(float_below(std::nan(""))) && std::isnan(float_above(std::nan(""))));
+}
+
 }  // namespace
 
 namespace {
