@@ -8,6 +8,8 @@ rayterm_add_test(geometry
     quadric_test.cpp
     cylinder_test.cpp
     cone_test.cpp
+    disc_test.cpp
+    nearest_hit_test.cpp
     mesh_test.cpp
     bvh_test.cpp
   LIBS rayterm_geometry

@@ -1,0 +1,66 @@
+// NearestHit: the nearest of the candidate hits of a shape made of parts, such as a
+// cylinder's side and caps or a cone's side and base.
+//
+// Each part offers the hits it finds; the nearest one with t in the ray's range is kept.
+// The range's lower end is raised to self_hit_t_min (offset.h), so no part reports a hit
+// the ray's own rounding could have made.
+//
+// Rims. Where a disc meets the side along a rim, a ray through the rim hits both parts at
+// the same point, and their two computed t differ only by rounding: which one is smaller
+// depends on the last bit (and on whether the compiler contracts to fma). offer_rim() turns
+// that into a rule: a disc candidate within rounding of a side hit (same_t) never replaces
+// it, so the rim belongs to the side in every build. The tie is with the side only: two
+// discs of one shape are a whole height apart, and the nearer one wins as usual.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "geometry/disc.h"
+#include "geometry/hit.h"
+#include "geometry/offset.h"
+#include "math/interval.h"
+#include "math/ray.h"
+
+namespace rt {
+
+class NearestHit {
+ public:
+  // `magnitude` is the shape's largest coordinate plus its size: the scale of t_min and of
+  // ties. `ray` must outlive the accumulator.
+  NearestHit(const Ray& ray, Interval t_range, double magnitude)
+      : ray_(ray), range_(clamp_t_min(t_range, ray, magnitude)), magnitude_(magnitude) {}
+
+  // The range a candidate must lie in: t_range with its lower end raised to the t_min.
+  const Interval& range() const { return range_; }
+
+  // A candidate at t on part `face`, with outward unit normal n: kept when t is in range
+  // and nearer than the best so far (at an equal t the earlier candidate stays).
+  void offer(double t, const Vec3& n, std::uint32_t face) {
+    if (!range_.contains(t) || (best_ && !(t < best_->t))) return;
+    best_ = Hit{.t = t, .point = ray_.at(t), .normal = n, .shading_normal = n, .face = face};
+  }
+
+  // A candidate on a disc that meets part `side` along a rim: as offer(), except that it
+  // does not replace a hit on `side` within rounding of it (see the top of the file).
+  void offer_rim(double t, const Vec3& n, std::uint32_t face, std::uint32_t side) {
+    if (best_ && best_->face == side && same_t(t, best_->t, ray_, magnitude_)) return;
+    offer(t, n, face);
+  }
+
+  // A disc that meets part `side` along its rim: its crossing, if any, offered as by
+  // offer_rim() with the disc's normal.
+  void offer_disc(const Disc& disc, double slack, std::uint32_t face, std::uint32_t side) {
+    if (const auto t = disc.intersect(ray_, slack)) offer_rim(*t, disc.normal, face, side);
+  }
+
+  const std::optional<Hit>& hit() const { return best_; }
+
+ private:
+  const Ray& ray_;
+  Interval range_;
+  double magnitude_;
+  std::optional<Hit> best_;
+};
+
+}  // namespace rt
