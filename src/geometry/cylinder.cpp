@@ -15,22 +15,24 @@
 //     α s² + 2 (l·MV) s + (l·l - R²) = 0,   t = t_c + s,
 // whose Δ = 4α (R² - l·l) keeps its digits.
 //
-// Derivation (caps). The caps are discs in the planes h = 0 (normal -d) and h = H (normal
-// +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) + t MV|² <= R² (the rim
-// included). No cap hit when V·d = 0; an open cylinder has no caps. Departure for
-// robustness: both the height range and the disc accept a rounding slack past the rim
-// (offset.h, rim_slack), so a ray aimed at the rim cannot slip between side and cap.
+// Derivation (caps). The caps are discs in the planes h = 0 (centre B, normal -d) and h = H
+// (centre T, normal +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) +
+// t MV|² <= R² (the rim included); disc.h solves it. No cap hit when V·d = 0; an open
+// cylinder has no caps. Departure for robustness: both the height range and the discs
+// accept a rounding slack past the rim (offset.h, rim_slack), so a ray aimed at the rim
+// cannot slip between side and cap.
 //
 // Rays parallel to the axis. Then MV = 0 and α = 0: the side equation degenerates to γ = 0,
 // true for every t when the ray lies on the surface and for none otherwise. We never report
 // a side hit for such a ray (on the surface it touches a whole segment, with no nearest
 // point); it enters a capped cylinder through a cap, rim included. Because MV is rounded, α
 // below (8ε)²·(V·V) is treated as parallel too: such a ray would meet the side only
-// ~1e14 radii away, far past any real cylinder's height.
+// ~1e14 radii away, far past any real cylinder's height. This threshold is the cylinder's
+// alone, by intent: the cone's α = 0 is a ray along a generating line, a real (linear) root.
 //
-// The nearest valid candidate wins; on a cap rim the side and the cap tie, and the side
-// (tested first) is kept: a cap hit within rounding of the side hit never replaces it (a
-// rule on t with a tolerance, not on the last bit, so it holds with or without fma).
+// The side, then the discs, each offering its candidates to a NearestHit (nearest_hit.h):
+// the nearest wins, and on a cap's rim, where the side and the cap tie, the side is kept
+// (a rule on t with a tolerance, not on the last bit, so it holds with or without fma).
 #include "geometry/cylinder.h"
 
 #include <algorithm>
@@ -38,6 +40,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
 #include "math/quadratic.h"
 
@@ -50,74 +53,58 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
       capped_(capped),
       axis_(normalize(top - base)),
       height_(length(top - base)),
-      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(top))) + radius) {
+      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(top))) + radius),
+      base_cap_{base, -axis_, radius},
+      top_cap_{top, axis_, radius} {
   assert(radius > 0.0 && "a cylinder needs a positive radius");
   assert(height_ > 0.0 && "a cylinder needs base != top");
 }
 
 std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
-  const Vec3& V = ray.direction;
-  const Vec3& d = axis_;
-  t_range = clamp_t_min(t_range, ray, magnitude_);
+  NearestHit nearest(ray, t_range, magnitude_);
   // Both the side's height range and the caps' discs accept `slack` past the rim (no crack).
   const double slack = rim_slack(ray, magnitude_);
+  intersect_side(ray, slack, nearest);
+  if (capped_) {
+    nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
+    nearest.offer_disc(top_cap_, slack, kTopCap, kSide);
+  }
+  return nearest.hit();
+}
+
+// The side: α t² + β t + γ = 0, kept where 0 <= h <= H; skipped when the ray is parallel.
+void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest) const {
+  const Vec3& V = ray.direction;
+  const Vec3& d = axis_;
   // U0 = O - B split along the axis: heights (O-B)·d and V·d, radial parts M(O-B) and MV.
   const Vec3 u0 = ray.origin - base_;
   const double u0_d = dot(u0, d), v_d = dot(V, d);
   const Vec3 m_u0 = u0 - u0_d * d;
   const Vec3 m_v = V - v_d * d;
   const double r2 = radius_ * radius_;
-
-  std::optional<Hit> best;
-  const auto consider = [&](double t, const Vec3& n, std::uint32_t face) {
-    if (!t_range.contains(t) || (best && !(t < best->t))) return;
-    best = Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = face};
-  };
-
-  // The side: α t² + β t + γ = 0, kept where 0 <= h <= H; skipped when the ray is parallel.
   const double alpha = dot(m_v, m_v);
   constexpr double kParallel = 64.0 * std::numeric_limits<double>::epsilon() *
                                std::numeric_limits<double>::epsilon();
-  if (alpha > kParallel * dot(V, V)) {
-    // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
-    const double t_c = -dot(m_u0, m_v) / alpha;
-    const Vec3 l = m_u0 + t_c * m_v;
-    const double beta = 2.0 * dot(l, m_v);
-    const double gamma = dot(l, l) - r2;
-    if (const auto roots = solve_quadratic(alpha, beta, gamma)) {
-      for (double s : {roots->t0, roots->t1}) {
-        // One refinement step about the estimate's radial point l + s MV, where γ is
-        // nearly zero: it corrects the rounding of t_c when the ray starts far away.
-        const Vec3 l_s = l + s * m_v;
-        s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
-        const double t = t_c + s;
-        const double h = u0_d + t * v_d;
-        if (!(h >= -slack && h <= height_ + slack) || !t_range.contains(t)) continue;
-        // The outward normal is the radial part M U = l + s MV at the hit, normalised.
-        consider(t, normalize(l + s * m_v), kSide);
-        break;
-      }
-    }
+  if (!(alpha > kParallel * dot(V, V))) return;
+  // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
+  const double t_c = -dot(m_u0, m_v) / alpha;
+  const Vec3 l = m_u0 + t_c * m_v;
+  const double beta = 2.0 * dot(l, m_v);
+  const double gamma = dot(l, l) - r2;
+  const auto roots = solve_quadratic(alpha, beta, gamma);
+  if (!roots) return;
+  for (double s : {roots->t0, roots->t1}) {
+    // One refinement step about the estimate's radial point l + s MV, where γ is nearly
+    // zero: it corrects the rounding of t_c when the ray starts far away.
+    const Vec3 l_s = l + s * m_v;
+    s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
+    const double t = t_c + s;
+    const double h = u0_d + t * v_d;
+    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) continue;
+    // The outward normal is the radial part M U = l + s MV at the hit, normalised.
+    nearest.offer(t, normalize(l + s * m_v), kSide);
+    break;
   }
-
-  // The caps: the planes h = 0 and h = H, inside the disc |M U| <= R.
-  if (capped_ && v_d != 0.0) {
-    const struct {
-      double h;
-      Vec3 n;
-      std::uint32_t face;
-    } caps[] = {{0.0, -d, kBaseCap}, {height_, d, kTopCap}};
-    for (const auto& cap : caps) {
-      const double t = (cap.h - u0_d) / v_d;
-      const Vec3 radial = m_u0 + t * m_v;
-      // On the rim the side and the cap are one point: a cap within rounding of the side
-      // hit (same_t) does not replace it, so every build gives the rim to the side.
-      const bool tie = best && best->face == kSide && same_t(t, best->t, ray, magnitude_);
-      const double r_slack = radius_ + slack;
-      if (!tie && dot(radial, radial) <= r_slack * r_slack) consider(t, cap.n, cap.face);
-    }
-  }
-  return best;
 }
 
 // The part nearest to p decides: the side (normal M(p-B)/|M(p-B)|) or a cap (∓d).

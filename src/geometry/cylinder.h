@@ -2,9 +2,12 @@
 // handout's "cilindro"), with two disc caps unless open.
 #pragma once
 
+#include "geometry/disc.h"
 #include "geometry/shape.h"
 
 namespace rt {
+
+class NearestHit;
 
 class Cylinder final : public Shape {
  public:
@@ -23,6 +26,9 @@ class Cylinder final : public Shape {
   bool capped() const { return capped_; }
 
  private:
+  // The side's candidate hits, offered to `nearest`; `slack` as for rim_slack (offset.h).
+  void intersect_side(const Ray& ray, double slack, NearestHit& nearest) const;
+
   Point3 base_;    // B
   Point3 top_;     // T
   double radius_;  // R
@@ -30,6 +36,8 @@ class Cylinder final : public Shape {
   Vec3 axis_;      // d, unit
   double height_;  // ||T - B||
   double magnitude_;  // largest coordinate plus R: the scale of t_min and ties
+  Disc base_cap_;     // centre B, normal -d
+  Disc top_cap_;      // centre T, normal +d
 };
 
 }  // namespace rt
