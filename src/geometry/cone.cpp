@@ -14,18 +14,24 @@
 // h < 0 is the mirror nappe past the apex (the handout's "wrong sign" check, done with the
 // dot product), h > H is past the base.
 //
-// Derivation (base). The base is the disc in the plane h = H with normal +v:
-// t = (H - W0·v)/(V·v), inside when the radial part |M W|² = |M W0 + t MV|² <= R²,
-// M = I - v vᵀ (the rim included). No base hit when V·v = 0, or when the cone is open.
+// Derivation (base). The base is the disc in the plane h = H with normal +v, centred at C:
+// t = (H - W0·v)/(V·v) = (C - O)·v/(V·v), inside when the radial part |M W|² <= R²,
+// M = I - v vᵀ (the rim included); disc.h solves it. No base hit when V·v = 0, or when the
+// cone is open.
 //
 // Departure for robustness: the handout forms β and γ about the ray origin, and γ cancels
 // when the origin is far from the apex (t off by 1e-5 at 1e6). We form them about the ray's
-// closest approach to the apex, then refine each root once (see intersect()).
+// closest approach to the apex, then refine each root once (see intersect_side()).
 //
 // Hard cases. α = 0 (V parallel to a generating line) makes the equation linear, and
 // solve_quadratic returns t = -γ/β; when β = 0 as well, the ray misses the side or lies on
-// it along a whole line, and no side hit is reported. A ray through the apex has W = 0 there
-// and a double root (Δ = 0) at h = 0, which counts as a hit: the apex belongs to the cone.
+// it along a whole line, and no side hit is reported. Unlike the cylinder's α = 0 (a ray
+// parallel to the axis, which meets no side), this one is a real root, so the cone has no
+// parallel-ray threshold, by intent. A ray through the apex has W = 0 there and a double
+// root (Δ = 0) at h = 0, which counts as a hit: the apex belongs to the cone.
+//
+// The side, then the base, each offering its candidates to a NearestHit (nearest_hit.h):
+// the nearest wins, and on the rim, where the side and the base tie, the side is kept.
 //
 // Normal. On the side at radial direction u (the unit part of W orthogonal to v), the
 // outward normal is cosθ u - sinθ v ∝ H u - R v: it leans back toward the apex by θ. At the
@@ -36,6 +42,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
 #include "math/quadratic.h"
 
@@ -49,7 +56,8 @@ Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
       axis_(normalize(base - apex)),
       height_(length(base - apex)),
       cos2_theta_(height_ * height_ / (height_ * height_ + radius * radius)),
-      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(apex))) + radius) {
+      magnitude_(std::fmax(max_component(abs(base)), max_component(abs(apex))) + radius),
+      base_cap_{base, axis_, radius} {
   assert(radius > 0.0 && "a cone needs a positive radius");
   assert(height_ > 0.0 && "a cone needs base != apex");
 }
@@ -69,16 +77,22 @@ Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius
 }  // namespace
 
 std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
+  if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
+  NearestHit nearest(ray, t_range, magnitude_);
+  // The nappe's height range and the base disc accept `slack` past the rim (no crack), and
+  // a radial part below it is the apex (its normal -v).
+  const double slack = rim_slack(ray, magnitude_);
+  intersect_side(ray, slack, nearest);
+  if (capped_) nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
+  return nearest.hit();
+}
+
+// The side: α s² + β s + γ = 0 about W_c, kept on the real nappe below the base, 0 <= h <= H.
+void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) const {
   const Vec3& V = ray.direction;
   const Vec3& v = axis_;
   const double k = cos2_theta_;
   const double vv = dot(V, V);
-  if (!(vv > 0.0)) return std::nullopt;
-  t_range = clamp_t_min(t_range, ray, magnitude_);
-  // The nappe's height range and the base disc accept `slack` past the rim (no crack), and
-  // a radial part below it is the apex (its normal -v).
-  const double slack = rim_slack(ray, magnitude_);
-
   // Shift the origin to the ray's closest approach to the apex, t_c = -(W0·V)/(V·V), so
   // that γ is formed from |W_c| <= |W0| (the far ray no longer cancels); t = t_c + s.
   const Vec3 w0 = ray.origin - apex_;
@@ -92,45 +106,22 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
     const double w_v = dot(w, v);
     return w_v * w_v - k * dot(w, w);
   };
-
-  std::optional<Hit> best;
-  const auto consider = [&](double t, const Vec3& n, std::uint32_t face) {
-    if (!t_range.contains(t) || (best && !(t < best->t))) return;
-    best = Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = face};
-  };
-
-  // The side: α s² + β s + γ = 0 about W_c, kept on the real nappe below the base,
-  // 0 <= h <= H.
-  if (const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c))) {
-    // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
-    for (double s : {roots->t0, roots->t1}) {
-      // One refinement step: re-form the quadratic about W(s), where γ is nearly zero and
-      // accurate, and add the root nearest zero. Cheap (two dots), and it recovers the
-      // digits that γ(W_c) lost when |W_c| is large next to the cone.
-      const Vec3 w_s = w_c + s * V;
-      s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
-      const double t = t_c + s;
-      const Vec3 w = w_c + s * V;
-      const double h = dot(w, v);
-      if (!(h >= -slack && h <= height_ + slack) || !t_range.contains(t)) continue;
-      consider(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
-      break;
-    }
+  const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c));
+  if (!roots) return;
+  // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
+  for (double s : {roots->t0, roots->t1}) {
+    // One refinement step: re-form the quadratic about W(s), where γ is nearly zero and
+    // accurate, and add the root nearest zero. Cheap (two dots), and it recovers the
+    // digits that γ(W_c) lost when |W_c| is large next to the cone.
+    const Vec3 w_s = w_c + s * V;
+    s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
+    const double t = t_c + s;
+    const Vec3 w = w_c + s * V;
+    const double h = dot(w, v);
+    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) continue;
+    nearest.offer(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
+    break;
   }
-
-  // The base: the plane h = H, inside the disc |M W| <= R. On the rim the base and the side
-  // are the same point: a base hit within rounding of the side hit (same_t) does not replace
-  // it, so the rim belongs to the side in every build, fma-contracted or not.
-  if (capped_ && v_v != 0.0) {
-    const double w0_v = dot(w0, v);
-    const double t = (height_ - w0_v) / v_v;
-    const Vec3 w = w0 + t * V;
-    const Vec3 radial = w - dot(w, v) * v;
-    const bool tie = best && same_t(t, best->t, ray, magnitude_);
-    const double r_slack = radius_ + slack;
-    if (!tie && dot(radial, radial) <= r_slack * r_slack) consider(t, v, kBaseCap);
-  }
-  return best;
 }
 
 // The part nearest to p decides: the base (+v) or the side. The distance to the side is

@@ -3,9 +3,12 @@
 // closed by the base disc unless open.
 #pragma once
 
+#include "geometry/disc.h"
 #include "geometry/shape.h"
 
 namespace rt {
+
+class NearestHit;
 
 class Cone final : public Shape {
  public:
@@ -21,6 +24,9 @@ class Cone final : public Shape {
   Point3 centre() const override { return 0.5 * (base_ + apex_); }
 
  private:
+  // The side's candidate hits, offered to `nearest`; `slack` as for rim_slack (offset.h).
+  void intersect_side(const Ray& ray, double slack, NearestHit& nearest) const;
+
   Point3 base_;    // C
   Point3 apex_;    // A
   double radius_;  // R
@@ -29,6 +35,7 @@ class Cone final : public Shape {
   double height_;  // H
   double cos2_theta_;  // cos²θ = H² / (H² + R²)
   double magnitude_;   // largest coordinate plus R: the scale of t_min and ties
+  Disc base_cap_;      // centre C, normal +v
 };
 
 }  // namespace rt
