@@ -18,6 +18,7 @@ class Cone final : public Shape {
   Cone(const Point3& base, const Point3& apex, double radius, bool capped = true);
 
   ShapeKind kind() const override { return ShapeKind::Cone; }
+  std::string_view kind_name() const override { return "cone"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;

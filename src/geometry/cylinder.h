@@ -18,6 +18,7 @@ class Cylinder final : public Shape {
   Cylinder(const Point3& base, const Point3& top, double radius, bool capped = true);
 
   ShapeKind kind() const override { return ShapeKind::Cylinder; }
+  std::string_view kind_name() const override { return "cylinder"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;

@@ -281,7 +281,8 @@ Hit Mesh::make_hit(std::uint32_t slot, const TriangleHit& th) const {
   return hit;
 }
 
-std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range, BvhStats* stats) const {
+std::optional<Hit> Mesh::intersect_counted(const Ray& ray, Interval t_range,
+                                           BvhStats* stats) const {
   const WatertightRay wray(ray);
   if (!wray.valid) return std::nullopt;
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
@@ -306,7 +307,7 @@ std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range, BvhStats* s
   return make_hit(best_slot, best_hit);
 }
 
-bool Mesh::occluded(const Ray& ray, Interval t_range, BvhStats* stats) const {
+bool Mesh::occluded_counted(const Ray& ray, Interval t_range, BvhStats* stats) const {
   const WatertightRay wray(ray);
   if (!wray.valid) return false;
   const auto test = [&](std::uint32_t slot, const Ray&, Interval& range) {
@@ -317,11 +318,11 @@ bool Mesh::occluded(const Ray& ray, Interval t_range, BvhStats* stats) const {
 }
 
 std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range) const {
-  return intersect(ray, t_range, nullptr);
+  return intersect_counted(ray, t_range, nullptr);
 }
 
 bool Mesh::occluded(const Ray& ray, Interval t_range) const {
-  return occluded(ray, t_range, nullptr);
+  return occluded_counted(ray, t_range, nullptr);
 }
 
 Vec3 Mesh::normal(const Point3& p) const {

@@ -89,13 +89,15 @@ class Mesh final : public Shape {
   explicit Mesh(MeshData data, MeshShading shading = MeshShading::Auto);
 
   ShapeKind kind() const override { return ShapeKind::Mesh; }
+  std::string_view kind_name() const override { return "mesh"; }
   // Hit.face is the index of the triangle in data().triangles; Hit.normal its geometric
   // normal from the winding; Hit.shading_normal the interpolated normal (unit).
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   bool occluded(const Ray& ray, Interval t_range) const override;
   // The same queries, adding to the BVH counters.
-  std::optional<Hit> intersect(const Ray& ray, Interval t_range, BvhStats* stats) const;
-  bool occluded(const Ray& ray, Interval t_range, BvhStats* stats) const;
+  std::optional<Hit> intersect_counted(const Ray& ray, Interval t_range,
+                                       BvhStats* stats) const override;
+  bool occluded_counted(const Ray& ray, Interval t_range, BvhStats* stats) const override;
   // The geometric normal of the triangle nearest to p. A linear search: for tools and
   // tests, not the render loop (hits carry their normal).
   Vec3 normal(const Point3& p) const override;
@@ -106,8 +108,8 @@ class Mesh final : public Shape {
   std::size_t triangle_count() const { return data_.triangles.size(); }
   std::size_t degenerate_count() const { return degenerate_; }
   // How long the constructor took to build the BVH (for `render --stats`).
-  std::chrono::nanoseconds build_time() const { return build_time_; }
-  std::string_view part_name(std::uint32_t face) const {
+  std::chrono::nanoseconds build_time() const override { return build_time_; }
+  std::string_view part_name(std::uint32_t face) const override {
     return data_.part_names[data_.triangles[face].part];
   }
   std::string_view material_name(std::uint32_t face) const {

@@ -11,6 +11,7 @@ class Plane final : public Shape {
   Plane(const Point3& point, const Vec3& normal);
 
   ShapeKind kind() const override { return ShapeKind::Plane; }
+  std::string_view kind_name() const override { return "plane"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return Aabb::infinite(); }

@@ -14,6 +14,7 @@ class Quadric final : public Shape {
   explicit Quadric(const std::array<double, 10>& coefficients);
 
   ShapeKind kind() const override { return ShapeKind::Quadric; }
+  std::string_view kind_name() const override { return "quadric"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return Aabb::infinite(); }

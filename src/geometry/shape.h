@@ -4,8 +4,15 @@
 // nothing; occluded() answers "is there any hit in t_range" for shadow rays and, by
 // default, is built on intersect(). Shapes live in their own (object) frame; the scene
 // carries each one's world_from_object transform.
+//
+// Everything the scene needs to know about a shape is asked through this interface, never
+// by testing kind() and casting: its name, the counted queries of a shape with its own
+// acceleration structure (a mesh's BVH), the names of its parts and how long it took to
+// build. The defaults suit a shape with none of these.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -15,6 +22,8 @@
 #include "math/ray.h"
 
 namespace rt {
+
+struct BvhStats;  // geometry/bvh.h
 
 enum class ShapeKind { Plane, Triangle, Sphere, Ellipsoid, Quadric, Cylinder, Cone, Mesh };
 inline constexpr int kShapeKindCount = 8;
@@ -38,12 +47,27 @@ class Shape {
   virtual ~Shape() = default;
 
   virtual ShapeKind kind() const = 0;
+  // The shape's keyword in a scene file ("sphere", "mesh").
+  virtual std::string_view kind_name() const = 0;
   // The nearest hit with t in t_range, or std::nullopt.
   virtual std::optional<Hit> intersect(const Ray& ray, Interval t_range) const = 0;
   // Whether any hit has t in t_range (the shadow query).
   virtual bool occluded(const Ray& ray, Interval t_range) const {
     return intersect(ray, t_range).has_value();
   }
+  // The same two queries, adding to *stats (when not null) the work of the shape's own
+  // acceleration structure; a shape without one answers as intersect() and occluded() do.
+  virtual std::optional<Hit> intersect_counted(const Ray& ray, Interval t_range,
+                                               BvhStats* /*stats*/) const {
+    return intersect(ray, t_range);
+  }
+  virtual bool occluded_counted(const Ray& ray, Interval t_range, BvhStats* /*stats*/) const {
+    return occluded(ray, t_range);
+  }
+  // The name of the part a hit's Hit.face lies on (a mesh's OBJ group), or empty.
+  virtual std::string_view part_name(std::uint32_t /*face*/) const { return {}; }
+  // How long building the shape's own acceleration structure took (zero without one).
+  virtual std::chrono::nanoseconds build_time() const { return std::chrono::nanoseconds{0}; }
   // The outward unit normal at a point on the surface.
   virtual Vec3 normal(const Point3& p) const = 0;
   // Bounds in the shape's own frame; Aabb::infinite() for unbounded shapes.

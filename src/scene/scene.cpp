@@ -4,8 +4,6 @@
 #include <cassert>
 #include <cmath>
 
-#include "geometry/mesh.h"
-
 namespace rt {
 
 Transform Scene::world_from_node(int node) const {
@@ -38,30 +36,30 @@ bool fits_tree(const Aabb& box) {
   return true;
 }
 
-// The exact test of one primitive, counted by kind; meshes add their own BVH counters.
+// Adds the work of a shape's own acceleration structure (a mesh's BVH) to the counters.
+void add_own_work(TraceCounters& counters, const BvhStats& own) {
+  counters.nodes_visited += own.nodes_visited;
+  counters.mesh_triangles += own.primitives_tested;
+}
+
+// The exact test of one primitive, counted by kind, with the shape's own work.
 std::optional<Hit> exact_intersect(const Primitive& p, const Ray& object, Interval range,
                                    TraceCounters* counters) {
-  const ShapeKind kind = p.shape->kind();
   if (!counters) return p.shape->intersect(object, range);
-  ++counters->tests[static_cast<int>(kind)];
-  if (kind != ShapeKind::Mesh) return p.shape->intersect(object, range);
-  BvhStats bvh;
-  const auto hit = static_cast<const Mesh*>(p.shape)->intersect(object, range, &bvh);
-  counters->nodes_visited += bvh.nodes_visited;
-  counters->mesh_triangles += bvh.primitives_tested;
+  ++counters->tests[static_cast<int>(p.shape->kind())];
+  BvhStats own;
+  const auto hit = p.shape->intersect_counted(object, range, &own);
+  add_own_work(*counters, own);
   return hit;
 }
 
 bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
                     TraceCounters* counters) {
-  const ShapeKind kind = p.shape->kind();
   if (!counters) return p.shape->occluded(object, range);
-  ++counters->tests[static_cast<int>(kind)];
-  if (kind != ShapeKind::Mesh) return p.shape->occluded(object, range);
-  BvhStats bvh;
-  const bool hit = static_cast<const Mesh*>(p.shape)->occluded(object, range, &bvh);
-  counters->nodes_visited += bvh.nodes_visited;
-  counters->mesh_triangles += bvh.primitives_tested;
+  ++counters->tests[static_cast<int>(p.shape->kind())];
+  BvhStats own;
+  const bool hit = p.shape->occluded_counted(object, range, &own);
+  add_own_work(*counters, own);
   return hit;
 }
 
@@ -104,14 +102,10 @@ void Scene::build_top_level(bool allow_refit) {
   }
   bounded_ = std::move(bounded);
   unbounded_ = std::move(unbounded);
-  // The meshes' own BVHs were built with them; count that work as part of the build.
-  std::chrono::nanoseconds meshes{0};
-  for (const Primitive& p : primitives_) {
-    if (p.shape->kind() == ShapeKind::Mesh)
-      meshes += static_cast<const Mesh*>(p.shape)->build_time();
-  }
-  build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start) +
-                meshes;
+  // The shapes' own structures (meshes' BVHs) were built with them; count that work too.
+  std::chrono::nanoseconds shapes{0};
+  for (const Primitive& p : primitives_) shapes += p.shape->build_time();
+  build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start) + shapes;
 }
 
 void Scene::update() {
@@ -213,10 +207,8 @@ std::optional<SceneHit> Scene::intersect_brute_force(const Ray& ray, Interval t_
 std::string Scene::hit_name(const SceneHit& hit) const {
   std::string name = path_name(hit.node);
   const Shape* shape = nodes[static_cast<size_t>(hit.node)].shape.get();
-  if (shape && shape->kind() == ShapeKind::Mesh) {
-    const std::string_view part = static_cast<const Mesh*>(shape)->part_name(hit.hit.face);
-    if (!part.empty()) name += "/" + std::string(part);
-  }
+  const std::string_view part = shape ? shape->part_name(hit.hit.face) : std::string_view{};
+  if (!part.empty()) name += "/" + std::string(part);
   return name;
 }
 

@@ -10,6 +10,7 @@ rayterm_add_test(geometry
     cone_test.cpp
     disc_test.cpp
     nearest_hit_test.cpp
+    shape_test.cpp
     mesh_test.cpp
     bvh_test.cpp
   LIBS rayterm_geometry

@@ -255,7 +255,7 @@ TEST(Watertight, MillionRaysFromInsideIcosphereAllHit) {
     // Origins up to 0.9 of the radius: the inscribed sphere of the level-3 icosphere has
     // radius > 0.98, so every origin is strictly inside.
     const Ray ray{in_ball(rng, 0.9), any_direction(rng)};
-    const auto hit = mesh.intersect(ray, kPositive, &stats);
+    const auto hit = mesh.intersect_counted(ray, kPositive, &stats);
     if (!hit) ++misses;
   }
   const double seconds =
