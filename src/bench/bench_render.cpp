@@ -391,16 +391,17 @@ int bench_scaling(const std::vector<std::string>& args) {
   double first = 0;
   for (const long long n : {10'000LL, 100'000LL, 1'000'000LL}) {
     const auto t0 = Clock::now();
-    const Scene scene = mesh_scene(bumpy_sphere(stacks_for(n)));
+    MeshData data = bumpy_sphere(stacks_for(n));
+    const std::size_t triangles = data.triangles.size();
+    const Scene scene = mesh_scene(std::move(data));
     const double build = Millis(Clock::now() - t0).count();
     const Timing t = time_render(scene, base_settings(*options), options->runs);
     if (first == 0) first = t.median.count();
-    const auto& mesh = static_cast<const Mesh&>(*scene.nodes[1].shape);
     const double rays = static_cast<double>(t.stats.primary_rays + t.stats.shading.shadow_rays);
     const double nodes = static_cast<double>(t.stats.primary_trace.nodes_visited +
                                              t.stats.shading.shadow_trace.nodes_visited);
-    std::printf("%-10zu %10.1f %10.2f %9.2fx %12.1f %10ld\n", mesh.triangle_count(), build,
-                t.median.count(), t.median.count() / first, nodes / rays, peak_rss_mb());
+    std::printf("%-10zu %10.1f %10.2f %9.2fx %12.1f %10ld\n", triangles, build, t.median.count(),
+                t.median.count() / first, nodes / rays, peak_rss_mb());
   }
 
   // Primary rays only (closest hit, no shading) through a 200 x 120 grid, one thread.
