@@ -7,7 +7,6 @@ add_library(rayterm_geometry STATIC
   quadric.cpp
   cylinder.cpp
   cone.cpp
-  disc.cpp
   bvh.cpp
   mesh.cpp
 )

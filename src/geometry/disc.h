@@ -31,8 +31,20 @@ struct Disc {
   double radius;  // R
 
   // The t where the ray crosses the disc's plane within R + slack of the centre, or nothing
-  // (for any t: keeping it in a range is the caller's job).
-  std::optional<double> intersect(const Ray& ray, double slack = 0.0) const;
+  // (for any t: keeping it in a range is the caller's job). Inline: it runs once per cap
+  // and ray, next to the side's test.
+  std::optional<double> intersect(const Ray& ray, double slack = 0.0) const {
+    const double v_n = dot(ray.direction, normal);
+    if (v_n == 0.0) return std::nullopt;  // Parallel to the plane.
+    const Vec3 oc = ray.origin - centre;
+    const double t = -dot(oc, normal) / v_n;
+    // q = P(t) - C, and its part in the plane, M q = q - (q·n) n.
+    const Vec3 q = oc + t * ray.direction;
+    const Vec3 in_plane = q - dot(q, normal) * normal;
+    const double reach = radius + slack;
+    if (!(dot(in_plane, in_plane) <= reach * reach)) return std::nullopt;
+    return t;
+  }
 };
 
 }  // namespace rt
