@@ -2,7 +2,6 @@
 #include "geometry/disc.h"
 
 #include <optional>
-#include <string>
 
 #include "harness/test.h"
 
@@ -67,16 +66,10 @@ const DiscCase kCases[] = {
 
 TEST(Disc, HandComputedTable) {
   for (const DiscCase& c : kCases) {
+    TEST_CONTEXT("case \"" << c.name << "\"");
     const std::optional<double> t = c.disc.intersect(c.ray, c.slack);
-    const std::string where = std::string("case \"") + c.name + "\": ";
-    if (t.has_value() != c.t.has_value()) {
-      ::test::report_failure(__FILE__, __LINE__,
-                             where + (c.t ? "expected a hit, got none" : "expected no hit"));
-    } else if (t && !(*t == *c.t)) {
-      ::test::report_failure(
-          __FILE__, __LINE__,
-          where + "t = " + ::test::to_text(*t) + ", expected " + ::test::to_text(*c.t));
-    }
+    CHECK_EQ(t.has_value(), c.t.has_value());
+    if (t && c.t) CHECK_EQ(*t, *c.t);
   }
 }
 
