@@ -283,12 +283,8 @@ const ErrorCase kErrors[] = {
 
 TEST(ParserErrors, EveryMessageWithLineAndColumn) {
   for (const ErrorCase& c : kErrors) {
-    const std::string got = error_of(c.text);
-    if (got != c.expected) {
-      test::report_failure(
-          __FILE__, __LINE__,
-          std::string("scene:\n") + c.text + "\n  got:  " + got + "\n  want: " + c.expected);
-    }
+    TEST_CONTEXT("scene:\n" << c.text << "\n");
+    CHECK_EQ(error_of(c.text), std::string(c.expected));
   }
 }
 

@@ -103,11 +103,8 @@ const ErrorCase kErrors[] = {
 
 TEST(Statement, EveryErrorAtItsWord) {
   for (const ErrorCase& c : kErrors) {
-    const std::string got = error_of(c.text);
-    if (got != c.expected) {
-      test::report_failure(__FILE__, __LINE__,
-                           std::string(c.text) + "\n  got:  " + got + "\n  want: " + c.expected);
-    }
+    TEST_CONTEXT("line: " << c.text);
+    CHECK_EQ(error_of(c.text), std::string(c.expected));
   }
 }
 

@@ -84,12 +84,10 @@ constexpr NumberCase kNumbers[] = {
 
 TEST(Tokenizer, Numbers) {
   for (const NumberCase& c : kNumbers) {
+    TEST_CONTEXT("number '" << c.text << "'");
     const rt::ParsedNumber n = rt::parse_number(c.text);
-    if (n.status != c.status) {
-      test::report_failure(__FILE__, __LINE__, std::string("wrong status for ") + c.text);
-      continue;
-    }
-    if (n.status == NumberStatus::Ok) CHECK_EQ(n.value, c.value);
+    CHECK(n.status == c.status);
+    if (n.status == NumberStatus::Ok && c.status == NumberStatus::Ok) CHECK_EQ(n.value, c.value);
   }
 }
 
