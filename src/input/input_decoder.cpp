@@ -113,6 +113,7 @@ void InputDecoder::timeout(Clock::time_point now) {
   if (!pending() || now - last_byte_ < kEscapeTimeout) return;
   // Nothing followed in time: the prefix typed so far was a key of its own.
   const bool bare = sequence_size_ == 0 && !overflow_;
+  if (alt_prefix_) emit(key_event(Key::Escape));  // ESC ESC ...: the first ESC was a key.
   if (state_ == State::Escape) {
     emit(key_event(Key::Escape));
   } else if (state_ == State::Csi && bare) {
@@ -147,6 +148,7 @@ void InputDecoder::reset() {
   state_ = State::Ground;
   sequence_size_ = 0;
   overflow_ = false;
+  alt_prefix_ = false;
   continuation_left_ = 0;
 }
 
@@ -192,15 +194,44 @@ void InputDecoder::escape(unsigned char byte) {
   } else if (byte == 'O') {
     state_ = State::Ss3;
   } else if (byte == kEsc) {
-    emit(key_event(Key::Escape));  // ESC ESC: the first was the key, the second is pending.
+    // ESC ESC: Alt before a sequence (ESC ESC [ B is Alt+Down), or the Escape key followed
+    // by a pending ESC; which one, the next byte tells. A third ESC makes the first a key.
+    if (alt_prefix_) emit(key_event(Key::Escape));
+    alt_prefix_ = true;
   } else {
+    const bool doubled = alt_prefix_;
     reset();
-    ground(byte, Modifiers::Alt);  // ESC then a key is Alt+key.
+    if (doubled) emit(key_event(Key::Escape));  // ESC ESC key: the first ESC was the key.
+    const std::optional<EscapeByteKey> own =
+        find_entry(kEscapeByteKeys, &EscapeByteKey::byte, static_cast<char>(byte));
+    if (own) {
+      emit(key_event(own->key));
+    } else {
+      ground(byte, Modifiers::Alt);  // ESC then a key is Alt+key.
+    }
   }
 }
 
+// True while the pending CSI holds one number and nothing else, as in rxvt's `ESC [ 2 $`.
+bool InputDecoder::csi_is_one_number() const {
+  if (sequence_size_ == 0 || overflow_) return false;
+  for (std::size_t i = 0; i < sequence_size_; ++i) {
+    if (sequence_[i] < '0' || sequence_[i] > '9') return false;
+  }
+  return true;
+}
+
+void InputDecoder::emit_key(std::optional<KeyEvent> key) {
+  if (!key) return;
+  if (alt_prefix_) key->modifiers |= Modifiers::Alt;
+  emit(*key);
+}
+
 void InputDecoder::csi(unsigned char byte) {
-  if (is_parameter_byte(byte) || is_intermediate_byte(byte)) {
+  if (byte == '$' && csi_is_one_number()) {
+    finish_csi(byte);  // rxvt ends a shifted key with '$', an intermediate byte elsewhere.
+    reset();
+  } else if (is_parameter_byte(byte) || is_intermediate_byte(byte)) {
     if (sequence_size_ + kCsiFraming < kMaxSequenceBytes) {
       sequence_[sequence_size_++] = byte;
     } else {
@@ -231,18 +262,22 @@ void InputDecoder::finish_csi(unsigned char final_byte) {
   if (!parameters || parameters->count > 2) return;
   const int first = parameters->value[0];
   const Modifiers modifiers = modifiers_from_parameter(parameters->value[1]);
+  const char final_char = static_cast<char>(final_byte);
 
-  if (final_byte == '~') {
-    if (const std::optional<Key> key = find_key(kCsiTildeKeys, first)) {
-      emit(key_event(*key, modifiers));
-    }
+  // ESC [ n ~ (vt220), or rxvt's ESC [ n $, ^, @, whose final carries the modifiers instead.
+  if (const std::optional<NumberFinal> number_final =
+          find_entry(kNumberFinals, &NumberFinal::final_byte, final_char)) {
+    if (number_final->modifiers != Modifiers::None && parameters->count != 1) return;
+    emit_key(find_key(kCsiTildeKeys, first, modifiers | number_final->modifiers));
     return;
   }
   // ESC [ A, or ESC [ 1 ; m A with modifiers. Another first parameter is some other report
   // (ESC [ row ; col R is a cursor position, not F3).
   if (first > 1) return;
-  if (const std::optional<Key> key = find_key(kCsiFinalKeys, static_cast<char>(final_byte))) {
-    emit(key_event(*key, modifiers));
+  if (std::optional<KeyEvent> key = find_key(kCsiFinalKeys, final_char, modifiers)) {
+    emit_key(key);
+  } else {
+    emit_key(find_char(kCsiKeypadChars, final_char, modifiers));
   }
 }
 
@@ -261,9 +296,7 @@ void InputDecoder::finish_sgr_mouse(bool released) {
 
 void InputDecoder::linux_console(unsigned char byte) {
   if (is_final_byte(byte)) {
-    if (const std::optional<Key> key = find_key(kLinuxConsoleKeys, static_cast<char>(byte))) {
-      emit(key_event(*key));
-    }
+    emit_key(find_key(kLinuxConsoleKeys, static_cast<char>(byte)));
     reset();
   } else {
     reset();
@@ -271,7 +304,7 @@ void InputDecoder::linux_console(unsigned char byte) {
   }
 }
 
-// SS3: ESC O FINAL, or ESC O m FINAL with a modifier digit (older xterm).
+// SS3: ESC O FINAL, or ESC O m FINAL with a modifier digit (older xterm, Konsole).
 void InputDecoder::ss3(unsigned char byte) {
   constexpr std::size_t kMaxDigits = 2;
   if (byte >= '0' && byte <= '9') {
@@ -283,9 +316,11 @@ void InputDecoder::ss3(unsigned char byte) {
   } else if (is_final_byte(byte)) {
     const std::optional<Parameters> parameters =
         parse_parameters(std::span<const std::uint8_t>(sequence_, sequence_size_));
-    const std::optional<Key> key = find_key(kSs3FinalKeys, static_cast<char>(byte));
-    if (!overflow_ && parameters && key) {
-      emit(key_event(*key, modifiers_from_parameter(parameters->value[0])));
+    if (!overflow_ && parameters) {
+      const char final_char = static_cast<char>(byte);
+      const Modifiers modifiers = modifiers_from_parameter(parameters->value[0]);
+      std::optional<KeyEvent> key = find_key(kSs3FinalKeys, final_char, modifiers);
+      emit_key(key ? key : find_char(kSs3KeypadChars, final_char, modifiers));
     }
     reset();
   } else {

@@ -16,7 +16,8 @@
 // A lone ESC is ambiguous: the Escape key, or the start of a sequence. It stays pending
 // until kEscapeTimeout has passed without more bytes, then becomes Escape. The same rule
 // turns a pending "ESC [" into Alt+[ and "ESC O" into Alt+O; any other unfinished sequence
-// is dropped on the timeout.
+// is dropped on the timeout. An ESC before a sequence is Alt (ESC ESC [ B is Alt+Down);
+// ESC ESC followed by anything else is Escape, then that.
 #pragma once
 
 #include <chrono>
@@ -83,9 +84,11 @@ class InputDecoder {
   void utf8(unsigned char byte);
 
   void finish_csi(unsigned char final_byte);
+  bool csi_is_one_number() const;
   void finish_sgr_mouse(bool released);
   void start_utf8(unsigned char lead, Modifiers extra);
   void emit(Event event) { events_.push_back(event); }
+  void emit_key(std::optional<KeyEvent> key);  // With Alt after an ESC prefix; none: nothing.
   void reset();
 
   State state_ = State::Ground;
@@ -96,6 +99,7 @@ class InputDecoder {
   std::uint8_t sequence_[kMaxSequenceBytes] = {};
   std::size_t sequence_size_ = 0;
   bool overflow_ = false;
+  bool alt_prefix_ = false;  // An ESC came before the pending sequence's ESC.
 
   // The pending UTF-8 character.
   char32_t codepoint_ = 0;

@@ -140,7 +140,76 @@ std::vector<Case> cases() {
       {kEsc + "\x7f", {key(Key::Backspace, kAlt)}},
       {kEsc + "\r", {key(Key::Enter, kAlt)}},
       {kEsc + "\x01", {chr(U'a', kCtrl | kAlt)}},
-      {kEsc + kCsi + "A", {key(Key::Escape), key(Key::Up)}},
+      // ESC before a sequence is Alt (iTerm2); ESC ESC before a plain key is Escape, key.
+      {kEsc + kCsi + "A", {key(Key::Up, kAlt)}},
+      {kEsc + kCsi + "B", {key(Key::Down, kAlt)}},
+      {kEsc + kCsi + "5~", {key(Key::PageUp, kAlt)}},
+      {kEsc + kCsi + "1;5C", {key(Key::Right, kCtrl | kAlt)}},
+      {kEsc + kSs3 + "D", {key(Key::Left, kAlt)}},
+      {kEsc + kCsi + "[B", {key(Key::F2, kAlt)}},
+      {kEsc + kEsc + "x", {key(Key::Escape), chr(U'x', kAlt)}},
+      {kEsc + kEsc + kCsi + "A", {key(Key::Escape), key(Key::Up, kAlt)}},
+      {kEsc + kCsi + "<0;1;1M", {mouse(A::Press, B::Left, 0, 0)}},
+      // The Linux console's back-tab is ESC Tab.
+      {kEsc + "\t", {key(Key::BackTab)}},
+      // The Meta bit 8 of m (iTerm2's Alt) is Alt.
+      {kCsi + "1;9H", {key(Key::Home, kAlt)}},
+      {kCsi + "1;10A", {key(Key::Up, kAlt | kShift)}},
+      {kCsi + "1;14F", {key(Key::End, kCtrl | kAlt | kShift)}},
+      // rxvt: Shift+arrows as CSI a-d, Ctrl+arrows as SS3 a-d.
+      {kCsi + "a", {key(Key::Up, kShift)}},
+      {kCsi + "b", {key(Key::Down, kShift)}},
+      {kCsi + "c", {key(Key::Right, kShift)}},
+      {kCsi + "d", {key(Key::Left, kShift)}},
+      {kSs3 + "a", {key(Key::Up, kCtrl)}},
+      {kSs3 + "b", {key(Key::Down, kCtrl)}},
+      {kSs3 + "c", {key(Key::Right, kCtrl)}},
+      {kSs3 + "d", {key(Key::Left, kCtrl)}},
+      // rxvt: the final byte of a number key is its modifiers: $ Shift, ^ Ctrl, @ Ctrl+Shift.
+      {kCsi + "2$", {key(Key::Insert, kShift)}},
+      {kCsi + "3$", {key(Key::Delete, kShift)}},
+      {kCsi + "5$", {key(Key::PageUp, kShift)}},
+      {kCsi + "6$", {key(Key::PageDown, kShift)}},
+      {kCsi + "7$", {key(Key::Home, kShift)}},
+      {kCsi + "8$", {key(Key::End, kShift)}},
+      {kCsi + "1$", {key(Key::Home, kShift)}},
+      {kCsi + "3^", {key(Key::Delete, kCtrl)}},
+      {kCsi + "8^", {key(Key::End, kCtrl)}},
+      {kCsi + "6@", {key(Key::PageDown, kCtrl | kShift)}},
+      {kCsi + "11^", {key(Key::F1, kCtrl)}},
+      {kCsi + "24^", {key(Key::F12, kCtrl)}},
+      {kCsi + "23$", {key(Key::F11, kShift)}},
+      {kCsi + "24@", {key(Key::F12, kCtrl | kShift)}},
+      // vt220 F13-F20 (rxvt, PuTTY, Linux console) are Shift+F3..F10.
+      {kCsi + "25~", {key(Key::F3, kShift)}},
+      {kCsi + "26~", {key(Key::F4, kShift)}},
+      {kCsi + "28~", {key(Key::F5, kShift)}},
+      {kCsi + "29~", {key(Key::F6, kShift)}},
+      {kCsi + "31~", {key(Key::F7, kShift)}},
+      {kCsi + "32~", {key(Key::F8, kShift)}},
+      {kCsi + "33~", {key(Key::F9, kShift)}},
+      {kCsi + "34~", {key(Key::F10, kShift)}},
+      {kCsi + "25^", {key(Key::F3, kCtrl | kShift)}},
+      {kCsi + "34^", {key(Key::F10, kCtrl | kShift)}},
+      // Konsole's SS3 with a modifier digit on F-keys.
+      {kSs3 + "2P", {key(Key::F1, kShift)}},
+      {kSs3 + "6S", {key(Key::F4, kCtrl | kShift)}},
+      // The keypad in application mode types its characters; the centre key is 5.
+      {kSs3 + "p", {chr(U'0')}},
+      {kSs3 + "q", {chr(U'1')}},
+      {kSs3 + "w", {chr(U'7')}},
+      {kSs3 + "y", {chr(U'9')}},
+      {kSs3 + "k", {chr(U'+')}},
+      {kSs3 + "m", {chr(U'-')}},
+      {kSs3 + "j", {chr(U'*')}},
+      {kSs3 + "o", {chr(U'/')}},
+      {kSs3 + "n", {chr(U'.')}},
+      {kSs3 + "l", {chr(U',')}},
+      {kSs3 + "X", {chr(U'=')}},
+      {kSs3 + "E", {chr(U'5')}},
+      {kCsi + "E", {chr(U'5')}},
+      {kCsi + "G", {chr(U'5')}},
+      {kCsi + "1;5E", {chr(U'5', kCtrl)}},
       // SGR mouse: ESC [ < b ; x ; y M|m, 1-based on the wire, 0-based out.
       {kCsi + "<0;1;1M", {mouse(A::Press, B::Left, 0, 0)}},
       {kCsi + "<0;10;5m", {mouse(A::Release, B::Left, 9, 4)}},
@@ -175,7 +244,12 @@ std::vector<Case> cases() {
       {kCsi + "1;5Xa", {chr(U'a')}},
       {kCsi + "?1;2cx", {chr(U'x')}},
       {kCsi + "12;40Rx", {chr(U'x')}},
-      {kCsi + "1$~x", {chr(U'x')}},
+      {kCsi + "1;2$yx", {chr(U'x')}},
+      {kCsi + "?2$yx", {chr(U'x')}},
+      {kCsi + "2;5$yx", {chr(U'x')}},
+      {kCsi + "9$x", {chr(U'x')}},
+      {kCsi + "5;2^x", {chr(U'x')}},
+      {kCsi + "2Ex", {chr(U'x')}},
       {kCsi + "<0;1Mx", {chr(U'x')}},
       {kCsi + "<0;0;1Mx", {chr(U'x')}},
       {kCsi + "<0;1;1;1Mx", {chr(U'x')}},
@@ -186,7 +260,7 @@ std::vector<Case> cases() {
       {kCsi + "<0;1;\x03", {chr(U'c', kCtrl)}},
       {kCsi + "1" + kCsi + "A", {key(Key::Up)}},
       {kCsi + "1;5\x7f", {key(Key::Backspace)}},
-      {kSs3 + "xa", {chr(U'a')}},
+      {kSs3 + "za", {chr(U'a')}},
       {kSs3 + "123Pa", {chr(U'a')}},
       {kCsi + "[Za", {chr(U'a')}},
       {kCsi + "M!!" + kCsi + "B", {key(Key::Down)}},
@@ -344,12 +418,21 @@ TEST(EscapeTimeout, UnfinishedSequenceIsDroppedOnTimeout) {
   CHECK_EQ(names(decoder.take_events()), std::string("A"));
 }
 
-TEST(EscapeTimeout, EscEscGivesOneEscapeAtOnceAndOneOnTimeout) {
+TEST(EscapeTimeout, EscEscGivesTwoEscapesOnTimeout) {
+  // ESC ESC may still be Alt before a sequence, so both wait for the timeout.
   rt::InputDecoder decoder;
   decoder.feed(kEsc + kEsc, kT0);
-  CHECK_EQ(names(decoder.take_events()), std::string("Escape"));
+  CHECK(decoder.take_events().empty());
+  CHECK(decoder.pending());
   decoder.timeout(kT0 + rt::kEscapeTimeout);
-  CHECK_EQ(names(decoder.take_events()), std::string("Escape"));
+  CHECK_EQ(names(decoder.take_events()), std::string("Escape | Escape"));
+}
+
+TEST(EscapeTimeout, EscEscBracketGivesEscapeThenAltBracket) {
+  rt::InputDecoder decoder;
+  decoder.feed(kEsc + kEsc + "[", kT0);
+  decoder.timeout(kT0 + rt::kEscapeTimeout);
+  CHECK_EQ(names(decoder.take_events()), std::string("Escape | Alt+["));
 }
 
 // Random bytes, biased towards the bytes sequences are made of, in random-sized chunks at a
