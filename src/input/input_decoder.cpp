@@ -101,7 +101,49 @@ std::optional<MouseEvent> decode_mouse(int b, int x, int y, bool released, bool 
   return event;
 }
 
+// What `bytes` begins of the added sequences: the one it equals, and whether a longer one
+// starts with it.
+struct ExtraMatch {
+  const KeySequence* exact = nullptr;
+  bool longer = false;
+};
+
+ExtraMatch match(const std::vector<KeySequence>& extra, std::string_view bytes) {
+  ExtraMatch found;
+  for (const KeySequence& sequence : extra) {
+    if (sequence.bytes == bytes) {
+      found.exact = &sequence;
+    } else if (sequence.bytes.starts_with(bytes)) {
+      found.longer = true;
+    }
+  }
+  return found;
+}
+
 }  // namespace
+
+std::size_t InputDecoder::add_sequences(std::span<const KeySequence> extra) {
+  std::size_t added = 0;
+  for (const KeySequence& sequence : extra) {
+    const std::string_view bytes = sequence.bytes;
+    if (bytes.size() < 2 || bytes.size() > kMaxSequenceBytes) continue;
+    if (static_cast<unsigned char>(bytes[0]) != kEsc) continue;
+    if (match(extra_, bytes).exact != nullptr) continue;  // The first one given wins.
+    // Skip what the tables alone read as one key, ending at the last byte.
+    InputDecoder tables;
+    tables.feed(bytes.substr(0, bytes.size() - 1), Clock::time_point{});
+    const bool held = tables.pending() && tables.take_events().empty();
+    tables.feed(bytes.substr(bytes.size() - 1), Clock::time_point{});
+    const std::vector<Event> events = tables.take_events();
+    if (held && !tables.pending() && events.size() == 1 &&
+        std::holds_alternative<KeyEvent>(events[0])) {
+      continue;
+    }
+    extra_.push_back(sequence);
+    ++added;
+  }
+  return added;
+}
 
 void InputDecoder::feed(std::string_view bytes, Clock::time_point now) {
   timeout(now);
@@ -111,6 +153,18 @@ void InputDecoder::feed(std::string_view bytes, Clock::time_point now) {
 
 void InputDecoder::timeout(Clock::time_point now) {
   if (!pending() || now - last_byte_ < kEscapeTimeout) return;
+  // Nothing longer came in time: held bytes are an added sequence if they equal one, else
+  // the tables' bytes (which may hold a new candidate, so until none is left).
+  while (!candidate_.empty()) {
+    std::string held = std::move(candidate_);
+    candidate_.clear();
+    if (const KeySequence* exact = match(extra_, held).exact) {
+      emit(exact->event);
+    } else {
+      release(held);
+    }
+  }
+  if (!pending()) return;
   // Nothing followed in time: the prefix typed so far was a key of its own.
   const bool bare = sequence_size_ == 0 && !overflow_;
   if (alt_prefix_) emit(key_event(Key::Escape));  // ESC ESC ...: the first ESC was a key.
@@ -153,6 +207,50 @@ void InputDecoder::reset() {
 }
 
 void InputDecoder::decode(unsigned char byte) {
+  // Added sequences begin with ESC, which always starts a sequence afresh, so they are
+  // looked for only between the tables' sequences.
+  if (extra_.empty() || (state_ != State::Ground && candidate_.empty())) {
+    dispatch(byte);
+  } else {
+    match_extra(byte);
+  }
+}
+
+void InputDecoder::match_extra(unsigned char byte) {
+  if (candidate_.empty() && byte != kEsc) {
+    dispatch(byte);
+    return;
+  }
+  candidate_ += static_cast<char>(byte);
+  const ExtraMatch found = match(extra_, candidate_);
+  if (found.longer) return;  // Wait for more (or the timeout).
+  if (found.exact != nullptr) {
+    emit(found.exact->event);
+    candidate_.clear();
+    return;
+  }
+  // Not an added sequence. If it was one before this byte (a longer one was possible),
+  // that one is the key and the byte starts afresh; otherwise the tables read the bytes.
+  std::string held = std::move(candidate_);
+  candidate_.clear();
+  held.pop_back();
+  if (const KeySequence* before = match(extra_, held).exact) {
+    emit(before->event);
+    decode(byte);
+  } else {
+    held += static_cast<char>(byte);
+    release(held);
+  }
+}
+
+// Gives the first held byte (the ESC) to the tables' state machine and decodes the rest
+// afresh, so an ESC among them may begin an added sequence again.
+void InputDecoder::release(std::string_view held) {
+  dispatch(static_cast<unsigned char>(held[0]));
+  for (const char c : held.substr(1)) decode(static_cast<unsigned char>(c));
+}
+
+void InputDecoder::dispatch(unsigned char byte) {
   switch (state_) {
     case State::Ground: ground(byte, Modifiers::None); return;
     case State::Escape: escape(byte); return;

@@ -25,6 +25,8 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -40,8 +42,24 @@ inline constexpr std::chrono::milliseconds kEscapeTimeout{50};
 // The longest escape sequence kept; a longer one is discarded.
 inline constexpr std::size_t kMaxSequenceBytes = 64;
 
+// A sequence the tables do not know and the key it stands for, e.g. from terminfo.
+struct KeySequence {
+  std::string bytes;
+  KeyEvent event;
+
+  friend bool operator==(const KeySequence&, const KeySequence&) = default;
+};
+
 class InputDecoder {
  public:
+  InputDecoder() = default;
+  explicit InputDecoder(std::span<const KeySequence> extra) { add_sequences(extra); }
+
+  // Adds sequences to decode besides the tables': only those that begin with ESC, fit in
+  // kMaxSequenceBytes and that the tables do not already decode as one key, so that a
+  // table's meaning always wins. Returns how many were added.
+  std::size_t add_sequences(std::span<const KeySequence> extra);
+
   // Decodes `bytes`, received at `now`, appending events to the queue. A pending sequence
   // older than kEscapeTimeout at `now` is resolved first (see timeout).
   void feed(std::string_view bytes, Clock::time_point now);
@@ -55,7 +73,7 @@ class InputDecoder {
   std::optional<std::chrono::milliseconds> poll_timeout(Clock::time_point now) const;
 
   // True while bytes of an unfinished sequence are held.
-  bool pending() const { return state_ != State::Ground; }
+  bool pending() const { return state_ != State::Ground || !candidate_.empty(); }
 
   // The decoded events, oldest first, removed from the queue.
   std::vector<Event> take_events();
@@ -75,6 +93,9 @@ class InputDecoder {
   };
 
   void decode(unsigned char byte);
+  void dispatch(unsigned char byte);
+  void match_extra(unsigned char byte);
+  void release(std::string_view held);
   void ground(unsigned char byte, Modifiers extra);
   void escape(unsigned char byte);
   void csi(unsigned char byte);
@@ -108,6 +129,11 @@ class InputDecoder {
   Modifiers utf8_modifiers_ = Modifiers::None;
 
   std::deque<Event> events_;
+
+  // The added sequences, and the bytes read so far that may begin one of them; these reach
+  // the state machine only once they cannot.
+  std::vector<KeySequence> extra_;
+  std::string candidate_;
 };
 
 }  // namespace rt
