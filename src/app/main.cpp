@@ -5,8 +5,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -22,6 +22,8 @@
 #include "app/viewer.h"
 #include "bench/bench.h"
 #include "input/input_decoder.h"
+#include "input/terminfo.h"
+#include "platform/terminfo_file.h"
 #include "platform/tty.h"
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -165,6 +167,16 @@ int run_script(const rt::Scene& scene, const rt::Command& cmd) {
   return write_output(out, cmd.out_path) ? kExitOk : kExitFailure;
 }
 
+// The keys of $TERM's terminfo entry that the decoder's tables do not know.
+std::vector<rt::KeySequence> terminfo_keys() {
+  const char* term = std::getenv("TERM");
+  if (term == nullptr) return {};
+  const std::optional<std::string> entry =
+      rt::read_terminfo_entry(term, rt::terminfo_environment(), rt::kMaxTerminfoBytes);
+  return entry ? rt::terminfo_key_sequences(rt::parse_terminfo_keys(*entry))
+               : std::vector<rt::KeySequence>{};
+}
+
 // The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
 // sleep in poll until input, a resize or a pending Escape; render only when something
 // changed; send each frame as the difference from the last, in one write.
@@ -177,7 +189,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
     return kExitFailure;
   }
   rt::Viewer viewer(scene, viewer_settings(cmd, output_size()));
-  rt::InputDecoder decoder;
+  rt::InputDecoder decoder(terminfo_keys());
   rt::CellGrid shown;  // what the terminal shows; empty: repaint everything
   while (!viewer.quit_requested()) {
     if (session->take_resized()) {

@@ -1,2 +1,2 @@
-rayterm_add_test(platform SOURCES tty_test.cpp resources_test.cpp
+rayterm_add_test(platform SOURCES tty_test.cpp resources_test.cpp terminfo_file_test.cpp
                  LIBS rayterm_platform Threads::Threads)
