@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "scene/keywords.h"
+
 namespace rt {
 
 namespace {
@@ -37,9 +39,10 @@ std::string stats_json(const RenderStats& stats, const FrameTimes& times, long l
   add_count(out, "rays.primary", stats.primary_rays);
   add_count(out, "rays.shadow", stats.shading.shadow_rays);
   out += "\"tests\": {";
-  for (int k = 0; k < kShapeKindCount; ++k) {
-    out += "\"" + std::string(kind_name(static_cast<ShapeKind>(k))) +
-           "\": " + std::to_string(trace.tests[k]) + ", ";
+  // One count per shape row of the keyword table, in the table's order.
+  const auto kinds = shape_kinds();
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    out += "\"" + std::string(kinds[k]) + "\": " + std::to_string(trace.tests[k]) + ", ";
   }
   out += "\"mesh/triangle\": " + std::to_string(trace.mesh_triangles) + "}, ";
   add_count(out, "bvh.nodes_visited", trace.nodes_visited);

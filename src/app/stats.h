@@ -1,9 +1,9 @@
 // `render --stats`: the counters and times of one frame as one JSON object.
 //
 // The names are stable (other tools read them): rays.primary, rays.shadow, tests (exact
-// tests by shape kind, plus "mesh/triangle" for triangle tests inside meshes),
-// bvh.nodes_visited, samples.per_cell_mean, ms.parse, ms.build, ms.render, ms.encode,
-// threads; and the skipping counters skipped.* and specular.terms.
+// tests by shape kind, in the keyword table's order, plus "mesh/triangle" for triangle tests
+// inside meshes), bvh.nodes_visited, samples.per_cell_mean, ms.parse, ms.build, ms.render,
+// ms.encode, threads; and the skipping counters skipped.* and specular.terms.
 #pragma once
 
 #include <chrono>

@@ -17,7 +17,6 @@ class Cone final : public Shape {
   // radius > 0, base != apex.
   Cone(const Point3& base, const Point3& apex, double radius, bool capped = true);
 
-  ShapeKind kind() const override { return ShapeKind::Cone; }
   std::string_view kind_name() const override { return "cone"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

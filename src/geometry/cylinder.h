@@ -17,7 +17,6 @@ class Cylinder final : public Shape {
   // radius > 0, base != top.
   Cylinder(const Point3& base, const Point3& top, double radius, bool capped = true);
 
-  ShapeKind kind() const override { return ShapeKind::Cylinder; }
   std::string_view kind_name() const override { return "cylinder"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

@@ -11,7 +11,6 @@ class Ellipsoid final : public Shape {
   // Every radius > 0.
   Ellipsoid(const Point3& centre, const Vec3& radii);
 
-  ShapeKind kind() const override { return ShapeKind::Ellipsoid; }
   std::string_view kind_name() const override { return "ellipsoid"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   // n = ∇F / ||∇F||.

@@ -88,7 +88,6 @@ class Mesh final : public Shape {
   // range (the loader checks them).
   explicit Mesh(MeshData data, MeshShading shading = MeshShading::Auto);
 
-  ShapeKind kind() const override { return ShapeKind::Mesh; }
   std::string_view kind_name() const override { return "mesh"; }
   // Hit.face is the index of the triangle in data().triangles; Hit.normal its geometric
   // normal from the winding; Hit.shading_normal the interpolated normal (unit).

@@ -10,7 +10,6 @@ class Plane final : public Shape {
   // `normal` must be non-zero; it is normalised here.
   Plane(const Point3& point, const Vec3& normal);
 
-  ShapeKind kind() const override { return ShapeKind::Plane; }
   std::string_view kind_name() const override { return "plane"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

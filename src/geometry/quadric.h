@@ -13,7 +13,6 @@ class Quadric final : public Shape {
   // The ten coefficients in the order A B C D E F G H I J; not all of A..I zero.
   explicit Quadric(const std::array<double, 10>& coefficients);
 
-  ShapeKind kind() const override { return ShapeKind::Quadric; }
   std::string_view kind_name() const override { return "quadric"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

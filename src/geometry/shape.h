@@ -6,9 +6,11 @@
 // carries each one's world_from_object transform.
 //
 // Everything the scene needs to know about a shape is asked through this interface, never
-// by testing kind() and casting: its name, the counted queries of a shape with its own
+// by testing its type and casting: its name, the counted queries of a shape with its own
 // acceleration structure (a mesh's BVH), the names of its parts and how long it took to
-// build. The defaults suit a shape with none of these.
+// build. The defaults suit a shape with none of these. There is no list of shape kinds
+// here: the kinds a scene can hold are the shape rows of the keyword table
+// (scene/keywords.h), and a shape's kind_name() is its row's.
 #pragma once
 
 #include <chrono>
@@ -25,29 +27,12 @@ namespace rt {
 
 struct BvhStats;  // geometry/bvh.h
 
-enum class ShapeKind { Plane, Triangle, Sphere, Ellipsoid, Quadric, Cylinder, Cone, Mesh };
-inline constexpr int kShapeKindCount = 8;
-
-constexpr std::string_view kind_name(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::Plane: return "plane";
-    case ShapeKind::Triangle: return "triangle";
-    case ShapeKind::Sphere: return "sphere";
-    case ShapeKind::Ellipsoid: return "ellipsoid";
-    case ShapeKind::Quadric: return "quadric";
-    case ShapeKind::Cylinder: return "cylinder";
-    case ShapeKind::Cone: return "cone";
-    case ShapeKind::Mesh: return "mesh";
-  }
-  return "?";
-}
-
 class Shape {
  public:
   virtual ~Shape() = default;
 
-  virtual ShapeKind kind() const = 0;
-  // The shape's keyword in a scene file ("sphere", "mesh").
+  // The shape's keyword in a scene file ("sphere", "mesh"): the shape_kind of its row in
+  // the keyword table, by which the scene counts its tests.
   virtual std::string_view kind_name() const = 0;
   // The nearest hit with t in t_range, or std::nullopt.
   virtual std::optional<Hit> intersect(const Ray& ray, Interval t_range) const = 0;

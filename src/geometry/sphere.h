@@ -10,7 +10,6 @@ class Sphere final : public Shape {
   // radius > 0.
   Sphere(const Point3& centre, double radius);
 
-  ShapeKind kind() const override { return ShapeKind::Sphere; }
   std::string_view kind_name() const override { return "sphere"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

@@ -13,7 +13,6 @@ class Triangle final : public Shape {
   // The vertices must not be collinear (non-zero area).
   Triangle(const Point3& p1, const Point3& p2, const Point3& p3);
 
-  ShapeKind kind() const override { return ShapeKind::Triangle; }
   std::string_view kind_name() const override { return "triangle"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;

@@ -364,6 +364,25 @@ constexpr KeywordRow kKeywords[] = {
     {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group"},
 };
 
+// The shape rows' kinds, in table order, and a check that TraceCounters has a counter for each.
+constexpr std::size_t count_shape_rows() {
+  std::size_t n = 0;
+  for (const KeywordRow& row : kKeywords) n += row.shape_kind.empty() ? 0 : 1;
+  return n;
+}
+
+constexpr std::array<std::string_view, count_shape_rows()> kShapeKinds = [] {
+  std::array<std::string_view, count_shape_rows()> kinds{};
+  std::size_t i = 0;
+  for (const KeywordRow& row : kKeywords) {
+    if (!row.shape_kind.empty()) kinds[i++] = row.shape_kind;
+  }
+  return kinds;
+}();
+
+static_assert(kShapeKinds.size() <= kMaxShapeKinds,
+              "TraceCounters has too few counters for the shape rows: raise kMaxShapeKinds");
+
 }  // namespace
 
 StatementForm KeywordRow::form() const {
@@ -371,5 +390,14 @@ StatementForm KeywordRow::form() const {
 }
 
 std::span<const KeywordRow> keyword_table() { return kKeywords; }
+
+std::span<const std::string_view> shape_kinds() { return kShapeKinds; }
+
+int shape_kind_index(std::string_view kind_name) {
+  for (std::size_t k = 0; k < kShapeKinds.size(); ++k) {
+    if (kShapeKinds[k] == kind_name) return static_cast<int>(k);
+  }
+  return -1;
+}
 
 }  // namespace rt

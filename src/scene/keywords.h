@@ -39,4 +39,9 @@ struct KeywordRow {
 // are next to each other and told apart by their kind.
 std::span<const KeywordRow> keyword_table();
 
+// The kinds of shape a scene can hold: the shape_kind of each shape row, in table order.
+std::span<const std::string_view> shape_kinds();
+// The index of a shape's kind_name() in shape_kinds(), or -1 when no row builds that kind.
+int shape_kind_index(std::string_view kind_name);
+
 }  // namespace rt

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "scene/keywords.h"
+
 namespace rt {
 
 Transform Scene::world_from_node(int node) const {
@@ -46,7 +48,7 @@ void add_own_work(TraceCounters& counters, const BvhStats& own) {
 std::optional<Hit> exact_intersect(const Primitive& p, const Ray& object, Interval range,
                                    TraceCounters* counters) {
   if (!counters) return p.shape->intersect(object, range);
-  ++counters->tests[static_cast<int>(p.shape->kind())];
+  ++counters->tests[static_cast<std::size_t>(p.kind)];
   BvhStats own;
   const auto hit = p.shape->intersect_counted(object, range, &own);
   add_own_work(*counters, own);
@@ -56,7 +58,7 @@ std::optional<Hit> exact_intersect(const Primitive& p, const Ray& object, Interv
 bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
                     TraceCounters* counters) {
   if (!counters) return p.shape->occluded(object, range);
-  ++counters->tests[static_cast<int>(p.shape->kind())];
+  ++counters->tests[static_cast<std::size_t>(p.kind)];
   BvhStats own;
   const bool hit = p.shape->occluded_counted(object, range, &own);
   add_own_work(*counters, own);
@@ -73,6 +75,9 @@ void Scene::flatten() {
     Primitive p;
     p.node = i;
     p.shape = n.shape.get();
+    // The kind's counter is found once here, not on every counted ray.
+    p.kind = shape_kind_index(n.shape->kind_name());
+    assert(p.kind >= 0 && "every kind of shape has a row in the keyword table");
     p.world_from_object = world_from_node(i);
     p.identity = p.world_from_object.is_identity();
     p.world_bounds = p.identity ? n.shape->bounds()

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -61,6 +62,7 @@ struct SceneNode {
 struct Primitive {
   int node = -1;
   const Shape* shape = nullptr;
+  int kind = -1;  // the index of shape->kind_name() in shape_kinds() (scene/keywords.h)
   Transform world_from_object;
   bool identity = true;  // world_from_object is the identity: no ray transform needed
   Aabb world_bounds;     // infinite for unbounded shapes
@@ -75,16 +77,21 @@ struct SceneHit {
   int material = 0;   // index into Scene::materials: the primitive's, or its face's
 };
 
+// Room for a counter per kind of shape. The kinds are the keyword table's shape rows; where
+// the table is defined, a static_assert checks that they fit.
+inline constexpr std::size_t kMaxShapeKinds = 16;
+
 // Counters of the work one or many queries did (render --stats). Exact and deterministic:
 // each thread keeps its own and the sums are taken at the end.
 struct TraceCounters {
-  std::array<std::uint64_t, kShapeKindCount> tests{};  // exact shape tests, by ShapeKind
+  // Exact shape tests, by Primitive::kind: tests[k] counts the kind shape_kinds()[k].
+  std::array<std::uint64_t, kMaxShapeKinds> tests{};
   std::uint64_t mesh_triangles = 0;   // triangle tests inside meshes ("mesh/triangle")
   std::uint64_t nodes_visited = 0;    // BVH node boxes tested, top level and meshes
   std::uint64_t box_rejections = 0;   // primitives rejected by their box before an exact test
 
   TraceCounters& operator+=(const TraceCounters& o) {
-    for (int k = 0; k < kShapeKindCount; ++k) tests[k] += o.tests[k];
+    for (std::size_t k = 0; k < tests.size(); ++k) tests[k] += o.tests[k];
     mesh_triangles += o.mesh_triangles;
     nodes_visited += o.nodes_visited;
     box_rejections += o.box_rejections;

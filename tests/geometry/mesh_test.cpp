@@ -352,7 +352,7 @@ TEST(Watertight, AgreesWithSameSignTriangleAwayFromEdges) {
 TEST(Mesh, HitCarriesFaceNormalPointAndT) {
   const MeshData m = icosphere(2);
   const Mesh mesh(m);
-  CHECK(mesh.kind() == rt::ShapeKind::Mesh);
+  CHECK_EQ(std::string(mesh.kind_name()), std::string("mesh"));
   std::mt19937 rng(3);
   for (int i = 0; i < 2000; ++i) {
     const Point3 eye = 3.0 * rt::normalize(any_direction(rng));

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,15 +55,14 @@ std::vector<std::unique_ptr<rt::Shape>> every_shape() {
   return shapes;
 }
 
-// Each shape's own name is the one its kind has (until the kinds go, they must agree), and
-// every kind is covered once.
-TEST(Shape, KindNamesAgreeWithKinds) {
-  const auto shapes = every_shape();
-  CHECK_EQ(static_cast<int>(shapes.size()), rt::kShapeKindCount);
-  for (int k = 0; k < static_cast<int>(shapes.size()); ++k) {
-    const rt::Shape& shape = *shapes[static_cast<std::size_t>(k)];
-    CHECK_EQ(std::string(shape.kind_name()), std::string(rt::kind_name(shape.kind())));
-    CHECK(static_cast<int>(shape.kind()) == k);
+// Each shape has its own name, the keyword of its row in the scene's keyword table (checked
+// there, in tests/scene/keywords_test.cpp).
+TEST(Shape, KindNamesAreDistinct) {
+  std::set<std::string> names;
+  for (const auto& shape : every_shape()) {
+    TEST_CONTEXT(shape->kind_name());
+    CHECK(!shape->kind_name().empty());
+    CHECK(names.insert(std::string(shape->kind_name())).second);
   }
 }
 

@@ -228,11 +228,27 @@ TEST(Keywords, ShapeRowsNameTheKindTheirShapeReports) {
       const auto parsed = rt::parse_scene(line, "k.scene");
       REQUIRE(std::holds_alternative<rt::Scene>(parsed));
       const rt::Scene& scene = std::get<rt::Scene>(parsed);
-      CHECK_EQ(std::string(rt::kind_name(scene.nodes[0].shape->kind())),
-               std::string(row.shape_kind));
+      CHECK_EQ(std::string(scene.nodes[0].shape->kind_name()), std::string(row.shape_kind));
     }
   }
   CHECK_EQ(shape_rows, static_cast<int>(lines.size()));
+}
+
+// The kinds of shape are the shape rows, in table order; a name without a row has no index.
+TEST(Keywords, ShapeKindsAreTheShapeRowsInOrder) {
+  std::vector<std::string_view> rows;
+  for (const rt::KeywordRow& row : rt::keyword_table()) {
+    if (!row.shape_kind.empty()) rows.push_back(row.shape_kind);
+  }
+  const auto kinds = rt::shape_kinds();
+  REQUIRE(kinds.size() == rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    TEST_CONTEXT(rows[k]);
+    CHECK(kinds[k] == rows[k]);
+    CHECK_EQ(rt::shape_kind_index(rows[k]), static_cast<int>(k));
+  }
+  CHECK_EQ(rt::shape_kind_index("torus"), -1);
+  CHECK(kinds.size() <= rt::kMaxShapeKinds);
 }
 
 }  // namespace

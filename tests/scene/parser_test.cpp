@@ -458,7 +458,7 @@ TEST(Parser, EveryShape) {
   check_point(shape_of<rt::Cylinder>(scene, 5).centre(), {0, 2.9, 0}, __LINE__);
   CHECK(!shape_of<rt::Cylinder>(scene, 6).capped());
   check_point(shape_of<rt::Cone>(scene, 7).centre(), {0, 2.1, 0.525}, __LINE__);
-  CHECK(scene.nodes[8].shape->kind() == rt::ShapeKind::Cone);
+  CHECK_EQ(std::string(scene.nodes[8].shape->kind_name()), std::string("cone"));
   CHECK_EQ(scene.find("funnel"), 8);
   CHECK_EQ(scene.primitives().size(), 9u);
 }
@@ -651,7 +651,7 @@ TEST(ParserMesh, LoadsRelativeToTheSceneMapsUsemtlAndWarnsOnce) {
   REQUIRE(scene != nullptr);
   const rt::SceneNode& node = scene->nodes.back();
   CHECK_EQ(node.name, std::string("tet"));
-  CHECK(node.shape->kind() == rt::ShapeKind::Mesh);
+  CHECK_EQ(std::string(node.shape->kind_name()), std::string("mesh"));
   const int red = 1, grey = 2;
   CHECK_EQ(node.material, grey);
   REQUIRE(node.face_materials.size() == 6u);

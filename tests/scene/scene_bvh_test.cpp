@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string_view>
 
 #include "geometry/cylinder.h"
 #include "geometry/mesh.h"
@@ -12,12 +13,18 @@
 #include "geometry/sphere.h"
 #include "harness/test.h"
 #include "math/quaternion.h"
+#include "scene/keywords.h"
 #include "scene/scene.h"
 
 namespace {
 
 using rt::Point3;
 using rt::Vec3;
+
+// The index of a kind's counter in TraceCounters::tests.
+std::size_t kind_index(std::string_view kind) {
+  return static_cast<std::size_t>(rt::shape_kind_index(kind));
+}
 
 rt::MeshData tetrahedron(const Point3& c, double s) {
   rt::MeshData m;
@@ -170,16 +177,17 @@ TEST(SceneBvh, CountersByShapeKind) {
   mesh.shape = std::make_shared<rt::Mesh>(tetrahedron({5, 0, 0}, 0.5));
   scene.nodes = {plane, ball, mesh};
   scene.update();
+  CHECK_EQ(scene.primitives()[1].kind, rt::shape_kind_index("sphere"));
   rt::TraceCounters c;
   // Straight down through the ball: the plane and the ball are tested, the mesh is not.
   scene.intersect({{0, 5, 0}, {0, -1, 0}}, kPositive, &c);
-  CHECK_EQ(c.tests[static_cast<int>(rt::ShapeKind::Plane)], 1u);
-  CHECK_EQ(c.tests[static_cast<int>(rt::ShapeKind::Sphere)], 1u);
-  CHECK_EQ(c.tests[static_cast<int>(rt::ShapeKind::Mesh)], 0u);
+  CHECK_EQ(c.tests[kind_index("plane")], 1u);
+  CHECK_EQ(c.tests[kind_index("sphere")], 1u);
+  CHECK_EQ(c.tests[kind_index("mesh")], 0u);
   CHECK_EQ(c.mesh_triangles, 0u);
   CHECK(c.nodes_visited > 0);
   // Through the mesh: its triangles are counted too.
   scene.intersect({{5, 5, 0}, {0, -1, 0}}, kPositive, &c);
-  CHECK_EQ(c.tests[static_cast<int>(rt::ShapeKind::Mesh)], 1u);
+  CHECK_EQ(c.tests[kind_index("mesh")], 1u);
   CHECK(c.mesh_triangles > 0);
 }
