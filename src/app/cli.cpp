@@ -257,9 +257,12 @@ constexpr Option kOptions[] = {
      Listed::Own, flag<&Command::adaptive, true>},
     {"--stats", "", kRender | kView, "(render) counters and times as one JSON object on stderr",
      Listed::Own, flag<&Command::stats, true>},
-    {"--ray", "OX OY OZ DX DY DZ", kTrace, "", Listed::InUsage, set_ray},
-    {"--pixel", "COL ROW", kTrace, "", Listed::InUsage, set_pixel},
-    {"--rays", "FILE", kTrace, "", Listed::InUsage, file<&Command::rays_path>},
+    {"--ray", "OX OY OZ DX DY DZ", kTrace, "(trace) the ray from the origin O along D",
+     Listed::InUsage, set_ray},
+    {"--pixel", "COL ROW", kTrace, "(trace) the ray through that cell's centre (with --size)",
+     Listed::InUsage, set_pixel},
+    {"--rays", "FILE", kTrace, "(trace) one ray per line of FILE: OX OY OZ DX DY DZ",
+     Listed::InUsage, file<&Command::rays_path>},
     {"--light", "X Y Z", kTrace, "(trace) also cast the shadow ray from the hit toward X Y Z",
      Listed::Own, set_light},
     {"--help", "", kAll, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
@@ -331,6 +334,34 @@ std::vector<OptionName> option_names() {
   std::vector<OptionName> names;
   for (const Option& o : kOptions) names.push_back({o.name, o.value});
   return names;
+}
+
+namespace {
+
+template <class T, size_t N>
+std::vector<std::string_view> choice_names(const Choice<T> (&choices)[N]) {
+  std::vector<std::string_view> names;
+  for (const Choice<T>& c : choices) names.push_back(c.name);
+  return names;
+}
+
+// The named values of an option, known by its setter.
+std::vector<std::string_view> option_choices(const Option& o) {
+  if (o.set == choice<&Command::color, kColorChoices>) return choice_names(kColorChoices);
+  if (o.set == choice<&Command::cells, kCellChoices>) return choice_names(kCellChoices);
+  if (o.set == choice<&Command::quality, kQualityChoices>) return choice_names(kQualityChoices);
+  return {};
+}
+
+}  // namespace
+
+std::vector<OptionDoc> option_docs() {
+  std::vector<OptionDoc> docs;
+  for (const Option& o : kOptions) {
+    docs.push_back({o.name, o.value, o.help, (o.commands & kView) != 0,
+                    (o.commands & kRender) != 0, (o.commands & kTrace) != 0, option_choices(o)});
+  }
+  return docs;
 }
 
 std::string version_text() { return std::string("rayterm ") + RAYTERM_VERSION + "\n"; }

@@ -94,6 +94,18 @@ struct OptionName {
 };
 std::vector<OptionName> option_names();
 
+// Every option of the table with what the manual page and the shell completions need: where
+// it applies, its --help text ('\n' between lines; empty for --help and --version), and the
+// names its value may take (--color: auto, truecolor, …; empty when the value is free).
+struct OptionDoc {
+  std::string_view name;
+  std::string_view value;
+  std::string_view help;
+  bool view = false, render = false, trace = false;
+  std::vector<std::string_view> choices;
+};
+std::vector<OptionDoc> option_docs();
+
 // "80x24" -> {80, 24}: whole numbers, at least 1 each.
 std::optional<Size> parse_size(const std::string& text);
 // The largest frame: enough for any screen, small enough that the samples of the finest

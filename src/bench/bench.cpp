@@ -31,6 +31,12 @@ void usage() {
 
 }  // namespace
 
+std::vector<BenchInfo> benchmarks() {
+  std::vector<BenchInfo> infos;
+  for (const BenchEntry& b : kBenchmarks) infos.push_back({b.name, b.what});
+  return infos;
+}
+
 int run_bench(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     usage();

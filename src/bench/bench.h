@@ -3,12 +3,21 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rt {
 
 // args: what follows `bench` on the command line. Returns the exit status.
 int run_bench(const std::vector<std::string>& args);
+
+// The benchmarks' names (the WHAT of `rayterm bench WHAT`) and what each measures, in the
+// order of `rayterm bench --help`; the manual page and the completions list them.
+struct BenchInfo {
+  std::string_view name;
+  std::string_view what;
+};
+std::vector<BenchInfo> benchmarks();
 
 // The benchmarks, each given the arguments after its name.
 int bench_frames(const std::vector<std::string>& args);     // bench_frames.cpp: encoders
