@@ -32,6 +32,7 @@ add_subdirectory(src/input)
 add_subdirectory(src/platform)
 add_subdirectory(src/app)
 add_subdirectory(src/bench)
+add_subdirectory(src/docs)
 
 include(CTest)
 if(BUILD_TESTING)
