@@ -34,6 +34,8 @@ add_subdirectory(src/app)
 add_subdirectory(src/bench)
 add_subdirectory(src/docs)
 
+include(cmake/install.cmake)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
