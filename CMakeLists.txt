@@ -35,6 +35,7 @@ add_subdirectory(src/bench)
 add_subdirectory(src/docs)
 
 include(cmake/install.cmake)
+include(cmake/package.cmake)
 
 include(CTest)
 if(BUILD_TESTING)
