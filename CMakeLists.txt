@@ -20,6 +20,13 @@ endif()
 
 find_package(Threads REQUIRED)
 
+# A binary for servers: everything linked statically (glibc's static libc is fine here, rayterm
+# needs no NSS), so copying the one file is enough.
+option(RAYTERM_STATIC "Link rayterm statically: libc, libstdc++ and libgcc" OFF)
+if(RAYTERM_STATIC)
+  add_link_options(-static)
+endif()
+
 # One static library per folder under src/; dependencies point one way:
 # math <- geometry <- scene <- render <- terminal <- app; input and platform only for app
 # and bench. bench (the benchmarks) sits beside app and drives its viewer; main.cpp links both.
