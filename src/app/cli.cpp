@@ -257,6 +257,12 @@ constexpr Option kOptions[] = {
      Listed::Own, flag<&Command::adaptive, true>},
     {"--stats", "", kRender | kView, "(render) counters and times as one JSON object on stderr",
      Listed::Own, flag<&Command::stats, true>},
+    {"--ground", "", kAll, "(model files) a ground plane under the model", Listed::Own,
+     flag<&Command::ground, true>},
+    {"--up", "AXIS", kAll, "(model files) y or z: the model's up axis (default y)", Listed::Own,
+     choice<&Command::up, kUpChoices>},
+    {"--smooth", "", kAll, "(model files) weld equal vertices and average their normals",
+     Listed::Own, flag<&Command::smooth, true>},
     {"--ray", "OX OY OZ DX DY DZ", kTrace, "(trace) the ray from the origin O along D",
      Listed::InUsage, set_ray},
     {"--pixel", "COL ROW", kTrace, "(trace) the ray through that cell's centre (with --size)",
@@ -396,7 +402,8 @@ std::string help_text() {
   return R"(rayterm: a raycaster that draws 3-D scenes in the terminal
 
 usage:
-  rayterm [SCENE]                 draw SCENE (default: the embedded snowman)
+  rayterm [SCENE]                 draw SCENE (default: the embedded snowman); SCENE
+                                  may also be a model file (README: Model files)
   rayterm render [SCENE] [--size COLSxROWS] [--out FILE] [--image FILE.ppm]
                                   write one frame and exit
   rayterm render [SCENE] --events FILE | --keys STRING

@@ -13,6 +13,7 @@
 
 #include "math/ray.h"
 #include "render/renderer.h"
+#include "scene/model_file.h"
 #include "terminal/cell_grid.h"
 #include "terminal/palette.h"
 
@@ -45,6 +46,10 @@ struct Command {
   std::optional<int> spp;                 // --spp N: samples per sample-point (uniform)
   bool adaptive = false;                  // --adaptive
   bool stats = false;                     // --stats: counters and times as JSON on stderr
+  // model files (OBJ, STL, PLY): the scene made around them
+  bool ground = false;                    // --ground
+  UpAxis up = UpAxis::Y;                  // --up y|z
+  bool smooth = false;                    // --smooth
   // bench: everything after `bench`, for the benchmark's own parser
   std::vector<std::string> bench_args;
   // trace
@@ -73,6 +78,10 @@ inline constexpr Choice<CellEncoding> kCellChoices[] = {
     {"blocks", CellEncoding::Blocks},
     {"quadrants", CellEncoding::Quadrants},
     {"sextants", CellEncoding::Sextants},
+};
+inline constexpr Choice<UpAxis> kUpChoices[] = {
+    {"y", UpAxis::Y},
+    {"z", UpAxis::Z},
 };
 inline constexpr Choice<Quality> kQualityChoices[] = {
     {"fast", Quality::Fast},

@@ -27,6 +27,7 @@
 #include "platform/tty.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "scene/model_file.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
 #include "terminal/detect.h"
@@ -93,12 +94,13 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   return vs;
 }
 
-// The scene file (or the embedded snowman); warnings (e.g. degenerate mesh triangles
+// The scene or model file (or the embedded snowman); warnings (e.g. degenerate mesh triangles
 // skipped) go to stderr as FILE:LINE:COL: warning: …
 std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   if (!cmd.scene_path) return rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
   std::vector<rt::ParseError> warnings;
-  auto scene = rt::load_scene_file(*cmd.scene_path, &warnings);
+  const rt::ModelOptions model{cmd.ground, cmd.up, cmd.smooth};
+  auto scene = rt::load_scene_or_model(*cmd.scene_path, model, &warnings);
   for (const rt::ParseError& w : warnings) {
     std::fprintf(stderr, "%s:%d:%d: warning: %s\n", w.where.file.c_str(), w.where.line,
                  w.where.column, w.message.c_str());

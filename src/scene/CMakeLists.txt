@@ -8,5 +8,7 @@ add_library(rayterm_scene STATIC
   keywords.cpp
   parser.cpp
   obj_loader.cpp
+  mesh_file.cpp
+  model_file.cpp
 )
 target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)

@@ -1,0 +1,131 @@
+// Which format a file is in, and the per-format mesh readers behind one call.
+#include "scene/mesh_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <unordered_map>
+#include <utility>
+
+#include "scene/keywords.h"
+#include "scene/obj_loader.h"
+
+namespace rt {
+
+namespace {
+
+struct Extension {
+  std::string_view name;  // lower case, with its dot
+  FileFormat format;
+};
+
+// The extensions rayterm knows, in the order messages list them.
+constexpr Extension kExtensions[] = {
+    {".scene", FileFormat::Scene},
+    {".obj", FileFormat::Obj},
+};
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v'; }
+
+// The first word of the first line that is neither blank nor a `#` comment, or "".
+std::string_view first_word(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && is_space(text[i])) ++i;
+    if (i < text.size() && text[i] == '#') {
+      i = std::min(text.find('\n', i), text.size());
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !is_space(text[j]) && text[j] != '#') ++j;
+    return text.substr(i, j - i);
+  }
+  return {};
+}
+
+bool is_scene_keyword(std::string_view word) {
+  const auto rows = keyword_table();
+  return std::any_of(rows.begin(), rows.end(),
+                     [&](const KeywordRow& row) { return row.keyword == word; });
+}
+
+bool is_obj_statement(std::string_view word) {
+  constexpr std::string_view kWords[] = {"v", "vn", "vt", "f", "o", "g", "s", "usemtl", "mtllib"};
+  return std::find(std::begin(kWords), std::end(kWords), word) != std::end(kWords);
+}
+
+}  // namespace
+
+std::optional<FileFormat> format_from_name(std::string_view path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) {
+    return std::nullopt;
+  }
+  const std::string extension = lower(path.substr(dot));
+  for (const Extension& e : kExtensions) {
+    if (e.name == extension) return e.format;
+  }
+  return std::nullopt;
+}
+
+std::optional<FileFormat> format_from_content(std::string_view bytes) {
+  const std::string_view word = first_word(bytes);
+  // Nothing but blanks and comments: an empty scene, as it always was.
+  if (word.empty() || is_scene_keyword(word)) return FileFormat::Scene;
+  if (is_obj_statement(word)) return FileFormat::Obj;
+  return std::nullopt;
+}
+
+std::string format_list() {
+  std::string list;
+  const std::size_t n = std::size(kExtensions);
+  for (std::size_t k = 0; k < n; ++k) {
+    list.append(k == 0 ? "a " : k + 1 == n ? " or " : ", ").append(kExtensions[k].name);
+  }
+  return list + " file";
+}
+
+std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat format,
+                                              const std::string& file_name) {
+  switch (format) {
+    case FileFormat::Obj:
+      return parse_obj(bytes, file_name);
+    case FileFormat::Scene:
+      break;
+  }
+  return ParseError{{file_name, 1, 1}, "not a mesh file"};
+}
+
+void weld_vertices(MeshData& mesh) {
+  struct PositionHash {
+    std::size_t operator()(const Point3& p) const {
+      const std::hash<double> h;
+      return h(p.x) ^ (h(p.y) * 0x9e3779b97f4a7c15ull) ^ (h(p.z) * 0xc2b2ae3d27d4eb4full);
+    }
+  };
+  std::unordered_map<Point3, std::uint32_t, PositionHash> index;
+  index.reserve(mesh.positions.size());
+  std::vector<Point3> kept;
+  std::vector<std::uint32_t> remap(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    // 0.0 and -0.0 are the same point: add 0.0 so both hash alike.
+    const Point3 p = mesh.positions[i] + Vec3{0.0, 0.0, 0.0};
+    const auto [it, added] = index.try_emplace(p, static_cast<std::uint32_t>(kept.size()));
+    if (added) kept.push_back(p);
+    remap[i] = it->second;
+  }
+  for (MeshTriangle& t : mesh.triangles) {
+    for (std::uint32_t& v : t.v) v = remap[v];
+  }
+  mesh.positions = std::move(kept);
+}
+
+}  // namespace rt

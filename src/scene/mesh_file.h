@@ -1,0 +1,38 @@
+// Mesh files of every format rayterm reads, told apart by extension or, failing that, by
+// their first bytes; each format's reader turns the bytes into MeshData (geometry/mesh.h).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "geometry/mesh.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+// The files `rayterm FILE` opens: a scene, or a bare model that gets a scene around it.
+enum class FileFormat { Scene, Obj };
+
+// The format a file's name says (".obj", ".STL": the extension, case-insensitive), or
+// nullopt when the name has no extension rayterm knows.
+std::optional<FileFormat> format_from_name(std::string_view path);
+// The format the bytes look like: a binary STL by its size (84 + 50 per triangle, whatever
+// its header says), an ASCII STL by "solid", a PLY by its "ply" line, a scene or an OBJ by
+// the first word of the first statement. nullopt when they look like none of these.
+std::optional<FileFormat> format_from_content(std::string_view bytes);
+// "a .scene, .obj, .stl or .ply file": the formats, for messages.
+std::string format_list();
+
+// The mesh in `bytes` in the given mesh format (not Scene); `file_name` is used only in
+// error locations.
+std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat format,
+                                              const std::string& file_name);
+
+// Merges the positions that are exactly equal into one, so that triangles which share a
+// corner share its index (STL repeats every corner per triangle): what smooth shading needs
+// to average normals across triangles. Triangles keep their order and winding.
+void weld_vertices(MeshData& mesh);
+
+}  // namespace rt
