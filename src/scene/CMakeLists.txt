@@ -8,6 +8,7 @@ add_library(rayterm_scene STATIC
   keywords.cpp
   parser.cpp
   obj_loader.cpp
+  stl_loader.cpp
   mesh_file.cpp
   model_file.cpp
 )

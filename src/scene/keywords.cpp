@@ -17,7 +17,7 @@
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
-#include "scene/obj_loader.h"
+#include "scene/mesh_file.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
 
@@ -292,9 +292,9 @@ void map_face_materials(const SceneBuilder& b, const MeshData& data, SceneNode& 
   if (any_differs) node.face_materials = std::move(faces);
 }
 
-// mesh: an OBJ file, its path relative to the scene file's folder. A file that cannot be
-// read is reported at the `file` value; errors inside it come back at OBJ-FILE:LINE:COL.
-// Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
+// mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
+// folder. A file that cannot be read is reported at the `file` value; errors inside it come
+// back at MESH-FILE:LINE:COL. `smooth on` welds equal vertices first (STL repeats them). Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
 // Mesh and counted in one warning.
 std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const KeywordRow&) {
   const Token& file = s.find("file")->values[0];
@@ -310,9 +310,12 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
   const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'");
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
-  auto loaded = parse_obj(std::get<std::string>(text), path.string());
+  const std::string& bytes = std::get<std::string>(text);
+  auto loaded = parse_mesh(bytes, mesh_format(path.string(), bytes), path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
-  const auto mesh = std::make_shared<const Mesh>(std::get<MeshData>(std::move(loaded)), shading);
+  MeshData& data = std::get<MeshData>(loaded);
+  if (shading == MeshShading::Smooth) weld_vertices(data);
+  const auto mesh = std::make_shared<const Mesh>(std::move(data), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
   map_face_materials(b, mesh->data(), b.scene.nodes.back());
   if (const std::size_t n = mesh->degenerate_count()) {
@@ -358,7 +361,7 @@ constexpr KeywordRow kKeywords[] = {
     {"cone", "", false, true, kConeKeys, handle_axial<Cone>, "cone",
      "a cone, its base capped unless open"},
     {"mesh", "", false, true, kMeshKeys, handle_mesh, "mesh",
-     "a triangle mesh from a Wavefront OBJ file"},
+     "a triangle mesh from an OBJ or STL file"},
     {"group", "", false, true, kGroupKeys, handle_group, "",
      "a group: the lines up to its `end` are its parts"},
     {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group"},

@@ -9,6 +9,7 @@
 
 #include "scene/keywords.h"
 #include "scene/obj_loader.h"
+#include "scene/stl_loader.h"
 
 namespace rt {
 
@@ -23,6 +24,7 @@ struct Extension {
 constexpr Extension kExtensions[] = {
     {".scene", FileFormat::Scene},
     {".obj", FileFormat::Obj},
+    {".stl", FileFormat::Stl},
 };
 
 std::string lower(std::string_view text) {
@@ -77,11 +79,20 @@ std::optional<FileFormat> format_from_name(std::string_view path) {
 }
 
 std::optional<FileFormat> format_from_content(std::string_view bytes) {
+  // Binary formats first: a binary STL's header may begin with "solid".
+  if (is_binary_stl(bytes)) return FileFormat::Stl;
   const std::string_view word = first_word(bytes);
   // Nothing but blanks and comments: an empty scene, as it always was.
   if (word.empty() || is_scene_keyword(word)) return FileFormat::Scene;
   if (is_obj_statement(word)) return FileFormat::Obj;
+  if (word == "solid") return FileFormat::Stl;
   return std::nullopt;
+}
+
+FileFormat mesh_format(std::string_view path, std::string_view bytes) {
+  std::optional<FileFormat> format = format_from_name(path);
+  if (!format || *format == FileFormat::Scene) format = format_from_content(bytes);
+  return format && *format != FileFormat::Scene ? *format : FileFormat::Obj;
 }
 
 std::string format_list() {
@@ -98,6 +109,8 @@ std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat
   switch (format) {
     case FileFormat::Obj:
       return parse_obj(bytes, file_name);
+    case FileFormat::Stl:
+      return parse_stl(bytes, file_name);
     case FileFormat::Scene:
       break;
   }

@@ -13,7 +13,7 @@
 namespace rt {
 
 // The files `rayterm FILE` opens: a scene, or a bare model that gets a scene around it.
-enum class FileFormat { Scene, Obj };
+enum class FileFormat { Scene, Obj, Stl };
 
 // The format a file's name says (".obj", ".STL": the extension, case-insensitive), or
 // nullopt when the name has no extension rayterm knows.
@@ -24,6 +24,10 @@ std::optional<FileFormat> format_from_name(std::string_view path);
 std::optional<FileFormat> format_from_content(std::string_view bytes);
 // "a .scene, .obj, .stl or .ply file": the formats, for messages.
 std::string format_list();
+
+// The format of a mesh file named on a scene's `mesh` line: by name, else by content, else
+// OBJ (what every mesh file was before the other formats).
+FileFormat mesh_format(std::string_view path, std::string_view bytes);
 
 // The mesh in `bytes` in the given mesh format (not Scene); `file_name` is used only in
 // error locations.

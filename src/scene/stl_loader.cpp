@@ -1,0 +1,205 @@
+// The STL reader: the size decides binary or ASCII, then one loop per form.
+#include "scene/stl_loader.h"
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+
+#include "geometry/bvh.h"
+#include "scene/byte_reader.h"
+#include "scene/tokenizer.h"
+#include "scene/word_reader.h"
+
+namespace rt {
+
+namespace {
+
+constexpr std::size_t kHeaderBytes = 80, kCountBytes = 4, kRecordBytes = 50;
+
+std::uint32_t triangle_count(std::string_view bytes) {
+  std::uint32_t n = 0;
+  ByteReader(bytes, kHeaderBytes).read(ByteOrder::Little, n);
+  return n;
+}
+
+bool same_word(std::string_view word, std::string_view lower_keyword) {
+  if (word.size() != lower_keyword.size()) return false;
+  for (std::size_t i = 0; i < word.size(); ++i) {
+    const char c = word[i] >= 'A' && word[i] <= 'Z' ? static_cast<char>(word[i] + 32) : word[i];
+    if (c != lower_keyword[i]) return false;
+  }
+  return true;
+}
+
+bool starts_with_solid(std::string_view bytes) {
+  std::size_t i = 0;
+  while (i < bytes.size() &&
+         (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' || bytes[i] == '\n')) {
+    ++i;
+  }
+  return bytes.size() >= i + 5 && same_word(bytes.substr(i, 5), "solid");
+}
+
+// ---- Binary ----------------------------------------------------------------------------
+
+ParseError binary_error(const std::string& file, std::size_t offset, const std::string& what) {
+  return {{file, 1, 1}, "at byte " + std::to_string(offset) + ": " + what};
+}
+
+std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const std::string& file) {
+  if (bytes.size() < kHeaderBytes + kCountBytes) {
+    return binary_error(file, bytes.size(),
+                        "the file ends inside the 84-byte header of a binary STL (it has " +
+                            std::to_string(bytes.size()) +
+                            " bytes and does not begin with "
+                            "'solid')");
+  }
+  const std::uint64_t n = triangle_count(bytes);
+  const std::uint64_t expected = kHeaderBytes + kCountBytes + kRecordBytes * n;
+  if (expected != bytes.size()) {
+    return binary_error(file, kHeaderBytes,
+                        "the header counts " + std::to_string(n) + " triangles, which take " +
+                            std::to_string(expected) + " bytes, but the file has " +
+                            std::to_string(bytes.size()));
+  }
+  MeshData mesh;
+  mesh.positions.reserve(3 * n);
+  mesh.triangles.reserve(n);
+  ByteReader in(bytes, kHeaderBytes + kCountBytes);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    in.skip(12);  // the facet normal
+    MeshTriangle t;
+    for (int corner = 0; corner < 3; ++corner) {
+      float xyz[3];
+      for (float& c : xyz) {
+        const std::size_t at = in.offset();
+        in.read(ByteOrder::Little, c);
+        if (!std::isfinite(c) || std::fabs(c) > Bvh::kMaxCoordinate) {
+          return binary_error(
+              file, at,
+              "triangle " + std::to_string(k + 1) + ": a coordinate is not finite or beyond ±1e30");
+        }
+      }
+      t.v[corner] = static_cast<std::uint32_t>(mesh.positions.size());
+      mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
+    }
+    mesh.triangles.push_back(t);
+    in.skip(2);  // the attribute byte count
+  }
+  return mesh;
+}
+
+// ---- ASCII -----------------------------------------------------------------------------
+
+class AsciiStl {
+ public:
+  AsciiStl(std::string_view text, const std::string& file) : in_(text), file_(file) {}
+  std::variant<MeshData, ParseError> run();
+
+ private:
+  ParseError error_at(const Word& w, const std::string& message) const {
+    return {{file_, w.line, w.column}, message};
+  }
+  ParseError error_at_end(const std::string& message) const {
+    return {{file_, in_.line(), in_.column()}, message};
+  }
+  std::optional<ParseError> expect(std::string_view keyword);
+  std::optional<ParseError> number(double& out);
+  std::optional<ParseError> facet(std::uint32_t part);
+
+  WordReader in_;
+  const std::string& file_;
+  MeshData mesh_;
+};
+
+std::optional<ParseError> AsciiStl::expect(std::string_view keyword) {
+  const std::optional<Word> w = in_.next();
+  if (!w) return error_at_end("the file ends where '" + std::string(keyword) + "' should be");
+  if (!same_word(w->text, keyword)) {
+    return error_at(*w,
+                    "expected '" + std::string(keyword) + "', got '" + std::string(w->text) + "'");
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> AsciiStl::number(double& out) {
+  const std::optional<Word> w = in_.next();
+  if (!w) return error_at_end("the file ends where a number should be");
+  const ParsedNumber n = parse_number(w->text);
+  if (n.status == NumberStatus::NotANumber) {
+    return error_at(*w, "bad number '" + std::string(w->text) + "'");
+  }
+  if (n.status == NumberStatus::NotFinite || std::fabs(n.value) > Bvh::kMaxCoordinate) {
+    return error_at(*w, "number '" + std::string(w->text) + "' is not finite or beyond ±1e30");
+  }
+  out = n.value;
+  return std::nullopt;
+}
+
+// The rest of a facet, after its `facet` keyword.
+std::optional<ParseError> AsciiStl::facet(std::uint32_t part) {
+  double ignored = 0;
+  if (auto e = expect("normal")) return e;
+  for (int i = 0; i < 3; ++i) {
+    if (auto e = number(ignored)) return e;
+  }
+  if (auto e = expect("outer")) return e;
+  if (auto e = expect("loop")) return e;
+  MeshTriangle t;
+  t.part = part;
+  for (int corner = 0; corner < 3; ++corner) {
+    if (auto e = expect("vertex")) return e;
+    Point3 p;
+    for (int i = 0; i < 3; ++i) {
+      if (auto e = number(p[i])) return e;
+    }
+    t.v[corner] = static_cast<std::uint32_t>(mesh_.positions.size());
+    mesh_.positions.push_back(p);
+  }
+  if (auto e = expect("endloop")) return e;
+  if (auto e = expect("endfacet")) return e;
+  mesh_.triangles.push_back(t);
+  return std::nullopt;
+}
+
+std::variant<MeshData, ParseError> AsciiStl::run() {
+  std::unordered_map<std::string, std::uint32_t> parts{{"", 0}};
+  std::optional<Word> w = in_.next();
+  while (w) {
+    if (!same_word(w->text, "solid")) {
+      return error_at(*w, "expected 'solid', got '" + std::string(w->text) + "'");
+    }
+    const std::string name(in_.rest_of_line());
+    const auto [it, added] = parts.try_emplace(name, mesh_.part_names.size());
+    if (added) mesh_.part_names.push_back(name);
+    for (w = in_.next(); w && same_word(w->text, "facet"); w = in_.next()) {
+      if (auto e = facet(it->second)) return *e;
+    }
+    if (!w) break;  // no `endsolid`: forgiven at the end of the file
+    if (!same_word(w->text, "endsolid")) {
+      return error_at(*w, "expected 'facet' or 'endsolid', got '" + std::string(w->text) + "'");
+    }
+    in_.rest_of_line();
+    w = in_.next();
+  }
+  return std::move(mesh_);
+}
+
+}  // namespace
+
+bool is_binary_stl(std::string_view bytes) {
+  if (bytes.size() < kHeaderBytes + kCountBytes) return false;
+  return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(bytes)} ==
+         bytes.size();
+}
+
+std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name) {
+  // A NUL byte is never part of ASCII STL, and a binary one nearly always has some (in the
+  // triangle count, in small floats): a short binary file beginning with "solid" is binary.
+  const bool ascii = starts_with_solid(bytes) && bytes.find('\0') == std::string_view::npos;
+  if (is_binary_stl(bytes) || !ascii) return parse_binary(bytes, file_name);
+  return AsciiStl(bytes, file_name).run();
+}
+
+}  // namespace rt

@@ -1,0 +1,35 @@
+// STL meshes, ASCII and binary: bytes in, MeshData (geometry/mesh.h) or a ParseError out.
+//
+// Binary: an 80-byte header (free text, which may begin with "solid"), a little-endian
+//         uint32 triangle count n, then n records of 50 bytes: the facet normal and three
+//         vertices as little-endian float32 triples, and a 2-byte attribute (ignored). The
+//         file must be exactly 84 + 50·n bytes.
+// ASCII:  one or more `solid NAME … endsolid [NAME]`, NAME the rest of the line (spaces
+//         allowed); each facet `facet normal nx ny nz  outer loop  vertex x y z (3 times)
+//         endloop  endfacet`. Keywords in any case; line breaks anywhere between words. A
+//         missing last `endsolid` is forgiven. Each solid's NAME is the part name of its
+//         triangles.
+// Told apart: a file of exactly 84 + 50·n bytes (n from bytes 80..83) is binary whatever
+// its header says; otherwise a file beginning with "solid" and holding no NUL byte is ASCII,
+// and any other is a binary file of the wrong size.
+// Facet normals are ignored: the winding decides the outside (counter-clockwise), as the
+// format requires, and shading normals come from --smooth.
+// Errors: ASCII at the word's line and column; binary at 1:1 with the byte offset in the
+// message ("at byte 134: …").
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "geometry/mesh.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+// Whether the bytes are a binary STL by their size (see above).
+bool is_binary_stl(std::string_view bytes);
+
+std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);
+
+}  // namespace rt
