@@ -9,6 +9,7 @@ add_library(rayterm_scene STATIC
   parser.cpp
   obj_loader.cpp
   stl_loader.cpp
+  ply_loader.cpp
   mesh_file.cpp
   model_file.cpp
 )

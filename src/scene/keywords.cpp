@@ -361,7 +361,7 @@ constexpr KeywordRow kKeywords[] = {
     {"cone", "", false, true, kConeKeys, handle_axial<Cone>, "cone",
      "a cone, its base capped unless open"},
     {"mesh", "", false, true, kMeshKeys, handle_mesh, "mesh",
-     "a triangle mesh from an OBJ or STL file"},
+     "a triangle mesh from an OBJ, STL or PLY file"},
     {"group", "", false, true, kGroupKeys, handle_group, "",
      "a group: the lines up to its `end` are its parts"},
     {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group"},

@@ -9,6 +9,7 @@
 
 #include "scene/keywords.h"
 #include "scene/obj_loader.h"
+#include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
 
 namespace rt {
@@ -25,6 +26,7 @@ constexpr Extension kExtensions[] = {
     {".scene", FileFormat::Scene},
     {".obj", FileFormat::Obj},
     {".stl", FileFormat::Stl},
+    {".ply", FileFormat::Ply},
 };
 
 std::string lower(std::string_view text) {
@@ -81,6 +83,7 @@ std::optional<FileFormat> format_from_name(std::string_view path) {
 std::optional<FileFormat> format_from_content(std::string_view bytes) {
   // Binary formats first: a binary STL's header may begin with "solid".
   if (is_binary_stl(bytes)) return FileFormat::Stl;
+  if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) return FileFormat::Ply;
   const std::string_view word = first_word(bytes);
   // Nothing but blanks and comments: an empty scene, as it always was.
   if (word.empty() || is_scene_keyword(word)) return FileFormat::Scene;
@@ -111,6 +114,8 @@ std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat
       return parse_obj(bytes, file_name);
     case FileFormat::Stl:
       return parse_stl(bytes, file_name);
+    case FileFormat::Ply:
+      return parse_ply(bytes, file_name);
     case FileFormat::Scene:
       break;
   }

@@ -13,7 +13,7 @@
 namespace rt {
 
 // The files `rayterm FILE` opens: a scene, or a bare model that gets a scene around it.
-enum class FileFormat { Scene, Obj, Stl };
+enum class FileFormat { Scene, Obj, Stl, Ply };
 
 // The format a file's name says (".obj", ".STL": the extension, case-insensitive), or
 // nullopt when the name has no extension rayterm knows.

@@ -1,0 +1,487 @@
+// The PLY reader: the header into a list of elements, then each element's records read in
+// the order declared, the vertex and face elements into the mesh and the rest skipped.
+#include "scene/ply_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "geometry/bvh.h"
+#include "scene/byte_reader.h"
+#include "scene/tokenizer.h"
+#include "scene/word_reader.h"
+
+namespace rt {
+
+namespace {
+
+// ---- The header ------------------------------------------------------------------------
+
+enum class PlyType { Int8, Uint8, Int16, Uint16, Int32, Uint32, Float32, Float64 };
+
+struct TypeName {
+  std::string_view name;
+  PlyType type;
+};
+
+constexpr TypeName kTypes[] = {
+    {"char", PlyType::Int8},       {"uchar", PlyType::Uint8},    {"short", PlyType::Int16},
+    {"ushort", PlyType::Uint16},   {"int", PlyType::Int32},      {"uint", PlyType::Uint32},
+    {"float", PlyType::Float32},   {"double", PlyType::Float64}, {"int8", PlyType::Int8},
+    {"uint8", PlyType::Uint8},     {"int16", PlyType::Int16},    {"uint16", PlyType::Uint16},
+    {"int32", PlyType::Int32},     {"uint32", PlyType::Uint32},  {"float32", PlyType::Float32},
+    {"float64", PlyType::Float64},
+};
+
+enum class PlyFormat { Ascii, BinaryLittle, BinaryBig };
+
+struct Property {
+  std::string_view name;
+  PlyType type = PlyType::Float32;  // the items' type, for a list
+  bool is_list = false;
+  PlyType count_type = PlyType::Uint8;
+};
+
+struct Element {
+  std::string_view name;
+  std::uint64_t count = 0;
+  std::vector<Property> properties;
+  int line = 0;
+};
+
+struct Header {
+  PlyFormat format = PlyFormat::Ascii;
+  std::vector<Element> elements;
+};
+
+// Reads the header's lines, leaving `in` at the start of the data.
+class HeaderReader {
+ public:
+  HeaderReader(WordReader& in, const std::string& file) : in_(in), file_(file) {}
+  std::variant<Header, ParseError> run();
+
+ private:
+  ParseError error_at(const Word& w, const std::string& message) const {
+    return {{file_, w.line, w.column}, message};
+  }
+  std::optional<Word> word_on_line(const Word& keyword);
+  std::optional<ParseError> format(const Word& keyword);
+  std::optional<ParseError> element(const Word& keyword);
+  std::optional<ParseError> property(const Word& keyword);
+  std::variant<PlyType, ParseError> type(const Word& keyword);
+
+  WordReader& in_;
+  const std::string& file_;
+  Header header_;
+  bool has_format_ = false;
+};
+
+// The next word if it is on the keyword's line.
+std::optional<Word> HeaderReader::word_on_line(const Word& keyword) {
+  WordReader peek = in_;
+  const std::optional<Word> w = peek.next();
+  if (!w || w->line != keyword.line) return std::nullopt;
+  in_ = peek;
+  return w;
+}
+
+std::variant<PlyType, ParseError> HeaderReader::type(const Word& keyword) {
+  const std::optional<Word> w = word_on_line(keyword);
+  if (!w) return error_at(keyword, "'property' needs a type and a name");
+  for (const TypeName& t : kTypes) {
+    if (t.name == w->text) return t.type;
+  }
+  return error_at(*w, "unknown property type '" + std::string(w->text) +
+                          "' (expected char, uchar, short, ushort, int, uint, float, double or "
+                          "int8 … float64)");
+}
+
+std::optional<ParseError> HeaderReader::format(const Word& keyword) {
+  const std::optional<Word> w = word_on_line(keyword);
+  if (!w)
+    return error_at(keyword, "'format' needs ascii, binary_little_endian or binary_big_endian");
+  if (w->text == "ascii") {
+    header_.format = PlyFormat::Ascii;
+  } else if (w->text == "binary_little_endian") {
+    header_.format = PlyFormat::BinaryLittle;
+  } else if (w->text == "binary_big_endian") {
+    header_.format = PlyFormat::BinaryBig;
+  } else {
+    return error_at(*w, "unknown format '" + std::string(w->text) +
+                            "' (expected ascii, binary_little_endian or binary_big_endian)");
+  }
+  in_.rest_of_line();  // the version, 1.0
+  has_format_ = true;
+  return std::nullopt;
+}
+
+std::optional<ParseError> HeaderReader::element(const Word& keyword) {
+  const std::optional<Word> name = word_on_line(keyword);
+  const std::optional<Word> count = name ? word_on_line(keyword) : std::nullopt;
+  if (!count) return error_at(keyword, "'element' needs a name and a count");
+  const ParsedNumber n = parse_number(count->text);
+  if (n.status != NumberStatus::Ok || n.value < 0 || n.value != std::floor(n.value) ||
+      n.value > 4294967295.0) {
+    return error_at(*count, "bad element count '" + std::string(count->text) + "'");
+  }
+  header_.elements.push_back({name->text, static_cast<std::uint64_t>(n.value), {}, keyword.line});
+  return std::nullopt;
+}
+
+std::optional<ParseError> HeaderReader::property(const Word& keyword) {
+  if (header_.elements.empty()) return error_at(keyword, "'property' before any 'element'");
+  Property p;
+  WordReader peek = in_;
+  const std::optional<Word> first = peek.next();
+  if (first && first->line == keyword.line && first->text == "list") {
+    in_ = peek;
+    p.is_list = true;
+    const auto count_type = type(keyword);
+    if (auto* e = std::get_if<ParseError>(&count_type)) return *e;
+    p.count_type = std::get<PlyType>(count_type);
+    if (p.count_type == PlyType::Float32 || p.count_type == PlyType::Float64) {
+      return error_at(keyword, "a list's count must be of an integer type");
+    }
+  }
+  const auto item_type = type(keyword);
+  if (auto* e = std::get_if<ParseError>(&item_type)) return *e;
+  p.type = std::get<PlyType>(item_type);
+  const std::optional<Word> name = word_on_line(keyword);
+  if (!name) return error_at(keyword, "'property' needs a name after its type");
+  p.name = name->text;
+  header_.elements.back().properties.push_back(p);
+  return std::nullopt;
+}
+
+std::variant<Header, ParseError> HeaderReader::run() {
+  const std::optional<Word> magic = in_.next();
+  if (!magic || magic->text != "ply" || magic->line != 1) {
+    return ParseError{{file_, 1, 1}, "not a PLY file (the first line must be 'ply')"};
+  }
+  in_.rest_of_line();
+  for (std::optional<Word> w = in_.next(); w; w = in_.next()) {
+    std::optional<ParseError> e;
+    if (w->text == "end_header") {
+      if (!has_format_) return error_at(*w, "'end_header' before any 'format' line");
+      in_.rest_of_line();
+      return std::move(header_);
+    }
+    if (w->text == "comment" || w->text == "obj_info") {
+      in_.rest_of_line();
+    } else if (w->text == "format") {
+      e = format(*w);
+    } else if (w->text == "element") {
+      e = element(*w);
+    } else if (w->text == "property") {
+      e = property(*w);
+    } else {
+      return error_at(*w, "unknown header line '" + std::string(w->text) + "'");
+    }
+    if (e) return *e;
+    if (const std::optional<Word> extra = word_on_line(*w)) {
+      return error_at(*extra,
+                      "unexpected '" + std::string(extra->text) + "' at the end of the line");
+    }
+  }
+  return ParseError{{file_, in_.line(), in_.column()},
+                    "the file ends inside the header (no 'end_header')"};
+}
+
+// ---- The data --------------------------------------------------------------------------
+
+// The values of the data, one at a time, as text words or as binary numbers.
+class DataReader {
+ public:
+  DataReader(std::string_view bytes, WordReader words, PlyFormat format, const std::string& file)
+      : words_(words), bytes_(bytes, words.offset()), format_(format), file_(file) {}
+
+  // The next value, of the given type, converted to double.
+  std::optional<ParseError> value(PlyType type, double& out) {
+    if (format_ == PlyFormat::Ascii) return text_value(out);
+    const std::size_t at = bytes_.offset();
+    const ByteOrder order = format_ == PlyFormat::BinaryLittle ? ByteOrder::Little : ByteOrder::Big;
+    bool ok = false;
+    switch (type) {
+      case PlyType::Int8:
+        ok = binary<std::int8_t>(order, out);
+        break;
+      case PlyType::Uint8:
+        ok = binary<std::uint8_t>(order, out);
+        break;
+      case PlyType::Int16:
+        ok = binary<std::int16_t>(order, out);
+        break;
+      case PlyType::Uint16:
+        ok = binary<std::uint16_t>(order, out);
+        break;
+      case PlyType::Int32:
+        ok = binary<std::int32_t>(order, out);
+        break;
+      case PlyType::Uint32:
+        ok = binary<std::uint32_t>(order, out);
+        break;
+      case PlyType::Float32:
+        ok = binary<float>(order, out);
+        break;
+      case PlyType::Float64:
+        ok = binary<double>(order, out);
+        break;
+    }
+    if (!ok) return error_here(at, "the file ends inside the data");
+    return std::nullopt;
+  }
+
+  // Where the value just read started: for the messages about it.
+  ParseError error(const std::string& message) const {
+    if (format_ == PlyFormat::Ascii) return {{file_, last_.line, last_.column}, message};
+    return error_here(last_offset_, message);
+  }
+
+ private:
+  template <class T>
+  bool binary(ByteOrder order, double& out) {
+    last_offset_ = bytes_.offset();
+    T v{};
+    if (!bytes_.read(order, v)) return false;
+    out = static_cast<double>(v);
+    return true;
+  }
+
+  std::optional<ParseError> text_value(double& out) {
+    const std::optional<Word> w = words_.next();
+    if (!w)
+      return ParseError{{file_, words_.line(), words_.column()}, "the file ends inside the data"};
+    last_ = *w;
+    const ParsedNumber n = parse_number(w->text);
+    if (n.status == NumberStatus::NotANumber)
+      return error("bad number '" + std::string(w->text) + "'");
+    out = n.status == NumberStatus::Ok ? n.value : HUGE_VAL;
+    return std::nullopt;
+  }
+
+  ParseError error_here(std::size_t offset, const std::string& message) const {
+    return {{file_, 1, 1}, "at byte " + std::to_string(offset) + ": " + message};
+  }
+
+  WordReader words_;
+  ByteReader bytes_;
+  PlyFormat format_;
+  const std::string& file_;
+  Word last_;
+  std::size_t last_offset_ = 0;
+};
+
+// A value as the messages show it: whole numbers without a fraction.
+std::string number_text(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return std::to_string(v);
+}
+
+// Which of an element's properties hold what the mesh uses: their indices, or -1.
+struct VertexLayout {
+  int xyz[3] = {-1, -1, -1};
+  int normal[3] = {-1, -1, -1};
+};
+
+int find_property(const Element& e, std::string_view name, bool list) {
+  for (std::size_t i = 0; i < e.properties.size(); ++i) {
+    if (e.properties[i].name == name && e.properties[i].is_list == list) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+class PlyMesh {
+ public:
+  PlyMesh(DataReader& in, const std::string& file) : in_(in), file_(file) {}
+  std::optional<ParseError> vertices(const Element& e);
+  std::optional<ParseError> faces(const Element& e);
+  std::optional<ParseError> skip(const Element& e);
+  std::optional<ParseError> finish(const Element& faces);
+  MeshData take() { return std::move(mesh_); }
+
+ private:
+  std::optional<ParseError> list_count(const Property& p, std::uint64_t& count);
+  std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
+
+  DataReader& in_;
+  const std::string& file_;
+  MeshData mesh_;
+  bool vertices_read_ = false;
+  bool has_normals_ = false;
+};
+
+std::optional<ParseError> PlyMesh::list_count(const Property& p, std::uint64_t& count) {
+  double n = 0;
+  if (auto e = in_.value(p.count_type, n)) return e;
+  if (!(n >= 0) || n != std::floor(n) || n > 4294967295.0) {
+    return in_.error("bad list length " + number_text(n));
+  }
+  count = static_cast<std::uint64_t>(n);
+  return std::nullopt;
+}
+
+std::optional<ParseError> PlyMesh::vertices(const Element& e) {
+  VertexLayout at;
+  constexpr std::string_view kXyz[] = {"x", "y", "z"}, kNormal[] = {"nx", "ny", "nz"};
+  for (int k = 0; k < 3; ++k) {
+    at.xyz[k] = find_property(e, kXyz[k], false);
+    at.normal[k] = find_property(e, kNormal[k], false);
+    if (at.xyz[k] < 0) {
+      return ParseError{{file_, e.line, 1},
+                        "the vertex element has no property '" + std::string(kXyz[k]) + "'"};
+    }
+  }
+  has_normals_ = at.normal[0] >= 0 && at.normal[1] >= 0 && at.normal[2] >= 0;
+  const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24));
+  mesh_.positions.reserve(reserve);
+  if (has_normals_) mesh_.normals.reserve(reserve);
+  std::vector<double> record(e.properties.size());
+  for (std::uint64_t k = 0; k < e.count; ++k) {
+    for (std::size_t i = 0; i < e.properties.size(); ++i) {
+      const Property& p = e.properties[i];
+      if (p.is_list) {
+        std::uint64_t n = 0;
+        if (auto err = list_count(p, n)) return err;
+        for (double ignored = 0; n > 0; --n) {
+          if (auto err = in_.value(p.type, ignored)) return err;
+        }
+        continue;
+      }
+      if (auto err = in_.value(p.type, record[i])) return err;
+      const bool is_xyz = static_cast<int>(i) == at.xyz[0] || static_cast<int>(i) == at.xyz[1] ||
+                          static_cast<int>(i) == at.xyz[2];
+      if (is_xyz && !(std::fabs(record[i]) <= Bvh::kMaxCoordinate)) {
+        return in_.error("vertex " + std::to_string(k) +
+                         ": a coordinate is not finite or beyond ±1e30");
+      }
+    }
+    mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
+    if (has_normals_) {
+      mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
+    }
+  }
+  vertices_read_ = true;
+  return std::nullopt;
+}
+
+// One polygon, 0-based indices already checked against the vertices read so far, as a fan
+// of triangles from its first corner.
+std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& corners) {
+  if (corners.size() < 3) {
+    return in_.error("a face needs at least 3 vertices, got " + std::to_string(corners.size()));
+  }
+  for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+    MeshTriangle t;
+    t.v = {corners[0], corners[i], corners[i + 1]};
+    mesh_.triangles.push_back(t);
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> PlyMesh::faces(const Element& e) {
+  int indices = find_property(e, "vertex_indices", true);
+  if (indices < 0) indices = find_property(e, "vertex_index", true);
+  if (indices < 0) {
+    return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
+  }
+  mesh_.triangles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24)));
+  std::vector<std::uint32_t> corners;
+  for (std::uint64_t k = 0; k < e.count; ++k) {
+    for (std::size_t i = 0; i < e.properties.size(); ++i) {
+      const Property& p = e.properties[i];
+      double v = 0;
+      if (!p.is_list) {
+        if (auto err = in_.value(p.type, v)) return err;
+        continue;
+      }
+      std::uint64_t n = 0;
+      if (auto err = list_count(p, n)) return err;
+      if (static_cast<int>(i) == indices) corners.clear();
+      for (; n > 0; --n) {
+        if (auto err = in_.value(p.type, v)) return err;
+        if (static_cast<int>(i) != indices) continue;
+        // Before the vertex element, indices are checked against its count at the end.
+        const double limit =
+            vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
+        if (!(v >= 0 && v < limit) || v != std::floor(v)) {
+          return in_.error("vertex index " + number_text(v) + " is out of range (" +
+                           std::to_string(mesh_.positions.size()) + " vertices)");
+        }
+        corners.push_back(static_cast<std::uint32_t>(v));
+      }
+      if (static_cast<int>(i) == indices) {
+        if (auto err = polygon(corners)) return err;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> PlyMesh::skip(const Element& e) {
+  double ignored = 0;
+  for (std::uint64_t k = 0; k < e.count; ++k) {
+    for (const Property& p : e.properties) {
+      std::uint64_t n = 1;
+      if (p.is_list) {
+        if (auto err = list_count(p, n)) return err;
+      }
+      for (; n > 0; --n) {
+        if (auto err = in_.value(p.type, ignored)) return err;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// The indices of faces read before the vertices, checked now; and each corner's normal.
+std::optional<ParseError> PlyMesh::finish(const Element& faces) {
+  const std::size_t count = mesh_.positions.size();
+  for (MeshTriangle& t : mesh_.triangles) {
+    for (const std::uint32_t v : t.v) {
+      if (v >= count) {
+        return ParseError{{file_, faces.line, 1},
+                          "a face names vertex " + std::to_string(v) + ", out of range (" +
+                              std::to_string(count) + " vertices)"};
+      }
+    }
+    if (has_normals_) t.n = t.v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name) {
+  WordReader words(bytes);
+  auto header = HeaderReader(words, file_name).run();
+  if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);
+  const Header& h = std::get<Header>(header);
+  DataReader data(bytes, words, h.format, file_name);
+  PlyMesh mesh(data, file_name);
+  const Element* vertices = nullptr;
+  const Element* faces = nullptr;
+  for (const Element& e : h.elements) {
+    std::optional<ParseError> err;
+    if (e.name == "vertex" && !vertices) {
+      vertices = &e;
+      err = mesh.vertices(e);
+    } else if (e.name == "face" && !faces) {
+      faces = &e;
+      err = mesh.faces(e);
+    } else {
+      err = mesh.skip(e);
+    }
+    if (err) return *err;
+  }
+  if (!vertices) return ParseError{{file_name, 1, 1}, "no 'vertex' element in the header"};
+  if (!faces) {
+    return ParseError{{file_name, vertices->line, 1},
+                      "no 'face' element: rayterm draws surfaces, not point clouds"};
+  }
+  if (auto err = mesh.finish(*faces)) return *err;
+  return mesh.take();
+}
+
+}  // namespace rt

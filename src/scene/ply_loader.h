@@ -1,0 +1,31 @@
+// PLY meshes (Stanford polygon files): bytes in, MeshData (geometry/mesh.h) or a ParseError
+// out.
+//
+// Header:  `ply`, `format ascii|binary_little_endian|binary_big_endian 1.0`, then `element
+//          NAME COUNT` lines each followed by its `property TYPE NAME` and `property list
+//          COUNT-TYPE ITEM-TYPE NAME` lines, `comment` and `obj_info` lines anywhere, and
+//          `end_header`. TYPE: char uchar short ushort int uint float double, or int8 uint8
+//          int16 uint16 int32 uint32 float32 float64.
+// Used:    element `vertex`: x y z (required, any numeric type) and nx ny nz (optional, all
+//          three), which become per-corner shading normals; element `face`: the list
+//          `vertex_indices` (or `vertex_index`) of 3 or more 0-based indices, a polygon cut
+//          into a fan of triangles from its first corner (right for the convex polygons
+//          PLY writers emit). Elements in any order, properties in any order.
+// Skipped: every other element and property by its declared type, vertex colours (red
+//          green blue alpha) included: a mesh here has no vertex colours.
+// Errors:  header and ASCII data at the word's line and column; binary data at 1:1 with the
+//          byte offset in the message ("at byte 212: …").
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "geometry/mesh.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name);
+
+}  // namespace rt
