@@ -1,0 +1,314 @@
+// Tests of the STL and PLY readers (stl_loader, ply_loader) and of telling formats apart
+// (mesh_file): hand-written files of each form, binary ones built here in both byte orders,
+// the "solid" header trap, polygons, optional parts left out, and a table of malformed
+// files with their exact messages and locations.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "harness/test.h"
+#include "model_bytes.h"
+#include "scene/mesh_file.h"
+#include "scene/ply_loader.h"
+#include "scene/stl_loader.h"
+
+namespace {
+
+using model_bytes::put;
+using rt::FileFormat;
+using rt::MeshData;
+using rt::ParseError;
+
+const std::vector<model_bytes::Tri> kTwo = {
+    {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}},
+    {{{1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
+};
+
+MeshData ok(const std::variant<MeshData, ParseError>& result) {
+  if (const auto* e = std::get_if<ParseError>(&result)) {
+    test::report_failure(__FILE__, __LINE__, "unexpected error: " + e->to_string());
+    throw test::RequireFailed{};
+  }
+  return std::get<MeshData>(result);
+}
+
+std::string error_of(const std::variant<MeshData, ParseError>& result) {
+  if (const auto* e = std::get_if<ParseError>(&result)) return e->to_string();
+  return "(no error)";
+}
+
+}  // namespace
+
+// ---- STL --------------------------------------------------------------------------------
+
+TEST(Stl, AsciiNameWithSpacesIsThePart) {
+  const MeshData m = ok(rt::parse_stl(model_bytes::ascii_stl("my part 2", kTwo), "a.stl"));
+  CHECK_EQ(m.triangles.size(), std::size_t{2});
+  CHECK_EQ(m.positions.size(), std::size_t{6});
+  REQUIRE(m.part_names.size() == 2);
+  CHECK_EQ(m.part_names[1], std::string("my part 2"));
+  CHECK_EQ(m.triangles[1].part, 1u);
+  CHECK_EQ(m.positions[4].y, 1.0);
+}
+
+TEST(Stl, AsciiSeveralSolidsAnyCaseNoLastEndsolid) {
+  const std::string text =
+      "SOLID a\nFACET NORMAL 0 0 1 OUTER LOOP VERTEX 0 0 0 VERTEX 1 0 0 VERTEX 0 1 0\n"
+      "ENDLOOP ENDFACET\nENDSOLID a\r\nsolid b\nfacet normal 0 0 1\nouter loop\n"
+      "vertex 0 0 1\nvertex 1 0 1\nvertex 0 1 1\nendloop\nendfacet\n";
+  const MeshData m = ok(rt::parse_stl(text, "a.stl"));
+  REQUIRE(m.triangles.size() == 2);
+  CHECK_EQ(m.part_names.size(), std::size_t{3});
+  CHECK_EQ(m.triangles[1].part, 2u);
+}
+
+TEST(Stl, BinaryWhoseHeaderBeginsWithSolid) {
+  const std::string bytes = model_bytes::binary_stl("solid trap: exported by a CAD tool", kTwo);
+  CHECK(rt::is_binary_stl(bytes));
+  const MeshData m = ok(rt::parse_stl(bytes, "b.stl"));
+  REQUIRE(m.triangles.size() == 2);
+  CHECK_EQ(m.positions[5].y, 1.0);
+  CHECK_EQ(m.part_names.size(), std::size_t{1});
+  CHECK(rt::format_from_content(bytes) == FileFormat::Stl);
+}
+
+TEST(Stl, BinaryEmpty) {
+  const MeshData m = ok(rt::parse_stl(model_bytes::binary_stl("", {}), "b.stl"));
+  CHECK(m.triangles.empty());
+}
+
+// ---- PLY --------------------------------------------------------------------------------
+
+namespace {
+
+// A unit square as a quad and a pentagon fan, with the vertex properties in a shuffled
+// order and types, colours, an extra element and an extra face property.
+std::string ply_header(const std::string& format, bool faces_first) {
+  const std::string vertex =
+      "element vertex 5\nproperty uchar red\nproperty double z\nproperty float32 x\n"
+      "property int16 y\nproperty float nx\nproperty float ny\nproperty float nz\n";
+  const std::string face =
+      "element face 2\nproperty int flags\n"
+      "property list uint8 int32 vertex_indices\n";
+  const std::string extra = "element edge 1\nproperty list ushort uint junk\nproperty float w\n";
+  return "ply\nformat " + format + " 1.0\ncomment by hand\n" +
+         (faces_first ? face + extra + vertex : vertex + extra + face) + "end_header\n";
+}
+
+constexpr double kXyz[5][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 2, 0}};
+
+std::string ply_ascii(bool faces_first) {
+  std::string vertex, face = "7 4 0 1 2 3\n8 3 0 2 4\n", extra = "2 1 2 0.5\n";
+  for (const auto& p : kXyz) {
+    vertex += "255 " + std::to_string(p[2]) + " " + std::to_string(p[0]) + " " +
+              std::to_string(static_cast<int>(p[1])) + " 0 0 1\n";
+  }
+  return ply_header("ascii", faces_first) +
+         (faces_first ? face + extra + vertex : vertex + extra + face);
+}
+
+std::string ply_binary(bool big, bool faces_first) {
+  std::string vertex, face, extra;
+  for (const auto& p : kXyz) {
+    put(vertex, std::uint8_t{255}, big);
+    put(vertex, p[2], big);
+    put(vertex, static_cast<float>(p[0]), big);
+    put(vertex, static_cast<std::int16_t>(p[1]), big);
+    for (float n : {0.0f, 0.0f, 1.0f}) put(vertex, n, big);
+  }
+  put(face, std::int32_t{7}, big);
+  put(face, std::uint8_t{4}, big);
+  for (std::int32_t i : {0, 1, 2, 3}) put(face, i, big);
+  put(face, std::int32_t{8}, big);
+  put(face, std::uint8_t{3}, big);
+  for (std::int32_t i : {0, 2, 4}) put(face, i, big);
+  put(extra, std::uint16_t{2}, big);
+  put(extra, std::uint32_t{1}, big);
+  put(extra, std::uint32_t{2}, big);
+  put(extra, 0.5f, big);
+  const std::string format = big ? "binary_big_endian" : "binary_little_endian";
+  return ply_header(format, faces_first) +
+         (faces_first ? face + extra + vertex : vertex + extra + face);
+}
+
+void check_square_and_fan(const MeshData& m) {
+  REQUIRE(m.positions.size() == 5);
+  for (int i = 0; i < 5; ++i) {
+    TEST_CONTEXT("vertex " << i);
+    CHECK_EQ(m.positions[i].x, kXyz[i][0]);
+    CHECK_EQ(m.positions[i].y, kXyz[i][1]);
+  }
+  REQUIRE(m.triangles.size() == 3);  // the quad as 2, the triangle as 1
+  CHECK(m.triangles[0].v == (std::array<std::uint32_t, 3>{0, 1, 2}));
+  CHECK(m.triangles[1].v == (std::array<std::uint32_t, 3>{0, 2, 3}));
+  CHECK(m.triangles[2].v == (std::array<std::uint32_t, 3>{0, 2, 4}));
+  REQUIRE(m.normals.size() == 5);
+  CHECK_EQ(m.normals[3].z, 1.0);
+  CHECK(m.triangles[2].n == m.triangles[2].v);
+}
+
+}  // namespace
+
+TEST(Ply, EveryFormatAndOrder) {
+  for (const bool faces_first : {false, true}) {
+    TEST_CONTEXT("faces first: " << faces_first);
+    check_square_and_fan(ok(rt::parse_ply(ply_ascii(faces_first), "a.ply")));
+    check_square_and_fan(ok(rt::parse_ply(ply_binary(false, faces_first), "le.ply")));
+    check_square_and_fan(ok(rt::parse_ply(ply_binary(true, faces_first), "be.ply")));
+  }
+}
+
+TEST(Ply, NoNormalsAndCrlfHeader) {
+  const std::string text =
+      "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\n"
+      "property float z\r\nelement face 1\r\nproperty list uchar uint vertex_index\r\n"
+      "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n";
+  const MeshData m = ok(rt::parse_ply(text, "a.ply"));
+  CHECK_EQ(m.triangles.size(), std::size_t{1});
+  CHECK(m.normals.empty());
+  CHECK_EQ(m.triangles[0].n[0], rt::kNoNormal);
+  CHECK(rt::format_from_content(text) == FileFormat::Ply);
+}
+
+TEST(Ply, EveryTypeName) {
+  const char* names[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                         "float", "double", "int8",    "uint8",  "int16", "uint16",
+                         "int32", "uint32", "float32", "float64"};
+  for (const char* type : names) {
+    TEST_CONTEXT("type " << type);
+    // A list's length is a whole number: the float types count with uchar.
+    const std::string count =
+        std::string(type).starts_with("float") || std::string(type) == "double" ? "uchar" : type;
+    const std::string text = std::string("ply\nformat ascii 1.0\nelement vertex 3\n") +
+                             "property " + type + " x\nproperty " + type + " y\nproperty " + type +
+                             " z\nelement face 1\nproperty list " + count + " " + type +
+                             " vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    CHECK_EQ(ok(rt::parse_ply(text, "t.ply")).triangles.size(), std::size_t{1});
+  }
+}
+
+// ---- Malformed files ---------------------------------------------------------------------
+
+namespace {
+
+struct Malformed {
+  const char* what;
+  std::string bytes;
+  FileFormat format;
+  std::string error;
+};
+
+const std::string kPlyHead =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+std::string truncated_binary_ply() {
+  std::string b =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 0\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  put(b, 1.0f);
+  put(b, 2.0f);
+  return b;  // z is missing
+}
+
+std::vector<Malformed> malformed_table() {
+  const std::string two = model_bytes::binary_stl("x", kTwo);
+  std::string nan_stl = two;
+  nan_stl[84 + 12 + 4] = '\xff';  // the first corner's y: a NaN
+  nan_stl[84 + 12 + 5] = '\xff';
+  nan_stl[84 + 12 + 6] = '\xff';
+  nan_stl[84 + 12 + 7] = '\x7f';
+  return {
+      {"STL: short binary header", "abc", FileFormat::Stl,
+       "f:1:1: error: at byte 3: the file ends inside the 84-byte header of a binary STL (it "
+       "has 3 bytes and does not begin with 'solid')"},
+      {"STL: binary count against size", two.substr(0, two.size() - 1), FileFormat::Stl,
+       "f:1:1: error: at byte 80: the header counts 2 triangles, which take 184 bytes, but the "
+       "file has 183"},
+      {"STL: binary NaN", nan_stl, FileFormat::Stl,
+       "f:1:1: error: at byte 100: triangle 1: a coordinate is not finite or beyond ±1e30"},
+      {"STL: ASCII bad number", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 x 0\n",
+       FileFormat::Stl, "f:4:10: error: bad number 'x'"},
+      {"STL: ASCII two vertices",
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n",
+       FileFormat::Stl, "f:6:1: error: expected 'vertex', got 'endloop'"},
+      {"STL: ASCII ends in a facet", "solid s\nfacet normal 0 0 1\nouter", FileFormat::Stl,
+       "f:3:6: error: the file ends where 'loop' should be"},
+      {"STL: ASCII stray word", "solid s\nfacets\n", FileFormat::Stl,
+       "f:2:1: error: expected 'facet' or 'endsolid', got 'facets'"},
+      {"PLY: no magic", "plyx\n", FileFormat::Ply,
+       "f:1:1: error: not a PLY file (the first line must be 'ply')"},
+      {"PLY: unknown format", "ply\nformat utf8 1.0\n", FileFormat::Ply,
+       "f:2:8: error: unknown format 'utf8' (expected ascii, binary_little_endian or "
+       "binary_big_endian)"},
+      {"PLY: unknown type", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\n",
+       FileFormat::Ply,
+       "f:4:10: error: unknown property type 'real' (expected char, uchar, short, ushort, int, "
+       "uint, float, double or int8 … float64)"},
+      {"PLY: property first", "ply\nformat ascii 1.0\nproperty float x\n", FileFormat::Ply,
+       "f:3:1: error: 'property' before any 'element'"},
+      {"PLY: no end_header", "ply\nformat ascii 1.0\nelement vertex 0\n", FileFormat::Ply,
+       "f:4:1: error: the file ends inside the header (no 'end_header')"},
+      {"PLY: bad count", "ply\nformat ascii 1.0\nelement vertex -1\n", FileFormat::Ply,
+       "f:3:16: error: bad element count '-1'"},
+      {"PLY: no z",
+       "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+       "property float y\nend_header\n",
+       FileFormat::Ply, "f:3:1: error: the vertex element has no property 'z'"},
+      {"PLY: point cloud",
+       kPlyHead.substr(0, kPlyHead.find("element face")) + "end_header\n0 0 0\n1 0 0\n0 1 0\n",
+       FileFormat::Ply,
+       "f:3:1: error: no 'face' element: rayterm draws surfaces, not point clouds"},
+      {"PLY: index out of range", kPlyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", FileFormat::Ply,
+       "f:13:7: error: vertex index 3 is out of range (3 vertices)"},
+      {"PLY: two corners", kPlyHead + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", FileFormat::Ply,
+       "f:13:5: error: a face needs at least 3 vertices, got 2"},
+      {"PLY: bad number", kPlyHead + "0 0 0\n1 zero 0\n", FileFormat::Ply,
+       "f:11:3: error: bad number 'zero'"},
+      {"PLY: ASCII ends early", kPlyHead + "0 0 0\n1 0 0\n", FileFormat::Ply,
+       "f:12:1: error: the file ends inside the data"},
+      {"PLY: binary ends early", truncated_binary_ply(), FileFormat::Ply,
+       "f:1:1: error: at byte 177: the file ends inside the data"},
+      {"PLY: infinite coordinate", kPlyHead + "0 0 0\n1 1e999 0\n0 1 0\n3 0 1 2\n", FileFormat::Ply,
+       "f:11:3: error: vertex 1: a coordinate is not finite or beyond ±1e30"},
+  };
+}
+
+}  // namespace
+
+TEST(ModelFiles, MalformedFilesAndTheirMessages) {
+  for (const Malformed& m : malformed_table()) {
+    TEST_CONTEXT(m.what);
+    CHECK_EQ(error_of(rt::parse_mesh(m.bytes, m.format, "f")), m.error);
+  }
+}
+
+// ---- Telling formats apart ----------------------------------------------------------------
+
+TEST(ModelFiles, FormatByNameIgnoresCase) {
+  CHECK(rt::format_from_name("a/b.STL") == FileFormat::Stl);
+  CHECK(rt::format_from_name("bunny.Ply") == FileFormat::Ply);
+  CHECK(rt::format_from_name("x.obj") == FileFormat::Obj);
+  CHECK(rt::format_from_name("x.scene") == FileFormat::Scene);
+  CHECK(!rt::format_from_name("x.txt"));
+  CHECK(!rt::format_from_name("dir.obj/model"));
+}
+
+TEST(ModelFiles, FormatByContent) {
+  CHECK(rt::format_from_content("# a model\nv 0 0 0\n") == FileFormat::Obj);
+  CHECK(rt::format_from_content("mtllib a.mtl\n") == FileFormat::Obj);
+  CHECK(rt::format_from_content("camera eye 0 0 5\n") == FileFormat::Scene);
+  CHECK(rt::format_from_content("\n# nothing\n") == FileFormat::Scene);
+  CHECK(rt::format_from_content("solid x\n") == FileFormat::Stl);
+  CHECK(!rt::format_from_content("hello world\n"));
+  CHECK_EQ(rt::format_list(), std::string("a .scene, .obj, .stl or .ply file"));
+}
+
+TEST(ModelFiles, WeldSharesEqualCorners) {
+  MeshData m = ok(rt::parse_stl(model_bytes::binary_stl("", kTwo), "b.stl"));
+  rt::weld_vertices(m);
+  CHECK_EQ(m.positions.size(), std::size_t{4});
+  CHECK_EQ(m.triangles[0].v[1], m.triangles[1].v[0]);
+  CHECK_EQ(m.triangles[0].v[2], m.triangles[1].v[2]);
+}
