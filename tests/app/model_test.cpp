@@ -1,0 +1,154 @@
+// Model files as `rayterm FILE` opens them: the same triangles from OBJ, STL (both forms)
+// and PLY (every form) give the same `trace` answers through the made scene.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../scene/model_bytes.h"
+#include "app/frame.h"
+#include "app/trace.h"
+#include "golden.h"
+#include "harness/test.h"
+#include "scene/mesh_file.h"
+#include "scene/model_file.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using model_bytes::put;
+
+// A tetrahedron, wound outward, with coordinates exact in float.
+constexpr float kP[4][3] = {{0, 0, 0}, {1.5f, 0, 0}, {0, 1.25f, 0}, {0, 0, 2}};
+constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+
+std::vector<model_bytes::Tri> tris() {
+  std::vector<model_bytes::Tri> out;
+  for (const auto& f : kFaces) {
+    model_bytes::Tri t;
+    for (int k = 0; k < 3; ++k) t[k] = {kP[f[k]][0], kP[f[k]][1], kP[f[k]][2]};
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::string obj() {
+  std::string out;
+  for (const auto& p : kP) {
+    out += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) +
+           "\n";
+  }
+  for (const auto& f : kFaces) {
+    out += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " +
+           std::to_string(f[2] + 1) + "\n";
+  }
+  return out;
+}
+
+std::string ply(const std::string& format) {
+  std::string out = "ply\nformat " + format +
+                    " 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                    "end_header\n";
+  const bool big = format == "binary_big_endian";
+  for (const auto& p : kP) {
+    for (const float x : p) {
+      if (format == "ascii") {
+        out += std::to_string(x) + " ";
+      } else {
+        put(out, x, big);
+      }
+    }
+    if (format == "ascii") out += "\n";
+  }
+  for (const auto& f : kFaces) {
+    if (format == "ascii") {
+      out += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
+             "\n";
+      continue;
+    }
+    put(out, std::uint8_t{3}, big);
+    for (const int i : f) put(out, std::int32_t{i}, big);
+  }
+  return out;
+}
+
+rt::Scene scene_of(const std::string& bytes, rt::FileFormat format) {
+  auto mesh = rt::parse_mesh(bytes, format, "m");
+  if (const auto* e = std::get_if<rt::ParseError>(&mesh)) {
+    test::report_failure(__FILE__, __LINE__, e->to_string());
+    throw test::RequireFailed{};
+  }
+  return rt::model_scene(std::get<rt::MeshData>(std::move(mesh)), "tetra", {});
+}
+
+// Rays from around the model toward points inside it and past its edges.
+std::vector<rt::Ray> probe_rays() {
+  std::vector<rt::Ray> rays;
+  for (const rt::Point3 o : {rt::Point3{3, 2, 4}, rt::Point3{-2, -1, 3}, rt::Point3{1, 4, -3}}) {
+    for (const rt::Point3 at : {rt::Point3{0.3, 0.3, 0.3}, rt::Point3{0.75, 0.6, 0.1},
+                                rt::Point3{0, 0, 1}, rt::Point3{1.6, 0, 0}}) {
+      rays.push_back({o, at - o});
+    }
+  }
+  return rays;
+}
+
+}  // namespace
+
+TEST(Models, SameTrianglesSameTraceInEveryFormat) {
+  const rt::Scene reference = scene_of(obj(), rt::FileFormat::Obj);
+  const struct {
+    const char* name;
+    std::string bytes;
+    rt::FileFormat format;
+  } forms[] = {
+      {"STL ASCII", model_bytes::ascii_stl("", tris()), rt::FileFormat::Stl},
+      {"STL binary", model_bytes::binary_stl("solid header", tris()), rt::FileFormat::Stl},
+      {"PLY ascii", ply("ascii"), rt::FileFormat::Ply},
+      {"PLY little", ply("binary_little_endian"), rt::FileFormat::Ply},
+      {"PLY big", ply("binary_big_endian"), rt::FileFormat::Ply},
+  };
+  const rt::TraceOptions options{rt::Point3{4, 6, 5}};
+  for (const auto& form : forms) {
+    const rt::Scene scene = scene_of(form.bytes, form.format);
+    for (const rt::Ray& ray : probe_rays()) {
+      TEST_CONTEXT(form.name << ", ray toward " << ray.direction.x);
+      CHECK_EQ(rt::trace_json(scene, ray, options), rt::trace_json(reference, ray, options));
+    }
+    CHECK_EQ(scene.camera.eye.x, reference.camera.eye.x);
+  }
+}
+
+// The framing keeps the bounding sphere inside the vertical field of view.
+TEST(Models, FramingHoldsTheBoundingSphere) {
+  for (const rt::UpAxis up : {rt::UpAxis::Y, rt::UpAxis::Z}) {
+    rt::ModelOptions options;
+    options.up = up;
+    auto mesh = rt::parse_mesh(obj(), rt::FileFormat::Obj, "m");
+    const rt::Scene scene = rt::model_scene(std::get<rt::MeshData>(mesh), "m", options);
+    const rt::CameraSpec& c = scene.camera;
+    CHECK(c.up == (up == rt::UpAxis::Z ? rt::Vec3{0, 0, 1} : rt::Vec3{0, 1, 0}));
+    const double distance = rt::length(c.eye - c.at);
+    for (const auto& p : kP) {
+      const double r = rt::length(rt::Point3{p[0], p[1], p[2]} - c.at);
+      CHECK(r / distance < std::sin(0.5 * c.fov_degrees * 3.14159265358979 / 180));
+    }
+    CHECK(c.eye.y > c.at.y || up == rt::UpAxis::Z);  // seen from above
+    CHECK(c.eye.z > c.at.z);
+  }
+}
+
+TEST(Models, UnknownContentNamesTheFormats) {
+  const fs::path file = fs::temp_directory_path() / "rayterm-model-test.dat";
+  std::ofstream(file) << "hello there\n";
+  auto result = rt::load_scene_or_model(file.string(), {}, nullptr);
+  REQUIRE(std::holds_alternative<rt::ParseError>(result));
+  CHECK_EQ(std::get<rt::ParseError>(result).message,
+           std::string("cannot tell what kind of file this is: rayterm opens a .scene, .obj, "
+                       ".stl or .ply file"));
+  fs::remove(file);
+}
