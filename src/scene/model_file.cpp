@@ -97,7 +97,7 @@ Material neutral_material() {
 Material ground_material() {
   Material m;
   m.name = "ground";
-  m.color = {0.45, 0.47, 0.5};
+  m.color = {0.28, 0.3, 0.33};
   m.ambient = 0.4;
   m.diffuse = 0.8;
   return m;
