@@ -1,5 +1,6 @@
 // Model files as `rayterm FILE` opens them: the same triangles from OBJ, STL (both forms)
-// and PLY (every form) give the same `trace` answers through the made scene.
+// and PLY (every form) give the same `trace` answers through the made scene, and a framed
+// model's frame is a golden.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -151,4 +152,18 @@ TEST(Models, UnknownContentNamesTheFormats) {
            std::string("cannot tell what kind of file this is: rayterm opens a .scene, .obj, "
                        ".stl or .ply file"));
   fs::remove(file);
+}
+
+// A framed model on the ground plane, as `rayterm render scenes/models/torus.obj --ground`.
+TEST(Models, FramedTorusGolden) {
+  rt::ModelOptions options;
+  options.ground = true;
+  auto loaded = rt::load_scene_or_model(std::string(RAYTERM_SCENES_DIR) + "/models/torus.obj",
+                                        options, nullptr);
+  REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+  rt::FrameRequest request;
+  request.render.columns = 80;
+  request.render.rows = 24;
+  const std::string frame = rt::render_frame(std::get<rt::Scene>(loaded), request);
+  CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / "model-torus-ground.txt", frame);
 }
