@@ -7,6 +7,7 @@ add_library(rayterm_geometry STATIC
   quadric.cpp
   cylinder.cpp
   cone.cpp
+  truncated_cone.cpp
   bvh.cpp
   mesh.cpp
 )

@@ -8,6 +8,7 @@ rayterm_add_test(geometry
     quadric_test.cpp
     cylinder_test.cpp
     cone_test.cpp
+    truncated_cone_test.cpp
     disc_test.cpp
     nearest_hit_test.cpp
     shape_test.cpp
