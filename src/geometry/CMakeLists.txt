@@ -8,6 +8,7 @@ add_library(rayterm_geometry STATIC
   cylinder.cpp
   cone.cpp
   truncated_cone.cpp
+  polygon.cpp
   bvh.cpp
   mesh.cpp
 )

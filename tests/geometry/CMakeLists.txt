@@ -9,6 +9,7 @@ rayterm_add_test(geometry
     cylinder_test.cpp
     cone_test.cpp
     truncated_cone_test.cpp
+    polygon_test.cpp
     disc_test.cpp
     nearest_hit_test.cpp
     shape_test.cpp

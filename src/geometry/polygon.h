@@ -1,0 +1,23 @@
+// Polygons into triangles: a planar polygon, convex or not, as triangles over its corners.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "math/vec3.h"
+
+namespace rt {
+
+// The triangles (indices into `corners`) that cover a simple planar polygon, each wound as
+// the polygon is, so their normals agree with its Newell normal. A convex polygon becomes
+// a fan; any other by ear clipping in the plane of its largest projection. Collinear or
+// repeated corners and self-intersecting outlines never stall it: when no ear is left, the
+// rest is fanned. Fewer than 3 corners give no triangles.
+std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners);
+
+// The Newell normal: twice the area vector of the polygon (zero when it has no area).
+Vec3 newell_normal(std::span<const Point3> corners);
+
+}  // namespace rt
