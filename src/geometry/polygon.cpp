@@ -68,8 +68,12 @@ bool is_ear(const std::vector<Point2>& q, const std::vector<std::uint32_t>& left
   const Point2& c = q[left[(k + 1) % n]];
   if (!(orient(a, b, c) > 0)) return false;
   for (std::size_t m = 0; m < n; ++m) {
-    if (m == k || m == (k + 1) % n || m == (k + n - 1) % n) continue;
-    if (inside(q[left[m]], a, b, c)) return false;
+    // A corner repeated at a, b or c does not block the ear: it is the same point.
+    const Point2& p = q[left[m]];
+    const auto same = [&](const Point2& r) { return p.x == r.x && p.y == r.y; };
+    if (m == k || m == (k + 1) % n || m == (k + n - 1) % n || same(a) || same(b) || same(c))
+      continue;
+    if (inside(p, a, b, c)) return false;
   }
   return true;
 }
