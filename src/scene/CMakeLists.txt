@@ -12,5 +12,6 @@ add_library(rayterm_scene STATIC
   ply_loader.cpp
   mesh_file.cpp
   model_file.cpp
+  nff_loader.cpp
 )
 target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)

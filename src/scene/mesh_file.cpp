@@ -27,6 +27,7 @@ constexpr Extension kExtensions[] = {
     {".obj", FileFormat::Obj},
     {".stl", FileFormat::Stl},
     {".ply", FileFormat::Ply},
+    {".nff", FileFormat::Nff},
 };
 
 std::string lower(std::string_view text) {
@@ -116,6 +117,10 @@ std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat
       return parse_stl(bytes, file_name);
     case FileFormat::Ply:
       return parse_ply(bytes, file_name);
+    case FileFormat::Nff:
+      return ParseError{{file_name, 1, 1},
+                        "an NFF file is a whole scene (view, lights, shapes), not a mesh: open "
+                        "it as rayterm FILE.nff"};
     case FileFormat::Scene:
       break;
   }

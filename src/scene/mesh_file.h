@@ -13,7 +13,7 @@
 namespace rt {
 
 // The files `rayterm FILE` opens: a scene, or a bare model that gets a scene around it.
-enum class FileFormat { Scene, Obj, Stl, Ply };
+enum class FileFormat { Scene, Obj, Stl, Ply, Nff };
 
 // The format a file's name says (".obj", ".STL": the extension, case-insensitive), or
 // nullopt when the name has no extension rayterm knows.
@@ -22,7 +22,7 @@ std::optional<FileFormat> format_from_name(std::string_view path);
 // its header says), an ASCII STL by "solid", a PLY by its "ply" line, a scene or an OBJ by
 // the first word of the first statement. nullopt when they look like none of these.
 std::optional<FileFormat> format_from_content(std::string_view bytes);
-// "a .scene, .obj, .stl or .ply file": the formats, for messages.
+// "a .scene, .obj, .stl, .ply or .nff file": the formats, for messages.
 std::string format_list();
 
 // The format of a mesh file named on a scene's `mesh` line: by name, else by content, else

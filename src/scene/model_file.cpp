@@ -10,6 +10,7 @@
 
 #include "geometry/plane.h"
 #include "scene/mesh_file.h"
+#include "scene/nff_loader.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
 
@@ -145,6 +146,17 @@ Scene scene_around(const std::shared_ptr<const Mesh>& mesh, const std::string& n
   return scene;
 }
 
+
+// An NFF file carries its own view, lights and background: its scene as it is.
+std::variant<Scene, ParseError> nff_scene(std::string_view bytes, const std::string& path,
+                                          std::vector<ParseError>* warnings) {
+  std::variant<NffScene, ParseError> nff = parse_nff(bytes, path);
+  if (auto* e = std::get_if<ParseError>(&nff)) return std::move(*e);
+  NffScene& loaded = std::get<NffScene>(nff);
+  if (warnings) warnings->insert(warnings->end(), loaded.warnings.begin(), loaded.warnings.end());
+  return std::move(loaded.scene);
+}
+
 }  // namespace
 
 Scene model_scene(MeshData mesh, const std::string& name, const ModelOptions& options) {
@@ -164,6 +176,7 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
                       "cannot tell what kind of file this is: rayterm opens " + format_list()};
   }
   if (*format == FileFormat::Scene) return parse_scene(bytes, path, warnings);
+  if (*format == FileFormat::Nff) return nff_scene(bytes, path, warnings);
   std::variant<MeshData, ParseError> mesh = parse_mesh(bytes, *format, path);
   if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
   const auto shape = model_mesh(std::get<MeshData>(std::move(mesh)), options);

@@ -150,7 +150,7 @@ TEST(Models, UnknownContentNamesTheFormats) {
   REQUIRE(std::holds_alternative<rt::ParseError>(result));
   CHECK_EQ(std::get<rt::ParseError>(result).message,
            std::string("cannot tell what kind of file this is: rayterm opens a .scene, .obj, "
-                       ".stl or .ply file"));
+                       ".stl, .ply or .nff file"));
   fs::remove(file);
 }
 

@@ -302,7 +302,7 @@ TEST(ModelFiles, FormatByContent) {
   CHECK(rt::format_from_content("\n# nothing\n") == FileFormat::Scene);
   CHECK(rt::format_from_content("solid x\n") == FileFormat::Stl);
   CHECK(!rt::format_from_content("hello world\n"));
-  CHECK_EQ(rt::format_list(), std::string("a .scene, .obj, .stl or .ply file"));
+  CHECK_EQ(rt::format_list(), std::string("a .scene, .obj, .stl, .ply or .nff file"));
 }
 
 TEST(ModelFiles, WeldSharesEqualCorners) {

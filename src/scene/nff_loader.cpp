@@ -1,0 +1,400 @@
+// The NFF reader: the lines of the file (tokenizer.h) read one statement at a time; a
+// statement is its keyword's line and, for `v`, `c`, `p` and `pp`, the lines that follow it.
+//
+// How NFF maps to the scene. `v`'s from/at/up are the camera's eye/at/up and its angle the
+// (vertical) field of view: NFF's views are square, and its angle spans the image edge to
+// edge, as our field of view spans the window. Each light gets the intensity 1/sqrt(number
+// of lights), the Standard Procedural Databases' suggestion that keeps the sum bounded, plus
+// an ambient light of 0.1 as the .scene format's default has. `f r g b Kd Ks Shine T ior`
+// is the material of what follows: colour, k_d, k_s and the Phong exponent (T and ior,
+// transmission and refraction, are not rendered: a warning at the first use). Polygons are
+// triangulated in file order into one mesh, `pp`'s vertex normals becoming its shading
+// normals; spheres and cones are leaves of their own.
+#include "scene/nff_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <set>
+#include <span>
+#include <utility>
+
+#include "geometry/mesh.h"
+#include "geometry/polygon.h"
+#include "geometry/sphere.h"
+#include "geometry/truncated_cone.h"
+#include "scene/scene_builder.h"
+#include "scene/source_file.h"
+#include "scene/tokenizer.h"
+
+namespace rt {
+
+namespace {
+
+using Result = std::optional<ParseError>;
+
+// The largest magnitude a number may have, as in the .scene format.
+constexpr double kMaxMagnitude = 1e30;
+
+std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+
+class NffReader {
+ public:
+  NffReader(std::string_view text, const std::string& file) : lines_(tokenize(text)), file_(file) {}
+
+  std::variant<NffScene, ParseError> read();
+
+ private:
+  ParseError error(const TokenLine& line, const Token& at, std::string message) const {
+    return {{file_, line.number, at.column}, std::move(message)};
+  }
+  void warn_once(const std::string& kind, const TokenLine& line, const Token& at,
+                 std::string message);
+  Result numbers(const TokenLine& line, std::size_t first, std::span<double> out,
+                 const std::string& form) const;
+  Result number(const TokenLine& line, const Token& t, double& out) const;
+  const TokenLine* take_line() { return next_ < lines_.size() ? &lines_[next_++] : nullptr; }
+
+  Result statement(const TokenLine& line);
+  Result view(const TokenLine& line);
+  Result view_line(const TokenLine& line, CameraSpec& camera);
+  Result light(const TokenLine& line);
+  Result material(const TokenLine& line);
+  Result sphere(const TokenLine& line);
+  Result cone(const TokenLine& line);
+  Result cone_end(const TokenLine& keyword, std::array<double, 4>& end);
+  Result polygon(const TokenLine& line, bool patch);
+  void add_leaf(std::string kind, int& counter, std::shared_ptr<const Shape> shape);
+  void finish();
+
+  std::vector<TokenLine> lines_;
+  std::size_t next_ = 0;  // the next line to read
+  std::string file_;
+  NffScene out_;
+  std::optional<int> view_line_;   // the line of the `v`, once read
+  int material_ = 0;               // the current `f`'s material, 0 (default) before any
+  MeshData polygons_;              // every polygon's triangles
+  std::vector<int> face_materials_;
+  std::vector<Light> lights_;
+  std::set<std::string> warned_;
+  int spheres_ = 0, cones_ = 0;
+};
+
+void NffReader::warn_once(const std::string& kind, const TokenLine& line, const Token& at,
+                          std::string message) {
+  if (warned_.insert(kind).second) out_.warnings.push_back(error(line, at, std::move(message)));
+}
+
+Result NffReader::number(const TokenLine& line, const Token& t, double& out) const {
+  const ParsedNumber n = parse_number(t.text);
+  if (n.status == NumberStatus::NotANumber)
+    return error(line, t, quoted(t.text) + " is not a number");
+  if (n.status == NumberStatus::NotFinite)
+    return error(line, t, quoted(t.text) + " is not a finite number");
+  if (std::fabs(n.value) > kMaxMagnitude)
+    return error(line, t, quoted(t.text) + " is beyond ±1e30, the largest number a scene may use");
+  out = n.value;
+  return std::nullopt;
+}
+
+// Exactly out.size() numbers from token `first` to the end of the line; `form` names what
+// the line holds in the message, "'s' takes 4 numbers (x y z radius)".
+Result NffReader::numbers(const TokenLine& line, std::size_t first, std::span<double> out,
+                          const std::string& form) const {
+  const std::size_t got = line.tokens.size() - first;
+  if (got != out.size()) {
+    const Token& at = got > out.size() ? line.tokens[first + out.size()] : line.tokens[0];
+    return error(line, at, form + ", got " + std::to_string(got));
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (Result e = number(line, line.tokens[first + k], out[k])) return e;
+  }
+  return std::nullopt;
+}
+
+std::variant<NffScene, ParseError> NffReader::read() {
+  while (const TokenLine* line = take_line()) {
+    if (Result e = statement(*line)) return *e;
+  }
+  finish();
+  return std::move(out_);
+}
+
+Result NffReader::statement(const TokenLine& line) {
+  const std::string_view k = line.tokens[0].text;
+  if (k == "v") return view(line);
+  if (k == "l") return light(line);
+  if (k == "f") return material(line);
+  if (k == "s") return sphere(line);
+  if (k == "c") return cone(line);
+  if (k == "p" || k == "pp") return polygon(line, k == "pp");
+  if (k == "b") {
+    std::array<double, 3> c{};
+    if (Result e = numbers(line, 1, c, "'b' takes 3 numbers (r g b)")) return e;
+    out_.scene.background = {c[0], c[1], c[2]};
+    return std::nullopt;
+  }
+  if (k == "from" || k == "at" || k == "up" || k == "angle" || k == "hither" ||
+      k == "resolution")
+    return error(line, line.tokens[0], quoted(k) + " is part of a view: it must follow 'v'");
+  return error(line, line.tokens[0],
+               "unknown NFF statement " + quoted(k) + " (expected v, b, l, f, c, s, p or pp)");
+}
+
+// `v`, then its lines from/at/up/angle (required) and hither/resolution (optional), each once.
+Result NffReader::view(const TokenLine& line) {
+  if (line.tokens.size() > 1)
+    return error(line, line.tokens[1], "'v' takes no values on its line, got " +
+                                           std::to_string(line.tokens.size() - 1));
+  if (view_line_)
+    return error(line, line.tokens[0],
+                 "a second view 'v' (the first is on line " + std::to_string(*view_line_) + ")");
+  view_line_ = line.number;
+  CameraSpec camera;
+  std::set<std::string_view> seen;
+  static constexpr std::string_view kKeys[] = {"from", "at", "up", "angle", "hither",
+                                               "resolution"};
+  while (next_ < lines_.size()) {
+    const TokenLine& l = lines_[next_];
+    const std::string_view key = l.tokens[0].text;
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) break;
+    if (!seen.insert(key).second)
+      return error(l, l.tokens[0], "repeated " + quoted(key) + " in the view");
+    ++next_;
+    if (Result e = view_line(l, camera)) return e;
+  }
+  for (const std::string_view key : {"from", "at", "up", "angle"}) {
+    if (!seen.contains(key))
+      return error(line, line.tokens[0], "the view 'v' lacks its " + quoted(key) + " line");
+  }
+  const Vec3 look = camera.at - camera.eye;
+  if (look == Vec3{0, 0, 0})
+    return error(line, line.tokens[0], "the view's 'from' and 'at' are the same point");
+  if (length_squared(cross(rescaled(look), rescaled(camera.up))) == 0.0)
+    return error(line, line.tokens[0], "the view's 'up' is parallel to its line of sight");
+  out_.scene.camera = camera;
+  return std::nullopt;
+}
+
+Result NffReader::view_line(const TokenLine& l, CameraSpec& camera) {
+  const std::string_view key = l.tokens[0].text;
+  if (key == "from" || key == "at" || key == "up") {
+    std::array<double, 3> p{};
+    if (Result e = numbers(l, 1, p, quoted(key) + " takes 3 numbers (x y z)")) return e;
+    const Vec3 v{p[0], p[1], p[2]};
+    if (key == "up" && v == Vec3{0, 0, 0})
+      return error(l, l.tokens[0], "'up' must not be the zero vector");
+    (key == "from" ? camera.eye : key == "at" ? camera.at : camera.up) = v;
+    return std::nullopt;
+  }
+  if (key == "resolution") {
+    std::array<double, 2> r{};
+    if (Result e = numbers(l, 1, r, "'resolution' takes 2 numbers (width height)")) return e;
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (!(r[k] >= 1 && r[k] <= 65536 && r[k] == std::floor(r[k])))
+        return error(l, l.tokens[1 + k], "'resolution' takes whole numbers from 1 to 65536");
+    }
+    out_.resolution_x = static_cast<int>(r[0]);
+    out_.resolution_y = static_cast<int>(r[1]);
+    return std::nullopt;
+  }
+  std::array<double, 1> x{};
+  if (Result e = numbers(l, 1, x, quoted(key) + " takes 1 number")) return e;
+  if (key == "hither") {
+    out_.hither = x[0];
+  } else if (!(x[0] > 0 && x[0] < 180)) {
+    return error(l, l.tokens[1], "'angle' must be between 0 and 180 degrees (exclusive)");
+  } else {
+    camera.fov_degrees = x[0];
+  }
+  return std::nullopt;
+}
+
+// `l x y z [r g b]`: a point light, white unless coloured.
+Result NffReader::light(const TokenLine& line) {
+  std::array<double, 6> n{0, 0, 0, 1, 1, 1};
+  const std::size_t count = line.tokens.size() == 7 ? 6 : 3;
+  if (Result e = numbers(line, 1, std::span(n).first(count),
+                         "'l' takes 3 or 6 numbers (x y z [r g b])"))
+    return e;
+  Light light;
+  light.kind = LightKind::Point;
+  light.position = {n[0], n[1], n[2]};
+  light.color = {n[3], n[4], n[5]};
+  lights_.push_back(light);
+  return std::nullopt;
+}
+
+// `f r g b Kd Ks Shine T ior`: the material of what follows.
+Result NffReader::material(const TokenLine& line) {
+  std::array<double, 8> n{};
+  if (Result e = numbers(line, 1, n, "'f' takes 8 numbers (r g b Kd Ks Shine T ior)")) return e;
+  if (n[6] != 0.0) {
+    warn_once("transmission", line, line.tokens[7],
+              "transmission (T) and the index of refraction are not rendered");
+  }
+  Material m;
+  m.name = "f" + std::to_string(out_.scene.materials.size());
+  m.color = {n[0], n[1], n[2]};
+  m.diffuse = n[3];
+  m.specular = n[4];
+  m.shininess = n[5];
+  material_ = static_cast<int>(out_.scene.materials.size());
+  out_.scene.materials.push_back(m);
+  return std::nullopt;
+}
+
+void NffReader::add_leaf(std::string kind, int& counter, std::shared_ptr<const Shape> shape) {
+  SceneNode node;
+  node.name = std::move(kind) + std::to_string(++counter);
+  node.shape = std::move(shape);
+  node.material = material_;
+  out_.scene.nodes.push_back(std::move(node));
+  ++out_.primitives;
+}
+
+// `s x y z radius`.
+Result NffReader::sphere(const TokenLine& line) {
+  std::array<double, 4> n{};
+  if (Result e = numbers(line, 1, n, "'s' takes 4 numbers (x y z radius)")) return e;
+  if (!(n[3] > 0)) return error(line, line.tokens[4], "the radius of 's' must be positive");
+  add_leaf("sphere", spheres_, std::make_shared<Sphere>(Point3{n[0], n[1], n[2]}, n[3]));
+  return std::nullopt;
+}
+
+// One end of a `c`: the line after the keyword's, `x y z radius`.
+Result NffReader::cone_end(const TokenLine& keyword, std::array<double, 4>& end) {
+  const TokenLine* l = take_line();
+  if (!l)
+    return error(keyword, keyword.tokens[0], "'c' needs two lines (x y z radius), the file ends");
+  return numbers(*l, 0, end, "an end of 'c' takes 4 numbers (x y z radius)");
+}
+
+// `c`, then `base.x base.y base.z base_radius` and `apex.x apex.y apex.z apex_radius` on two
+// lines or all eight on its own: open.
+// Both radii negative means "only the inside is seen" in NFF; we draw both sides anyway.
+Result NffReader::cone(const TokenLine& line) {
+  std::array<double, 4> base{}, apex{};
+  if (line.tokens.size() > 1) {
+    // The SPD generators write both ends on the keyword's line.
+    std::array<double, 8> n{};
+    if (Result e = numbers(line, 1, n, "'c' takes 8 numbers (two ends: x y z radius)")) return e;
+    std::copy_n(n.begin(), 4, base.begin());
+    std::copy_n(n.begin() + 4, 4, apex.begin());
+  } else {
+    if (Result e = cone_end(line, base)) return e;
+    if (Result e = cone_end(line, apex)) return e;
+  }
+  if ((base[3] < 0 && apex[3] > 0) || (base[3] > 0 && apex[3] < 0))
+    return error(line, line.tokens[0], "the radii of 'c' must not have opposite signs");
+  if (base[3] < 0 || apex[3] < 0)
+    warn_once("inside", line, line.tokens[0],
+              "negative radii (only the inside seen) are drawn from both sides");
+  const double r0 = std::fabs(base[3]), r1 = std::fabs(apex[3]);
+  if (!(r0 > 0 || r1 > 0))
+    return error(line, line.tokens[0], "'c' needs a radius above 0 at one end at least");
+  const Point3 c0{base[0], base[1], base[2]}, c1{apex[0], apex[1], apex[2]};
+  if (c0 == c1) return error(line, line.tokens[0], "the two ends of 'c' are the same point");
+  add_leaf("cone", cones_, std::make_shared<TruncatedCone>(c0, r0, c1, r1));
+  return std::nullopt;
+}
+
+// `p N` then N lines `x y z`; `pp N` then N lines `x y z nx ny nz`.
+Result NffReader::polygon(const TokenLine& line, bool patch) {
+  const std::string name = quoted(line.tokens[0].text);
+  double count = 0;
+  if (line.tokens.size() != 2)
+    return error(line, line.tokens[line.tokens.size() > 2 ? 2 : 0],
+                 name + " takes 1 number (the vertex count), got " +
+                     std::to_string(line.tokens.size() - 1));
+  if (Result e = number(line, line.tokens[1], count)) return e;
+  if (!(count >= 3 && count == std::floor(count)))
+    return error(line, line.tokens[1], name + " needs a whole number of vertices, 3 or more");
+  const std::size_t n = static_cast<std::size_t>(count);
+  if (n > lines_.size() - next_)
+    return error(line, line.tokens[1], name + " announces " + std::to_string(n) +
+                                           " vertices, but the file ends after " +
+                                           std::to_string(lines_.size() - next_) + " more lines");
+  const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
+                                 : "a vertex of 'p' takes 3 numbers (x y z)";
+  std::vector<Point3> corners;
+  std::vector<Vec3> normals;
+  for (std::size_t k = 0; k < n; ++k) {
+    const TokenLine& l = *take_line();
+    if (parse_number(l.tokens[0].text).status == NumberStatus::NotANumber)
+      return error(l, l.tokens[0], name + " on line " + std::to_string(line.number) +
+                                       " announces " + std::to_string(n) + " vertices, found " +
+                                       std::to_string(k));
+    std::array<double, 6> v{};
+    if (Result e = numbers(l, 0, std::span(v).first(patch ? 6 : 3), form)) return e;
+    corners.push_back({v[0], v[1], v[2]});
+    normals.push_back({v[3], v[4], v[5]});
+  }
+  // The corners join the mesh; each triangle keeps the current material.
+  const auto first = static_cast<std::uint32_t>(polygons_.positions.size());
+  polygons_.positions.insert(polygons_.positions.end(), corners.begin(), corners.end());
+  if (patch) polygons_.normals.insert(polygons_.normals.end(), normals.begin(), normals.end());
+  for (const auto& tri : triangulate_polygon(corners)) {
+    MeshTriangle t;
+    const bool shaded = patch && std::all_of(tri.begin(), tri.end(), [&](std::uint32_t c) {
+      return normals[c] != Vec3{0, 0, 0};
+    });
+    for (int c = 0; c < 3; ++c) {
+      t.v[c] = first + tri[c];
+      if (shaded)
+        t.n[c] = static_cast<std::uint32_t>(polygons_.normals.size() - n) + tri[c];
+    }
+    polygons_.triangles.push_back(t);
+    face_materials_.push_back(material_);
+  }
+  ++out_.primitives;
+  return std::nullopt;
+}
+
+// The mesh of polygons, the lights, and the primitives.
+void NffReader::finish() {
+  Scene& scene = out_.scene;
+  if (!polygons_.triangles.empty()) {
+    SceneNode node;
+    node.name = "polygons";
+    node.material = face_materials_[0];
+    if (std::any_of(face_materials_.begin(), face_materials_.end(),
+                    [&](int m) { return m != node.material; }))
+      node.face_materials = std::move(face_materials_);
+    node.shape = std::make_shared<Mesh>(std::move(polygons_));
+    scene.nodes.push_back(std::move(node));
+  }
+  Light ambient;
+  ambient.kind = LightKind::Ambient;
+  ambient.intensity = 0.1;
+  scene.lights.push_back(ambient);
+  if (lights_.empty()) {
+    // No light in the file: the .scene format's default sun.
+    Light sun;
+    sun.kind = LightKind::Directional;
+    sun.direction = normalize(Vec3{-1, -1, -1});
+    lights_.push_back(sun);
+  }
+  const double intensity = 1.0 / std::sqrt(static_cast<double>(lights_.size()));
+  for (Light& l : lights_) {
+    l.intensity = intensity;
+    scene.lights.push_back(l);
+  }
+  scene.update();
+}
+
+}  // namespace
+
+std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name) {
+  return NffReader(text, file_name).read();
+}
+
+std::variant<NffScene, ParseError> load_nff(const std::string& path) {
+  auto file = read_source_file(path);
+  if (auto* e = std::get_if<ParseError>(&file)) return std::move(*e);
+  return parse_nff(std::get<std::string>(file), path);
+}
+
+}  // namespace rt

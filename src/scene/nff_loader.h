@@ -1,0 +1,36 @@
+// NFF, the Neutral File Format of Eric Haines' Standard Procedural Databases: a line-based
+// text format with a view (`v` and its from/at/up/angle/hither/resolution lines), a
+// background (`b`), point lights (`l`), materials (`f`), spheres (`s`), truncated cones and
+// cylinders (`c`), polygons (`p`) and polygon patches with vertex normals (`pp`); `#` starts
+// a comment. See README, "NFF and the SPD scenes".
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "scene/scene.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+// A loaded NFF file: the scene (its own camera, lights and background, update() called),
+// and the warnings, one per kind of thing read but not rendered (transmission, ...), each at
+// its first occurrence, for the caller to print.
+struct NffScene {
+  Scene scene;
+  std::vector<ParseError> warnings;
+  int resolution_x = 512, resolution_y = 512;  // the view's `resolution` (not used to render)
+  double hither = 0.0;                         // the view's `hither` (not used to render)
+  int primitives = 0;  // spheres, cones and polygons as the file gives them
+};
+
+// Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
+// nodes; every polygon, triangulated, goes into one mesh node with a material per face.
+std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name);
+
+// Reads (through read_source_file) and parses the NFF file at `path`.
+std::variant<NffScene, ParseError> load_nff(const std::string& path);
+
+}  // namespace rt
