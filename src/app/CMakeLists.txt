@@ -15,6 +15,7 @@ add_library(rayterm_app STATIC
   frame.cpp
   script.cpp
   stats.cpp
+  spd_report.cpp
   trace.cpp
   viewer.cpp
   ${default_scene_cpp}

@@ -50,13 +50,15 @@ namespace {
 using Result = std::optional<UsageError>;
 
 // The subcommands an option applies to, as a bit set.
-constexpr unsigned kView = 1, kRender = 2, kTrace = 4, kAll = kView | kRender | kTrace;
+constexpr unsigned kView = 1, kRender = 2, kTrace = 4, kStats = 8,
+                   kAll = kView | kRender | kTrace;
 
 unsigned command_bit(CommandKind kind) {
   switch (kind) {
     case CommandKind::View: return kView;
     case CommandKind::Render: return kRender;
     case CommandKind::Trace: return kTrace;
+    case CommandKind::Stats: return kStats;
     default: return 0;
   }
 }
@@ -271,8 +273,10 @@ constexpr Option kOptions[] = {
      Listed::InUsage, file<&Command::rays_path>},
     {"--light", "X Y Z", kTrace, "(trace) also cast the shadow ray from the hit toward X Y Z",
      Listed::Own, set_light},
-    {"--help", "", kAll, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
-    {"--version", "", kAll, "", Listed::Beside, flag<&Command::kind, CommandKind::Version>},
+    {"--json", "", kStats, "", Listed::InUsage, flag<&Command::json, true>},
+    {"--help", "", kAll | kStats, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
+    {"--version", "", kAll | kStats, "", Listed::Beside,
+     flag<&Command::kind, CommandKind::Version>},
 };
 
 // Other spellings of some options.
@@ -293,6 +297,8 @@ const Option* find_option(std::string_view name) {
 Result check_combination(const Command& cmd) {
   if (cmd.events_path && cmd.keys)
     return UsageError{"give either '--events' or '--keys', not both"};
+  if (cmd.kind == CommandKind::Stats && !cmd.scene_path)
+    return UsageError{"stats takes a scene: rayterm stats FILE.nff [--json]"};
   if (cmd.kind != CommandKind::Trace) return std::nullopt;
   const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
   if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
@@ -312,8 +318,10 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     cmd.bench_args.assign(args.begin() + 1, args.end());
     return cmd;
   }
-  if (!args.empty() && (args[0] == "render" || args[0] == "trace")) {
-    cmd.kind = args[0] == "render" ? CommandKind::Render : CommandKind::Trace;
+  if (!args.empty() && (args[0] == "render" || args[0] == "trace" || args[0] == "stats")) {
+    cmd.kind = args[0] == "render"  ? CommandKind::Render
+               : args[0] == "trace" ? CommandKind::Trace
+                                    : CommandKind::Stats;
     i = 1;
   }
   for (; i < args.size(); ++i) {
@@ -412,6 +420,8 @@ usage:
   rayterm trace SCENE --pixel COL ROW --size COLSxROWS
   rayterm trace SCENE --rays FILE  one ray per line: OX OY OZ DX DY DZ
                                   print the hit as JSON, one object per ray
+  rayterm stats SCENE [--json]    cast SPD's 513x513 eye rays from the scene's view:
+                                  hits, coverage, shadow rays, times
   rayterm bench [WHAT] [...]      benchmarks (rayterm bench --help)
 
 options:

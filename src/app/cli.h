@@ -1,4 +1,5 @@
-// The command line: `rayterm [SCENE]`, `rayterm render …`, `rayterm trace …`.
+// The command line: `rayterm [SCENE]`, `rayterm render …`, `rayterm trace …`,
+// `rayterm stats …`.
 // parse_command_line is pure: arguments in, a Command or a usage error out. It walks one
 // table of options (cli.cpp: name, value, subcommands, help text, how it sets the Command),
 // which also writes the options of --help; a test checks README's table of options
@@ -19,7 +20,7 @@
 
 namespace rt {
 
-enum class CommandKind { View, Render, Trace, Bench, Help, Version };
+enum class CommandKind { View, Render, Trace, Stats, Bench, Help, Version };
 
 struct Size {
   int columns = 0;
@@ -57,6 +58,8 @@ struct Command {
   std::optional<Size> pixel;              // --pixel COL ROW (columns = COL, rows = ROW)
   std::optional<std::string> rays_path;   // --rays FILE
   std::optional<Point3> light;            // --light X Y Z
+  // stats
+  bool json = false;                      // --json: the statistics as one JSON object
 };
 
 // The named values of --color, --cells and --quality, in the order their messages list them.

@@ -17,6 +17,7 @@
 #include "app/default_scene.h"
 #include "app/frame.h"
 #include "app/script.h"
+#include "app/spd_report.h"
 #include "app/stats.h"
 #include "app/trace.h"
 #include "app/viewer.h"
@@ -27,7 +28,10 @@
 #include "platform/tty.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "render/spd_stats.h"
+#include "scene/mesh_file.h"
 #include "scene/model_file.h"
+#include "scene/nff_loader.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
 #include "terminal/detect.h"
@@ -94,17 +98,21 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   return vs;
 }
 
-// The scene or model file (or the embedded snowman); warnings (e.g. degenerate mesh triangles
-// skipped) go to stderr as FILE:LINE:COL: warning: …
+// Warnings (e.g. degenerate mesh triangles skipped) go to stderr as FILE:LINE:COL: warning: …
+void print_warnings(const std::vector<rt::ParseError>& warnings) {
+  for (const rt::ParseError& w : warnings) {
+    std::fprintf(stderr, "%s:%d:%d: warning: %s\n", w.where.file.c_str(), w.where.line,
+                 w.where.column, w.message.c_str());
+  }
+}
+
+// The scene or model file (or the embedded snowman), its warnings printed.
 std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   if (!cmd.scene_path) return rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
   std::vector<rt::ParseError> warnings;
   const rt::ModelOptions model{cmd.ground, cmd.up, cmd.smooth};
   auto scene = rt::load_scene_or_model(*cmd.scene_path, model, &warnings);
-  for (const rt::ParseError& w : warnings) {
-    std::fprintf(stderr, "%s:%d:%d: warning: %s\n", w.where.file.c_str(), w.where.line,
-                 w.where.column, w.message.c_str());
-  }
+  print_warnings(warnings);
   return scene;
 }
 
@@ -243,6 +251,41 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
   return kExitOk;
 }
 
+// `stats SCENE [--json]`: the scene loaded (an NFF file counts its own primitives), then SPD's
+// eye rays cast and counted, on one thread.
+int run_stats(const rt::Command& cmd) {
+  const std::string& path = *cmd.scene_path;
+  rt::SpdReport report;
+  report.scene = scene_label(cmd);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::variant<rt::Scene, rt::ParseError> loaded = rt::ParseError{};
+  if (rt::format_from_name(path) == rt::FileFormat::Nff) {
+    auto nff = rt::load_nff(path);
+    if (auto* n = std::get_if<rt::NffScene>(&nff)) {
+      print_warnings(n->warnings);
+      report.primitives = n->primitives;
+      loaded = std::move(n->scene);
+    } else {
+      loaded = std::get<rt::ParseError>(std::move(nff));
+    }
+  } else {
+    loaded = load(cmd);
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  if (const auto* e = std::get_if<rt::ParseError>(&loaded)) {
+    std::fprintf(stderr, "%s\n", e->to_string().c_str());
+    return kExitBadInput;
+  }
+  const rt::Scene& scene = std::get<rt::Scene>(loaded);
+  if (report.primitives == 0) report.primitives = static_cast<long long>(scene.primitives().size());
+  report.counts = rt::cast_spd_eye_rays(scene);
+  report.cast = std::chrono::steady_clock::now() - t1;
+  report.build = scene.build_time();
+  report.parse = rt::SpdReport::Millis(t1 - t0) - report.build;
+  const std::string out = cmd.json ? rt::spd_report_json(report) : rt::spd_report_text(report);
+  return write_output(out, std::nullopt) ? kExitOk : kExitFailure;
+}
+
 int run(const std::vector<std::string>& args) {
   const auto parsed = rt::parse_command_line(args);
   if (const auto* e = std::get_if<rt::UsageError>(&parsed)) {
@@ -254,6 +297,7 @@ int run(const std::vector<std::string>& args) {
   if (cmd.kind == rt::CommandKind::Version) return write_output(rt::version_text(), {}) ? 0 : 1;
 
   if (cmd.kind == rt::CommandKind::Bench) return rt::run_bench(cmd.bench_args);
+  if (cmd.kind == rt::CommandKind::Stats) return run_stats(cmd);
 
   const auto parse_start = std::chrono::steady_clock::now();
   auto loaded = load(cmd);

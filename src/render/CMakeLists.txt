@@ -4,5 +4,6 @@ add_library(rayterm_render STATIC
   phong.cpp
   renderer.cpp
   worker_pool.cpp
+  spd_stats.cpp
 )
 target_link_libraries(rayterm_render PUBLIC rayterm_scene Threads::Threads)

@@ -190,6 +190,23 @@ TEST(Cli, HelpShowsEveryOption) {
   }
 }
 
+// `stats SCENE [--json]`: a scene is required; only --json (and --help) apply.
+TEST(Cli, Stats) {
+  const auto ok = rt::parse_command_line({"stats", "balls.nff", "--json"});
+  REQUIRE(std::holds_alternative<rt::Command>(ok));
+  const rt::Command& cmd = std::get<rt::Command>(ok);
+  CHECK(cmd.kind == rt::CommandKind::Stats);
+  CHECK(cmd.json);
+  CHECK_EQ(*cmd.scene_path, std::string("balls.nff"));
+  const auto none = rt::parse_command_line({"stats"});
+  REQUIRE(std::holds_alternative<rt::UsageError>(none));
+  CHECK_EQ(std::get<rt::UsageError>(none).message,
+           std::string("stats takes a scene: rayterm stats FILE.nff [--json]"));
+  const auto size = rt::parse_command_line({"stats", "a.nff", "--size", "10x10"});
+  REQUIRE(std::holds_alternative<rt::UsageError>(size));
+  CHECK(std::holds_alternative<rt::UsageError>(rt::parse_command_line({"render", "--json"})));
+}
+
 // Every option applies to some subcommand, and one that takes a value says so when the
 // value is missing, naming itself.
 TEST(Cli, EveryOptionParses) {
@@ -197,7 +214,7 @@ TEST(Cli, EveryOptionParses) {
     const std::string name(o.name);
     TEST_CONTEXT("option " << name);
     bool applies = false;
-    for (const char* sub : {"render", "trace"}) {
+    for (const char* sub : {"render", "trace", "stats"}) {
       const auto r = rt::parse_command_line({sub, name});
       const auto* e = std::get_if<rt::UsageError>(&r);
       if (e && e->message == "option '" + name + "' does not apply here (see rayterm --help)")
