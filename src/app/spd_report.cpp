@@ -50,8 +50,9 @@ std::string spd_report_json(const SpdReport& r) {
          ", \"coverage\": " + fixed(c.coverage(), 6) +
          ", \"shadow_rays\": " + std::to_string(c.shadow_rays) +
          ", \"shadow_rays_blocked\": " + std::to_string(c.shadow_rays_blocked) +
-         ", \"ms\": {\"parse\": " + fixed(r.parse.count(), 3) + ", \"build\": " +
-         fixed(r.build.count(), 3) + ", \"cast\": " + fixed(r.cast.count(), 3) + "}}\n";
+         ", \"ms\": {\"parse\": " + fixed(r.parse.count(), 3) +
+         ", \"build\": " + fixed(r.build.count(), 3) + ", \"cast\": " + fixed(r.cast.count(), 3) +
+         "}}\n";
 }
 
 }  // namespace rt

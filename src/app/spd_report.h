@@ -12,7 +12,7 @@ namespace rt {
 
 struct SpdReport {
   using Millis = std::chrono::duration<double, std::milli>;
-  std::string scene;   // the file's name
+  std::string scene;  // the file's name
   long long primitives = 0;
   SpdCounts counts;
   Millis parse{0};  // reading and parsing, without the builds

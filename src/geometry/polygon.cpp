@@ -60,8 +60,7 @@ bool is_convex(const std::vector<Point2>& q) {
   return true;
 }
 
-bool is_ear(const std::vector<Point2>& q, const std::vector<std::uint32_t>& left,
-            std::size_t k) {
+bool is_ear(const std::vector<Point2>& q, const std::vector<std::uint32_t>& left, std::size_t k) {
   const std::size_t n = left.size();
   const Point2& a = q[left[(k + n - 1) % n]];
   const Point2& b = q[left[k]];

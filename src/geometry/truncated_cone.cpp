@@ -73,8 +73,8 @@ void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nea
   const double v_v = dot(V, v);
   const Vec3 m_v = V - v_v * v;
   const double alpha = dot(m_v, m_v) - s * s * v_v * v_v;
-  constexpr double kParallel = 64.0 * std::numeric_limits<double>::epsilon() *
-                               std::numeric_limits<double>::epsilon();
+  constexpr double kParallel =
+      64.0 * std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
   if (s == 0.0 && !(alpha > kParallel * vv)) return;
   // The coefficients about a point W of the ray: β(W), γ(W).
   const auto rho = [&](double h) { return base_radius_ + s * h; };

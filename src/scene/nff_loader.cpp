@@ -66,6 +66,7 @@ class NffReader {
   Result cone(const TokenLine& line);
   Result cone_end(const TokenLine& keyword, std::array<double, 4>& end);
   Result polygon(const TokenLine& line, bool patch);
+  void add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals);
   void add_leaf(std::string kind, int& counter, std::shared_ptr<const Shape> shape);
   void finish();
 
@@ -73,9 +74,9 @@ class NffReader {
   std::size_t next_ = 0;  // the next line to read
   std::string file_;
   NffScene out_;
-  std::optional<int> view_line_;   // the line of the `v`, once read
-  int material_ = 0;               // the current `f`'s material, 0 (default) before any
-  MeshData polygons_;              // every polygon's triangles
+  std::optional<int> view_line_;  // the line of the `v`, once read
+  int material_ = 0;              // the current `f`'s material, 0 (default) before any
+  MeshData polygons_;             // every polygon's triangles
   std::vector<int> face_materials_;
   std::vector<Light> lights_;
   std::set<std::string> warned_;
@@ -136,8 +137,7 @@ Result NffReader::statement(const TokenLine& line) {
     out_.scene.background = {c[0], c[1], c[2]};
     return std::nullopt;
   }
-  if (k == "from" || k == "at" || k == "up" || k == "angle" || k == "hither" ||
-      k == "resolution")
+  if (k == "from" || k == "at" || k == "up" || k == "angle" || k == "hither" || k == "resolution")
     return error(line, line.tokens[0], quoted(k) + " is part of a view: it must follow 'v'");
   return error(line, line.tokens[0],
                "unknown NFF statement " + quoted(k) + " (expected v, b, l, f, c, s, p or pp)");
@@ -146,16 +146,15 @@ Result NffReader::statement(const TokenLine& line) {
 // `v`, then its lines from/at/up/angle (required) and hither/resolution (optional), each once.
 Result NffReader::view(const TokenLine& line) {
   if (line.tokens.size() > 1)
-    return error(line, line.tokens[1], "'v' takes no values on its line, got " +
-                                           std::to_string(line.tokens.size() - 1));
+    return error(line, line.tokens[1],
+                 "'v' takes no values on its line, got " + std::to_string(line.tokens.size() - 1));
   if (view_line_)
     return error(line, line.tokens[0],
                  "a second view 'v' (the first is on line " + std::to_string(*view_line_) + ")");
   view_line_ = line.number;
   CameraSpec camera;
   std::set<std::string_view> seen;
-  static constexpr std::string_view kKeys[] = {"from", "at", "up", "angle", "hither",
-                                               "resolution"};
+  static constexpr std::string_view kKeys[] = {"from", "at", "up", "angle", "hither", "resolution"};
   while (next_ < lines_.size()) {
     const TokenLine& l = lines_[next_];
     const std::string_view key = l.tokens[0].text;
@@ -216,8 +215,8 @@ Result NffReader::view_line(const TokenLine& l, CameraSpec& camera) {
 Result NffReader::light(const TokenLine& line) {
   std::array<double, 6> n{0, 0, 0, 1, 1, 1};
   const std::size_t count = line.tokens.size() == 7 ? 6 : 3;
-  if (Result e = numbers(line, 1, std::span(n).first(count),
-                         "'l' takes 3 or 6 numbers (x y z [r g b])"))
+  if (Result e =
+          numbers(line, 1, std::span(n).first(count), "'l' takes 3 or 6 numbers (x y z [r g b])"))
     return e;
   Light light;
   light.kind = LightKind::Point;
@@ -306,17 +305,17 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   const std::string name = quoted(line.tokens[0].text);
   double count = 0;
   if (line.tokens.size() != 2)
-    return error(line, line.tokens[line.tokens.size() > 2 ? 2 : 0],
-                 name + " takes 1 number (the vertex count), got " +
-                     std::to_string(line.tokens.size() - 1));
+    return error(
+        line, line.tokens[line.tokens.size() > 2 ? 2 : 0],
+        name + " takes 1 number (the vertex count), got " + std::to_string(line.tokens.size() - 1));
   if (Result e = number(line, line.tokens[1], count)) return e;
   if (!(count >= 3 && count == std::floor(count)))
     return error(line, line.tokens[1], name + " needs a whole number of vertices, 3 or more");
   const std::size_t n = static_cast<std::size_t>(count);
   if (n > lines_.size() - next_)
-    return error(line, line.tokens[1], name + " announces " + std::to_string(n) +
-                                           " vertices, but the file ends after " +
-                                           std::to_string(lines_.size() - next_) + " more lines");
+    return error(line, line.tokens[1],
+                 name + " announces " + std::to_string(n) + " vertices, but the file ends after " +
+                     std::to_string(lines_.size() - next_) + " more lines");
   const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
                                  : "a vertex of 'p' takes 3 numbers (x y z)";
   std::vector<Point3> corners;
@@ -324,33 +323,38 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   for (std::size_t k = 0; k < n; ++k) {
     const TokenLine& l = *take_line();
     if (parse_number(l.tokens[0].text).status == NumberStatus::NotANumber)
-      return error(l, l.tokens[0], name + " on line " + std::to_string(line.number) +
-                                       " announces " + std::to_string(n) + " vertices, found " +
-                                       std::to_string(k));
+      return error(l, l.tokens[0],
+                   name + " on line " + std::to_string(line.number) + " announces " +
+                       std::to_string(n) + " vertices, found " + std::to_string(k));
     std::array<double, 6> v{};
     if (Result e = numbers(l, 0, std::span(v).first(patch ? 6 : 3), form)) return e;
     corners.push_back({v[0], v[1], v[2]});
     normals.push_back({v[3], v[4], v[5]});
   }
-  // The corners join the mesh; each triangle keeps the current material.
+  add_polygon(corners, patch ? &normals : nullptr);
+  ++out_.primitives;
+  return std::nullopt;
+}
+
+// The corners join the mesh as triangles of the current material; `normals` (a patch's, or
+// null) become their shading normals where all three corners have one.
+void NffReader::add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals) {
   const auto first = static_cast<std::uint32_t>(polygons_.positions.size());
   polygons_.positions.insert(polygons_.positions.end(), corners.begin(), corners.end());
-  if (patch) polygons_.normals.insert(polygons_.normals.end(), normals.begin(), normals.end());
+  if (normals) polygons_.normals.insert(polygons_.normals.end(), normals->begin(), normals->end());
   for (const auto& tri : triangulate_polygon(corners)) {
     MeshTriangle t;
-    const bool shaded = patch && std::all_of(tri.begin(), tri.end(), [&](std::uint32_t c) {
-      return normals[c] != Vec3{0, 0, 0};
-    });
+    const bool shaded = normals && std::all_of(tri.begin(), tri.end(), [&](std::uint32_t c) {
+                          return (*normals)[c] != Vec3{0, 0, 0};
+                        });
     for (int c = 0; c < 3; ++c) {
       t.v[c] = first + tri[c];
       if (shaded)
-        t.n[c] = static_cast<std::uint32_t>(polygons_.normals.size() - n) + tri[c];
+        t.n[c] = static_cast<std::uint32_t>(polygons_.normals.size() - corners.size()) + tri[c];
     }
     polygons_.triangles.push_back(t);
     face_materials_.push_back(material_);
   }
-  ++out_.primitives;
-  return std::nullopt;
 }
 
 // The mesh of polygons, the lights, and the primitives.

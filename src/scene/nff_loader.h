@@ -23,7 +23,7 @@ struct NffScene {
   std::vector<ParseError> warnings;
   int resolution_x = 512, resolution_y = 512;  // the view's `resolution` (not used to render)
   double hither = 0.0;                         // the view's `hither` (not used to render)
-  int primitives = 0;  // spheres, cones and polygons as the file gives them
+  int primitives = 0;                          // spheres, cones and polygons as the file gives them
 };
 
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf

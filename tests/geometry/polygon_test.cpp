@@ -34,8 +34,7 @@ TEST(Polygon, ConvexIsAFan) {
 // An L (area 3), counter-clockwise seen from +y, in the xz plane: a fan from corner 0 would cover
 // the notch; ear clipping must not.
 TEST(Polygon, ConcaveByEarClipping) {
-  const std::vector<Point3> ell{{0, 0, 0}, {0, 0, 2}, {1, 0, 2}, {1, 0, 1},
-                                {2, 0, 1}, {2, 0, 0}};
+  const std::vector<Point3> ell{{0, 0, 0}, {0, 0, 2}, {1, 0, 2}, {1, 0, 1}, {2, 0, 1}, {2, 0, 0}};
   CHECK_EQ(rt::triangulate_polygon(ell).size(), 4u);
   const Vec3 a = area_of(ell);
   CHECK(rt::length(a - 0.5 * rt::newell_normal(ell)) < 1e-12);

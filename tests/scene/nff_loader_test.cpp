@@ -77,9 +77,10 @@ TEST(NffLoader, MaterialsSpheresAndCones) {
   CHECK_NEAR(cone->hit.t, 5 - 0.625, 1e-12);
   // Transmission is warned about once, at its first use.
   REQUIRE(nff.warnings.size() == 1u);
-  CHECK_EQ(nff.warnings[0].to_string(),
-           std::string("t.nff:10:17: error: transmission (T) and the index of refraction are "
-                       "not rendered"));
+  CHECK_EQ(nff.warnings[0].where.line, 10);
+  CHECK_EQ(nff.warnings[0].where.column, 17);
+  CHECK_EQ(nff.warnings[0].message,
+           std::string("transmission (T) and the index of refraction are not rendered"));
 }
 
 TEST(NffLoader, PolygonsAndPatches) {
@@ -119,7 +120,8 @@ struct BadCase {
 
 TEST(NffLoader, MalformedFiles) {
   const BadCase cases[] = {
-      {"x 1 2\n", "t.nff:1:1: error: unknown NFF statement 'x' (expected v, b, l, f, c, s, p or pp)"},
+      {"x 1 2\n",
+       "t.nff:1:1: error: unknown NFF statement 'x' (expected v, b, l, f, c, s, p or pp)"},
       {"from 0 0 0\n", "t.nff:1:1: error: 'from' is part of a view: it must follow 'v'"},
       {"s 1 2 3\n", "t.nff:1:1: error: 's' takes 4 numbers (x y z radius), got 3"},
       {"s 1 2 3 4 5\n", "t.nff:1:11: error: 's' takes 4 numbers (x y z radius), got 5"},
@@ -133,7 +135,8 @@ TEST(NffLoader, MalformedFiles) {
       {"f 1 1 1 1 0 1 0\n",
        "t.nff:1:1: error: 'f' takes 8 numbers (r g b Kd Ks Shine T ior), got 7"},
       {"v 1\n", "t.nff:1:3: error: 'v' takes no values on its line, got 1"},
-      {"v\nfrom 0 0 0\nat 0 0 1\nup 0 1 0\n", "t.nff:1:1: error: the view 'v' lacks its 'angle' line"},
+      {"v\nfrom 0 0 0\nat 0 0 1\nup 0 1 0\n",
+       "t.nff:1:1: error: the view 'v' lacks its 'angle' line"},
       {"v\nfrom 0 0 0\nfrom 0 0 1\n", "t.nff:3:1: error: repeated 'from' in the view"},
       {"v\nfrom 0 0 0\nat 0 0 0\nup 0 1 0\nangle 30\n",
        "t.nff:1:1: error: the view's 'from' and 'at' are the same point"},
@@ -145,8 +148,10 @@ TEST(NffLoader, MalformedFiles) {
       {"v\nfrom 0 0 0\nat 0 0 1\nup 0 1 0\nangle 30\nv\n",
        "t.nff:6:1: error: a second view 'v' (the first is on line 1)"},
       {"c\n0 0 0 1\n", "t.nff:1:1: error: 'c' needs two lines (x y z radius), the file ends"},
-      {"c\n0 0 0 1\n0 0 1\n", "t.nff:3:1: error: an end of 'c' takes 4 numbers (x y z radius), got 3"},
-      {"c 0 0 0 1 0 0 1\n", "t.nff:1:1: error: 'c' takes 8 numbers (two ends: x y z radius), got 7"},
+      {"c\n0 0 0 1\n0 0 1\n",
+       "t.nff:3:1: error: an end of 'c' takes 4 numbers (x y z radius), got 3"},
+      {"c 0 0 0 1 0 0 1\n",
+       "t.nff:1:1: error: 'c' takes 8 numbers (two ends: x y z radius), got 7"},
       {"c 0 0 0 1 0 0 0 1\n", "t.nff:1:1: error: the two ends of 'c' are the same point"},
       {"c 0 0 0 0 0 0 1 0\n", "t.nff:1:1: error: 'c' needs a radius above 0 at one end at least"},
       {"c 0 0 0 -1 0 0 1 1\n", "t.nff:1:1: error: the radii of 'c' must not have opposite signs"},
@@ -157,11 +162,13 @@ TEST(NffLoader, MalformedFiles) {
        "t.nff:1:3: error: 'p' announces 4 vertices, but the file ends after 2 more lines"},
       {"p 3\n0 0 0\n1 0 0\ns 0 0 0 1\n",
        "t.nff:4:1: error: 'p' on line 1 announces 3 vertices, found 2"},
-      {"p 3\n0 0 0\n1 0\n0 1 0\n", "t.nff:3:1: error: a vertex of 'p' takes 3 numbers (x y z), got 2"},
+      {"p 3\n0 0 0\n1 0\n0 1 0\n",
+       "t.nff:3:1: error: a vertex of 'p' takes 3 numbers (x y z), got 2"},
       {"pp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0\n",
        "t.nff:4:1: error: a vertex of 'pp' takes 6 numbers (x y z nx ny nz), got 3"},
-      {"p 1000000000\n", "t.nff:1:3: error: 'p' announces 1000000000 vertices, but the file ends "
-                          "after 0 more lines"},
+      {"p 1000000000\n",
+       "t.nff:1:3: error: 'p' announces 1000000000 vertices, but the file ends "
+       "after 0 more lines"},
   };
   for (const BadCase& c : cases) {
     TEST_CONTEXT("file \"" << c.text << "\"");
