@@ -311,11 +311,13 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   if (Result e = number(line, line.tokens[1], count)) return e;
   if (!(count >= 3 && count == std::floor(count)))
     return error(line, line.tokens[1], name + " needs a whole number of vertices, 3 or more");
-  const std::size_t n = static_cast<std::size_t>(count);
-  if (n > lines_.size() - next_)
+  // Compared as doubles: a count beyond size_t (1e30) must not be converted.
+  const std::size_t left = lines_.size() - next_;
+  if (count > static_cast<double>(left))
     return error(line, line.tokens[1],
-                 name + " announces " + std::to_string(n) + " vertices, but the file ends after " +
-                     std::to_string(lines_.size() - next_) + " more lines");
+                 name + " announces " + std::string(line.tokens[1].text) + " vertices, but only " +
+                     std::to_string(left) + (left == 1 ? " line follows" : " lines follow"));
+  const auto n = static_cast<std::size_t>(count);
   const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
                                  : "a vertex of 'p' takes 3 numbers (x y z)";
   std::vector<Point3> corners;

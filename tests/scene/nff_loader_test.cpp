@@ -159,7 +159,7 @@ TEST(NffLoader, MalformedFiles) {
       {"p 2\n0 0 0\n1 0 0\n", "t.nff:1:3: error: 'p' needs a whole number of vertices, 3 or more"},
       {"p 3.5\n", "t.nff:1:3: error: 'p' needs a whole number of vertices, 3 or more"},
       {"p 4\n0 0 0\n1 0 0\n",
-       "t.nff:1:3: error: 'p' announces 4 vertices, but the file ends after 2 more lines"},
+       "t.nff:1:3: error: 'p' announces 4 vertices, but only 2 lines follow"},
       {"p 3\n0 0 0\n1 0 0\ns 0 0 0 1\n",
        "t.nff:4:1: error: 'p' on line 1 announces 3 vertices, found 2"},
       {"p 3\n0 0 0\n1 0\n0 1 0\n",
@@ -167,8 +167,8 @@ TEST(NffLoader, MalformedFiles) {
       {"pp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0\n",
        "t.nff:4:1: error: a vertex of 'pp' takes 6 numbers (x y z nx ny nz), got 3"},
       {"p 1000000000\n",
-       "t.nff:1:3: error: 'p' announces 1000000000 vertices, but the file ends "
-       "after 0 more lines"},
+       "t.nff:1:3: error: 'p' announces 1000000000 vertices, but only 0 lines follow"},
+      {"p 1e30\n0 0 0\n", "t.nff:1:3: error: 'p' announces 1e30 vertices, but only 1 line follows"},
   };
   for (const BadCase& c : cases) {
     TEST_CONTEXT("file \"" << c.text << "\"");
