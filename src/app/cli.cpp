@@ -273,7 +273,7 @@ constexpr Option kOptions[] = {
      Listed::InUsage, file<&Command::rays_path>},
     {"--light", "X Y Z", kTrace, "(trace) also cast the shadow ray from the hit toward X Y Z",
      Listed::Own, set_light},
-    {"--json", "", kStats, "", Listed::InUsage, flag<&Command::json, true>},
+    {"--json", "", kStats, "(stats) the statistics as one JSON object", Listed::InUsage, flag<&Command::json, true>},
     {"--help", "", kAll | kStats, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
     {"--version", "", kAll | kStats, "", Listed::Beside,
      flag<&Command::kind, CommandKind::Version>},
@@ -372,8 +372,12 @@ std::vector<std::string_view> option_choices(const Option& o) {
 std::vector<OptionDoc> option_docs() {
   std::vector<OptionDoc> docs;
   for (const Option& o : kOptions) {
-    docs.push_back({o.name, o.value, o.help, (o.commands & kView) != 0,
-                    (o.commands & kRender) != 0, (o.commands & kTrace) != 0, option_choices(o)});
+    std::vector<CommandKind> commands;
+    for (const CommandKind k :
+         {CommandKind::View, CommandKind::Render, CommandKind::Trace, CommandKind::Stats}) {
+      if ((o.commands & command_bit(k)) != 0) commands.push_back(k);
+    }
+    docs.push_back({o.name, o.value, o.help, std::move(commands), option_choices(o)});
   }
   return docs;
 }

@@ -113,7 +113,7 @@ struct OptionDoc {
   std::string_view name;
   std::string_view value;
   std::string_view help;
-  bool view = false, render = false, trace = false;
+  std::vector<CommandKind> commands;  // the subcommands it applies to (View, Render, …)
   std::vector<std::string_view> choices;
 };
 std::vector<OptionDoc> option_docs();

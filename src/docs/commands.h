@@ -3,6 +3,7 @@
 // authority; a test checks that every row here is a subcommand it accepts.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 
@@ -12,7 +13,7 @@ namespace rt {
 
 struct Subcommand {
   std::string_view name;      // the word after `rayterm`; "" for the viewer
-  CommandKind kind;           // which options apply (OptionDoc::view, render, trace)
+  CommandKind kind;           // which options apply (OptionDoc::commands)
   std::string_view synopsis;  // what follows `rayterm NAME` in the manual's SYNOPSIS
   std::string_view description;
 };
@@ -31,6 +32,10 @@ inline constexpr Subcommand kSubcommands[] = {
      "[--light X Y Z]",
      "Traces one ray (or one per line of FILE) and prints the hit as one JSON object per ray: "
      "t, the object, the point and the normal, every number with 17 significant digits."},
+    {"stats", CommandKind::Stats, "SCENE [--json]",
+     "Casts the Standard Procedural Databases' eye rays (513x513 through the pixel corners of "
+     "a 512x512 image, the scene's own view) and prints the eye-ray hits, the coverage, the "
+     "shadow rays cast and blocked, and the times, as a table or as one JSON object."},
     {"bench", CommandKind::Bench, "[WHAT] [OPTIONS]",
      "Runs a benchmark and prints its figures; `rayterm bench WHAT --help` lists its options."},
 };
@@ -40,8 +45,7 @@ inline constexpr std::string_view kSceneExtensions[] = {"scene", "obj", "stl", "
 
 // Whether an option applies to a subcommand.
 inline bool applies(const OptionDoc& o, CommandKind kind) {
-  return (kind == CommandKind::View && o.view) || (kind == CommandKind::Render && o.render) ||
-         (kind == CommandKind::Trace && o.trace);
+  return std::find(o.commands.begin(), o.commands.end(), kind) != o.commands.end();
 }
 
 // An option's text on one line: its --help text without the "(render) " that says where it

@@ -60,12 +60,13 @@ std::string bash_scene_files() {
   std::string patterns;
   for (const std::string_view e : kSceneExtensions)
     patterns.append(patterns.empty() ? "" : "|").append("*.").append(e);
-  return "# Scene files by their endings, and directories to descend into.\n"
+  return "# Scene files by their endings (in any case, as rayterm reads them), and directories\n"
+         "# to descend into.\n"
          "_rayterm_scene_files() {\n"
          "  local f\n"
          "  compopt -o filenames 2>/dev/null\n"
          "  while IFS= read -r f; do\n"
-         "    case $f in\n"
+         "    case ${f,,} in\n"
          "      " +
          patterns +
          ") COMPREPLY+=(\"$f\") ;;\n"
@@ -103,16 +104,19 @@ std::string bash_value_completions() {
   return out;
 }
 
+// Whether a subcommand takes options of the main table (bench has its own, the viewer is the
+// default case).
+bool has_table_options(const Subcommand& s) {
+  return s.kind != CommandKind::View && s.kind != CommandKind::Bench;
+}
+
 std::string bash_options_by_command() {
-  return "    case $cmd in\n"
-         "      render) words='" +
-         joined(options_of(CommandKind::Render)) +
-         "' ;;\n"
-         "      trace) words='" +
-         joined(options_of(CommandKind::Trace)) +
-         "' ;;\n"
-         "      *) words='" +
-         joined(options_of(CommandKind::View)) +
+  std::string out = "    case $cmd in\n";
+  for (const Subcommand& s : kSubcommands) {
+    if (!has_table_options(s)) continue;
+    out += "      " + std::string(s.name) + ") words='" + joined(options_of(s.kind)) + "' ;;\n";
+  }
+  return out + "      *) words='" + joined(options_of(CommandKind::View)) +
          "' ;;\n"
          "    esac\n";
 }
@@ -187,7 +191,9 @@ std::string zsh_scene_action() {
   std::string alternatives;
   for (const std::string_view e : kSceneExtensions)
     alternatives.append(alternatives.empty() ? "" : "|").append(e);
-  return "_files -g \"*.(" + alternatives + ")(-.)\"";
+  // (#i): the endings in any case, as rayterm reads them (the completion system sets
+  // extendedglob).
+  return "_files -g \"*.(#i)(" + alternatives + ")(-.)\"";
 }
 
 // One _arguments spec: '--color[description]:MODE:(auto truecolor …)'.
@@ -214,6 +220,20 @@ std::string zsh_specs(CommandKind kind) {
   return out;
 }
 
+// One case a subcommand: its word, then a scene file (optional for render), then its options.
+std::string zsh_subcommand_cases(const std::string& scene) {
+  std::string out;
+  for (const Subcommand& s : kSubcommands) {
+    if (!has_table_options(s)) continue;
+    const std::string name(s.name);
+    const bool scene_optional = s.kind == CommandKind::Render;
+    out += "  " + name + ")\n    _arguments -S '1:command:(" + name + ")' '2:" +
+           (scene_optional ? ":" : "") + "scene file:" + scene + "'" + zsh_specs(s.kind) +
+           " ;;\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string zsh_completion() {
@@ -226,15 +246,8 @@ std::string zsh_completion() {
          "  bench)\n"
          "    _arguments '1:command:(bench)' '2::benchmark:(" +
          joined(bench_names()) +
-         ")' ;;\n"
-         "  render)\n"
-         "    _arguments -S '1:command:(render)' '2::scene file:" +
-         scene + "'" + zsh_specs(CommandKind::Render) +
-         " ;;\n"
-         "  trace)\n"
-         "    _arguments -S '1:command:(trace)' '2:scene file:" +
-         scene + "'" + zsh_specs(CommandKind::Trace) +
-         " ;;\n"
+         ")' ;;\n" +
+         zsh_subcommand_cases(scene) +
          "  *)\n"
          "    _arguments -S '1::scene file or command:->first'" +
          zsh_specs(CommandKind::View) +

@@ -73,15 +73,19 @@ std::string options() {
   std::string out = ".SH OPTIONS\n";
   for (const OptionDoc& o : option_docs()) {
     std::string where;
-    if (!(o.view && o.render && o.trace)) {
-      if (o.view) where += " viewer";
-      if (o.render) where += " render";
-      if (o.trace) where += " trace";
+    const bool everywhere = applies(o, CommandKind::View) && applies(o, CommandKind::Render) &&
+                            applies(o, CommandKind::Trace);
+    if (!everywhere) {
+      for (const CommandKind k : o.commands) {
+        for (const Subcommand& s : kSubcommands) {
+          if (s.kind == k) where += " " + std::string(s.name.empty() ? "viewer" : s.name);
+        }
+      }
       where = " [" + where.substr(1) + "]";
     }
     out += ".TP\n" + option_term(o) + "\n" + roff_escape(option_summary(o) + where) + "\n";
   }
-  return out + ".PP\nOptions marked [render] or [trace] apply to that subcommand only.\n";
+  return out + ".PP\nOptions marked with subcommands in brackets apply to those only.\n";
 }
 
 std::string scene_format() {

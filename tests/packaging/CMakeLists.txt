@@ -7,7 +7,7 @@ add_test(NAME install_prefix
 add_test(NAME man_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_lint.sh ${RAYTERM_MAN_PAGE})
 add_test(NAME completion_bash
          COMMAND bash --norc ${CMAKE_CURRENT_SOURCE_DIR}/completion_bash.sh
-                 ${RAYTERM_BASH_COMPLETION} ${PROJECT_SOURCE_DIR}/scenes)
+                 ${RAYTERM_BASH_COMPLETION})
 add_test(NAME completion_zsh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_zsh.sh ${RAYTERM_ZSH_COMPLETION})
 set_tests_properties(install_prefix man_lint completion_bash completion_zsh

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# completion_bash.sh COMPLETION SCENES (run as bash --norc): the script loads without error,
-# and _rayterm, called as bash calls it for <TAB>, offers the expected words.
+# completion_bash.sh COMPLETION (run as bash --norc): the script loads without error, and
+# _rayterm, called as bash calls it for <TAB>, offers the expected words. File names are
+# completed in a folder of its own, so adding a scene to scenes/ changes nothing here.
 set -uo pipefail
 # shellcheck source=/dev/null
 source "$1" || { echo "the completion script does not load" >&2; exit 1; }
-cd "$2"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir" || exit 1
+mkdir models
+touch cone.scene snowman.scene sphere.scene bunny.obj part.STL scan.ply balls.nff notes.txt
 failed=0
 
 complete_line() { # WORDS...: the cursor on the last word; prints COMPREPLY sorted
@@ -29,12 +34,13 @@ expect '16 256 auto none truecolor ' rayterm render --color ''
 expect 'truecolor ' rayterm render --color t
 expect 'blocks ' rayterm --cells b
 expect 'balanced best ' rayterm --quality b
-scenes='cone.scene cylinder.scene ellipsoid.scene lights-shadows.scene mesh.scene models '
-scenes+='plane-triangle.scene quaternion.scene '
-expect "bench ${scenes}render snowman.scene sphere.scene trace " rayterm ''
+first='balls.nff bench bunny.obj cone.scene models part.STL render scan.ply snowman.scene '
+first+='sphere.scene stats trace '
+expect "$first" rayterm ''
 expect 'render ' rayterm ren
 expect '--ray --rays ' rayterm trace --ray
-expect 'snowman.scene sphere.scene ' rayterm render s
+expect 'scan.ply snowman.scene sphere.scene ' rayterm render s
+expect '--json ' rayterm stats --j
 expect 'models ' rayterm render mo
 expect '' rayterm trace x.scene --ray 1 2 3 4 ''
 expect 'frames ' rayterm bench fr
