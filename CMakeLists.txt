@@ -12,6 +12,11 @@ endif()
 # Release is -O2 (CMake's default -O3 is replaced); never -ffast-math in the render path.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
+# The same floating-point results from every compiler and machine: no contraction of a·b + c
+# into a fused multiply-add, which GCC does wherever the target has FMA and clang within an
+# expression, so GCC and clang builds write byte-identical frames.
+add_compile_options(-ffp-contract=off)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 option(RAYTERM_WERROR "Treat warnings as errors" OFF)
 if(RAYTERM_WERROR)

@@ -168,6 +168,10 @@ struct WithPrefetch {
   }
   void prefetch(std::uint32_t slot, std::uint32_t count) const { fetch(slot, count); }
 };
+// Deduction from the two functors, written out: clang before 17 does not deduce the
+// arguments of an aggregate's template by itself (C++20's P1816).
+template <typename Hit, typename Fetch>
+WithPrefetch(Hit, Fetch) -> WithPrefetch<Hit, Fetch>;
 
 template <typename F>
 concept PrefetchesPrimitives = requires(const F& f, std::uint32_t slot) {
