@@ -166,8 +166,6 @@ Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3&
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
-bool nonzero(const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; }
-
 // The BVH's prefetch hook (bvh.h): the cache lines of a leaf's corners, one run of memory.
 struct SlotPrefetch {
   const std::array<Point3, 3>* corners;
@@ -185,11 +183,21 @@ struct SlotPrefetch {
 
 }  // namespace
 
+namespace {
+
+bool has_area(const Point3& p0, const Point3& p1, const Point3& p2) {
+  const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+  return is_direction(e1) && is_direction(e2) && is_direction(cross(rescaled(e1), rescaled(e2)));
+}
+
+}  // namespace
+
 Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   const auto start = std::chrono::steady_clock::now();
   const auto& pos = data_.positions;
-  // Keep the triangles that can be hit: finite vertices and a non-zero area. The cross
-  // product is tested component-wise, not by its squared length, which could underflow.
+  // Keep the triangles that can be hit: finite vertices and an area that gives a normal.
+  // The two edges from p0 must be directions (math/vec3.h), and so must the cross product of
+  // the edges rescaled to a largest component of 1, so that no product under- or overflows.
   std::vector<Aabb> boxes;
   std::vector<std::uint32_t> live;  // box i bounds triangle live[i]
   boxes.reserve(data_.triangles.size());
@@ -198,7 +206,7 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
     const MeshTriangle& tri = data_.triangles[f];
     assert(tri.v[0] < pos.size() && tri.v[1] < pos.size() && tri.v[2] < pos.size());
     const Point3 &p0 = pos[tri.v[0]], &p1 = pos[tri.v[1]], &p2 = pos[tri.v[2]];
-    if (!is_finite(p0) || !is_finite(p1) || !is_finite(p2) || !nonzero(cross(p1 - p0, p2 - p0))) {
+    if (!has_area(p0, p1, p2)) {
       ++degenerate_;
       continue;
     }
@@ -230,7 +238,7 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
 
   // Unit shading normals: interpolating unequal lengths would bias the blend.
   for (Vec3& n : data_.normals) {
-    if (is_finite(n) && nonzero(n)) n = normalize(n);
+    n = unit_or_zero(n);
   }
   if (shading == MeshShading::Smooth) {
     // Area-weighted vertex normals for the corners the file left without one: summing the
@@ -242,9 +250,7 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
       const Vec3 n = cross(pos[tri.v[1]] - pos[tri.v[0]], pos[tri.v[2]] - pos[tri.v[0]]);
       for (std::uint32_t i : tri.v) sums[i] += n;
     }
-    for (Vec3& s : sums) {
-      if (is_finite(s) && nonzero(s)) s = normalize(s);
-    }
+    for (Vec3& s : sums) s = unit_or_zero(s);
     data_.normals.insert(data_.normals.end(), sums.begin(), sums.end());
     for (MeshTriangle& tri : data_.triangles) {
       for (int k = 0; k < 3; ++k) {
@@ -276,7 +282,7 @@ Hit Mesh::make_hit(std::uint32_t slot, const TriangleHit& th) const {
     const Vec3 ns = th.b0 * data_.normals[tri.n[0]] + th.b1 * data_.normals[tri.n[1]] +
                     th.b2 * data_.normals[tri.n[2]];
     // Opposite corner normals can cancel; then the geometric normal is the only answer.
-    if (is_finite(ns) && nonzero(ns)) hit.shading_normal = normalize(ns);
+    if (const Vec3 unit = unit_or_zero(ns); unit != Vec3{}) hit.shading_normal = unit;
   }
   return hit;
 }

@@ -86,6 +86,43 @@ inline bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// ---- Directions ------------------------------------------------------------------------
+//
+// One rule for every vector an input gives as a direction (a normal, an axis, an edge, a
+// view): it is finite and its largest component magnitude m is at least
+// kMinDirectionComponent. Then (1/m)·v neither overflows nor loses the direction (its largest
+// component is ±1, its length in [1, √3]); and as no number of a scene exceeds 1e30, v · v
+// and the cross product of two such vectors stay far inside the doubles' range, so
+// normalize(v) is exact to rounding. Below the floor (a subnormal m such as 1e-311) 1/m
+// overflows and the direction becomes NaN. The floor is the inverse of the largest number a
+// scene may hold, the same one the scale factors keep to.
+inline constexpr double kMinDirectionComponent = 1e-30;
+
+inline double largest_magnitude(const Vec3& v) { return max_component(abs(v)); }
+
+inline bool is_direction(const Vec3& v) {
+  return is_finite(v) && largest_magnitude(v) >= kMinDirectionComponent;
+}
+
+// v multiplied by the inverse of its largest component magnitude, so that the largest
+// component becomes ±1; v must be a direction (is_direction), or 1/m may overflow.
+inline Vec3 rescaled(const Vec3& v) {
+  const double m = largest_magnitude(v);
+  return m > 0 ? v / m : v;
+}
+
+// The unit vector along any finite non-zero v, or the zero vector for a zero or non-finite
+// one: for internal sums and interpolations, not for what an input gives. Where v · v is
+// safely representable (m in [1e-150, 1e150]) it is normalize(v) itself; elsewhere v is
+// first divided by m component by component (not multiplied by 1/m, which overflows for a
+// subnormal m).
+inline Vec3 unit_or_zero(const Vec3& v) {
+  const double m = largest_magnitude(v);
+  if (!(m > 0) || !is_finite(v)) return {};
+  if (m >= 1e-150 && m <= 1e150) return normalize(v);
+  return normalize(Vec3{v.x / m, v.y / m, v.z / m});
+}
+
 inline std::ostream& operator<<(std::ostream& out, const Vec3& v) {
   return out << '(' << v.x << ", " << v.y << ", " << v.z << ')';
 }

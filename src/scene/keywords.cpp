@@ -137,6 +137,10 @@ std::optional<ParseError> handle_camera(SceneBuilder& b, const Statement& s, con
     return s.error(s.has("at") ? s.where("at") : s.where("eye"),
                    "'eye' and 'at' are the same point (no view direction)");
   }
+  if (!is_direction(c.eye - c.at)) {
+    return s.error(s.has("at") ? s.where("at") : s.where("eye"),
+                   "the view direction (eye - at) " + too_short());
+  }
   // up must not be parallel to the view direction eye - at: |v × up| = 0.
   const Vec3 view = normalize(rescaled(c.eye - c.at));
   const Vec3 up = normalize(rescaled(c.up));
@@ -247,12 +251,23 @@ std::optional<ParseError> handle_quadric(SceneBuilder& b, const Statement& s, co
 
 std::optional<ParseError> handle_triangle(SceneBuilder& b, const Statement& s, const KeywordRow&) {
   Point3 p[3];
+  const Token* key[3] = {};
   int n = 0;
   for (const Entry& e : s.entries) {
-    if (e.spec->name == "v") p[n++] = {e.numbers[0], e.numbers[1], e.numbers[2]};
+    if (e.spec->name == "v") {
+      key[n] = &e.key;
+      p[n++] = {e.numbers[0], e.numbers[1], e.numbers[2]};
+    }
   }
   // Zero area: |(P2-P1) × (P3-P1)| vanishes relative to the edge lengths (this also
   // catches a repeated vertex).
+  // Each edge from P1 must be a direction first, or rescaling it overflows.
+  for (int i = 1; i < 3; ++i) {
+    const Vec3 edge = p[i] - p[0];
+    if (edge != Vec3{} && !is_direction(edge)) {
+      return s.error(*key[i], "the edge from the first vertex to this one " + too_short());
+    }
+  }
   const Vec3 e1 = rescaled(p[1] - p[0]);
   const Vec3 e2 = rescaled(p[2] - p[0]);
   if (length(cross(e1, e2)) <= 1e-12 * length(e1) * length(e2)) {
@@ -271,6 +286,10 @@ std::optional<ParseError> handle_axial(SceneBuilder& b, const Statement& s, cons
   if (base == far_end) {
     return s.error(s.where(end),
                    "'base' and '" + std::string(end) + "' are the same point (zero-length axis)");
+  }
+  if (!is_direction(far_end - base)) {
+    return s.error(s.where(end),
+                   "the axis from 'base' to '" + std::string(end) + "' " + too_short());
   }
   return b.add_node(
       s, std::make_shared<AxialShape>(base, far_end, s.number("radius", 1), !s.has("open")));

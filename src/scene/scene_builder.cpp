@@ -86,14 +86,22 @@ std::optional<ParseError> check_composed(const Statement& s, const Transform& wo
   return std::nullopt;
 }
 
+// A bounded shape's world box must also keep within ±1e30, the range the top-level BVH
+// stores its boxes in as floats (a sphere of radius 1e30 moved by 1e30 is not).
+std::optional<ParseError> check_bounds(const Statement& s, const Shape& shape,
+                                       const Transform& world) {
+  const Aabb object = shape.bounds();
+  if (!object.is_finite()) return std::nullopt;  // unbounded shapes are never in the tree
+  const Aabb box = world.is_identity() ? object : object.transformed(world.matrix());
+  const double reach = std::max(largest_magnitude(box.lo), largest_magnitude(box.hi));
+  if (box.is_finite() && reach <= kMaxSceneNumber) return std::nullopt;
+  return s.error(s.keyword, "with its transforms, its bounds reach " + shortest(reach) +
+                                ", beyond ±1e30 (keep the object and its moves within it)");
+}
+
 }  // namespace
 
 std::span<const KeySpec> transform_keys() { return kTransformKeys; }
-
-Vec3 rescaled(const Vec3& v) {
-  const double m = max_component(abs(v));
-  return m > 0 ? v / m : v;
-}
 
 std::optional<int> SceneBuilder::first_line_of(std::string_view keyword) const {
   const auto it = single_lines_.find(std::string(keyword));
@@ -154,10 +162,14 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
                                        std::to_string(it->second) + ")");
     }
   }
-  const Transform world = node.parent >= 0
-                              ? scene.world_from_node(node.parent) * node.parent_from_local
-                              : node.parent_from_local;
+  const Transform world = open_groups_.empty()
+                              ? node.parent_from_local
+                              : open_groups_.back().world_from_group * node.parent_from_local;
   if (std::optional<ParseError> e = check_composed(s, world)) return e;
+  if (node.shape) {
+    if (std::optional<ParseError> e = check_bounds(s, *node.shape, world)) return e;
+  }
+  last_world_ = world;
   const int index = static_cast<int>(scene.nodes.size());
   if (node.parent >= 0) scene.nodes[node.parent].children.push_back(index);
   kinds_.emplace_back(s.keyword.text);
@@ -166,7 +178,8 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
 }
 
 void SceneBuilder::open_group(const Statement& s) {
-  open_groups_.push_back({static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword});
+  open_groups_.push_back(
+      {static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword, last_world_});
 }
 
 bool SceneBuilder::close_group() {

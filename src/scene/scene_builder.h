@@ -25,10 +25,6 @@ namespace rt {
 // written: translate, scale, rotate and the `about` point that may follow a rotate.
 std::span<const KeySpec> transform_keys();
 
-// Some checks compare vectors of any magnitude; they divide by the largest component first
-// so that squaring neither overflows nor underflows.
-Vec3 rescaled(const Vec3& v);
-
 class SceneBuilder {
  public:
   explicit SceneBuilder(std::string file) : file_(std::move(file)) {}
@@ -72,6 +68,7 @@ class SceneBuilder {
     int node;
     int line;
     Token keyword;
+    Transform world_from_group;  // composed once, for each of its parts
   };
 
   void name_unnamed_nodes();
@@ -83,6 +80,7 @@ class SceneBuilder {
   std::map<std::pair<int, std::string>, int> names_;  // (parent, name) -> line
   std::vector<std::string> kinds_;                    // per node: its keyword
   std::vector<OpenGroup> open_groups_;
+  Transform last_world_;  // world_from_node of the node added last
   bool any_light_line_ = false;
 };
 

@@ -34,6 +34,10 @@ const Token& Statement::where(std::string_view key) const {
   return e ? e->key : keyword;
 }
 
+std::string too_short() {
+  return "is too short to normalise (its largest component is below 1e-30)";
+}
+
 ParseError Statement::error(const Token& at, const std::string& message) const {
   return {{file, line, at.column}, label + ": " + message};
 }
@@ -186,6 +190,11 @@ class StatementReader {
       switch (k.rule) {
         case Rule::Positive:
           if (!(n[j] > 0)) return s_.error(e.values[j], shown + " must be positive, got " + value);
+          // Squared (a radius) or inverted (a window), a smaller length underflows.
+          if (n[j] < kMinDirectionComponent) {
+            return s_.error(e.values[j],
+                            shown + " " + value + " is below 1e-30, the smallest allowed");
+          }
           break;
         case Rule::NonNegative:
           if (n[j] < 0) {
@@ -210,14 +219,13 @@ class StatementReader {
           break;
       }
     }
-    if (k.rule == Rule::NonZeroVector && n[0] == 0 && n[1] == 0 && n[2] == 0) {
-      return s_.error(e.key, shown + " must not be the zero vector");
+    if (k.rule != Rule::NonZeroVector && k.rule != Rule::RotateAxis) return std::nullopt;
+    const std::string what = shown + (k.rule == Rule::RotateAxis ? " axis" : "");
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) {
+      const std::string usage = k.rule == Rule::RotateAxis ? " (rotate AX AY AZ DEG)" : "";
+      return s_.error(e.key, what + " must not be the zero vector" + usage);
     }
-    if (k.rule == Rule::RotateAxis && n[0] == 0 && n[1] == 0 && n[2] == 0) {
-      return s_.error(e.key, shown +
-                                 " axis must not be the zero vector (rotate AX AY AZ "
-                                 "DEG)");
-    }
+    if (!is_direction({n[0], n[1], n[2]})) return s_.error(e.key, what + " " + too_short());
     return std::nullopt;
   }
 

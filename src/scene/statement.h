@@ -29,11 +29,11 @@ enum class Values { Numbers, Word, Flag };
 // The check each value of a key must pass.
 enum class Rule {
   Any,
-  Positive,       // every value > 0 (radius, radii, window, distance)
+  Positive,       // every value > 0, and at least 1e-30 (radius, radii, window, distance)
   NonNegative,    // every value >= 0 (colours, coefficients, intensity)
   NonZero,        // no value is 0, nor below 1e-30 in magnitude (scale factors)
-  NonZeroVector,  // not all values 0 (normal, direction, up)
-  RotateAxis,     // the first three values are not all 0 (rotate)
+  NonZeroVector,  // a direction, is_direction() (normal, direction, up)
+  RotateAxis,     // the first three values are a direction (rotate)
   FieldOfView,    // 0 < value < 180
 };
 
@@ -100,6 +100,10 @@ struct Statement {
 // into `s`, whose file, line, keyword and label the caller has set.
 std::optional<ParseError> read_keys(std::span<const Token> tokens, const StatementForm& form,
                                     Statement& s);
+
+// The end of the message for a vector that is not zero but fails is_direction (math/vec3.h):
+// "is too short to normalise (…)".
+std::string too_short();
 
 // "a, b or c": for the lists of accepted words in messages.
 std::string or_list(const std::vector<std::string_view>& words);

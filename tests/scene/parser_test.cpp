@@ -212,6 +212,60 @@ const ErrorCase kErrors[] = {
     {"quadric coefficients 0 0 0 0 0 0 0 0 0 1",
      "t.scene:1:9: error: quadric: coefficients A to I are all zero (no surface)"},
 
+    // Vectors too short to normalise: 1/m overflows for a subnormal largest component m, so
+    // every direction keeps to the same floor as the scale factors (math/vec3.h).
+    {"plane point 0 0 0 normal 0 1e-311 0",
+     "t.scene:1:19: error: plane: 'normal' is too short to normalise (its largest component is "
+     "below 1e-30)"},
+    {"plane point 0 0 0 normal 1e-31 -1e-31 0",
+     "t.scene:1:19: error: plane: 'normal' is too short to normalise (its largest component is "
+     "below 1e-30)"},
+    {"light directional direction 0 1e-311 0",
+     "t.scene:1:19: error: light directional: 'direction' is too short to normalise (its "
+     "largest component is below 1e-30)"},
+    {"camera up 0 1e-311 0",
+     "t.scene:1:8: error: camera: 'up' is too short to normalise (its largest component is "
+     "below 1e-30)"},
+    {"camera eye 0 0 1e-310",
+     "t.scene:1:8: error: camera: the view direction (eye - at) is too short to normalise (its "
+     "largest component is below 1e-30)"},
+    {"camera eye 1e-310 0 0 at 0 0 0",
+     "t.scene:1:23: error: camera: the view direction (eye - at) is too short to normalise (its "
+     "largest component is below 1e-30)"},
+    {"sphere center 0 0 0 radius 1 rotate 0 1e-312 0 30",
+     "t.scene:1:30: error: sphere: 'rotate' axis is too short to normalise (its largest "
+     "component is below 1e-30)"},
+    {"group rotate 1e-40 0 0 90\nend",
+     "t.scene:1:7: error: group: 'rotate' axis is too short to normalise (its largest component "
+     "is below 1e-30)"},
+    {"cylinder base 0 0 0 top 0 1e-310 0 radius 1",
+     "t.scene:1:21: error: cylinder: the axis from 'base' to 'top' is too short to normalise "
+     "(its largest component is below 1e-30)"},
+    {"cone base 0 0 0 apex 0 1e-310 0 radius 1",
+     "t.scene:1:17: error: cone: the axis from 'base' to 'apex' is too short to normalise (its "
+     "largest component is below 1e-30)"},
+    {"triangle v 0 0 0 v 1e-310 0 0 v 0 1e-310 0",
+     "t.scene:1:18: error: triangle: the edge from the first vertex to this one is too short to "
+     "normalise (its largest component is below 1e-30)"},
+    {"triangle v 0 0 0 v 1 0 0 v 0 1e-31 0",
+     "t.scene:1:26: error: triangle: the edge from the first vertex to this one is too short to "
+     "normalise (its largest component is below 1e-30)"},
+    {"sphere center 0 0 0 radius 1e-310",
+     "t.scene:1:28: error: sphere: 'radius' 1e-310 is below 1e-30, the smallest allowed"},
+    {"ellipsoid center 0 0 0 radii 1 1e-31 1",
+     "t.scene:1:32: error: ellipsoid: 'radii' 1e-31 is below 1e-30, the smallest allowed"},
+    {"cylinder base 0 0 0 top 0 1 0 radius 1e-300",
+     "t.scene:1:38: error: cylinder: 'radius' 1e-300 is below 1e-30, the smallest allowed"},
+    {"camera window 1e-40 1",
+     "t.scene:1:15: error: camera: 'window' 1e-40 is below 1e-30, the smallest allowed"},
+    // Bounds beyond the range the top-level BVH stores, with or without transforms.
+    {"sphere center 1e30 0 0 radius 1e30",
+     "t.scene:1:1: error: sphere: with its transforms, its bounds reach 2e+30, beyond ±1e30 "
+     "(keep the object and its moves within it)"},
+    {"group translate 1e29 0 0\n  sphere center 0 0 0 radius 1e30\nend",
+     "t.scene:2:3: error: sphere: with its transforms, its bounds reach 1.1e+30, beyond ±1e30 "
+     "(keep the object and its moves within it)"},
+
     // The camera's frame.
     {"camera eye 0 5 0",
      "t.scene:1:1: error: camera: 'up' is parallel to the view direction (eye - at)"},
@@ -461,6 +515,29 @@ TEST(Parser, EveryShape) {
   CHECK_EQ(std::string(scene.nodes[8].shape->kind_name()), std::string("cone"));
   CHECK_EQ(scene.find("funnel"), 8);
   CHECK_EQ(scene.primitives().size(), 9u);
+}
+
+// Components up to the 1e30 cap square to 1e60 at most: huge directions normalise exactly.
+TEST(Parser, HugeDirectionsNormalise) {
+  const rt::Scene scene = parse(
+      "camera eye 1e30 0 0 at -1e30 0 0 up 0 1e30 1e30\n"
+      "light directional direction -1e30 0 1e30\n"
+      "plane point 0 0 0 normal 1e30 1e30 0\n"
+      "sphere center 0 0 0 radius 1 rotate 1e30 0 0 90\n"
+      "triangle v -1e30 -1e30 0 v 1e30 -1e30 0 v 0 1e30 0\n"
+      "cylinder base 0 -1e29 0 top 0 1e29 0 radius 1e29\n");
+  const double h = std::sqrt(0.5);
+  CHECK_NEAR(scene.lights[0].direction.x, -h, kTol);
+  CHECK_NEAR(scene.lights[0].direction.z, h, kTol);
+  const Vec3 n = shape_of<rt::Plane>(scene, 0).unit_normal();
+  CHECK_NEAR(n.x, h, kTol);
+  CHECK_NEAR(n.y, h, kTol);
+  // rotate 1e30 0 0 90 is a quarter turn about x: y goes to z.
+  check_point(scene.primitives()[1].world_from_object.apply_point({0, 1, 0}), {0, 0, 1},
+              __LINE__);
+  const Vec3 tn = shape_of<rt::Triangle>(scene, 2).normal({0, 0, 0});
+  CHECK_NEAR(tn.z, 1.0, kTol);
+  CHECK(rt::is_finite(shape_of<rt::Cylinder>(scene, 3).centre()));
 }
 
 TEST(Parser, CommentsBlankLinesCrlfAndTabs) {
