@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -62,6 +63,36 @@ double orient(const Point2& a, const Point2& b, const Point2& c) {
   return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
 }
 
+// Whether the projected polygon is strictly convex: every corner turns the polygon's way,
+// sign·orient(p_{i-1}, p_i, p_{i+1}) > 0, and the turns add up to one full turn, not two or
+// more (a star polygon turns the same way at every corner too). Linear in the corners.
+bool is_strictly_convex(const std::vector<Point2>& p, double sign) {
+  const std::size_t n = p.size();
+  double turning = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = p[(i + n - 1) % n];
+    const Point2& b = p[i];
+    const Point2& c = p[(i + 1) % n];
+    const double turn = sign * orient(a, b, c);
+    if (!(turn > 0.0)) return false;
+    // The exterior angle at b, between the edges a->b and b->c, in (0, pi).
+    const double along = (b.u - a.u) * (c.u - b.u) + (b.v - a.v) * (c.v - b.v);
+    turning += std::atan2(turn, along);
+  }
+  return turning < 3.0 * std::numbers::pi;  // 2 pi for one turn; 4 pi or more otherwise
+}
+
+// A strictly convex polygon: the triangles ear clipping would cut (the corner at the start of
+// the ring is always an ear), made in linear time: a fan about the last corner, then the
+// last three corners.
+std::vector<std::array<int, 3>> convex_fan(int n) {
+  std::vector<std::array<int, 3>> out;
+  out.reserve(n - 2);
+  for (int i = 0; i + 3 < n; ++i) out.push_back({n - 1, i, i + 1});
+  out.push_back({n - 3, n - 2, n - 1});
+  return out;
+}
+
 // Triangles as triples of indices into `corners`, wound as the polygon is.
 std::vector<std::array<int, 3>> triangulate(const std::vector<Point3>& positions,
                                             const std::vector<Corner>& corners) {
@@ -94,6 +125,7 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point3>& positions
     const Point3& p = positions[corners[i].v];
     p2[i] = {p[(k + 1) % 3], p[(k + 2) % 3]};
   }
+  if (is_strictly_convex(p2, sign)) return convex_fan(n);
 
   std::vector<int> ring(n);  // the corners still in the polygon, in order
   for (int i = 0; i < n; ++i) ring[i] = i;

@@ -69,16 +69,29 @@ bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
 
 void Scene::flatten() {
   primitives_.clear();
+  // Each node's world transform from its group's, once per group: a group comes before its
+  // parts in `nodes`, so one pass in order finds every group's ready, and the cost stays
+  // linear however deep the nesting (world_from_node per leaf would walk to the root).
+  std::vector<int> group_slot(nodes.size(), -1);
+  std::vector<Transform> group_world;
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
     const SceneNode& n = nodes[i];
-    if (n.is_group()) continue;
+    assert(n.parent < i && "a group precedes its parts");
+    const Transform world = n.parent < 0
+                                ? n.parent_from_local
+                                : group_world[group_slot[n.parent]] * n.parent_from_local;
+    if (n.is_group()) {
+      group_slot[i] = static_cast<int>(group_world.size());
+      group_world.push_back(world);
+      continue;
+    }
     Primitive p;
     p.node = i;
     p.shape = n.shape.get();
     // The kind's counter is found once here, not on every counted ray.
     p.kind = shape_kind_index(n.shape->kind_name());
     assert(p.kind >= 0 && "every kind of shape has a row in the keyword table");
-    p.world_from_object = world_from_node(i);
+    p.world_from_object = world;
     p.identity = p.world_from_object.is_identity();
     p.world_bounds = p.identity ? n.shape->bounds()
                                 : n.shape->bounds().transformed(p.world_from_object.matrix());

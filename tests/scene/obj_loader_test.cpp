@@ -145,6 +145,28 @@ TEST(ObjLoader, EarClippingPreservesAreaOfConcavePolygons) {
   check_triangulation({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, "square");
 }
 
+// A strictly convex polygon is cut as ear clipping would cut it (the first corner of the
+// ring is always an ear), in linear time: a fan about the last corner, then the last three.
+TEST(ObjLoader, ConvexPolygonsAreFannedAsEarClippingWould) {
+  std::vector<Point3> hexagon;
+  for (int i = 0; i < 6; ++i) {
+    const double a = i * std::numbers::pi / 3.0;
+    hexagon.push_back({std::cos(a), std::sin(a), 0});
+  }
+  const MeshData m = parse_ok(polygon_text(hexagon));
+  const std::uint32_t want[4][3] = {{5, 0, 1}, {5, 1, 2}, {5, 2, 3}, {3, 4, 5}};
+  REQUIRE(m.triangles.size() == 4u);
+  for (int t = 0; t < 4; ++t) {
+    TEST_CONTEXT("triangle " << t);
+    for (int k = 0; k < 3; ++k) CHECK_EQ(m.triangles[t].v[k], want[t][k]);
+  }
+  // 10^5 corners on the parabola y = x^2 (exact in doubles), a fraction of a second; ear
+  // clipping took minutes.
+  std::vector<Point3> parabola;
+  for (int i = 0; i < 100000; ++i) parabola.push_back({double(i), double(i) * i, 0});
+  check_triangulation(parabola, "10^5 corners");
+}
+
 TEST(ObjLoader, DegeneratePolygonStillGivesNMinusTwoTriangles) {
   const MeshData m = parse_ok("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n");
   CHECK_EQ(m.triangles.size(), std::size_t{2});  // all zero-area: the Mesh skips them

@@ -4,9 +4,11 @@
 
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "harness/test.h"
+#include "scene/parser.h"
 
 namespace {
 
@@ -110,3 +112,19 @@ TEST(SceneBuilder, AnOpenGroupAtTheEnd) {
 }
 
 }  // namespace
+
+// Nesting costs linear time: each part composes its group's transform once, and update()
+// flattens the tree in one pass (10^5 levels took minutes when each node walked to the root).
+TEST(SceneBuilder, DeepNestingIsLinear) {
+  constexpr int kDepth = 20000;
+  std::string text;
+  for (int i = 0; i < kDepth; ++i) text += "group translate 1e-3 0 0\n";
+  text += "sphere center 0 0 0 radius 1\n";
+  for (int i = 0; i < kDepth; ++i) text += "end\n";
+  const auto result = rt::parse_scene(text, "deep.scene");
+  REQUIRE(std::holds_alternative<rt::Scene>(result));
+  const rt::Scene& scene = std::get<rt::Scene>(result);
+  REQUIRE(scene.primitives().size() == 1u);
+  const rt::Point3 centre = scene.primitives()[0].world_from_object.apply_point({});
+  CHECK_NEAR(centre.x, kDepth * 1e-3, 1e-9);
+}
