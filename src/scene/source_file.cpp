@@ -8,29 +8,83 @@
 
 namespace rt {
 
+namespace {
+
+// "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use.
+std::string size_text(std::uint64_t bytes) {
+  if (bytes >= (1u << 30) && bytes % (1u << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
+  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+// The line structure of the bytes read so far: which line is open and how long it is.
+struct LineCounter {
+  int line = 1;
+  std::size_t length = 0;
+  // Counts `chunk`; false as soon as a line passes `max` bytes (0: no limit).
+  bool add(const char* chunk, std::size_t n, std::size_t max) {
+    if (max == 0) return true;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (chunk[i] == '\n') {
+        ++line;
+        length = 0;
+      } else if (++length > max) {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
-                                                       std::string_view what) {
-  const auto fail = [&](std::string_view step, std::error_code reason) {
-    return ParseError{{path, 1, 1},
-                      std::string(step) + " " + std::string(what) + ": " + reason.message()};
+                                                       std::string_view what,
+                                                       const ReadLimits& limits) {
+  const auto fail = [&](std::string_view step, const std::string& reason, int line = 1) {
+    return ParseError{{path, line, 1}, std::string(step) + " " + std::string(what) + ": " + reason};
   };
+  const auto fail_errno = [&](std::string_view step, std::error_code reason) {
+    return fail(step, reason.message());
+  };
+  const std::string too_large = "larger than " + size_text(limits.max_bytes) +
+                                ", the largest file rayterm reads";
   // A directory opens without complaint on some systems and fails only when read: say so
-  // before opening, the same way everywhere.
+  // before opening, the same way everywhere. A regular file too large is refused unread.
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) {
-    return fail("cannot read", std::make_error_code(std::errc::is_a_directory));
+    return fail_errno("cannot read", std::make_error_code(std::errc::is_a_directory));
+  }
+  if (std::filesystem::is_regular_file(path, ignored)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+    if (!ignored && size > limits.max_bytes) return fail("cannot read", too_large);
   }
   errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail("cannot open", {errno, std::generic_category()});
+  if (!f) return fail_errno("cannot open", {errno, std::generic_category()});
+  // Devices, pipes and files that grow are read up to the same caps, never further.
   std::string text;
+  LineCounter lines;
   char buffer[1 << 14];
   std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    if (text.size() + n > limits.max_bytes) {
+      std::fclose(f);
+      return fail("cannot read", too_large);
+    }
+    if (!lines.add(buffer, n, limits.max_line_bytes)) {
+      std::fclose(f);
+      return fail("cannot read", "line " + std::to_string(lines.line) + " is longer than " +
+                                     size_text(limits.max_line_bytes) +
+                                     ", the longest line rayterm reads",
+                  lines.line);
+    }
+    text.append(buffer, n);
+  }
   const bool read_failed = std::ferror(f) != 0;
   const int read_error = errno;
   std::fclose(f);
-  if (read_failed) return fail("cannot read", {read_error, std::generic_category()});
+  if (read_failed) return fail_errno("cannot read", {read_error, std::generic_category()});
   return text;
 }
 

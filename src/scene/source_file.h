@@ -3,6 +3,8 @@
 // with the same words.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -11,12 +13,26 @@
 
 namespace rt {
 
+// What one file may hold (README, "Limits"): generous for real models (a 10M-triangle scan
+// is well under either), small enough that a hostile input is refused long before memory
+// runs out. `/dev/zero`, a pipe or a file that grows while read stop at the same caps.
+inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t{2} << 30;  // 2 GiB
+inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      // 1 MiB, text formats
+
+struct ReadLimits {
+  std::uint64_t max_bytes = kMaxFileBytes;
+  std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
+};
+
 // The whole of the file at `path` (used as given), or a ParseError located at 1:1 of that
 // path. `what` names the file in the message: "cannot open WHAT: REASON" when the file cannot
 // be opened (it does not exist, or may not be read), "cannot read WHAT: REASON" when it opens
 // but its bytes cannot be read (a directory: "Is a directory"). A caller that reports the
 // error elsewhere (at the scene line naming a mesh) keeps the message and moves the location.
+// A file beyond `limits` is refused with "cannot read WHAT: …" saying which cap it passed, at
+// 1:1 for its size and at the line's start for a line too long; reading stops there.
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
-                                                       std::string_view what = "file");
+                                                       std::string_view what = "file",
+                                                       const ReadLimits& limits = {});
 
 }  // namespace rt

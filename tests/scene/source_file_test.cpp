@@ -53,3 +53,32 @@ TEST(SourceFile, Directory) {
 }
 
 }  // namespace
+
+// The caps, made small: a regular file too large is refused unread, a device or a line
+// too long as soon as the reading passes the cap, at the line's start.
+TEST(SourceFile, Limits) {
+  std::FILE* f = std::fopen("source_file_cap.txt", "wb");
+  REQUIRE(f != nullptr);
+  std::fputs("ab\ncdefgh\n", f);
+  std::fclose(f);
+  const auto read = [](const std::string& path, rt::ReadLimits limits) {
+    const auto result = rt::read_source_file(path, "file", limits);
+    if (const auto* e = std::get_if<rt::ParseError>(&result)) return e->to_string();
+    return std::get<std::string>(result);
+  };
+  CHECK_EQ(read("source_file_cap.txt", {9, 0}),
+           std::string("source_file_cap.txt:1:1: error: cannot read file: larger than 9 bytes, "
+                       "the largest file rayterm reads"));
+  CHECK_EQ(read("source_file_cap.txt", {100, 5}),
+           std::string("source_file_cap.txt:2:1: error: cannot read file: line 2 is longer than "
+                       "5 bytes, the longest line rayterm reads"));
+  CHECK_EQ(read("source_file_cap.txt", {10, 6}), std::string("ab\ncdefgh\n"));
+  std::remove("source_file_cap.txt");
+  // /dev/zero has no end and no newline: the default line cap stops it at 1 MiB.
+  CHECK_EQ(read("/dev/zero", {}),
+           std::string("/dev/zero:1:1: error: cannot read file: line 1 is longer than 1 MiB, "
+                       "the longest line rayterm reads"));
+  CHECK_EQ(read("/dev/zero", {1u << 16, 0}),
+           std::string("/dev/zero:1:1: error: cannot read file: larger than 65536 bytes, the "
+                       "largest file rayterm reads"));
+}
