@@ -327,7 +327,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   }
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
-  const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'");
+  const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'",
+                                     read_limits(path.string()));
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   const std::string& bytes = std::get<std::string>(text);
   auto loaded = parse_mesh(bytes, mesh_format(path.string(), bytes), path.string());

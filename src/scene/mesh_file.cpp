@@ -99,6 +99,13 @@ FileFormat mesh_format(std::string_view path, std::string_view bytes) {
   return format && *format != FileFormat::Scene ? *format : FileFormat::Obj;
 }
 
+ReadLimits read_limits(std::string_view path) {
+  const std::optional<FileFormat> format = format_from_name(path);
+  ReadLimits limits;
+  if (format == FileFormat::Stl || format == FileFormat::Ply) limits.max_line_bytes = 0;
+  return limits;
+}
+
 std::string format_list() {
   std::string list;
   const std::size_t n = std::size(kExtensions);

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "geometry/mesh.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -24,6 +25,10 @@ std::optional<FileFormat> format_from_name(std::string_view path);
 std::optional<FileFormat> format_from_content(std::string_view bytes);
 // "a .scene, .obj, .stl, .ply or .nff file": the formats, for messages.
 std::string format_list();
+
+// The caps a file of this name is read with: a binary format (.stl, .ply) has no line cap,
+// since its bytes are not lines; every other file has the text formats' caps.
+ReadLimits read_limits(std::string_view path);
 
 // The format of a mesh file named on a scene's `mesh` line: by name, else by content, else
 // OBJ (what every mesh file was before the other formats).

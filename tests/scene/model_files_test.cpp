@@ -2,6 +2,8 @@
 // (mesh_file): hand-written files of each form, binary ones built here in both byte orders,
 // the "solid" header trap, polygons, optional parts left out, and a table of malformed
 // files with their exact messages and locations.
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +11,7 @@
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/mesh_file.h"
+#include "scene/source_file.h"
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
 
@@ -311,4 +314,25 @@ TEST(ModelFiles, WeldSharesEqualCorners) {
   CHECK_EQ(m.positions.size(), std::size_t{4});
   CHECK_EQ(m.triangles[0].v[1], m.triangles[1].v[0]);
   CHECK_EQ(m.triangles[0].v[2], m.triangles[1].v[2]);
+}
+
+// A binary STL has no lines: one past the text formats' 1 MiB line cap, with no newline byte
+// at all, is read whole through the file reader (and a .scene of it would be refused).
+TEST(ModelFiles, BinaryStlBeyondTheLineCapReads) {
+  std::vector<model_bytes::Tri> many(22000, kTwo[0]);
+  const std::string bytes = model_bytes::binary_stl("no newline here", many);
+  REQUIRE(bytes.size() > rt::kMaxLineBytes);
+  REQUIRE(bytes.find('\n') == std::string::npos);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::filesystem::path stl = dir / "rayterm_line_cap_test.stl";
+  std::ofstream(stl, std::ios::binary) << bytes;
+  const auto read = rt::read_source_file(stl.string(), "file", rt::read_limits(stl.string()));
+  CHECK(std::holds_alternative<std::string>(read));
+  const std::filesystem::path scene = dir / "rayterm_line_cap_test.scene";
+  std::filesystem::copy_file(stl, scene, std::filesystem::copy_options::overwrite_existing);
+  const auto refused =
+      rt::read_source_file(scene.string(), "file", rt::read_limits(scene.string()));
+  CHECK(std::holds_alternative<ParseError>(refused));
+  std::filesystem::remove(stl);
+  std::filesystem::remove(scene);
 }
