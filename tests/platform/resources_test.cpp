@@ -2,6 +2,7 @@
 // the process touches.
 #include "platform/resources.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -16,10 +17,11 @@ TEST(Resources, PeakResidentGrowsWithTouchedMemory) {
   const std::optional<std::uint64_t> before = rt::peak_resident_bytes();
   REQUIRE(before.has_value());
 
-  // 64 MiB, every page written, so it is resident while we measure.
-  std::vector<unsigned char> block(64 * kMiB, 1);
-  volatile unsigned char sink = block[block.size() / 2];
-  (void)sink;
+  // 64 MiB, every page written through a volatile pointer, so it is resident while we
+  // measure (clang drops an allocation whose contents are never observed).
+  std::vector<unsigned char> block(64 * kMiB);
+  volatile unsigned char* pages = block.data();
+  for (std::size_t i = 0; i < block.size(); i += 4096) pages[i] = 1;
 
   const std::optional<std::uint64_t> after = rt::peak_resident_bytes();
   REQUIRE(after.has_value());
