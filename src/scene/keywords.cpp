@@ -313,7 +313,8 @@ void map_face_materials(const SceneBuilder& b, const MeshData& data, SceneNode& 
 
 // mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
 // folder. A file that cannot be read is reported at the `file` value; errors inside it come
-// back at MESH-FILE:LINE:COL. `smooth on` welds equal vertices first (STL repeats them). Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
+// back at MESH-FILE:LINE:COL. `smooth on` welds equal vertices first (STL repeats them).
+// Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
 // Mesh and counted in one warning.
 std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const KeywordRow&) {
   const Token& file = s.find("file")->values[0];
@@ -360,31 +361,35 @@ std::optional<ParseError> handle_end(SceneBuilder& b, const Statement& s, const 
 // The keyword table.
 
 constexpr KeywordRow kKeywords[] = {
-    {"camera", "", false, false, kCameraKeys, handle_camera, "", "the camera (one line at most)"},
+    {"camera", "", false, false, kCameraKeys, handle_camera, "", "the camera (one line at most)",
+     ""},
     {"background", "", false, false, kBackgroundKeys, handle_background, "",
-     "the colour of rays that hit nothing (one line at most)"},
-    {"material", "", true, false, kMaterialKeys, handle_material, "", "a named material"},
+     "the colour of rays that hit nothing (one line at most)", ""},
+    {"material", "", true, false, kMaterialKeys, handle_material, "", "a named material", ""},
     {"light", "ambient", false, false, kAmbientLightKeys, handle_ambient_light, "",
-     "an ambient light"},
-    {"light", "point", false, false, kPointLightKeys, handle_point_light, "", "a point light"},
+     "an ambient light", ""},
+    {"light", "point", false, false, kPointLightKeys, handle_point_light, "", "a point light", ""},
     {"light", "directional", false, false, kDirectionalLightKeys, handle_directional_light, "",
-     "a directional light"},
-    {"plane", "", false, true, kPlaneKeys, handle_plane, "plane", "an infinite plane"},
-    {"sphere", "", false, true, kSphereKeys, handle_sphere, "sphere", "a sphere"},
+     "a directional light", ""},
+    {"plane", "", false, true, kPlaneKeys, handle_plane, "plane", "an infinite plane",
+     "plane point 0 0 0 normal 0 1 0"},
+    {"sphere", "", false, true, kSphereKeys, handle_sphere, "sphere", "a sphere",
+     "sphere center 0 0 0 radius 1"},
     {"ellipsoid", "", false, true, kEllipsoidKeys, handle_ellipsoid, "ellipsoid",
-     "an ellipsoid with axis-aligned radii"},
+     "an ellipsoid with axis-aligned radii", "ellipsoid center 0 0 0 radii 1 2 3"},
     {"quadric", "", false, true, kQuadricKeys, handle_quadric, "quadric",
-     "a general quadric surface"},
-    {"triangle", "", false, true, kTriangleKeys, handle_triangle, "triangle", "a triangle"},
+     "a general quadric surface", "quadric coefficients 1 1 1 0 0 0 0 0 0 -1"},
+    {"triangle", "", false, true, kTriangleKeys, handle_triangle, "triangle", "a triangle",
+     "triangle v 0 0 0 v 1 0 0 v 0 1 0"},
     {"cylinder", "", false, true, kCylinderKeys, handle_axial<Cylinder>, "cylinder",
-     "a cylinder, capped unless open"},
+     "a cylinder, capped unless open", "cylinder base 0 0 0 top 0 1 0 radius 1"},
     {"cone", "", false, true, kConeKeys, handle_axial<Cone>, "cone",
-     "a cone, its base capped unless open"},
+     "a cone, its base capped unless open", "cone base 0 0 0 apex 0 1 0 radius 1"},
     {"mesh", "", false, true, kMeshKeys, handle_mesh, "mesh",
-     "a triangle mesh from an OBJ, STL or PLY file"},
+     "a triangle mesh from an OBJ, STL or PLY file", "mesh file models/cube.obj"},
     {"group", "", false, true, kGroupKeys, handle_group, "",
-     "a group: the lines up to its `end` are its parts"},
-    {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group"},
+     "a group: the lines up to its `end` are its parts", ""},
+    {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group", ""},
 };
 
 // The shape rows' kinds, in table order, and a check that TraceCounters has a counter for each.

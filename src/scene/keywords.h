@@ -30,6 +30,7 @@ struct KeywordRow {
   KeywordHandler handler = nullptr;
   std::string_view shape_kind;  // kind_name() of the shape the row builds, or "" (no shape)
   std::string_view builds;      // for the docs: what the statement adds to the scene
+  std::string_view example;     // a whole line that parses alone (shape rows; "" otherwise)
 
   // The keys the statement reader checks the line against.
   StatementForm form() const;

@@ -207,31 +207,22 @@ TEST(Keywords, ReadmeListsTheKeysEveryObjectTakes) {
 
 // One line per shape row, and the kind of shape it must build.
 TEST(Keywords, ShapeRowsNameTheKindTheirShapeReports) {
-  const std::string cube = repo_file("scenes/models/cube.obj");
-  const std::vector<std::pair<std::string_view, std::string>> lines = {
-      {"plane", "plane point 0 0 0 normal 0 1 0"},
-      {"sphere", "sphere center 0 0 0 radius 1"},
-      {"ellipsoid", "ellipsoid center 0 0 0 radii 1 2 3"},
-      {"quadric", "quadric coefficients 1 1 1 0 0 0 0 0 0 -1"},
-      {"triangle", "triangle v 0 0 0 v 1 0 0 v 0 1 0"},
-      {"cylinder", "cylinder base 0 0 0 top 0 1 0 radius 1"},
-      {"cone", "cone base 0 0 0 apex 0 1 0 radius 1"},
-      {"mesh", "mesh file " + cube},
-  };
-  int shape_rows = 0;
+  // Each shape row's example, parsed as a scene in scenes/ (so `models/cube.obj` is found).
+  const std::string scene_file = repo_file("scenes/k.scene");
   for (const rt::KeywordRow& row : rt::keyword_table()) {
-    if (row.shape_kind.empty()) continue;
-    ++shape_rows;
-    CHECK_EQ(std::string(row.shape_kind), std::string(row.keyword));
-    for (const auto& [keyword, line] : lines) {
-      if (keyword != row.keyword) continue;
-      const auto parsed = rt::parse_scene(line, "k.scene");
-      REQUIRE(std::holds_alternative<rt::Scene>(parsed));
-      const rt::Scene& scene = std::get<rt::Scene>(parsed);
-      CHECK_EQ(std::string(scene.nodes[0].shape->kind_name()), std::string(row.shape_kind));
+    if (row.shape_kind.empty()) {
+      CHECK(row.example.empty());
+      continue;
     }
+    TEST_CONTEXT("row " << row.keyword << ": " << row.example);
+    CHECK_EQ(std::string(row.shape_kind), std::string(row.keyword));
+    REQUIRE(row.example.starts_with(row.keyword));
+    const auto parsed = rt::parse_scene(row.example, scene_file);
+    REQUIRE(std::holds_alternative<rt::Scene>(parsed));
+    const rt::Scene& scene = std::get<rt::Scene>(parsed);
+    REQUIRE(scene.nodes.size() == 1u);
+    CHECK_EQ(std::string(scene.nodes[0].shape->kind_name()), std::string(row.shape_kind));
   }
-  CHECK_EQ(shape_rows, static_cast<int>(lines.size()));
 }
 
 // The kinds of shape are the shape rows, in table order; a name without a row has no index.

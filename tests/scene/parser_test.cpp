@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <variant>
+#include <vector>
 
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
@@ -15,6 +17,8 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "harness/test.h"
+#include "scene/keywords.h"
+#include "scene/statement.h"
 
 namespace {
 
@@ -63,14 +67,9 @@ struct ErrorCase {
 };
 
 #define SPHERE_KEYS "(expected name, center, radius, material, translate, scale, rotate or about)"
-#define KEYWORDS                                                                       \
-  "(expected camera, background, material, light, plane, sphere, ellipsoid, quadric, " \
-  "triangle, cylinder, cone, mesh, group or end)"
 
 const ErrorCase kErrors[] = {
-    // Unknown keyword, unknown key.
-    {"sphre center 0 0 0 radius 1", "t.scene:1:1: error: unknown keyword 'sphre' " KEYWORDS},
-    {"\n  # a comment\n  cube size 1", "t.scene:3:3: error: unknown keyword 'cube' " KEYWORDS},
+    // Unknown key (unknown keywords: ParserErrors.UnknownKeywordListsTheTable).
     {"sphere center 0 0 0 radius 1 colour 1",
      "t.scene:1:30: error: sphere: unknown key 'colour' " SPHERE_KEYS},
     {"sphere radius 1 colour 1 0 0 center 0 0 0",
@@ -340,6 +339,21 @@ TEST(ParserErrors, EveryMessageWithLineAndColumn) {
     TEST_CONTEXT("scene:\n" << c.text << "\n");
     CHECK_EQ(error_of(c.text), std::string(c.expected));
   }
+}
+
+// An unknown keyword is answered with every keyword of the table, in its order, once each.
+TEST(ParserErrors, UnknownKeywordListsTheTable) {
+  std::vector<std::string_view> keywords;
+  for (const rt::KeywordRow& row : rt::keyword_table()) {
+    if (keywords.empty() || keywords.back() != row.keyword) keywords.push_back(row.keyword);
+  }
+  const std::string list = "(expected " + rt::or_list(keywords) + ")";
+  CHECK(list.starts_with("(expected camera, background, material, light, plane, sphere"));
+  CHECK(list.ends_with(", group or end)"));
+  CHECK_EQ(error_of("sphre center 0 0 0 radius 1"),
+           "t.scene:1:1: error: unknown keyword 'sphre' " + list);
+  CHECK_EQ(error_of("\n  # a comment\n  cube size 1"),
+           "t.scene:3:3: error: unknown keyword 'cube' " + list);
 }
 
 TEST(ParserErrors, UnreadableFile) {
