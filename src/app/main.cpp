@@ -134,22 +134,31 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
   return ok;
 }
 
-// `trace --rays FILE`: the whole file is checked before anything is printed.
-int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
-  auto file = rt::read_source_file(*cmd.rays_path);
+// A file read and parsed whole (a --rays or --events file), or nullopt after its error is
+// printed as FILE:LINE:COL: error: ….
+template <class Parse>
+auto read_parsed(const std::string& path, Parse parse)
+    -> std::optional<std::variant_alternative_t<0, decltype(parse(std::string_view{}, path))>> {
+  const auto file = rt::read_source_file(path);
   if (const auto* e = std::get_if<rt::ParseError>(&file)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
-    return kExitBadInput;
+    return std::nullopt;
   }
-  auto parsed = rt::parse_rays(std::get<std::string>(file), *cmd.rays_path);
+  auto parsed = parse(std::get<std::string>(file), path);
   if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
-    return kExitBadInput;
+    return std::nullopt;
   }
-  const std::vector<rt::Ray>& rays = std::get<std::vector<rt::Ray>>(parsed);
+  return std::get<0>(std::move(parsed));
+}
+
+// `trace --rays FILE`: the whole file is checked before anything is printed.
+int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
+  const auto rays = read_parsed(*cmd.rays_path, rt::parse_rays);
+  if (!rays) return kExitBadInput;
   std::string out;
   const rt::TraceOptions options{cmd.light};
-  for (const rt::Ray& ray : rays) out += rt::trace_json(scene, ray, options) + "\n";
+  for (const rt::Ray& ray : *rays) out += rt::trace_json(scene, ray, options) + "\n";
   return write_output(out, std::nullopt) ? kExitOk : kExitFailure;
 }
 
@@ -158,17 +167,9 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
 int run_script(const rt::Scene& scene, const rt::Command& cmd) {
   std::vector<rt::ScriptStep> steps;
   if (cmd.events_path) {
-    auto file = rt::read_source_file(*cmd.events_path);
-    if (const auto* e = std::get_if<rt::ParseError>(&file)) {
-      std::fprintf(stderr, "%s\n", e->to_string().c_str());
-      return kExitBadInput;
-    }
-    auto parsed = rt::parse_event_script(std::get<std::string>(file), *cmd.events_path);
-    if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
-      std::fprintf(stderr, "%s\n", e->to_string().c_str());
-      return kExitBadInput;
-    }
-    steps = std::get<std::vector<rt::ScriptStep>>(std::move(parsed));
+    auto parsed = read_parsed(*cmd.events_path, rt::parse_event_script);
+    if (!parsed) return kExitBadInput;
+    steps = std::move(*parsed);
   } else {
     steps = rt::key_script(*cmd.keys);
   }
