@@ -2,12 +2,9 @@
 // Exit status: 0 success, 2 bad input or usage, 1 other failures.
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <variant>
@@ -24,6 +21,7 @@
 #include "bench/bench.h"
 #include "input/input_decoder.h"
 #include "input/terminfo.h"
+#include "platform/output_file.h"
 #include "platform/terminfo_file.h"
 #include "platform/tty.h"
 #include "render/camera.h"
@@ -116,22 +114,20 @@ std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   return scene;
 }
 
+// The bytes to `path` (replaced whole or left as it was) or to standard output; false after
+// the reason is printed (a full disk, a closed pipe).
 bool write_output(const std::string& bytes, const std::optional<std::string>& path) {
+  const std::optional<std::string> failure =
+      path ? rt::write_file_replacing(*path, bytes) : rt::write_standard_output(bytes);
+  if (!failure) return true;
   if (path) {
-    std::ofstream out(*path, std::ios::binary);
-    out << bytes;
-    out.close();
-    if (!out) {
-      std::fprintf(stderr, "rayterm: error: cannot write '%s'\n", path->c_str());
-      return false;
-    }
-    return true;
+    std::fprintf(stderr, "rayterm: error: cannot write '%s': %s\n", path->c_str(),
+                 failure->c_str());
+  } else {
+    std::fprintf(stderr, "rayterm: error: cannot write to standard output: %s\n",
+                 failure->c_str());
   }
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), stdout) == bytes.size() &&
-                  std::fflush(stdout) == 0;
-  if (!ok) std::fprintf(stderr, "rayterm: error: cannot write to standard output: %s\n",
-                        std::strerror(errno));
-  return ok;
+  return false;
 }
 
 // A file read and parsed whole (a --rays or --events file), or nullopt after its error is
@@ -352,7 +348,9 @@ int run(const std::vector<std::string>& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const rt::RenderedFrame frame = rt::render_full(scene, request);
   const auto t1 = std::chrono::steady_clock::now();
-  if (cmd.image_path && !write_output(rt::encode_ppm(frame.image), cmd.image_path)) return 1;
+  if (cmd.image_path && !write_output(rt::encode_ppm(frame.image), cmd.image_path)) {
+    return kExitFailure;
+  }
   if (cmd.stats) {
     // The parse includes the BVH builds, and render_full both renders and encodes.
     const rt::FrameTimes times = rt::split_times(Millis(parse_ms), scene.build_time(),
@@ -366,6 +364,7 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rt::ignore_broken_pipe_signal();
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::exception& e) {

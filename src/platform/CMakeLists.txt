@@ -4,6 +4,7 @@
 add_library(rayterm_platform STATIC
   tty.cpp
   resources.cpp
+  output_file.cpp
   terminfo_file.cpp
 )
 target_include_directories(rayterm_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)

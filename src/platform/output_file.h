@@ -1,0 +1,27 @@
+// Writing rayterm's results (--out, --image, standard output) so that a fault is reported and
+// never leaves half a file behind: a regular file is written to a temporary beside it and
+// renamed over it only once every byte is on disk.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rt {
+
+// Writes `bytes` to `path`. A regular file (or a new one) is replaced whole or not at all: the
+// bytes go to a temporary file in the same folder, which is renamed to `path` after a
+// successful write and close, and removed after a failure. A path that names something else
+// (a device such as /dev/full or /dev/null, a named pipe) is written in place. Returns
+// nullopt on success, or the reason of the C library ("No space left on device").
+std::optional<std::string> write_file_replacing(const std::string& path, std::string_view bytes);
+
+// Writes all of `bytes` to standard output, retrying on EINTR and partial writes; nullopt on
+// success or the reason (a closed pipe: "Broken pipe", once SIGPIPE is ignored).
+std::optional<std::string> write_standard_output(std::string_view bytes);
+
+// A reader that goes away (`rayterm render | head -c1`) becomes a write error (EPIPE) that is
+// reported and gives exit status 1, instead of a silent death by SIGPIPE.
+void ignore_broken_pipe_signal();
+
+}  // namespace rt
