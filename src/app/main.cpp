@@ -186,7 +186,9 @@ std::vector<rt::KeySequence> terminfo_keys() {
 
 // The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
 // sleep in poll until input, a resize or a pending Escape; render only when something
-// changed; send each frame as the difference from the last, in one write.
+// changed; send each frame as the difference from the last. A terminal that reads slowly
+// takes a frame in pieces, between which input is handled as ever; a new frame is made only
+// once the last is out, so the frames it could not take are dropped, never queued.
 int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
   std::optional<rt::TerminalSession> session;
   try {
@@ -197,7 +199,9 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
   }
   rt::Viewer viewer(scene, viewer_settings(cmd, output_size()));
   rt::InputDecoder decoder(terminfo_keys());
-  rt::CellGrid shown;  // what the terminal shows; empty: repaint everything
+  rt::CellGrid shown;  // what the terminal shows once `pending` is out; empty: repaint all
+  std::string pending;  // the last frame's bytes
+  std::size_t sent = 0;  // how many of them the terminal has taken
   while (!viewer.quit_requested()) {
     if (session->take_resized()) {
       const rt::Size size = output_size();
@@ -207,21 +211,29 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       shown = rt::CellGrid{};
       viewer.mark_dirty();
     }
-    if (viewer.dirty()) {
+    if (viewer.dirty() && sent == pending.size()) {
       const auto t0 = std::chrono::steady_clock::now();
       const std::uint64_t before = viewer.frames_rendered();
       const rt::CellGrid& grid = viewer.frame();
       const double ms = Millis(std::chrono::steady_clock::now() - t0).count();
       rt::FrameOptions frame_options;
       frame_options.color_tolerance = cmd.tolerance;
-      const std::string bytes = rt::encode_diff(shown, grid, frame_options);
-      if (!rt::write_all(STDOUT_FILENO, bytes)) break;
+      pending = rt::encode_diff(shown, grid, frame_options);
+      sent = 0;
       shown = grid;
-      if (viewer.frames_rendered() != before) viewer.report_frame(ms, bytes.size());
+      if (viewer.frames_rendered() != before) viewer.report_frame(ms, pending.size());
     }
-    // Sleep until input arrives (or a pending lone ESC is due), then take everything that
-    // is ready before drawing again, so a burst of drag events costs one frame.
-    const rt::WaitResult r = session->wait_for_input(decoder.poll_timeout(rt::Clock::now()));
+    if (sent < pending.size()) {
+      const std::optional<std::size_t> n =
+          rt::write_available(STDOUT_FILENO, std::string_view(pending).substr(sent));
+      if (!n) break;
+      sent += *n;
+    }
+    // Sleep until input arrives (or a pending lone ESC is due, or the terminal has room for
+    // the rest of a frame), then take everything that is ready before drawing again, so a
+    // burst of drag events costs one frame.
+    const rt::WaitResult r = session->wait_for_input(decoder.poll_timeout(rt::Clock::now()),
+                                                     sent < pending.size());
     if (r == rt::WaitResult::Error) break;
     bool ended = false;
     for (int reads = 0; r == rt::WaitResult::Input && reads < 64; ++reads) {

@@ -3,8 +3,13 @@
 // The signal handlers may run at any instruction, so everything they touch is prepared
 // beforehand in static storage: the saved and the raw termios, the enter and leave byte
 // strings, the fds. A handler calls only async-signal-safe functions (POSIX.1-2017, 2.4.3):
-// write, tcsetattr, tcgetpgrp, getpgrp, sigaction, sigprocmask, raise. The static data is
+// write, poll, fcntl, tcsetattr, tcgetpgrp, getpgrp, sigaction, sigprocmask, raise. The static
+// data is
 // written only while the handled signals are blocked.
+//
+// While the session is on, the output is non-blocking (O_NONBLOCK, put back on leaving), so a
+// terminal that reads slowly never stops the viewer: it sends what the terminal takes and
+// keeps handling input.
 #include "platform/tty.h"
 
 #include <fcntl.h>
@@ -73,6 +78,21 @@ bool write_all(int fd, std::string_view bytes) {
   return true;
 }
 
+std::optional<std::size_t> write_available(int fd, std::string_view bytes) {
+  std::size_t sent = 0;
+  while (sent < bytes.size()) {
+    const ssize_t written = ::write(fd, bytes.data() + sent, bytes.size() - sent);
+    if (written >= 0) {
+      sent += static_cast<std::size_t>(written);
+    } else if (errno == EAGAIN || errno == EWOULDBLOCK) {
+      break;  // The terminal has no room now; the caller tries again when it has.
+    } else if (errno != EINTR) {
+      return std::nullopt;
+    }
+  }
+  return sent;
+}
+
 std::optional<std::string> read_input(int fd) {
   char buffer[4096];
   const ssize_t count = ::read(fd, buffer, sizeof buffer);
@@ -94,9 +114,10 @@ void drain(int fd) {
 }  // namespace
 
 WaitResult wait_for_input(int fd, std::optional<std::chrono::milliseconds> timeout,
-                          int wake_fd) {
-  pollfd fds[2] = {{fd, POLLIN, 0}, {wake_fd, POLLIN, 0}};
-  const nfds_t count = wake_fd >= 0 ? 2 : 1;
+                          int wake_fd, int output_fd) {
+  // Unused slots have fd -1, which poll skips.
+  pollfd fds[3] = {{fd, POLLIN, 0}, {wake_fd, POLLIN, 0}, {output_fd, POLLOUT, 0}};
+  const nfds_t count = 3;
   const int timeout_ms =
       timeout ? static_cast<int>(std::clamp<std::chrono::milliseconds::rep>(timeout->count(),
                                                                           0, INT_MAX))
@@ -104,9 +125,10 @@ WaitResult wait_for_input(int fd, std::optional<std::chrono::milliseconds> timeo
   const int ready = ::poll(fds, count, timeout_ms);
   if (ready < 0) return errno == EINTR ? WaitResult::Signal : WaitResult::Error;
   if (ready == 0) return WaitResult::Timeout;
-  if (count == 2 && fds[1].revents != 0) drain(wake_fd);
+  if (wake_fd >= 0 && fds[1].revents != 0) drain(wake_fd);
   // POLLHUP, POLLERR and POLLNVAL count as input: the read that follows reports the end.
-  return fds[0].revents != 0 ? WaitResult::Input : WaitResult::Signal;
+  if (fds[0].revents != 0) return WaitResult::Input;
+  return fds[2].revents != 0 ? WaitResult::Output : WaitResult::Signal;
 }
 
 // The session's static state, shared with the signal handlers.
@@ -124,6 +146,7 @@ struct RestoreData {
   std::size_t enter_size = 0;
   char leave[kSequenceCapacity] = {};
   std::size_t leave_size = 0;
+  int output_flags = -1;  // The output's file status flags as found (F_GETFL).
   int wake_read = -1;  // The self-pipe: handlers write a byte, poll wakes up.
   int wake_write = -1;
 };
@@ -175,11 +198,19 @@ void copy_sequence(const std::string& bytes, char (&out)[kSequenceCapacity],
 
 // --- Async-signal-safe from here to the handlers' end. ---
 
+// Writes all it can; on a full non-blocking output it waits up to kLeaveWaitMs for room at
+// each step, so that leaving never hangs on a terminal that has stopped reading.
+constexpr int kLeaveWaitMs = 250;
+
 void write_raw(int fd, const char* data, std::size_t size) {
   while (size > 0) {
     const ssize_t written = ::write(fd, data, size);
     if (written < 0) {
       if (errno == EINTR) continue;
+      pollfd writable{fd, POLLOUT, 0};
+      if ((errno == EAGAIN || errno == EWOULDBLOCK) && ::poll(&writable, 1, kLeaveWaitMs) > 0) {
+        continue;
+      }
       return;  // Nothing more can be done from here.
     }
     data += written;
@@ -187,16 +218,22 @@ void write_raw(int fd, const char* data, std::size_t size) {
   }
 }
 
-// Undoes enter_terminal, in reverse: the modes, then the termios.
+// Undoes enter_terminal, in reverse: the modes, the output's flags, then the termios. A frame
+// cut short needs nothing first: the leave sequence opens with ESC, which ends any sequence
+// the terminal was in the middle of.
 void leave_terminal() {
   if (g_entered == 0) return;
   g_entered = 0;
   write_raw(g_restore.output_fd, g_restore.leave, g_restore.leave_size);
+  if (g_restore.output_flags >= 0) ::fcntl(g_restore.output_fd, F_SETFL, g_restore.output_flags);
   ::tcsetattr(g_restore.input_fd, TCSAFLUSH, &g_restore.saved);
 }
 
 bool enter_terminal() {
   if (::tcsetattr(g_restore.input_fd, TCSAFLUSH, &g_restore.raw) != 0) return false;
+  if (g_restore.output_flags >= 0) {
+    ::fcntl(g_restore.output_fd, F_SETFL, g_restore.output_flags | O_NONBLOCK);
+  }
   write_raw(g_restore.output_fd, g_restore.enter, g_restore.enter_size);
   g_entered = 1;
   return true;
@@ -347,6 +384,7 @@ TerminalSession::TerminalSession(int input_fd, int output_fd, SessionOptions opt
   g_restore.output_fd = output_fd;
   g_restore.saved = saved;
   g_restore.raw = make_raw(saved);
+  g_restore.output_flags = ::fcntl(output_fd, F_GETFL);
   copy_sequence(tty::session_enter_sequence(), g_restore.enter, g_restore.enter_size);
   copy_sequence(tty::session_leave_sequence(), g_restore.leave, g_restore.leave_size);
   g_restore.wake_read = wake[0];
@@ -378,8 +416,10 @@ TerminalSession::~TerminalSession() {
   ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
 }
 
-WaitResult TerminalSession::wait_for_input(std::optional<std::chrono::milliseconds> timeout) {
-  return rt::wait_for_input(input_fd_, timeout, g_restore.wake_read);
+WaitResult TerminalSession::wait_for_input(std::optional<std::chrono::milliseconds> timeout,
+                                           bool output_pending) {
+  return rt::wait_for_input(input_fd_, timeout, g_restore.wake_read,
+                            output_pending ? output_fd_ : -1);
 }
 
 bool TerminalSession::take_resized() {

@@ -72,6 +72,11 @@ std::optional<TerminalSize> terminal_size(int fd);
 // partial writes, EINTR and (for a non-blocking fd) EAGAIN. False on any other error.
 bool write_all(int fd, std::string_view bytes);
 
+// Writes as much of `bytes` as `fd` takes now without waiting (the session's output is
+// non-blocking), looping on EINTR and partial writes: the count written, possibly 0 when the
+// terminal has no room, or nullopt on an error.
+std::optional<std::size_t> write_available(int fd, std::string_view bytes);
+
 // What is available on `fd` now, up to 4 KiB: the bytes (empty if interrupted or nothing is
 // ready on a non-blocking fd), or nullopt at end of input or on an error.
 std::optional<std::string> read_input(int fd);
@@ -80,13 +85,15 @@ enum class WaitResult {
   Input,    // `fd` is readable (or hung up: read_input then reports the end)
   Signal,   // woken by a signal (the wake fd or EINTR) with no input
   Timeout,  // `timeout` passed
+  Output,   // no input, but `output_fd` can take bytes again
   Error,    // poll failed
 };
 
 // Sleeps in poll() until `fd` is readable, `wake_fd` (if >= 0) is readable, a signal arrives
-// or `timeout` passes (nullopt: no timeout). Bytes on `wake_fd` are drained.
+// or `timeout` passes (nullopt: no timeout), or `output_fd` (if >= 0) is writable. Bytes on
+// `wake_fd` are drained.
 WaitResult wait_for_input(int fd, std::optional<std::chrono::milliseconds> timeout,
-                          int wake_fd = -1);
+                          int wake_fd = -1, int output_fd = -1);
 
 struct SessionOptions {
   // Install the signal handlers described at the top; off, only the destructor restores.
@@ -107,9 +114,11 @@ class TerminalSession {
   int input_fd() const { return input_fd_; }
   int output_fd() const { return output_fd_; }
 
-  // wait_for_input on the session's input, also woken by SIGWINCH and SIGCONT. After any
-  // result, check take_resized() and take_redraw().
-  WaitResult wait_for_input(std::optional<std::chrono::milliseconds> timeout);
+  // wait_for_input on the session's input, also woken by SIGWINCH and SIGCONT, and (when
+  // `output_pending`) by room on the output. After any result, check take_resized() and
+  // take_redraw().
+  WaitResult wait_for_input(std::optional<std::chrono::milliseconds> timeout,
+                            bool output_pending = false);
 
   // True once after each SIGWINCH: query terminal_size and re-render.
   bool take_resized();
