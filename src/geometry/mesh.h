@@ -103,8 +103,8 @@ class Mesh final : public Shape {
   Aabb bounds() const override { return bounds_; }
 
   const MeshData& data() const { return data_; }
+  std::size_t triangle_count() const override { return data_.triangles.size(); }
   const Bvh& bvh() const { return bvh_; }
-  std::size_t triangle_count() const { return data_.triangles.size(); }
   std::size_t degenerate_count() const { return degenerate_; }
   // How long the constructor took to build the BVH (for `render --stats`).
   std::chrono::nanoseconds build_time() const override { return build_time_; }

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -53,6 +54,8 @@ class Shape {
   virtual std::string_view part_name(std::uint32_t /*face*/) const { return {}; }
   // How long building the shape's own acceleration structure took (zero without one).
   virtual std::chrono::nanoseconds build_time() const { return std::chrono::nanoseconds{0}; }
+  // How many triangles the shape holds (a mesh's), for the scene's cap; zero for the others.
+  virtual std::size_t triangle_count() const { return 0; }
   // The outward unit normal at a point on the surface.
   virtual Vec3 normal(const Point3& p) const = 0;
   // Bounds in the shape's own frame; Aabb::infinite() for unbounded shapes.

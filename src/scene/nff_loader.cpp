@@ -25,6 +25,7 @@
 #include "geometry/polygon.h"
 #include "geometry/sphere.h"
 #include "geometry/truncated_cone.h"
+#include "scene/limits.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
@@ -67,7 +68,8 @@ class NffReader {
   Result cone_end(const TokenLine& keyword, std::array<double, 4>& end);
   Result polygon(const TokenLine& line, bool patch);
   void add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals);
-  void add_leaf(std::string kind, int& counter, std::shared_ptr<const Shape> shape);
+  Result add_leaf(const TokenLine& line, std::string kind, int& counter,
+                  std::shared_ptr<const Shape> shape);
   void finish();
 
   std::vector<TokenLine> lines_;
@@ -245,13 +247,20 @@ Result NffReader::material(const TokenLine& line) {
   return std::nullopt;
 }
 
-void NffReader::add_leaf(std::string kind, int& counter, std::shared_ptr<const Shape> shape) {
+// A leaf of its own for a sphere or cone, within the scene's cap on objects.
+Result NffReader::add_leaf(const TokenLine& line, std::string kind, int& counter,
+                           std::shared_ptr<const Shape> shape) {
+  if (out_.scene.nodes.size() >= kMaxObjects) {
+    return error(line, line.tokens[0], "more than " + std::to_string(kMaxObjects) +
+                                           " objects, the most a scene holds");
+  }
   SceneNode node;
   node.name = std::move(kind) + std::to_string(++counter);
   node.shape = std::move(shape);
   node.material = material_;
   out_.scene.nodes.push_back(std::move(node));
   ++out_.primitives;
+  return std::nullopt;
 }
 
 // `s x y z radius`.
@@ -259,8 +268,8 @@ Result NffReader::sphere(const TokenLine& line) {
   std::array<double, 4> n{};
   if (Result e = numbers(line, 1, n, "'s' takes 4 numbers (x y z radius)")) return e;
   if (!(n[3] > 0)) return error(line, line.tokens[4], "the radius of 's' must be positive");
-  add_leaf("sphere", spheres_, std::make_shared<Sphere>(Point3{n[0], n[1], n[2]}, n[3]));
-  return std::nullopt;
+  return add_leaf(line, "sphere", spheres_,
+                  std::make_shared<Sphere>(Point3{n[0], n[1], n[2]}, n[3]));
 }
 
 // One end of a `c`: the line after the keyword's, `x y z radius`.
@@ -296,8 +305,7 @@ Result NffReader::cone(const TokenLine& line) {
     return error(line, line.tokens[0], "'c' needs a radius above 0 at one end at least");
   const Point3 c0{base[0], base[1], base[2]}, c1{apex[0], apex[1], apex[2]};
   if (c0 == c1) return error(line, line.tokens[0], "the two ends of 'c' are the same point");
-  add_leaf("cone", cones_, std::make_shared<TruncatedCone>(c0, r0, c1, r1));
-  return std::nullopt;
+  return add_leaf(line, "cone", cones_, std::make_shared<TruncatedCone>(c0, r0, c1, r1));
 }
 
 // `p N` then N lines `x y z`; `pp N` then N lines `x y z nx ny nz`.
@@ -332,6 +340,9 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
     if (Result e = numbers(l, 0, std::span(v).first(patch ? 6 : 3), form)) return e;
     corners.push_back({v[0], v[1], v[2]});
     normals.push_back({v[3], v[4], v[5]});
+  }
+  if (polygons_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+    return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
   }
   add_polygon(corners, patch ? &normals : nullptr);
   ++out_.primitives;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "scene/limits.h"
 #include "scene/source_file.h"
 
 namespace rt {
@@ -93,9 +94,11 @@ std::vector<std::array<int, 3>> convex_fan(int n) {
   return out;
 }
 
-// Triangles as triples of indices into `corners`, wound as the polygon is.
-std::vector<std::array<int, 3>> triangulate(const std::vector<Point3>& positions,
-                                            const std::vector<Corner>& corners) {
+// Triangles as triples of indices into `corners`, wound as the polygon is; nullopt for a
+// polygon that needs ear clipping (not convex) and has more than `max_clipped` corners.
+std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Point3>& positions,
+                                                           const std::vector<Corner>& corners,
+                                                           std::size_t max_clipped) {
   const int n = static_cast<int>(corners.size());
   std::vector<std::array<int, 3>> out;
   out.reserve(n - 2);
@@ -126,6 +129,7 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Point3>& positions
     p2[i] = {p[(k + 1) % 3], p[(k + 2) % 3]};
   }
   if (is_strictly_convex(p2, sign)) return convex_fan(n);
+  if (corners.size() > max_clipped) return std::nullopt;
 
   std::vector<int> ring(n);  // the corners still in the polygon, in order
   for (int i = 0; i < n; ++i) ring[i] = i;
@@ -414,7 +418,19 @@ std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
   for (std::size_t i = 1; i < words.size(); ++i) {
     if (auto err = corner(words[i], corners[i - 1])) return err;
   }
-  for (const std::array<int, 3>& tri : triangulate(mesh_.positions, corners)) {
+  // The caps, before any triangle is made: the mesh's size, and the size of a face that
+  // needs ear clipping (quadratic in its corners).
+  if (mesh_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+    return error_at(words[0], too_many_triangles_message("in one mesh"));
+  }
+  const auto triangles = triangulate(mesh_.positions, corners, kMaxConcaveFaceCorners);
+  if (!triangles) {
+    return error_at(words[0], "a face of " + std::to_string(corners.size()) +
+                                  " corners that is not convex: more than " +
+                                  std::to_string(kMaxConcaveFaceCorners) +
+                                  ", the most rayterm cuts into triangles");
+  }
+  for (const std::array<int, 3>& tri : *triangles) {
     MeshTriangle t;
     for (int k = 0; k < 3; ++k) {
       t.v[k] = corners[tri[k]].v;

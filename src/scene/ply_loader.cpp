@@ -10,6 +10,7 @@
 
 #include "geometry/bvh.h"
 #include "scene/byte_reader.h"
+#include "scene/limits.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
 
@@ -371,6 +372,9 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
 std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& corners) {
   if (corners.size() < 3) {
     return in_.error("a face needs at least 3 vertices, got " + std::to_string(corners.size()));
+  }
+  if (mesh_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+    return in_.error(too_many_triangles_message("in one mesh"));
   }
   for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
     MeshTriangle t;

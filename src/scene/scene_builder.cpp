@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "scene/limits.h"
+
 namespace rt {
 
 namespace {
@@ -138,6 +140,21 @@ void SceneBuilder::add_light(const Light& light) {
 
 std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
                                                  std::shared_ptr<const Shape> shape) {
+  // The caps (scene/limits.h), checked before the node is made.
+  if (scene.nodes.size() >= kMaxObjects) {
+    return s.error(s.keyword, "more than " + std::to_string(kMaxObjects) +
+                                  " objects and groups, the most a scene holds");
+  }
+  if (!shape && open_groups_.size() >= kMaxNestingDepth) {
+    return s.error(s.keyword, "more than " + std::to_string(kMaxNestingDepth) +
+                                  " groups inside one another, the most rayterm reads");
+  }
+  if (shape) {
+    triangles_ += shape->triangle_count();
+    if (triangles_ > kMaxTriangles) {
+      return s.error(s.keyword, too_many_triangles_message("in one scene"));
+    }
+  }
   SceneNode node;
   node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
   node.parent_from_local = transform_of(s);

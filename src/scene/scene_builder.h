@@ -53,7 +53,8 @@ class SceneBuilder {
 
   // A new node under the innermost open group, with the statement's name, material and
   // transform keys. The name, when given, must be new among its siblings; the transform,
-  // composed with its groups', must stay within ±1e30 and so must its inverse.
+  // composed with its groups', must stay within ±1e30 and so must its inverse. A null shape
+  // is a group. The scene's caps (scene/limits.h: objects, nesting, triangles) hold.
   std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape);
 
   // The node just added becomes the group the following nodes go into, until close_group().
@@ -81,6 +82,7 @@ class SceneBuilder {
   std::vector<std::string> kinds_;                    // per node: its keyword
   std::vector<OpenGroup> open_groups_;
   Transform last_world_;  // world_from_node of the node added last
+  std::size_t triangles_ = 0;  // in all the meshes so far
   bool any_light_line_ = false;
 };
 

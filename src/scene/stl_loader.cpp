@@ -8,6 +8,7 @@
 
 #include "geometry/bvh.h"
 #include "scene/byte_reader.h"
+#include "scene/limits.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
 
@@ -62,6 +63,9 @@ std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const st
                         "the header counts " + std::to_string(n) + " triangles, which take " +
                             std::to_string(expected) + " bytes, but the file has " +
                             std::to_string(bytes.size()));
+  }
+  if (n > kMaxTriangles) {
+    return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
   }
   MeshData mesh;
   mesh.positions.reserve(3 * n);

@@ -2,12 +2,14 @@
 // keyword handler, so the names, groups and the composed-transform check are tested apart.
 #include "scene/scene_builder.h"
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
 #include "harness/test.h"
+#include "scene/limits.h"
 #include "scene/parser.h"
 
 namespace {
@@ -113,18 +115,36 @@ TEST(SceneBuilder, AnOpenGroupAtTheEnd) {
 
 }  // namespace
 
+namespace {
+
+// `depth` groups inside one another around one sphere, each moving it 1e-3 along x.
+std::string nested_groups(std::size_t depth) {
+  std::string text;
+  for (std::size_t i = 0; i < depth; ++i) text += "group translate 1e-3 0 0\n";
+  text += "sphere center 0 0 0 radius 1\n";
+  for (std::size_t i = 0; i < depth; ++i) text += "end\n";
+  return text;
+}
+
+}  // namespace
+
 // Nesting costs linear time: each part composes its group's transform once, and update()
 // flattens the tree in one pass (10^5 levels took minutes when each node walked to the root).
+// The deepest nesting rayterm reads composes every level.
 TEST(SceneBuilder, DeepNestingIsLinear) {
-  constexpr int kDepth = 20000;
-  std::string text;
-  for (int i = 0; i < kDepth; ++i) text += "group translate 1e-3 0 0\n";
-  text += "sphere center 0 0 0 radius 1\n";
-  for (int i = 0; i < kDepth; ++i) text += "end\n";
-  const auto result = rt::parse_scene(text, "deep.scene");
+  const auto result = rt::parse_scene(nested_groups(rt::kMaxNestingDepth), "deep.scene");
   REQUIRE(std::holds_alternative<rt::Scene>(result));
   const rt::Scene& scene = std::get<rt::Scene>(result);
   REQUIRE(scene.primitives().size() == 1u);
   const rt::Point3 centre = scene.primitives()[0].world_from_object.apply_point({});
-  CHECK_NEAR(centre.x, kDepth * 1e-3, 1e-9);
+  CHECK_NEAR(centre.x, static_cast<double>(rt::kMaxNestingDepth) * 1e-3, 1e-9);
+}
+
+// One level more is refused at the group that passes the cap.
+TEST(SceneBuilder, NestingPastTheCapIsRefused) {
+  const auto result = rt::parse_scene(nested_groups(rt::kMaxNestingDepth + 1), "deep.scene");
+  REQUIRE(std::holds_alternative<rt::ParseError>(result));
+  CHECK_EQ(std::get<rt::ParseError>(result).to_string(),
+           std::string("deep.scene:1001:1: error: group: more than 1000 groups inside one "
+                       "another, the most rayterm reads"));
 }

@@ -1,0 +1,34 @@
+// How much one scene may hold (README, "Limits"), beside the read caps of source_file.h:
+// generous for real models (a 10M-triangle scan loads), small enough that a hostile input is
+// refused with a clear error long before memory runs out, and so that the walks from a node to
+// the root (path names, a group's centre) stay short.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace rt {
+
+// Scene nodes (objects and groups) in one scene, its models and NFF primitives included. A
+// node with its shape and primitive takes about 1 KB once built, so the cap is about 1 GB.
+inline constexpr std::size_t kMaxObjects = 1'000'000;
+
+// Triangles in one mesh file and in all the meshes of a scene together: three times a
+// 10M-triangle scan.
+inline constexpr std::size_t kMaxTriangles = 32'000'000;
+
+// Groups open inside one another.
+inline constexpr std::size_t kMaxNestingDepth = 1'000;
+
+// Corners of one OBJ face that is not convex: ear clipping is quadratic in them, so a larger
+// face would take a second or more (10⁴ corners: about 0.4 s). Convex faces of any size are cut into a fan in linear time.
+inline constexpr std::size_t kMaxConcaveFaceCorners = 4096;
+
+// The messages of the caps, the same wherever a cap is checked.
+inline std::string too_many_triangles_message(std::string_view where) {
+  return "more than " + std::to_string(kMaxTriangles) + " triangles " + std::string(where) +
+         ", the most rayterm reads";
+}
+
+}  // namespace rt
