@@ -11,8 +11,8 @@
 namespace rt {
 
 // Scene nodes (objects and groups) in one scene, its models and NFF primitives included. A
-// node with its shape and primitive takes about 1 KB once built, so the cap is about 1 GB.
-inline constexpr std::size_t kMaxObjects = 1'000'000;
+// node takes about 700 B while parsing, so a refused scene stays under 256 MB.
+inline constexpr std::size_t kMaxObjects = 250'000;
 
 // Triangles in one mesh file and in all the meshes of a scene together: three times a
 // 10M-triangle scan.
@@ -22,7 +22,8 @@ inline constexpr std::size_t kMaxTriangles = 32'000'000;
 inline constexpr std::size_t kMaxNestingDepth = 1'000;
 
 // Corners of one OBJ face that is not convex: ear clipping is quadratic in them, so a larger
-// face would take a second or more (10⁴ corners: about 0.4 s). Convex faces of any size are cut into a fan in linear time.
+// face would take a second or more (10⁴ corners: about 0.4 s). Convex faces of any size
+// are cut into a fan in linear time.
 inline constexpr std::size_t kMaxConcaveFaceCorners = 4096;
 
 // The messages of the caps, the same wherever a cap is checked.
