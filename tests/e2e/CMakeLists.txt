@@ -3,3 +3,14 @@ add_test(NAME e2e_viewer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_tmux.sh $<TARGET_FILE:rayterm>
                  ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
 set_tests_properties(e2e_viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The viewer on a pty that nobody reads: `q` still quits at once and the terminal is restored.
+add_executable(slow_pty slow_pty.cpp)
+add_test(NAME e2e_slow_pty
+         COMMAND slow_pty $<TARGET_FILE:rayterm> ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
+set_tests_properties(e2e_slow_pty PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# Hostile inputs (the caps) and write faults (/dev/full, a closed pipe, a full disk): exact
+# messages and exit statuses, and no partial output file.
+add_test(NAME e2e_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:rayterm>)
+set_tests_properties(e2e_faults PROPERTIES TIMEOUT 120)

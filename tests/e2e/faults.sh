@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Hostile inputs and write faults, through the rayterm binary: each case's exact stderr and
+# exit status (0 ok, 1 an I/O fault, 2 bad input or usage), and for failed writes that no
+# partial --out/--image file is left behind. Cases whose device is missing are skipped.
+#
+# usage: faults.sh RAYTERM
+set -u
+rayterm=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect NAME STATUS STDERR COMMAND...: runs the command; its status and stderr must match.
+expect() {
+  local name=$1 status=$2 message=$3
+  shift 3
+  "$@" >/dev/null 2>"$work/err"
+  local got=$?
+  [ "$got" = "$status" ] || fail "$name: exit status $got, expected $status"
+  [ "$(cat "$work/err")" = "$message" ] || fail "$name: stderr '$(cat "$work/err")'"
+}
+
+# ---- Hostile inputs: the caps (README, Scene format, Limits) ----------------------------
+most="the most rayterm reads"
+# 10^5 nested groups: refused at the 1001st, before the rest is read into nodes.
+awk 'BEGIN {
+  for (i = 0; i < 100000; i++) print "group"
+  for (i = 0; i < 100000; i++) print "end"
+}' >deep.scene
+expect "nesting" 2 \
+  "deep.scene:1001:1: error: group: more than 1000 groups inside one another, $most" \
+  "$rayterm" render --size 8x4 deep.scene
+# A concave OBJ face (a star) of 4097 corners: refused before ear clipping.
+awk -v n=4097 'BEGIN {
+  pi = atan2(0, -1)
+  for (i = 0; i < n; i++) {
+    a = 2 * pi * i / n; r = i % 2 == 0 ? 1 : 0.5
+    printf "v %.9f %.9f 0\n", r * cos(a), r * sin(a)
+  }
+  printf "f"; for (i = 1; i <= n; i++) printf " %d", i; print ""
+}' >star.obj
+expect "concave face" 2 \
+  "star.obj:4098:1: error: a face of 4097 corners that is not convex: more than 4096,"\
+" the most rayterm cuts into triangles" \
+  "$rayterm" render --size 8x4 star.obj
+# A concave face within the cap (4095 corners of the same star) is cut as usual.
+head -n 4095 star.obj >star4096.obj
+echo "f $(seq -s ' ' 1 4095)" >>star4096.obj
+expect "concave face within the cap" 0 "" "$rayterm" render --size 8x4 star4096.obj
+if [ -e /dev/zero ]; then
+  expect "/dev/zero" 2 \
+    "/dev/zero:1:1: error: cannot read file: line 1 is longer than 1 MiB,"\
+" the longest line rayterm reads" \
+    "$rayterm" render --size 8x4 /dev/zero
+fi
+
+# ---- Write faults ----------------------------------------------------------------------
+if [ -w /dev/full ]; then
+  expect "stdout on /dev/full" 1 \
+    "rayterm: error: cannot write to standard output: No space left on device" \
+    sh -c "exec \"\$0\" render --size 8x4 >/dev/full" "$rayterm"
+  expect "--out /dev/full" 1 \
+    "rayterm: error: cannot write '/dev/full': No space left on device" \
+    "$rayterm" render --size 8x4 --out /dev/full
+  expect "--image /dev/full" 1 \
+    "rayterm: error: cannot write '/dev/full': No space left on device" \
+    "$rayterm" render --size 8x4 --image /dev/full
+else
+  echo "skip: no /dev/full"
+fi
+
+# A closed pipe: a frame larger than the pipe's buffer, to a reader that has gone.
+"$rayterm" render --size 400x100 --color truecolor 2>"$work/err" | true
+status=${PIPESTATUS[0]}
+[ "$status" = 1 ] || fail "closed pipe: exit status $status, expected 1"
+[ "$(cat "$work/err")" = "rayterm: error: cannot write to standard output: Broken pipe" ] ||
+  fail "closed pipe: stderr '$(cat "$work/err")'"
+
+# A full disk, as a file size limit (SIGXFSZ ignored, so write fails with EFBIG): the old
+# --out file stays as it was and no temporary is left beside it.
+mkdir out && echo old >out/frame.txt
+(
+  trap '' XFSZ
+  ulimit -f 8
+  exec "$rayterm" render --size 400x100 --color truecolor --out out/frame.txt
+) 2>"$work/err"
+status=$?
+[ "$status" = 1 ] || fail "full disk: exit status $status, expected 1"
+[ "$(cat "$work/err")" = "rayterm: error: cannot write 'out/frame.txt': File too large" ] ||
+  fail "full disk: stderr '$(cat "$work/err")'"
+[ "$(cat out/frame.txt)" = old ] || fail "full disk: out/frame.txt was changed"
+[ "$(ls out)" = frame.txt ] || fail "full disk: left behind: $(ls out | tr '\n' ' ')"
+# And a write that succeeds replaces the file whole, leaving nothing else.
+"$rayterm" render --size 8x4 --out out/frame.txt || fail "a good --out failed"
+[ "$(ls out)" = frame.txt ] || fail "good --out: left behind: $(ls out | tr '\n' ' ')"
+[ "$(cat out/frame.txt)" != old ] || fail "good --out: out/frame.txt not replaced"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "ok: every hostile input and fault case"
