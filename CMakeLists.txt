@@ -25,6 +25,27 @@ endif()
 
 find_package(Threads REQUIRED)
 
+# Fuzzing (README, "Fuzzing"): every library instrumented for libFuzzer's coverage and built
+# under ASan and UBSan, so the fuzz targets of tests/fuzz and their replays link against
+# the same code; needs a compiler with -fsanitize=fuzzer (clang).
+option(RAYTERM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(RAYTERM_FUZZ)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
+  check_cxx_source_compiles([[
+    #include <cstddef>
+    #include <cstdint>
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+  ]] RAYTERM_HAS_LIBFUZZER)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(NOT RAYTERM_HAS_LIBFUZZER)
+    message(FATAL_ERROR "RAYTERM_FUZZ needs a compiler with -fsanitize=fuzzer, e.g. CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # A binary for servers: everything linked statically (glibc's static libc is fine here, rayterm
 # needs no NSS), so copying the one file is enough.
 option(RAYTERM_STATIC "Link rayterm statically: libc, libstdc++ and libgcc" OFF)
