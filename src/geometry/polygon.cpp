@@ -87,11 +87,14 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Po
   for (std::size_t k = 0; k < left.size(); ++k) left[k] = static_cast<std::uint32_t>(k);
   // A convex polygon (the common case) is a fan from its first corner.
   if (!is_convex(q)) {
-    // Cut ears while one can be found; a pass without one (degenerate input) ends it.
+    // Cut ears while one can be found; a pass without one (degenerate input) ends it, and
+    // so does the budget.
     bool cut = true;
-    while (left.size() > 3 && cut) {
+    std::size_t tests = 0;  // see kEarTestBudget
+    while (left.size() > 3 && cut && tests < kEarTestBudget) {
       cut = false;
-      for (std::size_t k = 0; k < left.size() && left.size() > 3; ++k) {
+      for (std::size_t k = 0; k < left.size() && left.size() > 3 && tests < kEarTestBudget; ++k) {
+        tests += left.size();
         if (!is_ear(q, left, k)) continue;
         const std::size_t n = left.size();
         out.push_back({left[(k + n - 1) % n], left[k], left[(k + 1) % n]});

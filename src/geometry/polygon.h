@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -15,6 +16,11 @@ namespace rt {
 // a fan; any other by ear clipping in the plane of its largest projection. Collinear or
 // repeated corners and self-intersecting outlines never stall it: when no ear is left, the
 // rest is fanned. Fewer than 3 corners give no triangles.
+// Ear clipping takes up to n³ point tests on a degenerate outline (found by fuzzing: a
+// minute for 2000 corners); past kEarTestBudget of them the rest is fanned, so a polygon
+// costs at most the budget plus linear work. The budget is ample for the concave faces of
+// real models, and a fraction of a second of work.
+inline constexpr std::size_t kEarTestBudget = std::size_t{1} << 24;
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners);
 
 // The Newell normal: twice the area vector of the polygon (zero when it has no area).

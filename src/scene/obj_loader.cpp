@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "geometry/polygon.h"
 #include "scene/limits.h"
 #include "scene/source_file.h"
 
@@ -157,10 +158,14 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
     ring.erase(ring.begin() + at);
   };
 
-  while (ring.size() > 3) {
+  // Searching from the start for each ear costs up to m² point tests per cut, n³ in all for
+  // a degenerate outline; past kEarTestBudget (geometry/polygon.h) the rest is fanned.
+  std::size_t tests = 0;
+  while (ring.size() > 3 && tests < kEarTestBudget) {
     const int m = static_cast<int>(ring.size());
     int ear = -1;
     for (int i = 0; i < m && ear < 0; ++i) {
+      tests += ring.size();
       if (is_ear(i)) ear = i;
     }
     if (ear < 0) {
@@ -178,7 +183,7 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
     }
     cut(ear);
   }
-  out.push_back({ring[0], ring[1], ring[2]});
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i) out.push_back({ring[0], ring[i], ring[i + 1]});
   return out;
 }
 

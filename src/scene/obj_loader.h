@@ -10,7 +10,9 @@
 //                            the last element defined so far (-1 is the last). Polygons are
 //                            triangulated by ear clipping in their dominant plane (Newell's
 //                            normal), so concave ones work; n corners give n-2 triangles in
-//                            the polygon's winding.
+//                            the polygon's winding. A degenerate outline of thousands of
+//                            corners, whose clipping would take cubic time, is fanned once
+//                            a budget of work is spent.
 //            o name, g name  the part name of the faces that follow (g's names are joined by
 //                            single spaces)
 //            usemtl name     the material name of the faces that follow
