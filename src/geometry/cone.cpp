@@ -23,6 +23,11 @@
 // when the origin is far from the apex (t off by 1e-5 at 1e6). We form them about the ray's
 // closest approach to the apex, then refine each root once (see intersect_side()).
 //
+// Rays from the side. When the origin lies on the cone (γ(W0) within its rounding, offset.h:
+// origin_on_surface), one root is t = 0, the origin itself, which the shifted form leaves in
+// the noise; then γ = 0 is taken as exact: the roots are 0 (never a hit) and -β(W0)/α, or
+// none but 0 when α = 0 (the ray runs along the line it starts on, or leaves it).
+//
 // Hard cases. α = 0 (V parallel to a generating line) makes the equation linear, and
 // solve_quadratic returns t = -γ/β; when β = 0 as well, the ray misses the side or lies on
 // it along a whole line, and no side hit is reported. Unlike the cylinder's α = 0 (a ray
@@ -106,6 +111,22 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
     const double w_v = dot(w, v);
     return w_v * w_v - k * dot(w, w);
   };
+  // A root at t, at W = w, is kept on the real nappe below the base, 0 <= h <= H.
+  const auto offer_side = [&](double t, const Vec3& w) {
+    const double h = dot(w, v);
+    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
+    nearest.offer(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
+    return true;
+  };
+  // An origin on the cone: the roots are 0 and -β(W0)/α; ∇F = 2 ((W0·v) v - cos²θ W0).
+  const double w0_v = dot(w0, v), w0_w0 = dot(w0, w0);
+  if (origin_on_surface(w0_v * w0_v - k * w0_w0, 2.0 * norm_l1(w0_v * v - k * w0),
+                        w0_v * w0_v + k * w0_w0, ray, magnitude_)) {
+    if (alpha == 0.0) return;
+    const double t = -beta_at(w0) / alpha;
+    offer_side(t, w0 + t * V);
+    return;
+  }
   const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c));
   if (!roots) return;
   // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
@@ -115,12 +136,7 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
     // digits that γ(W_c) lost when |W_c| is large next to the cone.
     const Vec3 w_s = w_c + s * V;
     s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
-    const double t = t_c + s;
-    const Vec3 w = w_c + s * V;
-    const double h = dot(w, v);
-    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) continue;
-    nearest.offer(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
-    break;
+    if (offer_side(t_c + s, w_c + s * V)) break;
   }
 }
 

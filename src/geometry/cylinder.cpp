@@ -15,6 +15,11 @@
 //     α s² + 2 (l·MV) s + (l·l - R²) = 0,   t = t_c + s,
 // whose Δ = 4α (R² - l·l) keeps its digits.
 //
+// Rays from the side. When the origin lies on the side (γ at O within its rounding, offset.h:
+// origin_on_surface), one root is t = 0, the origin itself, lost in the noise of the shifted
+// γ; then γ = 0 is taken as exact, as for the sphere: the roots are 0 (never a hit) and
+// -β/α = 2 t_c, the other end of the chord through the circle.
+//
 // Derivation (caps). The caps are discs in the planes h = 0 (centre B, normal -d) and h = H
 // (centre T, normal +d): t = (h_cap - (O-B)·d) / (V·d), inside when |M U|² = |M(O-B) +
 // t MV|² <= R² (the rim included); disc.h solves it. No cap hit when V·d = 0; an open
@@ -86,8 +91,21 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
   constexpr double kParallel = 64.0 * std::numeric_limits<double>::epsilon() *
                                std::numeric_limits<double>::epsilon();
   if (!(alpha > kParallel * dot(V, V))) return;
+  // A root at t, with radial part M U(t), is kept where its height is on the side.
+  const auto offer_side = [&](double t, const Vec3& radial) {
+    const double h = u0_d + t * v_d;
+    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
+    nearest.offer(t, normalize(radial), kSide);  // the outward normal is M U, normalised
+    return true;
+  };
   // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
   const double t_c = -dot(m_u0, m_v) / alpha;
+  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B).
+  const double mu_mu = dot(m_u0, m_u0);
+  if (origin_on_surface(mu_mu - r2, 2.0 * norm_l1(m_u0), mu_mu + r2, ray, magnitude_)) {
+    offer_side(2.0 * t_c, m_u0 + (2.0 * t_c) * m_v);
+    return;
+  }
   const Vec3 l = m_u0 + t_c * m_v;
   const double beta = 2.0 * dot(l, m_v);
   const double gamma = dot(l, l) - r2;
@@ -98,12 +116,7 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
     // zero: it corrects the rounding of t_c when the ray starts far away.
     const Vec3 l_s = l + s * m_v;
     s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
-    const double t = t_c + s;
-    const double h = u0_d + t * v_d;
-    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) continue;
-    // The outward normal is the radial part M U = l + s MV at the hit, normalised.
-    nearest.offer(t, normalize(l + s * m_v), kSide);
-    break;
+    if (offer_side(t_c + s, l + s * m_v)) break;
   }
 }
 

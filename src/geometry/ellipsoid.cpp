@@ -12,12 +12,22 @@
 // the perpendicular, t_c = -(O'·V')/(V'·V'), l = O' + t_c V', then solve_quadratic on
 //     (V'·V') s² + 2 (l·V') s + (l·l - 1) = 0,   t = t_c + s).
 //
+// Scale. The radii are divided by ρ, the power of two nearest below the largest radius,
+// and the unit sphere becomes the sphere of radius ρ: every quantity then keeps the size of
+// the ray's own (a ~ V·V, c ~ |O - C|²), so radii of 1e-200 or 1e200 neither underflow nor
+// overflow, and for ordinary radii every result is the same to the bit (a power of two
+// scales without rounding).
+//
+// Rays from the surface, as in sphere.cpp: an origin on the ellipsoid (o·o - ρ² within its
+// rounding) has the roots 0 (the origin, never a hit) and 2 t_c, the chord's other end.
+//
 // Normal. n = ∇F / ||∇F||, ∇F = 2 ((x-Cx)/a², (y-Cy)/b², (z-Cz)/c²) = 2 u ⊘ (a, b, c), so
 // in terms of the unit-sphere point u the normal is normalize(u ⊘ (a, b, c)). It points
 // outward (toward F > 0).
 #include "geometry/ellipsoid.h"
 
 #include <cassert>
+#include <cmath>
 
 #include "geometry/offset.h"
 #include "math/quadratic.h"
@@ -32,30 +42,45 @@ Vec3 divide(const Vec3& v, const Vec3& r) { return {v.x / r.x, v.y / r.y, v.z / 
 
 Ellipsoid::Ellipsoid(const Point3& centre, const Vec3& radii) : centre_(centre), radii_(radii) {
   assert(radii.x > 0.0 && radii.y > 0.0 && radii.z > 0.0 && "radii must be positive");
+  // ρ = 2^e, e = ⌊log2 max radius⌋; radii / ρ is exact.
+  const int e = std::ilogb(max_component(radii));
+  shape_ = {std::ldexp(radii.x, -e), std::ldexp(radii.y, -e), std::ldexp(radii.z, -e)};
+  rho2_ = std::ldexp(1.0, 2 * e);
 }
 
 std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
-  // The ray in the unit-sphere frame: O' = (O - C) ⊘ radii, V' = V ⊘ radii; t is unchanged.
-  const Vec3 o = divide(ray.origin - centre_, radii_);
-  const Vec3 v = divide(ray.direction, radii_);
+  // The ray in the frame of the sphere of radius ρ: O' = (O - C) ⊘ (radii/ρ), V' = V ⊘
+  // (radii/ρ); t is unchanged.
+  const Vec3 o = divide(ray.origin - centre_, shape_);
+  const Vec3 v = divide(ray.direction, shape_);
   const double a = dot(v, v);
   if (!(a > 0.0)) return std::nullopt;
-  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + max_component(radii_));
+  const double magnitude = max_component(abs(centre_)) + max_component(radii_);
+  t_range = clamp_t_min(t_range, ray, magnitude);
 
-  // The stable sphere form of sphere.cpp with r = 1.
+  // The stable sphere form of sphere.cpp with r = ρ.
   const double t_c = -dot(o, v) / a;
+  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ).
+  const double o_o = dot(o, o);
+  if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, ray,
+                        magnitude)) {
+    const double t = 2.0 * t_c;
+    if (!t_range.contains(t)) return std::nullopt;
+    const Vec3 n = normalize(divide(o + t * v, shape_));
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  }
   const Vec3 l = o + t_c * v;
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), dot(l, l) - 1.0);
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), dot(l, l) - rho2_);
   if (!roots) return std::nullopt;
 
   for (double s : {roots->t0, roots->t1}) {
     // One refinement step about the estimate l + sV' (see sphere.cpp).
     const Vec3 l_s = l + s * v;
-    s += root_nearest_zero(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - 1.0);
+    s += root_nearest_zero(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - rho2_);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    // u = l + s V' is the hit on the unit sphere; ∇F ∝ u ⊘ radii.
-    const Vec3 n = normalize(divide(l + s * v, radii_));
+    // u = l + s V' is the hit on the sphere of radius ρ; ∇F ∝ u ⊘ radii.
+    const Vec3 n = normalize(divide(l + s * v, shape_));
     return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
   }
   return std::nullopt;
@@ -63,7 +88,7 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
 
 // n = ∇F / ||∇F||, ∇F ∝ ((x-Cx)/a², (y-Cy)/b², (z-Cz)/c²).
 Vec3 Ellipsoid::normal(const Point3& p) const {
-  return normalize(divide(divide(p - centre_, radii_), radii_));
+  return normalize(divide(divide(p - centre_, shape_), shape_));
 }
 
 // The ellipsoid's extreme points along each axis are C ± the radius on that axis.

@@ -23,6 +23,8 @@ class Ellipsoid final : public Shape {
  private:
   Point3 centre_;
   Vec3 radii_;
+  Vec3 shape_;         // radii / ρ, ρ = 2^⌊log2 max radius⌋ (ellipsoid.cpp: Scale)
+  double rho2_ = 1.0;  // ρ²
 };
 
 }  // namespace rt

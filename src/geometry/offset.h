@@ -76,6 +76,23 @@ inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) 
   return t_range;
 }
 
+// Whether the ray's origin O lies on a quadric F = 0, up to rounding. `f_origin` is the
+// computed F(O), `gradient_l1` is ||∇F(O)||₁ and `f_terms` the sum of the magnitudes of the
+// terms F(O) was summed from. O is on the surface when |F(O)| is no more than a point moved
+// by the shape error bound (kShapeErrorBound·m per coordinate, m as for self_hit_t_min) can
+// make it, plus the rounding of F itself (8ε of its terms: a dot, a square, a difference).
+// Such an origin is a point of the surface: one root of the ray's quadratic is t = 0, the
+// origin itself (never a hit), and the other is -b/a. Shadow rays start 64x that bound off
+// the surface along the normal (offset_ray_origin), so they never fall in this band.
+inline bool origin_on_surface(double f_origin, double gradient_l1, double f_terms, const Ray& ray,
+                              double magnitude) {
+  const double m = nan_skipping_max(max_component(abs(ray.origin)), magnitude);
+  return std::fabs(f_origin) <= kShapeErrorBound * m * gradient_l1 + 8.0 * kEpsilon * f_terms;
+}
+
+// ||v||₁ = |x| + |y| + |z|, the gradient norm origin_on_surface() takes.
+inline double norm_l1(const Vec3& v) { return std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z); }
+
 // The rounding slack of the tests that bound a shape's parts (a cylinder's height range, a
 // cap's disc): kTMinRelative·m, m = max(|O|, magnitude). A ray aimed at a rim must meet the
 // side or the cap; testing each exactly would let rounding reject both (a crack), so both

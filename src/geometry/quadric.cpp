@@ -19,6 +19,16 @@
 // x² + y² - z² = 0) there is no normal; intersect() then reports -V/|V|, facing the ray, so
 // shading stays finite, and normal() reports the zero vector.
 //
+// Scale. F and any positive multiple of it are the same surface with the same normals, so
+// the coefficients are multiplied by the power of two that brings the largest to [1, 2):
+// coefficients of 1e-300 (whose a·c underflows) or 1e300 (overflows) then give the unit
+// quadric's hits, and ordinary ones the same results to the bit (a power of two scales
+// without rounding). evaluate() and coefficients() keep the values as given.
+//
+// Rays from the surface. When F(O) is zero within its rounding (offset.h: origin_on_surface),
+// the origin is a point of the quadric: the roots are 0 (the origin, never a hit) and -b/a
+// with b = 2 V·∇F(O)/2, or none but 0 when a = 0.
+//
 // Departure for robustness. c = F(O) cancels when the surface is far from O (t off by 1e-5
 // at 1e6, wrong at 1e8). We form a, b, c about the ray's closest approach to the quadric's
 // centre (F written about the centre), then refine each root once from its estimate.
@@ -42,17 +52,35 @@ Vec3 apply_q(const std::array<double, 10>& k, const Vec3& p) {
           k[5] * p.x + k[4] * p.y + k[2] * p.z};
 }
 
+// |Q| p, with |Q| the entries' magnitudes: the size of the terms Q p is summed from.
+Vec3 apply_abs_q(const std::array<double, 10>& k, const Vec3& p) {
+  std::array<double, 10> m{};
+  for (int i = 0; i < 6; ++i) m[i] = std::fabs(k[i]);
+  return apply_q(m, abs(p));
+}
+
 // g = (G, H, I).
 Vec3 linear_part(const std::array<double, 10>& k) { return {k[6], k[7], k[8]}; }
 
+// k times 2^-e, e = ⌊log2 max |k_i|⌋: the largest magnitude in [1, 2) (see Scale above).
+std::array<double, 10> normalised(std::array<double, 10> k) {
+  double largest = 0.0;
+  for (double x : k) largest = std::fmax(largest, std::fabs(x));
+  const int e = std::ilogb(largest);
+  for (double& x : k) x = std::ldexp(x, -e);
+  return k;
+}
+
 }  // namespace
 
-Quadric::Quadric(const std::array<double, 10>& coefficients) : k_(coefficients) {
+Quadric::Quadric(const std::array<double, 10>& coefficients)
+    : k_(coefficients), s_(normalised(coefficients)) {
   assert(std::any_of(k_.begin(), k_.begin() + 9, [](double x) { return x != 0.0; }) &&
          "a quadric needs a non-zero coefficient among A..I");
   centre_ = centre();
-  g0_ = apply_q(k_, centre_) + linear_part(k_);
-  f0_ = evaluate(centre_);
+  g0_ = apply_q(s_, centre_) + linear_part(s_);
+  f0_ = dot(centre_, apply_q(s_, centre_)) + 2.0 * dot(linear_part(s_), centre_) + s_[9];
+  for (int i = 0; i < 6; ++i) q_max_ = std::fmax(q_max_, std::fabs(s_[i]));
 }
 
 double Quadric::evaluate(const Point3& p) const {
@@ -69,15 +97,23 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
   // About the reference point P0 = centre_, u = P - P0 and g' = Q P0 + g (zero at a true
   // centre): F(P) = uᵀ Q u + 2 g'·u + F(P0), ∇F/2 = Q u + g'. Forming F this way keeps the
   // digits that Pᵀ Q P + 2 g·P + J cancels away when the surface is far from the origin.
-  const auto f_at = [&](const Vec3& u) { return dot(u, apply_q(k_, u)) + 2.0 * dot(g0_, u) + f0_; };
-  const auto half_b_at = [&](const Vec3& u) { return dot(V, apply_q(k_, u) + g0_); };
+  const auto f_at = [&](const Vec3& u) { return dot(u, apply_q(s_, u)) + 2.0 * dot(g0_, u) + f0_; };
+  const auto half_b_at = [&](const Vec3& u) { return dot(V, apply_q(s_, u) + g0_); };
+  const double a = dot(V, apply_q(s_, V));
+  const Vec3 u0 = ray.origin - centre_;
+
+  // An origin on the quadric: the roots are 0 and -b/a; ∇F = 2 (Q u0 + g').
+  if (origin_on_surface_at(ray, u0)) {
+    if (a == 0.0) return std::nullopt;
+    const double t = -2.0 * half_b_at(u0) / a;
+    if (!t_range.contains(t)) return std::nullopt;
+    return hit_at(ray, t, u0 + t * V);
+  }
 
   // Shift the origin to the ray's closest approach to P0, t_c = -(O - P0)·V / V·V, so c is
   // formed from the smallest u on the ray; then a s² + b s + c = 0, t = t_c + s.
-  const Vec3 u0 = ray.origin - centre_;
   const double t_c = -dot(u0, V) / vv;
   const Vec3 u_c = u0 + t_c * V;
-  const double a = dot(V, apply_q(k_, V));
   const auto roots = solve_quadratic(a, 2.0 * half_b_at(u_c), f_at(u_c));
   if (!roots) return std::nullopt;
 
@@ -88,18 +124,39 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
     s += root_nearest_zero(a, 2.0 * half_b_at(u_s), f_at(u_s));
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    const Vec3 u = u_c + s * V;
-    // ∇F/2 = Q u + g'; at a singular point, face the ray instead.
-    const Vec3 gradient = apply_q(k_, u) + g0_;
-    const Vec3 n = length_squared(gradient) > 0.0 ? normalize(gradient) : -normalize(V);
-    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+    return hit_at(ray, t, u_c + s * V);
   }
   return std::nullopt;
 }
 
+// Whether F(O) = 0 within rounding (offset.h), u0 = O - P0: F(O) = u0ᵀ Q u0 + 2 g'·u0 + F(P0).
+// Most origins are far off the surface: an upper bound of the terms' size, |Q|max ||u0||₁²
+// + 2 ||g'||∞ ||u0||₁ + |F(P0)|, rules them out before the terms are summed exactly.
+bool Quadric::origin_on_surface_at(const Ray& ray, const Vec3& u0) const {
+  const Vec3 qu0 = apply_q(s_, u0);
+  const double f_origin = dot(u0, qu0) + 2.0 * dot(g0_, u0) + f0_;
+  const double gradient_l1 = 2.0 * norm_l1(qu0 + g0_);
+  const double magnitude = max_component(abs(centre_));
+  const double u1 = norm_l1(u0);
+  const double bound = q_max_ * u1 * u1 + 2.0 * max_component(abs(g0_)) * u1 + std::fabs(f0_);
+  if (!origin_on_surface(f_origin, gradient_l1, bound, ray, magnitude)) return false;
+  const Vec3 abs_u0 = abs(u0);
+  const double terms =
+      dot(abs_u0, apply_abs_q(s_, u0)) + 2.0 * dot(abs(g0_), abs_u0) + std::fabs(f0_);
+  return origin_on_surface(f_origin, gradient_l1, terms, ray, magnitude);
+}
+
+// The hit at t, where u = P(t) - P0; ∇F/2 = Q u + g', and at a singular point the normal
+// faces the ray instead.
+Hit Quadric::hit_at(const Ray& ray, double t, const Vec3& u) const {
+  const Vec3 gradient = apply_q(s_, u) + g0_;
+  const Vec3 n = length_squared(gradient) > 0.0 ? normalize(gradient) : -normalize(ray.direction);
+  return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+}
+
 // n = ∇F / ||∇F||, ∇F = 2 (Q P + g); zero at a singular point, where no normal exists.
 Vec3 Quadric::normal(const Point3& p) const {
-  const Vec3 gradient = apply_q(k_, p) + linear_part(k_);
+  const Vec3 gradient = apply_q(s_, p) + linear_part(s_);
   if (!(length_squared(gradient) > 0.0)) return {};
   return normalize(gradient);
 }
@@ -109,14 +166,14 @@ Vec3 Quadric::normal(const Point3& p) const {
 // singular); then the origin of the quadric's frame is used, which is where a quadric
 // written around its own vertex or axis turns about naturally.
 Point3 Quadric::centre() const {
-  const Mat3 q = Mat3::from_rows({k_[0], k_[3], k_[5]}, {k_[3], k_[1], k_[4]},
-                                 {k_[5], k_[4], k_[2]});
+  const Mat3 q =
+      Mat3::from_rows({s_[0], s_[3], s_[5]}, {s_[3], s_[1], s_[4]}, {s_[5], s_[4], s_[2]});
   // Singular, relative to the size of the entries: |det Q| <= 1e-12 · max|Qij|³.
   double largest = 0.0;
-  for (int i = 0; i < 6; ++i) largest = std::max(largest, std::fabs(k_[i]));
+  for (int i = 0; i < 6; ++i) largest = std::max(largest, std::fabs(s_[i]));
   const double det = q.determinant();
   if (!(std::fabs(det) > 1e-12 * largest * largest * largest)) return {};
-  return -(q.inverse() * linear_part(k_));
+  return -(q.inverse() * linear_part(s_));
 }
 
 }  // namespace rt

@@ -19,6 +19,12 @@
 // with b = 2 l·V zero up to rounding, so the Δ that solve_quadratic forms is the accurate
 // 4a (r² - l·l). Its stable root pair (q/a and c/q) is then s = ∓sqrt((r² - l·l)/a).
 //
+// Rays from the surface. When the origin lies on the sphere (c = f·f - r² within its
+// rounding, offset.h: origin_on_surface), one root is t = 0, the origin itself, and the
+// shift above would bury it in the noise of l·l - r² (a tangent ray "hit" at ~1e-11, a
+// grazing one's far root lost). Then c = 0 is taken as exact: the roots are 0 (never a hit)
+// and -b/a = 2 t_c, the chord's other end, since the foot of the perpendicular halves it.
+//
 // Choices. A tangent ray (l·l = r², a double root) counts as a hit. A ray from inside has
 // its near root behind it and hits the far side. The normal at the hit is computed from
 // P - C = l + sV, not from P, so it stays accurate when P is far from the origin.
@@ -39,15 +45,26 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
-  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + radius_);
+  const double magnitude = max_component(abs(centre_)) + radius_;
+  t_range = clamp_t_min(t_range, ray, magnitude);
+  const double r2 = radius_ * radius_;
 
   // f = O - C; the foot of the perpendicular t_c = b'/a, b' = -f·V; l = f + t_c V.
   const Vec3 f = ray.origin - centre_;
   const double t_c = -dot(f, V) / a;
+
+  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f.
+  const double f_f = dot(f, f);
+  if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, ray, magnitude)) {
+    const double t = 2.0 * t_c;
+    if (!t_range.contains(t)) return std::nullopt;
+    const Vec3 n = normalize(f + t * V);
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  }
   const Vec3 l = f + t_c * V;
 
   // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s; Δ = 4a (r² - l·l) < 0 is a miss.
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), dot(l, l) - radius_ * radius_);
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), dot(l, l) - r2);
   if (!roots) return std::nullopt;
 
   // The roots are sorted, so the first one in range is the nearest hit.
@@ -55,7 +72,7 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
     // One refinement step about the estimate l + sV, where c = |l + sV|² - r² is nearly
     // zero: it removes the error of s that l·l - r² carried for a tiny sphere.
     const Vec3 l_s = l + s * V;
-    s += root_nearest_zero(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - radius_ * radius_);
+    s += root_nearest_zero(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     const Vec3 n = normalize(l + s * V);  // (P - C) / r, without forming P first

@@ -112,3 +112,29 @@ TEST(Trace, RaysFileErrorsWithLineAndColumn) {
     }
   }
 }
+
+TEST(Trace, FromASurface) {
+  // A ray whose origin lies on a quadric: the origin is never the hit. On the radius-5 sphere
+  // at (5, 0, 0): tangent, no hit; grazing in at 1e-6, the chord's other end
+  // t = 1e-5/(1 + 1e-12) at (5 - 1e-11, 1e-5, 0) (not t ~ 1e-10, the origin's rounding).
+  const rt::Scene s = parse(
+      "sphere name ball center 0 0 0 radius 5\n"
+      "cylinder name post base 20 -5 0 top 20 5 0 radius 2\n");
+  CHECK_EQ(rt::trace_json(s, {{5, 0, 0}, {0, 1, 0}}, {}), std::string("{\"hit\": false}"));
+  CHECK_EQ(rt::trace_json(s, {{5, 0, 0}, {1e-6, 1, 0}}, {}), std::string("{\"hit\": false}"));
+  const std::string in = rt::trace_json(s, {{5, 0, 0}, {-1e-6, 1, 0}}, {});
+  CHECK(in.find("\"t\": 9.99999999998999") != std::string::npos);
+  CHECK(in.find("\"object\": \"ball\"") != std::string::npos);
+  // On the post's side at (22, 0, 0), leaving at 1e-8: nothing; across it: t = 4.
+  CHECK_EQ(rt::trace_json(s, {{22, 0, 0}, {1e-8, 0, 1}}, {}), std::string("{\"hit\": false}"));
+  CHECK(rt::trace_json(s, {{22, 0, 0}, {-1, 0, 0}}, {}).find("\"t\": 4, \"object\": \"post\"") !=
+        std::string::npos);
+}
+
+TEST(Trace, QuadricOfTinyCoefficients) {
+  // x² + y² + z² - 1 = 0 times 1e-300 is the unit sphere: from (0, 0, 10) down -z, t = 9.
+  const rt::Scene s =
+      parse("quadric name q coefficients 1e-300 1e-300 1e-300 0 0 0 0 0 0 -1e-300\n");
+  CHECK(rt::trace_json(s, {{0, 0, 10}, {0, 0, -1}}, {}).find("\"t\": 9, \"object\": \"q\"") !=
+        std::string::npos);
+}

@@ -8,6 +8,7 @@ rayterm_add_test(geometry
     quadric_test.cpp
     cylinder_test.cpp
     cone_test.cpp
+    on_surface_test.cpp
     truncated_cone_test.cpp
     polygon_test.cpp
     disc_test.cpp

@@ -151,6 +151,9 @@ const ErrorCase kErrors[] = {
      "t.scene:1:38: error: cylinder: 'radius' must be positive, got -0.5"},
     {"cone base 0 0 0 apex 0 1 0 radius 0",
      "t.scene:1:35: error: cone: 'radius' must be positive, got 0"},
+    // Radii are squared: below 1e-30 they are refused, not left to underflow.
+    {"ellipsoid center 0 0 0 radii 1 1e-150 1",
+     "t.scene:1:32: error: ellipsoid: 'radii' 1e-150 is below 1e-30, the smallest allowed"},
     {"camera window 2 0", "t.scene:1:17: error: camera: 'window' must be positive, got 0"},
     {"camera distance 0", "t.scene:1:17: error: camera: 'distance' must be positive, got 0"},
     {"camera fov 0",
