@@ -9,6 +9,8 @@ add_library(rayterm_bench STATIC
   bench_meshes.cpp
   bench_render.cpp
   bench_viewer.cpp
+  plot.cpp
+  plot_chart.cpp
 )
 target_include_directories(rayterm_bench PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The peak memory figure comes from platform/resources.h.
