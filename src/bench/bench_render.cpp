@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "app/default_scene.h"
 #include "bench/bench.h"
 #include "bench/bench_meshes.h"
+#include "bench/plot.h"
 #include "geometry/mesh.h"
 #include "geometry/plane.h"
 #include "geometry/sphere.h"
@@ -120,6 +122,12 @@ int stacks_for(long long triangles) {
 
 // ---- Measuring ---------------------------------------------------------------------------
 
+// Braille plots where the locale says UTF-8, else ASCII (`--plot` overrides).
+PlotCharset default_plot_charset() {
+  return plot_charset_from_locale(std::getenv("LC_ALL"), std::getenv("LC_CTYPE"),
+                                  std::getenv("LANG"));
+}
+
 struct Options {
   std::vector<std::string> scenes;  // files; empty: the built-in set
   bool csv = false;
@@ -127,6 +135,7 @@ struct Options {
   int threads = 1;
   Size size{100, 30};  // cells, blocks: 1x2 samples per cell
   int ref_spp = 64;
+  PlotCharset plot = default_plot_charset();
 };
 
 std::optional<Options> parse_options(const std::vector<std::string>& args, bool& help) {
@@ -142,6 +151,10 @@ std::optional<Options> parse_options(const std::vector<std::string>& args, bool&
       const int v = std::atoi(args[++i].c_str());
       if (v < 1) return std::nullopt;
       (a == "--runs" ? o.runs : a == "--threads" ? o.threads : o.ref_spp) = v;
+    } else if (a == "--plot" && has_value) {
+      const std::string& v = args[++i];
+      if (v != "braille" && v != "ascii") return std::nullopt;
+      o.plot = v == "braille" ? PlotCharset::Braille : PlotCharset::Ascii;
     } else if (a == "--size" && has_value) {
       const auto s = parse_size(args[++i]);
       if (!s) return std::nullopt;
@@ -237,32 +250,54 @@ void mark_pareto(std::vector<Row>& rows) {
   }
 }
 
-// Time (x, log scale) against RMS error (y), one symbol per preset, '*' after the Pareto-
-// best. One plot per scene, 56 x 10 characters.
-void plot(const std::vector<Row>& rows, const std::string& scene) {
-  constexpr int kW = 56, kH = 10;
+// Time (x, log scale) against RMS error (y): one mark per preset, the Pareto-best points
+// joined in order of time. One chart per scene.
+void plot(const std::vector<Row>& rows, const std::string& scene, PlotCharset charset) {
   double t_lo = 1e300, t_hi = 0, e_hi = 0;
-  for (const Row& r : rows) {
-    if (r.scene != scene) continue;
-    t_lo = std::min(t_lo, r.ms);
-    t_hi = std::max(t_hi, r.ms);
-    e_hi = std::max(e_hi, r.error.rms);
+  std::vector<Series> series;
+  Series front{"Pareto front", 0, true, {}};
+  for (const Preset& p : kPresets) {
+    for (const Row& r : rows) {
+      if (r.scene != scene || r.preset != &p) continue;
+      t_lo = std::min(t_lo, r.ms);
+      t_hi = std::max(t_hi, r.ms);
+      e_hi = std::max(e_hi, r.error.rms);
+      series.push_back({p.name, p.mark, false, {{r.ms, r.error.rms}}});
+      if (r.pareto) front.points.push_back({r.ms, r.error.rms});
+    }
   }
   if (t_hi <= 0) return;
-  const double lt_lo = std::log10(t_lo), lt_span = std::max(std::log10(t_hi) - lt_lo, 1e-9);
-  std::vector<std::string> grid(kH, std::string(kW, ' '));
-  for (const Row& r : rows) {
-    if (r.scene != scene) continue;
-    const int x = static_cast<int>(std::lround((std::log10(r.ms) - lt_lo) / lt_span * (kW - 3)));
-    const int y = e_hi > 0 ? static_cast<int>(std::lround(r.error.rms / e_hi * (kH - 1))) : 0;
-    std::string& line = grid[static_cast<size_t>(kH - 1 - y)];
-    line[static_cast<size_t>(x)] = r.preset->mark;
-    if (r.pareto) line[static_cast<size_t>(x + 1)] = '*';
+  std::sort(front.points.begin(), front.points.end(),
+            [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
+  series.push_back(front);
+  Chart chart;
+  chart.title = "\n" + scene + ": error against time";
+  chart.x = nice_axis(t_lo, t_hi, true, false, "ms per frame (log)");
+  chart.y = nice_axis(0, e_hi, false, true, "RMS error (sRGB levels 0..255)");
+  chart.columns = 60;
+  chart.rows = 12;
+  for (const std::string& line : render_chart(chart, series, charset))
+    std::printf("%s\n", line.c_str());
+}
+
+// Series against triangles, log-log, as `bench scaling` plots them.
+void plot_scaling(const std::vector<Series>& series, const char* y_title, PlotCharset charset) {
+  double x_lo = 1e300, x_hi = 0, y_lo = 1e300, y_hi = 0;
+  for (const Series& s : series) {
+    for (const PlotPoint& p : s.points) {
+      x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
+      y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+    }
   }
-  std::printf("\n%s: RMS error (0..%.2f, up) against ms per frame (%.2f..%.2f, log, right)\n",
-              scene.c_str(), e_hi, t_lo, t_hi);
-  for (const std::string& line : grid) std::printf("  |%s\n", line.c_str());
-  std::printf("  +%s\n", std::string(kW, '-').c_str());
+  if (x_hi <= 0 || y_hi <= 0) return;
+  Chart chart;
+  chart.x = nice_axis(x_lo, x_hi, true, false, "triangles (log)");
+  chart.y = nice_axis(y_lo, y_hi, true, false, y_title);
+  chart.columns = 48;
+  chart.rows = 8;
+  std::printf("\n");
+  for (const std::string& line : render_chart(chart, series, charset))
+    std::printf("%s\n", line.c_str());
 }
 
 struct NamedScene {
@@ -297,12 +332,14 @@ std::vector<NamedScene> load_scenes(const Options& o, bool& ok) {
 void usage_render() {
   std::printf(
       "usage: rayterm bench [render] [SCENE...] [--csv] [--runs N] [--threads N]\n"
-      "                     [--size COLSxROWS] [--ref-spp N]\n\n"
+      "                     [--size COLSxROWS] [--ref-spp N] [--plot braille|ascii]\n\n"
       "For each scene (default: the snowman, 400 spheres, a 1M-triangle mesh) and preset\n"
       "(fast, balanced, best, spp4, spp16): the median ms per frame over N runs (default 5)\n"
       "on 1 thread, rays per second (primary and shadow), samples per cell, and the error\n"
       "against a uniform --ref-spp (64) reference: RMS and max of the luminance difference\n"
-      "in sRGB units 0..255. Blocks at 100x30 cells by default (1x2 samples per cell).\n");
+      "in sRGB units 0..255. Blocks at 100x30 cells by default (1x2 samples per cell).\n"
+      "Then a plot per scene, error against time (log): braille dots when the locale is\n"
+      "UTF-8, ASCII otherwise, or as --plot says.\n");
 }
 
 // Whole mebibytes, rounded down; 0 when the system cannot tell.
@@ -363,10 +400,7 @@ int bench_render(const std::vector<std::string>& args) {
   for (const Row& r : rows)
     std::printf("%-14s %-9s %10.2f %9.2f %9.2f %9.2f %9.2f %s\n", r.scene.c_str(), r.preset->name,
                 r.ms, r.mrays, r.per_cell, r.error.rms, r.error.max, r.pareto ? "*" : "");
-  for (const NamedScene& ns : scenes) plot(rows, ns.name);
-  std::printf("\nsymbols: ");
-  for (const Preset& p : kPresets) std::printf("%c %s  ", p.mark, p.name);
-  std::printf("(* Pareto-best)\n");
+  for (const NamedScene& ns : scenes) plot(rows, ns.name, options->plot);
   return 0;
 }
 
@@ -375,11 +409,13 @@ int bench_scaling(const std::vector<std::string>& args) {
   std::optional<Options> options = parse_options(args, help);
   if (help) {
     std::printf(
-        "usage: rayterm bench scaling [--runs N] [--threads N] [--size COLSxROWS]\n\n"
+        "usage: rayterm bench scaling [--runs N] [--threads N] [--size COLSxROWS]\n"
+        "                             [--plot braille|ascii]\n\n"
         "Frame time of the same view of a bumpy sphere at 10k, 100k and 1M triangles (fast\n"
         "preset, blocks, 1 thread), its build time and the process's peak memory; then\n"
         "primary rays per second, one thread, 200x120 rays, on a mesh of a few thousand\n"
-        "triangles and on a 327,680-triangle icosphere (the targets of issue 6).\n");
+        "triangles and on a 327,680-triangle icosphere (the targets of issue 6). Frame\n"
+        "time and peak memory are plotted against triangles, log-log.\n");
     return 0;
   }
   if (!options) {
@@ -389,6 +425,7 @@ int bench_scaling(const std::vector<std::string>& args) {
   std::printf("%-10s %10s %10s %10s %12s %10s\n", "triangles", "build ms", "ms/frame", "vs 10k",
               "nodes/ray", "peak MB");
   double first = 0;
+  Series frame{"ms per frame", 'f', true, {}}, memory{"peak MB", 'm', true, {}};
   for (const long long n : {10'000LL, 100'000LL, 1'000'000LL}) {
     const auto t0 = Clock::now();
     MeshData data = bumpy_sphere(stacks_for(n));
@@ -402,7 +439,12 @@ int bench_scaling(const std::vector<std::string>& args) {
                                              t.stats.shading.shadow_trace.nodes_visited);
     std::printf("%-10zu %10.1f %10.2f %9.2fx %12.1f %10ld\n", triangles, build, t.median.count(),
                 t.median.count() / first, nodes / rays, peak_rss_mb());
+    const double x = static_cast<double>(triangles);
+    frame.points.push_back({x, t.median.count()});
+    memory.points.push_back({x, static_cast<double>(std::max(peak_rss_mb(), 1L))});
   }
+  plot_scaling({frame}, "ms per frame (log)", options->plot);
+  plot_scaling({memory}, "peak MB (log)", options->plot);
 
   // Primary rays only (closest hit, no shading) through a 200 x 120 grid, one thread.
   std::printf("\n%-26s %10s %12s\n", "primary rays, 200x120", "triangles", "Mrays/s");
