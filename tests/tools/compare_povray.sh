@@ -10,7 +10,8 @@
 # horizontal angle) and compares the two PPMs. Times: POV-Ray's "Trace Time" and rayterm's
 # --stats ms.render, both wall clock, the median of RUNS (default 7) runs taken alternately;
 # on a loaded machine compare also the CPU times: POV's own figure for its trace (whole
-# milliseconds at best) and our whole process's user + system time (an upper bound).
+# milliseconds at best) and our process's user + system time less that of a 1x1 frame
+# (start-up and parsing), which still holds the encoding: an upper bound.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
@@ -27,6 +28,20 @@ status=0
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
+# rayterm's process CPU time in ms (user + system) for a frame of COLSxROWS cells; the
+# picture goes to $work/ours.ppm, the statistics to $work/stats.json.
+our_cpu_ms() {
+  local TIMEFORMAT='%U %S'
+  { time "$rayterm" render "$scene" --size "$1" --cells blocks --color truecolor --threads 1 \
+    --image "$work/ours.ppm" --out /dev/null --stats 2>"$work/stats.json"; } 2>"$work/time"
+  awk '{ print ($1 + $2) * 1000 }' "$work/time"
+}
+
+# The CPU time of a 1x1 frame: start-up, parsing and exit, taken off every frame's below.
+: >"$work/base_cpu"
+for _ in $(seq "$runs"); do our_cpu_ms 1x1 >>"$work/base_cpu"; done
+base_cpu="$(median <"$work/base_cpu")"
+
 printf '%-8s %10s %10s %7s %10s %10s %7s %10s %10s\n' size "POV ms" "ours ms" ratio \
   "POV CPU" "ours CPU" ratio "POV shadow" "our shadow"
 for size in 160x96 480x288; do
@@ -41,13 +56,8 @@ for size in 160x96 480x288; do
       awk '{ print $1 * 1000 }' >>"$work/pov_ms"
     grep -A1 'Trace Time:' "$work/pov.log" | sed -n 's/.*with \([0-9.]*\) CPU-seconds.*/\1/p' |
       awk '{ print $1 * 1000 }' >>"$work/pov_cpu"
-    # rayterm: blocks (1x2 samples per cell) make a W x H picture of square samples. Its CPU
-    # time is the whole process's (parse, encode and start-up too): an upper bound.
-    TIMEFORMAT='%U %S'
-    { time "$rayterm" render "$scene" --size "${w}x$((h / 2))" --cells blocks \
-      --color truecolor --threads 1 --image "$work/ours.ppm" --out /dev/null --stats \
-      2>"$work/stats.json"; } 2>"$work/time"
-    awk '{ print ($1 + $2) * 1000 }' "$work/time" >>"$work/our_cpu"
+    # rayterm: blocks (1x2 samples per cell) make a W x H picture of square samples.
+    our_cpu_ms "${w}x$((h / 2))" | awk -v b="$base_cpu" '{ print $1 - b }' >>"$work/our_cpu"
     sed -n 's/.*"ms.render": *\([0-9.]*\).*/\1/p' "$work/stats.json" >>"$work/our_ms"
   done
   pov_shadow="$(sed -n 's/.*Shadow Ray Tests: *\([0-9]*\).*/\1/p' "$work/pov.log")"
