@@ -16,11 +16,11 @@ refuses anything else, so that the two scenes cannot drift apart unnoticed. Conv
     radiosity, gamma 1 inside and sRGB in the file.
 
 `compare` prints the coverage of each picture (pixels that are not the background), the
-pixels whose coverage differs, the RMS and the mean difference in 8-bit sRGB levels over all
-channels, and the share of pixels whose largest channel difference exceeds 24 levels
-(silhouette and shadow edges, where a sample point falls on the other side), and exits
-with status 1 unless the pictures agree: coverage differs on at most 0.5% of the pixels and
-the RMS difference is at most 2 levels.
+pixels whose coverage differs, the RMS and the mean difference in 8-bit sRGB levels over
+all channels, the share of pixels whose largest channel difference exceeds 24 levels
+(silhouette and shadow edges, where a sample point falls on the other side) and the bytes
+that differ at all; it exits with status 1 unless the pictures agree: coverage differs on
+at most 0.5% of the pixels and the RMS difference is at most 2 levels.
 """
 import math
 import sys
@@ -148,7 +148,7 @@ def compare(ours_path, theirs_path):
     # The background is the colour of the top left pixel (the sky above the snowman).
     bg_a, bg_b = a[0:3], b[0:3]
     n = w * h
-    cover_a = cover_b = differ = edges = 0
+    cover_a = cover_b = differ = edges = bytes_differ = 0
     sq = total = 0
     for i in range(n):
         pa, pb = a[3 * i:3 * i + 3], b[3 * i:3 * i + 3]
@@ -159,13 +159,15 @@ def compare(ours_path, theirs_path):
         d = [abs(x - y) for x, y in zip(pa, pb)]
         sq += sum(x * x for x in d)
         total += sum(d)
+        bytes_differ += sum(x > 0 for x in d)
         edges += max(d) > 24
     rms = math.sqrt(sq / (3 * n))
     # Agreement: coverage differs on at most 0.5% of pixels, the RMS within 2 levels.
     agree = differ <= 0.005 * n and rms <= 2
     print(f"coverage {100 * cover_a / n:.2f}% (rayterm) {100 * cover_b / n:.2f}% (POV-Ray), "
           f"{differ} pixels differ; rms {rms:.2f}, mean {total / (3 * n):.2f} levels; "
-          f"{100 * edges / n:.2f}% of pixels off by > 24: {'agree' if agree else 'DISAGREE'}")
+          f"{100 * edges / n:.2f}% of pixels off by > 24; {bytes_differ} of {3 * n} bytes "
+          f"differ: {'agree' if agree else 'DISAGREE'}")
     return agree
 
 
