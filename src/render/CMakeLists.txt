@@ -3,6 +3,7 @@ add_library(rayterm_render STATIC
   camera.cpp
   phong.cpp
   renderer.cpp
+  views.cpp
   worker_pool.cpp
   spd_stats.cpp
 )
