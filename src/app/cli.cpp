@@ -259,6 +259,10 @@ constexpr Option kOptions[] = {
      Listed::Own, flag<&Command::adaptive, true>},
     {"--stats", "", kRender | kView, "(render) counters and times as one JSON object on stderr",
      Listed::Own, flag<&Command::stats, true>},
+    {"--view", "VIEW", kRender | kView,
+     "shaded, normal, depth, object, shadow, cost or outside: a debug\n"
+     "view instead of the shaded picture (README: Debug views)",
+     Listed::Own, choice<&Command::view, kViewChoices>},
     {"--ground", "", kAll, "(model files) a ground plane under the model", Listed::Own,
      flag<&Command::ground, true>},
     {"--up", "AXIS", kAll, "(model files) y or z: the model's up axis (default y)", Listed::Own,
@@ -267,7 +271,9 @@ constexpr Option kOptions[] = {
      Listed::Own, flag<&Command::smooth, true>},
     {"--ray", "OX OY OZ DX DY DZ", kTrace, "(trace) the ray from the origin O along D",
      Listed::InUsage, set_ray},
-    {"--pixel", "COL ROW", kTrace, "(trace) the ray through that cell's centre (with --size)",
+    {"--pixel", "COL ROW", kTrace | kRender,
+     "(trace) the ray through that cell's centre (with --size);\n"
+     "(render --view outside) the cell whose ray is drawn",
      Listed::InUsage, set_pixel},
     {"--rays", "FILE", kTrace, "(trace) one ray per line of FILE: OX OY OZ DX DY DZ",
      Listed::InUsage, file<&Command::rays_path>},
@@ -299,6 +305,11 @@ Result check_combination(const Command& cmd) {
     return UsageError{"give either '--events' or '--keys', not both"};
   if (cmd.kind == CommandKind::Stats && !cmd.scene_path)
     return UsageError{"stats takes a scene: rayterm stats FILE.nff [--json]"};
+  if (cmd.kind == CommandKind::Render && cmd.pixel && cmd.view != View::Outside)
+    return UsageError{"'--pixel' in render picks the ray of '--view outside'"};
+  if (cmd.kind == CommandKind::Render && cmd.pixel && cmd.size &&
+      (cmd.pixel->columns >= cmd.size->columns || cmd.pixel->rows >= cmd.size->rows))
+    return UsageError{"'--pixel' lies outside '--size'"};
   if (cmd.kind != CommandKind::Trace) return std::nullopt;
   const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
   if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
@@ -364,6 +375,7 @@ std::vector<std::string_view> option_choices(const Option& o) {
   if (o.set == choice<&Command::color, kColorChoices>) return choice_names(kColorChoices);
   if (o.set == choice<&Command::cells, kCellChoices>) return choice_names(kCellChoices);
   if (o.set == choice<&Command::quality, kQualityChoices>) return choice_names(kQualityChoices);
+  if (o.set == choice<&Command::view, kViewChoices>) return choice_names(kViewChoices);
   return {};
 }
 

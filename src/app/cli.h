@@ -14,6 +14,7 @@
 
 #include "math/ray.h"
 #include "render/renderer.h"
+#include "render/views.h"
 #include "scene/model_file.h"
 #include "terminal/cell_grid.h"
 #include "terminal/palette.h"
@@ -47,6 +48,7 @@ struct Command {
   std::optional<int> spp;                 // --spp N: samples per sample-point (uniform)
   bool adaptive = false;                  // --adaptive
   bool stats = false;                     // --stats: counters and times as JSON on stderr
+  View view = View::Shaded;               // --view: shaded, or a debug view (render/views.h)
   // model files (OBJ, STL, PLY): the scene made around them
   bool ground = false;                    // --ground
   UpAxis up = UpAxis::Y;                  // --up y|z
@@ -55,7 +57,8 @@ struct Command {
   std::vector<std::string> bench_args;
   // trace
   std::optional<Ray> ray;                 // --ray OX OY OZ DX DY DZ
-  std::optional<Size> pixel;              // --pixel COL ROW (columns = COL, rows = ROW)
+  std::optional<Size> pixel;              // --pixel COL ROW (columns = COL, rows = ROW);
+                                          // render: the outside view's ray
   std::optional<std::string> rays_path;   // --rays FILE
   std::optional<Point3> light;            // --light X Y Z
   // stats
@@ -81,6 +84,11 @@ inline constexpr Choice<CellEncoding> kCellChoices[] = {
     {"blocks", CellEncoding::Blocks},
     {"quadrants", CellEncoding::Quadrants},
     {"sextants", CellEncoding::Sextants},
+};
+inline constexpr Choice<View> kViewChoices[] = {
+    {"shaded", View::Shaded}, {"normal", View::Normal}, {"depth", View::Depth},
+    {"object", View::Object}, {"shadow", View::Shadow}, {"cost", View::Cost},
+    {"outside", View::Outside},
 };
 inline constexpr Choice<UpAxis> kUpChoices[] = {
     {"y", UpAxis::Y},

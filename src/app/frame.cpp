@@ -21,7 +21,8 @@ RenderedFrame render_full(const Scene& scene, const FrameRequest& request) {
   const SamplesPerCell spc = samples_per_cell(request.cells);
   settings.samples_x = spc.sx;
   settings.samples_y = spc.sy;
-  out.image = render(scene, Camera(scene.camera), settings, &out.stats);
+  out.image =
+      render_view(scene, Camera(scene.camera), settings, request.view, &out.view, &out.stats);
   const ForRows rows = pool_rows(render_threads(settings));
   out.grid =
       encode_cells(out.image, request.cells, request.color, CellOptions{request.dither}, rows);

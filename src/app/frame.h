@@ -5,6 +5,7 @@
 
 #include "render/image.h"
 #include "render/renderer.h"
+#include "render/views.h"
 #include "scene/scene.h"
 #include "terminal/cell_grid.h"
 #include "terminal/palette.h"
@@ -17,6 +18,7 @@ struct FrameRequest {
   CellEncoding cells = CellEncoding::Glyphs;
   bool dither = false;
   int tolerance = 0;  // FrameOptions::color_tolerance: 0 is exact
+  ViewRequest view;   // --view (and for the outside view, --pixel): shaded by default
 };
 
 struct RenderedFrame {
@@ -24,6 +26,7 @@ struct RenderedFrame {
   CellGrid grid;      // the cells
   std::string bytes;  // the frame as written to a file (rows ended by '\n')
   RenderStats stats;
+  ViewInfo view;      // the view's scale and summary (empty for the shaded view)
 };
 
 // The rows of an encoder spread over up to `threads` workers of the renderer's pool.

@@ -130,6 +130,12 @@ const std::vector<Control>& controls() {
        .doc_keys = "`e`",
        .doc = "cells: glyphs, blocks, quadrants, sextants",
        .bindings = {{character(U'e'), A::NextCells}}},
+      {.keys = "v",
+       .help = "view: shaded normal depth object shadow cost outside",
+       .doc_keys = "`v`",
+       .doc = "the next view: shaded, normal, depth, object, shadow, cost, outside "
+              "(see *Debug views*); camera moves in the outside view turn its own camera",
+       .bindings = {{character(U'v'), A::NextView}}},
       {.keys = "f",
        .help = "frame statistics: ms, rays, bytes sent",
        .doc_keys = "`f`",

@@ -33,6 +33,7 @@ enum class Action {
   ToggleShadows,
   NextColorMode,  // mono, 16, 256, truecolor
   NextCells,      // glyphs, blocks, quadrants, sextants
+  NextView,       // shaded, normal, depth, object, shadow, cost, outside
   ToggleStats,    // the frame statistics in the status line
   ToggleHelp,     // the `?` overlay
   Repaint,        // the whole screen, for a garbled terminal

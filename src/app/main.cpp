@@ -92,6 +92,7 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
   vs.shadows = cmd.shadows;
   vs.dither = cmd.dither;
   vs.scene_name = scene_label(cmd);
+  vs.view = cmd.view;
   apply_sampling(cmd, vs.sampling);
   return vs;
 }
@@ -357,6 +358,15 @@ int run(const std::vector<std::string>& args) {
   request.cells = cell_encoding(cmd, request.color);
   request.dither = cmd.dither;
   request.tolerance = cmd.tolerance;
+  request.view.view = cmd.view;
+  if (cmd.pixel && (cmd.pixel->columns >= size.columns || cmd.pixel->rows >= size.rows)) {
+    std::fprintf(stderr, "rayterm: error: '--pixel' lies outside the %dx%d frame\n",
+                 size.columns, size.rows);
+    return kExitBadInput;
+  }
+  // The outside view's ray: the --pixel cell, or the centre cell.
+  request.view.ray_column = cmd.pixel ? cmd.pixel->columns : size.columns / 2;
+  request.view.ray_row = cmd.pixel ? cmd.pixel->rows : size.rows / 2;
   const auto t0 = std::chrono::steady_clock::now();
   const rt::RenderedFrame frame = rt::render_full(scene, request);
   const auto t1 = std::chrono::steady_clock::now();
@@ -368,6 +378,9 @@ int run(const std::vector<std::string>& args) {
     const rt::FrameTimes times = rt::split_times(Millis(parse_ms), scene.build_time(),
                                                  Millis(t1 - t0), frame.stats.elapsed);
     const long long cells = static_cast<long long>(size.columns) * size.rows;
+    // A debug view's scale has no status line in a frame: it goes here, before the JSON.
+    if (!frame.view.summary.empty())
+      std::fprintf(stderr, "rayterm: view %s\n", frame.view.summary.c_str());
     std::fprintf(stderr, "%s\n", rt::stats_json(frame.stats, times, cells).c_str());
   }
   return write_output(frame.bytes, cmd.out_path) ? kExitOk : kExitFailure;

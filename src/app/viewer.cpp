@@ -125,6 +125,7 @@ void Viewer::cycle_selection(int step) {
 
 void Viewer::pick(int col, int row) {
   if (col < 0 || row < 0 || col >= settings_.columns || row >= picture_rows()) return;
+  clicked_ = std::pair{col, row};  // the outside view draws this cell's ray
   const Camera camera(scene_.camera);
   // The handout's formula: the ray through the centre of cell (col, row) of the window.
   const Ray ray = camera.ray_through(cell_window(), col, row);
@@ -186,7 +187,8 @@ void Viewer::rotate_selection_axis(int axis, double angle, bool local) {
 }
 
 void Viewer::orbit_by_cells(int dcol, int drow) {
-  scene_.camera = orbit(scene_.camera, -dcol * kDragDegreesPerCell * kDegree,
+  CameraSpec& cam = moving_camera();
+  cam = orbit(cam, -dcol * kDragDegreesPerCell * kDegree,
                         drow * kDragDegreesPerCell * kDegree * settings_.cell_aspect);
   picture_dirty_ = dirty_ = true;
 }
@@ -201,7 +203,7 @@ bool Viewer::handle(const Event& event) {
 }
 
 void Viewer::perform(const Binding& b) {
-  const CameraSpec& cam = scene_.camera;
+  const CameraSpec cam = moving_camera();
   const double sign = b.step;
   switch (b.action) {
     case Action::Orbit:
@@ -214,10 +216,13 @@ void Viewer::perform(const Binding& b) {
       break;
     case Action::Zoom: move_camera(zoom(cam, b.step > 0 ? kZoomStep : 1.0 / kZoomStep)); break;
     case Action::WheelZoom:
-      scene_.camera = zoom(cam, b.step > 0 ? kZoomStep : 1.0 / kZoomStep);
+      moving_camera() = zoom(cam, b.step > 0 ? kZoomStep : 1.0 / kZoomStep);
       picture_dirty_ = dirty_ = true;
       break;
-    case Action::ResetCamera: move_camera(initial_camera_); break;
+    case Action::ResetCamera:
+      move_camera(settings_.view == View::Outside ? outside_camera(scene_.camera)
+                                                  : initial_camera_);
+      break;
     case Action::SelectParent: select_parent(); break;
     case Action::CycleSelection: cycle_selection(b.step); break;
     case Action::Escape:
@@ -242,6 +247,10 @@ void Viewer::perform(const Binding& b) {
       settings_.cells = next_encoding(settings_.cells);
       picture_dirty_ = dirty_ = true;
       break;
+    case Action::NextView:
+      settings_.view = next_view(settings_.view);
+      picture_dirty_ = dirty_ = true;
+      break;
     case Action::ToggleStats: settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
     case Action::ToggleHelp: help_ = !help_; dirty_ = true; break;
     case Action::Repaint: repaint_ = dirty_ = true; break;
@@ -253,11 +262,22 @@ void Viewer::perform(const Binding& b) {
 // A camera move: the picture is redrawn only when the camera really moved (a zoom at its
 // limit, or a reset of an unmoved camera, changes nothing).
 void Viewer::move_camera(const CameraSpec& next) {
-  const CameraSpec& cam = scene_.camera;
+  CameraSpec& cam = moving_camera();
   const bool same = cam.eye == next.eye && cam.at == next.at &&
                     cam.fov_degrees == next.fov_degrees && cam.distance == next.distance;
-  scene_.camera = next;
+  cam = next;
   if (!same) picture_dirty_ = dirty_ = true;
+}
+
+// Camera moves turn the second camera in the outside view, the user's in every other.
+CameraSpec& Viewer::moving_camera() {
+  if (settings_.view != View::Outside) return scene_.camera;
+  if (!outside_) outside_ = outside_camera(scene_.camera);
+  return *outside_;
+}
+
+CameraSpec Viewer::outside_camera_spec() const {
+  return outside_ ? *outside_ : outside_camera(scene_.camera);
 }
 
 // The left button: a press becomes a click (a pick) on release unless it was dragged; a drag
@@ -287,7 +307,8 @@ void Viewer::handle_mouse(const MouseEvent& m) {
   if (m.action == MouseAction::Release) {
     const Press p = *press_;
     press_.reset();
-    if (!p.dragged) pick(p.col, p.row);
+    // The outside view's cells are the second camera's: a click there picks nothing.
+    if (!p.dragged && settings_.view != View::Outside) pick(p.col, p.row);
   }
 }
 
@@ -348,7 +369,20 @@ std::string Viewer::status_line() const {
                   std::string(to_string(settings_.cells)).c_str());
     s += buf;
   }
+  // A view's scale comes first, where a narrow terminal still shows it.
+  if (settings_.view != View::Shaded) s = view_status() + "  | " + s;
   return s;
+}
+
+// The view's line: its scale, and in the object view the name of the object under the last
+// click (terminals report the mouse only while a button is down).
+std::string Viewer::view_status() const {
+  if (settings_.view != View::Object || !clicked_) return view_info_.summary;
+  const Ray ray = Camera(scene_.camera).ray_through(cell_window(), clicked_->first,
+                                                    clicked_->second);
+  const std::optional<SceneHit> hit =
+      scene_.intersect(ray, {std::nextafter(kPrimaryTMin, 1.0), 1e300});
+  return "object: " + (hit ? scene_.hit_name(*hit) : std::string("(background)"));
 }
 
 namespace {
@@ -400,8 +434,17 @@ const CellGrid& Viewer::frame() {
     rs.samples_x = spc.sx;
     rs.samples_y = spc.sy;
     rs.shadows = settings_.shadows;
-    Image image = render(scene_, camera, rs, &last_stats_);
-    if (selection_ >= 0) {
+    ViewRequest request{settings_.view, 0, 0, outside_};
+    if (clicked_) {
+      request.ray_column = clicked_->first;
+      request.ray_row = clicked_->second;
+    } else {
+      request.ray_column = settings_.columns / 2;
+      request.ray_row = picture_rows() / 2;
+    }
+    Image image = render_view(scene_, camera, rs, request, &view_info_, &last_stats_);
+    // The selection shows in the shaded picture; the views keep their colours exact.
+    if (selection_ >= 0 && settings_.view == View::Shaded) {
       // Tint the selection and outline it where a neighbour sample is not part of it.
       for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {

@@ -17,6 +17,7 @@
 #include "math/quaternion.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "render/views.h"
 #include "scene/scene.h"
 #include "terminal/cell_grid.h"
 #include "terminal/palette.h"
@@ -36,6 +37,7 @@ struct ViewerSettings {
   bool show_stats = false;
   std::string scene_name = "snowman";
   RenderSettings sampling;  // threads, spp, adaptive (its size fields are not used)
+  View view = View::Shaded;  // `v` cycles the debug views (render/views.h)
 };
 
 // What the last pick found, shown in the status line.
@@ -78,6 +80,9 @@ class Viewer {
   int selection() const { return selection_; }
   const std::optional<PickInfo>& pick_info() const { return pick_; }
   std::string status_line() const;
+  View view() const { return settings_.view; }
+  // The outside view's camera: the second one, placed from the user's until it is turned.
+  CameraSpec outside_camera_spec() const;
 
   // Actions, also reachable from keys and the mouse (public for the tests).
   void pick(int col, int row);         // the handout's window formula at that cell's centre
@@ -105,6 +110,8 @@ class Viewer {
   void apply_rotation(int node);
   void perform(const Binding& binding);
   void move_camera(const CameraSpec& next);
+  CameraSpec& moving_camera();  // the user's, or in the outside view the second camera
+  std::string view_status() const;
   void handle_mouse(const MouseEvent& m);
   void turn_by_drag(int to_col, int to_row);  // the arcball, from the press to this cell
   void orbit_by_cells(int dcol, int drow);
@@ -126,6 +133,12 @@ class Viewer {
     Quaternion q_at_press;   // the selection's rotation when the drag began
   };
   std::optional<Press> press_;
+
+  // The debug views: the outside view's own camera once turned, the last clicked cell (its
+  // ray is the one drawn; none: the centre), and the scale of the last picture.
+  std::optional<CameraSpec> outside_;
+  std::optional<std::pair<int, int>> clicked_;
+  ViewInfo view_info_;
 
   bool help_ = false;
   bool quit_ = false;
