@@ -13,6 +13,7 @@
 #include "app/default_scene.h"
 #include "app/frame.h"
 #include "app/script.h"
+#include "app/viewer.h"
 #include "golden.h"
 #include "harness/test.h"
 #include "scene/parser.h"
@@ -98,4 +99,22 @@ TEST(GoldenViews, ChoicesAreTheViewTable) {
     CHECK_EQ(rt::kViewChoices[k].name, rt::kViewNames[k].name);
     CHECK(rt::kViewChoices[k].value == rt::kViewNames[k].view);
   }
+}
+
+// Orbiting in the outside view turns the second camera and leaves the user's where it was;
+// back in the shaded view the same key turns the user's camera.
+TEST(GoldenViews, OutsideOrbitTurnsTheSecondCamera) {
+  rt::Viewer viewer(snowman(), rt::ViewerSettings{});
+  while (viewer.view() != rt::View::Outside) viewer.handle(rt::char_event(U'v'));
+  const rt::CameraSpec user = viewer.camera();
+  const rt::CameraSpec placed = rt::outside_camera(user);
+  CHECK(viewer.outside_camera_spec().eye == placed.eye);
+  viewer.handle(rt::key_event(rt::Key::Left));
+  CHECK(viewer.camera().eye == user.eye);
+  CHECK(!(viewer.outside_camera_spec().eye == placed.eye));
+  CHECK(viewer.outside_camera_spec().at == placed.at);  // an orbit keeps its target
+  viewer.handle(rt::char_event(U'v'));
+  CHECK(viewer.view() == rt::View::Shaded);
+  viewer.handle(rt::key_event(rt::Key::Left));
+  CHECK(!(viewer.camera().eye == user.eye));
 }
