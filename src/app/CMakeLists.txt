@@ -9,6 +9,7 @@ add_custom_command(
   COMMENT "Embedding scenes/snowman.scene as the default scene")
 
 add_library(rayterm_app STATIC
+  asciicast.cpp
   cli.cpp
   controls.cpp
   key_bindings.cpp
