@@ -10,6 +10,8 @@ add_custom_command(
 
 add_library(rayterm_app STATIC
   asciicast.cpp
+  cast_recorder.cpp
+  script_cast.cpp
   cli.cpp
   controls.cpp
   key_bindings.cpp

@@ -190,6 +190,17 @@ Result set_cell_aspect(const Option& o, Values& v, Command& c) {
   return std::nullopt;
 }
 
+Result set_cast_step(const Option& o, Values& v, Command& c) {
+  if (v.left() < 1) return UsageError{"'--cast-step' takes SECONDS, e.g. 0.5"};
+  const std::string& text = v.take();
+  const std::optional<double> s = parse_finite(text);
+  if (!s || !(*s > 0.0) || *s > 60.0)
+    return UsageError{quoted(o.name) + ": '" + text +
+                      "' is not a number of seconds above 0 and at most 60"};
+  c.cast_step = std::chrono::duration<double>(*s);
+  return std::nullopt;
+}
+
 Result set_ray(const Option& o, Values& v, Command& c) {
   std::vector<double> n;
   if (Result e = take_numbers(o, v, 6, n)) return e;
@@ -249,6 +260,19 @@ constexpr Option kOptions[] = {
      Listed::Own, file<&Command::events_path>},
     {"--keys", "STRING", kRender, "(render) keys typed, as a terminal sends them", Listed::Own,
      set_keys},
+    {"--record", "FILE.cast", kView,
+     "(viewer) record the session as an asciicast v2 file, as it goes", Listed::Own,
+     file<&Command::record_path>},
+    {"--record-input", "", kView, "(viewer) also record the bytes typed (with --record)",
+     Listed::Own, flag<&Command::record_input, true>},
+    {"--cast", "FILE.cast", kRender,
+     "(render) write the script (or the frame) as an asciicast v2\n"
+     "recording with fixed times, instead of frames",
+     Listed::Own, file<&Command::cast_path>},
+    {"--cast-step", "SECONDS", kRender,
+     "(render) the pause before each step of --cast (default 0.5;\n"
+     "frames are 1/30 s apart)",
+     Listed::Own, set_cast_step},
     {"--threads", "N", kAll, "render with N threads (default: one per core)", Listed::Own,
      number<&Command::threads, 1, 256>},
     {"--quality", "Q", kAll, "fast, balanced or best: the sampling preset", Listed::Own,
@@ -303,6 +327,10 @@ const Option* find_option(std::string_view name) {
 Result check_combination(const Command& cmd) {
   if (cmd.events_path && cmd.keys)
     return UsageError{"give either '--events' or '--keys', not both"};
+  if (cmd.record_input && !cmd.record_path)
+    return UsageError{"'--record-input' needs '--record FILE.cast'"};
+  if (cmd.cast_step && !cmd.cast_path) return UsageError{"'--cast-step' needs '--cast FILE.cast'"};
+  if (cmd.cast_path && cmd.out_path) return UsageError{"give either '--out' or '--cast', not both"};
   if (cmd.kind == CommandKind::Stats && !cmd.scene_path)
     return UsageError{"stats takes a scene: rayterm stats FILE.nff [--json]"};
   if (cmd.kind == CommandKind::Render && cmd.pixel && cmd.view != View::Outside)

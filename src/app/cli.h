@@ -6,6 +6,7 @@
 // against option_names().
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,11 @@ struct Command {
   std::optional<std::string> image_path;  // --image FILE.ppm
   std::optional<std::string> events_path; // --events FILE
   std::optional<std::string> keys;        // --keys STRING
+  // recordings (asciicast v2)
+  std::optional<std::string> record_path; // --record FILE.cast: the viewer session
+  bool record_input = false;              // --record-input: the keys typed too
+  std::optional<std::string> cast_path;   // --cast FILE.cast: a script's recording
+  std::optional<std::chrono::duration<double>> cast_step;  // --cast-step SECONDS
   // sampling and performance
   std::optional<int> threads;             // --threads N (default: hardware concurrency)
   std::optional<Quality> quality;         // --quality fast|balanced|best

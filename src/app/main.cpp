@@ -2,18 +2,26 @@
 // Exit status: 0 success, 2 bad input or usage, 1 other failures.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "app/cast_recorder.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
 #include "app/frame.h"
 #include "app/script.h"
+#include "app/script_cast.h"
 #include "app/spd_report.h"
 #include "app/stats.h"
 #include "app/trace.h"
@@ -159,19 +167,42 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
   return write_output(out, std::nullopt) ? kExitOk : kExitFailure;
 }
 
+// The steps of --events FILE or --keys STRING (none without either), or nullopt after the
+// script's error is printed.
+std::optional<std::vector<rt::ScriptStep>> script_steps(const rt::Command& cmd) {
+  if (cmd.events_path) return read_parsed(*cmd.events_path, rt::parse_event_script);
+  if (cmd.keys) return rt::key_script(*cmd.keys);
+  return std::vector<rt::ScriptStep>{};
+}
+
+// `render --cast FILE.cast`: the script as a recording with fixed times; 256 colours unless
+// --color says otherwise, so that the file does not depend on the terminal it is made in.
+std::string script_recording(const rt::Scene& scene, const rt::Command& cmd,
+                             const std::vector<rt::ScriptStep>& steps) {
+  rt::Command cast_cmd = cmd;
+  if (!cast_cmd.color) cast_cmd.color = rt::ColorMode::Ansi256;
+  rt::ScriptCastOptions options;
+  const double step = cmd.cast_step ? cmd.cast_step->count() : 0.5;
+  options.step_frames = std::max(1, static_cast<int>(std::lround(step * rt::kCastFramesPerSecond)));
+  options.enter = rt::tty::session_enter_sequence();
+  options.leave = rt::tty::session_leave_sequence();
+  options.frame.color_tolerance = cmd.tolerance;
+  const rt::Size size = cmd.size ? *cmd.size : rt::Size{80, 24};
+  return rt::script_cast(scene, viewer_settings(cast_cmd, size), steps, options);
+}
+
 // `render --events FILE` / `--keys STRING`: the marker line, then the frame, after the start
-// and after each step, all through the viewer's own logic (status line included).
+// and after each step, all through the viewer's own logic (status line included); or, with
+// --cast, the recording.
 int run_script(const rt::Scene& scene, const rt::Command& cmd) {
-  std::vector<rt::ScriptStep> steps;
-  if (cmd.events_path) {
-    auto parsed = read_parsed(*cmd.events_path, rt::parse_event_script);
-    if (!parsed) return kExitBadInput;
-    steps = std::move(*parsed);
-  } else {
-    steps = rt::key_script(*cmd.keys);
+  const auto steps = script_steps(cmd);
+  if (!steps) return kExitBadInput;
+  if (cmd.cast_path) {
+    return write_output(script_recording(scene, cmd, *steps), cmd.cast_path) ? kExitOk
+                                                                             : kExitFailure;
   }
   const std::string out = rt::play_script(
-      scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}), steps);
+      scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}), *steps);
   return write_output(out, cmd.out_path) ? kExitOk : kExitFailure;
 }
 
@@ -185,12 +216,37 @@ std::vector<rt::KeySequence> terminfo_keys() {
                : std::vector<rt::KeySequence>{};
 }
 
+// --record: the recorder, its header from the terminal and the environment; nullopt after
+// the error is printed when the file cannot be created (or without --record: an empty one).
+std::optional<std::optional<rt::CastRecorder>> open_recording(const rt::Command& cmd) {
+  if (!cmd.record_path) return std::optional<rt::CastRecorder>{};
+  const rt::Size size = output_size();
+  rt::CastHeader header{size.columns, size.rows, static_cast<long long>(std::time(nullptr)),
+                        env("TERM").value_or(""), env("SHELL")};
+  auto opened = rt::CastRecorder::open(*cmd.record_path, header);
+  if (const auto* e = std::get_if<std::string>(&opened)) {
+    std::fprintf(stderr, "rayterm: error: %s\n", e->c_str());
+    return std::nullopt;
+  }
+  return std::optional<rt::CastRecorder>(std::get<rt::CastRecorder>(std::move(opened)));
+}
+
+// One event into the recording, if there is one; false when writing it failed.
+bool recorded(std::optional<rt::CastRecorder>& recording, rt::CastCode code,
+              std::string_view data) {
+  return !recording || recording->record(code, data);
+}
+
 // The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
 // sleep in poll until input, a resize or a pending Escape; render only when something
 // changed; send each frame as the difference from the last. A terminal that reads slowly
 // takes a frame in pieces, between which input is handled as ever; a new frame is made only
-// once the last is out, so the frames it could not take are dropped, never queued.
+// once the last is out, so the frames it could not take are dropped, never queued. With
+// --record, every frame (and with --record-input every read) goes into the recording too; a
+// failed recording ends the session, and its error is printed once the terminal is restored.
 int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
+  auto recording = open_recording(cmd);
+  if (!recording) return kExitFailure;
   std::optional<rt::TerminalSession> session;
   try {
     session.emplace(STDIN_FILENO, STDOUT_FILENO);
@@ -198,15 +254,18 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
     std::fprintf(stderr, "rayterm: error: cannot start the viewer: %s\n", e.what());
     return kExitFailure;
   }
+  recorded(*recording, rt::CastCode::Output, rt::tty::session_enter_sequence());
   rt::Viewer viewer(scene, viewer_settings(cmd, output_size()));
   rt::InputDecoder decoder(terminfo_keys());
   rt::CellGrid shown;  // what the terminal shows once `pending` is out; empty: repaint all
   std::string pending;  // the last frame's bytes
   std::size_t sent = 0;  // how many of them the terminal has taken
-  while (!viewer.quit_requested()) {
+  while (!viewer.quit_requested() && (!*recording || (*recording)->ok())) {
     if (session->take_resized()) {
       const rt::Size size = output_size();
       viewer.resize(size.columns, size.rows);
+      recorded(*recording, rt::CastCode::Resize,
+               std::to_string(size.columns) + "x" + std::to_string(size.rows));
     }
     if (session->take_redraw()) {
       shown = rt::CellGrid{};
@@ -221,6 +280,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       frame_options.color_tolerance = cmd.tolerance;
       pending = rt::encode_diff(shown, grid, frame_options);
       sent = 0;
+      if (!pending.empty() && !recorded(*recording, rt::CastCode::Output, pending)) break;
       shown = grid;
       if (viewer.frames_rendered() != before) viewer.report_frame(ms, pending.size());
     }
@@ -243,6 +303,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
         ended = true;  // end of input: quit like `q`
         break;
       }
+      if (cmd.record_input && !bytes->empty()) recorded(*recording, rt::CastCode::Input, *bytes);
       decoder.feed(*bytes, rt::Clock::now());
       if (session->wait_for_input(std::chrono::milliseconds(0)) != rt::WaitResult::Input) break;
     }
@@ -251,12 +312,21 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       viewer.handle(e);
       if (viewer.repaint_requested()) shown = rt::CellGrid{};
       if (viewer.suspend_requested()) {
+        // The terminal gets the leaving bytes on suspending and the entering ones on return.
+        recorded(*recording, rt::CastCode::Output, rt::tty::session_leave_sequence());
         session->suspend();
+        recorded(*recording, rt::CastCode::Output, rt::tty::session_enter_sequence());
         shown = rt::CellGrid{};
         viewer.mark_dirty();
       }
     }
     if (ended) break;
+  }
+  recorded(*recording, rt::CastCode::Output, rt::tty::session_leave_sequence());
+  session.reset();  // the terminal restored before any message
+  if (*recording && !(*recording)->ok()) {
+    std::fprintf(stderr, "rayterm: error: %s\n", (*recording)->error().c_str());
+    return kExitFailure;
   }
   return kExitOk;
 }
@@ -339,13 +409,18 @@ int run(const std::vector<std::string>& args) {
   const bool interactive =
       cmd.kind == rt::CommandKind::View && rt::is_terminal(STDIN_FILENO) &&
       rt::is_terminal(STDOUT_FILENO);
+  if (cmd.record_path && !interactive) {
+    std::fprintf(stderr, "rayterm: error: '--record' records the viewer, which needs a terminal "
+                         "on standard input and output\n");
+    return kExitBadInput;
+  }
   if (cmd.kind == rt::CommandKind::View && !interactive) {
     std::fprintf(stderr, "rayterm: %s is not a terminal, so the viewer needs no input: "
                          "writing one frame (as `rayterm render`)\n",
                  rt::is_terminal(STDIN_FILENO) ? "standard output" : "standard input");
   }
   if (interactive) return run_viewer(scene, cmd);
-  if (cmd.events_path || cmd.keys) return run_script(scene, cmd);
+  if (cmd.events_path || cmd.keys || cmd.cast_path) return run_script(scene, cmd);
 
   const rt::Size size = cmd.size ? *cmd.size : output_size();
   rt::FrameRequest request;

@@ -8,3 +8,6 @@ target_compile_definitions(app_test PRIVATE
   RAYTERM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   RAYTERM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   RAYTERM_README="${PROJECT_SOURCE_DIR}/README.md")
+# The reader of .cast files for the tmux tests (tests/e2e/cast_tmux.sh).
+add_executable(cast_tool cast_tool.cpp)
+target_include_directories(cast_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

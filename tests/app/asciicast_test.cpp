@@ -1,13 +1,25 @@
 // The asciicast v2 writer: the JSON escaper (a table of hard cases, and a seeded round trip
-// through a strict JSON reader), the time format, the header and event lines.
+// through a strict JSON reader), the time format, the header and event lines; and the
+// recording of an event script: a golden, every line valid, times on the 1/30 s grid, the
+// same bytes on any thread count. Regenerate the golden with RAYTERM_UPDATE_GOLDEN=1.
 #include "app/asciicast.h"
 
+#include <cmath>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <variant>
 
+#include "app/default_scene.h"
+#include "app/script_cast.h"
+#include "cast_check.h"
+#include "golden.h"
 #include "harness/test.h"
 #include "json_value.h"
+#include "platform/tty.h"
+#include "scene/parser.h"
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -41,6 +53,31 @@ std::string decoded_reference(const std::string& bytes) {
   const std::optional<json::Value> v = json::parse(escaped);
   if (v) out = std::get<std::string>(v->v);
   return out;
+}
+
+rt::Scene snowman() {
+  auto scene = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
+  REQUIRE(std::holds_alternative<rt::Scene>(scene));
+  return std::get<rt::Scene>(std::move(scene));
+}
+
+// The tour of the golden: orbit by a key and by a drag, pick the body, select its group and
+// turn it, the help, quit.
+const char kTour[] = "Left\ndrag 4 5 12 5 4\nclick 20 7\ng\nx\n?\nq\n";
+
+std::string tour_cast(int threads, int step_frames) {
+  auto steps = rt::parse_event_script(kTour, "tour.events");
+  REQUIRE(std::holds_alternative<std::vector<rt::ScriptStep>>(steps));
+  rt::ViewerSettings settings;  // plain glyphs: a readable golden
+  settings.columns = 40;
+  settings.rows = 12;
+  settings.sampling.threads = threads;
+  rt::ScriptCastOptions options;
+  options.step_frames = step_frames;
+  options.enter = rt::tty::session_enter_sequence();
+  options.leave = rt::tty::session_leave_sequence();
+  return rt::script_cast(snowman(), settings, std::get<std::vector<rt::ScriptStep>>(steps),
+                         options);
 }
 
 }  // namespace
@@ -80,6 +117,10 @@ TEST(Asciicast, SecondsAndLines) {
   CHECK_EQ(rt::cast_seconds(rt::CastTime(0)), std::string("0.000000"));
   CHECK_EQ(rt::cast_seconds(rt::CastTime(33333)), std::string("0.033333"));
   CHECK_EQ(rt::cast_seconds(rt::CastTime(12500000)), std::string("12.500000"));
+  // Frame n of the grid is n/30 s to the nearest microsecond.
+  CHECK_EQ(rt::cast_frame_time(1).count(), 33333);
+  CHECK_EQ(rt::cast_frame_time(2).count(), 66667);
+  CHECK_EQ(rt::cast_frame_time(30).count(), 1000000);
   rt::CastHeader h{100, 30, 1700000000LL, "xterm-256color", "/bin/bash"};
   CHECK_EQ(rt::cast_header_line(h),
            std::string("{\"version\": 2, \"width\": 100, \"height\": 30, \"timestamp\": "
@@ -92,4 +133,70 @@ TEST(Asciicast, SecondsAndLines) {
            std::string("[1.500000, \"r\", \"90x30\"]\n"));
   CHECK_EQ(rt::cast_event_line(rt::CastTime(0), rt::CastCode::Output, "\x1b[H"),
            std::string("[0.000000, \"o\", \"\\u001b[H\"]\n"));
+}
+
+TEST(Asciicast, ScriptGolden) {
+  CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / "script-tour.cast", tour_cast(1, 15));
+}
+
+// Every line parses; the header gives the size and the fixed TERM; every time is on the
+// grid and none goes back; the session's set-up opens the recording and its restore ends it.
+TEST(Asciicast, ScriptLinesAreValid) {
+  const std::string text = tour_cast(2, 15);
+  castcheck::Cast cast;
+  std::string error;
+  REQUIRE(castcheck::read(text, cast, error));
+  CHECK_EQ(cast.width, 40LL);
+  CHECK_EQ(cast.height, 12LL);
+  const json::Value* env = cast.header.member("env");
+  REQUIRE(env != nullptr && env->member("TERM") != nullptr);
+  CHECK_EQ(std::get<std::string>(env->member("TERM")->v), std::string("xterm-256color"));
+  CHECK(cast.header.member("timestamp") == nullptr);
+  REQUIRE(cast.events.size() > 4);
+  for (const castcheck::Event& e : cast.events) {
+    TEST_CONTEXT("time " << e.time_text);
+    const double frames = e.time * rt::kCastFramesPerSecond;
+    CHECK(std::fabs(frames - std::round(frames)) < 1e-4);
+    CHECK(e.code != "i");  // a script types nothing
+  }
+  CHECK_EQ(cast.events.front().data, rt::tty::session_enter_sequence());
+  CHECK_EQ(cast.events.back().data, rt::tty::session_leave_sequence());
+  // The seven steps are marked, the last one ("q") leaving at once.
+  int markers = 0;
+  for (const castcheck::Event& e : cast.events) markers += e.code == "m";
+  CHECK_EQ(markers, 7);
+  CHECK_EQ(cast.events[cast.events.size() - 2].data, std::string("7: q"));
+  CHECK_EQ(cast.events.back().time_text, cast.events[cast.events.size() - 2].time_text);
+}
+
+// The drag's four motions are four frames, one grid step apart, the first at the step's
+// marker; each marker comes step_frames after the event before it.
+TEST(Asciicast, ScriptTimeline) {
+  castcheck::Cast cast;
+  std::string error;
+  REQUIRE(castcheck::read(tour_cast(1, 6), cast, error));
+  std::vector<long> frames;  // the grid index of each output event after the marker "2: drag"
+  bool in_drag = false;
+  long marker = -1, last = 0;
+  for (const castcheck::Event& e : cast.events) {
+    const long f = std::lround(e.time * rt::kCastFramesPerSecond);
+    if (e.code == "m") {
+      CHECK_EQ(f, last + 6);
+      if (e.data == "7: q") break;  // the quit leaves at its own marker
+      in_drag = e.data.rfind("2: ", 0) == 0;
+      if (in_drag) marker = f;
+    } else if (in_drag && e.code == "o") {
+      frames.push_back(f);
+    }
+    last = f;
+  }
+  REQUIRE(frames.size() == 4u);
+  for (size_t k = 0; k < frames.size(); ++k) CHECK_EQ(frames[k], marker + long(k));
+  CHECK_EQ(cast.events[1].time_text, std::string("0.000000"));  // the first frame
+}
+
+TEST(Asciicast, ScriptSameOnEveryThreadCount) {
+  const std::string one = tour_cast(1, 15);
+  CHECK(tour_cast(3, 15) == one);
+  CHECK(tour_cast(8, 15) == one);
 }

@@ -214,8 +214,9 @@ TEST(Cli, EveryOptionParses) {
     const std::string name(o.name);
     TEST_CONTEXT("option " << name);
     bool applies = false;
-    for (const char* sub : {"render", "trace", "stats"}) {
-      const auto r = rt::parse_command_line({sub, name});
+    for (const char* sub : {"", "render", "trace", "stats"}) {
+      // "": the viewer, which takes no subcommand.
+      const auto r = *sub ? rt::parse_command_line({sub, name}) : rt::parse_command_line({name});
       const auto* e = std::get_if<rt::UsageError>(&r);
       if (e && e->message == "option '" + name + "' does not apply here (see rayterm --help)")
         continue;

@@ -14,3 +14,9 @@ set_tests_properties(e2e_slow_pty PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 # messages and exit statuses, and no partial output file.
 add_test(NAME e2e_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:rayterm>)
 set_tests_properties(e2e_faults PROPERTIES TIMEOUT 120)
+
+# Recordings (asciicast): bad paths without a terminal; replay and --record in tmux.
+add_test(NAME e2e_cast
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cast_tmux.sh $<TARGET_FILE:rayterm>
+                 $<TARGET_FILE:cast_tool> ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
+set_tests_properties(e2e_cast PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
