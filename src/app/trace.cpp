@@ -79,6 +79,8 @@ std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& o
                     ", \"object\": " + json_string(scene.hit_name(*hit)) +
                     ", \"point\": " + json_vec(hit->hit.point) +
                     ", \"normal\": " + json_vec(hit->hit.normal);
+  // A surface with colours of its own (a mesh's vertex colours): the colour at the point.
+  if (hit->color) out += ", \"color\": " + json_vec(*hit->color);
   if (options.light) {
     // As the renderer does: with the light behind the surface (seen from the ray's side)
     // no shadow ray is cast.

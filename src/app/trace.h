@@ -1,6 +1,7 @@
 // `rayterm trace`: one ray in, one JSON object out, every number with 17 significant digits.
 //     {"hit": true, "t": …, "object": "snowman/nose", "point": [x, y, z], "normal": [x, y, z]}
-// The normal is the outward geometric normal; t is for P(t) = O + t·V with V as given.
+// The normal is the outward geometric normal; t is for P(t) = O + t·V with V as given. A mesh
+// with vertex colours adds "color": [r, g, b], the colour interpolated at the point.
 #pragma once
 
 #include <optional>

@@ -195,6 +195,7 @@ bool has_area(const Point3& p0, const Point3& p1, const Point3& p2) {
 Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   const auto start = std::chrono::steady_clock::now();
   const auto& pos = data_.positions;
+  assert(data_.colors.empty() || data_.colors.size() == pos.size());
   // Keep the triangles that can be hit: finite vertices and an area that gives a normal.
   // The two edges from p0 must be directions (math/vec3.h), and so must the cross product of
   // the edges rescaled to a largest component of 1, so that no product under- or overflows.
@@ -329,6 +330,24 @@ std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range) const {
 
 bool Mesh::occluded(const Ray& ray, Interval t_range) const {
   return occluded_counted(ray, t_range, nullptr);
+}
+
+// The barycentric weights of p in the face's triangle, from the areas of the triangles p
+// makes with each edge: b0 = |(p1 - p) x (p2 - p)| / |(p1 - p0) x (p2 - p0)|, and so on,
+// signed along the face's normal so that they sum to 1 for p in the plane.
+std::optional<Color> Mesh::color_at(std::uint32_t face, const Point3& p) const {
+  if (data_.colors.empty() || face >= data_.triangles.size()) return std::nullopt;
+  const MeshTriangle& tri = data_.triangles[face];
+  const Point3 &p0 = data_.positions[tri.v[0]], &p1 = data_.positions[tri.v[1]],
+               &p2 = data_.positions[tri.v[2]];
+  const Vec3 n = cross(p1 - p0, p2 - p0);
+  const double area = dot(n, n);
+  if (!(area > 0.0)) return data_.colors[tri.v[0]];
+  const double b0 = dot(cross(p1 - p, p2 - p), n) / area;
+  const double b1 = dot(cross(p2 - p, p0 - p), n) / area;
+  const double b2 = 1.0 - b0 - b1;
+  return b0 * data_.colors[tri.v[0]] + b1 * data_.colors[tri.v[1]] +
+         b2 * data_.colors[tri.v[2]];
 }
 
 Vec3 Mesh::normal(const Point3& p) const {

@@ -63,6 +63,9 @@ struct MeshTriangle {
 struct MeshData {
   std::vector<Point3> positions;
   std::vector<Vec3> normals;  // per-corner shading normals (OBJ `vn`), not necessarily unit
+  // Vertex colours (OBJ `v x y z r g b`, PLY red green blue), linear RGB: empty, or one per
+  // position.
+  std::vector<Color> colors;
   std::vector<MeshTriangle> triangles;
   std::vector<std::string> part_names{""};
   std::vector<std::string> material_names{""};
@@ -101,6 +104,8 @@ class Mesh final : public Shape {
   // tests, not the render loop (hits carry their normal).
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return bounds_; }
+  // The vertex colours interpolated at p (object frame, on the face), when data() has them.
+  std::optional<Color> color_at(std::uint32_t face, const Point3& p) const override;
 
   const MeshData& data() const { return data_; }
   std::size_t triangle_count() const override { return data_.triangles.size(); }

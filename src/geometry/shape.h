@@ -52,6 +52,11 @@ class Shape {
   }
   // The name of the part a hit's Hit.face lies on (a mesh's OBJ group), or empty.
   virtual std::string_view part_name(std::uint32_t /*face*/) const { return {}; }
+  // The surface's own colour at the point p of the face (object frame), for shapes whose
+  // file gives colours (a mesh's vertex colours); nullopt: its material's colour.
+  virtual std::optional<Color> color_at(std::uint32_t /*face*/, const Point3& /*p*/) const {
+    return std::nullopt;
+  }
   // How long building the shape's own acceleration structure took (zero without one).
   virtual std::chrono::nanoseconds build_time() const { return std::chrono::nanoseconds{0}; }
   // How many triangles the shape holds (a mesh's), for the scene's cap; zero for the others.

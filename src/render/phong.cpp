@@ -21,6 +21,8 @@ ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& 
 Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
             const ShadeOptions& options, ShadeCounters& counters) {
   const Material& m = scene.materials[static_cast<size_t>(hit.material)];
+  // The surface's colour: its vertex colour where the mesh has them, else its material's.
+  const Color albedo = hit.color.value_or(m.color);
   const Point3& p = hit.hit.point;
   // E: unit vector from P toward the eye.
   const Vec3 e = -normalize(view_ray.direction);
@@ -35,7 +37,7 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
   for (const Light& light : scene.lights) {
     const Color radiance = light.intensity * light.color;
     if (light.kind == LightKind::Ambient) {
-      result += m.ambient * hadamard(m.color, radiance);
+      result += m.ambient * hadamard(albedo, radiance);
       continue;
     }
     any_source = true;
@@ -54,7 +56,7 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
           make_shadow_ray(view_ray, hit, directional ? to_light : light.position, directional);
       if (scene.occluded(shadow.ray, shadow.range, &counters.shadow_trace)) continue;
     }
-    result += (m.diffuse * n_dot_l) * hadamard(m.color, radiance);
+    result += (m.diffuse * n_dot_l) * hadamard(albedo, radiance);
     if (m.specular > 0.0) {
       ++counters.specular_terms;
       const Vec3 r = 2.0 * n_dot_l * n - l;  // R = 2 (N·L) N - L

@@ -7,7 +7,9 @@ add_library(rayterm_scene STATIC
   tokenizer.cpp
   keywords.cpp
   parser.cpp
+  obj_lines.cpp
   obj_loader.cpp
+  mtl_loader.cpp
   stl_loader.cpp
   ply_loader.cpp
   mesh_file.cpp

@@ -2,6 +2,7 @@
 // statement, then adds to the scene through the SceneBuilder.
 #include "scene/keywords.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "scene/mesh_file.h"
+#include "scene/nff_loader.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
 
@@ -295,27 +297,60 @@ std::optional<ParseError> handle_axial(SceneBuilder& b, const Statement& s, cons
       s, std::make_shared<AxialShape>(base, far_end, s.number("radius", 1), !s.has("open")));
 }
 
-// usemtl names -> scene materials, per face; kept only when some face differs from the
-// node's own material.
-void map_face_materials(const SceneBuilder& b, const MeshData& data, SceneNode& node) {
-  std::vector<int> by_name(data.material_names.size(), node.material);
-  for (std::size_t i = 1; i < by_name.size(); ++i) {
-    if (const auto index = b.material_index(data.material_names[i])) by_name[i] = *index;
+// usemtl names -> scene materials, per face (scene materials first, then the OBJ's .mtl
+// ones built on the node's material); kept only when some face differs from the node's own.
+void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& file,
+                        SceneNode& node) {
+  const Material base = b.scene.materials[node.material];
+  std::vector<int> faces =
+      face_materials(data, file, b.scene.materials, base, node.material,
+                     [&](const std::string& name) { return b.material_index(name); },
+                     "in the scene or its material files", b.warnings);
+  if (std::any_of(faces.begin(), faces.end(), [&](int m) { return m != node.material; })) {
+    node.face_materials = std::move(faces);
   }
-  bool any_differs = false;
-  std::vector<int> faces(data.triangles.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    faces[f] = by_name[data.triangles[f].material];
-    any_differs = any_differs || faces[f] != node.material;
+}
+
+// An NFF file on a mesh line: a group (the line's name, material and transform) of the
+// file's spheres, cones and polygon mesh, with the file's materials (its default one is the
+// line's). The file's view, lights and background are the scene's business: one warning.
+std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, std::string_view bytes,
+                                        const std::string& path) {
+  auto parsed = parse_nff(bytes, path);
+  if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
+  NffScene& nff = std::get<NffScene>(parsed);
+  b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
+  const int line = nff.view_line ? nff.view_line : nff.light_line ? nff.light_line
+                                                                 : nff.background_line;
+  if (line > 0) {
+    b.warnings.push_back({{path, line, 1},
+                          "an NFF file on a mesh line brings only its shapes: its view, lights "
+                          "and background are ignored"});
   }
-  if (any_differs) node.face_materials = std::move(faces);
+  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
+  const int group = static_cast<int>(b.scene.nodes.size()) - 1;
+  // NFF material i > 0 becomes scene material offset + i, named after the file.
+  const int offset = static_cast<int>(b.scene.materials.size()) - 1;
+  const std::string stem = std::filesystem::path(path).filename().string();
+  for (std::size_t i = 1; i < nff.scene.materials.size(); ++i) {
+    Material m = nff.scene.materials[i];
+    m.name = stem + ":" + m.name;
+    b.scene.materials.push_back(m);
+  }
+  const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
+  for (SceneNode& node : nff.scene.nodes) {
+    node.material = to_scene(node.material);
+    for (int& m : node.face_materials) m = to_scene(m);
+    if (std::optional<ParseError> e = b.add_part(s, group, std::move(node))) return e;
+  }
+  return std::nullopt;
 }
 
 // mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
 // folder. A file that cannot be read is reported at the `file` value; errors inside it come
-// back at MESH-FILE:LINE:COL. `smooth on` welds equal vertices first (STL repeats them).
-// Faces whose `usemtl` names a scene material get it; degenerate triangles are skipped by
-// Mesh and counted in one warning.
+// back at MESH-FILE:LINE:COL, and so do its warnings. `smooth on` welds equal vertices first
+// (STL repeats them). Faces whose `usemtl` names a scene material get it, else the OBJ's
+// material files' one; degenerate triangles are skipped by Mesh and counted in one warning.
 std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const KeywordRow&) {
   const Token& file = s.find("file")->values[0];
   MeshShading shading = MeshShading::Auto;
@@ -332,13 +367,16 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
                                      read_limits(path.string()));
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   const std::string& bytes = std::get<std::string>(text);
-  auto loaded = parse_mesh(bytes, mesh_format(path.string(), bytes), path.string());
+  const FileFormat format = mesh_format(path.string(), bytes);
+  if (format == FileFormat::Nff) return add_nff_group(b, s, bytes, path.string());
+  auto loaded = parse_mesh_file(bytes, format, path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
-  MeshData& data = std::get<MeshData>(loaded);
-  if (shading == MeshShading::Smooth) weld_vertices(data);
-  const auto mesh = std::make_shared<const Mesh>(std::move(data), shading);
+  MeshFile& mesh_file = std::get<MeshFile>(loaded);
+  b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
+  if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
+  const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
-  map_face_materials(b, mesh->data(), b.scene.nodes.back());
+  map_face_materials(b, mesh->data(), mesh_file, b.scene.nodes.back());
   if (const std::size_t n = mesh->degenerate_count()) {
     b.warnings.push_back(s.error(file, std::to_string(n) + " degenerate triangle" +
                                            (n == 1 ? "" : "s") + " skipped (zero area)"));
@@ -386,7 +424,8 @@ constexpr KeywordRow kKeywords[] = {
     {"cone", "", false, true, kConeKeys, handle_axial<Cone>, "cone",
      "a cone, its base capped unless open", "cone base 0 0 0 apex 0 1 0 radius 1"},
     {"mesh", "", false, true, kMeshKeys, handle_mesh, "mesh",
-     "a triangle mesh from an OBJ, STL or PLY file", "mesh file models/cube.obj"},
+     "a triangle mesh from an OBJ, STL or PLY file, or an NFF file's shapes as a group",
+     "mesh file models/cube.obj"},
     {"group", "", false, true, kGroupKeys, handle_group, "",
      "a group: the lines up to its `end` are its parts", ""},
     {"end", "", false, false, {}, handle_end, "", "the end of the innermost open group", ""},

@@ -115,6 +115,45 @@ std::string format_list() {
   return list + " file";
 }
 
+std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileFormat format,
+                                                   const std::string& file_name) {
+  if (format == FileFormat::Obj) {
+    auto obj = parse_obj_model(bytes, file_name);
+    if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
+    ObjModel& m = std::get<ObjModel>(obj);
+    return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
+                    std::move(m.warnings)};
+  }
+  auto mesh = parse_mesh(bytes, format, file_name);
+  if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
+  return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
+}
+
+std::vector<int> face_materials(const MeshData& data, const MeshFile& file,
+                                std::vector<Material>& materials,
+                                const Material& base, int fallback,
+                                const std::function<std::optional<int>(const std::string&)>& known,
+                                std::string_view where, std::vector<ParseError>& warnings) {
+  const std::vector<std::string>& names = data.material_names;
+  std::vector<int> by_name(names.size(), fallback);
+  for (std::size_t i = 1; i < names.size(); ++i) {
+    if (const std::optional<int> index = known ? known(names[i]) : std::nullopt) {
+      by_name[i] = *index;
+    } else if (i < file.materials.size() && file.materials[i]) {
+      by_name[i] = static_cast<int>(materials.size());
+      materials.push_back(to_material(*file.materials[i], base));
+    } else if (i < file.first_use.size()) {
+      warnings.push_back({file.first_use[i], "usemtl '" + names[i] +
+                                                 "': no material of that name " +
+                                                 std::string(where) +
+                                                 ", so its faces get the default one"});
+    }
+  }
+  std::vector<int> faces(data.triangles.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = by_name[data.triangles[f].material];
+  return faces;
+}
+
 std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat format,
                                               const std::string& file_name) {
   switch (format) {
@@ -144,18 +183,23 @@ void weld_vertices(MeshData& mesh) {
   std::unordered_map<Point3, std::uint32_t, PositionHash> index;
   index.reserve(mesh.positions.size());
   std::vector<Point3> kept;
+  std::vector<Color> kept_colors;  // a merged vertex keeps the colour of its first copy
   std::vector<std::uint32_t> remap(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     // 0.0 and -0.0 are the same point: add 0.0 so both hash alike.
     const Point3 p = mesh.positions[i] + Vec3{0.0, 0.0, 0.0};
     const auto [it, added] = index.try_emplace(p, static_cast<std::uint32_t>(kept.size()));
-    if (added) kept.push_back(p);
+    if (added) {
+      kept.push_back(p);
+      if (!mesh.colors.empty()) kept_colors.push_back(mesh.colors[i]);
+    }
     remap[i] = it->second;
   }
   for (MeshTriangle& t : mesh.triangles) {
     for (std::uint32_t& v : t.v) v = remap[v];
   }
   mesh.positions = std::move(kept);
+  if (!mesh.colors.empty()) mesh.colors = std::move(kept_colors);
 }
 
 }  // namespace rt

@@ -2,12 +2,16 @@
 // their first bytes; each format's reader turns the bytes into MeshData (geometry/mesh.h).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "geometry/mesh.h"
+#include "scene/material.h"
+#include "scene/mtl_loader.h"
 #include "scene/source_file.h"
 #include "scene/source_location.h"
 
@@ -38,6 +42,32 @@ FileFormat mesh_format(std::string_view path, std::string_view bytes);
 // error locations.
 std::variant<MeshData, ParseError> parse_mesh(std::string_view bytes, FileFormat format,
                                               const std::string& file_name);
+
+// A mesh file as read: the mesh, what its material files say (OBJ's .mtl), and warnings.
+struct MeshFile {
+  MeshData data;
+  // Per data.material_names entry: the material file's block of that name, or nullopt.
+  std::vector<std::optional<MtlMaterial>> materials;
+  // Per data.material_names entry: where the file first named it (OBJ `usemtl`).
+  std::vector<SourceLocation> first_use;
+  std::vector<ParseError> warnings;
+};
+
+// parse_mesh, keeping the materials and the warnings.
+std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileFormat format,
+                                                   const std::string& file_name);
+
+// Scene materials for the faces of `data` (the mesh of `file`, which may have been moved out
+// of it), one per triangle: a name the caller already has a
+// material for (`known`, may be empty) gets it; else the material file's block, added to
+// `materials` as built on `base`; else `fallback`, with a warning at the name's first use
+// saying it is defined nowhere (`where`: "in the scene or its material files", …). The
+// empty name (no usemtl, or usemtl alone) is `fallback`.
+std::vector<int> face_materials(const MeshData& data, const MeshFile& file,
+                                std::vector<Material>& materials,
+                                const Material& base, int fallback,
+                                const std::function<std::optional<int>(const std::string&)>& known,
+                                std::string_view where, std::vector<ParseError>& warnings);
 
 // Merges the positions that are exactly equal into one, so that triangles which share a
 // corner share its index (STL repeats every corner per triangle): what smooth shading needs

@@ -142,8 +142,21 @@ Scene scene_around(const std::shared_ptr<const Mesh>& mesh, const std::string& n
     ground.material = 2;
     scene.nodes.push_back(ground);
   }
-  scene.update();
   return scene;
+}
+
+// The model's faces get their material files' materials (on the neutral one, which those
+// files do not name), when any face has one.
+void add_file_materials(Scene& scene, const Mesh& mesh, const MeshFile& file,
+                        std::vector<ParseError>* warnings) {
+  std::vector<ParseError> said;
+  SceneNode& model = scene.nodes[0];
+  std::vector<int> faces = face_materials(mesh.data(), file, scene.materials, neutral_material(),
+                                          model.material, {}, "in its material files", said);
+  if (std::any_of(faces.begin(), faces.end(), [&](int m) { return m != model.material; })) {
+    model.face_materials = std::move(faces);
+  }
+  if (warnings) warnings->insert(warnings->end(), said.begin(), said.end());
 }
 
 
@@ -160,7 +173,9 @@ std::variant<Scene, ParseError> nff_scene(std::string_view bytes, const std::str
 }  // namespace
 
 Scene model_scene(MeshData mesh, const std::string& name, const ModelOptions& options) {
-  return scene_around(model_mesh(std::move(mesh), options), name, options);
+  Scene scene = scene_around(model_mesh(std::move(mesh), options), name, options);
+  scene.update();
+  return scene;
 }
 
 std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
@@ -177,15 +192,20 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
   }
   if (*format == FileFormat::Scene) return parse_scene(bytes, path, warnings);
   if (*format == FileFormat::Nff) return nff_scene(bytes, path, warnings);
-  std::variant<MeshData, ParseError> mesh = parse_mesh(bytes, *format, path);
-  if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
-  const auto shape = model_mesh(std::get<MeshData>(std::move(mesh)), options);
+  std::variant<MeshFile, ParseError> loaded = parse_mesh_file(bytes, *format, path);
+  if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
+  MeshFile& file = std::get<MeshFile>(loaded);
+  if (warnings) warnings->insert(warnings->end(), file.warnings.begin(), file.warnings.end());
+  const auto shape = model_mesh(std::move(file.data), options);
   if (const std::size_t n = shape->degenerate_count(); n > 0 && warnings) {
     warnings->push_back({{path, 1, 1},
                          std::to_string(n) + " degenerate triangle" + (n == 1 ? "" : "s") +
                              " skipped (zero area)"});
   }
-  return scene_around(shape, stem(path), options);
+  Scene scene = scene_around(shape, stem(path), options);
+  add_file_materials(scene, *shape, file, warnings);
+  scene.update();
+  return scene;
 }
 
 }  // namespace rt

@@ -128,12 +128,16 @@ std::variant<NffScene, ParseError> NffReader::read() {
 Result NffReader::statement(const TokenLine& line) {
   const std::string_view k = line.tokens[0].text;
   if (k == "v") return view(line);
-  if (k == "l") return light(line);
+  if (k == "l") {
+    if (out_.light_line == 0) out_.light_line = line.number;
+    return light(line);
+  }
   if (k == "f") return material(line);
   if (k == "s") return sphere(line);
   if (k == "c") return cone(line);
   if (k == "p" || k == "pp") return polygon(line, k == "pp");
   if (k == "b") {
+    if (out_.background_line == 0) out_.background_line = line.number;
     std::array<double, 3> c{};
     if (Result e = numbers(line, 1, c, "'b' takes 3 numbers (r g b)")) return e;
     out_.scene.background = {c[0], c[1], c[2]};
@@ -154,6 +158,7 @@ Result NffReader::view(const TokenLine& line) {
     return error(line, line.tokens[0],
                  "a second view 'v' (the first is on line " + std::to_string(*view_line_) + ")");
   view_line_ = line.number;
+  out_.view_line = line.number;
   CameraSpec camera;
   std::set<std::string_view> seen;
   static constexpr std::string_view kKeys[] = {"from", "at", "up", "angle", "hither", "resolution"};

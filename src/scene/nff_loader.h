@@ -24,6 +24,9 @@ struct NffScene {
   int resolution_x = 512, resolution_y = 512;  // the view's `resolution` (not used to render)
   double hither = 0.0;                         // the view's `hither` (not used to render)
   int primitives = 0;                          // spheres, cones and polygons as the file gives them
+  // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
+  // A scene's `mesh` line takes only the shapes, and warns about these.
+  int view_line = 0, light_line = 0, background_line = 0;
 };
 
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf

@@ -5,36 +5,31 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
 #include "geometry/bvh.h"
 #include "geometry/polygon.h"
 #include "scene/limits.h"
+#include "scene/obj_lines.h"
 #include "scene/source_file.h"
 
 namespace rt {
 
 namespace {
 
-// A word of a statement and where it starts. Words never span physical lines, so a view
-// into the text is enough.
-struct Token {
-  std::string_view text;
-  int line = 0;
-  int column = 0;  // 1-based, in bytes
-};
+using Token = ObjWord;
 
 // The statements the OBJ spec defines that a viewer of polygon meshes does not use.
-constexpr std::array<std::string_view, 31> kIgnored = {
-    "s",      "mtllib", "l",          "p",         "vp",    "cstype",   "deg",      "bmat",
+constexpr std::array<std::string_view, 30> kIgnored = {
+    "s",      "l",          "p",         "vp",    "cstype",   "deg",      "bmat",
     "step",   "curv",   "curv2",      "surf",      "parm",  "trim",     "hole",     "scrv",
     "sp",     "end",    "con",        "mg",        "bevel", "c_interp", "d_interp", "lod",
     "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech",    "call"};
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 // One corner of a face: the position index and the normal index (kNoNormal if none),
 // 0-based.
@@ -194,7 +189,7 @@ class ObjParser {
   explicit ObjParser(const std::string& file_name) : file_(file_name) {}
 
   std::optional<ParseError> run(std::string_view text);
-  MeshData take() { return std::move(mesh_); }
+  ObjModel take() { return std::move(model_); }
 
  private:
   ParseError error_at(const Token& at, std::string message) const {
@@ -203,70 +198,51 @@ class ObjParser {
   ParseError error_at(int line, int column, std::string message) const {
     return {{file_, line, column}, std::move(message)};
   }
+  void warn_once(const Token& at, const std::string& kind, std::string message) {
+    if (warned_.insert(kind).second) model_.warnings.push_back(error_at(at, std::move(message)));
+  }
 
-  std::optional<ParseError> statement(const std::vector<Token>& words);
+  std::optional<ParseError> statement(const ObjStatement& words);
   std::optional<ParseError> number(const Token& word, double& out) const;
-  std::optional<ParseError> vertex(const std::vector<Token>& words);
-  std::optional<ParseError> face(const std::vector<Token>& words);
+  std::optional<ParseError> vertex(const ObjStatement& words);
+  void vertex_color(const Color& c);
+  std::optional<ParseError> face(const ObjStatement& words);
   std::optional<ParseError> corner(const Token& word, Corner& out) const;
   std::optional<ParseError> index(std::string_view text, const Token& word, int column,
                                   std::size_t defined, const char* what, std::uint32_t& out) const;
+  void use_material(const ObjStatement& words);
+  void material_library(const ObjStatement& words);
+  void read_library(const std::filesystem::path& path, const Token& at);
   std::uint32_t name_index(std::vector<std::string>& names,
                            std::unordered_map<std::string, std::uint32_t>& lookup,
                            const std::string& name);
 
   std::string file_;
-  MeshData mesh_;
+  ObjModel model_;
   std::size_t texcoords_ = 0;
   std::uint32_t part_ = 0;
   std::uint32_t material_ = 0;
   std::unordered_map<std::string, std::uint32_t> part_lookup_{{"", 0}};
   std::unordered_map<std::string, std::uint32_t> material_lookup_{{"", 0}};
+  std::unordered_map<std::string, MtlMaterial> library_;  // by name; the first block wins
+  std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
 std::optional<ParseError> ObjParser::run(std::string_view text) {
-  // A UTF-8 byte order mark is not part of the first statement.
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  std::vector<Token> words;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    const std::size_t line_start = pos;
-    pos = end + 1;
-    ++line_no;
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-    // Trailing blanks (and the \r of \r\n) go; a final backslash continues the statement.
-    while (!line.empty() && is_blank(line.back())) line.remove_suffix(1);
-    bool continued = false;
-    if (!line.empty() && line.back() == '\\') {
-      continued = true;
-      line.remove_suffix(1);
-    }
-    // Split into words; a column counts bytes from the physical line's start.
-    for (std::size_t i = 0; i < line.size();) {
-      if (is_blank(line[i])) {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j < line.size() && !is_blank(line[j])) ++j;
-      words.push_back({text.substr(line_start + i, j - i), line_no, static_cast<int>(i) + 1});
-      i = j;
-    }
-    if (continued && pos < text.size()) continue;
-    if (!words.empty()) {
-      if (auto err = statement(words)) return err;
-      words.clear();
-    }
+  if (auto err = for_each_obj_statement(
+          text, [this](const ObjStatement& words) { return statement(words); })) {
+    return err;
+  }
+  // Each material name with the .mtl block that defines it, if one does.
+  model_.materials.resize(model_.mesh.material_names.size());
+  for (std::size_t i = 1; i < model_.materials.size(); ++i) {
+    const auto it = library_.find(model_.mesh.material_names[i]);
+    if (it != library_.end()) model_.materials[i] = it->second;
   }
   return std::nullopt;
 }
 
-std::optional<ParseError> ObjParser::statement(const std::vector<Token>& words) {
+std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
   const std::string_view keyword = words[0].text;
   if (keyword == "v") return vertex(words);
   if (keyword == "vn") {
@@ -278,7 +254,7 @@ std::optional<ParseError> ObjParser::statement(const std::vector<Token>& words) 
     for (int i = 0; i < 3; ++i) {
       if (auto err = number(words[i + 1], n[i])) return err;
     }
-    mesh_.normals.push_back(n);
+    model_.mesh.normals.push_back(n);
     return std::nullopt;
   }
   if (keyword == "vt") {
@@ -300,18 +276,24 @@ std::optional<ParseError> ObjParser::statement(const std::vector<Token>& words) 
       if (i > 1) name += ' ';
       name += words[i].text;
     }
-    part_ = name_index(mesh_.part_names, part_lookup_, name);
+    part_ = name_index(model_.mesh.part_names, part_lookup_, name);
     return std::nullopt;
   }
   if (keyword == "usemtl") {
-    if (words.size() != 2) {
-      return error_at(words[0], "usemtl needs one material name");
-    }
-    material_ = name_index(mesh_.material_names, material_lookup_, std::string(words[1].text));
+    use_material(words);
+    return std::nullopt;
+  }
+  if (keyword == "mtllib") {
+    material_library(words);
     return std::nullopt;
   }
   for (std::string_view ignored : kIgnored) {
-    if (keyword == ignored) return std::nullopt;
+    if (keyword == ignored) {
+      warn_once(words[0], std::string(keyword),
+                "'" + std::string(keyword) +
+                    "' ignored: rayterm draws the faces (f) of a model (said once per kind)");
+      return std::nullopt;
+    }
   }
   return error_at(words[0], "unknown statement '" + std::string(keyword) + "'");
 }
@@ -333,7 +315,7 @@ std::optional<ParseError> ObjParser::number(const Token& word, double& out) cons
   return std::nullopt;
 }
 
-std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
+std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
   if (words.size() < 4) {
     return error_at(words[0],
                     "a vertex needs 3 numbers (v x y z), got " + std::to_string(words.size() - 1));
@@ -347,13 +329,28 @@ std::optional<ParseError> ObjParser::vertex(const std::vector<Token>& words) {
                                         "' is beyond ±1e30, the largest a mesh may use");
     }
   }
-  // A w, or vertex colours: checked, not used.
+  // A w (x y z w), or a colour (x y z r g b, or after a w); the w is checked, not used.
+  std::array<double, 4> extra{};
   for (std::size_t i = 4; i < words.size(); ++i) {
-    double ignored = 0;
-    if (auto err = number(words[i], ignored)) return err;
+    if (auto err = number(words[i], extra[std::min<std::size_t>(i - 4, 3)])) return err;
   }
-  mesh_.positions.push_back(p);
+  const std::size_t n = words.size() - 1;
+  if (n == 6 || n == 7) {
+    const std::size_t r = n - 6;  // where r is in `extra`: after the w, if there is one
+    vertex_color({std::max(0.0, extra[r]), std::max(0.0, extra[r + 1]),
+                  std::max(0.0, extra[r + 2])});
+  } else if (!model_.mesh.colors.empty()) {
+    vertex_color({1.0, 1.0, 1.0});
+  }
+  model_.mesh.positions.push_back(p);
   return std::nullopt;
+}
+
+// The colour of the vertex about to be added. Vertices before the first coloured one are
+// white (they multiply nothing away), so the colours stay one per position.
+void ObjParser::vertex_color(const Color& c) {
+  model_.mesh.colors.resize(model_.mesh.positions.size(), Color{1.0, 1.0, 1.0});
+  model_.mesh.colors.push_back(c);
 }
 
 // Resolves one index of a corner: 1-based, or negative counting back from the last of the
@@ -393,7 +390,7 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
                               "or v/vt/vn)");
   }
   const std::string_view v_text = s.substr(0, slash1);
-  if (auto err = index(v_text, word, word.column, mesh_.positions.size(), "vertex", out.v)) {
+  if (auto err = index(v_text, word, word.column, model_.mesh.positions.size(), "vertex", out.v)) {
     return err;
   }
   if (slash1 == std::string_view::npos) return std::nullopt;
@@ -410,11 +407,11 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
   }
   if (slash2 == std::string_view::npos) return std::nullopt;
   const std::string_view vn_text = s.substr(slash2 + 1);
-  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1, mesh_.normals.size(),
+  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1, model_.mesh.normals.size(),
                "normal", out.n);
 }
 
-std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
+std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   if (words.size() < 4) {
     return error_at(words[0],
                     "a face needs at least 3 vertices, got " + std::to_string(words.size() - 1));
@@ -425,10 +422,10 @@ std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
   }
   // The caps, before any triangle is made: the mesh's size, and the size of a face that
   // needs ear clipping (quadratic in its corners).
-  if (mesh_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+  if (model_.mesh.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
     return error_at(words[0], too_many_triangles_message("in one mesh"));
   }
-  const auto triangles = triangulate(mesh_.positions, corners, kMaxConcaveFaceCorners);
+  const auto triangles = triangulate(model_.mesh.positions, corners, kMaxConcaveFaceCorners);
   if (!triangles) {
     return error_at(words[0], "a face of " + std::to_string(corners.size()) +
                                   " corners that is not convex: more than " +
@@ -443,9 +440,51 @@ std::optional<ParseError> ObjParser::face(const std::vector<Token>& words) {
     }
     t.part = part_;
     t.material = material_;
-    mesh_.triangles.push_back(t);
+    model_.mesh.triangles.push_back(t);
   }
   return std::nullopt;
+}
+
+// `usemtl NAME`: the material of the faces that follow, its name the rest of the line;
+// `usemtl` alone goes back to the default material.
+void ObjParser::use_material(const ObjStatement& words) {
+  const std::string name = rest_of_statement(words);
+  const std::size_t known = model_.mesh.material_names.size();
+  material_ = name_index(model_.mesh.material_names, material_lookup_, name);
+  if (material_ == known) model_.first_use.push_back({file_, words[0].line, words[0].column});
+}
+
+// `mtllib FILE…`: one or more material files, relative to the OBJ's folder. The whole rest of
+// the line is tried first as one name with spaces, then each word as a name.
+void ObjParser::material_library(const ObjStatement& words) {
+  if (words.size() < 2) {
+    model_.warnings.push_back(error_at(words[0], "mtllib without a file name: ignored"));
+    return;
+  }
+  const std::filesystem::path folder = std::filesystem::path(file_).parent_path();
+  const std::filesystem::path whole = folder / rest_of_statement(words);
+  std::error_code ignored;
+  if (words.size() == 2 || std::filesystem::is_regular_file(whole, ignored)) {
+    read_library(whole, words[1]);
+    return;
+  }
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    read_library(folder / std::string(words[i].text), words[i]);
+  }
+}
+
+// One .mtl file into the library; a file that cannot be read is a warning at `at`, since the
+// geometry is whole without it.
+void ObjParser::read_library(const std::filesystem::path& path, const Token& at) {
+  const std::string name = path.string();
+  auto text = read_source_file(name, "material file '" + name + "'");
+  if (const auto* e = std::get_if<ParseError>(&text)) {
+    model_.warnings.push_back(error_at(at, e->message + " (its materials are left out)"));
+    return;
+  }
+  MtlLibrary lib = parse_mtl(std::get<std::string>(text), name, warned_);
+  for (MtlMaterial& m : lib.materials) library_.try_emplace(m.name, std::move(m));
+  for (ParseError& w : lib.warnings) model_.warnings.push_back(std::move(w));
 }
 
 std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
@@ -458,10 +497,17 @@ std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
 
 }  // namespace
 
-std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name) {
+std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
+                                                   const std::string& file_name) {
   ObjParser parser(file_name);
   if (auto err = parser.run(text)) return *err;
   return parser.take();
+}
+
+std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name) {
+  auto model = parse_obj_model(text, file_name);
+  if (auto* e = std::get_if<ParseError>(&model)) return std::move(*e);
+  return std::move(std::get<ObjModel>(model).mesh);
 }
 
 std::variant<MeshData, ParseError> load_obj(const std::string& path) {

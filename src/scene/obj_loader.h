@@ -1,7 +1,8 @@
 // Wavefront OBJ meshes: text in, MeshData (geometry/mesh.h) or a ParseError out.
 //
-// Read:      v x y z [w …]   positions (a w and vertex colours after x y z are checked as
-//                            numbers and ignored)
+// Read:      v x y z [w]     positions; `v x y z r g b` (or x y z w r g b) adds a vertex
+//                            colour (negative values count as 0; in a file where only some
+//                            vertices have one, the others are white)
 //            vn x y z        normals
 //            vt u [v [w]]    texture coordinates: counted so `f` indices to them are
 //                            checked, otherwise ignored
@@ -15,27 +16,49 @@
 //                            a budget of work is spent.
 //            o name, g name  the part name of the faces that follow (g's names are joined by
 //                            single spaces)
-//            usemtl name     the material name of the faces that follow
-// Ignored:   s, mtllib, and the statements of the OBJ spec this viewer has no use for
-//            (l, p, vp, curves and surfaces, display attributes).
+//            usemtl [name]   the material name of the faces that follow (the rest of the
+//                            line, spaces and all); no name: the default material
+//            mtllib file…    material files (scene/mtl_loader.h), relative to the OBJ's
+//                            folder: the rest of the line as one name if that file exists,
+//                            else each word; a file that cannot be read is a warning
+// Ignored:   s and the statements of the OBJ spec this viewer has no use for (l, p, vp,
+//            curves and surfaces, display attributes), with one warning per kind.
 // Rejected:  any other statement, numbers that do not parse or are not finite, indices
 //            that are 0 or out of range, faces of fewer than 3 corners.
-// Lexical:   `#` starts a comment; `\r\n` and `\n` both end lines; a `\` at the end of a
-//            line (trailing blanks allowed) joins the next line to it, as if by a space;
-//            blank lines and a leading UTF-8 byte order mark are skipped.
+// Lexical:   scene/obj_lines.h (comments, CRLF, `\` continuations, a UTF-8 BOM skipped).
 // Errors are located at the offending token's line and 1-based byte column.
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <optional>
 #include <variant>
+#include <vector>
 
 #include "geometry/mesh.h"
+#include "scene/mtl_loader.h"
 #include "scene/source_location.h"
 
 namespace rt {
 
-// Parses OBJ text; `file_name` is used only in error locations.
+// A mesh with what its material files said, and the warnings of both.
+struct ObjModel {
+  MeshData mesh;
+  // Per mesh.material_names entry: the .mtl block of that name, nullopt when no material
+  // file defines it (always for entry 0, the default).
+  std::vector<std::optional<MtlMaterial>> materials;
+  // Per material_names entry: where a `usemtl` first named it (entry 0: unused), for the
+  // caller's warning about a name that nothing defines.
+  std::vector<SourceLocation> first_use{SourceLocation{}};
+  std::vector<ParseError> warnings;
+};
+
+// Parses OBJ text and reads the .mtl files it names (relative to `file_name`'s folder);
+// `file_name` is also the file named in error and warning locations.
+std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
+                                                   const std::string& file_name);
+
+// The mesh of parse_obj_model, its materials and warnings dropped.
 std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name);
 
 // Reads and parses the file at `path` (used as given, and as the file name in errors). A file

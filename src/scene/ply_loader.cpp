@@ -11,6 +11,7 @@
 #include "geometry/bvh.h"
 #include "scene/byte_reader.h"
 #include "scene/limits.h"
+#include "scene/source_file.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
 
@@ -458,6 +459,11 @@ std::optional<ParseError> PlyMesh::finish(const Element& faces) {
 }  // namespace
 
 std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name) {
+  // The header is text: a UTF-8 byte-order mark is skipped (offsets count from after it), a
+  // UTF-16 or UTF-32 one is refused.
+  auto text = skip_byte_order_mark(bytes, file_name);
+  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+  bytes = std::get<std::string_view>(text);
   WordReader words(bytes);
   auto header = HeaderReader(words, file_name).run();
   if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);

@@ -138,7 +138,8 @@ void Scene::rebuild() {
 
 SceneHit Scene::make_scene_hit(const Ray& ray, int index, const Hit& hit) const {
   const Primitive& p = primitives_[static_cast<size_t>(index)];
-  SceneHit sh{hit, index, p.node, p.material};
+  // The surface's own colour from the hit in the shape's frame, before it moves to the world.
+  SceneHit sh{hit, index, p.node, p.material, p.shape->color_at(hit.face, hit.point)};
   // The node's own list, not p.face_materials, so a copied Scene never reads its original.
   const std::vector<int>& faces = nodes[static_cast<size_t>(p.node)].face_materials;
   if (hit.face < faces.size()) sh.material = faces[hit.face];

@@ -75,6 +75,7 @@ struct SceneHit {
   int primitive = -1; // index into Scene::primitives()
   int node = -1;      // the leaf node that was hit
   int material = 0;   // index into Scene::materials: the primitive's, or its face's
+  std::optional<Color> color;  // the surface's own colour (Shape::color_at), if it has one
 };
 
 // Room for a counter per kind of shape. The kinds are the keyword table's shape rows; where

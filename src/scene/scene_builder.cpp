@@ -194,6 +194,21 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
   return std::nullopt;
 }
 
+std::optional<ParseError> SceneBuilder::add_part(const Statement& s, int group, SceneNode node) {
+  node.parent = group;
+  const Transform world = scene.world_from_node(group) * node.parent_from_local;
+  if (std::optional<ParseError> e = check_composed(s, world)) return e;
+  if (node.shape) {
+    if (std::optional<ParseError> e = check_bounds(s, *node.shape, world)) return e;
+  }
+  names_.emplace(std::pair{group, node.name}, s.line);
+  const int index = static_cast<int>(scene.nodes.size());
+  scene.nodes[group].children.push_back(index);
+  kinds_.emplace_back(node.shape ? node.shape->kind_name() : "group");
+  scene.nodes.push_back(std::move(node));
+  return std::nullopt;
+}
+
 void SceneBuilder::open_group(const Statement& s) {
   open_groups_.push_back(
       {static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword, last_world_});

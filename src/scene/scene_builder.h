@@ -57,6 +57,11 @@ class SceneBuilder {
   // is a group. The scene's caps (scene/limits.h: objects, nesting, triangles) hold.
   std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape);
 
+  // A part under the group node `group` (already added), for a file whose own shapes the
+  // line brings in (an NFF file on a `mesh` line): `node` as given (name, shape, material,
+  // transform), its composed transform and bounds checked as add_node does, errors at `s`.
+  std::optional<ParseError> add_part(const Statement& s, int group, SceneNode node);
+
   // The node just added becomes the group the following nodes go into, until close_group().
   void open_group(const Statement& s);
   bool close_group();  // false: no group is open

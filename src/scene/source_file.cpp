@@ -36,7 +36,33 @@ struct LineCounter {
   }
 };
 
+struct ByteOrderMark {
+  std::string_view bytes;
+  const char* encoding;
+};
+
+// UTF-32 before UTF-16: FF FE 00 00 begins with FF FE.
+constexpr ByteOrderMark kForeignMarks[] = {
+    {{"\xFF\xFE\x00\x00", 4}, "UTF-32 (little-endian)"},
+    {{"\x00\x00\xFE\xFF", 4}, "UTF-32 (big-endian)"},
+    {{"\xFF\xFE", 2}, "UTF-16 (little-endian)"},
+    {{"\xFE\xFF", 2}, "UTF-16 (big-endian)"},
+};
+
 }  // namespace
+
+std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view text,
+                                                                const std::string& file) {
+  if (text.starts_with("\xEF\xBB\xBF")) return text.substr(3);
+  for (const ByteOrderMark& mark : kForeignMarks) {
+    if (text.starts_with(mark.bytes)) {
+      return ParseError{{file, 1, 1}, "the file is in " + std::string(mark.encoding) +
+                                          " (by its byte-order mark): rayterm reads UTF-8 text; "
+                                          "convert it, e.g. with iconv -t UTF-8"};
+    }
+  }
+  return text;
+}
 
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what,
@@ -85,6 +111,11 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
   const int read_error = errno;
   std::fclose(f);
   if (read_failed) return fail_errno("cannot read", {read_error, std::generic_category()});
+  if (limits.max_line_bytes > 0) {
+    auto checked = skip_byte_order_mark(text, path);
+    if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
+    text.erase(0, text.size() - std::get<std::string_view>(checked).size());
+  }
   return text;
 }
 

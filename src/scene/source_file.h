@@ -30,7 +30,14 @@ struct ReadLimits {
 // but its bytes cannot be read (a directory: "Is a directory"). A caller that reports the
 // error elsewhere (at the scene line naming a mesh) keeps the message and moves the location.
 // A file beyond `limits` is refused with "cannot read WHAT: …" saying which cap it passed, at
-// 1:1 for its size and at the line's start for a line too long; reading stops there.
+// 1:1 for its size and at the line's start for a line too long; reading stops there. A text
+// file (limits.max_line_bytes > 0) has its byte-order mark checked by skip_byte_order_mark.
+// The text of a text file, its byte-order mark checked: a UTF-8 one is skipped (the text
+// after it); a UTF-16 or UTF-32 one (either byte order) is a ParseError at 1:1 of `file`
+// naming the encoding, since rayterm reads UTF-8 (and ASCII) only.
+std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view text,
+                                                                const std::string& file);
+
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what = "file",
                                                        const ReadLimits& limits = {});

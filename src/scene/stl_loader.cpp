@@ -9,6 +9,7 @@
 #include "geometry/bvh.h"
 #include "scene/byte_reader.h"
 #include "scene/limits.h"
+#include "scene/source_file.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
 
@@ -199,6 +200,12 @@ bool is_binary_stl(std::string_view bytes) {
 }
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name) {
+  // A file that is not binary by its size is text: its byte-order mark is checked.
+  if (!is_binary_stl(bytes)) {
+    auto text = skip_byte_order_mark(bytes, file_name);
+    if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+    bytes = std::get<std::string_view>(text);
+  }
   // A NUL byte is never part of ASCII STL, and a binary one nearly always has some (in the
   // triangle count, in small floats): a short binary file beginning with "solid" is binary.
   const bool ascii = starts_with_solid(bytes) && bytes.find('\0') == std::string_view::npos;

@@ -15,6 +15,7 @@
 #include "harness/test.h"
 #include "scene/mesh_file.h"
 #include "scene/model_file.h"
+#include "terminal/ansi.h"
 
 namespace fs = std::filesystem;
 
@@ -166,4 +167,91 @@ TEST(Models, FramedTorusGolden) {
   request.render.rows = 24;
   const std::string frame = rt::render_frame(std::get<rt::Scene>(loaded), request);
   CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / "model-torus-ground.txt", frame);
+}
+
+// tests/scene/data/: the hand-written models of the OBJ and NFF tests.
+std::string test_data(const char* name) {
+  return (fs::path(RAYTERM_SCENES_DIR) / ".." / "tests" / "scene" / "data" / name).string();
+}
+
+// A ray down onto the triangle with red, green and blue corners at (0,0), (3,0), (0,3): at
+// (1, 1) the barycentric weights are 1/3 each, at (2, 0.5) they are 1/2, 2/3 and 1/6.
+TEST(Models, VertexColoursInterpolatedAtTheHit) {
+  auto loaded = rt::load_scene_or_model(test_data("colors.scene"), {}, nullptr);
+  REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+  const rt::Scene& s = std::get<rt::Scene>(loaded);
+  struct Case {
+    rt::Point3 at;
+    rt::Color expected;
+  };
+  const Case cases[] = {{{1, 1, 5}, {1.0 / 3, 1.0 / 3, 1.0 / 3}},
+                        {{2, 0.5, 5}, {1.0 / 6, 2.0 / 3, 1.0 / 6}},
+                        {{0, 0, 5}, {1, 0, 0}}};
+  for (const Case& c : cases) {
+    const auto hit = s.intersect({c.at, {0, 0, -1}}, rt::Interval::positive());
+    REQUIRE(hit && hit->color);
+    for (int i = 0; i < 3; ++i) CHECK_NEAR((*hit->color)[i], c.expected[i], 1e-12);
+  }
+  // trace reports it.
+  const std::string side = rt::trace_json(s, {{2, 0.5, 5}, {0, 0, -1}}, {});
+  CHECK(side.find("\"color\": [0.1666666666666666") != std::string::npos);
+}
+
+// An NFF file on a mesh line: its spheres and polygon as a group, moved by the line, with
+// the file's materials; its view, light and background ignored with one warning.
+TEST(Models, NffOnAMeshLineIsAGroup) {
+  std::vector<rt::ParseError> warnings;
+  auto loaded = rt::load_scene_or_model(test_data("nff.scene"), {}, &warnings);
+  REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+  const rt::Scene& s = std::get<rt::Scene>(loaded);
+  // The sphere at (2, 0, 0) is at (2, 1, 0): hit at z = 1 from z = 5.
+  const std::string right = rt::trace_json(s, {{2, 1, 5}, {0, 0, -1}}, {});
+  CHECK(right.find("\"t\": 4, \"object\": \"pair/sphere2\"") != std::string::npos);
+  const std::string back = rt::trace_json(s, {{0, 1, 5}, {0, 0, -1}}, {});
+  CHECK(back.find("\"t\": 8, \"object\": \"pair/polygons\"") != std::string::npos);
+  REQUIRE(warnings.size() == 1);
+  CHECK_EQ(warnings[0].to_string(),
+           test_data("two.nff") +
+               ":2:1: error: an NFF file on a mesh line brings only its shapes: its view, "
+               "lights and background are ignored");
+  REQUIRE(s.find("pair/sphere1") >= 0);
+  const rt::SceneNode& red = s.nodes[static_cast<std::size_t>(s.find("pair/sphere1"))];
+  CHECK(s.materials[static_cast<std::size_t>(red.material)].color == (rt::Color{1, 0, 0}));
+}
+
+// Every text format: a UTF-8 byte-order mark is skipped, UTF-16 and UTF-32 ones are named.
+TEST(Models, ByteOrderMarks) {
+  CHECK(std::holds_alternative<rt::Scene>(
+      rt::load_scene_or_model(test_data("bom8.scene"), {}, nullptr)));
+  CHECK(std::holds_alternative<rt::Scene>(
+      rt::load_scene_or_model(test_data("bom8.obj"), {}, nullptr)));
+  const std::pair<const char*, const char*> refused[] = {
+      {"bom16le.obj", "UTF-16 (little-endian)"},
+      {"bom16be.scene", "UTF-16 (big-endian)"},
+      {"bom32le.nff", "UTF-32 (little-endian)"},
+      {"bom32be.stl", "UTF-32 (big-endian)"},
+  };
+  for (const auto& [file, encoding] : refused) {
+    auto loaded = rt::load_scene_or_model(test_data(file), {}, nullptr);
+    REQUIRE(std::holds_alternative<rt::ParseError>(loaded));
+    CHECK_EQ(std::get<rt::ParseError>(loaded).to_string(),
+             test_data(file) + ":1:1: error: the file is in " + encoding +
+                 " (by its byte-order mark): rayterm reads UTF-8 text; convert it, e.g. with "
+                 "iconv -t UTF-8");
+  }
+}
+
+// `rayterm render scenes/models/cube.obj --color truecolor`: its faces in cube.mtl's colours.
+TEST(Models, CubeWithItsMaterialsGolden) {
+  std::vector<rt::ParseError> warnings;
+  auto loaded = rt::load_scene_or_model(std::string(RAYTERM_SCENES_DIR) + "/models/cube.obj", {},
+                                        &warnings);
+  REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+  CHECK(warnings.empty());
+  rt::FrameRequest request;
+  request.render.columns = 60;
+  request.render.rows = 20;
+  request.color = rt::ColorMode::Truecolor;
+  const std::string frame = rt::render_frame(std::get<rt::Scene>(loaded), request);
+  CHECK_GOLDEN(fs::path(RAYTERM_GOLDEN_DIR) / "model-cube-mtl.txt", rt::show_escapes(frame));
 }

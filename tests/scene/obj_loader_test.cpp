@@ -2,6 +2,7 @@
 // concave polygons, the lexical rules (CRLF, comments, continuations), part and material
 // names, every error with its line and column, and the models shipped in scenes/models/.
 #include "scene/obj_loader.h"
+#include "scene/source_file.h"
 
 #include <array>
 #include <cmath>
@@ -235,7 +236,7 @@ struct ErrorCase {
 };
 
 TEST(ObjLoader, ErrorsNameLineAndColumn) {
-  const std::array<ErrorCase, 24> cases{{
+  const std::array<ErrorCase, 23> cases{{
       {"v 1 2 x\n", 1, 7, "bad number 'x'"},
       {"v 1 2 x\r\n", 1, 7, "bad number 'x'"},
       {"v 1 2 3x\n", 1, 7, "bad number '3x'"},
@@ -248,7 +249,6 @@ TEST(ObjLoader, ErrorsNameLineAndColumn) {
       {"vn 0 1\n", 1, 1, "a normal needs 3 numbers (vn x y z), got 2"},
       {"vt\n", 1, 1, "a texture coordinate needs 1 to 3 numbers (vt u [v [w]]), got 0"},
       {"# ok\n\nbogus 1 2\n", 3, 1, "unknown statement 'bogus'"},
-      {"usemtl\n", 1, 1, "usemtl needs one material name"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", 4, 7,
        "face index 0 is not valid (indices start at 1)"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4, 7,
@@ -359,6 +359,111 @@ TEST(ObjLoader, ShippedModelsLoadClosedAndOutward) {
   const MeshData& m = std::get<MeshData>(cube);
   CHECK_EQ(m.part_names.size(), std::size_t{8});      // "", "cube", six faces
   CHECK_EQ(m.material_names.size(), std::size_t{4});  // "", red, green, blue
+}
+
+// tests/scene/data/, found from this source file's path.
+std::string data(const char* name) {
+  return (std::filesystem::path(__FILE__).parent_path() / "data" / name).string();
+}
+
+rt::ObjModel load_model(const std::string& path) {
+  auto text = rt::read_source_file(path);
+  REQUIRE(std::holds_alternative<std::string>(text));
+  auto result = rt::parse_obj_model(std::get<std::string>(text), path);
+  if (const auto* err = std::get_if<ParseError>(&result)) {
+    test::report_failure(__FILE__, __LINE__, "unexpected error: " + err->to_string());
+    throw test::RequireFailed{};
+  }
+  return std::get<rt::ObjModel>(std::move(result));
+}
+
+TEST(ObjLoader, MaterialFilesAndEveryStatement) {
+  const std::string obj = data("statements.obj");
+  const rt::ObjModel m = load_model(obj);
+  // usemtl alone is the default (index 0); names keep their spaces.
+  CHECK(m.mesh.material_names == (std::vector<std::string>{"", "warm red", "plain", "no such"}));
+  REQUIRE(m.mesh.triangles.size() == 5);
+  const std::array<std::uint32_t, 5> used{0, 1, 0, 2, 3};
+  for (std::size_t i = 0; i < 5; ++i) CHECK_EQ(m.mesh.triangles[i].material, used[i]);
+  REQUIRE(m.materials.size() == 4);
+  REQUIRE(m.materials[1].has_value());
+  CHECK(m.materials[1]->kd == (rt::Color{0.9, 0.2, 0.1}));
+  CHECK(m.materials[1]->ka == (rt::Color{0.3, 0.3, 0.3}));
+  CHECK(m.materials[1]->ks == (rt::Color{0.5, 0.5, 0.2}));
+  CHECK(m.materials[1]->ns == 20.0);
+  REQUIRE(m.materials[2].has_value());
+  CHECK(m.materials[2]->kd == (rt::Color{0.5, 0.5, 0.5}));  // one number: a grey
+  CHECK(!m.materials[2]->ks.has_value());
+  CHECK(!m.materials[0].has_value());
+  CHECK(!m.materials[3].has_value());
+  CHECK_EQ(m.first_use[3].line, 20);
+  // One warning per kind, at its first use: the OBJ's skipped statements, the missing file
+  // (at its name on the mtllib line), and the .mtl statements not rendered.
+  const std::string mtl = data("my materials.mtl");
+  const std::vector<std::string> expected{
+      obj + ":3:18: error: cannot open material file '" + data("nowhere.mtl") +
+          "': No such file or directory (its materials are left out)",
+      obj + ":8:1: error: 's' ignored: rayterm draws the faces (f) of a model (said once per "
+            "kind)",
+      obj + ":10:1: error: 'l' ignored: rayterm draws the faces (f) of a model (said once per "
+            "kind)",
+      obj + ":11:1: error: 'p' ignored: rayterm draws the faces (f) of a model (said once per "
+            "kind)",
+      obj + ":12:1: error: 'vp' ignored: rayterm draws the faces (f) of a model (said once per "
+            "kind)",
+  };
+  std::vector<std::string> got;
+  for (const ParseError& w : m.warnings) got.push_back(w.to_string());
+  // The .mtl warnings come first (read at the mtllib lines): illum, d, map_Kd, Tr, Ni.
+  REQUIRE(got.size() == 10);
+  CHECK_EQ(got[0], mtl + ":7:1: error: 'illum' ignored: rayterm renders Kd, Ka, Ks and Ns "
+                         "(said once per kind)");
+  CHECK_EQ(got[2], mtl + ":9:1: error: 'map_Kd' ignored: rayterm renders Kd, Ka, Ks and Ns "
+                         "(said once per kind)");
+  CHECK_EQ(got[4], mtl + ":12:1: error: 'Ni' ignored: rayterm renders Kd, Ka, Ks and Ns "
+                         "(said once per kind)");
+  for (std::size_t i = 0; i < expected.size(); ++i) CHECK_EQ(got[5 + i], expected[i]);
+}
+
+TEST(ObjLoader, MtlMapsOntoPhong) {
+  rt::MtlMaterial mtl;
+  mtl.name = "m";
+  mtl.kd = rt::Color{0.9, 0.2, 0.1};
+  mtl.ka = rt::Color{0.3, 0.6, 0.0};  // mean 0.3
+  mtl.ks = rt::Color{0.5, 0.5, 0.2};  // mean 0.4
+  mtl.ns = 20;
+  rt::Material base;
+  base.diffuse = 0.7;
+  const rt::Material m = rt::to_material(mtl, base);
+  CHECK_EQ(m.name, std::string("m"));
+  CHECK(m.color == (rt::Color{0.9, 0.2, 0.1}));
+  CHECK_EQ(m.diffuse, 1.0);
+  CHECK_NEAR(m.ambient, 0.3, 1e-15);
+  CHECK_NEAR(m.specular, 0.4, 1e-15);
+  CHECK_EQ(m.shininess, 20.0);
+  // What a block does not give stays the base's.
+  const rt::Material plain = rt::to_material({"p", {}, {}, {}, {}}, base);
+  CHECK_EQ(plain.diffuse, 0.7);
+  CHECK(plain.color == base.color);
+}
+
+TEST(ObjLoader, VertexColoursOnePerPosition) {
+  const MeshData m = parse_ok("v 0 0 0\nv 1 0 0 0.5 0.25 1\nv 0 1 0 1 0 0 -1\n");
+  REQUIRE(m.colors.size() == 3);
+  CHECK(m.colors[0] == (rt::Color{1, 1, 1}));  // before the first coloured vertex: white
+  CHECK(m.colors[1] == (rt::Color{0.5, 0.25, 1}));
+  CHECK(m.colors[2] == (rt::Color{0, 0, 0}));  // x y z w r g b; negative counts as 0
+  CHECK(parse_ok(kTriangle).colors.empty());
+}
+
+TEST(ObjLoader, ByteOrderMarks) {
+  CHECK_EQ(load_model(data("bom8.obj")).mesh.triangles.size(), std::size_t{1});
+  const auto text = rt::read_source_file(data("bom16le.obj"));
+  REQUIRE(std::holds_alternative<ParseError>(text));
+  CHECK_EQ(std::get<ParseError>(text).to_string(),
+           data("bom16le.obj") +
+               ":1:1: error: the file is in UTF-16 (little-endian) (by its byte-order mark): "
+               "rayterm reads UTF-8 text; convert it, e.g. with iconv -t UTF-8");
 }
 
 }  // namespace

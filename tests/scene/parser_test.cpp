@@ -751,8 +751,13 @@ TEST(ParserMesh, LoadsRelativeToTheSceneMapsUsemtlAndWarnsOnce) {
   REQUIRE(node.face_materials.size() == 6u);
   const int expected[] = {grey, red, red, grey, grey, grey};
   for (int i = 0; i < 6; ++i) CHECK_EQ(node.face_materials[i], expected[i]);
-  REQUIRE(warnings.size() == 1u);
+  // The unknown name at its usemtl, then the degenerate triangles.
+  REQUIRE(warnings.size() == 2u);
   CHECK_EQ(warnings[0].to_string(),
+           std::string("./parser_mesh_tmp.obj:10:1: error: usemtl 'nosuch': no material of that "
+                       "name in the scene or its material files, so its faces get the default "
+                       "one"));
+  CHECK_EQ(warnings[1].to_string(),
            std::string("./parser_mesh_tmp.scene:3:20: error: mesh: 2 degenerate triangles "
                        "skipped (zero area)"));
 }

@@ -1,0 +1,134 @@
+// The MTL reader: statements into materials, and the mapping onto the Phong coefficients.
+#include "scene/mtl_loader.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "scene/obj_lines.h"
+
+namespace rt {
+
+namespace {
+
+class MtlParser {
+ public:
+  MtlParser(const std::string& file, std::set<std::string>& warned)
+      : file_(file), warned_(warned) {}
+
+  MtlLibrary run(std::string_view text) {
+    for_each_obj_statement(text, [this](const ObjStatement& words) {
+      statement(words);
+      return std::nullopt;
+    });
+    return std::move(out_);
+  }
+
+ private:
+  void warn(const ObjWord& at, std::string message) {
+    out_.warnings.push_back({{file_, at.line, at.column}, std::move(message)});
+  }
+  void warn_once(const ObjWord& at, const std::string& kind, std::string message) {
+    if (warned_.insert(kind).second) warn(at, std::move(message));
+  }
+
+  void statement(const ObjStatement& words);
+  std::optional<double> number(const ObjWord& word);
+  std::optional<Color> color(const ObjStatement& words);
+
+  std::string file_;
+  std::set<std::string>& warned_;
+  MtlLibrary out_;
+  bool named_ = false;  // whether the open block has a name (statements go into it)
+};
+
+void MtlParser::statement(const ObjStatement& words) {
+  const std::string_view keyword = words[0].text;
+  if (keyword == "newmtl") {
+    named_ = words.size() >= 2;
+    if (!named_) return warn(words[0], "newmtl without a name: its block is ignored");
+    out_.materials.push_back({rest_of_statement(words), {}, {}, {}, {}});
+    return;
+  }
+  const bool read = keyword == "Kd" || keyword == "Ka" || keyword == "Ks" || keyword == "Ns";
+  if (!read) {
+    return warn_once(words[0], "mtl " + std::string(keyword),
+                     "'" + std::string(keyword) +
+                         "' ignored: rayterm renders Kd, Ka, Ks and Ns (said once per kind)");
+  }
+  if (!named_) {
+    return warn(words[0], "'" + std::string(keyword) + "' before any newmtl: ignored");
+  }
+  MtlMaterial& m = out_.materials.back();
+  if (keyword == "Ns") {
+    if (words.size() != 2) return warn(words[0], "Ns takes one number: ignored");
+    const std::optional<double> ns = number(words[1]);
+    if (ns && *ns < 0) return warn(words[1], "Ns must not be negative: ignored");
+    if (ns) m.ns = ns;
+    return;
+  }
+  const std::optional<Color> c = color(words);
+  if (!c) return;
+  (keyword == "Kd" ? m.kd : keyword == "Ka" ? m.ka : m.ks) = c;
+}
+
+std::optional<double> MtlParser::number(const ObjWord& word) {
+  double out = 0;
+  const std::string_view s = word.text;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(out)) {
+    warn(word, "bad number '" + std::string(s) + "': its statement is ignored");
+    return std::nullopt;
+  }
+  return out;
+}
+
+// `K? r g b`, or `K? r` for a grey; `spectral` and `xyz` forms are warned about once.
+std::optional<Color> MtlParser::color(const ObjStatement& words) {
+  const std::string keyword(words[0].text);
+  if (words.size() > 1 && (words[1].text == "spectral" || words[1].text == "xyz")) {
+    const std::string kind = keyword + " " + std::string(words[1].text);
+    warn_once(words[1], "mtl " + kind,
+              "'" + kind + "' ignored: rayterm reads colours as r g b (said once per kind)");
+    return std::nullopt;
+  }
+  if (words.size() != 2 && words.size() != 4) {
+    warn(words[0], keyword + " takes r g b (or one grey value): ignored");
+    return std::nullopt;
+  }
+  Color c;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t at = words.size() == 2 ? 1 : static_cast<std::size_t>(i) + 1;
+    const std::optional<double> x = number(words[at]);
+    if (!x) return std::nullopt;
+    if (*x < 0) {
+      warn(words[at], keyword + " must not be negative: ignored");
+      return std::nullopt;
+    }
+    c[i] = *x;
+  }
+  return c;
+}
+
+double mean(const Color& c) { return (c.x + c.y + c.z) / 3.0; }
+
+}  // namespace
+
+MtlLibrary parse_mtl(std::string_view text, const std::string& file_name,
+                     std::set<std::string>& warned) {
+  return MtlParser(file_name, warned).run(text);
+}
+
+Material to_material(const MtlMaterial& mtl, const Material& base) {
+  Material m = base;
+  m.name = mtl.name;
+  if (mtl.kd) {
+    m.color = *mtl.kd;
+    m.diffuse = 1.0;
+  }
+  if (mtl.ka) m.ambient = mean(*mtl.ka);
+  if (mtl.ks) m.specular = mean(*mtl.ks);
+  if (mtl.ns) m.shininess = *mtl.ns;
+  return m;
+}
+
+}  // namespace rt

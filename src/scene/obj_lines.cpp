@@ -1,0 +1,76 @@
+// Physical lines into statements of words, for OBJ and MTL.
+#include "scene/obj_lines.h"
+
+namespace rt {
+
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+std::optional<ParseError> for_each_obj_statement(
+    std::string_view text,
+    const std::function<std::optional<ParseError>(const ObjStatement&)>& each) {
+  // A UTF-8 byte order mark is not part of the first statement.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  ObjStatement words;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view line = text.substr(pos, end - pos);
+    const std::size_t line_start = pos;
+    pos = end + 1;
+    ++line_no;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+      line = line.substr(0, hash);
+    }
+    // Trailing blanks (and the \r of \r\n) go; a final backslash continues the statement.
+    while (!line.empty() && is_blank(line.back())) line.remove_suffix(1);
+    bool continued = false;
+    if (!line.empty() && line.back() == '\\') {
+      continued = true;
+      line.remove_suffix(1);
+    }
+    // Split into words; a column counts bytes from the physical line's start.
+    for (std::size_t i = 0; i < line.size();) {
+      if (is_blank(line[i])) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < line.size() && !is_blank(line[j])) ++j;
+      words.push_back({text.substr(line_start + i, j - i), line_no, static_cast<int>(i) + 1});
+      i = j;
+    }
+    if (continued && pos < text.size()) continue;
+    if (!words.empty()) {
+      if (auto err = each(words)) return err;
+      words.clear();
+    }
+  }
+  return std::nullopt;
+}
+
+std::string rest_of_statement(const ObjStatement& words) {
+  std::string out;
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    const ObjWord& w = words[i];
+    if (i == 1) {
+      out = w.text;
+      continue;
+    }
+    // On the same line as the word before: the blanks between them, as written.
+    const ObjWord& before = words[i - 1];
+    if (w.line == before.line) {
+      const char* gap = before.text.data() + before.text.size();
+      out.append(gap, w.text.data() + w.text.size());
+    } else {
+      out.append(" ").append(w.text);
+    }
+  }
+  return out;
+}
+
+}  // namespace rt
