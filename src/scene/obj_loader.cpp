@@ -407,8 +407,8 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
   }
   if (slash2 == std::string_view::npos) return std::nullopt;
   const std::string_view vn_text = s.substr(slash2 + 1);
-  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1, model_.mesh.normals.size(),
-               "normal", out.n);
+  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1,
+               model_.mesh.normals.size(), "normal", out.n);
 }
 
 std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
