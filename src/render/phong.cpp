@@ -18,53 +18,77 @@ ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& 
   return {{origin, light - origin}, {0.0, std::nextafter(1.0, 0.0)}};
 }
 
-Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
-            const ShadeOptions& options, ShadeCounters& counters) {
+ShadeFrame shade_frame(const Ray& view_ray, const SceneHit& hit) {
+  ShadeFrame f;
+  // E: unit vector from P toward the eye.
+  f.e = -normalize(view_ray.direction);
+  // Surfaces are two-sided: turn both normals toward the viewer.
+  const bool flip = dot(hit.hit.normal, f.e) < 0.0;
+  f.n_geometric = flip ? -hit.hit.normal : hit.hit.normal;
+  f.n = flip ? -hit.hit.shading_normal : hit.hit.shading_normal;
+  if (dot(f.n, f.e) < 0.0) f.n = f.n_geometric;  // an interpolated normal must not face away
+  return f;
+}
+
+LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+                       const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
+                       ShadeCounters& counters) {
   const Material& m = scene.materials[static_cast<size_t>(hit.material)];
   // The surface's colour: its vertex colour where the mesh has them, else its material's.
   const Color albedo = hit.color.value_or(m.color);
-  const Point3& p = hit.hit.point;
-  // E: unit vector from P toward the eye.
-  const Vec3 e = -normalize(view_ray.direction);
-  // Surfaces are two-sided: turn both normals toward the viewer.
-  const bool flip = dot(hit.hit.normal, e) < 0.0;
-  const Vec3 n_geometric = flip ? -hit.hit.normal : hit.hit.normal;
-  Vec3 n = flip ? -hit.hit.shading_normal : hit.hit.shading_normal;
-  if (dot(n, e) < 0.0) n = n_geometric;  // an interpolated normal must not face away
+  const Color radiance = light.intensity * light.color;
+  LightTerms out;
+  if (light.kind == LightKind::Ambient) {
+    out.ambient = m.ambient * hadamard(albedo, radiance);
+    return out;
+  }
+  const bool directional = light.kind == LightKind::Directional;
+  const Vec3 to_light = directional ? -light.direction : light.position - hit.hit.point;
+  out.l = normalize(to_light);
+  out.n_dot_l = dot(frame.n, out.l);
+  // A light behind the surface: no contribution, no shadow ray.
+  if (out.n_dot_l <= 0.0 || dot(frame.n_geometric, out.l) <= 0.0) {
+    ++counters.skipped_backfacing;
+    out.behind = true;
+    return out;
+  }
+  if (options.shadows) {
+    ++counters.shadow_rays;
+    out.shadow_cast = true;
+    out.shadow =
+        make_shadow_ray(view_ray, hit, directional ? to_light : light.position, directional);
+    out.blocked = scene.occluded(out.shadow.ray, out.shadow.range, &counters.shadow_trace);
+    if (out.blocked) return out;
+  }
+  out.diffuse = (m.diffuse * out.n_dot_l) * hadamard(albedo, radiance);
+  if (m.specular > 0.0) {
+    ++counters.specular_terms;
+    out.r = 2.0 * out.n_dot_l * frame.n - out.l;  // R = 2 (N·L) N - L
+    out.r_dot_e = dot(out.r, frame.e);
+    if (out.r_dot_e > 0.0)
+      out.specular = (m.specular * std::pow(out.r_dot_e, m.shininess)) * radiance;
+  } else {
+    ++counters.skipped_specular;
+  }
+  return out;
+}
 
+Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+            const ShadeOptions& options, ShadeCounters& counters) {
+  const ShadeFrame frame = shade_frame(view_ray, hit);
   Color result;
   bool any_source = false;  // a point or directional light, the only ones with shadows
   for (const Light& light : scene.lights) {
-    const Color radiance = light.intensity * light.color;
+    const LightTerms terms = light_terms(scene, view_ray, hit, frame, light, options, counters);
     if (light.kind == LightKind::Ambient) {
-      result += m.ambient * hadamard(albedo, radiance);
+      result += terms.ambient;
       continue;
     }
     any_source = true;
-    const bool directional = light.kind == LightKind::Directional;
-    const Vec3 to_light = directional ? -light.direction : light.position - p;
-    const Vec3 l = normalize(to_light);
-    const double n_dot_l = dot(n, l);
-    // A light behind the surface: no contribution, no shadow ray.
-    if (n_dot_l <= 0.0 || dot(n_geometric, l) <= 0.0) {
-      ++counters.skipped_backfacing;
-      continue;
-    }
-    if (options.shadows) {
-      ++counters.shadow_rays;
-      const ShadowRay shadow =
-          make_shadow_ray(view_ray, hit, directional ? to_light : light.position, directional);
-      if (scene.occluded(shadow.ray, shadow.range, &counters.shadow_trace)) continue;
-    }
-    result += (m.diffuse * n_dot_l) * hadamard(albedo, radiance);
-    if (m.specular > 0.0) {
-      ++counters.specular_terms;
-      const Vec3 r = 2.0 * n_dot_l * n - l;  // R = 2 (N·L) N - L
-      const double r_dot_e = dot(r, e);
-      if (r_dot_e > 0.0) result += (m.specular * std::pow(r_dot_e, m.shininess)) * radiance;
-    } else {
-      ++counters.skipped_specular;
-    }
+    // The terms in the order of the model; a term that is not there adds nothing.
+    if (terms.behind || terms.blocked) continue;
+    result += terms.diffuse;
+    if (terms.r_dot_e > 0.0) result += terms.specular;
   }
   // No point or directional light: only ambient light, and no shadow ray was considered.
   if (!any_source) ++counters.skipped_no_lights;

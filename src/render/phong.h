@@ -44,10 +44,6 @@ struct ShadeCounters {
   }
 };
 
-// The colour seen along `view_ray` at `hit`.
-Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
-            const ShadeOptions& options, ShadeCounters& counters);
-
 // The shadow ray from a hit toward `light`: the light's position for a point light, or the
 // direction toward the light (minus its travel direction) when `is_direction`. It starts
 // off the surface by offset_ray_origin; `range` is the t in which a blocker counts (for a
@@ -58,5 +54,35 @@ struct ShadowRay {
 };
 ShadowRay make_shadow_ray(const Ray& view_ray, const SceneHit& hit, const Vec3& to_light,
                           bool is_direction);
+
+// The colour seen along `view_ray` at `hit`.
+Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+            const ShadeOptions& options, ShadeCounters& counters);
+
+// The shading frame at a hit: E toward the eye, and both normals turned toward it.
+struct ShadeFrame {
+  Vec3 e;            // E, unit, from P toward the eye
+  Vec3 n;            // N, the shading normal used (facing E)
+  Vec3 n_geometric;  // the geometric normal, facing E
+};
+ShadeFrame shade_frame(const Ray& view_ray, const SceneHit& hit);
+
+// One light's share of shade(), with its working (`rayterm explain`). shade() adds
+// ambient, then diffuse, then specular of each light in order, so summing these terms in
+// that order gives its colour to the last bit.
+struct LightTerms {
+  Vec3 l;                  // L, unit, toward the light (point and directional)
+  double n_dot_l = 0.0;    // N·L
+  Vec3 r;                  // R = 2 (N·L) N - L (when lit and specular)
+  double r_dot_e = 0.0;    // R·E
+  bool behind = false;     // N·L <= 0 (or behind the geometric normal): no shadow ray
+  bool shadow_cast = false;
+  bool blocked = false;    // the shadow ray was blocked: no diffuse or specular
+  ShadowRay shadow{};      // when shadow_cast
+  Color ambient, diffuse, specular;
+};
+LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+                       const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
+                       ShadeCounters& counters);
 
 }  // namespace rt
