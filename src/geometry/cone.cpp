@@ -46,6 +46,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
@@ -138,6 +140,52 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
     s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
     if (offer_side(t_c + s, w_c + s * V)) break;
   }
+}
+
+// The working: the handout's alpha, beta, gamma about the ray origin, each root's height h
+// checked for the nappe (h >= 0) and the base (h <= H), then the base disc.
+Working Cone::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "alpha t^2 + beta t + gamma = 0,  W0 = O - A;  alpha = (V.v)^2 - cos^2(theta) V.V;  "
+      "beta = 2((V.v)(W0.v) - cos^2(theta) V.W0);  gamma = (W0.v)^2 - cos^2(theta) W0.W0;  "
+      "h = (P - A).v";
+  const Vec3& V = ray.direction;
+  const Vec3& v = axis_;
+  const double k = cos2_theta_;
+  const Vec3 w0 = ray.origin - apex_;
+  const double v_v = dot(V, v), w0_v = dot(w0, v);
+  const double alpha = v_v * v_v - k * dot(V, V);
+  const double beta = 2.0 * (v_v * w0_v - k * dot(V, w0));
+  const double gamma = w0_v * w0_v - k * dot(w0, w0);
+  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
+  w.term("cos^2(theta)", k);
+  w.term("alpha", alpha);
+  w.term("beta", beta);
+  w.term("gamma", gamma);
+  w.term("discriminant", r.delta);
+  w.term("H", height_);
+  const Interval range = clamp_t_min(t_range, ray, magnitude_);
+  const double slack = rim_slack(ray, magnitude_);
+  if (!r.real) {
+    w.note = "discriminant < 0 (or alpha = beta = 0): the ray misses the side";
+  } else {
+    // alpha < 0 can order the roots either way: offer the smaller first.
+    const double lo = std::fmin(r.t1, r.t2), hi = std::fmax(r.t1, r.t2);
+    for (const auto& [name, t] : {std::pair{"t1 (side)", lo}, std::pair{"t2 (side)", hi}}) {
+      const double h = w0_v + t * v_v;
+      w.term(std::string("h(") + name + ")", h);
+      const std::string_view why = h < -slack           ? "the wrong nappe (h < 0)"
+                                   : h > height_ + slack ? "past the base (h > H)"
+                                                         : "";
+      w.offer(name, t, range, why);
+    }
+  }
+  if (!capped_ || v_v == 0.0) return w;
+  const double t = dot(base_cap_.centre - ray.origin, v) / v_v;
+  const bool inside = base_cap_.intersect(ray, slack).has_value();
+  w.offer("t (base h = H)", t, range, inside ? "" : "outside the base's rim (|M W|^2 > R^2)");
+  return w;
 }
 
 // The part nearest to p decides: the base (+v) or the side. The distance to the side is

@@ -44,6 +44,8 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
@@ -118,6 +120,52 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
     s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
     if (offer_side(t_c + s, l + s * m_v)) break;
   }
+}
+
+// The working: the handout's alpha, beta, gamma about the ray origin, each root's height h
+// checked against 0 <= h <= H, then the caps' t and |M U|^2 <= R^2.
+Working Cylinder::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "alpha t^2 + beta t + gamma = 0,  M = I - d d^T;  alpha = MV.MV,  "
+      "beta = 2 M(O-B).MV,  gamma = M(O-B).M(O-B) - R^2;  h = (P - B).d";
+  const Vec3& V = ray.direction;
+  const Vec3& d = axis_;
+  const Vec3 u0 = ray.origin - base_;
+  const double u0_d = dot(u0, d), v_d = dot(V, d);
+  const Vec3 m_u0 = u0 - u0_d * d, m_v = V - v_d * d;
+  const double alpha = dot(m_v, m_v), beta = 2.0 * dot(m_u0, m_v);
+  const double gamma = dot(m_u0, m_u0) - radius_ * radius_;
+  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
+  w.term("alpha", alpha);
+  w.term("beta", beta);
+  w.term("gamma", gamma);
+  w.term("discriminant", r.delta);
+  w.term("H", height_);
+  const Interval range = clamp_t_min(t_range, ray, magnitude_);
+  const double slack = rim_slack(ray, magnitude_);
+  const auto height_reason = [&](double h) -> std::string_view {
+    return h >= -slack && h <= height_ + slack ? "" : "outside the height (0 <= h <= H)";
+  };
+  if (!r.real || alpha == 0.0) {
+    w.note = alpha == 0.0 ? "alpha = 0: the ray is parallel to the axis, no side hit"
+                          : "discriminant < 0: the ray misses the side";
+  } else {
+    for (const auto& [name, t] : {std::pair{"t1 (side)", r.t1}, std::pair{"t2 (side)", r.t2}}) {
+      const double h = u0_d + t * v_d;
+      w.term(std::string("h(") + name + ")", h);
+      w.offer(name, t, range, height_reason(h));
+    }
+  }
+  if (!capped_) return w;
+  for (const auto& [name, cap] :
+       {std::pair{"t (cap h = 0)", &base_cap_}, std::pair{"t (cap h = H)", &top_cap_}}) {
+    if (v_d == 0.0) continue;
+    const double t = -dot(ray.origin - cap->centre, cap->normal) / dot(V, cap->normal);
+    const bool inside = cap->intersect(ray, slack).has_value();
+    w.offer(name, t, range, inside ? "" : "outside the cap's rim (|M U|^2 > R^2)");
+  }
+  return w;
 }
 
 // The part nearest to p decides: the side (normal M(p-B)/|M(p-B)|) or a cap (∓d).

@@ -19,6 +19,7 @@ class Cylinder final : public Shape {
 
   std::string_view kind_name() const override { return "cylinder"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
   Point3 centre() const override { return 0.5 * (base_ + top_); }

@@ -33,6 +33,22 @@ std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
   return Hit{.t = t, .point = ray.at(t), .normal = normal_, .shading_normal = normal_, .face = 0};
 }
 
+// The working: N.V, then t = -(N.(O - P0)) / (N.V).
+Working Plane::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation = "t = -(N.(O - P0)) / (N.V)";
+  const double n_v = dot(normal_, ray.direction);
+  const double n_o = dot(normal_, ray.origin - point_);
+  w.term("N.V", n_v);
+  w.term("N.(O - P0)", n_o);
+  if (n_v == 0.0) {
+    w.note = "N.V = 0: the ray is parallel to the plane";
+    return w;
+  }
+  w.offer("t", -n_o / n_v, clamp_t_min(t_range, ray, max_component(abs(point_))), "");
+  return w;
+}
+
 // The same normal everywhere: the plane is flat.
 Vec3 Plane::normal(const Point3&) const { return normal_; }
 

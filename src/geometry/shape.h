@@ -21,6 +21,7 @@
 
 #include "geometry/aabb.h"
 #include "geometry/hit.h"
+#include "geometry/working.h"
 #include "math/interval.h"
 #include "math/ray.h"
 
@@ -61,6 +62,19 @@ class Shape {
   virtual std::chrono::nanoseconds build_time() const { return std::chrono::nanoseconds{0}; }
   // How many triangles the shape holds (a mesh's), for the scene's cap; zero for the others.
   virtual std::size_t triangle_count() const { return 0; }
+  // The intersection's working in the handout's names (geometry/working.h), for `rayterm
+  // explain`. The default lists only intersect()'s answer; each quadric and flat shape
+  // overrides it beside its intersect().
+  virtual Working working(const Ray& ray, Interval t_range) const {
+    Working w;
+    w.equation = "the shape's own test (see its source file)";
+    if (const std::optional<Hit> hit = intersect(ray, t_range)) {
+      w.root("t", hit->t, "");
+    } else {
+      w.note = "no hit in range";
+    }
+    return w;
+  }
   // The outward unit normal at a point on the surface.
   virtual Vec3 normal(const Point3& p) const = 0;
   // Bounds in the shape's own frame; Aabb::infinite() for unbounded shapes.

@@ -81,6 +81,37 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
   return std::nullopt;
 }
 
+// The working: the handout's a, b, c about the ray origin and its schoolbook roots, then the
+// stable form's terms (t_c, l.l and its discriminant 4a (r^2 - l.l)) for comparison.
+Working Sphere::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation = "a t^2 + b t + c = 0;  f = O - C,  a = V.V,  b = 2 f.V,  c = f.f - r^2";
+  const Vec3& V = ray.direction;
+  const Vec3 f = ray.origin - centre_;
+  const double a = dot(V, V), b = 2.0 * dot(f, V), c = dot(f, f) - radius_ * radius_;
+  const TextbookRoots r = textbook_roots(a, b, c);
+  w.term("a", a);
+  w.term("b", b);
+  w.term("c", c);
+  w.term("discriminant", r.delta);
+  if (a > 0.0) {
+    // The stable form: the foot of the perpendicular t_c and l = f + t_c V.
+    const double t_c = -dot(f, V) / a;
+    const Vec3 l = f + t_c * V;
+    w.term("t_c", t_c);
+    w.term("l.l", dot(l, l));
+    w.term("stable discriminant 4a(r^2 - l.l)", 4.0 * a * (radius_ * radius_ - dot(l, l)));
+  }
+  if (!r.real) {
+    w.note = "discriminant < 0: the ray misses the sphere";
+    return w;
+  }
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + radius_);
+  w.offer("t1", r.t1, t_range, "");
+  w.offer("t2", r.t2, t_range, "");
+  return w;
+}
+
 // n = (P - C) / ||P - C||: outward, and exactly unit even when P is slightly off the surface.
 Vec3 Sphere::normal(const Point3& p) const { return normalize(p - centre_); }
 

@@ -12,6 +12,7 @@ class Sphere final : public Shape {
 
   std::string_view kind_name() const override { return "sphere"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
   Point3 centre() const override { return centre_; }

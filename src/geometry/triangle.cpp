@@ -51,6 +51,32 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
   return Hit{.t = t, .point = p, .normal = normal_, .shading_normal = normal_, .face = 0};
 }
 
+// The working: the plane's t, then the three same-sign values s1, s2, s3.
+Working Triangle::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation = "t = -(N.(O - P1)) / (N.V);  s_i = (w_i x w_(i+1)).N, w_i = P_i - P(t)";
+  const double v_n = dot(ray.direction, normal_);
+  w.term("N.V", v_n);
+  if (v_n == 0.0) {
+    w.note = "N.V = 0: the ray is parallel to the triangle's plane";
+    return w;
+  }
+  const double t = dot(p_[0] - ray.origin, normal_) / v_n;
+  const Point3 p = ray.at(t);
+  const Vec3 w1 = p_[0] - p, w2 = p_[1] - p, w3 = p_[2] - p;
+  const double s1 = dot(cross(w1, w2), normal_);
+  const double s2 = dot(cross(w2, w3), normal_);
+  const double s3 = dot(cross(w3, w1), normal_);
+  w.term("s1", s1);
+  w.term("s2", s2);
+  w.term("s3", s3);
+  const bool inside = s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0;
+  const double m = std::fmax(max_component(abs(p_[0])),
+                             std::fmax(max_component(abs(p_[1])), max_component(abs(p_[2]))));
+  w.offer("t", t, clamp_t_min(t_range, ray, m), inside ? "" : "outside an edge (some s_i < 0)");
+  return w;
+}
+
 // The same normal everywhere on the triangle.
 Vec3 Triangle::normal(const Point3&) const { return normal_; }
 
