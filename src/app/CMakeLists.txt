@@ -20,6 +20,7 @@ add_library(rayterm_app STATIC
   stats.cpp
   spd_report.cpp
   trace.cpp
+  explain.cpp
   viewer.cpp
   ${default_scene_cpp}
 )

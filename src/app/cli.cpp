@@ -50,8 +50,8 @@ namespace {
 using Result = std::optional<UsageError>;
 
 // The subcommands an option applies to, as a bit set.
-constexpr unsigned kView = 1, kRender = 2, kTrace = 4, kStats = 8,
-                   kAll = kView | kRender | kTrace;
+constexpr unsigned kView = 1, kRender = 2, kTrace = 4, kStats = 8, kExplain = 16,
+                   kAll = kView | kRender | kTrace | kExplain;
 
 unsigned command_bit(CommandKind kind) {
   switch (kind) {
@@ -59,6 +59,7 @@ unsigned command_bit(CommandKind kind) {
     case CommandKind::Render: return kRender;
     case CommandKind::Trace: return kTrace;
     case CommandKind::Stats: return kStats;
+    case CommandKind::Explain: return kExplain;
     default: return 0;
   }
 }
@@ -295,15 +296,16 @@ constexpr Option kOptions[] = {
      Listed::Own, flag<&Command::smooth, true>},
     {"--ray", "OX OY OZ DX DY DZ", kTrace, "(trace) the ray from the origin O along D",
      Listed::InUsage, set_ray},
-    {"--pixel", "COL ROW", kTrace | kRender,
-     "(trace) the ray through that cell's centre (with --size);\n"
+    {"--pixel", "COL ROW", kTrace | kRender | kExplain,
+     "(trace, explain) the ray through that cell's centre (with --size);\n"
      "(render --view outside) the cell whose ray is drawn",
      Listed::InUsage, set_pixel},
     {"--rays", "FILE", kTrace, "(trace) one ray per line of FILE: OX OY OZ DX DY DZ",
      Listed::InUsage, file<&Command::rays_path>},
     {"--light", "X Y Z", kTrace, "(trace) also cast the shadow ray from the hit toward X Y Z",
      Listed::Own, set_light},
-    {"--json", "", kStats, "(stats) the statistics as one JSON object", Listed::InUsage, flag<&Command::json, true>},
+    {"--json", "", kStats | kExplain, "(stats) the statistics as one JSON object",
+     Listed::InUsage, flag<&Command::json, true>},
     {"--help", "", kAll | kStats, "", Listed::Own, flag<&Command::kind, CommandKind::Help>},
     {"--version", "", kAll | kStats, "", Listed::Beside,
      flag<&Command::kind, CommandKind::Version>},
@@ -338,6 +340,12 @@ Result check_combination(const Command& cmd) {
   if (cmd.kind == CommandKind::Render && cmd.pixel && cmd.size &&
       (cmd.pixel->columns >= cmd.size->columns || cmd.pixel->rows >= cmd.size->rows))
     return UsageError{"'--pixel' lies outside '--size'"};
+  if (cmd.kind == CommandKind::Explain) {
+    if (!cmd.pixel) return UsageError{"explain takes '--pixel COL ROW'"};
+    const Size size = cmd.size.value_or(Size{80, 24});
+    if (cmd.pixel->columns >= size.columns || cmd.pixel->rows >= size.rows)
+      return UsageError{"'--pixel' lies outside '--size'"};
+  }
   if (cmd.kind != CommandKind::Trace) return std::nullopt;
   const int modes = (cmd.ray ? 1 : 0) + (cmd.pixel ? 1 : 0) + (cmd.rays_path ? 1 : 0);
   if (modes != 1) return UsageError{"trace takes exactly one of --ray, --pixel or --rays"};
@@ -357,10 +365,12 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     cmd.bench_args.assign(args.begin() + 1, args.end());
     return cmd;
   }
-  if (!args.empty() && (args[0] == "render" || args[0] == "trace" || args[0] == "stats")) {
-    cmd.kind = args[0] == "render"  ? CommandKind::Render
-               : args[0] == "trace" ? CommandKind::Trace
-                                    : CommandKind::Stats;
+  if (!args.empty() && (args[0] == "render" || args[0] == "trace" || args[0] == "stats" ||
+                        args[0] == "explain")) {
+    cmd.kind = args[0] == "render"    ? CommandKind::Render
+               : args[0] == "trace"   ? CommandKind::Trace
+               : args[0] == "explain" ? CommandKind::Explain
+                                      : CommandKind::Stats;
     i = 1;
   }
   for (; i < args.size(); ++i) {
@@ -414,7 +424,8 @@ std::vector<OptionDoc> option_docs() {
   for (const Option& o : kOptions) {
     std::vector<CommandKind> commands;
     for (const CommandKind k :
-         {CommandKind::View, CommandKind::Render, CommandKind::Trace, CommandKind::Stats}) {
+         {CommandKind::View, CommandKind::Render, CommandKind::Trace, CommandKind::Stats,
+          CommandKind::Explain}) {
       if ((o.commands & command_bit(k)) != 0) commands.push_back(k);
     }
     docs.push_back({o.name, o.value, o.help, std::move(commands), option_choices(o)});
@@ -464,6 +475,8 @@ usage:
   rayterm trace SCENE --pixel COL ROW --size COLSxROWS
   rayterm trace SCENE --rays FILE  one ray per line: OX OY OZ DX DY DZ
                                   print the hit as JSON, one object per ray
+  rayterm explain SCENE --pixel COL ROW [--size COLSxROWS] [--json]
+                                  the whole computation of one cell, step by step
   rayterm stats SCENE [--json]    cast SPD's 513x513 eye rays from the scene's view:
                                   hits, coverage, shadow rays, times
   rayterm bench [WHAT] [...]      benchmarks (rayterm bench --help)

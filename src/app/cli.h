@@ -22,7 +22,7 @@
 
 namespace rt {
 
-enum class CommandKind { View, Render, Trace, Stats, Bench, Help, Version };
+enum class CommandKind { View, Render, Trace, Stats, Bench, Help, Version, Explain };
 
 struct Size {
   int columns = 0;
@@ -67,8 +67,8 @@ struct Command {
                                           // render: the outside view's ray
   std::optional<std::string> rays_path;   // --rays FILE
   std::optional<Point3> light;            // --light X Y Z
-  // stats
-  bool json = false;                      // --json: the statistics as one JSON object
+  // stats, explain
+  bool json = false;                      // --json: the answer as one JSON object
 };
 
 // The named values of --color, --cells and --quality, in the order their messages list them.

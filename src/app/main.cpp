@@ -19,6 +19,7 @@
 #include "app/cast_recorder.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
+#include "app/explain.h"
 #include "app/frame.h"
 #include "app/script.h"
 #include "app/script_cast.h"
@@ -189,6 +190,29 @@ std::string script_recording(const rt::Scene& scene, const rt::Command& cmd,
   options.frame.color_tolerance = cmd.tolerance;
   const rt::Size size = cmd.size ? *cmd.size : rt::Size{80, 24};
   return rt::script_cast(scene, viewer_settings(cast_cmd, size), steps, options);
+}
+
+// `explain SCENE --pixel COL ROW`: the cell's computation as text, or as JSON.
+int run_explain(const rt::Scene& scene, const rt::Command& cmd) {
+  rt::ExplainRequest request;
+  request.scene_label = scene_label(cmd);
+  const rt::Size size = cmd.size.value_or(rt::Size{80, 24});
+  request.columns = size.columns;
+  request.rows = size.rows;
+  request.col = cmd.pixel->columns;
+  request.row = cmd.pixel->rows;
+  request.cell_aspect = cmd.cell_aspect;
+  request.shadows = cmd.shadows;
+  request.color = cmd.color.value_or(rt::ColorMode::Mono);
+  rt::RenderSettings sampling;
+  apply_sampling(cmd, sampling);
+  request.spp = sampling.spp;
+  request.adaptive = sampling.adaptive;
+  request.adaptive_max = sampling.adaptive_max;
+  const rt::Explanation e = rt::explain_cell(scene, request);
+  return write_output(cmd.json ? rt::explain_json(e) + "\n" : rt::explain_text(e), {})
+             ? kExitOk
+             : kExitFailure;
 }
 
 // `render --events FILE` / `--keys STRING`: the marker line, then the frame, after the start
@@ -388,6 +412,7 @@ int run(const std::vector<std::string>& args) {
   }
   const rt::Scene& scene = std::get<rt::Scene>(loaded);
 
+  if (cmd.kind == rt::CommandKind::Explain) return run_explain(scene, cmd);
   if (cmd.kind == rt::CommandKind::Trace) {
     if (cmd.rays_path) return trace_file(scene, cmd);
     rt::Ray ray;

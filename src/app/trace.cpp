@@ -17,8 +17,6 @@ std::string json_number(double x) {
   return buf;
 }
 
-namespace {
-
 std::string json_vec(const Vec3& v) {
   return "[" + json_number(v.x) + ", " + json_number(v.y) + ", " + json_number(v.z) + "]";
 }
@@ -39,8 +37,6 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
-
-}  // namespace
 
 std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
                                                       const std::string& file) {

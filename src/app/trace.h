@@ -32,5 +32,8 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
 
 // "%.17g" of a double (JSON has no inf or nan; those are written as null).
 std::string json_number(double x);
+// [x, y, z] of json_number, and a string quoted and escaped for JSON.
+std::string json_vec(const Vec3& v);
+std::string json_string(const std::string& s);
 
 }  // namespace rt

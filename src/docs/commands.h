@@ -32,6 +32,11 @@ inline constexpr Subcommand kSubcommands[] = {
      "[--light X Y Z]",
      "Traces one ray (or one per line of FILE) and prints the hit as one JSON object per ray: "
      "t, the object, the point and the normal, every number with 17 significant digits."},
+    {"explain", CommandKind::Explain, "SCENE --pixel COL ROW [--size COLSxROWS] [--json]",
+     "Explains one cell in the handout's symbols: the camera basis and the window, the ray, "
+     "every object's equation and roots (accepted or rejected, and why), the nearest hit (as "
+     "trace prints it), each light's Phong terms and shadow ray, and how the colour became a "
+     "glyph and an SGR colour. --size defaults to 80x24; --json prints one JSON object."},
     {"stats", CommandKind::Stats, "SCENE [--json]",
      "Casts the Standard Procedural Databases' eye rays (513x513 through the pixel corners of "
      "a 512x512 image, the scene's own view) and prints the eye-ray hits, the coverage, the "

@@ -8,6 +8,13 @@
 
 namespace rt {
 
+Ray object_ray(const Primitive& p, const Ray& world_ray) {
+  if (p.identity) return world_ray;
+  const Mat4& object_from_world = p.world_from_object.inverse_matrix();
+  return {object_from_world.apply_point(world_ray.origin),
+          object_from_world.apply_vector(world_ray.direction)};
+}
+
 Transform Scene::world_from_node(int node) const {
   Transform world_from_local;
   for (int n = node; n >= 0; n = nodes[n].parent) {
@@ -19,15 +26,6 @@ Transform Scene::world_from_node(int node) const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The ray in the primitive's object frame. The direction is not renormalised, so t is the
-// same in both frames.
-Ray object_ray(const Primitive& p, const Ray& world_ray) {
-  if (p.identity) return world_ray;
-  const Mat4& object_from_world = p.world_from_object.inverse_matrix();
-  return {object_from_world.apply_point(world_ray.origin),
-          object_from_world.apply_vector(world_ray.direction)};
-}
 
 // Whether a primitive's world box may go into the tree: finite and not huge.
 bool fits_tree(const Aabb& box) {

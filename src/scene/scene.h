@@ -70,6 +70,10 @@ struct Primitive {
   const std::vector<int>* face_materials = nullptr;  // the node's, when not empty
 };
 
+// The ray in the primitive's object frame. The direction is not renormalised, so t is the
+// same in both frames.
+Ray object_ray(const Primitive& p, const Ray& world_ray);
+
 struct SceneHit {
   Hit hit;            // in world space; normal and shading normal unit length
   int primitive = -1; // index into Scene::primitives()

@@ -1,5 +1,5 @@
 rayterm_add_test(app SOURCES cli_test.cpp trace_test.cpp golden_test.cpp viewer_test.cpp script_test.cpp
-                 key_bindings_test.cpp
+                 key_bindings_test.cpp explain_test.cpp
                  golden_color_test.cpp model_test.cpp golden_nff_test.cpp
                  golden_views_test.cpp
                  asciicast_test.cpp

@@ -89,7 +89,10 @@ TEST(Commands, AreTheParsersSubcommands) {
       CHECK(std::get<rt::Command>(parsed).kind == rt::CommandKind::Bench);
       continue;
     }
-    parsed = rt::parse_command_line({std::string(s.name), "x.scene"});
+    std::vector<std::string> args{std::string(s.name), "x.scene"};
+    // explain also needs its cell.
+    if (s.kind == rt::CommandKind::Explain) args.insert(args.end(), {"--pixel", "0", "0"});
+    parsed = rt::parse_command_line(args);
     REQUIRE(std::holds_alternative<rt::Command>(parsed) ||
             s.kind == rt::CommandKind::Trace);  // trace also needs a ray
     if (s.kind != rt::CommandKind::Trace) CHECK(std::get<rt::Command>(parsed).kind == s.kind);

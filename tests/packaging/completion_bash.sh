@@ -34,8 +34,8 @@ expect '16 256 auto none truecolor ' rayterm render --color ''
 expect 'truecolor ' rayterm render --color t
 expect 'blocks ' rayterm --cells b
 expect 'balanced best ' rayterm --quality b
-first='balls.nff bench bunny.obj cone.scene models part.STL render scan.ply snowman.scene '
-first+='sphere.scene stats trace '
+first='balls.nff bench bunny.obj cone.scene explain models part.STL render scan.ply '
+first+='snowman.scene sphere.scene stats trace '
 expect "$first" rayterm ''
 expect 'render ' rayterm ren
 expect '--ray --rays ' rayterm trace --ray
