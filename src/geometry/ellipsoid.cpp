@@ -86,6 +86,45 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
   return std::nullopt;
 }
 
+// The working: the radii, the implicit form's a, b, c about the ray origin in the unit-sphere
+// frame and its schoolbook roots, then ∇F at the accepted root (the radii are written r_x,
+// r_y, r_z here, so that a, b, c name the quadratic's coefficients alone).
+Working Ellipsoid::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "F(P) = ((x-Cx)/r_x)^2 + ((y-Cy)/r_y)^2 + ((z-Cz)/r_z)^2 - 1 = 0;  "
+      "O' = (O - C) / r,  V' = V / r  (per axis);  "
+      "a = V'.V',  b = 2 O'.V',  c = O'.O' - 1;  "
+      "n = grad F / |grad F|,  grad F = 2 ((x-Cx)/r_x^2, (y-Cy)/r_y^2, (z-Cz)/r_z^2)";
+  const Vec3 o = divide(ray.origin - centre_, radii_);
+  const Vec3 v = divide(ray.direction, radii_);
+  const double a = dot(v, v), b = 2.0 * dot(o, v), c = dot(o, o) - 1.0;
+  const TextbookRoots r = textbook_roots(a, b, c);
+  w.term("r_x", radii_.x);
+  w.term("r_y", radii_.y);
+  w.term("r_z", radii_.z);
+  w.term("a", a);
+  w.term("b", b);
+  w.term("c", c);
+  w.term("discriminant", r.delta);
+  if (!(a > 0.0) || !r.real) {
+    w.note = "discriminant < 0: the ray misses the ellipsoid";
+    return w;
+  }
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)) + max_component(radii_));
+  w.offer("t1", r.t1, t_range, "");
+  w.offer("t2", r.t2, t_range, "");
+  for (const WorkingRoot& root : w.roots) {
+    if (!root.accepted) continue;
+    // grad F at P(t) = O + t V, from (P - C) / r^2 per axis.
+    const Vec3 grad = 2.0 * divide(divide(ray.at(root.t) - centre_, radii_), radii_);
+    w.term("grad F(P).x", grad.x);
+    w.term("grad F(P).y", grad.y);
+    w.term("grad F(P).z", grad.z);
+  }
+  return w;
+}
+
 // n = ∇F / ||∇F||, ∇F ∝ ((x-Cx)/a², (y-Cy)/b², (z-Cz)/c²).
 Vec3 Ellipsoid::normal(const Point3& p) const {
   return normalize(divide(divide(p - centre_, shape_), shape_));

@@ -13,6 +13,7 @@ class Ellipsoid final : public Shape {
 
   std::string_view kind_name() const override { return "ellipsoid"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Working working(const Ray& ray, Interval t_range) const override;
   // n = ∇F / ||∇F||.
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;

@@ -332,6 +332,46 @@ bool Mesh::occluded(const Ray& ray, Interval t_range) const {
   return occluded_counted(ray, t_range, nullptr);
 }
 
+// The working: the BVH finds the triangle (the watertight test, which keeps shared edges
+// closed); that triangle is then shown as the handout solves it: its plane's t, then the
+// three same-sign values s_i = (w_i x w_(i+1)).N, w_i = P_i - P(t) (triangle.cpp).
+Working Mesh::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "the BVH's watertight test finds the triangle P1 P2 P3;  "
+      "t = -(N.(O - P1)) / (N.V),  N = (P2 - P1) x (P3 - P1) / |...|;  "
+      "s_i = (w_i x w_(i+1)).N, w_i = P_i - P(t)";
+  const std::optional<Hit> hit = intersect(ray, t_range);
+  if (!hit) {
+    w.note = "the BVH found no triangle in range";
+    return w;
+  }
+  const MeshTriangle& tri = data_.triangles[hit->face];
+  const Point3& p1 = data_.positions[tri.v[0]];
+  const Point3& p2 = data_.positions[tri.v[1]];
+  const Point3& p3 = data_.positions[tri.v[2]];
+  const Vec3 n = normalize(cross(p2 - p1, p3 - p1));
+  const double n_v = dot(n, ray.direction);
+  w.term("triangle", static_cast<double>(hit->face));
+  w.term("N.V", n_v);
+  if (n_v == 0.0) {
+    w.note = "N.V = 0: the ray runs along the triangle's plane (the watertight test's edge hit)";
+    return w;
+  }
+  const double t = -dot(n, ray.origin - p1) / n_v;
+  const Point3 p = ray.at(t);
+  const Vec3 w1 = p1 - p, w2 = p2 - p, w3 = p3 - p;
+  const double s1 = dot(cross(w1, w2), n);
+  const double s2 = dot(cross(w2, w3), n);
+  const double s3 = dot(cross(w3, w1), n);
+  w.term("s1", s1);
+  w.term("s2", s2);
+  w.term("s3", s3);
+  const bool inside = s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0;
+  w.offer("t", t, t_range, inside ? "" : "outside an edge (some s_i < 0)");
+  return w;
+}
+
 // The barycentric weights of p in the face's triangle, from the areas of the triangles p
 // makes with each edge: b0 = |(p1 - p) x (p2 - p)| / |(p1 - p0) x (p2 - p0)|, and so on,
 // signed along the face's normal so that they sum to 1 for p in the plane.

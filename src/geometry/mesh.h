@@ -100,6 +100,9 @@ class Mesh final : public Shape {
   std::optional<Hit> intersect_counted(const Ray& ray, Interval t_range,
                                        BvhStats* stats) const override;
   bool occluded_counted(const Ray& ray, Interval t_range, BvhStats* stats) const override;
+  // The BVH's own hit (the watertight test), then the handout's plane and same-sign test
+  // on that triangle: N.V, t, s1, s2, s3.
+  Working working(const Ray& ray, Interval t_range) const override;
   // The geometric normal of the triangle nearest to p. A linear search: for tools and
   // tests, not the render loop (hits carry their normal).
   Vec3 normal(const Point3& p) const override;

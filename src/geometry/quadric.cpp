@@ -154,6 +154,48 @@ Hit Quadric::hit_at(const Ray& ray, double t, const Vec3& u) const {
   return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
 }
 
+// The working: the coefficients A..J as given, the handout's a, b, c about the ray origin
+// and their schoolbook roots (a linear equation when a = 0), then ∇F at the accepted root.
+Working Quadric::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "F(P) = Ax^2 + By^2 + Cz^2 + 2Dxy + 2Eyz + 2Fxz + 2Gx + 2Hy + 2Iz + J = 0;  "
+      "a = V^T Q V,  b = 2 V.(Q O + g),  c = F(O),  Q = [A D F; D B E; F E C],  g = (G, H, I);  "
+      "n = grad F / |grad F|,  grad F = 2 (Q P + g)";
+  static constexpr const char* kNames[10] = {"A", "B", "C", "D", "E", "F", "G", "H", "I", "J"};
+  for (int i = 0; i < 10; ++i) w.term(kNames[i], k_[i]);
+  const Vec3& V = ray.direction;
+  const double a = dot(V, apply_q(k_, V));
+  const double b = 2.0 * dot(V, apply_q(k_, ray.origin) + linear_part(k_));
+  const double c = evaluate(ray.origin);
+  const TextbookRoots r = textbook_roots(a, b, c);
+  w.term("a", a);
+  w.term("b", b);
+  w.term("c", c);
+  w.term("discriminant", r.delta);
+  if (!r.real) {
+    w.note = a == 0.0 ? "a = b = 0: the ray misses the quadric or lies in it"
+                      : "discriminant < 0: the ray misses the quadric";
+    return w;
+  }
+  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)));
+  if (a == 0.0) {
+    w.offer("t (linear, -c/b)", r.t1, t_range, "");
+  } else {
+    // a < 0 orders the schoolbook roots the other way: offer the smaller first.
+    w.offer("t1", std::fmin(r.t1, r.t2), t_range, "");
+    w.offer("t2", std::fmax(r.t1, r.t2), t_range, "");
+  }
+  for (const WorkingRoot& root : w.roots) {
+    if (!root.accepted) continue;
+    const Vec3 grad = 2.0 * (apply_q(k_, ray.at(root.t)) + linear_part(k_));
+    w.term("grad F(P).x", grad.x);
+    w.term("grad F(P).y", grad.y);
+    w.term("grad F(P).z", grad.z);
+  }
+  return w;
+}
+
 // n = ∇F / ||∇F||, ∇F = 2 (Q P + g); zero at a singular point, where no normal exists.
 Vec3 Quadric::normal(const Point3& p) const {
   const Vec3 gradient = apply_q(s_, p) + linear_part(s_);

@@ -15,6 +15,7 @@ class Quadric final : public Shape {
 
   std::string_view kind_name() const override { return "quadric"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return Aabb::infinite(); }
   Point3 centre() const override;

@@ -33,12 +33,21 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
 #include "math/quadratic.h"
 
 namespace rt {
+namespace {
+
+// With s = 0, alpha below (8 eps)^2 (V.V) counts as a ray parallel to the axis.
+constexpr double kParallel =
+    64.0 * std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+
+}  // namespace
 
 TruncatedCone::TruncatedCone(const Point3& base, double base_radius, const Point3& top,
                              double top_radius)
@@ -73,8 +82,6 @@ void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nea
   const double v_v = dot(V, v);
   const Vec3 m_v = V - v_v * v;
   const double alpha = dot(m_v, m_v) - s * s * v_v * v_v;
-  constexpr double kParallel =
-      64.0 * std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
   if (s == 0.0 && !(alpha > kParallel * vv)) return;
   // The coefficients about a point W of the ray: β(W), γ(W).
   const auto rho = [&](double h) { return base_radius_ + s * h; };
@@ -105,6 +112,53 @@ void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nea
     nearest.offer(t, side_normal(w - h * v, slack), kSide);
     break;
   }
+}
+
+// The working: the handout's alpha, beta, gamma about the ray origin, then each root's
+// height h checked against the frustum, 0 <= h <= H (as the cone's nappe and base checks).
+Working TruncatedCone::working(const Ray& ray, Interval t_range) const {
+  Working w;
+  w.equation =
+      "alpha t^2 + beta t + gamma = 0,  W0 = O - C0,  rho(h) = r0 + s h;  "
+      "alpha = MV.MV - s^2 (V.v)^2;  beta = 2 (MW0.MV - s rho(W0.v) (V.v));  "
+      "gamma = MW0.MW0 - rho(W0.v)^2,  M = I - v v^T;  h = (P - C0).v";
+  const Vec3& V = ray.direction;
+  const Vec3& v = axis_;
+  const double s = slope_;
+  const Vec3 w0 = ray.origin - base_;
+  const double v_v = dot(V, v), w0_v = dot(w0, v);
+  const Vec3 m_v = V - v_v * v, m_w0 = w0 - w0_v * v;
+  const double rho0 = base_radius_ + s * w0_v;
+  const double alpha = dot(m_v, m_v) - s * s * v_v * v_v;
+  const double beta = 2.0 * (dot(m_w0, m_v) - s * rho0 * v_v);
+  const double gamma = dot(m_w0, m_w0) - rho0 * rho0;
+  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
+  w.term("s", s);
+  w.term("alpha", alpha);
+  w.term("beta", beta);
+  w.term("gamma", gamma);
+  w.term("discriminant", r.delta);
+  w.term("H", height_);
+  if (s == 0.0 && !(alpha > kParallel * dot(V, V))) {
+    w.note = "alpha = 0 with s = 0: the ray is parallel to the axis and meets no side";
+    return w;
+  }
+  if (!r.real) {
+    w.note = "discriminant < 0 (or alpha = beta = 0): the ray misses the side";
+    return w;
+  }
+  const Interval range = clamp_t_min(t_range, ray, magnitude_);
+  const double slack = rim_slack(ray, magnitude_);
+  const double lo = std::fmin(r.t1, r.t2), hi = std::fmax(r.t1, r.t2);
+  for (const auto& [name, t] : {std::pair{"t1", lo}, std::pair{"t2", hi}}) {
+    const double h = w0_v + t * v_v;
+    w.term(std::string("h(") + name + ")", h);
+    const std::string_view why = h < -slack            ? "below the base (h < 0)"
+                                 : h > height_ + slack ? "past the top (h > H)"
+                                                       : "";
+    w.offer(name, t, range, why);
+  }
+  return w;
 }
 
 // normalize(u - s v); an apex (a radial part no larger than its rounding) gets the axis out

@@ -20,6 +20,7 @@ class TruncatedCone final : public Shape {
   // One of the cone family: it is counted with the cones (it has no keyword of its own).
   std::string_view kind_name() const override { return "cone"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
   Point3 centre() const override { return 0.5 * (base_ + top_); }

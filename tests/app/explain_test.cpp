@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -14,8 +15,13 @@
 #include "app/cli.h"
 #include "app/explain.h"
 #include "app/trace.h"
+#include "geometry/ellipsoid.h"
+#include "geometry/mesh.h"
+#include "geometry/quadric.h"
+#include "geometry/truncated_cone.h"
 #include "golden.h"
 #include "harness/test.h"
+#include "scene/nff_loader.h"
 #include "scene/parser.h"
 #include "terminal/glyph_ramp.h"
 
@@ -134,6 +140,47 @@ TEST(Explain, IntermediatesRecompute) {
   }
 }
 
+// The implicit shapes' printed grad F is the product's normal, and a mesh's working names
+// the product's triangle, with a positive s1 + s2 + s3 (twice its area); the quadratic
+// recomputes for the NFF scenes' cones too. Several cells of every scene, .scene and SPD.
+void check_object_working(const rt::ObjectExplained& o) {
+  check_quadratic(o.working, "a", "b", "c");
+  check_quadratic(o.working, "alpha", "beta", "gamma");
+  if (!o.hit) return;
+  const double gx = term(o.working, "grad F(P).x");
+  if (!std::isnan(gx)) {
+    const rt::Vec3 n =
+        rt::normalize({gx, term(o.working, "grad F(P).y"), term(o.working, "grad F(P).z")});
+    CHECK(rt::length(n - o.hit->normal) < 1e-9);
+  }
+  if (o.kind == "mesh") {
+    CHECK_EQ(term(o.working, "triangle"), static_cast<double>(o.hit->face));
+    CHECK(term(o.working, "s1") + term(o.working, "s2") + term(o.working, "s3") > 0.0);
+  }
+}
+
+TEST(Explain, ShapeWorkingsRecompute) {
+  std::vector<std::pair<std::string, rt::Scene>> scenes;
+  for (const fs::path& file : scene_files()) scenes.emplace_back(file.stem().string(), load(file));
+  for (const auto& entry : fs::directory_iterator(fs::path(RAYTERM_SCENES_DIR) / "spd")) {
+    if (entry.path().extension() != ".nff") continue;
+    auto loaded = rt::load_nff(entry.path().string());
+    REQUIRE(std::holds_alternative<rt::NffScene>(loaded));
+    scenes.emplace_back(entry.path().stem().string(),
+                        std::move(std::get<rt::NffScene>(loaded).scene));
+  }
+  for (const auto& [name, scene] : scenes) {
+    TEST_CONTEXT(name);
+    for (const auto& [col, row] : {std::pair{40, 12}, std::pair{30, 16}, std::pair{53, 12}}) {
+      rt::ExplainRequest r = centre_cell(name);
+      r.col = col;
+      r.row = row;
+      for (const rt::ObjectExplained& o : rt::explain_cell(scene, r).objects)
+        check_object_working(o);
+    }
+  }
+}
+
 TEST(Explain, SphereByHand) {
   // A unit sphere at (0,0,-10) seen from the default camera (eye 0 0 5 toward the origin):
   // the centre cell's ray is close to -z, f = O - C = (0, 0, 15), so c = 225 - 1 = 224.
@@ -157,6 +204,135 @@ TEST(Explain, SphereByHand) {
   CHECK_EQ(w.roots[1].rejected_because, std::string("a nearer root was accepted"));
   REQUIRE(e.hit.has_value());
   CHECK_EQ(e.hit->hit.t, 14.0);
+}
+
+// The ranges every hand case below is tested with: all of t > 0.
+constexpr rt::Interval kAhead{1e-9, 1e300};
+
+TEST(Explain, EllipsoidByHand) {
+  // Radii 2 1 1 about the origin, a ray along +x from (-5, 0, 0): O' = (-2.5, 0, 0),
+  // V' = (0.5, 0, 0), so a = 0.25, b = -2.5, c = 6.25 - 1 = 5.25, Δ = 6.25 - 5.25 = 1 and
+  // t = (2.5 -+ 1) / 0.5 = 3, 7; at P(3) = (-2, 0, 0), grad F = 2 (-2/4, 0, 0) = (-1, 0, 0).
+  const rt::Ellipsoid e({0, 0, 0}, {2, 1, 1});
+  const rt::Ray ray{{-5, 0, 0}, {1, 0, 0}};
+  const rt::Working w = e.working(ray, kAhead);
+  CHECK_EQ(term(w, "r_x"), 2.0);
+  CHECK_EQ(term(w, "a"), 0.25);
+  CHECK_EQ(term(w, "b"), -2.5);
+  CHECK_EQ(term(w, "c"), 5.25);
+  CHECK_EQ(term(w, "discriminant"), 1.0);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_EQ(w.roots[0].t, 3.0);
+  CHECK(w.roots[0].accepted);
+  CHECK_EQ(w.roots[1].t, 7.0);
+  CHECK(!w.roots[1].accepted);
+  CHECK_EQ(term(w, "grad F(P).x"), -1.0);
+  CHECK_EQ(term(w, "grad F(P).y"), 0.0);
+  const std::optional<rt::Hit> product = e.intersect(ray, kAhead);
+  REQUIRE(product.has_value());
+  CHECK_EQ(product->t, 3.0);
+  // The same ray one unit up grazes nothing: O' = (-2.5, 1.5, 0), c = 7.5, Δ = 6.25 - 7.5.
+  const rt::Working miss = e.working({{-5, 1.5, 0}, {1, 0, 0}}, kAhead);
+  CHECK_EQ(term(miss, "discriminant"), -1.25);
+  CHECK(miss.roots.empty());
+  CHECK(!miss.note.empty());
+}
+
+TEST(Explain, QuadricByHand) {
+  // The scene's hyperboloid x^2 - y^2 + z^2 - 0.25 = 0. Along +x from (-5, 0, 0): a = 1,
+  // b = 2 V.(Q O) = -10, c = F(O) = 24.75, Δ = 100 - 99 = 1, t = 4.5, 5.5; at (-0.5, 0, 0)
+  // grad F = 2 Q P = (-1, 0, 0).
+  const rt::Quadric h({1, -1, 1, 0, 0, 0, 0, 0, 0, -0.25});
+  rt::Working w = h.working({{-5, 0, 0}, {1, 0, 0}}, kAhead);
+  CHECK_EQ(term(w, "B"), -1.0);
+  CHECK_EQ(term(w, "J"), -0.25);
+  CHECK_EQ(term(w, "a"), 1.0);
+  CHECK_EQ(term(w, "b"), -10.0);
+  CHECK_EQ(term(w, "c"), 24.75);
+  CHECK_EQ(term(w, "discriminant"), 1.0);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_EQ(w.roots[0].t, 4.5);
+  CHECK(w.roots[0].accepted);
+  CHECK_EQ(term(w, "grad F(P).x"), -1.0);
+  // Along +y from (1, -5, 0): a = -1 < 0, b = 10, c = 1 - 25 - 0.25 = -24.25, Δ = 3; the
+  // schoolbook t1 = (-b - sqrt 3) / 2a is the larger root, so the smaller is offered first:
+  // 5 - sqrt(3)/2, accepted.
+  w = h.working({{1, -5, 0}, {0, 1, 0}}, kAhead);
+  CHECK_EQ(term(w, "a"), -1.0);
+  CHECK_EQ(term(w, "discriminant"), 3.0);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_NEAR(w.roots[0].t, 5.0 - std::sqrt(3.0) / 2.0, 1e-15);
+  CHECK(w.roots[0].accepted);
+  CHECK_NEAR(w.roots[1].t, 5.0 + std::sqrt(3.0) / 2.0, 1e-15);
+  // The paraboloid z = x^2 + y^2 (A = B = 1, I = -0.5) along -z from (0, 0, 5): a = 0, the
+  // linear b t + c = 0 with b = 2 V.g = 1, c = -5: t = 5.
+  const rt::Quadric p({1, 1, 0, 0, 0, 0, 0, 0, -0.5, 0});
+  w = p.working({{0, 0, 5}, {0, 0, -1}}, kAhead);
+  CHECK_EQ(term(w, "a"), 0.0);
+  CHECK_EQ(term(w, "b"), 1.0);
+  REQUIRE(w.roots.size() == 1u);
+  CHECK_EQ(w.roots[0].t, 5.0);
+  CHECK(w.roots[0].accepted);
+  const std::optional<rt::Hit> product = p.intersect({{0, 0, 5}, {0, 0, -1}}, kAhead);
+  REQUIRE(product.has_value());
+  CHECK_EQ(product->t, 5.0);
+}
+
+TEST(Explain, TruncatedConeByHand) {
+  // Base (0,0,0) radius 2, top (0,0,2) radius 1: s = -0.5, H = 2, rho(h) = 2 - h/2. A ray
+  // along +x at height h has MV = (1,0,0), MW0 = (-5,0,0), so alpha = 1, beta = -10 and
+  // gamma = 25 - rho(h)^2.
+  const rt::TruncatedCone c({0, 0, 0}, 2.0, {0, 0, 2}, 1.0);
+  // h = 1: gamma = 22.75, Δ = 9, t = 3.5, 6.5, both on the frustum; the nearer accepted.
+  rt::Working w = c.working({{-5, 0, 1}, {1, 0, 0}}, kAhead);
+  CHECK_EQ(term(w, "s"), -0.5);
+  CHECK_EQ(term(w, "alpha"), 1.0);
+  CHECK_EQ(term(w, "beta"), -10.0);
+  CHECK_EQ(term(w, "gamma"), 22.75);
+  CHECK_EQ(term(w, "discriminant"), 9.0);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_EQ(w.roots[0].t, 3.5);
+  CHECK(w.roots[0].accepted);
+  CHECK_EQ(term(w, "h(t1)"), 1.0);
+  const std::optional<rt::Hit> product = c.intersect({{-5, 0, 1}, {1, 0, 0}}, kAhead);
+  REQUIRE(product.has_value());
+  CHECK_EQ(product->t, 3.5);
+  // h = 3, past the top: gamma = 25 - 0.25, Δ = 1, t = 4.5, 5.5, both rejected.
+  w = c.working({{-5, 0, 3}, {1, 0, 0}}, kAhead);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_EQ(w.roots[0].t, 4.5);
+  CHECK_EQ(w.roots[0].rejected_because, std::string("past the top (h > H)"));
+  CHECK_EQ(w.roots[1].rejected_because, std::string("past the top (h > H)"));
+  CHECK(!c.intersect({{-5, 0, 3}, {1, 0, 0}}, kAhead).has_value());
+  // h = -1, below the base: gamma = 25 - 6.25, Δ = 25, t = 2.5, 7.5, both rejected.
+  w = c.working({{-5, 0, -1}, {1, 0, 0}}, kAhead);
+  REQUIRE(w.roots.size() == 2u);
+  CHECK_EQ(w.roots[0].t, 2.5);
+  CHECK_EQ(w.roots[1].rejected_because, std::string("below the base (h < 0)"));
+}
+
+TEST(Explain, MeshTriangleByHand) {
+  // One triangle (-1,-1,0) (1,-1,0) (0,1,0), N = (0,0,1), seen along -z from (0,0,5):
+  // N.V = -1, t = -(N.(O - P1)) / (N.V) = 5, P = 0; w1 = (-1,-1,0), w2 = (1,-1,0),
+  // w3 = (0,1,0): s1 = 2, s2 = 1, s3 = 1, summing to twice the area 2.
+  rt::MeshData data;
+  data.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+  data.triangles.push_back({});
+  data.triangles[0].v = {0, 1, 2};
+  const rt::Mesh mesh(data);
+  rt::Working w = mesh.working({{0, 0, 5}, {0, 0, -1}}, kAhead);
+  CHECK_EQ(term(w, "triangle"), 0.0);
+  CHECK_EQ(term(w, "N.V"), -1.0);
+  CHECK_EQ(term(w, "s1"), 2.0);
+  CHECK_EQ(term(w, "s2"), 1.0);
+  CHECK_EQ(term(w, "s3"), 1.0);
+  REQUIRE(w.roots.size() == 1u);
+  CHECK_EQ(w.roots[0].t, 5.0);
+  CHECK(w.roots[0].accepted);
+  // Beside the triangle the BVH finds nothing, and the working says so.
+  w = mesh.working({{3, 0, 5}, {0, 0, -1}}, kAhead);
+  CHECK(w.roots.empty());
+  CHECK_EQ(w.note, std::string("the BVH found no triangle in range"));
 }
 
 TEST(Explain, MissStillShowsWindowAndObjects) {
@@ -216,4 +392,16 @@ TEST(Explain, GoldenTextPerScene) {
     golden::check(fs::path(RAYTERM_GOLDEN_DIR) / ("explain-" + file.stem().string() + ".txt"),
                   text, __FILE__, __LINE__);
   }
+}
+
+// A second cell of the ellipsoid scene, on its hyperboloid: the general quadric's working.
+TEST(Explain, GoldenTextQuadric) {
+  const fs::path file = fs::path(RAYTERM_SCENES_DIR) / "ellipsoid.scene";
+  rt::ExplainRequest r = centre_cell(file.filename().string());
+  r.col = 53;
+  r.row = 12;
+  const rt::Explanation e = rt::explain_cell(load(file), r);
+  CHECK_EQ(e.hit_name, std::string("hyperboloid"));
+  golden::check(fs::path(RAYTERM_GOLDEN_DIR) / "explain-ellipsoid-quadric.txt", rt::explain_text(e),
+                __FILE__, __LINE__);
 }
