@@ -88,7 +88,7 @@ std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
   NearestHit nearest(ray, t_range, magnitude_);
   // The nappe's height range and the base disc accept `slack` past the rim (no crack), and
   // a radial part below it is the apex (its normal -v).
-  const double slack = rim_slack(ray, magnitude_);
+  const double slack = rim_slack_at(nearest.m());
   intersect_side(ray, slack, nearest);
   if (capped_) nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
   return nearest.hit();
@@ -120,16 +120,25 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
     nearest.offer(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
     return true;
   };
+  // The coefficients about W_c, where γ is formed from the smallest W on the ray.
+  const double w_c_v = dot(w_c, v), w_c_w_c = dot(w_c, w_c);
+  const double beta_c = beta_at(w_c);
+  const double gamma_c = w_c_v * w_c_v - k * w_c_w_c;  // gamma_at(w_c)
   // An origin on the cone: the roots are 0 and -β(W0)/α; ∇F = 2 ((W0·v) v - cos²θ W0).
-  const double w0_v = dot(w0, v), w0_w0 = dot(w0, w0);
-  if (origin_on_surface(w0_v * w0_v - k * w0_w0, 2.0 * norm_l1(w0_v * v - k * w0),
-                        w0_v * w0_v + k * w0_w0, ray, magnitude_)) {
-    if (alpha == 0.0) return;
-    const double t = -beta_at(w0) / alpha;
-    offer_side(t, w0 + t * V);
-    return;
+  // γ(W0) is first rebuilt as α t_c² - β_c t_c + γ_c (W0 = W_c - t_c V); ||∇F||₁²/12 and
+  // the terms are at most 4 |W0|² = 4 (|W_c|² + (V·V) t_c²).
+  if (may_be_on_surface((alpha * t_c - beta_c) * t_c + gamma_c, 4.0 * (w_c_w_c + vv * t_c * t_c),
+                        nearest.m())) {
+    const double w0_v = dot(w0, v), w0_w0 = dot(w0, w0);
+    if (origin_on_surface(w0_v * w0_v - k * w0_w0, 2.0 * norm_l1(w0_v * v - k * w0),
+                          w0_v * w0_v + k * w0_w0, nearest.m())) {
+      if (alpha == 0.0) return;
+      const double t = -beta_at(w0) / alpha;
+      offer_side(t, w0 + t * V);
+      return;
+    }
   }
-  const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c));
+  const auto roots = solve_quadratic(alpha, beta_c, gamma_c);
   if (!roots) return;
   // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
   for (double s : {roots->t0, roots->t1}) {

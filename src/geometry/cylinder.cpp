@@ -70,7 +70,7 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
 std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
   NearestHit nearest(ray, t_range, magnitude_);
   // Both the side's height range and the caps' discs accept `slack` past the rim (no crack).
-  const double slack = rim_slack(ray, magnitude_);
+  const double slack = rim_slack_at(nearest.m());
   intersect_side(ray, slack, nearest);
   if (capped_) {
     nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
@@ -102,15 +102,20 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
   };
   // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
   const double t_c = -dot(m_u0, m_v) / alpha;
-  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B).
-  const double mu_mu = dot(m_u0, m_u0);
-  if (origin_on_surface(mu_mu - r2, 2.0 * norm_l1(m_u0), mu_mu + r2, ray, magnitude_)) {
-    offer_side(2.0 * t_c, m_u0 + (2.0 * t_c) * m_v);
-    return;
-  }
   const Vec3 l = m_u0 + t_c * m_v;
+  const double l_l = dot(l, l);
+  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B). γ(O) is first rebuilt
+  // as l·l - R² + α t_c² (|M(O-B)|² = l·l + α t_c²), and formed exactly only when small.
+  const double alpha_tc2 = alpha * t_c * t_c;
+  if (may_be_on_surface(l_l - r2 + alpha_tc2, l_l + alpha_tc2 + r2, nearest.m())) {
+    const double mu_mu = dot(m_u0, m_u0);
+    if (origin_on_surface(mu_mu - r2, 2.0 * norm_l1(m_u0), mu_mu + r2, nearest.m())) {
+      offer_side(2.0 * t_c, m_u0 + (2.0 * t_c) * m_v);
+      return;
+    }
+  }
   const double beta = 2.0 * dot(l, m_v);
-  const double gamma = dot(l, l) - r2;
+  const double gamma = l_l - r2;
   const auto roots = solve_quadratic(alpha, beta, gamma);
   if (!roots) return;
   for (double s : {roots->t0, roots->t1}) {

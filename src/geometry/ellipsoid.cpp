@@ -46,6 +46,8 @@ Ellipsoid::Ellipsoid(const Point3& centre, const Vec3& radii) : centre_(centre),
   const int e = std::ilogb(max_component(radii));
   shape_ = {std::ldexp(radii.x, -e), std::ldexp(radii.y, -e), std::ldexp(radii.z, -e)};
   rho2_ = std::ldexp(1.0, 2 * e);
+  const double s_min = std::fmin(shape_.x, std::fmin(shape_.y, shape_.z));
+  gradient_scale_ = 4.0 / (s_min * s_min);
 }
 
 std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
@@ -55,22 +57,27 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
   const Vec3 v = divide(ray.direction, shape_);
   const double a = dot(v, v);
   if (!(a > 0.0)) return std::nullopt;
-  const double magnitude = max_component(abs(centre_)) + max_component(radii_);
-  t_range = clamp_t_min(t_range, ray, magnitude);
+  const double m = ray_magnitude(ray, max_component(abs(centre_)) + max_component(radii_));
+  t_range = clamp_t_min_at(t_range, ray, m);
 
   // The stable sphere form of sphere.cpp with r = ρ.
   const double t_c = -dot(o, v) / a;
-  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ).
-  const double o_o = dot(o, o);
-  if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, ray,
-                        magnitude)) {
-    const double t = 2.0 * t_c;
-    if (!t_range.contains(t)) return std::nullopt;
-    const Vec3 n = normalize(divide(o + t * v, shape_));
-    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
-  }
   const Vec3 l = o + t_c * v;
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), dot(l, l) - rho2_);
+  const double l_l = dot(l, l);
+  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ). F(O) is
+  // first rebuilt as l·l - ρ² + a t_c²; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and
+  // |O'|² + ρ² <= that plus m².
+  const double a_tc2 = a * t_c * t_c;
+  if (may_be_on_surface(l_l - rho2_ + a_tc2, (l_l + a_tc2) * gradient_scale_, m)) {
+    const double o_o = dot(o, o);
+    if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, m)) {
+      const double t = 2.0 * t_c;
+      if (!t_range.contains(t)) return std::nullopt;
+      const Vec3 n = normalize(divide(o + t * v, shape_));
+      return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+    }
+  }
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), l_l - rho2_);
   if (!roots) return std::nullopt;
 
   for (double s : {roots->t0, roots->t1}) {

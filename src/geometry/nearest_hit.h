@@ -29,10 +29,16 @@ class NearestHit {
   // `magnitude` is the shape's largest coordinate plus its size: the scale of t_min and of
   // ties. `ray` must outlive the accumulator.
   NearestHit(const Ray& ray, Interval t_range, double magnitude)
-      : ray_(ray), range_(clamp_t_min(t_range, ray, magnitude)), magnitude_(magnitude) {}
+      : ray_(ray),
+        m_(ray_magnitude(ray, magnitude)),
+        range_(clamp_t_min_at(t_range, ray, m_)),
+        magnitude_(magnitude) {}
 
   // The range a candidate must lie in: t_range with its lower end raised to the t_min.
   const Interval& range() const { return range_; }
+
+  // m = max(|O|, magnitude) (offset.h: ray_magnitude), for the parts' slack and bands.
+  double m() const { return m_; }
 
   // A candidate at t on part `face`, with outward unit normal n: kept when t is in range
   // and nearer than the best so far (at an equal t the earlier candidate stays).
@@ -58,6 +64,7 @@ class NearestHit {
 
  private:
   const Ray& ray_;
+  double m_;
   Interval range_;
   double magnitude_;
   std::optional<Hit> best_;

@@ -61,19 +61,34 @@ inline Point3 offset_ray_origin(const Point3& p, const Vec3& normal, const Vec3&
   return p + d * n;
 }
 
-// The smallest t a shape may report for `ray`: kTMinRelative·m / |V|, m = max(|O|, the
-// shape's `magnitude`, its largest coordinate plus its size). 0 for a zero direction.
-inline double self_hit_t_min(const Ray& ray, double magnitude) {
+// m = max(|O|, magnitude): the scale of t_min, of the on-surface band and of the rim slack.
+// A shape computes it once per ray and passes it to the `_at` forms below.
+inline double ray_magnitude(const Ray& ray, double magnitude) {
+  return nan_skipping_max(max_component(abs(ray.origin)), magnitude);
+}
+
+// The smallest t a shape may report for `ray`: kTMinRelative·m / |V|, m = ray_magnitude().
+// 0 for a zero direction.
+inline double self_hit_t_min_at(const Ray& ray, double m) {
   const double v = max_component(abs(ray.direction));
   if (!(v > 0.0)) return 0.0;
-  const double m = nan_skipping_max(max_component(abs(ray.origin)), magnitude);
   return kTMinRelative * m / v;
+}
+
+// The same, m = max(|O|, the shape's `magnitude`, its largest coordinate plus its size).
+inline double self_hit_t_min(const Ray& ray, double magnitude) {
+  return self_hit_t_min_at(ray, ray_magnitude(ray, magnitude));
+}
+
+// t_range with its lower end raised to self_hit_t_min_at(ray, m).
+inline Interval clamp_t_min_at(Interval t_range, const Ray& ray, double m) {
+  t_range.min = nan_skipping_max(t_range.min, self_hit_t_min_at(ray, m));
+  return t_range;
 }
 
 // t_range with its lower end raised to self_hit_t_min.
 inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) {
-  t_range.min = nan_skipping_max(t_range.min, self_hit_t_min(ray, magnitude));
-  return t_range;
+  return clamp_t_min_at(t_range, ray, ray_magnitude(ray, magnitude));
 }
 
 // Whether the ray's origin O lies on a quadric F = 0, up to rounding. `f_origin` is the
@@ -84,10 +99,22 @@ inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) 
 // Such an origin is a point of the surface: one root of the ray's quadratic is t = 0, the
 // origin itself (never a hit), and the other is -b/a. Shadow rays start 64x that bound off
 // the surface along the normal (offset_ray_origin), so they never fall in this band.
-inline bool origin_on_surface(double f_origin, double gradient_l1, double f_terms, const Ray& ray,
-                              double magnitude) {
-  const double m = nan_skipping_max(max_component(abs(ray.origin)), magnitude);
+// `m` is ray_magnitude().
+inline bool origin_on_surface(double f_origin, double gradient_l1, double f_terms, double m) {
   return std::fabs(f_origin) <= kShapeErrorBound * m * gradient_l1 + 8.0 * kEpsilon * f_terms;
+}
+
+// A cheap necessary condition for origin_on_surface(), so that most rays skip forming F(O)
+// and ∇F(O): `f_estimate` is F(O) rebuilt from values the closest-approach path has anyway
+// (F(O) = a t_c² - b_c t_c + c_c, the quadratic about the closest approach evaluated at
+// s = -t_c), and `size` is at least g²/12 and f_terms (up to the part of f_terms that m²
+// bounds), g = ||∇F(O)||₁. Why it is safe: with 2 m x <= m² + x², x = g/(2√3), the band
+// 16ε·m·g + 8ε·f_terms is at most 28ε (m² + size) + 8ε (m² + size) = 36ε (m² + size), and
+// the estimate differs from the computed F(O) by a few ε·size of rounding. A band of
+// 256ε (m² + size) thus holds every origin the exact test accepts, with room to spare, and
+// rejects most others (every origin farther than ~256ε of the scale from the surface).
+inline bool may_be_on_surface(double f_estimate, double size, double m) {
+  return std::fabs(f_estimate) <= 256.0 * kEpsilon * (size + m * m);
 }
 
 // ||v||₁ = |x| + |y| + |z|, the gradient norm origin_on_surface() takes.
@@ -97,8 +124,9 @@ inline double norm_l1(const Vec3& v) { return std::fabs(v.x) + std::fabs(v.y) + 
 // cap's disc): kTMinRelative·m, m = max(|O|, magnitude). A ray aimed at a rim must meet the
 // side or the cap; testing each exactly would let rounding reject both (a crack), so both
 // tests accept points this far past the exact edge.
+inline double rim_slack_at(double m) { return kTMinRelative * m; }
 inline double rim_slack(const Ray& ray, double magnitude) {
-  return kTMinRelative * nan_skipping_max(max_component(abs(ray.origin)), magnitude);
+  return rim_slack_at(ray_magnitude(ray, magnitude));
 }
 
 // Whether two candidate t of one ray on one shape are the same point up to rounding: used to

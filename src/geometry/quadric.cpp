@@ -81,6 +81,7 @@ Quadric::Quadric(const std::array<double, 10>& coefficients)
   g0_ = apply_q(s_, centre_) + linear_part(s_);
   f0_ = dot(centre_, apply_q(s_, centre_)) + 2.0 * dot(linear_part(s_), centre_) + s_[9];
   for (int i = 0; i < 6; ++i) q_max_ = std::fmax(q_max_, std::fabs(s_[i]));
+  size0_ = 2.0 * norm_l1(g0_) * norm_l1(g0_) + std::fabs(f0_);
 }
 
 double Quadric::evaluate(const Point3& p) const {
@@ -92,7 +93,8 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const double vv = dot(V, V);
   if (!(vv > 0.0)) return std::nullopt;
-  t_range = clamp_t_min(t_range, ray, max_component(abs(centre_)));
+  const double m = ray_magnitude(ray, max_component(abs(centre_)));
+  t_range = clamp_t_min_at(t_range, ray, m);
 
   // About the reference point P0 = centre_, u = P - P0 and g' = Q P0 + g (zero at a true
   // centre): F(P) = uᵀ Q u + 2 g'·u + F(P0), ∇F/2 = Q u + g'. Forming F this way keeps the
@@ -102,19 +104,24 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
   const double a = dot(V, apply_q(s_, V));
   const Vec3 u0 = ray.origin - centre_;
 
-  // An origin on the quadric: the roots are 0 and -b/a; ∇F = 2 (Q u0 + g').
-  if (origin_on_surface_at(ray, u0)) {
+  // Shift the origin to the ray's closest approach to P0, t_c = -(O - P0)·V / V·V, so c is
+  // formed from the smallest u on the ray; then a s² + b s + c = 0, t = t_c + s.
+  const double t_c = -dot(u0, V) / vv;
+  const Vec3 u_c = u0 + t_c * V;
+  const double half_b_c = half_b_at(u_c), c_c = f_at(u_c);
+
+  // An origin on the quadric: the roots are 0 and -b/a; ∇F = 2 (Q u0 + g'). F(O) is first
+  // rebuilt as a t_c² - b_c t_c + c_c (u0 = u_c - t_c V). With |Qij| < 2 (Scale), ||∇F||₁²/12
+  // and the terms of F(O) are at most 80 |u0|² + size0_, |u0|² = |u_c|² + (V·V) t_c².
+  const double u0_u0 = dot(u_c, u_c) + vv * t_c * t_c;
+  if (may_be_on_surface((a * t_c - 2.0 * half_b_c) * t_c + c_c, 80.0 * u0_u0 + size0_, m) &&
+      origin_on_surface_at(u0, m)) {
     if (a == 0.0) return std::nullopt;
     const double t = -2.0 * half_b_at(u0) / a;
     if (!t_range.contains(t)) return std::nullopt;
     return hit_at(ray, t, u0 + t * V);
   }
-
-  // Shift the origin to the ray's closest approach to P0, t_c = -(O - P0)·V / V·V, so c is
-  // formed from the smallest u on the ray; then a s² + b s + c = 0, t = t_c + s.
-  const double t_c = -dot(u0, V) / vv;
-  const Vec3 u_c = u0 + t_c * V;
-  const auto roots = solve_quadratic(a, 2.0 * half_b_at(u_c), f_at(u_c));
+  const auto roots = solve_quadratic(a, 2.0 * half_b_c, c_c);
   if (!roots) return std::nullopt;
 
   // Sorted roots (a linear equation gives its root twice): the first in range is nearest.
@@ -132,18 +139,17 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
 // Whether F(O) = 0 within rounding (offset.h), u0 = O - P0: F(O) = u0ᵀ Q u0 + 2 g'·u0 + F(P0).
 // Most origins are far off the surface: an upper bound of the terms' size, |Q|max ||u0||₁²
 // + 2 ||g'||∞ ||u0||₁ + |F(P0)|, rules them out before the terms are summed exactly.
-bool Quadric::origin_on_surface_at(const Ray& ray, const Vec3& u0) const {
+bool Quadric::origin_on_surface_at(const Vec3& u0, double m) const {
   const Vec3 qu0 = apply_q(s_, u0);
   const double f_origin = dot(u0, qu0) + 2.0 * dot(g0_, u0) + f0_;
   const double gradient_l1 = 2.0 * norm_l1(qu0 + g0_);
-  const double magnitude = max_component(abs(centre_));
   const double u1 = norm_l1(u0);
   const double bound = q_max_ * u1 * u1 + 2.0 * max_component(abs(g0_)) * u1 + std::fabs(f0_);
-  if (!origin_on_surface(f_origin, gradient_l1, bound, ray, magnitude)) return false;
+  if (!origin_on_surface(f_origin, gradient_l1, bound, m)) return false;
   const Vec3 abs_u0 = abs(u0);
   const double terms =
       dot(abs_u0, apply_abs_q(s_, u0)) + 2.0 * dot(abs(g0_), abs_u0) + std::fabs(f0_);
-  return origin_on_surface(f_origin, gradient_l1, terms, ray, magnitude);
+  return origin_on_surface(f_origin, gradient_l1, terms, m);
 }
 
 // The hit at t, where u = P(t) - P0; ∇F/2 = Q u + g', and at a singular point the normal

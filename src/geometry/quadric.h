@@ -28,7 +28,7 @@ class Quadric final : public Shape {
   // The hit at t, u = P(t) - P0: the normal ∇F/|∇F|, or facing the ray at a singular point.
   Hit hit_at(const Ray& ray, double t, const Vec3& u) const;
   // Whether the ray's origin, u0 = O - P0, lies on the surface up to rounding.
-  bool origin_on_surface_at(const Ray& ray, const Vec3& u0) const;
+  bool origin_on_surface_at(const Vec3& u0, double m) const;
 
   std::array<double, 10> k_;  // A B C D E F G H I J, as given
   std::array<double, 10> s_;  // k_ scaled by a power of two, the largest in [1, 2)
@@ -36,6 +36,7 @@ class Quadric final : public Shape {
   Vec3 g0_;                   // Q P0 + g: the linear part about P0 (zero at a true centre)
   double f0_ = 0.0;           // F(P0)
   double q_max_ = 0.0;        // the largest |Qij| of s_
+  double size0_ = 0.0;        // 2 ||g'||₁² + |F(P0)|: the constant part of the on-surface size
 };
 
 }  // namespace rt

@@ -45,26 +45,31 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
-  const double magnitude = max_component(abs(centre_)) + radius_;
-  t_range = clamp_t_min(t_range, ray, magnitude);
+  const double m = ray_magnitude(ray, max_component(abs(centre_)) + radius_);
+  t_range = clamp_t_min_at(t_range, ray, m);
   const double r2 = radius_ * radius_;
 
   // f = O - C; the foot of the perpendicular t_c = b'/a, b' = -f·V; l = f + t_c V.
   const Vec3 f = ray.origin - centre_;
   const double t_c = -dot(f, V) / a;
-
-  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f.
-  const double f_f = dot(f, f);
-  if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, ray, magnitude)) {
-    const double t = 2.0 * t_c;
-    if (!t_range.contains(t)) return std::nullopt;
-    const Vec3 n = normalize(f + t * V);
-    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
-  }
   const Vec3 l = f + t_c * V;
+  const double l_l = dot(l, l);
+
+  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f. F(O) is first
+  // rebuilt as l·l - r² + a t_c² (|f|² = l·l + a t_c²), and formed exactly only when small.
+  const double a_tc2 = a * t_c * t_c;
+  if (may_be_on_surface(l_l - r2 + a_tc2, l_l + a_tc2 + r2, m)) {
+    const double f_f = dot(f, f);
+    if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, m)) {
+      const double t = 2.0 * t_c;
+      if (!t_range.contains(t)) return std::nullopt;
+      const Vec3 n = normalize(f + t * V);
+      return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+    }
+  }
 
   // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s; Δ = 4a (r² - l·l) < 0 is a miss.
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), dot(l, l) - r2);
+  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), l_l - r2);
   if (!roots) return std::nullopt;
 
   // The roots are sorted, so the first one in range is the nearest hit.

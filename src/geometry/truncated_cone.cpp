@@ -69,7 +69,7 @@ std::optional<Hit> TruncatedCone::intersect(const Ray& ray, Interval t_range) co
   if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
   NearestHit nearest(ray, t_range, magnitude_);
   // The height range accepts `slack` past each rim, and a radial part below it is an apex.
-  intersect_side(ray, rim_slack(ray, magnitude_), nearest);
+  intersect_side(ray, rim_slack_at(nearest.m()), nearest);
   return nearest.hit();
 }
 
