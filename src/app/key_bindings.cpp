@@ -87,7 +87,7 @@ const std::vector<Control>& controls() {
       {.keys = "Esc  click sky",
        .help = "clear the selection",
        .doc_keys = "`Esc`, click on the background",
-       .doc = "clear the selection (`Esc` also closes the help)",
+       .doc = "clear the selection (`Esc` also closes the help and the explanation)",
        .bindings = {{named_key(Key::Escape), A::Escape}}},
       {.keys = "drag",
        .help = "turn the selection (arcball); without one, orbit",
@@ -136,6 +136,13 @@ const std::vector<Control>& controls() {
        .doc = "the next view: shaded, normal, depth, object, shadow, cost, outside "
               "(see *Debug views*); camera moves in the outside view turn its own camera",
        .bindings = {{character(U'v'), A::NextView}}},
+      {.keys = "i",
+       .help = "explain the clicked cell (arrows scroll, i Esc close)",
+       .doc_keys = "`i`",
+       .doc = "explain the cell of the last click (else the selection's centre, else the "
+              "centre cell) as `rayterm explain` does, in an overlay: arrows, `PageUp` "
+              "`PageDown`, `Home` `End` and the wheel scroll it; `i` or `Esc` closes it",
+       .bindings = {{character(U'i'), A::ToggleExplain}}},
       {.keys = "f",
        .help = "frame statistics: ms, rays, bytes sent",
        .doc_keys = "`f`",

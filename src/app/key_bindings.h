@@ -27,7 +27,7 @@ enum class Action {
   ResetCamera,     // the scene's own camera
   SelectParent,    // the group of the selection
   CycleSelection,  // step +1 the next object, -1 the previous
-  Escape,          // closes the help if it is shown, else clears the selection
+  Escape,          // closes the help or the explanation if shown, else clears the selection
   TurnWorld,       // the selection about the world axis `axis` (0 x, 1 y, 2 z), step +1 or -1
   TurnLocal,       // the same about the selection's own axis
   ToggleShadows,
@@ -36,6 +36,7 @@ enum class Action {
   NextView,       // shaded, normal, depth, object, shadow, cost, outside
   ToggleStats,    // the frame statistics in the status line
   ToggleHelp,     // the `?` overlay
+  ToggleExplain,  // the `i` overlay: the explained cell, scrollable
   Repaint,        // the whole screen, for a garbled terminal
   Quit,
   Suspend,

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "app/controls.h"
+#include "app/explain.h"
 #include "app/frame.h"
 #include "app/key_bindings.h"
 #include "terminal/cell_encoder.h"
@@ -23,6 +25,25 @@ constexpr double kPanStep = 0.05;               // a d PgUp PgDn: 5% of the dist
 constexpr double kZoomStep = 1.1;               // + -: 10% magnification
 constexpr double kDragDegreesPerCell = 2.0;     // a drag without selection orbits
 const Color kHighlight{1.0, 0.75, 0.1};         // selection tint and outline (linear)
+constexpr int kExplainWheelLines = 3;           // the wheel scrolls the `i` overlay
+constexpr int kExplainColumnStep = 8;           // Left, Right scroll it sideways
+constexpr int kExplainAll = 1 << 20;            // Home, End: as far as the text goes
+
+// The `i` overlay's scrolling keys: by lines, by pages (the picture less one line), by columns.
+struct ScrollKey {
+  Key key;
+  int lines, pages, columns;
+};
+constexpr ScrollKey kScrollKeys[] = {
+    {Key::Up, -1, 0, 0},
+    {Key::Down, 1, 0, 0},
+    {Key::PageUp, 0, -1, 0},
+    {Key::PageDown, 0, 1, 0},
+    {Key::Home, -kExplainAll, 0, -kExplainAll},
+    {Key::End, kExplainAll, 0, 0},
+    {Key::Left, 0, 0, -kExplainColumnStep},
+    {Key::Right, 0, 0, kExplainColumnStep},
+};
 
 ColorMode next_color_mode(ColorMode m) {
   switch (m) {
@@ -83,6 +104,7 @@ void Viewer::resize(int columns, int rows) {
   settings_.columns = std::max(columns, 1);
   settings_.rows = std::max(rows, 1);
   press_.reset();
+  if (explain_) refresh_explain();  // the window changed, and with it the numbers
   picture_dirty_ = dirty_ = true;
 }
 
@@ -194,7 +216,9 @@ void Viewer::orbit_by_cells(int dcol, int drow) {
 }
 
 bool Viewer::handle(const Event& event) {
-  if (const Binding* b = find_binding(event)) {
+  if (explain_) {
+    handle_explain(event);
+  } else if (const Binding* b = find_binding(event)) {
     perform(*b);
   } else if (const MouseEvent* m = std::get_if<MouseEvent>(&event)) {
     handle_mouse(*m);
@@ -253,6 +277,9 @@ void Viewer::perform(const Binding& b) {
       break;
     case Action::ToggleStats: settings_.show_stats = !settings_.show_stats; dirty_ = true; break;
     case Action::ToggleHelp: help_ = !help_; dirty_ = true; break;
+    case Action::ToggleExplain:
+      open_explain();
+      break;
     case Action::Repaint: repaint_ = dirty_ = true; break;
     case Action::Quit: quit_ = true; break;
     case Action::Suspend: suspend_ = true; break;
@@ -316,18 +343,13 @@ void Viewer::turn_by_drag(int to_col, int to_row) {
   // Arcball about the selection's pivot as seen on screen: both cells lifted onto a ball as
   // high as the picture, in camera axes (x right, y up, z toward the viewer).
   const Camera camera(scene_.camera);
-  const Window win = cell_window();
   UserRotation& r = user_rotation(selection_);
   const int parent = scene_.nodes[static_cast<size_t>(selection_)].parent;
   const Transform world_from_parent = parent >= 0 ? scene_.world_from_node(parent) : Transform();
-  const Point3 pivot_cam =
-      camera.camera_from_world().apply_point(world_from_parent.apply_point(r.pivot));
   double c_col = 0.5 * settings_.columns, c_row = 0.5 * picture_rows();
-  if (pivot_cam.z < 0.0) {  // in front of the eye: its window coordinates
-    const double x_j = -win.distance * pivot_cam.x / pivot_cam.z;
-    const double y_j = -win.distance * pivot_cam.y / pivot_cam.z;
-    c_col = (x_j + 0.5 * win.width) / win.dx;
-    c_row = (0.5 * win.height - y_j) / win.dy;
+  if (const auto c = window_cell(world_from_parent.apply_point(r.pivot))) {
+    c_col = c->first;
+    c_row = c->second;
   }
   const double radius = 0.5 * picture_rows() * settings_.cell_aspect;  // in cell widths
   const auto ball = [&](int col, int row) {
@@ -339,6 +361,17 @@ void Viewer::turn_by_drag(int to_col, int to_row) {
   // From the rotation at the press, not from the last event: no accumulated drift.
   r.q = (to_parent_frame(drag, world_from_parent) * press_->q_at_press).normalized();
   apply_rotation(selection_);
+}
+
+// Where a world point falls on the picture, in cells (fractions kept), when it is in front of
+// the eye: the window formula read backwards, x_j = -d x / z and y_j = -d y / z.
+std::optional<std::pair<double, double>> Viewer::window_cell(const Point3& world) const {
+  const Window win = cell_window();
+  const Point3 p = Camera(scene_.camera).camera_from_world().apply_point(world);
+  if (!(p.z < 0.0)) return std::nullopt;
+  const double x_j = -win.distance * p.x / p.z;
+  const double y_j = -win.distance * p.y / p.z;
+  return std::pair{(x_j + 0.5 * win.width) / win.dx, (0.5 * win.height - y_j) / win.dy};
 }
 
 void Viewer::report_frame(double frame_ms, std::size_t bytes_sent) {
@@ -407,6 +440,7 @@ void write_text(CellGrid& grid, int col, int row, const std::string& text, int w
 
 void Viewer::compose_overlay(CellGrid& grid) const {
   write_text(grid, 0, grid.rows - 1, status_line(), grid.cols);
+  if (explain_) compose_explain(grid);
   if (!help_) return;
   const std::vector<std::string>& lines = control_help();
   int width = 0;
@@ -421,6 +455,124 @@ void Viewer::compose_overlay(CellGrid& grid) const {
                                                          : "";
     write_text(grid, left, top + i, text, width);
   }
+}
+
+// The `i` overlay. The cell is the last click's while that click still stands for the
+// selection (Tab replaces it), else the selection's centre as seen, else the centre cell:
+// the one whose ray the outside view draws before any click.
+std::pair<int, int> Viewer::explained_cell() const {
+  const int cols = settings_.columns, rows = picture_rows();
+  const auto inside = [&](double col, double row) {
+    return col >= 0 && row >= 0 && col < cols && row < rows;
+  };
+  if (clicked_ && inside(clicked_->first, clicked_->second) && (selection_ < 0 || pick_))
+    return *clicked_;
+  if (selection_ >= 0) {
+    const auto c = window_cell(scene_.world_centre(selection_));
+    if (c && inside(std::floor(c->first), std::floor(c->second)))
+      return {static_cast<int>(std::floor(c->first)), static_cast<int>(std::floor(c->second))};
+  }
+  return {cols / 2, rows / 2};
+}
+
+const std::vector<std::string>& Viewer::explain_lines() const {
+  static const std::vector<std::string> none;
+  return explain_ ? explain_->lines : none;
+}
+
+void Viewer::open_explain() {
+  help_ = false;
+  press_.reset();
+  explain_ = ExplainOverlay{};
+  refresh_explain();
+  dirty_ = true;
+}
+
+// The text `rayterm explain` prints for the cell, with the viewer's camera (moved, and the
+// scene's objects as turned), picture size, cell aspect, colour mode and options.
+void Viewer::refresh_explain() {
+  ExplainRequest r;
+  r.scene_label = settings_.scene_name;
+  r.columns = settings_.columns;
+  r.rows = picture_rows();
+  std::tie(r.col, r.row) = explained_cell();
+  r.cell_aspect = settings_.cell_aspect;
+  r.shadows = settings_.shadows;
+  r.color = settings_.color;
+  r.spp = settings_.sampling.spp;
+  r.adaptive = settings_.sampling.adaptive;
+  r.adaptive_max = settings_.sampling.adaptive_max;
+  explain_->cell = {r.col, r.row};
+  explain_->lines.clear();
+  const std::string text = explain_text(explain_cell(scene_, r));
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    explain_->lines.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  scroll_explain(0, 0);  // a smaller window may show more of it
+  dirty_ = true;
+}
+
+// While the overlay is open it takes the keys: arrows, PageUp/PageDown, Home/End and the
+// wheel scroll it, `i` and Esc close it; quit, suspend and repaint still work; the rest
+// (clicks included) wait until it is closed.
+void Viewer::handle_explain(const Event& event) {
+  if (const MouseEvent* m = std::get_if<MouseEvent>(&event)) {
+    if (m->button == MouseButton::WheelUp) scroll_explain(-kExplainWheelLines, 0);
+    if (m->button == MouseButton::WheelDown) scroll_explain(kExplainWheelLines, 0);
+    return;
+  }
+  if (const Binding* b = find_binding(event)) {
+    if (b->action == Action::ToggleExplain || b->action == Action::Escape) {
+      explain_.reset();
+      dirty_ = true;
+      return;
+    }
+    if (b->action == Action::Quit || b->action == Action::Suspend || b->action == Action::Repaint) {
+      perform(*b);
+      return;
+    }
+  }
+  const int page = std::max(1, picture_rows() - 1);
+  const Key key = std::get<KeyEvent>(event).key;
+  for (const ScrollKey& k : kScrollKeys)
+    if (k.key == key) scroll_explain(k.lines + k.pages * page, k.columns);
+}
+
+// Scrolls by whole lines and columns, no further than the last page and the longest line.
+void Viewer::scroll_explain(int lines, int columns) {
+  std::size_t longest = 0;
+  for (const std::string& l : explain_->lines) longest = std::max(longest, l.size());
+  const int last_top = std::max(0, static_cast<int>(explain_->lines.size()) - picture_rows());
+  const int last_left = std::max(0, static_cast<int>(longest) - (settings_.columns - 1));
+  const int top = std::clamp(explain_->top + lines, 0, last_top);
+  const int left = std::clamp(explain_->left + columns, 0, last_left);
+  if (top == explain_->top && left == explain_->left) return;
+  explain_->top = top;
+  explain_->left = left;
+  dirty_ = true;
+}
+
+// The text over the whole picture, one column of margin, and the status line saying where
+// in it the view is and which keys move it.
+void Viewer::compose_explain(CellGrid& grid) const {
+  const ExplainOverlay& x = *explain_;
+  const int rows = grid.rows - 1;
+  for (int i = 0; i < rows; ++i) {
+    const std::size_t li = static_cast<std::size_t>(x.top + i);
+    std::string text = " ";
+    const auto left = static_cast<std::size_t>(x.left);
+    if (li < x.lines.size() && left < x.lines[li].size()) text += x.lines[li].substr(left);
+    write_text(grid, 0, i, text, grid.cols);
+  }
+  const int total = static_cast<int>(x.lines.size());
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "explain (%d, %d): lines %d-%d of %d%s  arrows PgUp PgDn Home End  i Esc close",
+                x.cell.first, x.cell.second, std::min(total, x.top + 1),
+                std::min(total, x.top + rows), total, x.left > 0 ? " >" : "");
+  write_text(grid, 0, grid.rows - 1, buf, grid.cols);
 }
 
 const CellGrid& Viewer::frame() {

@@ -84,6 +84,13 @@ class Viewer {
   // The outside view's camera: the second one, placed from the user's until it is turned.
   CameraSpec outside_camera_spec() const;
 
+  // The `i` overlay: the cell it explains (the last click's, else the selection's centre,
+  // else the centre cell), its lines (explain_text's), and the first line shown.
+  std::pair<int, int> explained_cell() const;
+  bool explaining() const { return explain_.has_value(); }
+  const std::vector<std::string>& explain_lines() const;
+  int explain_scroll() const { return explain_ ? explain_->top : 0; }
+
   // Actions, also reachable from keys and the mouse (public for the tests).
   void pick(int col, int row);         // the handout's window formula at that cell's centre
   void select(int node);               // -1 clears
@@ -116,6 +123,12 @@ class Viewer {
   void turn_by_drag(int to_col, int to_row);  // the arcball, from the press to this cell
   void orbit_by_cells(int dcol, int drow);
   void compose_overlay(CellGrid& grid) const;
+  std::optional<std::pair<double, double>> window_cell(const Point3& world) const;
+  void open_explain();
+  void refresh_explain();
+  void handle_explain(const Event& event);
+  void scroll_explain(int lines, int columns);
+  void compose_explain(CellGrid& grid) const;
   bool in_selection(int node) const;
 
   Scene scene_;
@@ -139,6 +152,15 @@ class Viewer {
   std::optional<CameraSpec> outside_;
   std::optional<std::pair<int, int>> clicked_;
   ViewInfo view_info_;
+
+  // The open `i` overlay: the explanation's lines and how far they are scrolled.
+  struct ExplainOverlay {
+    std::pair<int, int> cell;
+    std::vector<std::string> lines;
+    int top = 0;   // the first line shown
+    int left = 0;  // the first column shown
+  };
+  std::optional<ExplainOverlay> explain_;
 
   bool help_ = false;
   bool quit_ = false;

@@ -115,8 +115,8 @@ TEST(KeyBindings, ModifiersAsTheViewerReadsThem) {
                                         Modifiers::None}) == nullptr);
 }
 
-// The overlay exactly as the viewer showed it before the table existed, with the `v` row
-// since (the goldens and scripted frames show it too).
+// The overlay exactly as the viewer showed it before the table existed, with the `v` and
+// `i` rows since (the goldens and scripted frames show it too).
 TEST(KeyBindings, OverlayLines) {
   const std::vector<std::string> expected = {
       "arrows, h j k l   orbit the camera around its target",
@@ -135,6 +135,7 @@ TEST(KeyBindings, OverlayLines) {
       "c                 colour mode: mono, 16, 256, truecolor",
       "e                 cells: glyphs, blocks, quadrants, sextants",
       "v                 view: shaded normal depth object shadow cost outside",
+      "i                 explain the clicked cell (arrows scroll, i Esc close)",
       "f                 frame statistics: ms, rays, bytes sent",
       "Ctrl+L            redraw the whole screen",
       "?                 this help         q  quit",

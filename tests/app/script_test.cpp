@@ -1,6 +1,7 @@
 // Scripted interaction: the script parser's errors, and golden frame sequences played
-// through the viewer (pick the nose, turn the hat by dragging, resize), the same function
-// `rayterm render --events` uses. Regenerate with RAYTERM_UPDATE_GOLDEN=1 (see golden_test).
+// through the viewer (pick the nose, turn the hat by dragging, resize, explain the nose), the
+// same function `rayterm render --events` uses. Regenerate with RAYTERM_UPDATE_GOLDEN=1
+// (see golden_test).
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -80,6 +81,12 @@ TEST(Script, GoldenPickTheNose) { check_golden("pick-nose", "click 40 6\nclick 4
 // Click the crown twice (the hat), drag to turn it, then turn it by keys.
 TEST(Script, GoldenTurnTheHat) {
   check_golden("turn-hat", "click 39 3\nclick 39 3\ndrag 39 3 47 6 6\ny\n1\n");
+}
+
+// Explain the nose: the `i` overlay, scrolled by line, page, to the end, sideways and
+// home, then closed by Esc with the nose still selected.
+TEST(Script, GoldenExplainOverlay) {
+  check_golden("explain", "click 40 6\ni\nDown\nPageDown\nEnd\nRight\nHome\nEscape\n");
 }
 
 TEST(Script, GoldenResizeAndOrbit) {

@@ -1,12 +1,16 @@
 // The viewer's logic without a terminal: picking every part and group of the snowman,
-// drift-free arcball and key rotations, reversible camera moves, and no render when
-// nothing changed.
+// drift-free arcball and key rotations, reversible camera moves, no render when nothing
+// changed, and the `i` overlay (the text of `rayterm explain` for the cell, scrolled).
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "app/default_scene.h"
+#include "app/explain.h"
 #include "app/viewer.h"
 #include "harness/test.h"
 #include "scene/parser.h"
@@ -223,4 +227,136 @@ TEST(Viewer, QuitSuspendResize) {
   CHECK(!v.quit_requested());
   v.handle(rt::char_event(U'c', rt::Modifiers::Ctrl));
   CHECK(v.quit_requested());
+}
+
+namespace {
+
+// The `i` overlay's lines as one text, as explain_text wrote them.
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  return text;
+}
+
+// The request `rayterm explain snowman --pixel COL ROW` makes for the viewer's picture:
+// the terminal less its status line, the viewer's defaults otherwise.
+rt::ExplainRequest viewer_request(int cols, int rows, int col, int row) {
+  rt::ExplainRequest r;
+  r.scene_label = "snowman";
+  r.columns = cols;
+  r.rows = rows - 1;
+  r.col = col;
+  r.row = row;
+  return r;
+}
+
+// The text in row `row` of the grid, its trailing blanks dropped.
+std::string grid_row(const rt::CellGrid& g, int row) {
+  std::string s;
+  for (int col = 0; col < g.cols; ++col) s += g.at(col, row).glyph.view();
+  return s.substr(0, s.find_last_not_of(' ') + 1);
+}
+
+}  // namespace
+
+TEST(Viewer, ExplainShowsTheClickedCell) {
+  rt::Viewer v = make_viewer();
+  int col = 0, row = 0;
+  REQUIRE(find_cell(v, "snowman/nose", col, row));
+  click(v, col, row);
+  v.frame();
+  const std::uint64_t renders = v.frames_rendered();
+  v.handle(rt::char_event(U'i'));
+  REQUIRE(v.explaining());
+  CHECK(v.dirty());
+  const rt::Explanation e = rt::explain_cell(v.scene(), viewer_request(kCols, kRows, col, row));
+  CHECK_EQ(joined(v.explain_lines()), rt::explain_text(e));
+  CHECK(v.explain_lines()[0].find("cell (" + std::to_string(col) + ", " + std::to_string(row) +
+                                  ") of 160x49") != std::string::npos);
+  // The text covers the picture, one column in; the picture itself is not rendered again.
+  const rt::CellGrid& g = v.frame();
+  CHECK_EQ(grid_row(g, 0), " " + v.explain_lines()[0]);
+  CHECK_EQ(v.frames_rendered(), renders);
+  CHECK(grid_row(g, kRows - 1).find("explain (") == 0);
+}
+
+TEST(Viewer, ExplainScrollsAndArrowsDoNotOrbit) {
+  rt::ViewerSettings s;  // 80x24: the text is longer than the 23 rows of the picture
+  rt::Viewer v(snowman(), s);
+  const rt::CameraSpec before = v.camera();
+  v.handle(rt::char_event(U'i'));
+  REQUIRE(v.explaining());
+  const int lines = static_cast<int>(v.explain_lines().size());
+  REQUIRE(lines > 2 * 23);
+  v.frame();
+  v.handle(rt::key_event(rt::Key::Up));  // already at the top
+  CHECK(!v.dirty());
+  v.handle(rt::key_event(rt::Key::Down));
+  CHECK_EQ(v.explain_scroll(), 1);
+  CHECK_EQ(grid_row(v.frame(), 1), " " + v.explain_lines()[2].substr(0, 79));
+  v.handle(rt::key_event(rt::Key::PageDown));  // a page is the picture less one line
+  CHECK_EQ(v.explain_scroll(), 1 + 22);
+  v.handle(rt::key_event(rt::Key::PageUp));
+  CHECK_EQ(v.explain_scroll(), 1);
+  v.handle(rt::key_event(rt::Key::End));  // the last line at the foot of the picture
+  CHECK_EQ(v.explain_scroll(), lines - 23);
+  v.handle(
+      rt::MouseEvent{rt::MouseButton::WheelUp, rt::MouseAction::Press, 3, 3, rt::Modifiers::None});
+  CHECK_EQ(v.explain_scroll(), lines - 23 - 3);
+  v.handle(rt::key_event(rt::Key::Home));
+  CHECK_EQ(v.explain_scroll(), 0);
+  // Sideways, the arrows show the ends of lines wider than the terminal.
+  v.handle(rt::key_event(rt::Key::Left));
+  v.handle(rt::key_event(rt::Key::Right));
+  CHECK(v.camera().eye == before.eye);
+  CHECK(v.camera().at == before.at);
+  // Keys other than scrolling and closing wait until the overlay is closed.
+  v.handle(rt::char_event(U'w'));
+  v.handle(rt::char_event(U'?'));
+  CHECK(v.camera().eye == before.eye);
+  CHECK(v.explaining());
+}
+
+TEST(Viewer, ExplainClosesWithIOrEscapeKeepingTheSelection) {
+  rt::Viewer v = make_viewer();
+  int col = 0, row = 0;
+  REQUIRE(find_cell(v, "snowman/head", col, row));
+  click(v, col, row);
+  const int selected = v.selection();
+  v.handle(rt::char_event(U'i'));
+  v.handle(rt::char_event(U'i'));
+  CHECK(!v.explaining());
+  v.handle(rt::char_event(U'i'));
+  v.handle(rt::key_event(rt::Key::Escape));
+  CHECK(!v.explaining());
+  CHECK_EQ(v.selection(), selected);  // the first Esc closes the overlay only
+  v.handle(rt::key_event(rt::Key::Escape));
+  CHECK_EQ(v.selection(), -1);
+  // Closed, the arrows orbit again.
+  const rt::CameraSpec before = v.camera();
+  v.handle(rt::key_event(rt::Key::Left));
+  CHECK(!(v.camera().eye == before.eye));
+}
+
+TEST(Viewer, ExplainWithoutAClickTakesTheSelectionOrTheCentre) {
+  rt::Viewer v = make_viewer();
+  CHECK(v.explained_cell() == std::pair(kCols / 2, (kRows - 1) / 2));
+  // A selection by Tab (no click): the cell where its centre is seen, so the ray through
+  // that cell's centre passes within a cell's width of it.
+  v.select(v.scene().find("snowman/head"));
+  const auto [col, row] = v.explained_cell();
+  const rt::Camera cam(v.scene().camera);
+  rt::RenderSettings rs;
+  rs.columns = kCols;
+  rs.rows = kRows - 1;
+  const rt::Window win = rt::render_window(cam, rs);
+  const rt::Ray ray = cam.ray_through(win, col, row);
+  const rt::Vec3 to_centre = v.scene().world_centre(v.selection()) - ray.origin;
+  const rt::Vec3 dir = rt::normalize(ray.direction);
+  const double off_ray = rt::length(to_centre - rt::dot(to_centre, dir) * dir);
+  CHECK(off_ray < rt::length(to_centre) * (win.dx + win.dy) / win.distance);
+  // A resize while open explains the same choice for the new window.
+  v.handle(rt::char_event(U'i'));
+  v.resize(80, 24);
+  CHECK(v.explain_lines()[0].find(" of 80x23") != std::string::npos);
 }
