@@ -285,7 +285,25 @@ std::string number_text(double v) {
 struct VertexLayout {
   int xyz[3] = {-1, -1, -1};
   int normal[3] = {-1, -1, -1};
+  int color[3] = {-1, -1, -1};
 };
+
+// The names PLY writers give a vertex colour's channels, most common first.
+constexpr std::string_view kColorNames[][3] = {
+    {"red", "green", "blue"}, {"r", "g", "b"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+
+// A colour channel as a fraction: float types as written, 16-bit integers of 65535, other
+// integers of 255 (uchar, the usual type, and the int some writers use for it). The values
+// are taken as they are, as OBJ's `v x y z r g b` colours are; negative and non-finite ones
+// count as 0.
+double color_channel(PlyType type, double v) {
+  if (type == PlyType::Uint16 || type == PlyType::Int16) {
+    v /= 65535.0;
+  } else if (type != PlyType::Float32 && type != PlyType::Float64) {
+    v /= 255.0;
+  }
+  return std::isfinite(v) && v > 0.0 ? v : 0.0;
+}
 
 int find_property(const Element& e, std::string_view name, bool list) {
   for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -336,9 +354,16 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     }
   }
   has_normals_ = at.normal[0] >= 0 && at.normal[1] >= 0 && at.normal[2] >= 0;
+  // The first naming whose three channels are all there gives the colours.
+  for (const auto& names : kColorNames) {
+    for (int k = 0; k < 3; ++k) at.color[k] = find_property(e, names[k], false);
+    if (at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0) break;
+  }
+  const bool has_colors = at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0;
   const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24));
   mesh_.positions.reserve(reserve);
   if (has_normals_) mesh_.normals.reserve(reserve);
+  if (has_colors) mesh_.colors.reserve(reserve);
   std::vector<double> record(e.properties.size());
   for (std::uint64_t k = 0; k < e.count; ++k) {
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -362,6 +387,14 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
     if (has_normals_) {
       mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
+    }
+    if (has_colors) {
+      Color c;
+      for (int j = 0; j < 3; ++j) {
+        const auto i = static_cast<std::size_t>(at.color[j]);
+        c[j] = color_channel(e.properties[i].type, record[i]);
+      }
+      mesh_.colors.push_back(c);
     }
   }
   vertices_read_ = true;

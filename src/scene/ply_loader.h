@@ -7,12 +7,15 @@
 //          `end_header`. TYPE: char uchar short ushort int uint float double, or int8 uint8
 //          int16 uint16 int32 uint32 float32 float64.
 // Used:    element `vertex`: x y z (required, any numeric type) and nx ny nz (optional, all
-//          three), which become per-corner shading normals; element `face`: the list
+//          three), which become per-corner shading normals, and a vertex colour from
+//          red green blue (or r g b, or diffuse_red diffuse_green diffuse_blue; all three
+//          of one naming, else none): float types as written, 16-bit integers / 65535,
+//          other integers / 255, taken as linear RGB like OBJ's `v x y z r g b` (negative
+//          and non-finite values count as 0); element `face`: the list
 //          `vertex_indices` (or `vertex_index`) of 3 or more 0-based indices, a polygon cut
 //          into a fan of triangles from its first corner (right for the convex polygons
 //          PLY writers emit). Elements in any order, properties in any order.
-// Skipped: every other element and property by its declared type, vertex colours (red
-//          green blue alpha) included: a mesh here has no vertex colours.
+// Skipped: every other element and property by its declared type (alpha, face colours).
 // Errors:  header and ASCII data at the word's line and column; binary data at 1:1 with the
 //          byte offset in the message ("at byte 212: …").
 #pragma once

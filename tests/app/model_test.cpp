@@ -174,10 +174,12 @@ std::string test_data(const char* name) {
   return (fs::path(RAYTERM_SCENES_DIR) / ".." / "tests" / "scene" / "data" / name).string();
 }
 
+namespace {
+
 // A ray down onto the triangle with red, green and blue corners at (0,0), (3,0), (0,3): at
 // (1, 1) the barycentric weights are 1/3 each, at (2, 0.5) they are 1/2, 2/3 and 1/6.
-TEST(Models, VertexColoursInterpolatedAtTheHit) {
-  auto loaded = rt::load_scene_or_model(test_data("colors.scene"), {}, nullptr);
+void check_vertex_colours(const char* scene) {
+  auto loaded = rt::load_scene_or_model(test_data(scene), {}, nullptr);
   REQUIRE(std::holds_alternative<rt::Scene>(loaded));
   const rt::Scene& s = std::get<rt::Scene>(loaded);
   struct Case {
@@ -195,6 +197,16 @@ TEST(Models, VertexColoursInterpolatedAtTheHit) {
   // trace reports it.
   const std::string side = rt::trace_json(s, {{2, 0.5, 5}, {0, 0, -1}}, {});
   CHECK(side.find("\"color\": [0.1666666666666666") != std::string::npos);
+}
+
+}  // namespace
+
+// The same triangle from OBJ (`v x y z r g b`) and from PLY (uchar red green blue).
+TEST(Models, VertexColoursInterpolatedAtTheHit) {
+  for (const char* scene : {"colors.scene", "colors-ply.scene"}) {
+    TEST_CONTEXT(scene);
+    check_vertex_colours(scene);
+  }
 }
 
 // An NFF file on a mesh line: its spheres and polygon as a group, moved by the line, with

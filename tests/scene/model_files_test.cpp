@@ -190,6 +190,95 @@ TEST(Ply, EveryTypeName) {
   }
 }
 
+namespace {
+
+// A triangle with a vertex colour per corner, channels named `names` and typed `type`, in
+// `format`: the corners' colours are (1, 0.2, 0), (0, 1, 0.6) and (0.4, 0, 1), written as
+// uchar 255, 51, 0, ... or as the float fractions. An alpha and a float `quality` around the
+// channels are skipped.
+std::string colored_ply(const std::string& format, const std::string& type,
+                        const std::string (&names)[3]) {
+  constexpr int kBytes[3][3] = {{255, 51, 0}, {0, 255, 153}, {102, 0, 255}};
+  const bool is_float = type == "float" || type == "double";
+  std::string out = "ply\nformat " + format + " 1.0\nelement vertex 3\nproperty float x\n" +
+                    "property float y\nproperty float z\nproperty float quality\n";
+  for (const std::string& n : names) out += "property " + type + " " + n + "\n";
+  out +=
+      "property uchar alpha\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
+  const bool big = format == "binary_big_endian";
+  for (int v = 0; v < 3; ++v) {
+    const float xyz[3] = {v == 1 ? 3.0f : 0.0f, v == 2 ? 3.0f : 0.0f, 0.0f};
+    if (format == "ascii") {
+      for (float c : xyz) out += std::to_string(c) + " ";
+      out += "0.5 ";
+      for (int c : kBytes[v])
+        out += (is_float ? std::to_string(c / 255.0) : std::to_string(c)) + " ";
+      out += "128\n";
+      continue;
+    }
+    for (float c : xyz) put(out, c, big);
+    put(out, 0.5f, big);
+    for (int c : kBytes[v]) {
+      if (type == "float") put(out, static_cast<float>(c / 255.0), big);
+      if (type == "double") put(out, c / 255.0, big);
+      if (type == "uchar") put(out, static_cast<std::uint8_t>(c), big);
+    }
+    put(out, std::uint8_t{128}, big);
+  }
+  if (format == "ascii") return out + "3 0 1 2\n";
+  put(out, std::uint8_t{3}, big);
+  for (std::int32_t i : {0, 1, 2}) put(out, i, big);
+  return out;
+}
+
+}  // namespace
+
+TEST(Ply, VertexColoursInEveryFormatAndType) {
+  const rt::Color expected[3] = {{1, 0.2, 0}, {0, 1, 0.6}, {0.4, 0, 1}};
+  const std::string names[][3] = {
+      {"red", "green", "blue"}, {"r", "g", "b"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+  for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    for (const char* type : {"uchar", "float", "double"}) {
+      for (const auto& n : names) {
+        TEST_CONTEXT(format << ", " << type << ", " << n[0]);
+        const MeshData m = ok(rt::parse_ply(colored_ply(format, type, n), "c.ply"));
+        REQUIRE(m.colors.size() == 3);
+        for (int v = 0; v < 3; ++v) {
+          for (int c = 0; c < 3; ++c) CHECK_NEAR(m.colors[v][c], expected[v][c], 1e-7);
+        }
+      }
+    }
+  }
+}
+
+// Only some of the channels, or channels of different namings, are no colour at all.
+TEST(Ply, IncompleteColourIsNoColour) {
+  const std::string partial[][3] = {{"red", "green", "alpha2"}, {"red", "g", "b"}};
+  for (const auto& n : partial) {
+    TEST_CONTEXT(n[0] << " " << n[1] << " " << n[2]);
+    const MeshData m = ok(rt::parse_ply(colored_ply("ascii", "uchar", n), "c.ply"));
+    CHECK(m.colors.empty());
+    CHECK_EQ(m.triangles.size(), std::size_t{1});
+  }
+  // The square and fan of EveryFormatAndOrder has a `red` alone.
+  CHECK(ok(rt::parse_ply(ply_ascii(false), "a.ply")).colors.empty());
+}
+
+// 16-bit channels count of 65535; negative and non-finite floats count as 0.
+TEST(Ply, ColourRanges) {
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty ushort red\nproperty float green\nproperty int blue\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0 65535 -0.5 510\n1 0 0 0 1e999 51\n0 1 0 13107 2 0\n3 0 1 2\n";
+  const MeshData m = ok(rt::parse_ply(text, "c.ply"));
+  REQUIRE(m.colors.size() == 3);
+  CHECK(m.colors[0] == (rt::Color{1, 0, 2}));
+  CHECK(m.colors[1] == (rt::Color{0, 0, 0.2}));
+  CHECK(m.colors[2] == (rt::Color{0.2, 2, 0}));
+}
+
 // ---- Malformed files ---------------------------------------------------------------------
 
 namespace {
