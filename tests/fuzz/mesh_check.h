@@ -15,6 +15,11 @@
 namespace fuzz {
 
 inline void check_indices(const rt::MeshData& data) {
+  // Vertex colours: none, or one per position, each channel finite and not negative.
+  FUZZ_CHECK(data.colors.empty() || data.colors.size() == data.positions.size());
+  for (const rt::Color& c : data.colors) {
+    for (int i = 0; i < 3; ++i) FUZZ_CHECK(std::isfinite(c[i]) && c[i] >= 0);
+  }
   for (const rt::MeshTriangle& tri : data.triangles) {
     for (const std::uint32_t v : tri.v) FUZZ_CHECK(v < data.positions.size());
     for (const std::uint32_t n : tri.n) FUZZ_CHECK(n == rt::kNoNormal || n < data.normals.size());
