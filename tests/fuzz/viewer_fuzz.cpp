@@ -16,13 +16,19 @@
 
 namespace {
 
-// Chunks per input: each may render a frame of at most 24 x 10 cells.
-constexpr int kMaxChunks = 48;
+// Chunks per input, each followed by a frame of at most kMaxColumns x kMaxRows cells, and
+// the chance of a resize before a chunk. The frame is the cost of an execution: 12 small
+// frames keep the target fast, and a resize before one chunk in four still gives most
+// inputs one, so resizes and the diffs across them stay covered.
+constexpr int kMaxChunks = 12;
+constexpr int kMaxColumns = 16;
+constexpr int kMaxRows = 6;
+constexpr int kResizeOneIn = 4;
 
 rt::ViewerSettings settings(fuzz::Options& input) {
   rt::ViewerSettings s;
-  s.columns = 1 + input.pick(24);
-  s.rows = 1 + input.pick(10);
+  s.columns = 1 + input.pick(kMaxColumns);
+  s.rows = 1 + input.pick(kMaxRows);
   s.color = static_cast<rt::ColorMode>(input.pick(4));
   s.cells = static_cast<rt::CellEncoding>(input.pick(4));
   s.dither = input.pick(2) == 1;
@@ -50,9 +56,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rt::Clock::time_point now{};
   rt::CellGrid shown;
   for (int chunk = 0; chunk < kMaxChunks && !input.empty() && !viewer.quit_requested(); ++chunk) {
-    if (input.pick(16) == 0) {
-      columns = 1 + input.pick(24);
-      rows = 1 + input.pick(10);
+    if (input.pick(kResizeOneIn) == 0) {
+      columns = 1 + input.pick(kMaxColumns);
+      rows = 1 + input.pick(kMaxRows);
       viewer.resize(columns, rows);
     }
     now += std::chrono::milliseconds(input.pick(4) * 20);
