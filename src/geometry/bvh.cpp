@@ -205,9 +205,11 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
     const double extent = spread[axis];
 
     std::uint32_t mid = task.begin;
-    if (extent > 0.0 && task.depth < kSahDepth) {
-      // Bin b holds centroids in [c_lo + b·w, c_lo + (b+1)·w), w = extent / kBins.
-      const double scale = kBins / extent;
+    // Bin b holds centroids in [c_lo + b·w, c_lo + (b+1)·w), w = extent / kBins. A
+    // subnormal extent makes the scale infinite (and 0·inf a NaN bin): such centroids are
+    // as good as coincident, so the node is split by count like a flat one.
+    const double scale = kBins / extent;
+    if (extent > 0.0 && std::isfinite(scale) && task.depth < kSahDepth) {
       const auto bin_of = [&](std::uint32_t prim) {
         const int b = static_cast<int>((centroid(prim)[axis] - c_lo) * scale);
         return std::clamp(b, 0, kBins - 1);

@@ -314,6 +314,26 @@ TEST(Bvh, CoincidentBoxesStillBuildAShallowTree) {
   CHECK_EQ(count, 10000);  // a ray through the common box meets every primitive
 }
 
+TEST(Bvh, CentroidsASubnormalDistanceApartBuildAsCoincident) {
+  // The spread 3e-310 makes kBins / spread overflow to infinity; binning with it would turn
+  // the lowest centroid's 0 · inf into a NaN bin (undefined behaviour when made an int,
+  // found by fuzz_obj). The build must treat such centroids as coincident.
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 40; ++i) {
+    const double x = (i % 2) * 3e-310;
+    boxes.push_back(Aabb{{x, 0, 0}, {x, 1, 1}});
+  }
+  const Bvh bvh(boxes);
+  check_structure(bvh, boxes);
+  int count = 0;
+  Interval range = Interval::positive();
+  bvh.intersect({{-1, 0.5, 0.5}, {1, 0, 0}}, range, [&](std::uint32_t, const Ray&, Interval&) {
+    ++count;
+    return false;
+  });
+  CHECK_EQ(count, 40);  // the ray along x crosses every (flat) box
+}
+
 TEST(Bvh, CountsNodesVisitedAndSkipsWhatTheRayMisses) {
   std::mt19937 rng(8);
   const Soup soup = random_soup(rng, 4000, 0.02);
