@@ -328,13 +328,16 @@ void draw(Image& image, const std::vector<Probe>& probes, const Camera& cam, con
   const Projected a = project(s.a), b = project(s.b);
   const int cap = 4 * (win.columns + win.rows);
   int steps = cap;
-  if (a.ok && b.ok)
-    steps = std::min(cap, 1 + static_cast<int>(2.0 * std::max(std::fabs(b.col - a.col),
-                                                              std::fabs(b.row - a.row))));
+  if (a.ok && b.ok) {
+    // In double until it is known to fit an int: an end near the eye's plane projects far.
+    const double span = 2.0 * std::max(std::fabs(b.col - a.col), std::fabs(b.row - a.row));
+    if (span < cap) steps = 1 + static_cast<int>(span);
+  }
   for (int k = 0; k <= steps; ++k) {
     const double f = static_cast<double>(k) / steps;
     const Projected q = project(s.a + f * (s.b - s.a));
-    if (!q.ok || q.col < 0 || q.row < 0 || q.col >= win.columns || q.row >= win.rows) continue;
+    if (!q.ok || !(q.col >= 0 && q.row >= 0 && q.col < win.columns && q.row < win.rows))
+      continue;  // off the window (or NaN)
     const size_t i = image.index(static_cast<int>(q.col), static_cast<int>(q.row));
     if (q.distance <= probes[i].distance * 1.01) image.color[i] = s.color;
   }

@@ -16,6 +16,7 @@ constexpr int kSteps = static_cast<int>(kGlyphRamp.size());
 // falls into the last.
 int bin_of(double linear_luminance) {
   const double lightness = srgb_encode(linear_luminance);  // 0..1, perceptual
+  if (!(lightness > 0.0)) return 0;                         // black, and NaN
   const int i = static_cast<int>(lightness * kSteps);
   return i < kSteps ? i : kSteps - 1;
 }
