@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -463,3 +464,64 @@ TEST(Mesh, EmptyMeshHitsNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// The closest hit over every triangle of `data` by intersect_watertight alone, ties to the
+// lower face: what Mesh::intersect must answer through its BVH and its leaf-ordered corners.
+struct Reference {
+  bool hit = false;
+  std::uint32_t face = 0;
+  double t = 0.0;
+};
+Reference reference_hit(const MeshData& data, const Ray& ray, Interval range) {
+  const rt::WatertightRay wray(ray);
+  Reference best;
+  for (std::uint32_t f = 0; f < data.triangles.size(); ++f) {
+    const auto& v = data.triangles[f].v;
+    const auto h = rt::intersect_watertight(wray, data.positions[v[0]], data.positions[v[1]],
+                                            data.positions[v[2]], range);
+    if (!h || (best.hit && h->t == range.max && f > best.face)) continue;
+    best = {true, f, h->t};
+    range.max = h->t;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(Mesh, AgreesWithBruteForceRayForRay) {
+  // Seeded random rays in every direction (all six axis permutations of the watertight
+  // test), rays at vertices (apex) from far off, at edge midpoints, and grazing along an
+  // edge: the same hit or miss, the same face and exactly the same t, since the mesh runs
+  // the same arithmetic on copies of the same corners; any-hit agrees too.
+  const MeshData data = icosphere(2);
+  const Mesh mesh(data, MeshShading::Flat);
+  std::mt19937 rng(2024);
+  std::normal_distribution<double> g;
+  std::vector<Ray> rays;
+  for (int i = 0; i < 3000; ++i) {
+    const Point3 o{g(rng) * 2, g(rng) * 2, g(rng) * 2};
+    rays.push_back({o, Vec3{g(rng), g(rng), g(rng)}});
+  }
+  for (const MeshTriangle& t : data.triangles) {
+    const Point3 &a = data.positions[t.v[0]], &b = data.positions[t.v[1]];
+    const Point3 far{1e6 * g(rng), 1e6 * g(rng), 1e6 * g(rng)};
+    const Point3 mid = 0.5 * (a + b);
+    rays.push_back({far, a - far});              // at a vertex, from far off
+    rays.push_back({3.0 * mid, -mid});           // at an edge's midpoint
+    rays.push_back({a - 2.0 * (b - a), b - a});  // grazing: along an edge
+  }
+  int differ = 0, hits = 0;
+  for (const Ray& ray : rays) {
+    const Reference want = reference_hit(data, ray, kPositive);
+    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
+    hits += want.hit;
+    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
+      ++differ;
+    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
+  }
+  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
+  CHECK_EQ(differ, 0);
+  CHECK(hits > 1000);
+}
