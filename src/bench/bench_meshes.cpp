@@ -86,6 +86,32 @@ MeshData icosphere(int levels) {
   return data;
 }
 
+MeshData thin_triangles(int count) {
+  const double pi = std::acos(-1.0);
+  MeshData data;
+  // A 64-bit linear congruential sequence (Knuth's MMIX constants): fixed, portable.
+  std::uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;  // in [0, 1)
+  };
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2 * pi * next(), z = next() - 0.5;
+    const double c = std::cos(angle), s = std::sin(angle);
+    // The base across the chord's start, 0.01 wide, and the apex on the far side.
+    const Point3 base{c, s, z}, apex{-c, -s, z};
+    const Vec3 across{-s * 0.005, c * 0.005, 0.0};
+    const auto first = static_cast<std::uint32_t>(data.positions.size());
+    data.positions.push_back(base - across);
+    data.positions.push_back(base + across);
+    data.positions.push_back(apex);
+    MeshTriangle t;
+    t.v = {first, first + 1, first + 2};
+    data.triangles.push_back(t);
+  }
+  return data;
+}
+
 std::vector<Ray> mesh_bench_rays() {
   CameraSpec spec;
   spec.eye = {0, 0, 2.6};

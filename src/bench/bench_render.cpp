@@ -414,8 +414,9 @@ int bench_scaling(const std::vector<std::string>& args) {
         "Frame time of the same view of a bumpy sphere at 10k, 100k and 1M triangles (fast\n"
         "preset, blocks, 1 thread), its build time and the process's peak memory; then\n"
         "primary rays per second, one thread, 200x120 rays, on a mesh of a few thousand\n"
-        "triangles and on a 327,680-triangle icosphere (the targets of issue 6). Frame\n"
-        "time and peak memory are plotted against triangles, log-log.\n");
+        "triangles, on a 327,680-triangle icosphere and on 10,000 long thin overlapping\n"
+        "triangles (the targets of issues 6 and 14). Frame time and peak memory are\n"
+        "plotted against triangles, log-log.\n");
     return 0;
   }
   if (!options) {
@@ -465,6 +466,7 @@ int bench_scaling(const std::vector<std::string>& args) {
   };
   rays_per_second("bumpy sphere", bumpy_sphere(30));
   rays_per_second("icosphere, 7 subdivisions", icosphere(7));
+  rays_per_second("thin overlapping", thin_triangles(10'000));
   return 0;
 }
 
