@@ -6,6 +6,7 @@
 // afresh, which is what keeps garbage from swallowing the valid input after it.
 #include "input/input_decoder.h"
 
+#include <algorithm>
 #include <array>
 #include <span>
 
@@ -174,6 +175,8 @@ void InputDecoder::timeout(Clock::time_point now) {
     emit(char_event(U'[', Modifiers::Alt));
   } else if (state_ == State::Ss3 && bare) {
     emit(char_event(U'O', Modifiers::Alt));
+  } else if (state_ == State::Dcs && bare) {
+    emit(char_event(U'P', Modifiers::Alt));
   }
   reset();
 }
@@ -189,6 +192,12 @@ std::vector<Event> InputDecoder::take_events() {
   std::vector<Event> events(events_.begin(), events_.end());
   events_.clear();
   return events;
+}
+
+std::vector<TerminalReply> InputDecoder::take_replies() {
+  std::vector<TerminalReply> replies(replies_.begin(), replies_.end());
+  replies_.clear();
+  return replies;
 }
 
 std::optional<Event> InputDecoder::next_event() {
@@ -259,6 +268,8 @@ void InputDecoder::dispatch(unsigned char byte) {
     case State::Ss3: ss3(byte); return;
     case State::X10Mouse: x10_mouse(byte); return;
     case State::Utf8: utf8(byte); return;
+    case State::Dcs: dcs(byte); return;
+    case State::DcsEscape: dcs_escape(byte); return;
   }
 }
 
@@ -291,6 +302,8 @@ void InputDecoder::escape(unsigned char byte) {
     state_ = State::Csi;
   } else if (byte == 'O') {
     state_ = State::Ss3;
+  } else if (byte == 'P') {
+    state_ = State::Dcs;  // A reply string, or Alt+P: the next byte tells.
   } else if (byte == kEsc) {
     // ESC ESC: Alt before a sequence (ESC ESC [ B is Alt+Down), or the Escape key followed
     // by a pending ESC; which one, the next byte tells. A third ESC makes the first a key.
@@ -356,6 +369,13 @@ void InputDecoder::finish_csi(unsigned char final_byte) {
     if (final_byte == 'M' || final_byte == 'm') finish_sgr_mouse(final_byte == 'm');
     return;
   }
+  // CSI ? ... c: the Primary Device Attributes, our queries' sentinel. Other private
+  // reports (CSI ? ...) are no keys either.
+  if (!bytes.empty() && bytes[0] == '?') {
+    if (final_byte == 'c') replies_.push_back(TerminalReply{ReplyKind::DeviceAttributes, {}, {}});
+    return;
+  }
+  if (final_byte == 't' && finish_window_report(sequence_, sequence_size_)) return;
   const std::optional<Parameters> parameters = parse_parameters(bytes);
   if (!parameters || parameters->count > 2) return;
   const int first = parameters->value[0];
@@ -377,6 +397,20 @@ void InputDecoder::finish_csi(unsigned char final_byte) {
   } else {
     emit_key(find_char(kCsiKeypadChars, final_char, modifiers));
   }
+}
+
+// A window report, CSI n ; ... t: "6 ; height ; width" is the cell size in pixels; any
+// other is not ours. True when the sequence was one (and so is no key).
+bool InputDecoder::finish_window_report(const std::uint8_t* bytes, std::size_t size) {
+  const std::optional<Parameters> parameters =
+      parse_parameters(std::span<const std::uint8_t>(bytes, size));
+  if (!parameters || parameters->count < 3) return false;
+  const int height = parameters->value[1];
+  const int width = parameters->value[2];
+  if (parameters->count == 3 && parameters->value[0] == 6 && height > 0 && width > 0) {
+    replies_.push_back(TerminalReply{ReplyKind::CellSize, CellPixels{width, height}, {}});
+  }
+  return true;
 }
 
 // SGR mouse: ESC [ < b ; x ; y M for press and motion, ... m for release.
@@ -482,6 +516,80 @@ void InputDecoder::utf8(unsigned char byte) {
   reset();
   // U+0080-U+009F are the C1 controls, not printable characters.
   if (codepoint_ >= 0xA0) emit(char_event(codepoint_, utf8_modifiers_));
+}
+
+// A reply string, ESC P ... ESC backslash. Its first byte must be a digit of a reply; a
+// control byte or one >= 0x80 cuts it short, and is then decoded afresh.
+void InputDecoder::dcs(unsigned char byte) {
+  if (sequence_size_ == 0 && !overflow_ && byte != '0' && byte != '1') {
+    emit_key(char_event(U'P', Modifiers::Alt));  // Not a reply: ESC P was Alt+P.
+    reset();
+    decode(byte);
+  } else if (byte == kEsc) {
+    state_ = State::DcsEscape;
+  } else if (byte < 0x20 || byte >= kDel) {
+    reset();
+    decode(byte);
+  } else if (sequence_size_ < kMaxSequenceBytes) {
+    sequence_[sequence_size_++] = byte;
+  } else {
+    overflow_ = true;  // Too long to be ours: skip to its end, then drop it.
+  }
+}
+
+void InputDecoder::dcs_escape(unsigned char byte) {
+  if (byte == '\\') {
+    if (!overflow_) finish_dcs();
+    reset();
+    return;
+  }
+  // The ESC began something else: the string is dropped and the ESC starts afresh.
+  reset();
+  state_ = State::Escape;
+  dispatch(byte);
+}
+
+namespace {
+
+// "524742" -> "RGB": two hex digits per byte; nullopt for anything else.
+std::optional<std::string> decode_hex(std::string_view hex) {
+  const auto nibble = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  if (hex.empty() || hex.size() % 2 != 0) return std::nullopt;
+  std::string text;
+  for (std::size_t i = 0; i < hex.size(); i += 2) {
+    const int high = nibble(hex[i]), low = nibble(hex[i + 1]);
+    if (high < 0 || low < 0) return std::nullopt;
+    text += static_cast<char>(high * 16 + low);
+  }
+  return text;
+}
+
+}  // namespace
+
+// XTGETTCAP's reply: "1+r" then NAME[=VALUE] items split by ';', all in hex, for known
+// capabilities; "0+r" (a name may follow) for an unknown one. Other strings (DECRQSS's
+// "1$r...") are not ours and are dropped.
+void InputDecoder::finish_dcs() {
+  const std::string text(sequence_, sequence_ + sequence_size_);
+  if (text.size() < 3 || text.compare(1, 2, "+r") != 0) return;
+  if (text[0] == '0') {
+    replies_.push_back(TerminalReply{ReplyKind::NoCapability, {}, {}});
+    return;
+  }
+  std::string_view items = std::string_view(text).substr(3);
+  while (!items.empty()) {
+    const std::size_t end = std::min(items.find(';'), items.size());
+    const std::string_view item = items.substr(0, end);
+    if (std::optional<std::string> name = decode_hex(item.substr(0, item.find('=')))) {
+      replies_.push_back(TerminalReply{ReplyKind::Capability, {}, std::move(*name)});
+    }
+    items.remove_prefix(std::min(end + 1, items.size()));
+  }
 }
 
 }  // namespace rt

@@ -18,6 +18,11 @@
 // turns a pending "ESC [" into Alt+[ and "ESC O" into Alt+O; any other unfinished sequence
 // is dropped on the timeout. An ESC before a sequence is Alt (ESC ESC [ B is Alt+Down);
 // ESC ESC followed by anything else is Escape, then that.
+//
+// Replies to the terminal queries (terminal_reply.h) are decoded too, never as keys: they go
+// to their own queue, take_replies(), whenever they come (a late one as well). "ESC P" opens
+// a reply string only when a '0' or '1' follows, as in every XTGETTCAP reply; otherwise it is
+// Alt+P, and a lone "ESC P" becomes Alt+P on the timeout.
 #pragma once
 
 #include <chrono>
@@ -31,6 +36,7 @@
 #include <vector>
 
 #include "input/event.h"
+#include "input/terminal_reply.h"
 
 namespace rt {
 
@@ -81,6 +87,9 @@ class InputDecoder {
   // The oldest decoded event, removed from the queue; nullopt when the queue is empty.
   std::optional<Event> next_event();
 
+  // The decoded replies to terminal queries, oldest first, removed from their queue.
+  std::vector<TerminalReply> take_replies();
+
  private:
   enum class State : std::uint8_t {
     Ground,        // between sequences
@@ -90,6 +99,8 @@ class InputDecoder {
     Ss3,           // after ESC O, collecting a modifier digit
     X10Mouse,      // after ESC [ M, collecting three coordinate bytes
     Utf8,          // inside a multi-byte UTF-8 character
+    Dcs,           // after ESC P, collecting a reply string
+    DcsEscape,     // after an ESC inside a reply string: its end is ESC backslash
   };
 
   void decode(unsigned char byte);
@@ -103,6 +114,10 @@ class InputDecoder {
   void ss3(unsigned char byte);
   void x10_mouse(unsigned char byte);
   void utf8(unsigned char byte);
+  void dcs(unsigned char byte);
+  void dcs_escape(unsigned char byte);
+  void finish_dcs();
+  bool finish_window_report(const std::uint8_t* bytes, std::size_t size);
 
   void finish_csi(unsigned char final_byte);
   bool csi_is_one_number() const;
@@ -129,6 +144,7 @@ class InputDecoder {
   Modifiers utf8_modifiers_ = Modifiers::None;
 
   std::deque<Event> events_;
+  std::deque<TerminalReply> replies_;
 
   // The added sequences, and the bytes read so far that may begin one of them; these reach
   // the state machine only once they cannot.

@@ -1,4 +1,5 @@
 rayterm_add_test(input SOURCES input_decoder_test.cpp event_test.cpp terminfo_test.cpp
+                 terminal_reply_test.cpp
                  LIBS rayterm_input)
 
 # Every key capability of the common terminals' terminfo entries, when infocmp is here.
