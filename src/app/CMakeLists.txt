@@ -22,6 +22,8 @@ add_library(rayterm_app STATIC
   trace.cpp
   explain.cpp
   viewer.cpp
+  display_choice.cpp
+  terminal_query.cpp
   ${default_scene_cpp}
 )
 target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene rayterm_input

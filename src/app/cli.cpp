@@ -70,6 +70,7 @@ class Values {
   Values(const std::vector<std::string>& args, size_t& i) : args_(args), i_(i) {}
   size_t left() const { return args_.size() - 1 - i_; }
   const std::string& take() { return args_[++i_]; }
+  const std::string& peek() const { return args_[i_ + 1]; }  // the next value, not taken
 
  private:
   const std::vector<std::string>& args_;
@@ -184,6 +185,11 @@ Result set_size(const Option& o, Values& v, Command& c) {
 }
 
 Result set_cell_aspect(const Option& o, Values& v, Command& c) {
+  if (v.left() >= 1 && v.peek() == "auto") {
+    v.take();
+    c.cell_aspect.reset();
+    return std::nullopt;
+  }
   std::vector<double> n;
   if (Result e = take_numbers(o, v, 1, n)) return e;
   if (!(n[0] > 0.0)) return UsageError{"'--cell-aspect' must be greater than 0"};
@@ -233,8 +239,10 @@ constexpr Option kOptions[] = {
      "frame size in cells (default: the terminal's, or 80x24 when\n"
      "stdout is not a terminal)",
      Listed::Own, set_size},
-    {"--cell-aspect", "A", kAll, "a cell's height over its width (default 2.0)", Listed::Own,
-     set_cell_aspect},
+    {"--cell-aspect", "A", kAll,
+     "a cell's height over its width, or auto (default): the\n"
+     "terminal's cell size in pixels when it tells it, else 2.0",
+     Listed::Own, set_cell_aspect},
     {"--out", "FILE", kRender, "write the frame to FILE instead of stdout", Listed::Own,
      file<&Command::out_path>},
     {"--no-shadows", "", kAll, "do not cast shadow rays", Listed::Own,

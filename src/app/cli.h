@@ -33,7 +33,7 @@ struct Command {
   CommandKind kind = CommandKind::View;
   std::optional<std::string> scene_path;  // none: the embedded snowman
   std::optional<Size> size;               // --size COLSxROWS
-  double cell_aspect = 2.0;               // --cell-aspect A
+  std::optional<double> cell_aspect;      // --cell-aspect A; none (auto): from the terminal
   std::optional<std::string> out_path;    // --out FILE
   bool shadows = true;                    // --no-shadows
   std::optional<ColorMode> color;         // --color; none (or `auto`): from the terminal

@@ -144,9 +144,11 @@ const std::vector<Control>& controls() {
               "`PageDown`, `Home` `End` and the wheel scroll it; `i` or `Esc` closes it",
        .bindings = {{character(U'i'), A::ToggleExplain}}},
       {.keys = "f",
-       .help = "frame statistics: ms, rays, bytes sent",
+       .help = "frame statistics; colour and aspect, and their source",
        .doc_keys = "`f`",
-       .doc = "frame statistics in the status line: render ms, rays, bytes sent",
+       .doc = "frame statistics in the status line: render ms, rays, bytes sent; then the "
+              "colour mode and cell aspect in use, each with where it came from (option, "
+              "environment, terminal, default)",
        .bindings = {{character(U'f'), A::ToggleStats}}},
       {.keys = "Ctrl+L",
        .help = "redraw the whole screen",

@@ -19,12 +19,14 @@
 #include "app/cast_recorder.h"
 #include "app/cli.h"
 #include "app/default_scene.h"
+#include "app/display_choice.h"
 #include "app/explain.h"
 #include "app/frame.h"
 #include "app/script.h"
 #include "app/script_cast.h"
 #include "app/spd_report.h"
 #include "app/stats.h"
+#include "app/terminal_query.h"
 #include "app/trace.h"
 #include "app/viewer.h"
 #include "bench/bench.h"
@@ -63,12 +65,17 @@ std::optional<std::string> env(const char* name) {
   return v ? std::optional<std::string>(v) : std::nullopt;
 }
 
-// --color, or the terminal's own colours (COLORTERM, TERM, NO_COLOR); not a terminal: none.
-rt::ColorMode color_mode(const rt::Command& cmd) {
-  if (cmd.color) return *cmd.color;
+// The cell aspect and colour mode from the options, the environment (COLORTERM, TERM,
+// NO_COLOR; not a terminal: no colour) and what the terminal answered (display_choice.h).
+rt::DisplayChoice display_choice(const rt::Command& cmd, const rt::TerminalAnswers& answers) {
   const rt::Environment e{env("COLORTERM"), env("TERM"), env("NO_COLOR"),
                           rt::is_terminal(STDOUT_FILENO)};
-  return rt::detect_color_mode(e);
+  return rt::choose_display({cmd.cell_aspect, cmd.color, e, answers});
+}
+
+// --cell-aspect, else (where the terminal is not asked) the default.
+double cell_aspect(const rt::Command& cmd) {
+  return cmd.cell_aspect.value_or(rt::kDefaultCellAspect);
 }
 
 // --cells, or blocks when there is colour to show and glyphs when there is not.
@@ -91,12 +98,16 @@ void apply_sampling(const rt::Command& cmd, rt::RenderSettings& rs) {
   if (cmd.threads) rs.threads = *cmd.threads;
 }
 
-rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size) {
+rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size,
+                                   const rt::TerminalAnswers& answers = {}) {
   rt::ViewerSettings vs;
   vs.columns = size.columns;
   vs.rows = size.rows;
-  vs.cell_aspect = cmd.cell_aspect;
-  vs.color = color_mode(cmd);
+  const rt::DisplayChoice choice = display_choice(cmd, answers);
+  vs.cell_aspect = choice.cell_aspect;
+  vs.aspect_source = choice.aspect_source;
+  vs.color = choice.color;
+  vs.color_source = choice.color_source;
   vs.cells = cell_encoding(cmd, vs.color);
   vs.shadows = cmd.shadows;
   vs.dither = cmd.dither;
@@ -201,7 +212,7 @@ int run_explain(const rt::Scene& scene, const rt::Command& cmd) {
   request.rows = size.rows;
   request.col = cmd.pixel->columns;
   request.row = cmd.pixel->rows;
-  request.cell_aspect = cmd.cell_aspect;
+  request.cell_aspect = cell_aspect(cmd);
   request.shadows = cmd.shadows;
   request.color = cmd.color.value_or(rt::ColorMode::Mono);
   rt::RenderSettings sampling;
@@ -261,6 +272,58 @@ bool recorded(std::optional<rt::CastRecorder>& recording, rt::CastCode code,
   return !recording || recording->record(code, data);
 }
 
+// Replies that come during the session: a cell size (asked after a resize, or late) sets
+// the aspect when it is auto; anything else, a late DA1 included, is swallowed.
+void apply_replies(rt::InputDecoder& decoder, rt::Viewer& viewer, const rt::Command& cmd) {
+  for (const rt::TerminalReply& reply : decoder.take_replies()) {
+    if (reply.kind != rt::ReplyKind::CellSize || cmd.cell_aspect) continue;
+    if (const auto aspect = rt::aspect_of_cell(reply.cell))
+      viewer.set_cell_aspect(*aspect, rt::SettingSource::Terminal);
+  }
+}
+
+// After a resize the font may be another: the cell size from TIOCGWINSZ at once, else asked
+// again with CSI 16 t, whose reply comes as input (apply_replies).
+void requery_cell_size(rt::Viewer& viewer) {
+  if (const std::optional<rt::CellPixels> cell = rt::reported_cell_pixels(STDOUT_FILENO)) {
+    if (const auto aspect = rt::aspect_of_cell(*cell))
+      viewer.set_cell_aspect(*aspect, rt::SettingSource::Terminal);
+    return;
+  }
+  rt::write_all(STDOUT_FILENO, rt::query_cell_size());
+}
+
+// What the terminal answers to the queries, when anything is left to ask.
+rt::TerminalAnswers ask_terminal(const rt::Command& cmd, rt::InputDecoder& decoder) {
+  if (cmd.cell_aspect && cmd.color) return {};
+  return rt::query_terminal(STDIN_FILENO, STDOUT_FILENO, decoder);
+}
+
+// `render` to a terminal with a terminal on standard input asks it as the viewer does, in
+// raw mode for the moment of the queries only; otherwise (nullopt) nothing is asked.
+std::optional<rt::TerminalAnswers> render_answers(const rt::Command& cmd) {
+  if (!rt::is_terminal(STDIN_FILENO) || !rt::is_terminal(STDOUT_FILENO)) return std::nullopt;
+  if (cmd.cell_aspect && cmd.color) return std::nullopt;
+  try {
+    rt::SessionOptions raw_only;
+    raw_only.screen_modes = false;
+    const rt::TerminalSession raw(STDIN_FILENO, STDOUT_FILENO, raw_only);
+    rt::InputDecoder decoder;
+    return ask_terminal(cmd, decoder);
+  } catch (const std::exception&) {
+    return std::nullopt;  // No raw mode, no questions: the replies would be echoed.
+  }
+}
+
+// --stats: what the terminal answered and how long the wait was.
+void print_answers(const rt::TerminalAnswers& a, Millis waited) {
+  const std::string cell =
+      a.cell ? std::to_string(a.cell->width) + "x" + std::to_string(a.cell->height) : "unknown";
+  std::fprintf(stderr, "rayterm: terminal %s in %.1f ms: cell %s px, direct colour %s\n",
+               a.complete ? "answered" : "did not answer", waited.count(), cell.c_str(),
+               a.direct_colour ? "yes" : "no");
+}
+
 // The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
 // sleep in poll until input, a resize or a pending Escape; render only when something
 // changed; send each frame as the difference from the last. A terminal that reads slowly
@@ -279,8 +342,9 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
     return kExitFailure;
   }
   recorded(*recording, rt::CastCode::Output, rt::tty::session_enter_sequence());
-  rt::Viewer viewer(scene, viewer_settings(cmd, output_size()));
   rt::InputDecoder decoder(terminfo_keys());
+  rt::Viewer viewer(scene, viewer_settings(cmd, output_size(), ask_terminal(cmd, decoder)));
+  bool cell_query_due = false;  // after a resize, until the output is between frames
   rt::CellGrid shown;  // what the terminal shows once `pending` is out; empty: repaint all
   std::string pending;  // the last frame's bytes
   std::size_t sent = 0;  // how many of them the terminal has taken
@@ -290,6 +354,11 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       viewer.resize(size.columns, size.rows);
       recorded(*recording, rt::CastCode::Resize,
                std::to_string(size.columns) + "x" + std::to_string(size.rows));
+      cell_query_due = !cmd.cell_aspect;
+    }
+    if (cell_query_due && sent == pending.size()) {
+      cell_query_due = false;
+      requery_cell_size(viewer);
     }
     if (session->take_redraw()) {
       shown = rt::CellGrid{};
@@ -332,6 +401,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
       if (session->wait_for_input(std::chrono::milliseconds(0)) != rt::WaitResult::Input) break;
     }
     decoder.timeout(rt::Clock::now());
+    apply_replies(decoder, viewer, cmd);
     for (const rt::Event& e : decoder.take_events()) {
       viewer.handle(e);
       if (viewer.repaint_requested()) shown = rt::CellGrid{};
@@ -423,7 +493,7 @@ int run(const std::vector<std::string>& args) {
       rt::RenderSettings settings;
       settings.columns = cmd.size->columns;
       settings.rows = cmd.size->rows;
-      settings.cell_aspect = cmd.cell_aspect;
+      settings.cell_aspect = cell_aspect(cmd);
       ray = camera.ray_through(rt::render_window(camera, settings), cmd.pixel->columns,
                                cmd.pixel->rows);
     }
@@ -448,13 +518,17 @@ int run(const std::vector<std::string>& args) {
   if (cmd.events_path || cmd.keys || cmd.cast_path) return run_script(scene, cmd);
 
   const rt::Size size = cmd.size ? *cmd.size : output_size();
+  const auto asked = std::chrono::steady_clock::now();
+  const std::optional<rt::TerminalAnswers> answers = render_answers(cmd);
+  if (answers && cmd.stats) print_answers(*answers, std::chrono::steady_clock::now() - asked);
+  const rt::DisplayChoice display = display_choice(cmd, answers.value_or(rt::TerminalAnswers{}));
   rt::FrameRequest request;
   request.render.columns = size.columns;
   request.render.rows = size.rows;
-  request.render.cell_aspect = cmd.cell_aspect;
+  request.render.cell_aspect = display.cell_aspect;
   request.render.shadows = cmd.shadows;
   apply_sampling(cmd, request.render);
-  request.color = color_mode(cmd);
+  request.color = display.color;
   request.cells = cell_encoding(cmd, request.color);
   request.dither = cmd.dither;
   request.tolerance = cmd.tolerance;

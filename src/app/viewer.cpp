@@ -108,6 +108,15 @@ void Viewer::resize(int columns, int rows) {
   picture_dirty_ = dirty_ = true;
 }
 
+void Viewer::set_cell_aspect(double aspect, SettingSource source) {
+  settings_.aspect_source = source;
+  if (aspect == settings_.cell_aspect) return;
+  settings_.cell_aspect = aspect;
+  press_.reset();
+  if (explain_) refresh_explain();  // the rays through the cells changed
+  picture_dirty_ = dirty_ = true;
+}
+
 Window Viewer::cell_window() const {
   const Camera camera(scene_.camera);
   RenderSettings s;
@@ -395,11 +404,14 @@ std::string Viewer::status_line() const {
     s = settings_.scene_name + "  ? help  q quit";
   }
   if (settings_.show_stats) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "  | %.1f ms %llu rays %zu B %s %s", stat_ms_,
-                  static_cast<unsigned long long>(stat_rays_), stat_bytes_,
+    // The figures, then the colour mode and aspect in use and where each came from.
+    char buf[192];
+    std::snprintf(buf, sizeof buf, "  | %.1f ms %llu rays %zu B %s (%s) %s, aspect %.2f (%s)",
+                  stat_ms_, static_cast<unsigned long long>(stat_rays_), stat_bytes_,
                   std::string(color_mode_name(settings_.color)).c_str(),
-                  std::string(to_string(settings_.cells)).c_str());
+                  std::string(source_name(settings_.color_source)).c_str(),
+                  std::string(to_string(settings_.cells)).c_str(), settings_.cell_aspect,
+                  std::string(source_name(settings_.aspect_source)).c_str());
     s += buf;
   }
   // A view's scale comes first, where a narrow terminal still shows it.

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/display_choice.h"
 #include "input/event.h"
 #include "math/quaternion.h"
 #include "render/camera.h"
@@ -29,8 +30,11 @@ struct Binding;
 struct ViewerSettings {
   int columns = 80;
   int rows = 24;
-  double cell_aspect = 2.0;
+  double cell_aspect = kDefaultCellAspect;
   ColorMode color = ColorMode::Mono;
+  // Where the aspect and the colour mode came from (display_choice.h), which `f` shows.
+  SettingSource aspect_source = SettingSource::Default;
+  SettingSource color_source = SettingSource::Environment;
   CellEncoding cells = CellEncoding::Glyphs;
   bool shadows = true;
   bool dither = false;  // ordered dithering in 256 and 16 colours
@@ -57,6 +61,8 @@ class Viewer {
   // button. Returns true when the picture must be redrawn.
   bool handle(const Event& event);
   void resize(int columns, int rows);
+  // A new cell aspect, e.g. the terminal's after a resize to another font size.
+  void set_cell_aspect(double aspect, SettingSource source);
 
   bool quit_requested() const { return quit_; }
   bool suspend_requested() { return std::exchange(suspend_, false); }

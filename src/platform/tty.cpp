@@ -63,6 +63,16 @@ std::optional<TerminalSize> terminal_size(int fd) {
   return TerminalSize{size.ws_col, size.ws_row};
 }
 
+std::optional<CellPixelSize> cell_pixel_size(int fd) {
+  winsize size{};
+  if (::ioctl(fd, TIOCGWINSZ, &size) != 0 || size.ws_col == 0 || size.ws_row == 0) {
+    return std::nullopt;
+  }
+  const int width = size.ws_xpixel / size.ws_col, height = size.ws_ypixel / size.ws_row;
+  if (width <= 0 || height <= 0) return std::nullopt;
+  return CellPixelSize{width, height};
+}
+
 bool write_all(int fd, std::string_view bytes) {
   while (!bytes.empty()) {
     const ssize_t written = ::write(fd, bytes.data(), bytes.size());
@@ -385,8 +395,9 @@ TerminalSession::TerminalSession(int input_fd, int output_fd, SessionOptions opt
   g_restore.saved = saved;
   g_restore.raw = make_raw(saved);
   g_restore.output_flags = ::fcntl(output_fd, F_GETFL);
-  copy_sequence(tty::session_enter_sequence(), g_restore.enter, g_restore.enter_size);
-  copy_sequence(tty::session_leave_sequence(), g_restore.leave, g_restore.leave_size);
+  const bool modes = options.screen_modes;
+  copy_sequence(modes ? tty::session_enter_sequence() : "", g_restore.enter, g_restore.enter_size);
+  copy_sequence(modes ? tty::session_leave_sequence() : "", g_restore.leave, g_restore.leave_size);
   g_restore.wake_read = wake[0];
   g_restore.wake_write = wake[1];
   g_resized = 0;

@@ -68,6 +68,14 @@ bool is_terminal(int fd);
 // terminal or reports a zero size.
 std::optional<TerminalSize> terminal_size(int fd);
 
+// The size of one cell in pixels, from the pixel size TIOCGWINSZ reports divided by the
+// cells; nullopt when the terminal reports no pixels (many do not, and ssh may not pass them).
+struct CellPixelSize {
+  int width = 0;
+  int height = 0;
+};
+std::optional<CellPixelSize> cell_pixel_size(int fd);
+
 // Writes all of `bytes` to `fd`: one write() when the kernel takes it all, looping on
 // partial writes, EINTR and (for a non-blocking fd) EAGAIN. False on any other error.
 bool write_all(int fd, std::string_view bytes);
@@ -98,6 +106,9 @@ WaitResult wait_for_input(int fd, std::optional<std::chrono::milliseconds> timeo
 struct SessionOptions {
   // Install the signal handlers described at the top; off, only the destructor restores.
   bool handle_signals = true;
+  // Enter kSessionModes (and leave them); off, raw mode only, for a moment of questions to
+  // the terminal with nothing on the screen changed.
+  bool screen_modes = true;
 };
 
 // The terminal session guard (see the top of this file). One at a time per process: its

@@ -140,6 +140,22 @@ std::string dec_reset(DecMode mode) {
 std::string sync_begin() { return dec_set(DecMode::SyncOutput); }
 std::string sync_end() { return dec_reset(DecMode::SyncOutput); }
 
+std::string query_cell_size() { return csi() + "16t"; }
+
+std::string query_capability(std::string_view name) {
+  // XTGETTCAP names the capability in hex, two digits per byte.
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out{kEsc, 'P', '+', 'q'};
+  for (const char c : name) {
+    const auto b = static_cast<unsigned char>(c);
+    out += kHex[b >> 4];
+    out += kHex[b & 0xF];
+  }
+  return out + kEsc + '\\';
+}
+
+std::string query_device_attributes() { return csi() + 'c'; }
+
 std::string show_escapes(std::string_view bytes) {
   std::string out;
   out.reserve(bytes.size());

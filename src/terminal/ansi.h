@@ -122,6 +122,11 @@ std::string dec_reset(DecMode mode);
 std::string sync_begin();  // CSI ? 2026 h
 std::string sync_end();    // CSI ? 2026 l
 
+// Queries to the terminal, whose replies the input decoder reads (input/terminal_reply.h).
+std::string query_cell_size();                        // CSI 16 t
+std::string query_capability(std::string_view name);  // XTGETTCAP: DCS + q HEX(name) ST
+std::string query_device_attributes();                // DA1: CSI c
+
 // The bytes with every ESC written as the text "\x1B", so that coloured frames can be
 // stored as readable golden files and shown in test failures.
 std::string show_escapes(std::string_view bytes);

@@ -79,7 +79,7 @@ TEST(Cli, ValuesAreKept) {
   CHECK_EQ(c.pixel->rows, 4);
   CHECK_EQ(c.size->columns, 10);
   CHECK_EQ(c.size->rows, 5);
-  CHECK_EQ(c.cell_aspect, 1.5);
+  CHECK_EQ(c.cell_aspect.value_or(0.0), 1.5);
 }
 
 TEST(Cli, HelpAndVersion) {

@@ -136,7 +136,7 @@ TEST(KeyBindings, OverlayLines) {
       "e                 cells: glyphs, blocks, quadrants, sextants",
       "v                 view: shaded normal depth object shadow cost outside",
       "i                 explain the clicked cell (arrows scroll, i Esc close)",
-      "f                 frame statistics: ms, rays, bytes sent",
+      "f                 frame statistics; colour and aspect, and their source",
       "Ctrl+L            redraw the whole screen",
       "?                 this help         q  quit",
   };

@@ -20,3 +20,9 @@ add_test(NAME e2e_cast
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cast_tmux.sh $<TARGET_FILE:rayterm>
                  $<TARGET_FILE:cast_tool> ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
 set_tests_properties(e2e_cast PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The terminal queries in tmux: no stray bytes on the screen, the sentinel ends the wait.
+add_test(NAME e2e_query
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/query_tmux.sh $<TARGET_FILE:rayterm>
+                 ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
+set_tests_properties(e2e_query PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

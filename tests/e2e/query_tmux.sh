@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# End-to-end test of the terminal queries in tmux (3.3a tells a cell size and answers DA1, but
+# not XTGETTCAP): `render` to the pane and the viewer both ask, no reply byte shows on the
+# screen or reaches the shell, the sentinel ends the wait (it is not the 150 ms budget), the
+# terminal settings are as before, and `f` tells where the aspect and colours came from.
+# Skipped (exit 77) when tmux is absent.
+#
+# usage: query_tmux.sh RAYTERM SCENE
+set -u
+rayterm=$1
+scene=$2
+if ! command -v tmux >/dev/null 2>&1; then
+  echo "SKIP: tmux is not installed (apt-get install tmux)"
+  exit 77
+fi
+
+work=$(mktemp -d)
+socket="rayterm-query-$$"
+cleanup() {
+  tmux -L "$socket" kill-server >/dev/null 2>&1
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+pane() { tmux -L "$socket" capture-pane -p -t q; }
+
+# Waits until the pane shows TEXT (a fixed string), up to about 10 s.
+wait_for() {
+  for _ in $(seq 1 100); do
+    pane 2>/dev/null | grep -qF -- "$1" && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+# Pieces of the queries and of any reply: none may be on the screen.
+stray='\[\?|[0-9];[0-9]*c|\+r|\+q|16t|524742|5463|\^\['
+
+# 1. `render` to the pane, with a terminal on stdin: it asks, then writes the frame.
+cat >"$work/render.sh" <<SCRIPT
+stty -g > "$work/before"
+"$rayterm" render "$scene" --size 40x8 --color none --stats < /dev/tty > /dev/tty 2> "$work/err"
+echo \$? > "$work/status"
+stty -g > "$work/after"
+echo "e2e: render ended"
+sleep 30
+SCRIPT
+tmux -L "$socket" -f /dev/null new-session -d -s q -x 100 -y 30 \
+  "TERM=screen-256color sh '$work/render.sh'"
+if wait_for "e2e: render ended"; then
+  answer=$(grep '^rayterm: terminal' "$work/err")
+  echo "info: $answer"
+  case $answer in
+    "rayterm: terminal answered in "*) echo "ok: render: the sentinel came and ended the wait" ;;
+    *) fail "render: no answer line on stderr: $(cat "$work/err")" ;;
+  esac
+  ms=$(echo "$answer" | sed -E 's/.* in ([0-9.]+) ms.*/\1/')
+  # Ended by DA1, so well within the budget (150 ms when nothing answers).
+  if awk -v ms="$ms" 'BEGIN { exit !(ms < 140) }'; then echo "ok: render: waited $ms ms"
+  else fail "render: waited $ms ms, as if no sentinel had come"; fi
+  if pane | grep -qE "$stray"; then
+    fail "render: reply bytes on the screen:"
+    pane | grep -E "$stray" | head -3
+  else
+    echo "ok: render: no stray bytes on the screen"
+  fi
+  cmp -s "$work/before" "$work/after" && echo "ok: render: stty -g is as before" ||
+    fail "render: terminal settings changed"
+  [ "$(cat "$work/status")" = 0 ] || fail "render: exit status $(cat "$work/status")"
+else
+  fail "render did not end"
+  pane | tail -5
+fi
+tmux -L "$socket" kill-server >/dev/null 2>&1
+
+# 2. The viewer: it asks before its first frame; `f` shows the aspect and colour mode in use
+# and their sources; nothing of the replies is on the screen, before or after `q`.
+cat >"$work/view.sh" <<SCRIPT
+"$rayterm" "$scene" < /dev/tty > /dev/tty
+echo "e2e: viewer ended"
+sleep 30
+SCRIPT
+sleep 0.2
+# Wide enough for the whole status line.
+tmux -L "$socket" -f /dev/null new-session -d -s q -x 160 -y 30 \
+  "TERM=screen-256color sh '$work/view.sh'"
+if wait_for "? help  q quit"; then
+  tmux -L "$socket" send-keys -t q -l f
+  if wait_for "aspect"; then
+    line=$(pane | grep -F "aspect")
+    echo "info: status line: $line"
+    echo "$line" | grep -qE '256 \(environment\) blocks, aspect [0-9.]+ \((default|terminal)\)' &&
+      echo "ok: viewer: f shows the colour mode, the aspect and their sources" ||
+      fail "viewer: f shows no sources: $line"
+  else
+    fail "viewer: f showed no aspect"
+  fi
+  pane | grep -qE "$stray" && fail "viewer: reply bytes on the screen" ||
+    echo "ok: viewer: no stray bytes on the screen"
+  tmux -L "$socket" send-keys -t q -l q
+  if wait_for "e2e: viewer ended"; then
+    pane | grep -qE "$stray" && fail "viewer: reply bytes reached the shell" ||
+      echo "ok: viewer: no stray bytes after it ended"
+  else
+    fail "viewer did not end"
+  fi
+else
+  fail "the viewer did not draw its status line"
+  pane | tail -5
+fi
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "all query end-to-end checks passed"
