@@ -24,6 +24,7 @@ add_library(rayterm_app STATIC
   viewer.cpp
   display_choice.cpp
   terminal_query.cpp
+  load_progress.cpp
   ${default_scene_cpp}
 )
 target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene rayterm_input

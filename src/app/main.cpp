@@ -22,6 +22,7 @@
 #include "app/display_choice.h"
 #include "app/explain.h"
 #include "app/frame.h"
+#include "app/load_progress.h"
 #include "app/script.h"
 #include "app/script_cast.h"
 #include "app/spd_report.h"
@@ -129,8 +130,16 @@ void print_warnings(const std::vector<rt::ParseError>& warnings) {
 std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   if (!cmd.scene_path) return rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
   std::vector<rt::ParseError> warnings;
-  const rt::ModelOptions model{cmd.ground, cmd.up, cmd.smooth};
-  auto scene = rt::load_scene_or_model(*cmd.scene_path, model, &warnings);
+  rt::ModelOptions model;
+  model.ground = cmd.ground;
+  model.up = cmd.up;
+  model.smooth = cmd.smooth;
+  auto scene = [&] {
+    // The bar is erased (its thread ended) before any warning is printed.
+    rt::LoadProgress progress(scene_label(cmd), STDERR_FILENO, rt::is_terminal(STDERR_FILENO));
+    model.progress = progress.reporter();
+    return rt::load_scene_or_model(*cmd.scene_path, model, &warnings);
+  }();
   print_warnings(warnings);
   return scene;
 }

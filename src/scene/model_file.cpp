@@ -181,7 +181,8 @@ Scene model_scene(MeshData mesh, const std::string& name, const ModelOptions& op
 std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
                                                     const ModelOptions& options,
                                                     std::vector<ParseError>* warnings) {
-  std::variant<std::string, ParseError> read = read_source_file(path, "file", read_limits(path));
+  std::variant<std::string, ParseError> read =
+      read_source_file(path, "file", read_limits(path), options.progress);
   if (auto* e = std::get_if<ParseError>(&read)) return std::move(*e);
   const std::string& bytes = std::get<std::string>(read);
   std::optional<FileFormat> format = format_from_name(path);

@@ -11,6 +11,7 @@
 
 #include "geometry/mesh.h"
 #include "scene/scene.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -21,6 +22,7 @@ struct ModelOptions {
   bool ground = false;    // --ground: a plane under the model
   UpAxis up = UpAxis::Y;  // --up: the model's up axis, up on screen
   bool smooth = false;    // --smooth: weld equal vertices and average their normals
+  ReadProgress progress;  // told how much of the file is read (source_file.h)
 };
 
 // The scene around a mesh, named `name` (the file's stem), as described above. The camera

@@ -66,7 +66,8 @@ std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view
 
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what,
-                                                       const ReadLimits& limits) {
+                                                       const ReadLimits& limits,
+                                                       const ReadProgress& progress) {
   const auto fail = [&](std::string_view step, const std::string& reason, int line = 1) {
     return ParseError{{path, line, 1}, std::string(step) + " " + std::string(what) + ": " + reason};
   };
@@ -81,9 +82,11 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
   if (std::filesystem::is_directory(path, ignored)) {
     return fail_errno("cannot read", std::make_error_code(std::errc::is_a_directory));
   }
+  std::uint64_t total = 0;  // for the progress: the size of a regular file
   if (std::filesystem::is_regular_file(path, ignored)) {
     const std::uintmax_t size = std::filesystem::file_size(path, ignored);
     if (!ignored && size > limits.max_bytes) return fail("cannot read", too_large);
+    if (!ignored) total = size;
   }
   errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -106,7 +109,9 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
                   lines.line);
     }
     text.append(buffer, n);
+    if (progress && text.size() % kProgressBytes < n) progress(text.size(), total);
   }
+  if (progress) progress(text.size(), total);
   const bool read_failed = std::ferror(f) != 0;
   const int read_error = errno;
   std::fclose(f);

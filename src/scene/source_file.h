@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -24,6 +25,11 @@ struct ReadLimits {
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
 };
 
+// Told the bytes read so far and the file's size (0 when unknown, as for a pipe), about
+// every kProgressBytes while a file is read and once at its end; app/ draws it.
+using ReadProgress = std::function<void(std::uint64_t done, std::uint64_t total)>;
+inline constexpr std::uint64_t kProgressBytes = std::uint64_t{1} << 20;
+
 // The whole of the file at `path` (used as given), or a ParseError located at 1:1 of that
 // path. `what` names the file in the message: "cannot open WHAT: REASON" when the file cannot
 // be opened (it does not exist, or may not be read), "cannot read WHAT: REASON" when it opens
@@ -40,6 +46,7 @@ std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view
 
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what = "file",
-                                                       const ReadLimits& limits = {});
+                                                       const ReadLimits& limits = {},
+                                                       const ReadProgress& progress = {});
 
 }  // namespace rt

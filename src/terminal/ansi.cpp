@@ -140,6 +140,8 @@ std::string dec_reset(DecMode mode) {
 std::string sync_begin() { return dec_set(DecMode::SyncOutput); }
 std::string sync_end() { return dec_reset(DecMode::SyncOutput); }
 
+std::string erase_line() { return csi() + "2K"; }
+
 std::string query_cell_size() { return csi() + "16t"; }
 
 std::string query_capability(std::string_view name) {

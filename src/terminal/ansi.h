@@ -104,6 +104,7 @@ std::string cursor_home();  // CSI H: top-left cell
 // CUF "CSI n C": n >= 1 cells to the right, not past the last column; n = 1 omits the n.
 std::string cursor_forward(int n);
 std::string clear_screen();  // ED 2 "CSI 2 J": erase the whole screen, cursor stays put
+std::string erase_line();    // EL 2 "CSI 2 K": erase the cursor's line, cursor stays put
 
 // DEC private modes, set with "CSI ? n h" and reset with "CSI ? n l".
 enum class DecMode {

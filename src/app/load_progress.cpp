@@ -1,0 +1,84 @@
+#include "app/load_progress.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "platform/tty.h"
+#include "terminal/ansi.h"
+
+namespace rt {
+
+namespace {
+
+std::string megabytes(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", static_cast<double>(bytes) / 1e6);
+  return buf;
+}
+
+}  // namespace
+
+std::string progress_line(const std::string& name, std::uint64_t done, std::uint64_t total,
+                          bool read_all, int width) {
+  std::string line;
+  if (read_all || total == 0) {
+    line = (read_all ? "parsing " : "reading ") + name + " (" + megabytes(done) + " MB read)";
+  } else {
+    // done <= total is not certain (a file that grows): the bar stops full.
+    constexpr int kBar = 20;
+    const std::uint64_t shown = std::min(done, total);
+    const int filled = static_cast<int>(shown * kBar / total);
+    const int percent = static_cast<int>(shown * 100 / total);
+    char figures[64];
+    std::snprintf(figures, sizeof figures, "] %3d%%  %s of %s MB", percent, megabytes(done).c_str(),
+                  megabytes(total).c_str());
+    line = "reading " + name + " [" + std::string(static_cast<std::size_t>(filled), '#') +
+           std::string(static_cast<std::size_t>(kBar - filled), '.') + figures;
+  }
+  if (width > 0 && line.size() > static_cast<std::size_t>(width)) {
+    line.resize(static_cast<std::size_t>(width));
+  }
+  return line;
+}
+
+LoadProgress::LoadProgress(std::string name, int fd, bool enabled)
+    : name_(std::move(name)), fd_(fd) {
+  if (enabled) thread_ = std::thread([this] { draw_until_done(); });
+}
+
+LoadProgress::~LoadProgress() {
+  if (!thread_.joinable()) return;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+ReadProgress LoadProgress::reporter() {
+  return [this](std::uint64_t done, std::uint64_t total) {
+    done_.store(done, std::memory_order_relaxed);
+    total_.store(total, std::memory_order_relaxed);
+    if (total != 0 && done >= total) read_all_.store(true, std::memory_order_relaxed);
+  };
+}
+
+// Waits out the delay, then redraws the line in place until stopped; erases it at the end.
+void LoadProgress::draw_until_done() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (wake_.wait_for(lock, kProgressDelay, [this] { return stop_; })) return;
+  do {
+    const std::optional<TerminalSize> size = terminal_size(fd_);
+    const int width = size ? size->cols - 1 : 79;  // not the last column: no wrap
+    const std::string line = progress_line(name_, done_.load(std::memory_order_relaxed),
+                                           total_.load(std::memory_order_relaxed),
+                                           read_all_.load(std::memory_order_relaxed), width);
+    write_all(fd_, "\r" + erase_line() + line);
+    drawn_ = true;
+  } while (!wake_.wait_for(lock, kProgressRedraw, [this] { return stop_; }));
+  if (drawn_) write_all(fd_, "\r" + erase_line());
+}
+
+}  // namespace rt

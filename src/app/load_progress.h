@@ -1,0 +1,56 @@
+// The progress bar of a slow load, on stderr: shown only when stderr is a terminal and the
+// load has taken more than kProgressDelay, redrawn a few times a second, erased when done.
+//
+//   reading bunny.obj [##########..........]  50%  12.3 of 24.6 MB
+//   parsing bunny.obj (24.6 MB read)
+//
+// The readers report the bytes read (ReadProgress, scene/source_file.h) from the loading
+// thread; a thread of the bar's own draws, so that the bar also moves while a file is parsed
+// and nothing calls back.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "scene/source_file.h"
+
+namespace rt {
+
+inline constexpr std::chrono::milliseconds kProgressDelay{500};
+inline constexpr std::chrono::milliseconds kProgressRedraw{100};
+
+// The bar's line for `done` of `total` bytes (total 0: unknown), at most `width` columns.
+std::string progress_line(const std::string& name, std::uint64_t done, std::uint64_t total,
+                          bool read_all, int width);
+
+class LoadProgress {
+ public:
+  // Draws to `fd` (when `enabled`) the loading of the file called `name`.
+  LoadProgress(std::string name, int fd, bool enabled);
+  ~LoadProgress();  // Stops drawing and erases the bar.
+  LoadProgress(const LoadProgress&) = delete;
+  LoadProgress& operator=(const LoadProgress&) = delete;
+
+  // What to give the reader; it only stores the figures.
+  ReadProgress reporter();
+
+ private:
+  void draw_until_done();
+
+  std::string name_;
+  int fd_;
+  std::atomic<std::uint64_t> done_{0}, total_{0};
+  std::atomic<bool> read_all_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  bool drawn_ = false;
+  std::thread thread_;
+};
+
+}  // namespace rt

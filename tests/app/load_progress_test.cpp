@@ -1,0 +1,33 @@
+// Tests of the progress bar's line (src/app/load_progress.cpp): the bar, the percentage and
+// the sizes, a file that grew past its size, an unknown size, the parse after the read, and
+// the width cut.
+#include "app/load_progress.h"
+
+#include "harness/test.h"
+
+TEST(LoadProgress, LineShowsBarPercentAndSizes) {
+  // 12.3 of 24.6 MB is 50%: 10 of the 20 marks.
+  CHECK_EQ(rt::progress_line("bunny.obj", 12'300'000, 24'600'000, false, 0),
+           "reading bunny.obj [##########..........]  50%  12.3 of 24.6 MB");
+  CHECK_EQ(rt::progress_line("a.ply", 0, 3'000'000, false, 0),
+           "reading a.ply [....................]   0%  0.0 of 3.0 MB");
+  // A file that grew while read: the bar stops full.
+  CHECK_EQ(rt::progress_line("a.ply", 4'000'000, 3'000'000, false, 0),
+           "reading a.ply [####################] 100%  4.0 of 3.0 MB");
+}
+
+TEST(LoadProgress, UnknownSizeAndParsing) {
+  CHECK_EQ(rt::progress_line("pipe", 5'000'000, 0, false, 0), "reading pipe (5.0 MB read)");
+  CHECK_EQ(rt::progress_line("bunny.obj", 24'600'000, 24'600'000, true, 0),
+           "parsing bunny.obj (24.6 MB read)");
+}
+
+TEST(LoadProgress, LineIsCutToTheWidth) {
+  CHECK_EQ(rt::progress_line("bunny.obj", 1, 2, false, 12), "reading bunn");
+}
+
+TEST(LoadProgress, DisabledBarDrawsNothingAndStopsAtOnce) {
+  // Not a terminal: no thread, and the reporter only stores the figures.
+  rt::LoadProgress progress("x", -1, false);
+  progress.reporter()(1, 2);
+}
