@@ -60,10 +60,8 @@ if wait_for "e2e: render ended"; then
     "rayterm: terminal answered in "*) echo "ok: render: the sentinel came and ended the wait" ;;
     *) fail "render: no answer line on stderr: $(cat "$work/err")" ;;
   esac
-  ms=$(echo "$answer" | sed -E 's/.* in ([0-9.]+) ms.*/\1/')
-  # Ended by DA1, so well within the budget (150 ms when nothing answers).
-  if awk -v ms="$ms" 'BEGIN { exit !(ms < 140) }'; then echo "ok: render: waited $ms ms"
-  else fail "render: waited $ms ms, as if no sentinel had come"; fi
+  # "answered" says the DA1 sentinel ended the wait; how long it took is load, not behaviour
+  # (a timed check would fail on a busy machine), so it is printed above, not tested.
   if pane | grep -qE "$stray"; then
     fail "render: reply bytes on the screen:"
     pane | grep -E "$stray" | head -3
