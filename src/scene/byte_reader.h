@@ -19,6 +19,8 @@ class ByteReader {
 
   std::size_t offset() const { return offset_; }
   std::size_t left() const { return offset_ < bytes_.size() ? bytes_.size() - offset_ : 0; }
+  // The bytes not read yet, for a caller that decodes whole records itself.
+  std::string_view rest() const { return bytes_.substr(bytes_.size() - left()); }
 
   // Moves past n bytes; false (and nothing moved) when fewer are left.
   bool skip(std::size_t n) {

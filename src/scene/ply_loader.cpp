@@ -3,9 +3,12 @@
 #include "scene/ply_loader.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "geometry/bvh.h"
@@ -235,6 +238,16 @@ class DataReader {
     return std::nullopt;
   }
 
+  // The binary data not read yet, and its byte order; empty for an ASCII file. A fast path
+  // decodes whole records from it and then moves past them with skip().
+  std::string_view binary_rest() const {
+    return format_ == PlyFormat::Ascii ? std::string_view{} : bytes_.rest();
+  }
+  bool native_order() const {
+    return (format_ == PlyFormat::BinaryLittle) == (std::endian::native == std::endian::little);
+  }
+  void skip(std::size_t n) { bytes_.skip(n); }
+
   // Where the value just read started: for the messages about it.
   ParseError error(const std::string& message) const {
     if (format_ == PlyFormat::Ascii) return {{file_, last_.line, last_.column}, message};
@@ -305,6 +318,82 @@ double color_channel(PlyType type, double v) {
   return std::isfinite(v) && v > 0.0 ? v : 0.0;
 }
 
+// ---- Fixed-size binary records ---------------------------------------------------------
+//
+// Most binary files hold vertices of scalars only and faces of one list of three indices:
+// records of one fixed size, decoded here straight from the bytes. These paths stop at the
+// first record they cannot take as it is (a coordinate out of range, a face that is not a
+// triangle, an index out of range, too few bytes left) and leave the rest to the general
+// path, which reads value by value and reports any error at the same byte as before.
+
+std::size_t type_size(PlyType type) {
+  switch (type) {
+    case PlyType::Int8:
+    case PlyType::Uint8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::Uint16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::Uint32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      break;
+  }
+  return 8;
+}
+
+// A T stored at `at`, in native byte order when `native`, else reversed; of a fixed size, so
+// that the copy and the swap compile to a load and a byte swap.
+template <class T>
+double load(const char* at, bool native) {
+  unsigned char raw[sizeof(T)];
+  std::memcpy(raw, at, sizeof(T));
+  if (!native) {
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(raw[i], raw[sizeof(T) - 1 - i]);
+  }
+  T v{};
+  std::memcpy(&v, raw, sizeof(T));
+  return static_cast<double>(v);
+}
+
+// The value of `type` stored at `at`.
+double load_value(PlyType type, const char* at, bool native) {
+  switch (type) {
+    case PlyType::Int8:
+      return load<std::int8_t>(at, native);
+    case PlyType::Uint8:
+      return load<std::uint8_t>(at, native);
+    case PlyType::Int16:
+      return load<std::int16_t>(at, native);
+    case PlyType::Uint16:
+      return load<std::uint16_t>(at, native);
+    case PlyType::Int32:
+      return load<std::int32_t>(at, native);
+    case PlyType::Uint32:
+      return load<std::uint32_t>(at, native);
+    case PlyType::Float32:
+      return load<float>(at, native);
+    case PlyType::Float64:
+      break;
+  }
+  return load<double>(at, native);
+}
+
+// Where each property of a record of scalars starts, and the record's size; nullopt when a
+// property is a list (records of varying size).
+std::optional<std::vector<std::size_t>> scalar_offsets(const Element& e, std::size_t& size) {
+  std::vector<std::size_t> offsets;
+  size = 0;
+  for (const Property& p : e.properties) {
+    if (p.is_list) return std::nullopt;
+    offsets.push_back(size);
+    size += type_size(p.type);
+  }
+  return offsets;
+}
+
 int find_property(const Element& e, std::string_view name, bool list) {
   for (std::size_t i = 0; i < e.properties.size(); ++i) {
     if (e.properties[i].name == name && e.properties[i].is_list == list) return static_cast<int>(i);
@@ -323,6 +412,8 @@ class PlyMesh {
 
  private:
   std::optional<ParseError> list_count(const Property& p, std::uint64_t& count);
+  std::uint64_t fast_vertices(const Element& e, const VertexLayout& at, bool has_colors);
+  std::uint64_t fast_triangles(const Element& e);
   std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
 
   DataReader& in_;
@@ -365,7 +456,7 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
   if (has_normals_) mesh_.normals.reserve(reserve);
   if (has_colors) mesh_.colors.reserve(reserve);
   std::vector<double> record(e.properties.size());
-  for (std::uint64_t k = 0; k < e.count; ++k) {
+  for (std::uint64_t k = fast_vertices(e, at, has_colors); k < e.count; ++k) {
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
       const Property& p = e.properties[i];
       if (p.is_list) {
@@ -401,6 +492,75 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
   return std::nullopt;
 }
 
+// The leading vertex records decoded as fixed-size records (see above); how many.
+std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, bool has_colors) {
+  std::size_t size = 0;
+  const auto offsets = scalar_offsets(e, size);
+  const std::string_view bytes = in_.binary_rest();
+  if (!offsets || size == 0 || bytes.empty()) return 0;
+  const bool native = in_.native_order();
+  const auto value = [&](const char* record, int property) {
+    const auto i = static_cast<std::size_t>(property);
+    return load_value(e.properties[i].type, record + (*offsets)[i], native);
+  };
+  const std::uint64_t whole = std::min<std::uint64_t>(e.count, bytes.size() / size);
+  std::uint64_t k = 0;
+  for (; k < whole; ++k) {
+    const char* record = bytes.data() + k * size;
+    const Point3 p{value(record, at.xyz[0]), value(record, at.xyz[1]), value(record, at.xyz[2])};
+    if (!(std::fabs(p.x) <= Bvh::kMaxCoordinate && std::fabs(p.y) <= Bvh::kMaxCoordinate &&
+          std::fabs(p.z) <= Bvh::kMaxCoordinate)) {
+      break;
+    }
+    mesh_.positions.push_back(p);
+    if (has_normals_) {
+      mesh_.normals.push_back(
+          {value(record, at.normal[0]), value(record, at.normal[1]), value(record, at.normal[2])});
+    }
+    if (has_colors) {
+      Color c;
+      for (int j = 0; j < 3; ++j) {
+        c[j] = color_channel(e.properties[static_cast<std::size_t>(at.color[j])].type,
+                             value(record, at.color[j]));
+      }
+      mesh_.colors.push_back(c);
+    }
+  }
+  in_.skip(static_cast<std::size_t>(k) * size);
+  return k;
+}
+
+// The leading face records of a face element whose one property is its list of indices,
+// decoded while each is a triangle of indices in range; how many.
+std::uint64_t PlyMesh::fast_triangles(const Element& e) {
+  const Property& p = e.properties[0];
+  const bool integer_items = p.type != PlyType::Float32 && p.type != PlyType::Float64;
+  const std::string_view bytes = in_.binary_rest();
+  if (!p.is_list || !integer_items || bytes.empty()) return 0;
+  const std::size_t count_size = type_size(p.count_type), item_size = type_size(p.type);
+  const std::size_t size = count_size + 3 * item_size;
+  const bool native = in_.native_order();
+  // Before the vertex element, indices are checked against its count at the end.
+  const double limit = vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
+  const std::uint64_t whole = std::min<std::uint64_t>(e.count, bytes.size() / size);
+  std::uint64_t k = 0;
+  for (; k < whole && mesh_.triangles.size() < kMaxTriangles; ++k) {
+    const char* record = bytes.data() + k * size;
+    if (load_value(p.count_type, record, native) != 3.0) break;
+    MeshTriangle t;
+    bool in_range = true;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double v = load_value(p.type, record + count_size + c * item_size, native);
+      in_range = in_range && v >= 0 && v < limit;
+      t.v[c] = in_range ? static_cast<std::uint32_t>(v) : 0;
+    }
+    if (!in_range) break;
+    mesh_.triangles.push_back(t);
+  }
+  in_.skip(static_cast<std::size_t>(k) * size);
+  return k;
+}
+
 // One polygon, 0-based indices already checked against the vertices read so far, as a fan
 // of triangles from its first corner.
 std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& corners) {
@@ -426,7 +586,8 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   }
   mesh_.triangles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24)));
   std::vector<std::uint32_t> corners;
-  for (std::uint64_t k = 0; k < e.count; ++k) {
+  const std::uint64_t fast = e.properties.size() == 1 ? fast_triangles(e) : 0;
+  for (std::uint64_t k = fast; k < e.count; ++k) {
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
       const Property& p = e.properties[i];
       double v = 0;

@@ -2,8 +2,11 @@
 // (mesh_file): hand-written files of each form, binary ones built here in both byte orders,
 // the "solid" header trap, polygons, optional parts left out, and a table of malformed
 // files with their exact messages and locations.
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -424,4 +427,73 @@ TEST(ModelFiles, BinaryStlBeyondTheLineCapReads) {
   CHECK(std::holds_alternative<ParseError>(refused));
   std::filesystem::remove(stl);
   std::filesystem::remove(scene);
+}
+
+// ---- PLY: records of the common layout ------------------------------------------------------
+
+namespace {
+
+// The layout most writers use: float x y z, faces as one list of uchar count, int indices.
+// Five vertices; faces a triangle, a triangle, a quad, a triangle (`bad` corrupts one value).
+struct CommonPly {
+  bool big = false;
+  bool faces_first = false;
+  std::string header() const {
+    const std::string vertex =
+        "element vertex 5\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::string face = "element face 4\nproperty list uchar int vertex_indices\n";
+    return std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+           " 1.0\n" + (faces_first ? face + vertex : vertex + face) + "end_header\n";
+  }
+  std::string bytes(float vertex3_y = 1.0f, std::int32_t face1_corner1 = 2) const {
+    std::string vertex, face;
+    for (const auto& p : kXyz) {
+      const bool corrupt = &p == &kXyz[3];
+      for (int k = 0; k < 3; ++k) put(vertex, corrupt && k == 1 ? vertex3_y : float(p[k]), big);
+    }
+    const std::vector<std::vector<std::int32_t>> faces = {
+        {0, 1, 2}, {0, face1_corner1, 3}, {0, 1, 2, 3}, {1, 2, 4}};
+    for (const auto& f : faces) {
+      put(face, static_cast<std::uint8_t>(f.size()), big);
+      for (const std::int32_t i : f) put(face, i, big);
+    }
+    return header() + (faces_first ? face + vertex : vertex + face);
+  }
+};
+
+}  // namespace
+
+// Records are decoded whole while they have the common form; the quad hands the rest of the
+// faces to the value-by-value reader, which goes on where the records stopped.
+TEST(Ply, CommonLayoutThenAPolygon) {
+  for (const bool big : {false, true}) {
+    for (const bool faces_first : {false, true}) {
+      TEST_CONTEXT("big endian: " << big << ", faces first: " << faces_first);
+      const MeshData m = ok(rt::parse_ply(CommonPly{big, faces_first}.bytes(), "c.ply"));
+      REQUIRE(m.positions.size() == 5);
+      CHECK_EQ(m.positions[4].y, 2.0);
+      CHECK_EQ(m.positions[3].y, 1.0);
+      using V = std::array<std::uint32_t, 3>;
+      const std::vector<V> expected = {{0, 1, 2}, {0, 2, 3}, {0, 1, 2}, {0, 2, 3}, {1, 2, 4}};
+      REQUIRE(m.triangles.size() == expected.size());
+      for (std::size_t t = 0; t < expected.size(); ++t) CHECK(m.triangles[t].v == expected[t]);
+    }
+  }
+}
+
+// An error inside records of the common layout is reported at the byte of the value, as the
+// value-by-value reader reports it: vertex 3's y is at 3·12 + 4 bytes into the vertices; face
+// 1's second index after 5·12 bytes of vertices, 13 bytes of face 0, 1 count byte and 4 bytes.
+TEST(Ply, CommonLayoutErrorsAtTheirByte) {
+  const CommonPly ply;
+  const std::size_t data = ply.header().size();
+  CHECK_EQ(error_of(rt::parse_ply(ply.bytes(std::numeric_limits<float>::quiet_NaN()), "f")),
+           "f:1:1: error: at byte " + std::to_string(data + 40) +
+               ": vertex 3: a coordinate is not finite or beyond ±1e30");
+  CHECK_EQ(error_of(rt::parse_ply(ply.bytes(1.0f, 9), "f")),
+           "f:1:1: error: at byte " + std::to_string(data + 60 + 13 + 1 + 4) +
+               ": vertex index 9 is out of range (5 vertices)");
+  const CommonPly first{false, true};
+  CHECK_EQ(error_of(rt::parse_ply(first.bytes(1.0f, 9), "f")),
+           "f:3:1: error: a face names vertex 9, out of range (5 vertices)");
 }
