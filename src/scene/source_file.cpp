@@ -1,8 +1,10 @@
 // Files into bytes, with the reasons of the C library.
 #include "scene/source_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -17,20 +19,31 @@ std::string size_text(std::uint64_t bytes) {
   return std::to_string(bytes) + " bytes";
 }
 
-// The line structure of the bytes read so far: which line is open and how long it is.
+// The line structure of the bytes read so far: which line is open and how long it is. Lines
+// are found with memchr, and an empty line without a call, so that neither long lines nor
+// many blank ones cost more than a pass over their bytes.
 struct LineCounter {
   int line = 1;
   std::size_t length = 0;
   // Counts `chunk`; false as soon as a line passes `max` bytes (0: no limit).
   bool add(const char* chunk, std::size_t n, std::size_t max) {
     if (max == 0) return true;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (chunk[i] == '\n') {
+    const char* const end = chunk + n;
+    for (const char* at = chunk; at < end;) {
+      if (*at == '\n') {
         ++line;
         length = 0;
-      } else if (++length > max) {
-        return false;
+        ++at;
+        continue;
       }
+      const void* found = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
+      const char* stop = found ? static_cast<const char*>(found) : end;
+      length += static_cast<std::size_t>(stop - at);
+      if (length > max) return false;
+      if (!found) break;
+      ++line;
+      length = 0;
+      at = stop + 1;
     }
     return true;
   }
@@ -77,12 +90,13 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
   const std::string too_large = "larger than " + size_text(limits.max_bytes) +
                                 ", the largest file rayterm reads";
   // A directory opens without complaint on some systems and fails only when read: say so
-  // before opening, the same way everywhere. A regular file too large is refused unread.
+  // before opening, the same way everywhere. A regular file too large is refused unread; one
+  // of a known size gets its room at once, so the text is not copied as it grows.
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) {
     return fail_errno("cannot read", std::make_error_code(std::errc::is_a_directory));
   }
-  std::uint64_t total = 0;  // for the progress: the size of a regular file
+  std::uint64_t total = 0;  // the size of a regular file: its room, and the progress' total
   if (std::filesystem::is_regular_file(path, ignored)) {
     const std::uintmax_t size = std::filesystem::file_size(path, ignored);
     if (!ignored && size > limits.max_bytes) return fail("cannot read", too_large);
@@ -91,25 +105,31 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
   errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return fail_errno("cannot open", {errno, std::generic_category()});
-  // Devices, pipes and files that grow are read up to the same caps, never further.
+  // Devices, pipes and files that grow are read up to the same caps, never further: each
+  // chunk is checked before the next is read.
+  // The room for a file of known size includes the last read, which finds its end.
+  const std::size_t chunk = std::max<std::size_t>(limits.chunk_bytes, 1);
   std::string text;
+  if (total > 0) text.reserve(static_cast<std::size_t>(total) + chunk);
   LineCounter lines;
-  char buffer[1 << 14];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
-    if (text.size() + n > limits.max_bytes) {
+  for (;;) {
+    const std::size_t before = text.size();
+    text.resize(before + chunk);
+    const std::size_t n = std::fread(text.data() + before, 1, chunk, f);
+    text.resize(before + n);
+    if (n == 0) break;
+    if (text.size() > limits.max_bytes) {
       std::fclose(f);
       return fail("cannot read", too_large);
     }
-    if (!lines.add(buffer, n, limits.max_line_bytes)) {
+    if (!lines.add(text.data() + before, n, limits.max_line_bytes)) {
       std::fclose(f);
       return fail("cannot read", "line " + std::to_string(lines.line) + " is longer than " +
                                      size_text(limits.max_line_bytes) +
                                      ", the longest line rayterm reads",
                   lines.line);
     }
-    text.append(buffer, n);
-    if (progress && text.size() % kProgressBytes < n) progress(text.size(), total);
+    if (progress) progress(text.size(), total);  // once a chunk
   }
   if (progress) progress(text.size(), total);
   const bool read_failed = std::ferror(f) != 0;

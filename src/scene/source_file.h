@@ -20,15 +20,18 @@ namespace rt {
 inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t{2} << 30;  // 2 GiB
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      // 1 MiB, text formats
 
+// How much one read asks for: each piece is checked against the caps as it comes.
+inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 22;  // 4 MiB
+
 struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
+  std::size_t chunk_bytes = kReadChunkBytes;   // tests make it small to try the borders
 };
 
-// Told the bytes read so far and the file's size (0 when unknown, as for a pipe), about
-// every kProgressBytes while a file is read and once at its end; app/ draws it.
+// Told the bytes read so far and the file's size (0 when unknown, as for a pipe) after every
+// chunk read (ReadLimits::chunk_bytes) and once at its end; app/ draws it.
 using ReadProgress = std::function<void(std::uint64_t done, std::uint64_t total)>;
-inline constexpr std::uint64_t kProgressBytes = std::uint64_t{1} << 20;
 
 // The whole of the file at `path` (used as given), or a ParseError located at 1:1 of that
 // path. `what` names the file in the message: "cannot open WHAT: REASON" when the file cannot

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "harness/test.h"
 
@@ -81,4 +82,50 @@ TEST(SourceFile, Limits) {
   CHECK_EQ(read("/dev/zero", {1u << 16, 0}),
            std::string("/dev/zero:1:1: error: cannot read file: larger than 65536 bytes, the "
                        "largest file rayterm reads"));
+}
+
+// Every chunk size reads the same bytes and stops at the same cap with the same location: a
+// line, a CRLF and a byte-order mark split between two reads are still one.
+TEST(SourceFile, ChunkBorders) {
+  struct Case {
+    const char* what;
+    std::string bytes;
+    rt::ReadLimits limits;
+    std::string expected;  // the text read, or the error
+  };
+  const std::string path = "source_file_chunks.txt";
+  const std::vector<Case> cases = {
+      {"a line over the cap",
+       "ab\r\ncdefgh\n",
+       {100, 5},
+       path + ":2:1: error: cannot read file: line 2 is longer than 5 bytes, the longest line "
+              "rayterm reads"},
+      {"lines at the cap", "abcde\r\nfghij\n\n", {100, 6}, "abcde\r\nfghij\n\n"},
+      {"a file over the cap",
+       "ab\ncdefgh\n",
+       {9, 0},
+       path + ":1:1: error: cannot read file: larger than 9 bytes, the largest file rayterm "
+              "reads"},
+      {"a UTF-8 mark", "\xEF\xBB\xBFsphere\n", {}, "sphere\n"},
+      {"a UTF-16 mark",
+       "\xFF\xFEs",
+       {},
+       path + ":1:1: error: the file is in UTF-16 (little-endian) (by its byte-order mark): "
+              "rayterm reads UTF-8 text; convert it, e.g. with iconv -t UTF-8"},
+  };
+  for (const Case& c : cases) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    REQUIRE(f != nullptr);
+    std::fwrite(c.bytes.data(), 1, c.bytes.size(), f);
+    std::fclose(f);
+    for (std::size_t chunk = 1; chunk <= c.bytes.size() + 1; ++chunk) {
+      TEST_CONTEXT(c.what << ", chunks of " << chunk);
+      rt::ReadLimits limits = c.limits;
+      limits.chunk_bytes = chunk;
+      const auto result = rt::read_source_file(path, "file", limits);
+      const auto* e = std::get_if<rt::ParseError>(&result);
+      CHECK_EQ(e ? e->to_string() : std::get<std::string>(result), c.expected);
+    }
+  }
+  std::remove(path.c_str());
 }
