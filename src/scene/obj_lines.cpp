@@ -18,6 +18,12 @@ std::optional<ParseError> for_each_obj_statement(
   int line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
+    // An empty line between statements, the commonest blank one, without a search.
+    if (text[pos] == '\n' && words.empty()) {
+      ++line_no;
+      ++pos;
+      continue;
+    }
     const std::size_t end = std::min(text.find('\n', pos), text.size());
     std::string_view line = text.substr(pos, end - pos);
     const std::size_t line_start = pos;

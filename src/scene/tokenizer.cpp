@@ -72,6 +72,12 @@ std::vector<TokenLine> tokenize(std::string_view text) {
   int number = 1;
   std::size_t start = 0;
   while (start <= text.size()) {
+    // An empty line, the commonest blank one, without a search.
+    if (start < text.size() && text[start] == '\n') {
+      ++number;
+      ++start;
+      continue;
+    }
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(start, end - start);
