@@ -363,14 +363,16 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   }
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
-  const auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'",
-                                     read_limits(path.string()));
+  auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'",
+                               read_limits(path.string()));
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   const std::string& bytes = std::get<std::string>(text);
   const FileFormat format = mesh_format(path.string(), bytes);
   if (format == FileFormat::Nff) return add_nff_group(b, s, bytes, path.string());
   auto loaded = parse_mesh_file(bytes, format, path.string());
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
+  // The file's bytes are no longer needed: free them before the mesh builds its BVH.
+  text.emplace<std::string>();
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);

@@ -195,6 +195,8 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
   if (*format == FileFormat::Nff) return nff_scene(bytes, path, warnings);
   std::variant<MeshFile, ParseError> loaded = parse_mesh_file(bytes, *format, path);
   if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
+  // The file's bytes are no longer needed: free them before the mesh builds its BVH.
+  read.emplace<std::string>();
   MeshFile& file = std::get<MeshFile>(loaded);
   if (warnings) warnings->insert(warnings->end(), file.warnings.begin(), file.warnings.end());
   const auto shape = model_mesh(std::move(file.data), options);
