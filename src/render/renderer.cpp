@@ -117,10 +117,15 @@ struct Tracer {
 
 // Runs row_task(row, stats) for every row on up to `threads` workers of the shared pool,
 // rows handed out in order; worker w adds to per[w]. Returns the number of workers used.
+// Each row starts with an empty shadow cache, so the work a row does (and counts) is the same
+// whichever worker takes it and whatever it did before.
 template <typename RowTask>
 int for_each_row(int rows, int threads, RowTask&& row_task, std::vector<RenderStats>& per) {
-  return WorkerPool::shared().run(rows, threads,
-                                  [&](int row, int worker) { row_task(row, per[worker]); });
+  return WorkerPool::shared().run(rows, threads, [&](int row, int worker) {
+    RenderStats& st = per[worker];
+    st.shading.shadow_trace.shadow_cache = {};
+    row_task(row, st);
+  });
 }
 
 void add(RenderStats& total, const RenderStats& part) {

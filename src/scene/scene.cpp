@@ -3,6 +3,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include "scene/keywords.h"
 
@@ -63,6 +64,40 @@ bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
   return hit;
 }
 
+// Whether two transforms are the same bit for bit, so that rays mapped by either are too
+// (operator== would take -0 for 0, and a ray's zero component could change its sign).
+bool same_bits(const Transform& a, const Transform& b) {
+  return std::memcmp(&a.inverse_matrix(), &b.inverse_matrix(), sizeof(Mat4)) == 0;
+}
+
+// What a ray's walk over the primitives computes once: 1/V for the box tests, and the ray
+// in the object frame of the last run of primitives that needed one (Primitive::frame).
+class RayWalk {
+ public:
+  explicit RayWalk(const Ray& ray)
+      : ray_(ray), inv_dir_{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z} {}
+
+  // Whether p's box rules it out for t in range (a primitive without a box never is).
+  bool box_misses(const Primitive& p, const Interval& range) const {
+    return p.has_box && !p.world_bounds.hit(ray_, inv_dir_, range);
+  }
+  // The ray in p's object frame, the same bits as object_ray(p, ray) gives.
+  const Ray& object(const Primitive& p) {
+    if (p.identity) return ray_;
+    if (p.frame != frame_) {
+      frame_ = p.frame;
+      object_ = object_ray(p, ray_);
+    }
+    return object_;
+  }
+
+ private:
+  const Ray& ray_;
+  Vec3 inv_dir_;
+  int frame_ = -1;  // whose frame object_ is in
+  Ray object_;
+};
+
 }  // namespace
 
 void Scene::flatten() {
@@ -93,6 +128,11 @@ void Scene::flatten() {
     p.identity = p.world_from_object.is_identity();
     p.world_bounds = p.identity ? n.shape->bounds()
                                 : n.shape->bounds().transformed(p.world_from_object.matrix());
+    p.has_box = p.world_bounds.is_finite();
+    // A run of parts of one group shares the frame of its first part.
+    const bool same_frame = !primitives_.empty() && !p.identity &&
+                            same_bits(primitives_.back().world_from_object, p.world_from_object);
+    p.frame = same_frame ? primitives_.back().frame : static_cast<int>(primitives_.size());
     p.material = n.material;
     if (!n.face_materials.empty()) p.face_materials = &n.face_materials;
     primitives_.push_back(p);
@@ -153,18 +193,18 @@ std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range,
                                          TraceCounters* counters) const {
   int best = -1;
   Hit best_hit;
-  const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
+  RayWalk walk(ray);
   // One primitive: the box test first (a box that the ray misses costs no exact test),
   // then the exact test in the object frame. t_range.max is the best t so far; a hit at
   // that same t replaces the best only from a higher index, which is what a loop over all
   // primitives in order would keep, so the answer does not depend on the visiting order.
   const auto test = [&](std::uint32_t index, Interval& range) {
     const Primitive& p = primitives_[index];
-    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, range)) {
+    if (walk.box_misses(p, range)) {
       if (counters) ++counters->box_rejections;
       return false;
     }
-    const std::optional<Hit> hit = exact_intersect(p, object_ray(p, ray), range, counters);
+    const std::optional<Hit> hit = exact_intersect(p, walk.object(p), range, counters);
     if (!hit) return false;
     if (best >= 0 && hit->t == range.max && static_cast<int>(index) < best) return false;
     range.max = hit->t;
@@ -184,25 +224,39 @@ std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range,
 }
 
 bool Scene::occluded(const Ray& ray, Interval t_range, TraceCounters* counters) const {
-  const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
+  RayWalk walk(ray);
   const auto test = [&](std::uint32_t index, const Interval& range) {
     const Primitive& p = primitives_[index];
-    if (p.world_bounds.is_finite() && !p.world_bounds.hit(ray, inv_dir, range)) {
+    if (walk.box_misses(p, range)) {
       if (counters) ++counters->box_rejections;
       return false;
     }
-    return exact_occluded(p, object_ray(p, ray), range, counters);
+    return exact_occluded(p, walk.object(p), range, counters);
+  };
+  // The last blocker first: the answer is whether any primitive blocks, whatever the order.
+  ShadowCache* cache = counters ? &counters->shadow_cache : nullptr;
+  const int last = cache ? cache->primitive : -1;
+  if (last >= 0 && static_cast<std::size_t>(last) < primitives_.size() &&
+      test(static_cast<std::uint32_t>(last), t_range)) {
+    return true;
+  }
+  const auto blocks = [&](std::uint32_t index, const Interval& range) {
+    if (static_cast<int>(index) == last || !test(index, range)) return false;
+    if (cache) cache->primitive = static_cast<int>(index);
+    return true;
   };
   // The tree first: bounded blockers are the common case.
   BvhStats top_stats;
   const bool blocked = top_.occluded(
       ray, t_range,
-      [&](std::uint32_t slot, const Ray&, Interval& range) { return test(bounded_[slot], range); },
+      [&](std::uint32_t slot, const Ray&, Interval& range) {
+        return blocks(bounded_[slot], range);
+      },
       counters ? &top_stats : nullptr);
   if (counters) counters->nodes_visited += top_stats.nodes_visited;
   if (blocked) return true;
   for (std::uint32_t index : unbounded_) {
-    if (test(index, t_range)) return true;
+    if (blocks(index, t_range)) return true;
   }
   return false;
 }

@@ -65,7 +65,11 @@ struct Primitive {
   int kind = -1;  // the index of shape->kind_name() in shape_kinds() (scene/keywords.h)
   Transform world_from_object;
   bool identity = true;  // world_from_object is the identity: no ray transform needed
+  // The index of the first primitive of a run with bit-identical transforms (parts of one
+  // group): a ray's object-frame copy made for it serves the whole run.
+  int frame = -1;
   Aabb world_bounds;     // infinite for unbounded shapes
+  bool has_box = false;  // world_bounds.is_finite(), known once here instead of per ray
   int material = 0;
   const std::vector<int>* face_materials = nullptr;  // the node's, when not empty
 };
@@ -82,6 +86,15 @@ struct SceneHit {
   std::optional<Color> color;  // the surface's own colour (Shape::color_at), if it has one
 };
 
+// The last blocker a shadow query found, tried first by the next one: neighbouring shadow
+// rays toward one light are mostly blocked by the same object. It changes only which
+// primitive is tested first, never the answer. It lives in TraceCounters; the renderer
+// clears it at the start of each row, so the work counted does not depend on which thread
+// took the row either.
+struct ShadowCache {
+  int primitive = -1;
+};
+
 // Room for a counter per kind of shape. The kinds are the keyword table's shape rows; where
 // the table is defined, a static_assert checks that they fit.
 inline constexpr std::size_t kMaxShapeKinds = 16;
@@ -94,6 +107,9 @@ struct TraceCounters {
   std::uint64_t mesh_triangles = 0;   // triangle tests inside meshes ("mesh/triangle")
   std::uint64_t nodes_visited = 0;    // BVH node boxes tested, top level and meshes
   std::uint64_t box_rejections = 0;   // primitives rejected by their box before an exact test
+  // Not a counter: the shadow queries' memory of their last blocker, kept here because the
+  // counters are what each thread already carries from query to query. Never summed.
+  ShadowCache shadow_cache;
 
   TraceCounters& operator+=(const TraceCounters& o) {
     for (std::size_t k = 0; k < tests.size(); ++k) tests[k] += o.tests[k];
@@ -135,6 +151,8 @@ class Scene {
   std::optional<SceneHit> intersect(const Ray& ray, Interval t_range,
                                     TraceCounters* counters = nullptr) const;
   // Whether anything is hit with t in t_range (shadow rays): stops at the first blocker.
+  // With counters, their shadow_cache's primitive is tested first and the blocker found is
+  // kept there.
   bool occluded(const Ray& ray, Interval t_range, TraceCounters* counters = nullptr) const;
   // The same answers by a loop over every primitive, with no tree: the reference for tests.
   std::optional<SceneHit> intersect_brute_force(const Ray& ray, Interval t_range) const;
