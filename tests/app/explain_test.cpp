@@ -29,14 +29,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> scene_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(RAYTERM_SCENES_DIR)) {
-    if (entry.path().extension() == ".scene") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<fs::path> scene_files() { return golden::files_in(RAYTERM_SCENES_DIR, ".scene"); }
 
 rt::Scene load(const fs::path& file) {
   auto loaded = rt::load_scene_file(file.string());
@@ -162,12 +155,10 @@ void check_object_working(const rt::ObjectExplained& o) {
 TEST(Explain, ShapeWorkingsRecompute) {
   std::vector<std::pair<std::string, rt::Scene>> scenes;
   for (const fs::path& file : scene_files()) scenes.emplace_back(file.stem().string(), load(file));
-  for (const auto& entry : fs::directory_iterator(fs::path(RAYTERM_SCENES_DIR) / "spd")) {
-    if (entry.path().extension() != ".nff") continue;
-    auto loaded = rt::load_nff(entry.path().string());
+  for (const fs::path& file : golden::files_in(fs::path(RAYTERM_SCENES_DIR) / "spd", ".nff")) {
+    auto loaded = rt::load_nff(file.string());
     REQUIRE(std::holds_alternative<rt::NffScene>(loaded));
-    scenes.emplace_back(entry.path().stem().string(),
-                        std::move(std::get<rt::NffScene>(loaded).scene));
+    scenes.emplace_back(file.stem().string(), std::move(std::get<rt::NffScene>(loaded).scene));
   }
   for (const auto& [name, scene] : scenes) {
     TEST_CONTEXT(name);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "harness/test.h"
 
@@ -20,6 +21,18 @@ inline std::string read_file(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The files of `dir` whose name ends in `extension` (".scene", ".nff"), sorted, so that a
+// loop over them runs in the same order on every file system.
+inline std::vector<std::filesystem::path> files_in(const std::filesystem::path& dir,
+                                                   const std::string& extension) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == extension) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 inline bool updating() {

@@ -1,7 +1,6 @@
 // Golden frames of the small SPD scenes: every scenes/spd/*.nff loaded by the NFF reader and
 // rendered at 80x24 through render_frame (the function `rayterm render` uses) must equal
 // tests/golden/spd-NAME.txt byte for byte. Regenerate as golden_test.cpp says.
-#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -15,11 +14,8 @@
 namespace fs = std::filesystem;
 
 TEST(Golden, EverySpdScene80x24) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(RAYTERM_SCENES_DIR) / "spd")) {
-    if (entry.path().extension() == ".nff") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files =
+      golden::files_in(fs::path(RAYTERM_SCENES_DIR) / "spd", ".nff");
   CHECK_EQ(files.size(), 7u);
   rt::FrameRequest request;
   request.render.columns = 80;

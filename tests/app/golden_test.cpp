@@ -20,14 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> scene_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(RAYTERM_SCENES_DIR)) {
-    if (entry.path().extension() == ".scene") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<fs::path> scene_files() { return golden::files_in(RAYTERM_SCENES_DIR, ".scene"); }
 
 rt::FrameRequest options_80x24() {
   rt::FrameRequest o;
