@@ -1,24 +1,14 @@
 // The renderer: background where nothing is hit, node ids, determinism.
-#include <memory>
-
-#include "geometry/sphere.h"
 #include "harness/test.h"
+#include "one_sphere_scene.h"
 #include "render/renderer.h"
 
 namespace {
 
+// The shared one-sphere scene on a coloured background, so that a miss is told from black.
 rt::Scene one_sphere() {
-  rt::Scene scene;
+  rt::Scene scene = test_scene::one_sphere();
   scene.background = {0.1, 0.2, 0.3};
-  rt::SceneNode ball;
-  ball.name = "ball";
-  ball.shape = std::make_shared<rt::Sphere>(rt::Point3{0, 0, 0}, 1.0);
-  scene.nodes.push_back(ball);
-  rt::Light sun;
-  sun.kind = rt::LightKind::Directional;
-  sun.direction = {0, 0, -1};
-  scene.lights.push_back(sun);
-  scene.update();
   return scene;
 }
 

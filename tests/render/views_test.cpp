@@ -3,11 +3,10 @@
 #include "render/views.h"
 
 #include <cmath>
-#include <memory>
 #include <variant>
 
-#include "geometry/sphere.h"
 #include "harness/test.h"
+#include "one_sphere_scene.h"
 #include "scene/parser.h"
 
 namespace {
@@ -18,20 +17,7 @@ void check_color(const rt::Color& got, const rt::Color& expected) {
   CHECK_NEAR(got.z, expected.z, 1e-12);
 }
 
-// A unit sphere at the origin seen from the default camera (eye 0 0 5), lit from the front.
-rt::Scene one_sphere() {
-  rt::Scene scene;
-  rt::SceneNode ball;
-  ball.name = "ball";
-  ball.shape = std::make_shared<rt::Sphere>(rt::Point3{0, 0, 0}, 1.0);
-  scene.nodes.push_back(ball);
-  rt::Light sun;
-  sun.kind = rt::LightKind::Directional;
-  sun.direction = {0, 0, -1};
-  scene.lights.push_back(sun);
-  scene.update();
-  return scene;
-}
+using test_scene::one_sphere;
 
 rt::RenderSettings small(int threads) {
   rt::RenderSettings s;
