@@ -15,7 +15,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,7 @@
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
 #include "harness/test.h"
+#include "rng.h"
 
 namespace {
 
@@ -75,13 +75,9 @@ struct Case {
   std::function<std::optional<rt::Hit>(const Ray&)> hit;
   Ref ref;
   // A point on the surface, its outward unit normal n and a unit tangent τ ⊥ n.
-  std::function<Point3(std::mt19937_64&, Vec3& n, Vec3& tau)> sample;
+  std::function<Point3(stress::Rng&, Vec3& n, Vec3& tau)> sample;
   double magnitude;  // the shape's max |centre| + size, for t_min
 };
-
-double uniform(std::mt19937_64& e, double lo, double hi) {
-  return std::uniform_real_distribution<>(lo, hi)(e);
-}
 
 // The cases at scale s: the shapes of RaysStartingOnTheSurface, made s times larger.
 std::vector<Case> cases(double s) {
@@ -100,23 +96,10 @@ std::vector<Case> cases(double s) {
       -k.x * c.x, -k.y * c.y,
       -k.z * c.z, k.x * c.x * c.x + k.y * c.y * c.y + k.z * c.z * c.z - 1};
   const auto quadric = std::make_shared<rt::Quadric>(coefficients);
-  const auto unit_sphere = [](std::mt19937_64& e) {
-    for (;;) {
-      const Vec3 v{uniform(e, -1, 1), uniform(e, -1, 1), uniform(e, -1, 1)};
-      if (rt::length_squared(v) > 1e-4 && rt::length_squared(v) <= 1) return rt::normalize(v);
-    }
-  };
-  const auto tangent = [=](std::mt19937_64& e, const Vec3& n) {
-    for (;;) {
-      const Vec3 w = unit_sphere(e);
-      const Vec3 o = w - rt::dot(w, n) * n;
-      if (rt::length_squared(o) > 1e-4) return rt::normalize(o);
-    }
-  };
-  const auto on_ellipsoid = [=](std::mt19937_64& e, Vec3& n, Vec3& tau) {
-    const Vec3 u = unit_sphere(e);
+  const auto on_ellipsoid = [=](stress::Rng& e, Vec3& n, Vec3& tau) {
+    const Vec3 u = e.unit();
     n = rt::normalize(Vec3{u.x / radii.x, u.y / radii.y, u.z / radii.z});
-    tau = tangent(e, n);
+    tau = e.orthogonal(n);
     return c + Vec3{u.x * radii.x, u.y * radii.y, u.z * radii.z};
   };
   const LD ls = s, lc[3] = {c.x, c.y, c.z};
@@ -143,9 +126,9 @@ std::vector<Case> cases(double s) {
   con.valid = [=](const LD* p) { return p[1] >= lc[1] && p[1] <= apex_y; };
   return {
       {"sphere", [=](const Ray& r) { return sphere->intersect(r, rt::Interval::positive()); }, sph,
-       [=](std::mt19937_64& e, Vec3& n, Vec3& tau) {
-         n = unit_sphere(e);
-         tau = tangent(e, n);
+       [=](stress::Rng& e, Vec3& n, Vec3& tau) {
+         n = e.unit();
+         tau = e.orthogonal(n);
          return c + (1.5 * s) * n;
        },
        8.5 * s},
@@ -155,16 +138,16 @@ std::vector<Case> cases(double s) {
        ell, on_ellipsoid, 7 * s},
       {"cylinder", [=](const Ray& r) { return cylinder->intersect(r, rt::Interval::positive()); },
        cyl,
-       [=](std::mt19937_64& e, Vec3& n, Vec3& tau) {
-         const double a = uniform(e, 0, 6.283185307179586);
+       [=](stress::Rng& e, Vec3& n, Vec3& tau) {
+         const double a = e.uniform(0, 6.283185307179586);
          n = {std::cos(a), 0, std::sin(a)};
          tau = {-n.z, 0, n.x};  // around the axis: the chord keeps its height
-         return c + Vec3{0, uniform(e, 0.5, 3.5) * s, 0} + s * n;
+         return c + Vec3{0, e.uniform(0.5, 3.5) * s, 0} + s * n;
        },
        8 * s},
       {"cone", [=](const Ray& r) { return cone->intersect(r, rt::Interval::positive()); }, con,
-       [=](std::mt19937_64& e, Vec3& n, Vec3& tau) {
-         const double a = uniform(e, 0, 6.283185307179586), y = uniform(e, 0.8, 2.2);
+       [=](stress::Rng& e, Vec3& n, Vec3& tau) {
+         const double a = e.uniform(0, 6.283185307179586), y = e.uniform(0.8, 2.2);
          const Vec3 u{std::cos(a), 0, std::sin(a)};
          n = rt::normalize(3.0 * u + Vec3{0, 1.5, 0});
          tau = {-u.z, 0, u.x};
@@ -190,7 +173,7 @@ TEST(OnSurface, EveryQuadricLeavesAndEntersAtEveryScale) {
   std::vector<Tally> tallies(5);
   std::vector<std::string> names;
   for (double s = 1e-4; s <= 1e6; s *= 100) {
-    std::mt19937_64 e(91 + static_cast<unsigned>(std::log10(s) + 4));
+    stress::Rng e(91 + static_cast<std::uint32_t>(std::log10(s) + 4));
     const auto all = cases(s);
     if (names.empty())
       for (const Case& c : all) names.push_back(c.name);
@@ -201,9 +184,9 @@ TEST(OnSurface, EveryQuadricLeavesAndEntersAtEveryScale) {
         Vec3 n, tau;
         const Point3 p = c.sample(e, n, tau);
         // θ = 0 (tangent) for one ray in eight, else log-uniform in [1e-8, 0.3].
-        const double theta = i % 8 == 0 ? 0.0 : std::exp(uniform(e, std::log(1e-8), std::log(0.3)));
+        const double theta = i % 8 == 0 ? 0.0 : e.log_uniform(1e-8, 0.3);
         const double sin_t = std::sin(theta), cos_t = std::cos(theta);
-        const double speed = uniform(e, 0.5, 2) * s;  // |V|, on the shape's scale
+        const double speed = e.uniform(0.5, 2) * s;  // |V|, on the shape's scale
         for (const double side : {1.0, -1.0}) {       // leaving (+n), entering (-n)
           const Ray ray{p, speed * (cos_t * tau + (side * sin_t) * n)};
           const auto got = c.hit(ray);

@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +25,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "harness/test.h"
+#include "rng.h"
 
 namespace {
 
@@ -204,32 +204,7 @@ struct Category {
   }
 };
 
-class Rng {
- public:
-  explicit Rng(std::uint32_t seed) : e_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(e_); }
-  double log_uniform(double lo, double hi) {
-    return std::exp(uniform(std::log(lo), std::log(hi)));
-  }
-  Vec3 unit() {
-    for (;;) {
-      const Vec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
-      const double l2 = rt::length_squared(v);
-      if (l2 > 1e-4 && l2 <= 1) return v / std::sqrt(l2);
-    }
-  }
-  // A unit vector orthogonal to unit `d`.
-  Vec3 orthogonal(const Vec3& d) {
-    for (;;) {
-      const Vec3 w = unit();
-      const Vec3 o = w - rt::dot(w, d) * d;
-      if (rt::length_squared(o) > 1e-4) return rt::normalize(o);
-    }
-  }
-
- private:
-  std::mt19937_64 e_;
-};
+using stress::Rng;
 
 constexpr Interval kAll = Interval::positive();
 constexpr LD kNoTMin = 0;
