@@ -35,6 +35,13 @@
 // parallel-ray threshold, by intent. A ray through the apex has W = 0 there and a double
 // root (Δ = 0) at h = 0, which counts as a hit: the apex belongs to the cone.
 //
+// The truncated cone (truncated_cone.cpp) is this cone generalised: TruncatedCone(A, 0, C, R)
+// is the same surface, open. The two share their box, their root refinement and their
+// working's side roots (round_side.h). The cone keeps the handout's form of the equation,
+// about the apex with cos²θ, which `explain` shows: the frustum's radial form has the same
+// roots to about 1e-14 relative, but not the same last bits (or normals), and the product's
+// numbers are printed to the last bit.
+//
 // The side, then the base, each offering its candidates to a NearestHit (nearest_hit.h):
 // the nearest wins, and on the rim, where the side and the base tie, the side is kept.
 //
@@ -43,15 +50,12 @@
 // apex u is undefined and the normal is -v, the average of the side normals around it.
 #include "geometry/cone.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <string>
-#include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
-#include "math/quadratic.h"
+#include "geometry/round_side.h"
 
 namespace rt {
 
@@ -138,17 +142,9 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
       return;
     }
   }
-  const auto roots = solve_quadratic(alpha, beta_c, gamma_c);
-  if (!roots) return;
-  // Sorted, but α < 0 can put the mirror-nappe root first: test both in order.
-  for (double s : {roots->t0, roots->t1}) {
-    // One refinement step: re-form the quadratic about W(s), where γ is nearly zero and
-    // accurate, and add the root nearest zero. Cheap (two dots), and it recovers the
-    // digits that γ(W_c) lost when |W_c| is large next to the cone.
-    const Vec3 w_s = w_c + s * V;
-    s += root_nearest_zero(alpha, beta_at(w_s), gamma_at(w_s));
-    if (offer_side(t_c + s, w_c + s * V)) break;
-  }
+  // Sorted, but α < 0 can put the mirror-nappe root first: both are tried in order, each
+  // refined once about its own estimate (round_side.h).
+  offer_refined_roots(alpha, beta_c, gamma_c, t_c, w_c, V, beta_at, gamma_at, offer_side);
 }
 
 // The working: the handout's alpha, beta, gamma about the ray origin, each root's height h
@@ -180,15 +176,13 @@ Working Cone::working(const Ray& ray, Interval t_range) const {
     w.note = "discriminant < 0 (or alpha = beta = 0): the ray misses the side";
   } else {
     // alpha < 0 can order the roots either way: offer the smaller first.
-    const double lo = std::fmin(r.t1, r.t2), hi = std::fmax(r.t1, r.t2);
-    for (const auto& [name, t] : {std::pair{"t1 (side)", lo}, std::pair{"t2 (side)", hi}}) {
-      const double h = w0_v + t * v_v;
-      w.term(std::string("h(") + name + ")", h);
-      const std::string_view why = h < -slack           ? "the wrong nappe (h < 0)"
-                                   : h > height_ + slack ? "past the base (h > H)"
-                                                         : "";
-      w.offer(name, t, range, why);
-    }
+    const auto height_reason = [&](double h) -> std::string_view {
+      return h < -slack            ? "the wrong nappe (h < 0)"
+             : h > height_ + slack ? "past the base (h > H)"
+                                   : "";
+    };
+    offer_side_roots(w, {"t1 (side)", "t2 (side)"}, std::fmin(r.t1, r.t2), std::fmax(r.t1, r.t2),
+                     w0_v, v_v, range, height_reason);
   }
   if (!capped_ || v_v == 0.0) return w;
   const double t = dot(base_cap_.centre - ray.origin, v) / v_v;
@@ -211,14 +205,7 @@ Vec3 Cone::normal(const Point3& p) const {
   return side_normal(radial, axis_, height_, radius_);
 }
 
-// The base disc reaches R·sqrt(1 - v_i²) along axis i around C; the apex closes the box.
-Aabb Cone::bounds() const {
-  const Vec3 v = axis_;
-  const auto reach = [&](double v_i) { return radius_ * std::sqrt(std::max(0.0, 1 - v_i * v_i)); };
-  const Vec3 e{reach(v.x), reach(v.y), reach(v.z)};
-  Aabb box{base_ - e, base_ + e};
-  box.expand(apex_);
-  return box;
-}
+// The base's rim circle, and the apex (a rim of radius 0), as the truncated cone's box.
+Aabb Cone::bounds() const { return rim_circles_box(base_, radius_, apex_, 0.0, axis_); }
 
 }  // namespace rt

@@ -40,16 +40,14 @@
 // (a rule on t with a tolerance, not on the last bit, so it holds with or without fma).
 #include "geometry/cylinder.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <string>
 #include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
-#include "math/quadratic.h"
+#include "geometry/round_side.h"
 
 namespace rt {
 
@@ -114,17 +112,11 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
       return;
     }
   }
-  const double beta = 2.0 * dot(l, m_v);
-  const double gamma = l_l - r2;
-  const auto roots = solve_quadratic(alpha, beta, gamma);
-  if (!roots) return;
-  for (double s : {roots->t0, roots->t1}) {
-    // One refinement step about the estimate's radial point l + s MV, where γ is nearly
-    // zero: it corrects the rounding of t_c when the ray starts far away.
-    const Vec3 l_s = l + s * m_v;
-    s += root_nearest_zero(alpha, 2.0 * dot(l_s, m_v), dot(l_s, l_s) - r2);
-    if (offer_side(t_c + s, l + s * m_v)) break;
-  }
+  // The roots about l, each refined once about its own radial point l + s MV (round_side.h):
+  // that corrects the rounding of t_c when the ray starts far away.
+  const auto beta_at = [&](const Vec3& radial) { return 2.0 * dot(radial, m_v); };
+  const auto gamma_at = [&](const Vec3& radial) { return dot(radial, radial) - r2; };
+  offer_refined_roots(alpha, beta_at(l), l_l - r2, t_c, l, m_v, beta_at, gamma_at, offer_side);
 }
 
 // The working: the handout's alpha, beta, gamma about the ray origin, each root's height h
@@ -156,11 +148,7 @@ Working Cylinder::working(const Ray& ray, Interval t_range) const {
     w.note = alpha == 0.0 ? "alpha = 0: the ray is parallel to the axis, no side hit"
                           : "discriminant < 0: the ray misses the side";
   } else {
-    for (const auto& [name, t] : {std::pair{"t1 (side)", r.t1}, std::pair{"t2 (side)", r.t2}}) {
-      const double h = u0_d + t * v_d;
-      w.term(std::string("h(") + name + ")", h);
-      w.offer(name, t, range, height_reason(h));
-    }
+    offer_side_roots(w, {"t1 (side)", "t2 (side)"}, r.t1, r.t2, u0_d, v_d, range, height_reason);
   }
   if (!capped_) return w;
   for (const auto& [name, cap] :
@@ -189,13 +177,7 @@ Vec3 Cylinder::normal(const Point3& p) const {
   return radial / rho;
 }
 
-// The box of the two rim circles. A circle of radius R about axis d reaches
-// R·sqrt(1 - d_i²) along axis i (the length of the i-th unit vector's part orthogonal to d).
-Aabb Cylinder::bounds() const {
-  const Vec3 d = axis_;
-  const auto reach = [&](double d_i) { return radius_ * std::sqrt(std::max(0.0, 1 - d_i * d_i)); };
-  const Vec3 e{reach(d.x), reach(d.y), reach(d.z)};
-  return {min(base_, top_) - e, max(base_, top_) + e};
-}
+// The box of the two rim circles (round_side.h).
+Aabb Cylinder::bounds() const { return rim_circles_box(base_, radius_, top_, radius_, axis_); }
 
 }  // namespace rt

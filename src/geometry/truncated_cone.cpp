@@ -29,16 +29,13 @@
 // apex (ρ = 0) u is undefined, and the normal is the axis pointing out through the apex.
 #include "geometry/truncated_cone.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <string>
-#include <utility>
 
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
-#include "math/quadratic.h"
+#include "geometry/round_side.h"
 
 namespace rt {
 namespace {
@@ -98,20 +95,17 @@ void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nea
   // Shift to the closest approach to the centre, t_c = -((O - centre)·V)/(V·V); t = t_c + x.
   const double t_c = -dot(ray.origin - centre(), V) / vv;
   const Vec3 w_c = (ray.origin - base_) + t_c * V;
-  const auto roots = solve_quadratic(alpha, beta_at(w_c), gamma_at(w_c));
-  if (!roots) return;
-  // Sorted: the first root on the frustum and in range is the nearest hit.
-  for (double x : {roots->t0, roots->t1}) {
-    // One refinement step about W(x), where γ is nearly zero and accurate.
-    const Vec3 w_x = w_c + x * V;
-    x += root_nearest_zero(alpha, beta_at(w_x), gamma_at(w_x));
-    const double t = t_c + x;
-    const Vec3 w = w_c + x * V;
+  // A root at t, at W = w, is kept on the frustum, 0 <= h <= H.
+  const auto offer_side = [&](double t, const Vec3& w) {
     const double h = dot(w, v);
-    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) continue;
+    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
     nearest.offer(t, side_normal(w - h * v, slack), kSide);
-    break;
-  }
+    return true;
+  };
+  // Sorted: the first root on the frustum and in range, refined once about its own
+  // estimate (round_side.h), is the nearest hit.
+  offer_refined_roots(alpha, beta_at(w_c), gamma_at(w_c), t_c, w_c, V, beta_at, gamma_at,
+                      offer_side);
 }
 
 // The working: the handout's alpha, beta, gamma about the ray origin, then each root's
@@ -149,15 +143,13 @@ Working TruncatedCone::working(const Ray& ray, Interval t_range) const {
   }
   const Interval range = clamp_t_min(t_range, ray, magnitude_);
   const double slack = rim_slack(ray, magnitude_);
-  const double lo = std::fmin(r.t1, r.t2), hi = std::fmax(r.t1, r.t2);
-  for (const auto& [name, t] : {std::pair{"t1", lo}, std::pair{"t2", hi}}) {
-    const double h = w0_v + t * v_v;
-    w.term(std::string("h(") + name + ")", h);
-    const std::string_view why = h < -slack            ? "below the base (h < 0)"
-                                 : h > height_ + slack ? "past the top (h > H)"
-                                                       : "";
-    w.offer(name, t, range, why);
-  }
+  const auto height_reason = [&](double h) -> std::string_view {
+    return h < -slack            ? "below the base (h < 0)"
+           : h > height_ + slack ? "past the top (h > H)"
+                                 : "";
+  };
+  offer_side_roots(w, {"t1", "t2"}, std::fmin(r.t1, r.t2), std::fmax(r.t1, r.t2), w0_v, v_v, range,
+                   height_reason);
   return w;
 }
 
@@ -174,17 +166,9 @@ Vec3 TruncatedCone::normal(const Point3& p) const {
   return side_normal(w - dot(w, axis_) * axis_, 0.0);
 }
 
-// The two rim circles: radius r reaches r·sqrt(1 - v_i²) along axis i around its centre.
+// The two rim circles (round_side.h).
 Aabb TruncatedCone::bounds() const {
-  const Vec3 v = axis_;
-  const auto rim = [&](double r) {
-    const auto reach = [&](double v_i) { return r * std::sqrt(std::max(0.0, 1 - v_i * v_i)); };
-    return Vec3{reach(v.x), reach(v.y), reach(v.z)};
-  };
-  Aabb box{base_ - rim(base_radius_), base_ + rim(base_radius_)};
-  box.expand(top_ - rim(top_radius_));
-  box.expand(top_ + rim(top_radius_));
-  return box;
+  return rim_circles_box(base_, base_radius_, top_, top_radius_, axis_);
 }
 
 }  // namespace rt

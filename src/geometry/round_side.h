@@ -1,0 +1,70 @@
+// The parts shared by the round sides (the cylinder's, the cone's and the truncated cone's):
+// the box of their rim circles, the refined roots of their side quadratic, and the side's
+// roots in a working.
+//
+// Each side is a surface of revolution about a unit axis v whose radius changes linearly with
+// the height h along it, so the three differ only in the coefficients β(W), γ(W) of their
+// quadratic at a point W of the ray (about their own reference point) and in how a root's
+// height is checked; what is done with those is written once, here.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "geometry/aabb.h"
+#include "geometry/working.h"
+#include "math/quadratic.h"
+#include "math/vec3.h"
+
+namespace rt {
+
+// The box of the two rim circles about the axis v: a circle of radius r reaches
+// r·sqrt(1 - v_i²) along world axis i (the length of the i-th unit vector's part orthogonal
+// to v) around its centre. A radius of 0 (a cone's apex) is the centre alone.
+inline Aabb rim_circles_box(const Point3& c0, double r0, const Point3& c1, double r1,
+                            const Vec3& v) {
+  const auto rim = [&](double r) {
+    const auto reach = [&](double v_i) { return r * std::sqrt(std::max(0.0, 1 - v_i * v_i)); };
+    return Vec3{reach(v.x), reach(v.y), reach(v.z)};
+  };
+  Aabb box{c0 - rim(r0), c0 + rim(r0)};
+  box.expand(c1 - rim(r1));
+  box.expand(c1 + rim(r1));
+  return box;
+}
+
+// The roots of α x² + β x + γ = 0, the side's quadratic about W_c, the ray's point at t_c
+// (t = t_c + x; β, γ formed there), in order, each refined once: the quadratic re-formed about
+// the estimate's own point W(x) = W_c + x U, where γ is nearly zero and accurate, and its root
+// nearest zero added. Cheap (two dots), and it recovers the digits γ(W_c) lost when W_c is
+// far from the surface. The first root that `offer(t, W(x))` keeps ends the search.
+// U is W's change per unit t: the ray's direction V, or its radial part M V.
+template <class BetaAt, class GammaAt, class Offer>
+void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c, const Vec3& w_c,
+                         const Vec3& u, BetaAt beta_at, GammaAt gamma_at, Offer offer) {
+  const auto roots = solve_quadratic(alpha, beta_c, gamma_c);
+  if (!roots) return;
+  for (double x : {roots->t0, roots->t1}) {
+    const Vec3 w_x = w_c + x * u;
+    x += root_nearest_zero(alpha, beta_at(w_x), gamma_at(w_x));
+    if (offer(t_c + x, w_c + x * u)) return;
+  }
+}
+
+// A working's two side roots t_a, t_b (named by `names`), in that order: each one's height
+// h = h0 + t (V·v) shown as the term "h(NAME)", then offered, rejected for `height_reason(h)`
+// (empty: on the side) when it is not on the side.
+template <class HeightReason>
+void offer_side_roots(Working& w, const char* const (&names)[2], double t_a, double t_b, double h0,
+                      double v_v, Interval range, HeightReason height_reason) {
+  const double ts[2] = {t_a, t_b};
+  for (int i = 0; i < 2; ++i) {
+    const double h = h0 + ts[i] * v_v;
+    w.term(std::string("h(") + names[i] + ")", h);
+    w.offer(names[i], ts[i], range, height_reason(h));
+  }
+}
+
+}  // namespace rt
