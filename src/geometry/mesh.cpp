@@ -35,6 +35,8 @@
 #include <limits>
 #include <utility>
 
+#include "geometry/triangle.h"
+
 namespace rt {
 
 WatertightRay::WatertightRay(const Ray& ray) : origin(ray.origin) {
@@ -358,17 +360,8 @@ Working Mesh::working(const Ray& ray, Interval t_range) const {
     w.note = "N.V = 0: the ray runs along the triangle's plane (the watertight test's edge hit)";
     return w;
   }
-  const double t = -dot(n, ray.origin - p1) / n_v;
-  const Point3 p = ray.at(t);
-  const Vec3 w1 = p1 - p, w2 = p2 - p, w3 = p3 - p;
-  const double s1 = dot(cross(w1, w2), n);
-  const double s2 = dot(cross(w2, w3), n);
-  const double s3 = dot(cross(w3, w1), n);
-  w.term("s1", s1);
-  w.term("s2", s2);
-  w.term("s3", s3);
-  const bool inside = s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0;
-  w.offer("t", t, t_range, inside ? "" : "outside an edge (some s_i < 0)");
+  // The range as given: the BVH's hit is in it, and the triangle's own t_min is not asked.
+  Triangle::same_sign_working(w, p1, p2, p3, n, ray, n_v, t_range);
   return w;
 }
 

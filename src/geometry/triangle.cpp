@@ -61,20 +61,25 @@ Working Triangle::working(const Ray& ray, Interval t_range) const {
     w.note = "N.V = 0: the ray is parallel to the triangle's plane";
     return w;
   }
-  const double t = dot(p_[0] - ray.origin, normal_) / v_n;
+  const double m = std::fmax(max_component(abs(p_[0])),
+                             std::fmax(max_component(abs(p_[1])), max_component(abs(p_[2]))));
+  same_sign_working(w, p_[0], p_[1], p_[2], normal_, ray, v_n, clamp_t_min(t_range, ray, m));
+  return w;
+}
+
+void Triangle::same_sign_working(Working& w, const Point3& p1, const Point3& p2, const Point3& p3,
+                                 const Vec3& n, const Ray& ray, double v_n, Interval range) {
+  const double t = dot(p1 - ray.origin, n) / v_n;
   const Point3 p = ray.at(t);
-  const Vec3 w1 = p_[0] - p, w2 = p_[1] - p, w3 = p_[2] - p;
-  const double s1 = dot(cross(w1, w2), normal_);
-  const double s2 = dot(cross(w2, w3), normal_);
-  const double s3 = dot(cross(w3, w1), normal_);
+  const Vec3 w1 = p1 - p, w2 = p2 - p, w3 = p3 - p;
+  const double s1 = dot(cross(w1, w2), n);
+  const double s2 = dot(cross(w2, w3), n);
+  const double s3 = dot(cross(w3, w1), n);
   w.term("s1", s1);
   w.term("s2", s2);
   w.term("s3", s3);
   const bool inside = s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0;
-  const double m = std::fmax(max_component(abs(p_[0])),
-                             std::fmax(max_component(abs(p_[1])), max_component(abs(p_[2]))));
-  w.offer("t", t, clamp_t_min(t_range, ray, m), inside ? "" : "outside an edge (some s_i < 0)");
-  return w;
+  w.offer("t", t, range, inside ? "" : "outside an edge (some s_i < 0)");
 }
 
 // The same normal everywhere on the triangle.

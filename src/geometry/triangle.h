@@ -21,6 +21,12 @@ class Triangle final : public Shape {
 
   const Point3& vertex(int i) const { return p_[i]; }
 
+  // The handout's steps for the triangle p1 p2 p3 with unit normal n (N.V = v_n, not 0):
+  // the plane's t, the same-sign values s1, s2, s3 as terms, and t offered in `range`. The
+  // mesh shows its triangles with them too.
+  static void same_sign_working(Working& w, const Point3& p1, const Point3& p2, const Point3& p3,
+                                const Vec3& n, const Ray& ray, double v_n, Interval range);
+
  private:
   Point3 p_[3];
   Vec3 normal_;  // unit
