@@ -163,13 +163,8 @@ Working Cone::working(const Ray& ray, Interval t_range) const {
   const double alpha = v_v * v_v - k * dot(V, V);
   const double beta = 2.0 * (v_v * w0_v - k * dot(V, w0));
   const double gamma = w0_v * w0_v - k * dot(w0, w0);
-  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
   w.term("cos^2(theta)", k);
-  w.term("alpha", alpha);
-  w.term("beta", beta);
-  w.term("gamma", gamma);
-  w.term("discriminant", r.delta);
-  w.term("H", height_);
+  const TextbookRoots r = side_quadratic_terms(w, alpha, beta, gamma, height_);
   const Interval range = clamp_t_min(t_range, ray, magnitude_);
   const double slack = rim_slack(ray, magnitude_);
   if (!r.real) {

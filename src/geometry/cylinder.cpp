@@ -133,12 +133,7 @@ Working Cylinder::working(const Ray& ray, Interval t_range) const {
   const Vec3 m_u0 = u0 - u0_d * d, m_v = V - v_d * d;
   const double alpha = dot(m_v, m_v), beta = 2.0 * dot(m_u0, m_v);
   const double gamma = dot(m_u0, m_u0) - radius_ * radius_;
-  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
-  w.term("alpha", alpha);
-  w.term("beta", beta);
-  w.term("gamma", gamma);
-  w.term("discriminant", r.delta);
-  w.term("H", height_);
+  const TextbookRoots r = side_quadratic_terms(w, alpha, beta, gamma, height_);
   const Interval range = clamp_t_min(t_range, ray, magnitude_);
   const double slack = rim_slack(ray, magnitude_);
   const auto height_reason = [&](double h) -> std::string_view {

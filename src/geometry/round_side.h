@@ -53,6 +53,20 @@ void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c
   }
 }
 
+// A working's side quadratic α t² + β t + γ = 0 about the ray origin, solved as a reader
+// would (textbook_roots), its numbers shown as the terms alpha, beta, gamma, discriminant and
+// the side's height H.
+inline TextbookRoots side_quadratic_terms(Working& w, double alpha, double beta, double gamma,
+                                          double height) {
+  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
+  w.term("alpha", alpha);
+  w.term("beta", beta);
+  w.term("gamma", gamma);
+  w.term("discriminant", r.delta);
+  w.term("H", height);
+  return r;
+}
+
 // A working's two side roots t_a, t_b (named by `names`), in that order: each one's height
 // h = h0 + t (V·v) shown as the term "h(NAME)", then offered, rejected for `height_reason(h)`
 // (empty: on the side) when it is not on the side.

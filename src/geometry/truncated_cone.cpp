@@ -126,13 +126,8 @@ Working TruncatedCone::working(const Ray& ray, Interval t_range) const {
   const double alpha = dot(m_v, m_v) - s * s * v_v * v_v;
   const double beta = 2.0 * (dot(m_w0, m_v) - s * rho0 * v_v);
   const double gamma = dot(m_w0, m_w0) - rho0 * rho0;
-  const TextbookRoots r = textbook_roots(alpha, beta, gamma);
   w.term("s", s);
-  w.term("alpha", alpha);
-  w.term("beta", beta);
-  w.term("gamma", gamma);
-  w.term("discriminant", r.delta);
-  w.term("H", height_);
+  const TextbookRoots r = side_quadratic_terms(w, alpha, beta, gamma, height_);
   if (s == 0.0 && !(alpha > kParallel * dot(V, V))) {
     w.note = "alpha = 0 with s = 0: the ray is parallel to the axis and meets no side";
     return w;
