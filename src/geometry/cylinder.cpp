@@ -65,8 +65,22 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
   assert(height_ > 0.0 && "a cylinder needs base != top");
 }
 
-std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
-  NearestHit nearest(ray, t_range, magnitude_);
+namespace {
+
+// A side candidate at t with radial part M U(t): the full query normalises it (the outward
+// normal), the t-only query needs no normal.
+void offer_side_hit(NearestHit& nearest, double t, const Vec3& radial) {
+  nearest.offer(t, normalize(radial), Cylinder::kSide);
+}
+void offer_side_hit(NearestT& nearest, double t, const Vec3& /*radial*/) {
+  nearest.offer(t, Cylinder::kSide);
+}
+
+}  // namespace
+
+// The side, then the caps, offered to `nearest` (a NearestHit or a NearestT).
+template <class Nearest>
+void Cylinder::find(const Ray& ray, Nearest& nearest) const {
   // Both the side's height range and the caps' discs accept `slack` past the rim (no crack).
   const double slack = rim_slack_at(nearest.m());
   intersect_side(ray, slack, nearest);
@@ -74,11 +88,23 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
     nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
     nearest.offer_disc(top_cap_, slack, kTopCap, kSide);
   }
+}
+
+std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
+  NearestHit nearest(ray, t_range, magnitude_);
+  find(ray, nearest);
   return nearest.hit();
 }
 
+std::optional<double> Cylinder::hit_t(const Ray& ray, Interval t_range) const {
+  NearestT nearest(ray, t_range, magnitude_);
+  find(ray, nearest);
+  return nearest.t();
+}
+
 // The side: α t² + β t + γ = 0, kept where 0 <= h <= H; skipped when the ray is parallel.
-void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest) const {
+template <class Nearest>
+void Cylinder::intersect_side(const Ray& ray, double slack, Nearest& nearest) const {
   const Vec3& V = ray.direction;
   const Vec3& d = axis_;
   // U0 = O - B split along the axis: heights (O-B)·d and V·d, radial parts M(O-B) and MV.
@@ -95,7 +121,7 @@ void Cylinder::intersect_side(const Ray& ray, double slack, NearestHit& nearest)
   const auto offer_side = [&](double t, const Vec3& radial) {
     const double h = u0_d + t * v_d;
     if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
-    nearest.offer(t, normalize(radial), kSide);  // the outward normal is M U, normalised
+    offer_side_hit(nearest, t, radial);  // the outward normal is M U, normalised
     return true;
   };
   // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.

@@ -7,7 +7,6 @@
 
 namespace rt {
 
-class NearestHit;
 
 class Cylinder final : public Shape {
  public:
@@ -19,6 +18,7 @@ class Cylinder final : public Shape {
 
   std::string_view kind_name() const override { return "cylinder"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
@@ -27,8 +27,12 @@ class Cylinder final : public Shape {
   bool capped() const { return capped_; }
 
  private:
+  // Every part's candidates, offered to `nearest`: a NearestHit or a NearestT.
+  template <class Nearest>
+  void find(const Ray& ray, Nearest& nearest) const;
   // The side's candidate hits, offered to `nearest`; `slack` as for rim_slack (offset.h).
-  void intersect_side(const Ray& ray, double slack, NearestHit& nearest) const;
+  template <class Nearest>
+  void intersect_side(const Ray& ray, double slack, Nearest& nearest) const;
 
   Point3 base_;    // B
   Point3 top_;     // T

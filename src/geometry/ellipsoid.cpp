@@ -50,7 +50,11 @@ Ellipsoid::Ellipsoid(const Point3& centre, const Vec3& radii) : centre_(centre),
   gradient_scale_ = 4.0 / (s_min * s_min);
 }
 
-std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
+// The nearest root in t_range, handed with the hit u on the sphere of radius ρ to `report`
+// (as in sphere.cpp: intersect() builds the Hit, hit_t() keeps t alone).
+template <class Report>
+auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
+    -> std::optional<decltype(report(0.0, Vec3{}))> {
   // The ray in the frame of the sphere of radius ρ: O' = (O - C) ⊘ (radii/ρ), V' = V ⊘
   // (radii/ρ); t is unchanged.
   const Vec3 o = divide(ray.origin - centre_, shape_);
@@ -73,8 +77,7 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
     if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;
-      const Vec3 n = normalize(divide(o + t * v, shape_));
-      return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+      return report(t, o + t * v);
     }
   }
   const auto roots = solve_quadratic(a, 2.0 * dot(l, v), l_l - rho2_);
@@ -86,11 +89,20 @@ std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const 
     s += root_nearest_zero(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - rho2_);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    // u = l + s V' is the hit on the sphere of radius ρ; ∇F ∝ u ⊘ radii.
-    const Vec3 n = normalize(divide(l + s * v, shape_));
-    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+    return report(t, l + s * v);  // u = l + s V', the hit on the sphere of radius ρ
   }
   return std::nullopt;
+}
+
+std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [&](double t, const Vec3& u) {
+    const Vec3 n = normalize(divide(u, shape_));  // ∇F ∝ u ⊘ radii
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  });
+}
+
+std::optional<double> Ellipsoid::hit_t(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [](double t, const Vec3&) { return t; });
 }
 
 // The working: the radii, the implicit form's a, b, c about the ray origin in the unit-sphere

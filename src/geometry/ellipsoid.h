@@ -13,6 +13,7 @@ class Ellipsoid final : public Shape {
 
   std::string_view kind_name() const override { return "ellipsoid"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   // n = ∇F / ||∇F||.
   Vec3 normal(const Point3& p) const override;
@@ -22,6 +23,11 @@ class Ellipsoid final : public Shape {
   const Vec3& radii() const { return radii_; }
 
  private:
+  // The nearest root and its point u on the sphere of radius ρ, given to report(t, u).
+  template <class Report>
+  auto nearest(const Ray& ray, Interval t_range, Report report) const
+      -> std::optional<decltype(report(0.0, Vec3{}))>;
+
   Point3 centre_;
   Vec3 radii_;
   Vec3 shape_;         // radii / ρ, ρ = 2^⌊log2 max radius⌋ (ellipsoid.cpp: Scale)

@@ -11,6 +11,10 @@
 // that into a rule: a disc candidate within rounding of a side hit (same_t) never replaces
 // it, so the rim belongs to the side in every build. The tie is with the side only: two
 // discs of one shape are a whole height apart, and the nearer one wins as usual.
+//
+// NearestT is the same accumulator for the t-only query (Shape::hit_t): it keeps the t and
+// the part of the nearest candidate and no normal, with the same rules, so that a shape
+// that offers the same candidates to both gets the same t from both.
 #pragma once
 
 #include <cstdint>
@@ -68,6 +72,48 @@ class NearestHit {
   Interval range_;
   double magnitude_;
   std::optional<Hit> best_;
+};
+
+// NearestHit without the normal and point: the candidates' t and part alone (see the top).
+class NearestT {
+ public:
+  NearestT(const Ray& ray, Interval t_range, double magnitude)
+      : ray_(ray),
+        m_(ray_magnitude(ray, magnitude)),
+        range_(clamp_t_min_at(t_range, ray, m_)),
+        magnitude_(magnitude) {}
+
+  const Interval& range() const { return range_; }
+  double m() const { return m_; }
+
+  // As NearestHit::offer, offer_rim and offer_disc.
+  void offer(double t, std::uint32_t face) {
+    if (!range_.contains(t) || (found_ && !(t < t_))) return;
+    found_ = true;
+    t_ = t;
+    face_ = face;
+  }
+  void offer_rim(double t, std::uint32_t face, std::uint32_t side) {
+    if (found_ && face_ == side && same_t(t, t_, ray_, magnitude_)) return;
+    offer(t, face);
+  }
+  void offer_disc(const Disc& disc, double slack, std::uint32_t face, std::uint32_t side) {
+    if (const auto t = disc.intersect(ray_, slack)) offer_rim(*t, face, side);
+  }
+
+  std::optional<double> t() const {
+    if (!found_) return std::nullopt;
+    return t_;
+  }
+
+ private:
+  const Ray& ray_;
+  double m_;
+  Interval range_;
+  double magnitude_;
+  bool found_ = false;
+  double t_ = 0.0;
+  std::uint32_t face_ = 0;
 };
 
 }  // namespace rt

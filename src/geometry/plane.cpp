@@ -19,7 +19,7 @@ Plane::Plane(const Point3& point, const Vec3& normal) : point_(point), normal_(n
   assert(length_squared(normal) > 0.0 && "a plane needs a non-zero normal");
 }
 
-std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
+std::optional<double> Plane::hit_t(const Ray& ray, Interval t_range) const {
   // V·n = 0: parallel to the plane (or inside it), so no single hit.
   const double v_n = dot(ray.direction, normal_);
   if (v_n == 0.0) return std::nullopt;
@@ -29,8 +29,14 @@ std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
   const Vec3 w = point_ - ray.origin;
   const double t = dot(w, normal_) / v_n;
   if (!t_range.contains(t)) return std::nullopt;
+  return t;
+}
 
-  return Hit{.t = t, .point = ray.at(t), .normal = normal_, .shading_normal = normal_, .face = 0};
+// The hit at hit_t()'s t: the plane's normal everywhere.
+std::optional<Hit> Plane::intersect(const Ray& ray, Interval t_range) const {
+  const std::optional<double> t = hit_t(ray, t_range);
+  if (!t) return std::nullopt;
+  return Hit{.t = *t, .point = ray.at(*t), .normal = normal_, .shading_normal = normal_, .face = 0};
 }
 
 // The working: N.V, then t = -(N.(O - P0)) / (N.V).

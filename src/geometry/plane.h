@@ -12,6 +12,7 @@ class Plane final : public Shape {
 
   std::string_view kind_name() const override { return "plane"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return Aabb::infinite(); }

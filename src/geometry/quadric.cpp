@@ -89,7 +89,11 @@ double Quadric::evaluate(const Point3& p) const {
   return dot(p, apply_q(k_, p)) + 2.0 * dot(linear_part(k_), p) + k_[9];
 }
 
-std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
+// The nearest root in t_range, handed with u = P - P0 there to `report` (as in sphere.cpp:
+// intersect() builds the Hit, hit_t() keeps t alone).
+template <class Report>
+auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
+    -> std::optional<decltype(report(0.0, Vec3{}))> {
   const Vec3& V = ray.direction;
   const double vv = dot(V, V);
   if (!(vv > 0.0)) return std::nullopt;
@@ -119,7 +123,7 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
     if (a == 0.0) return std::nullopt;
     const double t = -2.0 * half_b_at(u0) / a;
     if (!t_range.contains(t)) return std::nullopt;
-    return hit_at(ray, t, u0 + t * V);
+    return report(t, u0 + t * V);
   }
   const auto roots = solve_quadratic(a, 2.0 * half_b_c, c_c);
   if (!roots) return std::nullopt;
@@ -131,9 +135,17 @@ std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
     s += root_nearest_zero(a, 2.0 * half_b_at(u_s), f_at(u_s));
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    return hit_at(ray, t, u_c + s * V);
+    return report(t, u_c + s * V);
   }
   return std::nullopt;
+}
+
+std::optional<Hit> Quadric::intersect(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [&](double t, const Vec3& u) { return hit_at(ray, t, u); });
+}
+
+std::optional<double> Quadric::hit_t(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [](double t, const Vec3&) { return t; });
 }
 
 // Whether F(O) = 0 within rounding (offset.h), u0 = O - P0: F(O) = u0ᵀ Q u0 + 2 g'·u0 + F(P0).

@@ -15,6 +15,7 @@ class Quadric final : public Shape {
 
   std::string_view kind_name() const override { return "quadric"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override { return Aabb::infinite(); }
@@ -25,6 +26,10 @@ class Quadric final : public Shape {
   const std::array<double, 10>& coefficients() const { return k_; }
 
  private:
+  // The nearest root and u = P - P0 there, given to report(t, u) (quadric.cpp).
+  template <class Report>
+  auto nearest(const Ray& ray, Interval t_range, Report report) const
+      -> std::optional<decltype(report(0.0, Vec3{}))>;
   // The hit at t, u = P(t) - P0: the normal ∇F/|∇F|, or facing the ray at a singular point.
   Hit hit_at(const Ray& ray, double t, const Vec3& u) const;
   // Whether the ray's origin, u0 = O - P0, lies on the surface up to rounding.

@@ -1,8 +1,9 @@
 // Shape: the one interface every primitive implements.
 //
 // intersect() returns the nearest hit with t inside the closed interval `t_range`, or
-// nothing; occluded() answers "is there any hit in t_range" for shadow rays and, by
-// default, is built on intersect(). Shapes live in their own (object) frame; the scene
+// nothing; hit_t() returns that hit's t alone, without building the point, normal or face;
+// occluded() answers "is there any hit in t_range" for shadow rays and, by default, is
+// built on hit_t(), which by default is built on intersect(). Shapes live in their own (object) frame; the scene
 // carries each one's world_from_object transform.
 //
 // Everything the scene needs to know about a shape is asked through this interface, never
@@ -38,9 +39,16 @@ class Shape {
   virtual std::string_view kind_name() const = 0;
   // The nearest hit with t in t_range, or std::nullopt.
   virtual std::optional<Hit> intersect(const Ray& ray, Interval t_range) const = 0;
+  // The t of intersect()'s hit, or std::nullopt: the same answer, bit for bit, without the
+  // Hit (no point, no normal). Shapes whose normal costs a square root override it.
+  virtual std::optional<double> hit_t(const Ray& ray, Interval t_range) const {
+    const std::optional<Hit> hit = intersect(ray, t_range);
+    if (!hit) return std::nullopt;
+    return hit->t;
+  }
   // Whether any hit has t in t_range (the shadow query).
   virtual bool occluded(const Ray& ray, Interval t_range) const {
-    return intersect(ray, t_range).has_value();
+    return hit_t(ray, t_range).has_value();
   }
   // The same two queries, adding to *stats (when not null) the work of the shape's own
   // acceleration structure; a shape without one answers as intersect() and occluded() do.

@@ -41,7 +41,12 @@ Sphere::Sphere(const Point3& centre, double radius) : centre_(centre), radius_(r
   assert(radius > 0.0 && "a sphere needs a positive radius");
 }
 
-std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
+// The nearest root in t_range, handed with P - C there (unnormalised) to `report`, whose
+// answer is returned: intersect() builds the Hit from the two, hit_t() keeps t alone, so
+// both take every root from the same arithmetic.
+template <class Report>
+auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
+    -> std::optional<decltype(report(0.0, Vec3{}))> {
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
@@ -63,8 +68,7 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
     if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;
-      const Vec3 n = normalize(f + t * V);
-      return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+      return report(t, f + t * V);
     }
   }
 
@@ -80,10 +84,20 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
     s += root_nearest_zero(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
-    const Vec3 n = normalize(l + s * V);  // (P - C) / r, without forming P first
-    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+    return report(t, l + s * V);  // P - C, without forming P first
   }
   return std::nullopt;
+}
+
+std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [&ray](double t, const Vec3& radial) {
+    const Vec3 n = normalize(radial);  // (P - C) / r
+    return Hit{.t = t, .point = ray.at(t), .normal = n, .shading_normal = n, .face = 0};
+  });
+}
+
+std::optional<double> Sphere::hit_t(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [](double t, const Vec3&) { return t; });
 }
 
 // The working: the handout's a, b, c about the ray origin and its schoolbook roots, then the

@@ -12,6 +12,7 @@ class Sphere final : public Shape {
 
   std::string_view kind_name() const override { return "sphere"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
@@ -20,6 +21,11 @@ class Sphere final : public Shape {
   double radius() const { return radius_; }
 
  private:
+  // The nearest root and P - C there, given to report(t, radial) (sphere.cpp).
+  template <class Report>
+  auto nearest(const Ray& ray, Interval t_range, Report report) const
+      -> std::optional<decltype(report(0.0, Vec3{}))>;
+
   Point3 centre_;  // C
   double radius_;  // r
 };

@@ -19,6 +19,7 @@
 #include "geometry/triangle.h"
 
 #include <cassert>
+#include <utility>
 
 #include "geometry/offset.h"
 
@@ -29,7 +30,9 @@ Triangle::Triangle(const Point3& p1, const Point3& p2, const Point3& p3)
   assert(length_squared(cross(p2 - p1, p3 - p1)) > 0.0 && "a triangle needs a non-zero area");
 }
 
-std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
+// The hit's t and point, when P(t) is inside: intersect() and hit_t() share them.
+std::optional<std::pair<double, Point3>> Triangle::nearest(const Ray& ray,
+                                                           Interval t_range) const {
   // The plane of the triangle: t = (w·n) / (V·n), no hit when V·n = 0.
   const double v_n = dot(ray.direction, normal_);
   if (v_n == 0.0) return std::nullopt;
@@ -48,7 +51,23 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
   const double s3 = dot(cross(w3, w1), normal_);
   if (!(s1 >= 0.0 && s2 >= 0.0 && s3 >= 0.0)) return std::nullopt;
 
-  return Hit{.t = t, .point = p, .normal = normal_, .shading_normal = normal_, .face = 0};
+  return std::pair{t, p};
+}
+
+std::optional<Hit> Triangle::intersect(const Ray& ray, Interval t_range) const {
+  const auto found = nearest(ray, t_range);
+  if (!found) return std::nullopt;
+  return Hit{.t = found->first,
+             .point = found->second,
+             .normal = normal_,
+             .shading_normal = normal_,
+             .face = 0};
+}
+
+std::optional<double> Triangle::hit_t(const Ray& ray, Interval t_range) const {
+  const auto found = nearest(ray, t_range);
+  if (!found) return std::nullopt;
+  return found->first;
 }
 
 // The working: the plane's t, then the three same-sign values s1, s2, s3.

@@ -4,6 +4,8 @@
 // normalised, so vertices listed counter-clockwise seen from a side face that side.
 #pragma once
 
+#include <utility>
+
 #include "geometry/shape.h"
 
 namespace rt {
@@ -15,6 +17,7 @@ class Triangle final : public Shape {
 
   std::string_view kind_name() const override { return "triangle"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
@@ -28,6 +31,9 @@ class Triangle final : public Shape {
                                 const Vec3& n, const Ray& ray, double v_n, Interval range);
 
  private:
+  // The hit's t and P(t), when P(t) is inside (triangle.cpp).
+  std::optional<std::pair<double, Point3>> nearest(const Ray& ray, Interval t_range) const;
+
   Point3 p_[3];
   Vec3 normal_;  // unit
 };

@@ -14,6 +14,7 @@ rayterm_add_test(geometry
     disc_test.cpp
     nearest_hit_test.cpp
     shape_test.cpp
+    hit_t_test.cpp
     mesh_test.cpp
     bvh_test.cpp
   LIBS rayterm_geometry
