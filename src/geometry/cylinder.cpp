@@ -160,8 +160,9 @@ Working Cylinder::working(const Ray& ray, Interval t_range) const {
   const double alpha = dot(m_v, m_v), beta = 2.0 * dot(m_u0, m_v);
   const double gamma = dot(m_u0, m_u0) - radius_ * radius_;
   const TextbookRoots r = side_quadratic_terms(w, alpha, beta, gamma, height_);
-  const Interval range = clamp_t_min(t_range, ray, magnitude_);
-  const double slack = rim_slack(ray, magnitude_);
+  const double m = ray_magnitude(ray, magnitude_);
+  const Interval range = clamp_t_min_at(t_range, ray, m);
+  const double slack = rim_slack_at(m);
   const auto height_reason = [&](double h) -> std::string_view {
     return h >= -slack && h <= height_ + slack ? "" : "outside the height (0 <= h <= H)";
   };
@@ -176,7 +177,7 @@ Working Cylinder::working(const Ray& ray, Interval t_range) const {
        {std::pair{"t (cap h = 0)", &base_cap_}, std::pair{"t (cap h = H)", &top_cap_}}) {
     if (v_d == 0.0) continue;
     const double t = -dot(ray.origin - cap->centre, cap->normal) / dot(V, cap->normal);
-    const bool inside = cap->intersect(ray, slack).has_value();
+    const bool inside = cap->intersect(ray, slack, m).has_value();
     w.offer(name, t, range, inside ? "" : "outside the cap's rim (|M U|^2 > R^2)");
   }
   return w;

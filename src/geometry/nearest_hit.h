@@ -61,7 +61,7 @@ class NearestHit {
   // A disc that meets part `side` along its rim: its crossing, if any, offered as by
   // offer_rim() with the disc's normal.
   void offer_disc(const Disc& disc, double slack, std::uint32_t face, std::uint32_t side) {
-    if (const auto t = disc.intersect(ray_, slack)) offer_rim(*t, disc.normal, face, side);
+    if (const auto t = disc.intersect(ray_, slack, m_)) offer_rim(*t, disc.normal, face, side);
   }
 
   const std::optional<Hit>& hit() const { return best_; }
@@ -98,7 +98,7 @@ class NearestT {
     offer(t, face);
   }
   void offer_disc(const Disc& disc, double slack, std::uint32_t face, std::uint32_t side) {
-    if (const auto t = disc.intersect(ray_, slack)) offer_rim(*t, face, side);
+    if (const auto t = disc.intersect(ray_, slack, m_)) offer_rim(*t, face, side);
   }
 
   std::optional<double> t() const {

@@ -61,6 +61,11 @@ const DiscCase kCases[] = {
     {"huge, on the rim", {{0, 0, 0}, {0, 0, 1}, kHuge}, {{0, -kHuge, 1}, {0, 0, -1}}, 0.0, 1.0},
     {"huge, outside", {{0, 0, 0}, {0, 0, 1}, kHuge}, {{2 * kHuge, 0, 1}, {0, 0, -1}}, 0.0,
      std::nullopt},
+    // An origin in the disc's plane crosses it only at the origin: never a hit, at any angle.
+    {"from a point of the disc, at 1e-8", kUnit, {{0.5, 0, 0}, {1, 0, -1e-8}}, 0.0,
+     std::nullopt},
+    {"from a point of the disc, head on", kUnit, {{0.5, 0.25, 0}, {0, 0, 1}}, 0.0,
+     std::nullopt},
 };
 // clang-format on
 
@@ -70,6 +75,26 @@ TEST(Disc, HandComputedTable) {
     const std::optional<double> t = c.disc.intersect(c.ray, c.slack);
     CHECK_EQ(t.has_value(), c.t.has_value());
     if (t && c.t) CHECK_EQ(*t, *c.t);
+  }
+}
+
+// A ray from a point of a tilted disc, whose (O - C)·n is not exactly zero: at angles down
+// to 1e-8 it was "hit" at t ≈ ε/θ, its own origin; now never, leaving or entering, while a
+// ray from just off the plane (a shadow ray's offset, 1024 ε) still crosses it.
+TEST(Disc, RaysFromTheDiscNeverHitTheirOrigin) {
+  const Disc tilted{{0.3, -0.2, 0.1}, rt::normalize(Vec3{1, 2, 3}), 0.9};
+  const Vec3 across = rt::normalize(rt::cross(tilted.normal, Vec3{0, 0, 1}));
+  const Point3 o = tilted.centre + 0.4 * across;
+  for (const double angle : {1e-8, 1e-6, 1e-3, 0.5}) {
+    TEST_CONTEXT("angle " << angle);
+    for (const double side : {1.0, -1.0}) {
+      const Vec3 v = across + (side * angle) * tilted.normal;
+      CHECK(!tilted.intersect({o, v}, 0.0, 1.0).has_value());
+    }
+    const Point3 above = o + 1e-12 * tilted.normal;  // far outside the band
+    const auto t = tilted.intersect({above, -angle * tilted.normal}, 0.0, 1.0);
+    REQUIRE(t.has_value());
+    CHECK_NEAR(*t, 1e-12 / angle, 1e-4 * (1e-12 / angle));  // o itself is off by ~ε
   }
 }
 

@@ -223,3 +223,75 @@ TEST(OnSurface, EveryQuadricLeavesAndEntersAtEveryScale) {
     CHECK_EQ(t.failures, 0L);
   }
 }
+
+// Rays that start on a cylinder's cap (the disc rule of disc.h): tilted capped cylinders at
+// scales 1e-4 … 1e6, origins on the top cap within half the radius of its centre, leaving
+// (upward, away from the solid) or entering at angles θ from 1e-8 to 0.3 to the cap, and in
+// the cap's plane (θ = 0). The origin itself is never a hit: a leaving ray misses, an
+// entering one reaches the side, at the root of |M(O - B) + t MV|² = R² found in long
+// double (within half a radius of the centre and below 0.3 rad the ray meets the side above
+// the base), and a ray in the plane leaves through the rim, on the side as well.
+TEST(OnSurface, CylinderCapsLeaveAndEnterAtEveryScale) {
+  long leaving = 0, entering = 0, failures = 0;
+  double worst = 0;
+  std::string first;
+  for (double s = 1e-4; s <= 1e6; s *= 100) {
+    std::mt19937_64 e(7 + static_cast<unsigned>(std::log10(s) + 4));
+    const Point3 b = s * Vec3{3, -2, 7};
+    const Vec3 d = rt::normalize(Vec3{1, 2, 3});
+    const double height = 4 * s, radius = s;
+    const Point3 top = b + height * d;
+    const rt::Cylinder cylinder(b, top, radius);
+    // Two unit vectors across the axis.
+    const Vec3 x = rt::normalize(rt::cross(d, Vec3{0, 0, 1})), y = rt::cross(d, x);
+    for (int i = 0; i < kRaysPerScale; ++i) {
+      const double a = uniform(e, 0, 6.283185307179586), r = uniform(e, 0, 0.5) * radius;
+      const Point3 o = top + (r * std::cos(a)) * x + (r * std::sin(a)) * y;
+      const double heading = uniform(e, 0, 6.283185307179586);
+      const Vec3 tau = std::cos(heading) * x + std::sin(heading) * y;
+      const double theta = i % 8 == 0 ? 0.0 : std::exp(uniform(e, std::log(1e-8), std::log(0.3)));
+      const double speed = uniform(e, 0.5, 2) * s;
+      for (const double side : {1.0, -1.0}) {  // leaving (+d), entering (-d)
+        const Ray ray{o, speed * (std::cos(theta) * tau + (side * std::sin(theta)) * d)};
+        const auto got = cylinder.intersect(ray, rt::Interval::positive());
+        const std::string where = "scale " + std::to_string(s) + ", θ " + std::to_string(theta) +
+                                  (side > 0 ? " leaving" : " entering");
+        if (side > 0 && theta > 0) {
+          ++leaving;
+          if (got && failures++ == 0) first = where + ": hit at t " + std::to_string(got->t);
+          continue;
+        }
+        ++entering;
+        // The side's far root in long double: α t² + β t + γ = 0 about O - B.
+        LD mu[3], mv[3], alpha = 0, beta = 0, gamma = 0, ud = 0, vd = 0;
+        const LD u[3] = {LD(o.x) - b.x, LD(o.y) - b.y, LD(o.z) - b.z};
+        const LD v[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+        const LD ld[3] = {d.x, d.y, d.z};
+        for (int k = 0; k < 3; ++k) ud += u[k] * ld[k], vd += v[k] * ld[k];
+        for (int k = 0; k < 3; ++k) {
+          mu[k] = u[k] - ud * ld[k];
+          mv[k] = v[k] - vd * ld[k];
+          alpha += mv[k] * mv[k];
+          beta += 2 * mu[k] * mv[k];
+          gamma += mu[k] * mu[k];
+        }
+        gamma -= LD(radius) * radius;
+        const LD want = (-beta + std::sqrt(beta * beta - 4 * alpha * gamma)) / (2 * alpha);
+        if (!got) {
+          if (failures++ == 0) first = where + ": missed";
+          continue;
+        }
+        const double relative = static_cast<double>(std::fabs((got->t - want) / want));
+        worst = std::fmax(worst, relative);
+        if (!(relative <= 1e-12) && failures++ == 0) {
+          first = where + ": t " + std::to_string(got->t) + ", want " +
+                  std::to_string(static_cast<double>(want));
+        }
+      }
+    }
+  }
+  std::printf("  on the cylinder's cap %6ld leaving (no hit) %6ld entering or in the plane: "
+              "t worst %.2e relative%s%s\n",
+              leaving, entering, worst, failures ? "  FAIL: " : "", first.c_str());
+  CHECK_EQ(failures, 0L);
+}
