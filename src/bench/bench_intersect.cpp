@@ -1,10 +1,13 @@
 // `rayterm bench intersect [--rays N]`: for each quadric shape, the handout's textbook
 // formulation (direct a, b, c from the ray origin and the schoolbook (-b - sqrt Δ)/2a) against
-// the product's stable shape: nanoseconds per ray, and the worst and mean relative error of t
+// the product's stable shape, both its t-only query (hit_t, what a shadow ray asks) and its
+// full closest hit (intersect: t, point, normal): nanoseconds per ray, their ratios to the
+// textbook's, and the worst and mean relative error of t (the two queries' t are the same)
 // over rays from 1e1 to 1e8 sizes away (the stress suite's distance categories). The
 // reference is a long-double Newton polish of the implicit function F(O + tV) = 0, F written
 // about the shape's centre. A textbook miss where the reference hits counts as error 1.
 // The textbook versions live here only, as the baseline; the product never uses them.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -81,7 +84,7 @@ struct Case {
 
 struct Row {
   std::string shape;
-  std::function<std::optional<double>(const Ray&)> textbook, stable;
+  std::function<std::optional<double>(const Ray&)> textbook, t_only, stable;
   std::function<LD(const LD o[3], const LD v[3], LD t)> f;  // F(O + tV), about the centre
 };
 
@@ -89,20 +92,30 @@ struct Stats {
   double ns = 0, worst = 0, mean = 0;
 };
 
+// ns/ray: the cases in chunks of 256, each chunk timed 7 times and its fastest run kept, so
+// that a run the scheduler interrupted (the machine is shared) does not count.
 Stats measure(const std::function<std::optional<double>(const Ray&)>& fn,
               const std::vector<Case>& cases) {
   Stats s;
   volatile double sink = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int rep = 0; rep < 5; ++rep) {
-    for (const Case& c : cases) {
-      const auto t = fn(c.ray);
-      sink = sink + (t ? *t : 0.0);
+  constexpr std::size_t kChunk = 256;
+  double total = 0;
+  for (std::size_t begin = 0; begin < cases.size(); begin += kChunk) {
+    const std::size_t end = std::min(cases.size(), begin + kChunk);
+    double fastest = 0;
+    for (int rep = 0; rep < 7; ++rep) {
+      const auto start = std::chrono::steady_clock::now();
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto t = fn(cases[i].ray);
+        sink = sink + (t ? *t : 0.0);
+      }
+      const double ns = std::chrono::duration<double, std::nano>(
+                            std::chrono::steady_clock::now() - start).count();
+      if (rep == 0 || ns < fastest) fastest = ns;
     }
+    total += fastest;
   }
-  const auto ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() -
-                                                          start).count();
-  s.ns = ns / (5.0 * static_cast<double>(cases.size()));
+  s.ns = total / static_cast<double>(std::max<std::size_t>(1, cases.size()));
   for (const Case& c : cases) {
     const auto t = fn(c.ray);
     const double e = t ? static_cast<double>(std::fabs((*t - c.t_ref) / c.t_ref)) : 1.0;
@@ -133,11 +146,14 @@ int bench_intersect(const std::vector<std::string>& args) {
   const Cone cone(base, apex, R, false);
   const Quadric quad(quadric);
   const Interval all = Interval::positive();
-  const auto hit_t = [&](const Shape& s) {
+  const auto full = [&](const Shape& s) {
     return [&s, all](const Ray& r) -> std::optional<double> {
       const auto h = s.intersect(r, all);
       return h ? std::optional<double>(h->t) : std::nullopt;
     };
+  };
+  const auto t_only = [&](const Shape& s) {
+    return [&s, all](const Ray& r) { return s.hit_t(r, all); };
   };
   const LD lc[3] = {C.x, C.y, C.z}, la[3] = {axis.x, axis.y, axis.z};
   const auto sph = [lc](const LD o[3], const LD v[3], LD t) {
@@ -167,21 +183,24 @@ int bench_intersect(const std::vector<std::string>& args) {
     return h * h - LD(k) * s;
   };
   const Row rows[] = {
-      {"sphere", [&](const Ray& r) { return textbook_sphere(r, C, 1.0); }, hit_t(sphere), sph},
+      {"sphere", [&](const Ray& r) { return textbook_sphere(r, C, 1.0); }, t_only(sphere),
+       full(sphere), sph},
       {"ellipsoid", [&](const Ray& r) { return textbook_ellipsoid(r, C, radii); },
-       hit_t(ellipsoid), ell},
+       t_only(ellipsoid), full(ellipsoid), ell},
       {"cylinder", [&](const Ray& r) { return textbook_cylinder(r, C - H * axis, axis, R); },
-       hit_t(cylinder), cyl},
-      {"cone", [&](const Ray& r) { return textbook_cone(r, apex, axis, k); }, hit_t(cone), con},
-      {"quadric", [&](const Ray& r) { return textbook_quadric(r, quadric); }, hit_t(quad), sph},
+       t_only(cylinder), full(cylinder), cyl},
+      {"cone", [&](const Ray& r) { return textbook_cone(r, apex, axis, k); }, t_only(cone),
+       full(cone), con},
+      {"quadric", [&](const Ray& r) { return textbook_quadric(r, quadric); }, t_only(quad),
+       full(quad), sph},
   };
 
   std::printf("rayterm bench intersect: %d rays per shape, distances 1e1..1e8 sizes, seed 5\n",
               8 * per_distance);
-  std::printf("| shape     | textbook ns/ray | stable ns/ray | textbook worst | textbook mean |"
-              " stable worst | stable mean |\n");
-  std::printf("|-----------|----------------:|--------------:|---------------:|--------------:|"
-              "-------------:|------------:|\n");
+  std::printf("| shape     | textbook ns/ray | t-only ns/ray | full ns/ray | t-only / textbook |"
+              " full / textbook | textbook worst | textbook mean | stable worst | stable mean |\n");
+  std::printf("|-----------|----------------:|--------------:|------------:|------------------:|"
+              "----------------:|---------------:|--------------:|-------------:|------------:|\n");
   for (const Row& row : rows) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -211,9 +230,12 @@ int bench_intersect(const std::vector<std::string>& args) {
         cases.push_back({ray, tr});
       }
     }
-    const Stats a = measure(row.textbook, cases), b = measure(row.stable, cases);
-    std::printf("| %-9s | %15.1f | %13.1f | %14.2e | %13.2e | %12.2e | %11.2e |\n",
-                row.shape.c_str(), a.ns, b.ns, a.worst, a.mean, b.worst, b.mean);
+    const Stats a = measure(row.textbook, cases), t = measure(row.t_only, cases),
+                b = measure(row.stable, cases);
+    std::printf("| %-9s | %15.1f | %13.1f | %11.1f | %16.2fx | %14.2fx | %14.2e | %13.2e |"
+                " %12.2e | %11.2e |\n",
+                row.shape.c_str(), a.ns, t.ns, b.ns, t.ns / a.ns, b.ns / a.ns, a.worst, a.mean,
+                b.worst, b.mean);
   }
   return 0;
 }
