@@ -128,11 +128,10 @@ void Cylinder::intersect_side(const Ray& ray, double slack, Nearest& nearest) co
   const double t_c = -dot(m_u0, m_v) / alpha;
   const Vec3 l = m_u0 + t_c * m_v;
   const double l_l = dot(l, l);
-  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B). γ(O) is first rebuilt
-  // as l·l - R² + α t_c² (|M(O-B)|² = l·l + α t_c²), and formed exactly only when small.
-  const double alpha_tc2 = alpha * t_c * t_c;
-  if (may_be_on_surface(l_l - r2 + alpha_tc2, l_l + alpha_tc2 + r2, nearest.m())) {
-    const double mu_mu = dot(m_u0, m_u0);
+  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B). γ(O) = |M(O-B)|² - R²
+  // needs no t_c, so the cheap band runs beside the division, and ||∇F||₁ only inside it.
+  const double mu_mu = dot(m_u0, m_u0);
+  if (may_be_on_surface(mu_mu - r2, mu_mu + r2, nearest.m())) {
     if (origin_on_surface(mu_mu - r2, 2.0 * norm_l1(m_u0), mu_mu + r2, nearest.m())) {
       offer_side(2.0 * t_c, m_u0 + (2.0 * t_c) * m_v);
       return;

@@ -68,12 +68,11 @@ auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
   const double t_c = -dot(o, v) / a;
   const Vec3 l = o + t_c * v;
   const double l_l = dot(l, l);
-  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ). F(O) is
-  // first rebuilt as l·l - ρ² + a t_c²; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and
-  // |O'|² + ρ² <= that plus m².
-  const double a_tc2 = a * t_c * t_c;
-  if (may_be_on_surface(l_l - rho2_ + a_tc2, (l_l + a_tc2) * gradient_scale_, m)) {
-    const double o_o = dot(o, o);
+  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ). F(O) =
+  // O'·O' - ρ² needs no t_c; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and |O'|² + ρ² <= that
+  // plus m².
+  const double o_o = dot(o, o);
+  if (may_be_on_surface(o_o - rho2_, o_o * gradient_scale_, m)) {
     if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;

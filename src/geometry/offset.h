@@ -104,10 +104,11 @@ inline bool origin_on_surface(double f_origin, double gradient_l1, double f_term
   return std::fabs(f_origin) <= kShapeErrorBound * m * gradient_l1 + 8.0 * kEpsilon * f_terms;
 }
 
-// A cheap necessary condition for origin_on_surface(), so that most rays skip forming F(O)
-// and ∇F(O): `f_estimate` is F(O) rebuilt from values the closest-approach path has anyway
-// (F(O) = a t_c² - b_c t_c + c_c, the quadratic about the closest approach evaluated at
-// s = -t_c), and `size` is at least g²/12 and f_terms (up to the part of f_terms that m²
+// A cheap necessary condition for origin_on_surface(), so that most rays skip forming ∇F(O)
+// (and a quadric's F(O)): `f_estimate` is F(O) itself where it costs a dot product (sphere,
+// ellipsoid, cylinder: |f|² - r², formed beside the closest approach's division), or F(O)
+// rebuilt from values the closest-approach path has anyway (a quadric: a t_c² - b_c t_c +
+// c_c, the quadratic about the closest approach at s = -t_c), and `size` is at least g²/12 and f_terms (up to the part of f_terms that m²
 // bounds), g = ||∇F(O)||₁. Why it is safe: with 2 m x <= m² + x², x = g/(2√3), the band
 // 16ε·m·g + 8ε·f_terms is at most 28ε (m² + size) + 8ε (m² + size) = 36ε (m² + size), and
 // the estimate differs from the computed F(O) by a few ε·size of rounding. A band of

@@ -116,8 +116,8 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
 
   // An origin on the quadric: the roots are 0 and -b/a; ∇F = 2 (Q u0 + g'). F(O) is first
   // rebuilt as a t_c² - b_c t_c + c_c (u0 = u_c - t_c V). With |Qij| < 2 (Scale), ||∇F||₁²/12
-  // and the terms of F(O) are at most 80 |u0|² + size0_, |u0|² = |u_c|² + (V·V) t_c².
-  const double u0_u0 = dot(u_c, u_c) + vv * t_c * t_c;
+  // and the terms of F(O) are at most 80 |u0|² + size0_ (|u0|² formed from u0, not u_c).
+  const double u0_u0 = dot(u0, u0);
   if (may_be_on_surface((a * t_c - 2.0 * half_b_c) * t_c + c_c, 80.0 * u0_u0 + size0_, m) &&
       origin_on_surface_at(u0, m)) {
     if (a == 0.0) return std::nullopt;

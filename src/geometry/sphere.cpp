@@ -60,11 +60,10 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3 l = f + t_c * V;
   const double l_l = dot(l, l);
 
-  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f. F(O) is first
-  // rebuilt as l·l - r² + a t_c² (|f|² = l·l + a t_c²), and formed exactly only when small.
-  const double a_tc2 = a * t_c * t_c;
-  if (may_be_on_surface(l_l - r2 + a_tc2, l_l + a_tc2 + r2, m)) {
-    const double f_f = dot(f, f);
+  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f. F(O) = f·f - r²
+  // needs no t_c, so the cheap band runs beside the division, and ||∇F||₁ only inside it.
+  const double f_f = dot(f, f);
+  if (may_be_on_surface(f_f - r2, f_f + r2, m)) {
     if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;
