@@ -236,7 +236,7 @@ TEST(OnSurface, CylinderCapsLeaveAndEnterAtEveryScale) {
   double worst = 0;
   std::string first;
   for (double s = 1e-4; s <= 1e6; s *= 100) {
-    std::mt19937_64 e(7 + static_cast<unsigned>(std::log10(s) + 4));
+    stress::Rng e(7 + static_cast<std::uint32_t>(std::log10(s) + 4));
     const Point3 b = s * Vec3{3, -2, 7};
     const Vec3 d = rt::normalize(Vec3{1, 2, 3});
     const double height = 4 * s, radius = s;
@@ -245,12 +245,12 @@ TEST(OnSurface, CylinderCapsLeaveAndEnterAtEveryScale) {
     // Two unit vectors across the axis.
     const Vec3 x = rt::normalize(rt::cross(d, Vec3{0, 0, 1})), y = rt::cross(d, x);
     for (int i = 0; i < kRaysPerScale; ++i) {
-      const double a = uniform(e, 0, 6.283185307179586), r = uniform(e, 0, 0.5) * radius;
+      const double a = e.uniform(0, 6.283185307179586), r = e.uniform(0, 0.5) * radius;
       const Point3 o = top + (r * std::cos(a)) * x + (r * std::sin(a)) * y;
-      const double heading = uniform(e, 0, 6.283185307179586);
+      const double heading = e.uniform(0, 6.283185307179586);
       const Vec3 tau = std::cos(heading) * x + std::sin(heading) * y;
-      const double theta = i % 8 == 0 ? 0.0 : std::exp(uniform(e, std::log(1e-8), std::log(0.3)));
-      const double speed = uniform(e, 0.5, 2) * s;
+      const double theta = i % 8 == 0 ? 0.0 : e.log_uniform(1e-8, 0.3);
+      const double speed = e.uniform(0.5, 2) * s;
       for (const double side : {1.0, -1.0}) {  // leaving (+d), entering (-d)
         const Ray ray{o, speed * (std::cos(theta) * tau + (side * std::sin(theta)) * d)};
         const auto got = cylinder.intersect(ray, rt::Interval::positive());
