@@ -1,5 +1,7 @@
 #include "app/load_progress.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <utility>
@@ -47,6 +49,10 @@ LoadProgress::LoadProgress(std::string name, int fd, bool enabled)
   if (enabled) thread_ = std::thread([this] { draw_until_done(); });
 }
 
+LoadProgress LoadProgress::on_stderr(std::string name) {
+  return LoadProgress(std::move(name), STDERR_FILENO, is_terminal(STDERR_FILENO));
+}
+
 LoadProgress::~LoadProgress() {
   if (!thread_.joinable()) return;
   {
@@ -63,6 +69,23 @@ ReadProgress LoadProgress::reporter() {
     total_.store(total, std::memory_order_relaxed);
     if (total != 0 && done >= total) read_all_.store(true, std::memory_order_relaxed);
   };
+}
+
+ProgressFor LoadProgress::files() {
+  return [this](const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    start_file(slash == std::string::npos ? path : path.substr(slash + 1));
+    return reporter();
+  };
+}
+
+// The figures of the last file are dropped with its name: the new file starts at 0 bytes.
+void LoadProgress::start_file(std::string name) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  name_ = std::move(name);
+  done_.store(0, std::memory_order_relaxed);
+  total_.store(0, std::memory_order_relaxed);
+  read_all_.store(false, std::memory_order_relaxed);
 }
 
 // Waits out the delay, then redraws the line in place until stopped; erases it at the end.

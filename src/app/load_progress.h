@@ -6,7 +6,8 @@
 //
 // The readers report the bytes read (ReadProgress, scene/source_file.h) from the loading
 // thread; a thread of the bar's own draws, so that the bar also moves while a file is parsed
-// and nothing calls back.
+// and nothing calls back. A load that reads several files (a scene and its meshes) shows each
+// in turn, under its own name.
 #pragma once
 
 #include <atomic>
@@ -32,17 +33,23 @@ class LoadProgress {
  public:
   // Draws to `fd` (when `enabled`) the loading of the file called `name`.
   LoadProgress(std::string name, int fd, bool enabled);
+  // The bar of rayterm's loads: on stderr, and only when stderr is a terminal.
+  static LoadProgress on_stderr(std::string name);
   ~LoadProgress();  // Stops drawing and erases the bar.
   LoadProgress(const LoadProgress&) = delete;
   LoadProgress& operator=(const LoadProgress&) = delete;
 
   // What to give the reader; it only stores the figures.
   ReadProgress reporter();
+  // What to give a load that reads several files: each file's reporter, the bar renamed
+  // after the file (its last path component) and started afresh.
+  ProgressFor files();
 
  private:
   void draw_until_done();
+  void start_file(std::string name);
 
-  std::string name_;
+  std::string name_;  // guarded by mutex_
   int fd_;
   std::atomic<std::uint64_t> done_{0}, total_{0};
   std::atomic<bool> read_all_{false};

@@ -136,8 +136,8 @@ std::variant<rt::Scene, rt::ParseError> load(const rt::Command& cmd) {
   model.smooth = cmd.smooth;
   auto scene = [&] {
     // The bar is erased (its thread ended) before any warning is printed.
-    rt::LoadProgress progress(scene_label(cmd), STDERR_FILENO, rt::is_terminal(STDERR_FILENO));
-    model.progress = progress.reporter();
+    auto progress = rt::LoadProgress::on_stderr(scene_label(cmd));
+    model.progress = progress.files();
     return rt::load_scene_or_model(*cmd.scene_path, model, &warnings);
   }();
   print_warnings(warnings);
@@ -443,7 +443,10 @@ int run_stats(const rt::Command& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
   std::variant<rt::Scene, rt::ParseError> loaded = rt::ParseError{};
   if (rt::format_from_name(path) == rt::FileFormat::Nff) {
-    auto nff = rt::load_nff(path);
+    auto nff = [&] {
+      auto progress = rt::LoadProgress::on_stderr(scene_label(cmd));
+      return rt::load_nff(path, progress.reporter());
+    }();
     if (auto* n = std::get_if<rt::NffScene>(&nff)) {
       print_warnings(n->warnings);
       report.primitives = n->primitives;

@@ -364,7 +364,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
   auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'",
-                               read_limits(path.string()));
+                               read_limits(path.string()),
+                               b.progress ? b.progress(path.string()) : ReadProgress{});
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   const std::string& bytes = std::get<std::string>(text);
   const FileFormat format = mesh_format(path.string(), bytes);

@@ -181,8 +181,8 @@ Scene model_scene(MeshData mesh, const std::string& name, const ModelOptions& op
 std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
                                                     const ModelOptions& options,
                                                     std::vector<ParseError>* warnings) {
-  std::variant<std::string, ParseError> read =
-      read_source_file(path, "file", read_limits(path), options.progress);
+  std::variant<std::string, ParseError> read = read_source_file(
+      path, "file", read_limits(path), options.progress ? options.progress(path) : ReadProgress{});
   if (auto* e = std::get_if<ParseError>(&read)) return std::move(*e);
   const std::string& bytes = std::get<std::string>(read);
   std::optional<FileFormat> format = format_from_name(path);
@@ -191,7 +191,7 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
     return ParseError{{path, 1, 1},
                       "cannot tell what kind of file this is: rayterm opens " + format_list()};
   }
-  if (*format == FileFormat::Scene) return parse_scene(bytes, path, warnings);
+  if (*format == FileFormat::Scene) return parse_scene(bytes, path, warnings, options.progress);
   if (*format == FileFormat::Nff) return nff_scene(bytes, path, warnings);
   std::variant<MeshFile, ParseError> loaded = parse_mesh_file(bytes, *format, path);
   if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);

@@ -22,7 +22,7 @@ struct ModelOptions {
   bool ground = false;    // --ground: a plane under the model
   UpAxis up = UpAxis::Y;  // --up: the model's up axis, up on screen
   bool smooth = false;    // --smooth: weld equal vertices and average their normals
-  ReadProgress progress;  // told how much of the file is read (source_file.h)
+  ProgressFor progress;   // told how much of each file is read (source_file.h)
 };
 
 // The scene around a mesh, named `name` (the file's stem), as described above. The camera

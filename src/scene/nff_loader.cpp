@@ -413,8 +413,8 @@ std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::s
   return NffReader(text, file_name).read();
 }
 
-std::variant<NffScene, ParseError> load_nff(const std::string& path) {
-  auto file = read_source_file(path);
+std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {
+  auto file = read_source_file(path, "file", {}, progress);
   if (auto* e = std::get_if<ParseError>(&file)) return std::move(*e);
   return parse_nff(std::get<std::string>(file), path);
 }

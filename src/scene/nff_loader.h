@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -33,7 +34,8 @@ struct NffScene {
 // nodes; every polygon, triangulated, goes into one mesh node with a material per face.
 std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name);
 
-// Reads (through read_source_file) and parses the NFF file at `path`.
-std::variant<NffScene, ParseError> load_nff(const std::string& path);
+// Reads (through read_source_file, told to `progress`) and parses the NFF file at `path`.
+std::variant<NffScene, ParseError> load_nff(const std::string& path,
+                                            const ReadProgress& progress = {});
 
 }  // namespace rt

@@ -81,8 +81,10 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 }
 
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
-                                            std::vector<ParseError>* warnings) {
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress) {
   SceneBuilder b(file_name);
+  b.progress = progress;
   for (const TokenLine& line : tokenize(text)) {
     if (std::optional<ParseError> e = parse_line(b, line)) return *e;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -17,8 +18,10 @@ namespace rt {
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name);
 // The same, also returning the warnings (not errors) in `warnings`, e.g. "12 degenerate
 // triangles skipped" for a mesh; the caller prints them as FILE:LINE:COL: warning: ….
+// `progress`, when given, reports the reading of each mesh file a `mesh` line names.
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
-                                            std::vector<ParseError>* warnings);
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress = {});
 
 // Reads and parses a file. A file that cannot be read is a ParseError located at 1:1 of
 // that file, its message naming the reason.

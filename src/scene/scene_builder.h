@@ -16,6 +16,7 @@
 #include "geometry/shape.h"
 #include "math/vec3.h"
 #include "scene/scene.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 #include "scene/statement.h"
 
@@ -32,6 +33,8 @@ class SceneBuilder {
   Scene scene;
   // Warnings (not errors): e.g. degenerate triangles skipped inside a mesh.
   std::vector<ParseError> warnings;
+  // Told of the reading of each mesh file (may be empty).
+  ProgressFor progress;
 
   // The scene file as the user named it (relative paths inside it start from its folder).
   const std::string& file() const { return file_; }

@@ -32,6 +32,9 @@ struct ReadLimits {
 // Told the bytes read so far and the file's size (0 when unknown, as for a pipe) after every
 // chunk read (ReadLimits::chunk_bytes) and once at its end; app/ draws it.
 using ReadProgress = std::function<void(std::uint64_t done, std::uint64_t total)>;
+// The reporter for each file a load reads, asked with the file's path before it is read: a
+// scene's mesh files each get their own (app/ names the bar after the file).
+using ProgressFor = std::function<ReadProgress(const std::string& path)>;
 
 // The whole of the file at `path` (used as given), or a ParseError located at 1:1 of that
 // path. `what` names the file in the message: "cannot open WHAT: REASON" when the file cannot
