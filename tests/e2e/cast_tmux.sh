@@ -12,18 +12,7 @@ set -u
 rayterm=$1
 cast_tool=$2
 scene=$3
-work=$(mktemp -d)
-runs=0
-cleanup() {
-  for i in $(seq 0 "$runs"); do tmux -L "rayterm-cast-$$-$i" kill-server >/dev/null 2>&1; done
-  [ -n "${KEEP:-}" ] || rm -rf "$work"
-}
-trap cleanup EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/e2e_lib.sh"
 
 # Bad paths: a clear error, the status, and nothing written anywhere.
 out=$("$rayterm" render "$scene" --size 20x6 --cast "$work/no/such/dir/x.cast" 2>"$work/err")
@@ -35,36 +24,15 @@ out=$("$rayterm" "$scene" --record "$work/r.cast" </dev/null 2>"$work/err")
 [ $? -eq 2 ] || fail "--record without a terminal: exit status is not 2"
 [ -z "$out" ] && [ ! -e "$work/r.cast" ] || fail "--record without a terminal wrote something"
 
-if ! command -v tmux >/dev/null 2>&1; then
-  echo "SKIP (after the checks without a terminal): tmux is not installed"
-  exit $((failures > 0 ? 1 : 77))
-fi
+require_tmux
 
-socket=""
-# A new tmux server of COLSxROWS running COMMAND; programs may not switch to the alternate
-# screen, so the screen they leave stays readable after they restore the terminal.
-start_pane() {
-  runs=$((runs + 1))
-  socket="rayterm-cast-$$-$runs"
-  printf 'set-window-option -g alternate-screen off\n' >"$work/tmux.conf"
-  tmux -L "$socket" -f "$work/tmux.conf" new-session -d -s cast -x "$1" -y "$2" \
-    "TERM=screen-256color LC_ALL=C.UTF-8 sh -c '$3'"
-}
-wait_file() {
-  for _ in $(seq 1 100); do
-    [ -e "$1" ] && return 0
-    sleep 0.1
-  done
-  return 1
-}
-wait_for() {
-  for _ in $(seq 1 100); do
-    tmux -L "$socket" capture-pane -p -t cast 2>/dev/null | grep -qF -- "$1" && return 0
-    sleep 0.1
-  done
-  return 1
-}
-screen() { tmux -L "$socket" capture-pane -p -t cast | sed 's/ *$//'; }
+# Programs may not switch to the alternate screen, so the screen they leave stays readable
+# after they restore the terminal.
+printf 'set-window-option -g alternate-screen off\n' >"$work/tmux.conf"
+E2E_TMUX_CONF=$work/tmux.conf
+# A pane of COLSxROWS running COMMAND.
+start_cast_pane() { start_pane "$1" "$2" "TERM=screen-256color LC_ALL=C.UTF-8 sh -c '$3'"; }
+screen() { pane | sed 's/ *$//'; }
 
 # 1. A script's recording replays to its last frame.
 printf 'Left\ndrag 4 5 12 5 4\nclick 20 7\ng\nx\n?\nq\n' >"$work/tour.events"
@@ -80,7 +48,7 @@ for mode in "none glyphs" "256 blocks"; do
   "$rayterm" render "$scene" --size 40x12 --color "$1" --cells "$2" --events "$work/tour.events" |
     tail -n 12 | sed 's/\x1b\[[0-9;]*m//g; s/ *$//' >"$work/expected"
   rm -f "$work/done"
-  start_pane 40 12 "cat $work/tour.bytes; touch $work/done; sleep 30"
+  start_cast_pane 40 12 "cat $work/tour.bytes; echo done >$work/done; sleep 30"
   wait_file "$work/done" || fail "$name: the pane did not finish"
   sleep 0.3
   screen >"$work/got"
@@ -93,7 +61,7 @@ done
 # 2. A recorded viewer session: keys, then q. $1: extra option (--record-input or none).
 record_session() {
   rm -f "$work/status" "$work/before" "$work/after" "$work/session.cast"
-  start_pane 60 20 "stty -g >$work/before; ulimit -f ${2:-unlimited}; trap \"\" XFSZ;
+  start_cast_pane 60 20 "stty -g >$work/before; ulimit -f ${2:-unlimited}; trap \"\" XFSZ;
     $rayterm $scene --record $work/session.cast $1 </dev/tty >/dev/tty 2>$work/stderr;
     echo \$? >$work/status; stty -g >$work/after; sleep 30"
 }
@@ -101,9 +69,9 @@ for input in "" --record-input; do
   name="--record $input"
   record_session "$input"
   wait_for "q quit" || fail "$name: the viewer did not start"
-  tmux -L "$socket" send-keys -t cast Left x
+  keys Left x
   sleep 0.5
-  tmux -L "$socket" send-keys -t cast q
+  keys q
   wait_file "$work/status" || fail "$name: the viewer did not end"
   [ "$(cat "$work/status")" = 0 ] || fail "$name: exit status $(cat "$work/status")"
   summary=$("$cast_tool" check "$work/session.cast") || fail "$name: not valid: $summary"
@@ -124,14 +92,10 @@ cmp -s "$work/before" "$work/after" || fail "write error: the terminal was not r
 
 # 4. A path that cannot be created: the viewer does not start.
 rm -f "$work/status"
-start_pane 60 20 "$rayterm $scene --record $work/no/dir/x.cast </dev/tty >/dev/tty \
+start_cast_pane 60 20 "$rayterm $scene --record $work/no/dir/x.cast </dev/tty >/dev/tty \
   2>$work/stderr; echo \$? >$work/status; sleep 30"
 wait_file "$work/status" || fail "bad --record path: rayterm did not end"
 [ "$(cat "$work/status")" = 1 ] || fail "bad --record path: exit status $(cat "$work/status")"
 grep -qF "cannot write '$work/no/dir/x.cast'" "$work/stderr" || fail "bad --record path: message"
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "all recording checks passed"
+finish "all recording checks passed"

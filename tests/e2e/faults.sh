@@ -6,14 +6,8 @@
 # usage: faults.sh RAYTERM
 set -u
 rayterm=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/e2e_lib.sh"
 cd "$work" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 
 # expect NAME STATUS STDERR COMMAND...: runs the command; its status and stderr must match.
 expect() {
@@ -100,8 +94,4 @@ status=$?
 [ "$(ls out)" = frame.txt ] || fail "good --out: left behind: $(ls out | tr '\n' ' ')"
 [ "$(cat out/frame.txt)" != old ] || fail "good --out: out/frame.txt not replaced"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "ok: every hostile input and fault case"
+finish "ok: every hostile input and fault case"

@@ -9,35 +9,8 @@
 set -u
 rayterm=$1
 scene=$2
-if ! command -v tmux >/dev/null 2>&1; then
-  echo "SKIP: tmux is not installed (apt-get install tmux)"
-  exit 77
-fi
-
-work=$(mktemp -d)
-socket="rayterm-query-$$"
-cleanup() {
-  tmux -L "$socket" kill-server >/dev/null 2>&1
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-pane() { tmux -L "$socket" capture-pane -p -t q; }
-
-# Waits until the pane shows TEXT (a fixed string), up to about 10 s.
-wait_for() {
-  for _ in $(seq 1 100); do
-    pane 2>/dev/null | grep -qF -- "$1" && return 0
-    sleep 0.1
-  done
-  return 1
-}
+. "$(dirname "$0")/e2e_lib.sh"
+require_tmux
 
 # Pieces of the queries and of any reply: none may be on the screen.
 stray='\[\?|[0-9];[0-9]*c|\+r|\+q|16t|524742|5463|\^\['
@@ -51,8 +24,7 @@ stty -g > "$work/after"
 echo "e2e: render ended"
 sleep 30
 SCRIPT
-tmux -L "$socket" -f /dev/null new-session -d -s q -x 100 -y 30 \
-  "TERM=screen-256color sh '$work/render.sh'"
+start_pane 100 30 "TERM=screen-256color sh '$work/render.sh'"
 if wait_for "e2e: render ended"; then
   answer=$(grep '^rayterm: terminal' "$work/err")
   echo "info: $answer"
@@ -75,7 +47,6 @@ else
   fail "render did not end"
   pane | tail -5
 fi
-tmux -L "$socket" kill-server >/dev/null 2>&1
 
 # 2. The viewer: it asks before its first frame; `f` shows the aspect and colour mode in use
 # and their sources; nothing of the replies is on the screen, before or after `q`.
@@ -84,12 +55,10 @@ cat >"$work/view.sh" <<SCRIPT
 echo "e2e: viewer ended"
 sleep 30
 SCRIPT
-sleep 0.2
 # Wide enough for the whole status line.
-tmux -L "$socket" -f /dev/null new-session -d -s q -x 160 -y 30 \
-  "TERM=screen-256color sh '$work/view.sh'"
+start_pane 160 30 "TERM=screen-256color sh '$work/view.sh'"
 if wait_for "? help  q quit"; then
-  tmux -L "$socket" send-keys -t q -l f
+  keys -l f
   if wait_for "aspect"; then
     line=$(pane | grep -F "aspect")
     echo "info: status line: $line"
@@ -101,7 +70,7 @@ if wait_for "? help  q quit"; then
   fi
   pane | grep -qE "$stray" && fail "viewer: reply bytes on the screen" ||
     echo "ok: viewer: no stray bytes on the screen"
-  tmux -L "$socket" send-keys -t q -l q
+  keys -l q
   if wait_for "e2e: viewer ended"; then
     pane | grep -qE "$stray" && fail "viewer: reply bytes reached the shell" ||
       echo "ok: viewer: no stray bytes after it ended"
@@ -113,8 +82,4 @@ else
   pane | tail -5
 fi
 
-if [ "$failures" -gt 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "all query end-to-end checks passed"
+finish "all query end-to-end checks passed"

@@ -8,48 +8,8 @@
 set -u
 rayterm=$1
 scene=$2
-if ! command -v tmux >/dev/null 2>&1; then
-  echo "SKIP: tmux is not installed (apt-get install tmux)"
-  exit 77
-fi
-
-work=$(mktemp -d)
-# Each run gets a tmux server of its own: reusing one socket right after kill-server races
-# with the old server's exit ("server exited unexpectedly").
-runs=0
-socket="rayterm-e2e-$$-0"
-cleanup() {
-  for i in $(seq 0 "$runs"); do tmux -L "rayterm-e2e-$$-$i" kill-server >/dev/null 2>&1; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-# Waits until the pane shows TEXT (a fixed string), up to about 10 s.
-wait_for() {
-  local text=$1
-  for _ in $(seq 1 100); do
-    if tmux -L "$socket" capture-pane -p -t e2e 2>/dev/null | grep -qF -- "$text"; then
-      return 0
-    fi
-    sleep 0.1
-  done
-  return 1
-}
-
-# Waits for a file to appear, up to about 10 s.
-wait_file() {
-  for _ in $(seq 1 100); do
-    [ -s "$1" ] && return 0
-    sleep 0.1
-  done
-  return 1
-}
+. "$(dirname "$0")/e2e_lib.sh"
+require_tmux
 
 # One run: the pane's shell saves stty, runs rayterm (its pid into $work/pid), saves stty
 # again, then waits so the pane stays readable.
@@ -66,12 +26,8 @@ stty -g > "$work/after"
 echo "e2e: rayterm ended"
 sleep 30
 SCRIPT
-  tmux -L "$socket" kill-server >/dev/null 2>&1
-  runs=$((runs + 1))
-  socket="rayterm-e2e-$$-$runs"
-  # A plain 256-colour terminal of 100x30; `-f /dev/null`: no user configuration.
-  tmux -L "$socket" -f /dev/null new-session -d -s e2e -x 100 -y 30 \
-    "TERM=screen-256color sh '$work/run.sh'"
+  # A plain 256-colour terminal of 100x30, with no user configuration.
+  start_pane 100 30 "TERM=screen-256color sh '$work/run.sh'"
   wait_file "$work/pid" || fail "$name: rayterm did not start"
 }
 
@@ -93,23 +49,24 @@ start quit
 if wait_for "? help  q quit"; then
   echo "ok: the viewer drew its status line"
   # SGR mouse: ESC [ < 0 ; COL ; ROW M (press) and m (release), 1-based cells.
-  tmux -L "$socket" send-keys -t e2e -l $'\e[<0;51;15M\e[<0;51;15m'
+  keys -l $'\e[<0;51;15M\e[<0;51;15m'
   if wait_for "snowman/"; then
-    echo "ok: a click selected $(tmux -L "$socket" capture-pane -p -t e2e | grep -oE 'snowman/[a-z/-]+' | head -1)"
+    echo "ok: a click selected $(pane | grep -oE 'snowman/[a-z/-]+' | head -1)"
   else
     fail "quit: no selection in the status line after a click"
-    tmux -L "$socket" capture-pane -p -t e2e | tail -3
+    pane | tail -3
   fi
   # Drag to turn the selection, then the arrow keys orbit.
-  tmux -L "$socket" send-keys -t e2e -l $'\e[<0;51;15M\e[<32;55;16M\e[<32;60;17M\e[<0;60;17m'
-  tmux -L "$socket" send-keys -t e2e Left Left
-  tmux -L "$socket" send-keys -t e2e -l q
+  keys -l $'\e[<0;51;15M\e[<32;55;16M\e[<32;60;17M\e[<0;60;17m'
+  keys Left Left
+  keys -l q
 else
   fail "quit: the viewer did not draw its status line"
-  tmux -L "$socket" capture-pane -p -t e2e | tail -5
+  pane | tail -5
 fi
 check_restored quit
-[ "$(cat "$work/status" 2>/dev/null)" = 0 ] || fail "quit: exit status $(cat "$work/status" 2>/dev/null)"
+status=$(cat "$work/status" 2>/dev/null)
+[ "$status" = 0 ] || fail "quit: exit status $status"
 
 # 2-4. Signals: the terminal is restored and rayterm dies by the signal.
 for sig in TERM INT HUP; do
@@ -124,23 +81,21 @@ done
 
 # 5. Ctrl-Z under an interactive shell with job control: the terminal is restored while
 # rayterm is stopped; `fg` brings the viewer back (it redraws), and `q` restores it again.
-runs=$((runs + 1))
-socket="rayterm-e2e-$$-$runs"
-tmux -L "$socket" -f /dev/null new-session -d -s e2e -x 100 -y 30 "bash --norc --noprofile -i"
+start_pane 100 30 "bash --norc --noprofile -i"
 sleep 0.5
-tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z0'; TERM=screen-256color '$rayterm' '$scene'" Enter
+keys "stty -g > '$work/z0'; TERM=screen-256color '$rayterm' '$scene'" Enter
 if wait_for "? help  q quit"; then
-  tmux -L "$socket" send-keys -t e2e C-z
+  keys C-z
   sleep 0.5
-  tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z1'; clear; fg" Enter
+  keys "stty -g > '$work/z1'; clear; fg" Enter
   wait_file "$work/z1"
   if cmp -s "$work/z0" "$work/z1"; then echo "ok: Ctrl-Z: stty -g is as before while stopped"
   else fail "Ctrl-Z: terminal settings not restored while stopped"; fi
   if wait_for "? help  q quit"; then echo "ok: fg: the viewer redrew"
   else fail "fg: the viewer did not redraw"; fi
-  tmux -L "$socket" send-keys -t e2e q
+  keys q
   sleep 0.5
-  tmux -L "$socket" send-keys -t e2e "stty -g > '$work/z2'" Enter
+  keys "stty -g > '$work/z2'" Enter
   wait_file "$work/z2"
   if cmp -s "$work/z0" "$work/z2"; then echo "ok: Ctrl-Z, fg, q: stty -g is as before"
   else fail "Ctrl-Z, fg, q: terminal settings changed"; fi
@@ -148,8 +103,4 @@ else
   fail "Ctrl-Z: the viewer did not start under bash"
 fi
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failed"
-  exit 1
-fi
-echo "viewer end-to-end: all passed"
+finish "viewer end-to-end: all passed"
