@@ -26,3 +26,10 @@ add_test(NAME e2e_query
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/query_tmux.sh $<TARGET_FILE:rayterm>
                  ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
 set_tests_properties(e2e_query PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The loading bar: never when stderr is not a terminal; in tmux, shown and then erased.
+add_test(NAME e2e_progress
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_tmux.sh $<TARGET_FILE:rayterm>
+                 ${PROJECT_SOURCE_DIR}/scenes/models/icosphere.obj
+                 ${PROJECT_SOURCE_DIR}/scenes/spd/tetra_s3.nff)
+set_tests_properties(e2e_progress PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
