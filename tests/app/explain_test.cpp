@@ -4,16 +4,19 @@
 //
 // To regenerate the goldens after an intended change (see golden.h):
 //     RAYTERM_UPDATE_GOLDEN=1 ctest --test-dir build -R app
+#include "app/explain.h"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "app/cli.h"
-#include "app/explain.h"
 #include "app/trace.h"
 #include "geometry/ellipsoid.h"
 #include "geometry/mesh.h"
@@ -197,133 +200,125 @@ TEST(Explain, SphereByHand) {
   CHECK_EQ(e.hit->hit.t, 14.0);
 }
 
-// The ranges every hand case below is tested with: all of t > 0.
-constexpr rt::Interval kAhead{1e-9, 1e300};
+// A case worked by hand: a shape and a ray; the terms its working must print (by name, to
+// the last bit), its roots in order, and its note when given. The product must hit exactly
+// when a root is accepted, at that root's t.
+struct ExpectedRoot {
+  double t;
+  bool accepted;
+  const char* rejected_because = nullptr;  // checked when given
+  double tolerance = 0.0;                  // 0: to the last bit
+};
+struct HandCase {
+  const char* name;
+  std::shared_ptr<const rt::Shape> shape;
+  rt::Ray ray;
+  std::vector<std::pair<const char*, double>> terms;
+  std::vector<ExpectedRoot> roots;
+  const char* note = nullptr;  // checked when given
+};
 
-TEST(Explain, EllipsoidByHand) {
-  // Radii 2 1 1 about the origin, a ray along +x from (-5, 0, 0): O' = (-2.5, 0, 0),
-  // V' = (0.5, 0, 0), so a = 0.25, b = -2.5, c = 6.25 - 1 = 5.25, Δ = 6.25 - 5.25 = 1 and
-  // t = (2.5 -+ 1) / 0.5 = 3, 7; at P(3) = (-2, 0, 0), grad F = 2 (-2/4, 0, 0) = (-1, 0, 0).
-  const rt::Ellipsoid e({0, 0, 0}, {2, 1, 1});
-  const rt::Ray ray{{-5, 0, 0}, {1, 0, 0}};
-  const rt::Working w = e.working(ray, kAhead);
-  CHECK_EQ(term(w, "r_x"), 2.0);
-  CHECK_EQ(term(w, "a"), 0.25);
-  CHECK_EQ(term(w, "b"), -2.5);
-  CHECK_EQ(term(w, "c"), 5.25);
-  CHECK_EQ(term(w, "discriminant"), 1.0);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_EQ(w.roots[0].t, 3.0);
-  CHECK(w.roots[0].accepted);
-  CHECK_EQ(w.roots[1].t, 7.0);
-  CHECK(!w.roots[1].accepted);
-  CHECK_EQ(term(w, "grad F(P).x"), -1.0);
-  CHECK_EQ(term(w, "grad F(P).y"), 0.0);
-  const std::optional<rt::Hit> product = e.intersect(ray, kAhead);
-  REQUIRE(product.has_value());
-  CHECK_EQ(product->t, 3.0);
-  // The same ray one unit up grazes nothing: O' = (-2.5, 1.5, 0), c = 7.5, Δ = 6.25 - 7.5.
-  const rt::Working miss = e.working({{-5, 1.5, 0}, {1, 0, 0}}, kAhead);
-  CHECK_EQ(term(miss, "discriminant"), -1.25);
-  CHECK(miss.roots.empty());
-  CHECK(!miss.note.empty());
-}
-
-TEST(Explain, QuadricByHand) {
-  // The scene's hyperboloid x^2 - y^2 + z^2 - 0.25 = 0. Along +x from (-5, 0, 0): a = 1,
-  // b = 2 V.(Q O) = -10, c = F(O) = 24.75, Δ = 100 - 99 = 1, t = 4.5, 5.5; at (-0.5, 0, 0)
-  // grad F = 2 Q P = (-1, 0, 0).
-  const rt::Quadric h({1, -1, 1, 0, 0, 0, 0, 0, 0, -0.25});
-  rt::Working w = h.working({{-5, 0, 0}, {1, 0, 0}}, kAhead);
-  CHECK_EQ(term(w, "B"), -1.0);
-  CHECK_EQ(term(w, "J"), -0.25);
-  CHECK_EQ(term(w, "a"), 1.0);
-  CHECK_EQ(term(w, "b"), -10.0);
-  CHECK_EQ(term(w, "c"), 24.75);
-  CHECK_EQ(term(w, "discriminant"), 1.0);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_EQ(w.roots[0].t, 4.5);
-  CHECK(w.roots[0].accepted);
-  CHECK_EQ(term(w, "grad F(P).x"), -1.0);
-  // Along +y from (1, -5, 0): a = -1 < 0, b = 10, c = 1 - 25 - 0.25 = -24.25, Δ = 3; the
-  // schoolbook t1 = (-b - sqrt 3) / 2a is the larger root, so the smaller is offered first:
-  // 5 - sqrt(3)/2, accepted.
-  w = h.working({{1, -5, 0}, {0, 1, 0}}, kAhead);
-  CHECK_EQ(term(w, "a"), -1.0);
-  CHECK_EQ(term(w, "discriminant"), 3.0);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_NEAR(w.roots[0].t, 5.0 - std::sqrt(3.0) / 2.0, 1e-15);
-  CHECK(w.roots[0].accepted);
-  CHECK_NEAR(w.roots[1].t, 5.0 + std::sqrt(3.0) / 2.0, 1e-15);
-  // The paraboloid z = x^2 + y^2 (A = B = 1, I = -0.5) along -z from (0, 0, 5): a = 0, the
-  // linear b t + c = 0 with b = 2 V.g = 1, c = -5: t = 5.
-  const rt::Quadric p({1, 1, 0, 0, 0, 0, 0, 0, -0.5, 0});
-  w = p.working({{0, 0, 5}, {0, 0, -1}}, kAhead);
-  CHECK_EQ(term(w, "a"), 0.0);
-  CHECK_EQ(term(w, "b"), 1.0);
-  REQUIRE(w.roots.size() == 1u);
-  CHECK_EQ(w.roots[0].t, 5.0);
-  CHECK(w.roots[0].accepted);
-  const std::optional<rt::Hit> product = p.intersect({{0, 0, 5}, {0, 0, -1}}, kAhead);
-  REQUIRE(product.has_value());
-  CHECK_EQ(product->t, 5.0);
-}
-
-TEST(Explain, TruncatedConeByHand) {
+std::vector<HandCase> hand_cases() {
+  // Radii 2 1 1 about the origin.
+  const auto ellipsoid = std::make_shared<rt::Ellipsoid>(rt::Point3{0, 0, 0}, rt::Vec3{2, 1, 1});
+  // The scene's hyperboloid x^2 - y^2 + z^2 - 0.25 = 0, and the paraboloid z = x^2 + y^2
+  // (A = B = 1, I = -0.5).
+  const auto hyperboloid =
+      std::make_shared<rt::Quadric>(std::array<double, 10>{1, -1, 1, 0, 0, 0, 0, 0, 0, -0.25});
+  const auto paraboloid =
+      std::make_shared<rt::Quadric>(std::array<double, 10>{1, 1, 0, 0, 0, 0, 0, 0, -0.5, 0});
   // Base (0,0,0) radius 2, top (0,0,2) radius 1: s = -0.5, H = 2, rho(h) = 2 - h/2. A ray
   // along +x at height h has MV = (1,0,0), MW0 = (-5,0,0), so alpha = 1, beta = -10 and
   // gamma = 25 - rho(h)^2.
-  const rt::TruncatedCone c({0, 0, 0}, 2.0, {0, 0, 2}, 1.0);
-  // h = 1: gamma = 22.75, Δ = 9, t = 3.5, 6.5, both on the frustum; the nearer accepted.
-  rt::Working w = c.working({{-5, 0, 1}, {1, 0, 0}}, kAhead);
-  CHECK_EQ(term(w, "s"), -0.5);
-  CHECK_EQ(term(w, "alpha"), 1.0);
-  CHECK_EQ(term(w, "beta"), -10.0);
-  CHECK_EQ(term(w, "gamma"), 22.75);
-  CHECK_EQ(term(w, "discriminant"), 9.0);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_EQ(w.roots[0].t, 3.5);
-  CHECK(w.roots[0].accepted);
-  CHECK_EQ(term(w, "h(t1)"), 1.0);
-  const std::optional<rt::Hit> product = c.intersect({{-5, 0, 1}, {1, 0, 0}}, kAhead);
-  REQUIRE(product.has_value());
-  CHECK_EQ(product->t, 3.5);
-  // h = 3, past the top: gamma = 25 - 0.25, Δ = 1, t = 4.5, 5.5, both rejected.
-  w = c.working({{-5, 0, 3}, {1, 0, 0}}, kAhead);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_EQ(w.roots[0].t, 4.5);
-  CHECK_EQ(w.roots[0].rejected_because, std::string("past the top (h > H)"));
-  CHECK_EQ(w.roots[1].rejected_because, std::string("past the top (h > H)"));
-  CHECK(!c.intersect({{-5, 0, 3}, {1, 0, 0}}, kAhead).has_value());
-  // h = -1, below the base: gamma = 25 - 6.25, Δ = 25, t = 2.5, 7.5, both rejected.
-  w = c.working({{-5, 0, -1}, {1, 0, 0}}, kAhead);
-  REQUIRE(w.roots.size() == 2u);
-  CHECK_EQ(w.roots[0].t, 2.5);
-  CHECK_EQ(w.roots[1].rejected_because, std::string("below the base (h < 0)"));
+  const auto cone =
+      std::make_shared<rt::TruncatedCone>(rt::Point3{0, 0, 0}, 2.0, rt::Point3{0, 0, 2}, 1.0);
+  // One triangle (-1,-1,0) (1,-1,0) (0,1,0), N = (0,0,1).
+  rt::MeshData triangle;
+  triangle.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+  triangle.triangles.push_back({});
+  triangle.triangles[0].v = {0, 1, 2};
+  const auto mesh = std::make_shared<rt::Mesh>(triangle);
+  const double r3 = std::sqrt(3.0) / 2.0;
+  // clang-format off
+  return {
+      // Along +x from (-5, 0, 0): O' = (-2.5, 0, 0), V' = (0.5, 0, 0), so a = 0.25,
+      // b = -2.5, c = 6.25 - 1 = 5.25, Δ = 6.25 - 5.25 = 1 and t = (2.5 -+ 1) / 0.5 = 3, 7;
+      // at P(3) = (-2, 0, 0), grad F = 2 (-2/4, 0, 0) = (-1, 0, 0).
+      {"ellipsoid hit", ellipsoid, {{-5, 0, 0}, {1, 0, 0}},
+       {{"r_x", 2.0}, {"a", 0.25}, {"b", -2.5}, {"c", 5.25}, {"discriminant", 1.0},
+        {"grad F(P).x", -1.0}, {"grad F(P).y", 0.0}},
+       {{3.0, true}, {7.0, false}}},
+      // One unit up it grazes nothing: O' = (-2.5, 1.5, 0), c = 7.5, Δ = 6.25 - 7.5.
+      {"ellipsoid miss", ellipsoid, {{-5, 1.5, 0}, {1, 0, 0}},
+       {{"discriminant", -1.25}}, {},
+       "discriminant < 0: the ray misses the ellipsoid"},
+      // Along +x from (-5, 0, 0): a = 1, b = 2 V.(Q O) = -10, c = F(O) = 24.75,
+      // Δ = 100 - 99 = 1, t = 4.5, 5.5; at (-0.5, 0, 0) grad F = 2 Q P = (-1, 0, 0).
+      {"hyperboloid along x", hyperboloid, {{-5, 0, 0}, {1, 0, 0}},
+       {{"B", -1.0}, {"J", -0.25}, {"a", 1.0}, {"b", -10.0}, {"c", 24.75},
+        {"discriminant", 1.0}, {"grad F(P).x", -1.0}},
+       {{4.5, true}, {5.5, false}}},
+      // Along +y from (1, -5, 0): a = -1 < 0, b = 10, c = 1 - 25 - 0.25 = -24.25, Δ = 3; the
+      // schoolbook t1 = (-b - sqrt 3) / 2a is the larger root, so the smaller is offered
+      // first: 5 - sqrt(3)/2, accepted.
+      {"hyperboloid along y, a < 0", hyperboloid, {{1, -5, 0}, {0, 1, 0}},
+       {{"a", -1.0}, {"discriminant", 3.0}},
+       {{5.0 - r3, true, nullptr, 1e-15}, {5.0 + r3, false, nullptr, 1e-15}}},
+      // Along -z from (0, 0, 5): a = 0, the linear b t + c = 0 with b = 2 V.g = 1, c = -5:
+      // t = 5.
+      {"paraboloid, linear", paraboloid, {{0, 0, 5}, {0, 0, -1}}, {{"a", 0.0}, {"b", 1.0}},
+       {{5.0, true}}},
+      // h = 1: gamma = 22.75, Δ = 9, t = 3.5, 6.5, both on the frustum; the nearer accepted.
+      {"cone side", cone, {{-5, 0, 1}, {1, 0, 0}},
+       {{"s", -0.5}, {"alpha", 1.0}, {"beta", -10.0}, {"gamma", 22.75}, {"discriminant", 9.0},
+        {"h(t1)", 1.0}},
+       {{3.5, true}, {6.5, false}}},
+      // h = 3, past the top: gamma = 25 - 0.25, Δ = 1, t = 4.5, 5.5, both rejected.
+      {"cone past the top", cone, {{-5, 0, 3}, {1, 0, 0}}, {},
+       {{4.5, false, "past the top (h > H)"}, {5.5, false, "past the top (h > H)"}}},
+      // h = -1, below the base: gamma = 25 - 6.25, Δ = 25, t = 2.5, 7.5, both rejected.
+      {"cone below the base", cone, {{-5, 0, -1}, {1, 0, 0}}, {},
+       {{2.5, false, "below the base (h < 0)"}, {7.5, false, "below the base (h < 0)"}}},
+      // Along -z from (0,0,5): N.V = -1, t = -(N.(O - P1)) / (N.V) = 5, P = 0;
+      // w1 = (-1,-1,0), w2 = (1,-1,0), w3 = (0,1,0): s1 = 2, s2 = 1, s3 = 1, summing to
+      // twice the area 2.
+      {"mesh triangle", mesh, {{0, 0, 5}, {0, 0, -1}},
+       {{"triangle", 0.0}, {"N.V", -1.0}, {"s1", 2.0}, {"s2", 1.0}, {"s3", 1.0}},
+       {{5.0, true}}},
+      // Beside the triangle the BVH finds nothing, and the working says so.
+      {"mesh miss", mesh, {{3, 0, 5}, {0, 0, -1}}, {}, {}, "the BVH found no triangle in range"},
+  };
+  // clang-format on
 }
 
-TEST(Explain, MeshTriangleByHand) {
-  // One triangle (-1,-1,0) (1,-1,0) (0,1,0), N = (0,0,1), seen along -z from (0,0,5):
-  // N.V = -1, t = -(N.(O - P1)) / (N.V) = 5, P = 0; w1 = (-1,-1,0), w2 = (1,-1,0),
-  // w3 = (0,1,0): s1 = 2, s2 = 1, s3 = 1, summing to twice the area 2.
-  rt::MeshData data;
-  data.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
-  data.triangles.push_back({});
-  data.triangles[0].v = {0, 1, 2};
-  const rt::Mesh mesh(data);
-  rt::Working w = mesh.working({{0, 0, 5}, {0, 0, -1}}, kAhead);
-  CHECK_EQ(term(w, "triangle"), 0.0);
-  CHECK_EQ(term(w, "N.V"), -1.0);
-  CHECK_EQ(term(w, "s1"), 2.0);
-  CHECK_EQ(term(w, "s2"), 1.0);
-  CHECK_EQ(term(w, "s3"), 1.0);
-  REQUIRE(w.roots.size() == 1u);
-  CHECK_EQ(w.roots[0].t, 5.0);
-  CHECK(w.roots[0].accepted);
-  // Beside the triangle the BVH finds nothing, and the working says so.
-  w = mesh.working({{3, 0, 5}, {0, 0, -1}}, kAhead);
-  CHECK(w.roots.empty());
-  CHECK_EQ(w.note, std::string("the BVH found no triangle in range"));
+// The ranges every hand case is tested with: all of t > 0.
+constexpr rt::Interval kAhead{1e-9, 1e300};
+
+void check_hand_case(const HandCase& c) {
+  TEST_CONTEXT(c.name);
+  const rt::Working w = c.shape->working(c.ray, kAhead);
+  for (const auto& [name, value] : c.terms) {
+    TEST_CONTEXT(name);
+    CHECK_EQ(term(w, name), value);
+  }
+  REQUIRE(w.roots.size() == c.roots.size());
+  const ExpectedRoot* accepted = nullptr;
+  for (std::size_t i = 0; i < c.roots.size(); ++i) {
+    const ExpectedRoot& want = c.roots[i];
+    CHECK_NEAR(w.roots[i].t, want.t, want.tolerance);
+    CHECK_EQ(w.roots[i].accepted, want.accepted);
+    if (want.rejected_because)
+      CHECK_EQ(w.roots[i].rejected_because, std::string(want.rejected_because));
+    if (want.accepted) accepted = &want;
+  }
+  if (c.note) CHECK_EQ(w.note, std::string(c.note));
+  const std::optional<rt::Hit> product = c.shape->intersect(c.ray, kAhead);
+  REQUIRE(product.has_value() == (accepted != nullptr));
+  if (accepted) CHECK_NEAR(product->t, accepted->t, accepted->tolerance);
+}
+
+TEST(Explain, HandWorkedCases) {
+  for (const HandCase& c : hand_cases()) check_hand_case(c);
 }
 
 TEST(Explain, MissStillShowsWindowAndObjects) {
