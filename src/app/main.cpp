@@ -333,6 +333,126 @@ void print_answers(const rt::TerminalAnswers& a, Millis waited) {
                a.direct_colour ? "yes" : "no");
 }
 
+// The bytes of the frame being sent and how far the terminal has taken them.
+struct FrameOutput {
+  rt::CellGrid shown;    // what the terminal shows once `pending` is out; empty: repaint all
+  std::string pending;   // the last frame's bytes
+  std::size_t sent = 0;  // how many of them the terminal has taken
+  bool between_frames() const { return sent == pending.size(); }
+};
+
+// The viewer's loop (run_viewer), one step a function: resizes, the next frame, its bytes,
+// the wait for input, the input and the events it makes.
+class ViewerLoop {
+ public:
+  ViewerLoop(rt::TerminalSession& session, rt::InputDecoder& decoder, rt::Viewer& viewer,
+             std::optional<rt::CastRecorder>& recording, const rt::Command& cmd)
+      : session_(session), decoder_(decoder), viewer_(viewer), recording_(recording), cmd_(cmd) {}
+
+  void run() {
+    while (!viewer_.quit_requested() && (!recording_ || recording_->ok())) {
+      take_resize_and_redraw();
+      if (!draw() || !send()) break;
+      // Sleep until input arrives (or a pending lone ESC is due, or the terminal has room for
+      // the rest of a frame).
+      const rt::WaitResult r =
+          session_.wait_for_input(decoder_.poll_timeout(rt::Clock::now()), !out_.between_frames());
+      if (r == rt::WaitResult::Error) break;
+      const bool ended = r == rt::WaitResult::Input && !read_input();
+      decoder_.timeout(rt::Clock::now());
+      apply_replies(decoder_, viewer_, cmd_);
+      handle_events();
+      if (ended) break;
+    }
+  }
+
+ private:
+  // A resize re-renders at the new size and, once the output is between frames, asks the
+  // cell size again; a redraw (after SIGCONT) repaints everything.
+  void take_resize_and_redraw() {
+    if (session_.take_resized()) {
+      const rt::Size size = output_size();
+      viewer_.resize(size.columns, size.rows);
+      recorded(recording_, rt::CastCode::Resize,
+               std::to_string(size.columns) + "x" + std::to_string(size.rows));
+      cell_query_due_ = !cmd_.cell_aspect;
+    }
+    if (cell_query_due_ && out_.between_frames()) {
+      cell_query_due_ = false;
+      requery_cell_size(viewer_);
+    }
+    if (session_.take_redraw()) {
+      out_.shown = rt::CellGrid{};
+      viewer_.mark_dirty();
+    }
+  }
+
+  // A new frame, as the difference from what is shown, only once the last is out; false
+  // when the recording failed.
+  bool draw() {
+    if (!viewer_.dirty() || !out_.between_frames()) return true;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::uint64_t before = viewer_.frames_rendered();
+    const rt::CellGrid& grid = viewer_.frame();
+    const double ms = Millis(std::chrono::steady_clock::now() - t0).count();
+    rt::FrameOptions frame_options;
+    frame_options.color_tolerance = cmd_.tolerance;
+    out_.pending = rt::encode_diff(out_.shown, grid, frame_options);
+    out_.sent = 0;
+    if (!out_.pending.empty() && !recorded(recording_, rt::CastCode::Output, out_.pending))
+      return false;
+    out_.shown = grid;
+    if (viewer_.frames_rendered() != before) viewer_.report_frame(ms, out_.pending.size());
+    return true;
+  }
+
+  // As much of the frame as the terminal takes now; false when it cannot be written.
+  bool send() {
+    if (out_.between_frames()) return true;
+    const std::optional<std::size_t> n =
+        rt::write_available(STDOUT_FILENO, std::string_view(out_.pending).substr(out_.sent));
+    if (!n) return false;
+    out_.sent += *n;
+    return true;
+  }
+
+  // Everything that is ready before drawing again, so a burst of drag events costs one
+  // frame; false at the end of input (which quits like `q`).
+  bool read_input() {
+    for (int reads = 0; reads < 64; ++reads) {
+      const std::optional<std::string> bytes = rt::read_input(STDIN_FILENO);
+      if (!bytes) return false;
+      if (cmd_.record_input && !bytes->empty()) recorded(recording_, rt::CastCode::Input, *bytes);
+      decoder_.feed(*bytes, rt::Clock::now());
+      if (session_.wait_for_input(std::chrono::milliseconds(0)) != rt::WaitResult::Input) break;
+    }
+    return true;
+  }
+
+  void handle_events() {
+    for (const rt::Event& e : decoder_.take_events()) {
+      viewer_.handle(e);
+      if (viewer_.repaint_requested()) out_.shown = rt::CellGrid{};
+      if (viewer_.suspend_requested()) {
+        // The terminal gets the leaving bytes on suspending and the entering ones on return.
+        recorded(recording_, rt::CastCode::Output, rt::tty::session_leave_sequence());
+        session_.suspend();
+        recorded(recording_, rt::CastCode::Output, rt::tty::session_enter_sequence());
+        out_.shown = rt::CellGrid{};
+        viewer_.mark_dirty();
+      }
+    }
+  }
+
+  rt::TerminalSession& session_;
+  rt::InputDecoder& decoder_;
+  rt::Viewer& viewer_;
+  std::optional<rt::CastRecorder>& recording_;
+  const rt::Command& cmd_;
+  FrameOutput out_;
+  bool cell_query_due_ = false;  // after a resize, until the output is between frames
+};
+
 // The interactive viewer: raw mode, alternate screen and mouse on for the session's life;
 // sleep in poll until input, a resize or a pending Escape; render only when something
 // changed; send each frame as the difference from the last. A terminal that reads slowly
@@ -353,78 +473,7 @@ int run_viewer(const rt::Scene& scene, const rt::Command& cmd) {
   recorded(*recording, rt::CastCode::Output, rt::tty::session_enter_sequence());
   rt::InputDecoder decoder(terminfo_keys());
   rt::Viewer viewer(scene, viewer_settings(cmd, output_size(), ask_terminal(cmd, decoder)));
-  bool cell_query_due = false;  // after a resize, until the output is between frames
-  rt::CellGrid shown;  // what the terminal shows once `pending` is out; empty: repaint all
-  std::string pending;  // the last frame's bytes
-  std::size_t sent = 0;  // how many of them the terminal has taken
-  while (!viewer.quit_requested() && (!*recording || (*recording)->ok())) {
-    if (session->take_resized()) {
-      const rt::Size size = output_size();
-      viewer.resize(size.columns, size.rows);
-      recorded(*recording, rt::CastCode::Resize,
-               std::to_string(size.columns) + "x" + std::to_string(size.rows));
-      cell_query_due = !cmd.cell_aspect;
-    }
-    if (cell_query_due && sent == pending.size()) {
-      cell_query_due = false;
-      requery_cell_size(viewer);
-    }
-    if (session->take_redraw()) {
-      shown = rt::CellGrid{};
-      viewer.mark_dirty();
-    }
-    if (viewer.dirty() && sent == pending.size()) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::uint64_t before = viewer.frames_rendered();
-      const rt::CellGrid& grid = viewer.frame();
-      const double ms = Millis(std::chrono::steady_clock::now() - t0).count();
-      rt::FrameOptions frame_options;
-      frame_options.color_tolerance = cmd.tolerance;
-      pending = rt::encode_diff(shown, grid, frame_options);
-      sent = 0;
-      if (!pending.empty() && !recorded(*recording, rt::CastCode::Output, pending)) break;
-      shown = grid;
-      if (viewer.frames_rendered() != before) viewer.report_frame(ms, pending.size());
-    }
-    if (sent < pending.size()) {
-      const std::optional<std::size_t> n =
-          rt::write_available(STDOUT_FILENO, std::string_view(pending).substr(sent));
-      if (!n) break;
-      sent += *n;
-    }
-    // Sleep until input arrives (or a pending lone ESC is due, or the terminal has room for
-    // the rest of a frame), then take everything that is ready before drawing again, so a
-    // burst of drag events costs one frame.
-    const rt::WaitResult r = session->wait_for_input(decoder.poll_timeout(rt::Clock::now()),
-                                                     sent < pending.size());
-    if (r == rt::WaitResult::Error) break;
-    bool ended = false;
-    for (int reads = 0; r == rt::WaitResult::Input && reads < 64; ++reads) {
-      const std::optional<std::string> bytes = rt::read_input(STDIN_FILENO);
-      if (!bytes) {
-        ended = true;  // end of input: quit like `q`
-        break;
-      }
-      if (cmd.record_input && !bytes->empty()) recorded(*recording, rt::CastCode::Input, *bytes);
-      decoder.feed(*bytes, rt::Clock::now());
-      if (session->wait_for_input(std::chrono::milliseconds(0)) != rt::WaitResult::Input) break;
-    }
-    decoder.timeout(rt::Clock::now());
-    apply_replies(decoder, viewer, cmd);
-    for (const rt::Event& e : decoder.take_events()) {
-      viewer.handle(e);
-      if (viewer.repaint_requested()) shown = rt::CellGrid{};
-      if (viewer.suspend_requested()) {
-        // The terminal gets the leaving bytes on suspending and the entering ones on return.
-        recorded(*recording, rt::CastCode::Output, rt::tty::session_leave_sequence());
-        session->suspend();
-        recorded(*recording, rt::CastCode::Output, rt::tty::session_enter_sequence());
-        shown = rt::CellGrid{};
-        viewer.mark_dirty();
-      }
-    }
-    if (ended) break;
-  }
+  ViewerLoop(*session, decoder, viewer, *recording, cmd).run();
   recorded(*recording, rt::CastCode::Output, rt::tty::session_leave_sequence());
   session.reset();  // the terminal restored before any message
   if (*recording && !(*recording)->ok()) {
