@@ -48,24 +48,34 @@ struct FinalByteChar {
   char32_t codepoint;
 };
 
-// `ESC [ <params> FINAL`; rxvt's Shift+arrows are the lower-case finals.
-inline constexpr std::array kCsiFinalKeys{
-    FinalByteKey{'A', Key::Up},
-    FinalByteKey{'B', Key::Down},
-    FinalByteKey{'C', Key::Right},
-    FinalByteKey{'D', Key::Left},
-    FinalByteKey{'H', Key::Home},
-    FinalByteKey{'F', Key::End},
-    FinalByteKey{'P', Key::F1},
-    FinalByteKey{'Q', Key::F2},
-    FinalByteKey{'R', Key::F3},
+// The finals of both the CSI and the SS3 form: the arrows, Home, End and F1-F4 (xterm sends
+// either form of them, by its cursor-key mode).
+inline constexpr std::array kCursorFinalKeys{
+    FinalByteKey{'A', Key::Up},   FinalByteKey{'B', Key::Down}, FinalByteKey{'C', Key::Right},
+    FinalByteKey{'D', Key::Left}, FinalByteKey{'H', Key::Home}, FinalByteKey{'F', Key::End},
+    FinalByteKey{'P', Key::F1},   FinalByteKey{'Q', Key::F2},   FinalByteKey{'R', Key::F3},
     FinalByteKey{'S', Key::F4},
-    FinalByteKey{'Z', Key::BackTab},
-    FinalByteKey{'a', Key::Up, Modifiers::Shift},
-    FinalByteKey{'b', Key::Down, Modifiers::Shift},
-    FinalByteKey{'c', Key::Right, Modifiers::Shift},
-    FinalByteKey{'d', Key::Left, Modifiers::Shift},
 };
+
+// One form's table: the shared finals, then its own.
+template <std::size_t N, std::size_t M>
+constexpr std::array<FinalByteKey, N + M> with_cursor_finals(
+    const std::array<FinalByteKey, N>& shared, const std::array<FinalByteKey, M>& own) {
+  std::array<FinalByteKey, N + M> table{};
+  for (std::size_t i = 0; i < N; ++i) table[i] = shared[i];
+  for (std::size_t i = 0; i < M; ++i) table[N + i] = own[i];
+  return table;
+}
+
+// `ESC [ <params> FINAL`; rxvt's Shift+arrows are the lower-case finals.
+inline constexpr std::array kCsiFinalKeys =
+    with_cursor_finals(kCursorFinalKeys, std::array{
+                                             FinalByteKey{'Z', Key::BackTab},
+                                             FinalByteKey{'a', Key::Up, Modifiers::Shift},
+                                             FinalByteKey{'b', Key::Down, Modifiers::Shift},
+                                             FinalByteKey{'c', Key::Right, Modifiers::Shift},
+                                             FinalByteKey{'d', Key::Left, Modifiers::Shift},
+                                         });
 
 // `ESC [ FINAL` without parameters only: the keypad's centre key (VTE, the Linux console).
 inline constexpr std::array kCsiKeypadChars{
@@ -120,23 +130,14 @@ inline constexpr std::array kNumberFinals{
 
 // `ESC O <modifier> FINAL`; 'M' is the keypad Enter in application keypad mode, and rxvt's
 // Ctrl+arrows are the lower-case finals.
-inline constexpr std::array kSs3FinalKeys{
-    FinalByteKey{'A', Key::Up},
-    FinalByteKey{'B', Key::Down},
-    FinalByteKey{'C', Key::Right},
-    FinalByteKey{'D', Key::Left},
-    FinalByteKey{'H', Key::Home},
-    FinalByteKey{'F', Key::End},
-    FinalByteKey{'P', Key::F1},
-    FinalByteKey{'Q', Key::F2},
-    FinalByteKey{'R', Key::F3},
-    FinalByteKey{'S', Key::F4},
-    FinalByteKey{'M', Key::Enter},
-    FinalByteKey{'a', Key::Up, Modifiers::Ctrl},
-    FinalByteKey{'b', Key::Down, Modifiers::Ctrl},
-    FinalByteKey{'c', Key::Right, Modifiers::Ctrl},
-    FinalByteKey{'d', Key::Left, Modifiers::Ctrl},
-};
+inline constexpr std::array kSs3FinalKeys =
+    with_cursor_finals(kCursorFinalKeys, std::array{
+                                             FinalByteKey{'M', Key::Enter},
+                                             FinalByteKey{'a', Key::Up, Modifiers::Ctrl},
+                                             FinalByteKey{'b', Key::Down, Modifiers::Ctrl},
+                                             FinalByteKey{'c', Key::Right, Modifiers::Ctrl},
+                                             FinalByteKey{'d', Key::Left, Modifiers::Ctrl},
+                                         });
 
 // `ESC O FINAL` from the keypad in application keypad mode: what the key would type.
 inline constexpr std::array kSs3KeypadChars{
@@ -214,6 +215,8 @@ constexpr Modifiers modifiers_from_parameter(int m) {
 
 static_assert(find_key(kCsiTildeKeys, 24) == key_event(Key::F12));
 static_assert(find_key(kCsiTildeKeys, 25) == key_event(Key::F3, Modifiers::Shift));
+static_assert(find_key(kCsiFinalKeys, 'S') == key_event(Key::F4));
+static_assert(find_key(kCsiFinalKeys, 'Z') == key_event(Key::BackTab));
 static_assert(find_key(kSs3FinalKeys, 'P') == key_event(Key::F1));
 static_assert(find_key(kSs3FinalKeys, 'a') == key_event(Key::Up, Modifiers::Ctrl));
 static_assert(modifiers_from_parameter(5) == Modifiers::Ctrl);
