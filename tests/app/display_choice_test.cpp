@@ -14,6 +14,7 @@
 #include "harness/test.h"
 #include "input/input_decoder.h"
 #include "scene/parser.h"
+#include "test_scenes.h"
 
 namespace {
 
@@ -88,11 +89,7 @@ std::vector<Case> cases() {
   // clang-format on
 }
 
-rt::Scene snowman() {
-  auto r = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
-  REQUIRE(std::holds_alternative<rt::Scene>(r));
-  return std::get<rt::Scene>(std::move(r));
-}
+using test_scenes::snowman;
 
 }  // namespace
 

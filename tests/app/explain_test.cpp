@@ -27,6 +27,7 @@
 #include "scene/nff_loader.h"
 #include "scene/parser.h"
 #include "terminal/glyph_ramp.h"
+#include "test_scenes.h"
 
 namespace fs = std::filesystem;
 
@@ -34,23 +35,7 @@ namespace {
 
 std::vector<fs::path> scene_files() { return golden::files_in(RAYTERM_SCENES_DIR, ".scene"); }
 
-rt::Scene load(const fs::path& file) {
-  auto loaded = rt::load_scene_file(file.string());
-  if (const auto* e = std::get_if<rt::ParseError>(&loaded)) {
-    test::report_failure(__FILE__, __LINE__, e->to_string());
-    return {};
-  }
-  return std::get<rt::Scene>(std::move(loaded));
-}
-
-rt::Scene parse(const std::string& text) {
-  auto r = rt::parse_scene(text, "test.scene");
-  if (auto* e = std::get_if<rt::ParseError>(&r)) {
-    test::report_failure(__FILE__, __LINE__, e->to_string());
-    return {};
-  }
-  return std::get<rt::Scene>(std::move(r));
-}
+rt::Scene load(const fs::path& file) { return test_scenes::load(file.string()); }
 
 rt::ExplainRequest centre_cell(const std::string& label) {
   rt::ExplainRequest r;
@@ -178,7 +163,7 @@ TEST(Explain, ShapeWorkingsRecompute) {
 TEST(Explain, SphereByHand) {
   // A unit sphere at (0,0,-10) seen from the default camera (eye 0 0 5 toward the origin):
   // the centre cell's ray is close to -z, f = O - C = (0, 0, 15), so c = 225 - 1 = 224.
-  const rt::Scene s = parse("sphere name ball center 0 0 -10 radius 1\n");
+  const rt::Scene s = test_scenes::parse("sphere name ball center 0 0 -10 radius 1\n");
   rt::ExplainRequest r = centre_cell("test.scene");
   r.columns = 81;
   r.rows = 25;
@@ -322,7 +307,7 @@ TEST(Explain, HandWorkedCases) {
 }
 
 TEST(Explain, MissStillShowsWindowAndObjects) {
-  const rt::Scene s = parse("sphere name ball center 0 0 -10 radius 1\n");
+  const rt::Scene s = test_scenes::parse("sphere name ball center 0 0 -10 radius 1\n");
   rt::ExplainRequest r = centre_cell("test.scene");
   r.col = 0;
   r.row = 0;

@@ -1,24 +1,15 @@
 // `trace` against hand computation, on the embedded snowman and on small scenes.
+#include "app/trace.h"
+
 #include <string>
 #include <variant>
 
 #include "app/default_scene.h"
-#include "app/trace.h"
 #include "harness/test.h"
 #include "scene/parser.h"
+#include "test_scenes.h"
 
-namespace {
-
-rt::Scene parse(const std::string& text) {
-  auto r = rt::parse_scene(text, "test.scene");
-  if (auto* e = std::get_if<rt::ParseError>(&r)) {
-    test::report_failure(__FILE__, __LINE__, e->to_string());
-    return {};
-  }
-  return std::get<rt::Scene>(std::move(r));
-}
-
-}  // namespace
+using test_scenes::parse;
 
 TEST(Trace, SphereHeadOn) {
   // A unit sphere at (0,0,-10); the ray from the origin along -z hits it at z = -9, t = 9.
@@ -42,9 +33,7 @@ TEST(Trace, NamesIncludeGroups) {
 TEST(Trace, SnowmanNose) {
   // The nose points toward the camera; a ray straight along -z into the carrot's tip region
   // must name snowman/nose.
-  auto r = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
-  REQUIRE(std::holds_alternative<rt::Scene>(r));
-  const rt::Scene& s = std::get<rt::Scene>(r);
+  const rt::Scene s = test_scenes::snowman();
   const int nose = s.find("snowman/nose");
   REQUIRE(nose >= 0);
   const rt::Point3 c = s.world_centre(nose);

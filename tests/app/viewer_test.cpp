@@ -1,6 +1,8 @@
 // The viewer's logic without a terminal: picking every part and group of the snowman,
 // drift-free arcball and key rotations, reversible camera moves, no render when nothing
 // changed, and the `i` overlay (the text of `rayterm explain` for the cell, scrolled).
+#include "app/viewer.h"
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -11,19 +13,15 @@
 
 #include "app/default_scene.h"
 #include "app/explain.h"
-#include "app/viewer.h"
 #include "harness/test.h"
 #include "scene/parser.h"
+#include "test_scenes.h"
 
 namespace {
 
 constexpr int kCols = 160, kRows = 50;
 
-rt::Scene snowman() {
-  auto r = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
-  REQUIRE(std::holds_alternative<rt::Scene>(r));
-  return std::get<rt::Scene>(std::move(r));
-}
+using test_scenes::snowman;
 
 rt::Viewer make_viewer() {
   rt::ViewerSettings s;
