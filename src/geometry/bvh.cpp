@@ -11,10 +11,18 @@
 //
 // The binary tree (float boxes, 32-byte nodes) lives only during the build: it is then
 // collapsed into the 4-wide nodes the queries read (see bvh.h) and freed.
+//
+// Threads. Where both sides of a split hold at least kParallelMin primitives, the second
+// side may be built on another thread; its nodes are appended after the first side's, where
+// one thread puts them, so the tree is the same, bit for bit, for every thread count.
 #include "geometry/bvh.h"
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <optional>
+#include <system_error>
+#include <thread>
 
 namespace rt {
 
@@ -51,36 +59,88 @@ void set_bounds(BinaryNode& node, const Aabb& box) {
 
 // Aabb::expand uses fmin/fmax, which honour NaN and compile to library calls; the build's
 // boxes are finite (asserted), so plain comparisons give the same box several times faster.
-void grow(Aabb& box, const Point3& p) {
-  for (int a = 0; a < 3; ++a) {
-    box.lo[a] = std::min(box.lo[a], p[a]);
-    box.hi[a] = std::max(box.hi[a], p[a]);
-  }
+// The members are named, not indexed: Vec3's operator[] is a chain of selections.
+inline void grow(Aabb& box, const Point3& p) {
+  box.lo = {std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z)};
+  box.hi = {std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z)};
 }
-void grow(Aabb& box, const Aabb& b) {
-  for (int a = 0; a < 3; ++a) {
-    box.lo[a] = std::min(box.lo[a], b.lo[a]);
-    box.hi[a] = std::max(box.hi[a], b.hi[a]);
-  }
+inline void grow(Aabb& box, const Aabb& b) {
+  box.lo = {std::min(box.lo.x, b.lo.x), std::min(box.lo.y, b.lo.y), std::min(box.lo.z, b.lo.z)};
+  box.hi = {std::max(box.hi.x, b.hi.x), std::max(box.hi.y, b.hi.y), std::max(box.hi.z, b.hi.z)};
 }
 
 Aabb node_box(const BinaryNode& node) {
   return {{node.lo[0], node.lo[1], node.lo[2]}, {node.hi[0], node.hi[1], node.hi[2]}};
 }
 
-// One pending node of the build: the slots [begin, end) of order_, and, for a second child,
-// the parent whose `offset` must name it.
+// The union of a run of primitives' boxes, and the box of their centroids.
+struct RunBounds {
+  Aabb box;
+  Aabb centroids;
+};
+
+// One pending node of the build: the slots [begin, end) of order_, their bounds when the
+// parent's bins already hold them, and, for a second child, the parent whose `offset` must
+// name it.
 struct BuildTask {
   std::uint32_t begin;
   std::uint32_t end;
   std::int64_t parent_to_patch;  // -1 for a first child (it simply follows its parent)
   int depth;
+  bool bounds_known;
+  RunBounds bounds;
 };
 
 struct Bin {
-  Aabb box;
+  RunBounds bounds;
   std::uint32_t count = 0;
 };
+
+constexpr int kBins = Bvh::kBins;
+constexpr std::uint32_t kMaxLeafSize = Bvh::kMaxLeafSize;
+
+// Below this many primitives on either side, a split is not worth a thread.
+constexpr std::uint32_t kParallelMin = 1u << 16;
+
+// The build of the binary tree. Each node takes two passes over its slots: the first bins
+// them (and notes each slot's bin beside order_), the second partitions order_ by those
+// bins; a child's box and centroid box are the union of its side's bins, so it needs no
+// pass of its own. Two subtrees never share a slot, so they can be built at once.
+class Builder {
+ public:
+  Builder(std::span<const Aabb> prims, std::vector<std::uint32_t>& order)
+      : prims_(prims), order_(order), slot_bin_(order.size()) {}
+
+  // Appends the subtree of `root` to `out` (an interior node's `offset` indexes `out`),
+  // using up to `threads` threads.
+  void build(const BuildTask& root, int threads, std::vector<BinaryNode>& out);
+
+ private:
+  struct Split {
+    BuildTask first;
+    BuildTask second;
+  };
+  RunBounds bounds_of(std::uint32_t begin, std::uint32_t end) const;
+  std::optional<Split> split(const BuildTask& task, BinaryNode& node);
+  std::optional<Split> sah_split(const BuildTask& task, const RunBounds& bounds, int axis);
+  std::uint32_t partition(std::uint32_t first, std::uint32_t last, int plane);
+  void build_both(std::uint32_t index, const Split& split, int threads,
+                  std::vector<BinaryNode>& out);
+
+  std::span<const Aabb> prims_;
+  std::vector<std::uint32_t>& order_;
+  std::vector<std::uint8_t> slot_bin_;  // the bin of order_[s] in its node's binning
+};
+
+RunBounds Builder::bounds_of(std::uint32_t begin, std::uint32_t end) const {
+  RunBounds b;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const Aabb& box = prims_[order_[i]];
+    grow(b.box, box);
+    grow(b.centroids, box.centre());
+  }
+  return b;
+}
 
 }  // namespace
 
@@ -156,7 +216,183 @@ void collapse(const std::vector<BinaryNode>& binary, std::uint32_t root, std::ui
 
 // ---- The build ---------------------------------------------------------------------
 
-Bvh::Bvh(std::span<const Aabb> prim_bounds) {
+namespace {
+
+// Makes `node` a leaf, or splits its slots and returns its children's tasks.
+std::optional<Builder::Split> Builder::split(const BuildTask& task, BinaryNode& node) {
+  const RunBounds bounds = task.bounds_known ? task.bounds : bounds_of(task.begin, task.end);
+  set_bounds(node, bounds.box);
+  const std::uint32_t count = task.end - task.begin;
+  node.offset = task.begin;
+  node.count = count;
+  if (count == 1) return std::nullopt;
+
+  // Split along the axis where the centroids spread most.
+  const Vec3 spread = bounds.centroids.extent();
+  int axis = 0;
+  if (spread.y > spread[axis]) axis = 1;
+  if (spread.z > spread[axis]) axis = 2;
+  // A subnormal extent makes the bins' scale infinite (and 0·inf a NaN bin): such
+  // centroids are as good as coincident, so the node is split by count like a flat one.
+  const double extent = spread[axis];
+  const bool binnable = extent > 0.0 && std::isfinite(kBins / extent) && task.depth < kSahDepth;
+  if (binnable) {
+    std::optional<Split> sah = sah_split(task, bounds, axis);
+    if (sah || count <= kMaxLeafSize) {
+      node.count = sah ? 0 : count;
+      return sah;
+    }
+  } else if (count <= kMaxLeafSize) {
+    // All centroids coincide (or we are deep): splitting cannot separate the boxes much.
+    return std::nullopt;
+  }
+  // No SAH split (coincident centroids, or past kSahDepth): the median along the axis.
+  const std::uint32_t mid = task.begin + count / 2;
+  std::nth_element(order_.begin() + task.begin, order_.begin() + mid, order_.begin() + task.end,
+                   [&](std::uint32_t a, std::uint32_t b) {
+                     return prims_[a].centre()[axis] < prims_[b].centre()[axis];
+                   });
+  node.count = 0;
+  return Split{{task.begin, mid, -1, task.depth + 1, false, {}},
+               {mid, task.end, -1, task.depth + 1, false, {}}};
+}
+
+// The binned SAH split of the task's slots, or nothing when keeping a leaf is cheaper (only
+// asked of at most kMaxLeafSize primitives) or no plane leaves both sides occupied.
+std::optional<Builder::Split> Builder::sah_split(const BuildTask& task, const RunBounds& bounds,
+                                                 int axis) {
+  // Bin b holds centroids in [c_lo + b·w, c_lo + (b+1)·w), w = extent / kBins.
+  const double c_lo = bounds.centroids.lo[axis];
+  const double scale = kBins / bounds.centroids.extent()[axis];
+  Bin bins[kBins];
+  for (std::uint32_t i = task.begin; i < task.end; ++i) {
+    const Aabb& box = prims_[order_[i]];
+    const Point3 c = box.centre();
+    const int b = std::clamp(static_cast<int>((c[axis] - c_lo) * scale), 0, kBins - 1);
+    slot_bin_[i] = static_cast<std::uint8_t>(b);
+    grow(bins[b].bounds.box, box);
+    grow(bins[b].bounds.centroids, c);
+    ++bins[b].count;
+  }
+  // Sweep from the right to get SA(R)·N_R for every plane, then from the left.
+  double right_cost[kBins];
+  Aabb acc;
+  std::uint32_t acc_count = 0;
+  for (int b = kBins - 1; b > 0; --b) {
+    grow(acc, bins[b].bounds.box);
+    acc_count += bins[b].count;
+    right_cost[b] = acc_count ? acc.surface_area() * acc_count : -1.0;
+  }
+  acc = Aabb{};
+  acc_count = 0;
+  int best_plane = -1;  // the split puts bins < best_plane on the left
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int b = 1; b < kBins; ++b) {
+    grow(acc, bins[b - 1].bounds.box);
+    acc_count += bins[b - 1].count;
+    if (acc_count == 0 || right_cost[b] < 0.0) continue;  // one side would be empty
+    const double cost = acc.surface_area() * acc_count + right_cost[b];
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_plane = b;
+    }
+  }
+  const std::uint32_t count = task.end - task.begin;
+  const double area = bounds.box.surface_area();
+  const double split_cost = area > 0.0 ? kTraversalCost + best_cost / area : kTraversalCost + count;
+  if (count <= kMaxLeafSize && !(split_cost < count)) return std::nullopt;
+  if (best_plane <= 0) return std::nullopt;
+
+  // Each side's bounds are the union of its bins'.
+  Split split{{task.begin, 0, -1, task.depth + 1, true, {}},
+              {0, task.end, -1, task.depth + 1, true, {}}};
+  for (int b = 0; b < kBins; ++b) {
+    RunBounds& side = b < best_plane ? split.first.bounds : split.second.bounds;
+    grow(side.box, bins[b].bounds.box);
+    grow(side.centroids, bins[b].bounds.centroids);
+  }
+  const std::uint32_t mid = partition(task.begin, task.end, best_plane);
+  split.first.end = mid;
+  split.second.begin = mid;
+  return split;
+}
+
+// Moves the slots whose bin is below `plane` to the front of [first, last), order_ and
+// slot_bin_ together, and returns where the rest begin. The same exchanges as std::partition
+// makes on bidirectional iterators (from both ends inward), so the slots end in the order the
+// build had when it partitioned order_ with the library.
+std::uint32_t Builder::partition(std::uint32_t first, std::uint32_t last, int plane) {
+  for (;;) {
+    while (first != last && slot_bin_[first] < plane) ++first;
+    if (first == last) return first;
+    --last;
+    while (first != last && !(slot_bin_[last] < plane)) --last;
+    if (first == last) return first;
+    std::swap(order_[first], order_[last]);
+    std::swap(slot_bin_[first], slot_bin_[last]);
+    ++first;
+  }
+}
+
+void Builder::build(const BuildTask& root, int threads, std::vector<BinaryNode>& out) {
+  std::vector<BuildTask> tasks{root};
+  while (!tasks.empty()) {
+    const BuildTask task = tasks.back();
+    tasks.pop_back();
+    const std::uint32_t index = static_cast<std::uint32_t>(out.size());
+    out.push_back({});
+    if (task.parent_to_patch >= 0) out[task.parent_to_patch].offset = index;
+    std::optional<Split> children = split(task, out[index]);
+    if (!children) continue;
+    const std::uint32_t smaller = std::min(children->first.end - children->first.begin,
+                                           children->second.end - children->second.begin);
+    if (threads > 1 && smaller >= kParallelMin) {
+      build_both(index, *children, threads, out);
+      continue;
+    }
+    // Push the second child first so the first child is built next, right after its parent.
+    children->second.parent_to_patch = index;
+    tasks.push_back(children->second);
+    tasks.push_back(children->first);
+  }
+}
+
+// Builds the first child's subtree here and the second's on another thread, then appends
+// the second's nodes after the first's: the array the one-thread build makes, as it too
+// finishes the first subtree before it starts the second.
+void Builder::build_both(std::uint32_t index, const Split& split, int threads,
+                         std::vector<BinaryNode>& out) {
+  const int second_threads = threads / 2;
+  std::vector<BinaryNode> second;
+  second.reserve(2 * std::size_t{split.second.end - split.second.begin} - 1);
+  std::exception_ptr error;
+  {
+    std::jthread worker;
+    try {
+      worker = std::jthread([&] {
+        try {
+          build(split.second, second_threads, second);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
+    } catch (const std::system_error&) {
+      build(split.second, second_threads, second);  // no thread to be had: one after the other
+    }
+    build(split.first, threads - second_threads, out);
+  }  // joins the worker
+  if (error) std::rethrow_exception(error);
+  const std::uint32_t base = static_cast<std::uint32_t>(out.size());
+  out[index].offset = base;
+  for (BinaryNode node : second) {
+    if (!node.is_leaf()) node.offset += base;
+    out.push_back(node);
+  }
+}
+
+}  // namespace
+
+Bvh::Bvh(std::span<const Aabb> prim_bounds, int threads) {
   const std::size_t n = prim_bounds.size();
   if (n == 0) return;
   assert(n <= kMaxPrimitives);
@@ -166,113 +402,12 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds) {
     assert(accepts(prim_bounds[i]) && "unbounded or huge primitives must be kept outside");
     order_[i] = i;
   }
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // A binary tree with leaves of >= 1 primitive has at most 2N - 1 nodes.
   std::vector<BinaryNode> nodes;
   nodes.reserve(2 * n - 1);
-
-  const auto centroid = [&](std::uint32_t prim) { return prim_bounds[prim].centre(); };
-  std::vector<BuildTask> tasks{{0, static_cast<std::uint32_t>(n), -1, 1}};
-  while (!tasks.empty()) {
-    const BuildTask task = tasks.back();
-    tasks.pop_back();
-    const std::uint32_t index = static_cast<std::uint32_t>(nodes.size());
-    nodes.push_back({});
-    if (task.parent_to_patch >= 0) nodes[task.parent_to_patch].offset = index;
-
-    // The node's box, and the box of its primitives' centroids.
-    Aabb box, centroids;
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-      grow(box, prim_bounds[order_[i]]);
-      grow(centroids, centroid(order_[i]));
-    }
-    set_bounds(nodes[index], box);
-    const std::uint32_t count = task.end - task.begin;
-    const auto make_leaf = [&] {
-      nodes[index].offset = task.begin;
-      nodes[index].count = count;
-    };
-    if (count == 1) {
-      make_leaf();
-      continue;
-    }
-
-    // Split along the axis where the centroids spread most.
-    const Vec3 spread = centroids.extent();
-    int axis = 0;
-    if (spread.y > spread[axis]) axis = 1;
-    if (spread.z > spread[axis]) axis = 2;
-    const double c_lo = centroids.lo[axis];
-    const double extent = spread[axis];
-
-    std::uint32_t mid = task.begin;
-    // Bin b holds centroids in [c_lo + b·w, c_lo + (b+1)·w), w = extent / kBins. A
-    // subnormal extent makes the scale infinite (and 0·inf a NaN bin): such centroids are
-    // as good as coincident, so the node is split by count like a flat one.
-    const double scale = kBins / extent;
-    if (extent > 0.0 && std::isfinite(scale) && task.depth < kSahDepth) {
-      const auto bin_of = [&](std::uint32_t prim) {
-        const int b = static_cast<int>((centroid(prim)[axis] - c_lo) * scale);
-        return std::clamp(b, 0, kBins - 1);
-      };
-      Bin bins[kBins];
-      for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        Bin& bin = bins[bin_of(order_[i])];
-        grow(bin.box, prim_bounds[order_[i]]);
-        ++bin.count;
-      }
-      // Sweep from the right to get SA(R)·N_R for every plane, then from the left.
-      double right_cost[kBins];
-      Aabb acc;
-      std::uint32_t acc_count = 0;
-      for (int b = kBins - 1; b > 0; --b) {
-        grow(acc, bins[b].box);
-        acc_count += bins[b].count;
-        right_cost[b] = acc_count ? acc.surface_area() * acc_count : -1.0;
-      }
-      acc = Aabb{};
-      acc_count = 0;
-      int best_plane = -1;  // the split puts bins < best_plane on the left
-      double best_cost = std::numeric_limits<double>::infinity();
-      for (int b = 1; b < kBins; ++b) {
-        grow(acc, bins[b - 1].box);
-        acc_count += bins[b - 1].count;
-        if (acc_count == 0 || right_cost[b] < 0.0) continue;  // one side would be empty
-        const double cost = acc.surface_area() * acc_count + right_cost[b];
-        if (cost < best_cost) {
-          best_cost = cost;
-          best_plane = b;
-        }
-      }
-      const double area = box.surface_area();
-      const double split_cost =
-          area > 0.0 ? kTraversalCost + best_cost / area : kTraversalCost + count;
-      if (count <= kMaxLeafSize && !(split_cost < count)) {
-        make_leaf();
-        continue;
-      }
-      if (best_plane > 0) {
-        mid = static_cast<std::uint32_t>(
-            std::partition(order_.begin() + task.begin, order_.begin() + task.end,
-                           [&](std::uint32_t prim) { return bin_of(prim) < best_plane; }) -
-            order_.begin());
-      }
-    } else if (count <= kMaxLeafSize) {
-      // All centroids coincide (or we are deep): splitting cannot separate the boxes much.
-      make_leaf();
-      continue;
-    }
-    if (mid == task.begin || mid == task.end) {
-      // No SAH split (coincident centroids, or past kSahDepth): the median along the axis.
-      mid = task.begin + count / 2;
-      std::nth_element(
-          order_.begin() + task.begin, order_.begin() + mid, order_.begin() + task.end,
-          [&](std::uint32_t a, std::uint32_t b) { return centroid(a)[axis] < centroid(b)[axis]; });
-    }
-    nodes[index].count = 0;
-    // Push the second child first so the first child is built next, right after its parent.
-    tasks.push_back({mid, task.end, index, task.depth + 1});
-    tasks.push_back({task.begin, mid, -1, task.depth + 1});
-  }
+  Builder(prim_bounds, order_)
+      .build({0, static_cast<std::uint32_t>(n), -1, 1, false, {}}, threads, nodes);
   // The 4-wide tree has at most one node per binary interior node (fewer, as each takes up
   // to three): reserving that much touches no memory it does not fill, and no growth copies.
   nodes_.reserve(std::max<std::size_t>(

@@ -100,8 +100,10 @@ class Bvh {
   static bool accepts(const Aabb& box);
 
   Bvh() = default;
-  // Builds over prim_bounds[i] for i = 0..size-1; every box must be accepted.
-  explicit Bvh(std::span<const Aabb> prim_bounds);
+  // Builds over prim_bounds[i] for i = 0..size-1; every box must be accepted. The build
+  // splits large subtrees between up to `threads` threads (0: one per core); the tree is
+  // the same whatever the count.
+  explicit Bvh(std::span<const Aabb> prim_bounds, int threads = 0);
 
   // Recomputes every node's boxes, bottom-up, from new primitive boxes (same count, same
   // order, all accepted). The topology is kept, so the tree may be less efficient after

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -551,3 +552,73 @@ TEST(Bvh, DirectionsAndDistancesBeyondFloatStillEnter) {
 }
 
 }  // namespace
+
+// ---- The build on several threads ---------------------------------------------------------
+
+namespace {
+
+// Whether two trees are the same bit for bit: every node's bytes and the slot order.
+bool same_tree(const Bvh& a, const Bvh& b) {
+  if (a.nodes().size() != b.nodes().size() || a.order() != b.order()) return false;
+  return std::memcmp(a.nodes().data(), b.nodes().data(), a.nodes().size() * sizeof(rt::BvhNode)) ==
+         0;
+}
+
+// Builds over `boxes` on 1, 2, 3 and 4 threads, checks each tree's structure and that all
+// are the same tree.
+void check_same_on_every_thread_count(const std::vector<Aabb>& boxes) {
+  const Bvh one(boxes, 1);
+  check_structure(one, boxes);
+  for (int threads = 2; threads <= 4; ++threads) {
+    const Bvh many(boxes, threads);
+    CHECK(same_tree(one, many));
+  }
+}
+
+}  // namespace
+
+TEST(Bvh, ThreadsBuildTheSameTreeOnARandomSoup) {
+  // Enough primitives that both halves of the root, and of its children, go to threads.
+  std::mt19937 rng(13);
+  check_same_on_every_thread_count(random_soup(rng, 300000, 0.01).boxes());
+}
+
+TEST(Bvh, ThreadsBuildTheSameTreeOnIdenticalBoxes) {
+  // No SAH plane: every split is the median by count, on threads as well.
+  const std::vector<Aabb> boxes(150000, Aabb{{-1, 2, 3}, {4, 5, 6}});
+  check_same_on_every_thread_count(boxes);
+  const Bvh bvh(boxes, 2);
+  CHECK(bvh.depth() <= 20);
+}
+
+TEST(Bvh, ThreadsBuildTheSameTreeOnSubnormalSpreads) {
+  // Half the centroids a subnormal step apart along x, half spread along y: the first
+  // splits are SAH splits, the subnormal runs below them split by count.
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = (i % 3) * 4e-320;
+    const double y = i < 100000 ? 0.0 : 1.0 + (i % 7);
+    boxes.push_back(Aabb{{x, y, 0}, {x, y + 0.5, 1}});
+  }
+  check_same_on_every_thread_count(boxes);
+}
+
+TEST(Bvh, OneAndTwoPrimitives) {
+  const std::vector<Aabb> one{Aabb{{0, 0, 0}, {1, 1, 1}}};
+  const Bvh a(one, 4);
+  check_structure(a, one);
+  CHECK_EQ(a.nodes().size(), std::size_t{1});
+  CHECK_EQ(a.nodes()[0].child[0], rt::BvhRef::leaf(0, 1));
+  CHECK_EQ(a.nodes()[0].occupied, 1u);
+  // Two equal boxes: the centroids coincide, so they stay one leaf of two.
+  const std::vector<Aabb> two{Aabb{{0, 0, 0}, {1, 1, 1}}, Aabb{{0, 0, 0}, {1, 1, 1}}};
+  const Bvh b(two, 4);
+  check_structure(b, two);
+  CHECK_EQ(b.nodes()[0].child[0], rt::BvhRef::leaf(0, 2));
+  // Two unit boxes 10 apart: splitting costs 2 + (6·1 + 6·1) / 46 > 2 tests (the union is
+  // 11 x 1 x 1, area 46), so they too stay one leaf.
+  const std::vector<Aabb> apart{Aabb{{0, 0, 0}, {1, 1, 1}}, Aabb{{10, 0, 0}, {11, 1, 1}}};
+  const Bvh c(apart, 4);
+  check_structure(c, apart);
+  CHECK_EQ(c.nodes()[0].child[0], rt::BvhRef::leaf(0, 2));
+}
