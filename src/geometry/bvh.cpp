@@ -59,14 +59,17 @@ void set_bounds(BinaryNode& node, const Aabb& box) {
 
 // Aabb::expand uses fmin/fmax, which honour NaN and compile to library calls; the build's
 // boxes are finite (asserted), so plain comparisons give the same box several times faster.
-// The members are named, not indexed: Vec3's operator[] is a chain of selections.
-inline void grow(Aabb& box, const Point3& p) {
-  box.lo = {std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z)};
-  box.hi = {std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z)};
+void grow(Aabb& box, const Point3& p) {
+  for (int a = 0; a < 3; ++a) {
+    box.lo[a] = std::min(box.lo[a], p[a]);
+    box.hi[a] = std::max(box.hi[a], p[a]);
+  }
 }
-inline void grow(Aabb& box, const Aabb& b) {
-  box.lo = {std::min(box.lo.x, b.lo.x), std::min(box.lo.y, b.lo.y), std::min(box.lo.z, b.lo.z)};
-  box.hi = {std::max(box.hi.x, b.hi.x), std::max(box.hi.y, b.hi.y), std::max(box.hi.z, b.hi.z)};
+void grow(Aabb& box, const Aabb& b) {
+  for (int a = 0; a < 3; ++a) {
+    box.lo[a] = std::min(box.lo[a], b.lo[a]);
+    box.hi[a] = std::max(box.hi[a], b.hi[a]);
+  }
 }
 
 Aabb node_box(const BinaryNode& node) {
