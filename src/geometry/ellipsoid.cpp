@@ -85,7 +85,7 @@ auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
   for (double s : {roots->t0, roots->t1}) {
     // One refinement step about the estimate l + sV' (see sphere.cpp).
     const Vec3 l_s = l + s * v;
-    s += root_nearest_zero(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - rho2_);
+    s += refinement_step(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - rho2_, t_c + s);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     return report(t, l + s * v);  // u = l + s V', the hit on the sphere of radius ρ

@@ -132,7 +132,7 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
   for (double s : {roots->t0, roots->t1}) {
     // One refinement step about the estimate u(s), where c = F(P(s)) is nearly zero.
     const Vec3 u_s = u_c + s * V;
-    s += root_nearest_zero(a, 2.0 * half_b_at(u_s), f_at(u_s));
+    s += refinement_step(a, 2.0 * half_b_at(u_s), f_at(u_s), t_c + s);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     return report(t, u_c + s * V);

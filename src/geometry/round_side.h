@@ -48,7 +48,7 @@ void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c
   if (!roots) return;
   for (double x : {roots->t0, roots->t1}) {
     const Vec3 w_x = w_c + x * u;
-    x += root_nearest_zero(alpha, beta_at(w_x), gamma_at(w_x));
+    x += refinement_step(alpha, beta_at(w_x), gamma_at(w_x), t_c + x);
     if (offer(t_c + x, w_c + x * u)) return;
   }
 }

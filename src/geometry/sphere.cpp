@@ -80,7 +80,7 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
     // One refinement step about the estimate l + sV, where c = |l + sV|² - r² is nearly
     // zero: it removes the error of s that l·l - r² carried for a tiny sphere.
     const Vec3 l_s = l + s * V;
-    s += root_nearest_zero(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2);
+    s += refinement_step(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2, t_c + s);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     return report(t, l + s * V);  // P - C, without forming P first

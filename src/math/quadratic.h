@@ -61,4 +61,19 @@ inline double root_nearest_zero(double a, double b, double c) {
   return 0.0;
 }
 
+// The same correction, cheaply when it can be: the Newton step s = -c / b (one division, no
+// square root). The nearest root is s (1 + u + 2u² + 5u³ + ...), u = a c / b² = -a s / b,
+// so once |u| <= 1/4 Newton is off by at most 4 |u s| = 4 |a| s² / |b|. When |a| s² / |b| is
+// below 2^-7 ε |t| (t the estimate being refined: the error is then under 2^-5 ε |t|, far
+// below the rounding of t + s) the step is kept; otherwise, and for b = 0, inf or NaN (every
+// comparison false), the full root_nearest_zero decides.
+inline double refinement_step(double a, double b, double c, double t) {
+  if (b == 0.0) return root_nearest_zero(a, b, c);
+  const double s = -c / b;
+  const double as = std::fabs(a * s), abs_b = std::fabs(b);
+  constexpr double kTolerance = 0x1p-7 * 0x1p-52;  // 2^-7 ε
+  if (as <= 0.25 * abs_b && as * std::fabs(s) <= kTolerance * std::fabs(t) * abs_b) return s;
+  return root_nearest_zero(a, b, c);
+}
+
 }  // namespace rt
