@@ -65,19 +65,6 @@ Cylinder::Cylinder(const Point3& base, const Point3& top, double radius, bool ca
   assert(height_ > 0.0 && "a cylinder needs base != top");
 }
 
-namespace {
-
-// A side candidate at t with radial part M U(t): the full query normalises it (the outward
-// normal), the t-only query needs no normal.
-void offer_side_hit(NearestHit& nearest, double t, const Vec3& radial) {
-  nearest.offer(t, normalize(radial), Cylinder::kSide);
-}
-void offer_side_hit(NearestT& nearest, double t, const Vec3& /*radial*/) {
-  nearest.offer(t, Cylinder::kSide);
-}
-
-}  // namespace
-
 // The side, then the caps, offered to `nearest` (a NearestHit or a NearestT).
 template <class Nearest>
 void Cylinder::find(const Ray& ray, Nearest& nearest) const {
@@ -121,7 +108,9 @@ void Cylinder::intersect_side(const Ray& ray, double slack, Nearest& nearest) co
   const auto offer_side = [&](double t, const Vec3& radial) {
     const double h = u0_d + t * v_d;
     if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
-    offer_side_hit(nearest, t, radial);  // the outward normal is M U, normalised
+    // The outward normal is M U, normalised (only a full query builds it).
+    nearest.offer_lazy(
+        t, [&radial] { return normalize(radial); }, kSide);
     return true;
   };
   // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
