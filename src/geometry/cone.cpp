@@ -87,19 +87,33 @@ Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius
 
 }  // namespace
 
-std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
-  if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
-  NearestHit nearest(ray, t_range, magnitude_);
+// The side, then the base, offered to `nearest` (a NearestHit or a NearestT).
+template <class Nearest>
+void Cone::find(const Ray& ray, Nearest& nearest) const {
   // The nappe's height range and the base disc accept `slack` past the rim (no crack), and
   // a radial part below it is the apex (its normal -v).
   const double slack = rim_slack_at(nearest.m());
   intersect_side(ray, slack, nearest);
   if (capped_) nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
+}
+
+std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
+  if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
+  NearestHit nearest(ray, t_range, magnitude_);
+  find(ray, nearest);
   return nearest.hit();
 }
 
+std::optional<double> Cone::hit_t(const Ray& ray, Interval t_range) const {
+  if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
+  NearestT nearest(ray, t_range, magnitude_);
+  find(ray, nearest);
+  return nearest.t();
+}
+
 // The side: α s² + β s + γ = 0 about W_c, kept on the real nappe below the base, 0 <= h <= H.
-void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) const {
+template <class Nearest>
+void Cone::intersect_side(const Ray& ray, double slack, Nearest& nearest) const {
   const Vec3& V = ray.direction;
   const Vec3& v = axis_;
   const double k = cos2_theta_;
@@ -119,10 +133,9 @@ void Cone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) con
   };
   // A root at t, at W = w, is kept on the real nappe below the base, 0 <= h <= H.
   const auto offer_side = [&](double t, const Vec3& w) {
-    const double h = dot(w, v);
-    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
-    nearest.offer(t, side_normal(w - h * v, v, height_, radius_, slack), kSide);
-    return true;
+    return offer_side_hit(nearest, t, w, v, height_, slack, kSide, [&](const Vec3& radial) {
+      return side_normal(radial, v, height_, radius_, slack);
+    });
   };
   // The coefficients about W_c, where γ is formed from the smallest W on the ray.
   const double w_c_v = dot(w_c, v), w_c_w_c = dot(w_c, w_c);

@@ -8,8 +8,6 @@
 
 namespace rt {
 
-class NearestHit;
-
 class Cone final : public Shape {
  public:
   static constexpr std::uint32_t kSide = 0, kBaseCap = 1;
@@ -19,14 +17,19 @@ class Cone final : public Shape {
 
   std::string_view kind_name() const override { return "cone"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
   Point3 centre() const override { return 0.5 * (base_ + apex_); }
 
  private:
+  // Every part's candidates, offered to `nearest`: a NearestHit or a NearestT.
+  template <class Nearest>
+  void find(const Ray& ray, Nearest& nearest) const;
   // The side's candidate hits, offered to `nearest`; `slack` as for rim_slack (offset.h).
-  void intersect_side(const Ray& ray, double slack, NearestHit& nearest) const;
+  template <class Nearest>
+  void intersect_side(const Ray& ray, double slack, Nearest& nearest) const;
 
   Point3 base_;    // C
   Point3 apex_;    // A

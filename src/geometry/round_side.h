@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -51,6 +52,20 @@ void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c
     x += refinement_step(alpha, beta_at(w_x), gamma_at(w_x), t_c + x);
     if (offer(t_c + x, w_c + x * u)) return;
   }
+}
+
+// A side root at t, at W = w about the side's reference point (an apex, a base centre): kept
+// when its height h = W·v is on the side, -slack <= h <= H + slack, and t is in the range of
+// `nearest` (a NearestHit or a NearestT); normal_at(W - h v), from the radial part, is built
+// only for a full query. Whether it was kept is returned (offer_refined_roots' `offer`).
+template <class Nearest, class NormalAt>
+bool offer_side_hit(Nearest& nearest, double t, const Vec3& w, const Vec3& v, double height,
+                    double slack, std::uint32_t face, NormalAt normal_at) {
+  const double h = dot(w, v);
+  if (!(h >= -slack && h <= height + slack) || !nearest.range().contains(t)) return false;
+  nearest.offer_lazy(
+      t, [&] { return normal_at(w - h * v); }, face);
+  return true;
 }
 
 // A working's side quadratic α t² + β t + γ = 0 about the ray origin, solved as a reader

@@ -70,8 +70,16 @@ std::optional<Hit> TruncatedCone::intersect(const Ray& ray, Interval t_range) co
   return nearest.hit();
 }
 
-// α s² + β s + γ = 0 about W_c, kept where 0 <= h <= H.
-void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nearest) const {
+std::optional<double> TruncatedCone::hit_t(const Ray& ray, Interval t_range) const {
+  if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
+  NearestT nearest(ray, t_range, magnitude_);
+  intersect_side(ray, rim_slack_at(nearest.m()), nearest);
+  return nearest.t();
+}
+
+// α s² + β s + γ = 0 about W_c, kept where 0 <= h <= H; `nearest` a NearestHit or a NearestT.
+template <class Nearest>
+void TruncatedCone::intersect_side(const Ray& ray, double slack, Nearest& nearest) const {
   const Vec3& V = ray.direction;
   const Vec3& v = axis_;
   const double s = slope_;
@@ -97,10 +105,8 @@ void TruncatedCone::intersect_side(const Ray& ray, double slack, NearestHit& nea
   const Vec3 w_c = (ray.origin - base_) + t_c * V;
   // A root at t, at W = w, is kept on the frustum, 0 <= h <= H.
   const auto offer_side = [&](double t, const Vec3& w) {
-    const double h = dot(w, v);
-    if (!(h >= -slack && h <= height_ + slack) || !nearest.range().contains(t)) return false;
-    nearest.offer(t, side_normal(w - h * v, slack), kSide);
-    return true;
+    return offer_side_hit(nearest, t, w, v, height_, slack, kSide,
+                          [&](const Vec3& radial) { return side_normal(radial, slack); });
   };
   // Sorted: the first root on the frustum and in range, refined once about its own
   // estimate (round_side.h), is the nearest hit.

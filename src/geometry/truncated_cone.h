@@ -8,8 +8,6 @@
 
 namespace rt {
 
-class NearestHit;
-
 class TruncatedCone final : public Shape {
  public:
   static constexpr std::uint32_t kSide = 0;
@@ -20,13 +18,16 @@ class TruncatedCone final : public Shape {
   // One of the cone family: it is counted with the cones (it has no keyword of its own).
   std::string_view kind_name() const override { return "cone"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
+  std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;
   Point3 centre() const override { return 0.5 * (base_ + top_); }
 
  private:
-  void intersect_side(const Ray& ray, double slack, NearestHit& nearest) const;
+  // The side's candidates, offered to `nearest`: a NearestHit or a NearestT.
+  template <class Nearest>
+  void intersect_side(const Ray& ray, double slack, Nearest& nearest) const;
   // The outward normal at a point whose offset from C0 is radial + h v.
   Vec3 side_normal(const Vec3& radial, double apex_radius) const;
 
