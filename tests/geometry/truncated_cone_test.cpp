@@ -162,4 +162,37 @@ TEST(TruncatedCone, ZeroRadiusIsTheHandoutsCone) {
   CHECK(hits > 2000);
 }
 
+// Property: the cone is the truncated cone's zero-radius case, though it keeps the handout's
+// cos²θ form (cone.cpp): on seeded rays from 3 to 3e4 box sizes away, both shapes and both
+// queries (intersect, hit_t) agree on hit or miss, and t within 1e-12 relative.
+TEST(TruncatedCone, ZeroRadiusAgreesWithTheConeTo1e12) {
+  geotest::Sampler rng(6161);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Point3 c = 10.0 * rng.unit_vector();
+    const Point3 a = c + std::pow(10.0, rng.uniform(-1, 1)) * rng.unit_vector();
+    const double r = std::pow(10.0, rng.uniform(-1, 1));
+    const rt::Cone cone(c, a, r, /*capped=*/false);
+    const TruncatedCone frustum =
+        i % 2 == 0 ? TruncatedCone(c, r, a, 0) : TruncatedCone(a, 0, c, r);
+    const rt::Aabb box = cone.bounds();
+    for (int k = 0; k < 25; ++k) {
+      const Point3 target{rng.uniform(box.lo.x, box.hi.x), rng.uniform(box.lo.y, box.hi.y),
+                          rng.uniform(box.lo.z, box.hi.z)};
+      const double away = 3.0 * std::pow(10.0, k % 5) * length(box.hi - box.lo);
+      const Point3 o = target + away * rng.unit_vector();
+      const rt::Ray ray{o, target - o};
+      const auto t_cone = cone.hit_t(ray, kAll);
+      const auto t_frustum = frustum.hit_t(ray, kAll);
+      REQUIRE(t_cone.has_value() == t_frustum.has_value());
+      REQUIRE(cone.intersect(ray, kAll).has_value() == t_cone.has_value());
+      REQUIRE(frustum.intersect(ray, kAll).has_value() == t_frustum.has_value());
+      if (!t_cone) continue;
+      ++hits;
+      CHECK(geotest::near(*t_frustum, *t_cone, 1e-12, 0.0));
+    }
+  }
+  CHECK(hits > 1000);
+}
+
 }  // namespace
