@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -20,9 +21,13 @@ struct QuadraticRoots {
 };
 
 // The discriminant Δ = b² - 4ac, with the product 4ac folded in by fma (Kahan's trick) so
-// that cancellation between b² and 4ac does not double the rounding error.
+// that cancellation between b² and 4ac does not double the rounding error. With 4ac <= 0 there
+// is no cancellation (Δ adds two magnitudes, within 1.5 ε as formed), and a finite plain Δ is
+// kept without the two fma calls: the case of every stable quadric's shifted equation.
 inline double discriminant(double a, double b, double c) {
   const double four_ac = 4.0 * a * c;
+  const double plain = b * b - four_ac;
+  if (four_ac <= 0.0 && plain <= std::numeric_limits<double>::max()) return plain;
   const double err = std::fma(-4.0 * a, c, four_ac);  // exact rounding error of 4ac
   const double bb = b * b;
   const double err_bb = std::fma(b, b, -bb);          // exact rounding error of b²
