@@ -67,6 +67,8 @@ Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
       axis_(normalize(base - apex)),
       height_(length(base - apex)),
       cos2_theta_(height_ * height_ / (height_ * height_ + radius * radius)),
+      cos_theta_(height_ / std::sqrt(height_ * height_ + radius * radius)),
+      sin_theta_(radius / std::sqrt(height_ * height_ + radius * radius)),
       magnitude_(std::fmax(max_component(abs(base)), max_component(abs(apex))) + radius),
       base_cap_{base, axis_, radius} {
   assert(radius > 0.0 && "a cone needs a positive radius");
@@ -75,14 +77,15 @@ Cone::Cone(const Point3& base, const Point3& apex, double radius, bool capped)
 
 namespace {
 
-// The outward side normal from the radial part of W: normalize(H u - R v), or -v at the apex,
-// where the radial part is no larger than its rounding (`apex_radius`): its direction there
-// is noise, not geometry.
-Vec3 side_normal(const Vec3& radial, const Vec3& v, double height, double radius,
+// The outward side normal from the radial part of W: cosθ u - sinθ v, u = radial / ρ, which is
+// unit already (u ⊥ v), so one square root and one division where normalising H u - R v took
+// two of each. At the apex, where the radial part is no larger than its rounding
+// (`apex_radius`) and its direction is noise, not geometry: -v.
+Vec3 side_normal(const Vec3& radial, const Vec3& v, double cos_theta, double sin_theta,
                  double apex_radius = 0.0) {
   const double rho2 = length_squared(radial);
   if (!(rho2 > apex_radius * apex_radius)) return -v;
-  return normalize((height / std::sqrt(rho2)) * radial - radius * v);
+  return (cos_theta / std::sqrt(rho2)) * radial - sin_theta * v;
 }
 
 }  // namespace
@@ -134,7 +137,7 @@ void Cone::intersect_side(const Ray& ray, double slack, Nearest& nearest) const 
   // A root at t, at W = w, is kept on the real nappe below the base, 0 <= h <= H.
   const auto offer_side = [&](double t, const Vec3& w) {
     return offer_side_hit(nearest, t, w, v, height_, slack, kSide, [&](const Vec3& radial) {
-      return side_normal(radial, v, height_, radius_, slack);
+      return side_normal(radial, v, cos_theta_, sin_theta_, slack);
     });
   };
   // The coefficients about W_c, where γ is formed from the smallest W on the ray.
@@ -210,7 +213,7 @@ Vec3 Cone::normal(const Point3& p) const {
                            std::sqrt(height_ * height_ + radius_ * radius_);
     if (std::fabs(h - height_) < to_side) return axis_;
   }
-  return side_normal(radial, axis_, height_, radius_);
+  return side_normal(radial, axis_, cos_theta_, sin_theta_);
 }
 
 // The base's rim circle, and the apex (a rim of radius 0), as the truncated cone's box.

@@ -38,6 +38,8 @@ class Cone final : public Shape {
   Vec3 axis_;      // v, unit, from the apex toward the base
   double height_;  // H
   double cos2_theta_;  // cos²θ = H² / (H² + R²)
+  double cos_theta_;   // H / sqrt(H² + R²), for the side normal
+  double sin_theta_;   // R / sqrt(H² + R²)
   double magnitude_;   // largest coordinate plus R: the scale of t_min and ties
   Disc base_cap_;      // centre C, normal +v
 };
