@@ -346,6 +346,9 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, std
   return std::nullopt;
 }
 
+std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
+                                        MeshFile& mesh_file);
+
 // mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
 // folder. A file that cannot be read is reported at the `file` value; errors inside it come
 // back at MESH-FILE:LINE:COL, and so do its warnings. `smooth on` welds equal vertices first
@@ -363,9 +366,17 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   }
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
-  auto text = read_source_file(path.string(), "mesh file '" + path.string() + "'",
-                               read_limits(path.string()),
-                               b.progress ? b.progress(path.string()) : ReadProgress{});
+  const std::string what = "mesh file '" + path.string() + "'";
+  const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
+  // STL and PLY by name: header first, never held whole.
+  bool read_failed = false;
+  if (auto streamed = load_streamed_mesh_file(path.string(), what, progress, read_failed)) {
+    if (auto* e = std::get_if<ParseError>(&*streamed)) {
+      return read_failed ? s.error(file, e->message) : *e;
+    }
+    return add_mesh_file(b, s, shading, std::get<MeshFile>(*streamed));
+  }
+  auto text = read_source_file(path.string(), what, read_limits(path.string()), progress);
   if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
   const std::string& bytes = std::get<std::string>(text);
   const FileFormat format = mesh_format(path.string(), bytes);
@@ -374,7 +385,13 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
   // The file's bytes are no longer needed: free them before the mesh builds its BVH.
   text.emplace<std::string>();
-  MeshFile& mesh_file = std::get<MeshFile>(loaded);
+  return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded));
+}
+
+// The mesh of a `mesh` line, read: its node, face materials and warnings.
+std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
+                                        MeshFile& mesh_file) {
+  const Token& file = s.find("file")->values[0];
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);

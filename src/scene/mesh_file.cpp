@@ -129,6 +129,21 @@ std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileF
   return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
 }
 
+std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
+    const std::string& path, std::string_view what, const ReadProgress& progress,
+    bool& read_failed) {
+  const std::optional<FileFormat> format = format_from_name(path);
+  if (format != FileFormat::Stl && format != FileFormat::Ply) return std::nullopt;
+  read_failed = true;
+  auto opened = SourceStream::open(path, what, read_limits(path), progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  SourceStream& in = std::get<SourceStream>(opened);
+  auto mesh = format == FileFormat::Stl ? load_stl(in, path) : load_ply(in, path);
+  read_failed = in.error().has_value();
+  if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
+  return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
+}
+
 std::vector<int> face_materials(const MeshData& data, const MeshFile& file,
                                 std::vector<Material>& materials,
                                 const Material& base, int fallback,

@@ -57,6 +57,16 @@ struct MeshFile {
 std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileFormat format,
                                                    const std::string& file_name);
 
+// The mesh file at `path` when its name says STL or PLY (format_from_name), read header
+// first and a chunk at a time (load_stl, load_ply), so that a device, a pipe or a large file
+// refused by its header is never read whole; nullopt for any other name, read whole by the
+// caller. `what` and `progress` as for read_source_file. `read_failed` tells an
+// error of the reading (cannot open, cannot read, a cap of source_file.h), which a caller may
+// report elsewhere, from an error inside the file.
+std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
+    const std::string& path, std::string_view what, const ReadProgress& progress,
+    bool& read_failed);
+
 // Scene materials for the faces of `data` (the mesh of `file`, which may have been moved out
 // of it), one per triangle: a name the caller already has a
 // material for (`known`, may be empty) gets it; else the material file's block, added to

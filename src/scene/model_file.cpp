@@ -178,11 +178,34 @@ Scene model_scene(MeshData mesh, const std::string& name, const ModelOptions& op
   return scene;
 }
 
+// The scene around a mesh file as read.
+Scene mesh_file_scene(MeshFile& file, const std::string& path, const ModelOptions& options,
+                      std::vector<ParseError>* warnings) {
+  if (warnings) warnings->insert(warnings->end(), file.warnings.begin(), file.warnings.end());
+  const auto shape = model_mesh(std::move(file.data), options);
+  if (const std::size_t n = shape->degenerate_count(); n > 0 && warnings) {
+    warnings->push_back({{path, 1, 1},
+                         std::to_string(n) + " degenerate triangle" + (n == 1 ? "" : "s") +
+                             " skipped (zero area)"});
+  }
+  Scene scene = scene_around(shape, stem(path), options);
+  add_file_materials(scene, *shape, file, warnings);
+  scene.update();
+  return scene;
+}
+
 std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
                                                     const ModelOptions& options,
                                                     std::vector<ParseError>* warnings) {
-  std::variant<std::string, ParseError> read = read_source_file(
-      path, "file", read_limits(path), options.progress ? options.progress(path) : ReadProgress{});
+  const ReadProgress progress = options.progress ? options.progress(path) : ReadProgress{};
+  // STL and PLY by name: header first, never held whole.
+  bool read_failed = false;
+  if (auto streamed = load_streamed_mesh_file(path, "file", progress, read_failed)) {
+    if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);
+    return mesh_file_scene(std::get<MeshFile>(*streamed), path, options, warnings);
+  }
+  std::variant<std::string, ParseError> read =
+      read_source_file(path, "file", read_limits(path), progress);
   if (auto* e = std::get_if<ParseError>(&read)) return std::move(*e);
   const std::string& bytes = std::get<std::string>(read);
   std::optional<FileFormat> format = format_from_name(path);
@@ -197,18 +220,7 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
   if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
   // The file's bytes are no longer needed: free them before the mesh builds its BVH.
   read.emplace<std::string>();
-  MeshFile& file = std::get<MeshFile>(loaded);
-  if (warnings) warnings->insert(warnings->end(), file.warnings.begin(), file.warnings.end());
-  const auto shape = model_mesh(std::move(file.data), options);
-  if (const std::size_t n = shape->degenerate_count(); n > 0 && warnings) {
-    warnings->push_back({{path, 1, 1},
-                         std::to_string(n) + " degenerate triangle" + (n == 1 ? "" : "s") +
-                             " skipped (zero area)"});
-  }
-  Scene scene = scene_around(shape, stem(path), options);
-  add_file_materials(scene, *shape, file, warnings);
-  scene.update();
-  return scene;
+  return mesh_file_scene(std::get<MeshFile>(loaded), path, options, warnings);
 }
 
 }  // namespace rt

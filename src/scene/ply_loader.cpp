@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -43,17 +44,18 @@ constexpr TypeName kTypes[] = {
 enum class PlyFormat { Ascii, BinaryLittle, BinaryBig };
 
 struct Property {
-  std::string_view name;
+  std::string name;
   PlyType type = PlyType::Float32;  // the items' type, for a list
   bool is_list = false;
   PlyType count_type = PlyType::Uint8;
 };
 
 struct Element {
-  std::string_view name;
+  std::string name;
   std::uint64_t count = 0;
   std::vector<Property> properties;
   int line = 0;
+  int count_column = 0;  // where the count is, for the caps' messages
 };
 
 struct Header {
@@ -66,6 +68,8 @@ class HeaderReader {
  public:
   HeaderReader(WordReader& in, const std::string& file) : in_(in), file_(file) {}
   std::variant<Header, ParseError> run();
+  // Whether run() failed only for want of more lines ("the file ends inside the header").
+  bool ran_out() const { return ran_out_; }
 
  private:
   ParseError error_at(const Word& w, const std::string& message) const {
@@ -81,6 +85,7 @@ class HeaderReader {
   const std::string& file_;
   Header header_;
   bool has_format_ = false;
+  bool ran_out_ = false;
 };
 
 // The next word if it is on the keyword's line.
@@ -131,7 +136,11 @@ std::optional<ParseError> HeaderReader::element(const Word& keyword) {
       n.value > 4294967295.0) {
     return error_at(*count, "bad element count '" + std::string(count->text) + "'");
   }
-  header_.elements.push_back({name->text, static_cast<std::uint64_t>(n.value), {}, keyword.line});
+  header_.elements.push_back({std::string(name->text),
+                              static_cast<std::uint64_t>(n.value),
+                              {},
+                              keyword.line,
+                              count->column});
   return std::nullopt;
 }
 
@@ -155,7 +164,7 @@ std::optional<ParseError> HeaderReader::property(const Word& keyword) {
   p.type = std::get<PlyType>(item_type);
   const std::optional<Word> name = word_on_line(keyword);
   if (!name) return error_at(keyword, "'property' needs a name after its type");
-  p.name = name->text;
+  p.name = std::string(name->text);
   header_.elements.back().properties.push_back(p);
   return std::nullopt;
 }
@@ -190,17 +199,74 @@ std::variant<Header, ParseError> HeaderReader::run() {
                       "unexpected '" + std::string(extra->text) + "' at the end of the line");
     }
   }
+  ran_out_ = true;
   return ParseError{{file_, in_.line(), in_.column()},
                     "the file ends inside the header (no 'end_header')"};
 }
 
 // ---- The data --------------------------------------------------------------------------
 
+// The binary data, all in memory or read from a file a chunk at a time: a window on the
+// bytes, refilled from the file when a read needs more than it holds. Offsets count from the
+// start of the bytes (after a byte-order mark), wherever the window stands.
+class DataBytes {
+ public:
+  DataBytes(std::string_view bytes, std::size_t offset) : view_(bytes), pos_(offset) {}
+  DataBytes(SourceStream& in, std::string read, std::size_t offset)
+      : in_(&in), buffer_(std::move(read)), view_(buffer_), pos_(offset) {}
+  DataBytes(const DataBytes&) = delete;
+  DataBytes& operator=(const DataBytes&) = delete;
+
+  std::size_t offset() const { return base_ + pos_; }
+  // The bytes in the window not read yet.
+  std::string_view rest() const { return view_.substr(std::min(pos_, view_.size())); }
+
+  // Whether `n` bytes are in the window, reading more from the file when they are not.
+  bool ensure(std::size_t n) {
+    if (rest().size() >= n) return true;
+    if (!in_ || in_->error()) return false;
+    // The bytes read are dropped; the rest stays, and a chunk more (or what n needs) comes.
+    buffer_.erase(0, std::min(pos_, buffer_.size()));
+    base_ += pos_;
+    pos_ = 0;
+    in_->read(buffer_, std::max(n - buffer_.size(), in_->chunk_bytes()));
+    view_ = buffer_;
+    return buffer_.size() >= n;
+  }
+  // Moves past n bytes; false (and nothing moved) when fewer are left.
+  bool skip(std::size_t n) {
+    if (!ensure(n)) return false;
+    pos_ += n;
+    return true;
+  }
+  template <class T>
+  bool read(ByteOrder order, T& out) {
+    if (!ensure(sizeof(T))) return false;
+    ByteReader(view_, pos_).read(order, out);
+    pos_ += sizeof(T);
+    return true;
+  }
+
+ private:
+  SourceStream* in_ = nullptr;
+  std::string buffer_;
+  std::string_view view_;
+  std::size_t pos_ = 0;
+  std::size_t base_ = 0;  // the offset of view_[0]
+};
+
 // The values of the data, one at a time, as text words or as binary numbers.
 class DataReader {
  public:
   DataReader(std::string_view bytes, WordReader words, PlyFormat format, const std::string& file)
       : words_(words), bytes_(bytes, words.offset()), format_(format), file_(file) {}
+  // Binary data from a file: `read` holds the bytes read so far, the data from `offset` on.
+  DataReader(SourceStream& in, std::string read, std::size_t offset, PlyFormat format,
+             const std::string& file)
+      : words_(std::string_view{}),
+        bytes_(in, std::move(read), offset),
+        format_(format),
+        file_(file) {}
 
   // The next value, of the given type, converted to double.
   std::optional<ParseError> value(PlyType type, double& out) {
@@ -238,8 +304,8 @@ class DataReader {
     return std::nullopt;
   }
 
-  // The binary data not read yet, and its byte order; empty for an ASCII file. A fast path
-  // decodes whole records from it and then moves past them with skip().
+  // The binary data not read yet that is in memory, and its byte order; empty for an ASCII
+  // file. A fast path decodes whole records from it and then moves past them with skip().
   std::string_view binary_rest() const {
     return format_ == PlyFormat::Ascii ? std::string_view{} : bytes_.rest();
   }
@@ -281,7 +347,7 @@ class DataReader {
   }
 
   WordReader words_;
-  ByteReader bytes_;
+  DataBytes bytes_;
   PlyFormat format_;
   const std::string& file_;
   Word last_;
@@ -401,9 +467,24 @@ int find_property(const Element& e, std::string_view name, bool list) {
   return -1;
 }
 
+// The most records of `e` that `bytes` of data can hold (each value takes at least one byte
+// in binary, a digit and a blank in ASCII), so that room is made for no more than the file
+// holds; unknown bytes (a pipe) give a small start, grown as records come.
+std::size_t record_bound(const Element& e, bool ascii, std::optional<std::uint64_t> bytes) {
+  std::uint64_t least = 0;
+  for (const Property& p : e.properties) {
+    least += ascii ? 2 : type_size(p.is_list ? p.count_type : p.type);
+  }
+  std::uint64_t bound = std::uint64_t{1} << 16;
+  if (bytes) bound = least > 0 ? *bytes / least : *bytes;
+  return static_cast<std::size_t>(std::min({e.count, bound, std::uint64_t{1} << 24}));
+}
+
 class PlyMesh {
  public:
-  PlyMesh(DataReader& in, const std::string& file) : in_(in), file_(file) {}
+  PlyMesh(DataReader& in, const std::string& file, bool ascii,
+          std::optional<std::uint64_t> data_bytes)
+      : in_(in), file_(file), ascii_(ascii), data_bytes_(data_bytes) {}
   std::optional<ParseError> vertices(const Element& e);
   std::optional<ParseError> faces(const Element& e);
   std::optional<ParseError> skip(const Element& e);
@@ -412,12 +493,19 @@ class PlyMesh {
 
  private:
   std::optional<ParseError> list_count(const Property& p, std::uint64_t& count);
-  std::uint64_t fast_vertices(const Element& e, const VertexLayout& at, bool has_colors);
-  std::uint64_t fast_triangles(const Element& e);
+  std::optional<ParseError> vertex(const Element& e, const VertexLayout& at, bool has_colors,
+                                   std::uint64_t k, std::vector<double>& record);
+  std::optional<ParseError> face(const Element& e, int indices,
+                                 std::vector<std::uint32_t>& corners);
+  std::uint64_t fast_vertices(const Element& e, const VertexLayout& at, bool has_colors,
+                              std::uint64_t left);
+  std::uint64_t fast_triangles(const Element& e, std::uint64_t left);
   std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
 
   DataReader& in_;
   const std::string& file_;
+  bool ascii_ = false;
+  std::optional<std::uint64_t> data_bytes_;  // the size of the data, when known
   MeshData mesh_;
   bool vertices_read_ = false;
   bool has_normals_ = false;
@@ -451,49 +539,61 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     if (at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0) break;
   }
   const bool has_colors = at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0;
-  const std::size_t reserve = static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24));
+  const std::size_t reserve = record_bound(e, ascii_, data_bytes_);
   mesh_.positions.reserve(reserve);
   if (has_normals_) mesh_.normals.reserve(reserve);
   if (has_colors) mesh_.colors.reserve(reserve);
+  // Whole records straight from the bytes in memory, and one value by value where they stop
+  // (a record across a chunk's end, or one in error).
   std::vector<double> record(e.properties.size());
-  for (std::uint64_t k = fast_vertices(e, at, has_colors); k < e.count; ++k) {
-    for (std::size_t i = 0; i < e.properties.size(); ++i) {
-      const Property& p = e.properties[i];
-      if (p.is_list) {
-        std::uint64_t n = 0;
-        if (auto err = list_count(p, n)) return err;
-        for (double ignored = 0; n > 0; --n) {
-          if (auto err = in_.value(p.type, ignored)) return err;
-        }
-        continue;
-      }
-      if (auto err = in_.value(p.type, record[i])) return err;
-      const bool is_xyz = static_cast<int>(i) == at.xyz[0] || static_cast<int>(i) == at.xyz[1] ||
-                          static_cast<int>(i) == at.xyz[2];
-      if (is_xyz && !(std::fabs(record[i]) <= Bvh::kMaxCoordinate)) {
-        return in_.error("vertex " + std::to_string(k) +
-                         ": a coordinate is not finite or beyond ±1e30");
-      }
-    }
-    mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
-    if (has_normals_) {
-      mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
-    }
-    if (has_colors) {
-      Color c;
-      for (int j = 0; j < 3; ++j) {
-        const auto i = static_cast<std::size_t>(at.color[j]);
-        c[j] = color_channel(e.properties[i].type, record[i]);
-      }
-      mesh_.colors.push_back(c);
-    }
+  for (std::uint64_t k = 0; k < e.count; ++k) {
+    k += fast_vertices(e, at, has_colors, e.count - k);
+    if (k == e.count) break;
+    if (auto err = vertex(e, at, has_colors, k, record)) return err;
   }
   vertices_read_ = true;
   return std::nullopt;
 }
 
+// Vertex record k, value by value.
+std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& at, bool has_colors,
+                                          std::uint64_t k, std::vector<double>& record) {
+  for (std::size_t i = 0; i < e.properties.size(); ++i) {
+    const Property& p = e.properties[i];
+    if (p.is_list) {
+      std::uint64_t n = 0;
+      if (auto err = list_count(p, n)) return err;
+      for (double ignored = 0; n > 0; --n) {
+        if (auto err = in_.value(p.type, ignored)) return err;
+      }
+      continue;
+    }
+    if (auto err = in_.value(p.type, record[i])) return err;
+    const bool is_xyz = static_cast<int>(i) == at.xyz[0] || static_cast<int>(i) == at.xyz[1] ||
+                        static_cast<int>(i) == at.xyz[2];
+    if (is_xyz && !(std::fabs(record[i]) <= Bvh::kMaxCoordinate)) {
+      return in_.error("vertex " + std::to_string(k) +
+                       ": a coordinate is not finite or beyond ±1e30");
+    }
+  }
+  mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
+  if (has_normals_) {
+    mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
+  }
+  if (has_colors) {
+    Color c;
+    for (int j = 0; j < 3; ++j) {
+      const auto i = static_cast<std::size_t>(at.color[j]);
+      c[j] = color_channel(e.properties[i].type, record[i]);
+    }
+    mesh_.colors.push_back(c);
+  }
+  return std::nullopt;
+}
+
 // The leading vertex records decoded as fixed-size records (see above); how many.
-std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, bool has_colors) {
+std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, bool has_colors,
+                                     std::uint64_t left) {
   std::size_t size = 0;
   const auto offsets = scalar_offsets(e, size);
   const std::string_view bytes = in_.binary_rest();
@@ -503,7 +603,7 @@ std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, b
     const auto i = static_cast<std::size_t>(property);
     return load_value(e.properties[i].type, record + (*offsets)[i], native);
   };
-  const std::uint64_t whole = std::min<std::uint64_t>(e.count, bytes.size() / size);
+  const std::uint64_t whole = std::min<std::uint64_t>(left, bytes.size() / size);
   std::uint64_t k = 0;
   for (; k < whole; ++k) {
     const char* record = bytes.data() + k * size;
@@ -532,7 +632,7 @@ std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, b
 
 // The leading face records of a face element whose one property is its list of indices,
 // decoded while each is a triangle of indices in range; how many.
-std::uint64_t PlyMesh::fast_triangles(const Element& e) {
+std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
   const Property& p = e.properties[0];
   const bool integer_items = p.type != PlyType::Float32 && p.type != PlyType::Float64;
   const std::string_view bytes = in_.binary_rest();
@@ -542,7 +642,7 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e) {
   const bool native = in_.native_order();
   // Before the vertex element, indices are checked against its count at the end.
   const double limit = vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
-  const std::uint64_t whole = std::min<std::uint64_t>(e.count, bytes.size() / size);
+  const std::uint64_t whole = std::min<std::uint64_t>(left, bytes.size() / size);
   std::uint64_t k = 0;
   for (; k < whole && mesh_.triangles.size() < kMaxTriangles; ++k) {
     const char* record = bytes.data() + k * size;
@@ -584,35 +684,46 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (indices < 0) {
     return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
   }
-  mesh_.triangles.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(e.count, 1u << 24)));
+  mesh_.triangles.reserve(record_bound(e, ascii_, data_bytes_));
   std::vector<std::uint32_t> corners;
-  const std::uint64_t fast = e.properties.size() == 1 ? fast_triangles(e) : 0;
-  for (std::uint64_t k = fast; k < e.count; ++k) {
-    for (std::size_t i = 0; i < e.properties.size(); ++i) {
-      const Property& p = e.properties[i];
-      double v = 0;
-      if (!p.is_list) {
-        if (auto err = in_.value(p.type, v)) return err;
-        continue;
+  const bool one_list = e.properties.size() == 1;
+  for (std::uint64_t k = 0; k < e.count; ++k) {
+    if (one_list) {
+      k += fast_triangles(e, e.count - k);
+      if (k == e.count) break;
+    }
+    if (auto err = face(e, indices, corners)) return err;
+  }
+  return std::nullopt;
+}
+
+// One face record, value by value; `indices` is its list of vertex indices.
+std::optional<ParseError> PlyMesh::face(const Element& e, int indices,
+                                        std::vector<std::uint32_t>& corners) {
+  for (std::size_t i = 0; i < e.properties.size(); ++i) {
+    const Property& p = e.properties[i];
+    double v = 0;
+    if (!p.is_list) {
+      if (auto err = in_.value(p.type, v)) return err;
+      continue;
+    }
+    std::uint64_t n = 0;
+    if (auto err = list_count(p, n)) return err;
+    if (static_cast<int>(i) == indices) corners.clear();
+    for (; n > 0; --n) {
+      if (auto err = in_.value(p.type, v)) return err;
+      if (static_cast<int>(i) != indices) continue;
+      // Before the vertex element, indices are checked against its count at the end.
+      const double limit =
+          vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
+      if (!(v >= 0 && v < limit) || v != std::floor(v)) {
+        return in_.error("vertex index " + number_text(v) + " is out of range (" +
+                         std::to_string(mesh_.positions.size()) + " vertices)");
       }
-      std::uint64_t n = 0;
-      if (auto err = list_count(p, n)) return err;
-      if (static_cast<int>(i) == indices) corners.clear();
-      for (; n > 0; --n) {
-        if (auto err = in_.value(p.type, v)) return err;
-        if (static_cast<int>(i) != indices) continue;
-        // Before the vertex element, indices are checked against its count at the end.
-        const double limit =
-            vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
-        if (!(v >= 0 && v < limit) || v != std::floor(v)) {
-          return in_.error("vertex index " + number_text(v) + " is out of range (" +
-                           std::to_string(mesh_.positions.size()) + " vertices)");
-        }
-        corners.push_back(static_cast<std::uint32_t>(v));
-      }
-      if (static_cast<int>(i) == indices) {
-        if (auto err = polygon(corners)) return err;
-      }
+      corners.push_back(static_cast<std::uint32_t>(v));
+    }
+    if (static_cast<int>(i) == indices) {
+      if (auto err = polygon(corners)) return err;
     }
   }
   return std::nullopt;
@@ -650,20 +761,47 @@ std::optional<ParseError> PlyMesh::finish(const Element& faces) {
   return std::nullopt;
 }
 
-}  // namespace
+// The header's counts against the caps, before any data is read: each face is one triangle
+// at least. And for a file of known size, the data of the leading elements of fixed-size
+// records (scalars only; the vertices, in most files) against the bytes there are: a short
+// file is refused before room is made for it, at the byte where reading would have stopped.
+std::optional<ParseError> check_header(const Header& h, std::size_t start,
+                                       std::optional<std::uint64_t> size, const std::string& file) {
+  const auto faces = std::find_if(h.elements.begin(), h.elements.end(),
+                                  [](const Element& e) { return e.name == "face"; });
+  if (faces != h.elements.end() && faces->count > kMaxTriangles) {
+    return ParseError{{file, faces->line, faces->count_column},
+                      too_many_triangles_message("in one mesh")};
+  }
+  if (!size || h.format == PlyFormat::Ascii) return std::nullopt;
+  std::uint64_t at = start;
+  for (const Element& e : h.elements) {
+    std::size_t record = 0;
+    const auto offsets = scalar_offsets(e, record);
+    if (!offsets) break;
+    if (record == 0 || e.count <= (*size - std::min(at, *size)) / record) {
+      at += e.count * record;
+      continue;
+    }
+    // The first value of the first record that does not fit.
+    std::uint64_t value = at + (*size - at) / record * record;
+    for (std::size_t i = 0; i < offsets->size(); ++i) {
+      if (value + (*offsets)[i] + type_size(e.properties[i].type) > *size) {
+        value += (*offsets)[i];
+        break;
+      }
+    }
+    return ParseError{{file, 1, 1},
+                      "at byte " + std::to_string(value) + ": the file ends inside the data"};
+  }
+  return std::nullopt;
+}
 
-std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name) {
-  // The header is text: a UTF-8 byte-order mark is skipped (offsets count from after it), a
-  // UTF-16 or UTF-32 one is refused.
-  auto text = skip_byte_order_mark(bytes, file_name);
-  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
-  bytes = std::get<std::string_view>(text);
-  WordReader words(bytes);
-  auto header = HeaderReader(words, file_name).run();
-  if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);
-  const Header& h = std::get<Header>(header);
-  DataReader data(bytes, words, h.format, file_name);
-  PlyMesh mesh(data, file_name);
+// The data after the header, element by element, into the mesh.
+std::variant<MeshData, ParseError> read_body(const Header& h, DataReader& data,
+                                             std::optional<std::uint64_t> data_bytes,
+                                             const std::string& file_name) {
+  PlyMesh mesh(data, file_name, h.format == PlyFormat::Ascii, data_bytes);
   const Element* vertices = nullptr;
   const Element* faces = nullptr;
   for (const Element& e : h.elements) {
@@ -686,6 +824,90 @@ std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::
   }
   if (auto err = mesh.finish(*faces)) return *err;
   return mesh.take();
+}
+
+// The largest header rayterm reads from a file before its data.
+constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
+
+// The data of a PLY file whose header is read (`read` holds the bytes so far, after a
+// byte-order mark of `mark` bytes; the data starts at `start`).
+std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
+                                               std::size_t start, std::size_t mark,
+                                               const std::string& file_name) {
+  std::optional<std::uint64_t> data_bytes;
+  if (in.size()) data_bytes = *in.size() - std::min<std::uint64_t>(*in.size(), mark + start);
+  const std::optional<std::uint64_t> size =
+      data_bytes ? std::optional<std::uint64_t>(start + *data_bytes) : std::nullopt;
+  if (auto err = check_header(h, start, size, file_name)) return *err;
+  if (h.format == PlyFormat::Ascii) {
+    if (!in.read_rest(read)) return *in.error();
+    return parse_ply(read, file_name);
+  }
+  // Bytes after the data are not read: parse_ply ignores them too.
+  DataReader data(in, std::move(read), start, h.format, file_name);
+  auto mesh = read_body(h, data, data_bytes, file_name);
+  if (in.error()) return *in.error();
+  return mesh;
+}
+
+}  // namespace
+
+std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name) {
+  // The header is text: a UTF-8 byte-order mark is skipped (offsets count from after it), a
+  // UTF-16 or UTF-32 one is refused.
+  auto text = skip_byte_order_mark(bytes, file_name);
+  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+  bytes = std::get<std::string_view>(text);
+  WordReader words(bytes);
+  auto header = HeaderReader(words, file_name).run();
+  if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);
+  const Header& h = std::get<Header>(header);
+  const std::size_t start = words.offset();
+  if (auto err = check_header(h, start, bytes.size(), file_name)) return *err;
+  DataReader data(bytes, words, h.format, file_name);
+  return read_body(h, data, bytes.size() - start, file_name);
+}
+
+std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string& file_name) {
+  // The header a chunk at a time, parsed once its whole lines hold it; a file that ends first
+  // is all in memory, and read as parse_ply reads it.
+  std::string read;
+  std::size_t mark = 0;  // the byte-order mark's length, once known
+  bool marked = false;
+  for (;;) {
+    const std::size_t got = in.read(read, in.chunk_bytes());
+    if (in.error()) return *in.error();
+    if (got < in.chunk_bytes()) return parse_ply(read, file_name);
+    if (!marked && read.size() >= 4) {
+      auto text = skip_byte_order_mark(read, file_name);
+      if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+      mark = read.size() - std::get<std::string_view>(text).size();
+      read.erase(0, mark);
+      marked = true;
+    }
+    if (!marked) continue;
+    // A first line that is not `ply` is refused at once (a device of zeros has no newline).
+    const std::size_t magic = read.find_first_not_of(" \t\r\v\f");
+    if (magic != std::string::npos && read.size() >= magic + 4 &&
+        (read.compare(magic, 3, "ply") != 0 ||
+         std::string_view(" \t\r\v\f\n").find(read[magic + 3]) == std::string_view::npos)) {
+      return parse_ply(read, file_name);
+    }
+    const std::size_t cut = read.rfind('\n');
+    if (cut != std::string::npos) {
+      WordReader words(std::string_view(read).substr(0, cut + 1));
+      HeaderReader reader(words, file_name);
+      auto header = reader.run();
+      if (auto* h = std::get_if<Header>(&header))
+        return stream_body(in, read, *h, words.offset(), mark, file_name);
+      if (!reader.ran_out()) return std::get<ParseError>(std::move(header));
+    }
+    if (read.size() > kMaxHeaderBytes) {
+      return ParseError{{file_name, 1, 1},
+                        "no 'end_header' in the first " + std::to_string(kMaxHeaderBytes >> 20) +
+                            " MiB, the longest header rayterm reads"};
+    }
+  }
 }
 
 }  // namespace rt

@@ -25,10 +25,18 @@
 #include <variant>
 
 #include "geometry/mesh.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
 
 std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name);
+
+// The PLY file `in`, parsed as parse_ply does, but its header is read first and checked (the
+// face count against the cap, and for a regular file the fixed-size records against its size:
+// "the file ends inside the data" at the byte where the reading would stop) before the data
+// is read, and binary data is read a chunk at a time, never held whole. An error of the reading
+// itself is in.error(), returned as it is. The header must end within 1 MiB.
+std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string& file_name);
 
 }  // namespace rt

@@ -77,65 +77,107 @@ std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view
   return text;
 }
 
+void SourceStream::Closer::operator()(std::FILE* f) const { std::fclose(f); }
+
+ParseError SourceStream::fail(std::string_view step, const std::string& reason, int line) const {
+  return ParseError{{path_, line, 1}, std::string(step) + " " + what_ + ": " + reason};
+}
+
+std::variant<SourceStream, ParseError> SourceStream::open(const std::string& path,
+                                                          std::string_view what,
+                                                          const ReadLimits& limits,
+                                                          const ReadProgress& progress) {
+  SourceStream s;
+  s.path_ = path;
+  s.what_ = std::string(what);
+  s.limits_ = limits;
+  s.progress_ = progress;
+  s.chunk_ = std::max<std::size_t>(limits.chunk_bytes, 1);
+  // A directory opens without complaint on some systems and fails only when read: say so
+  // before opening, the same way everywhere. A regular file too large is refused unread.
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    return s.fail("cannot read", std::make_error_code(std::errc::is_a_directory).message());
+  }
+  if (std::filesystem::is_regular_file(path, ignored)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+    if (!ignored && size > limits.max_bytes) {
+      return s.fail("cannot read", "larger than " + size_text(limits.max_bytes) +
+                                       ", the largest file rayterm reads");
+    }
+    if (!ignored) s.size_ = size;
+  }
+  errno = 0;
+  s.file_.reset(std::fopen(path.c_str(), "rb"));
+  if (!s.file_) {
+    return s.fail("cannot open", std::error_code(errno, std::generic_category()).message());
+  }
+  // Reads go straight to the caller's buffer: no copy, and a pipe is read no further than
+  // asked (a reader that stops after a header leaves the rest unread).
+  std::setvbuf(s.file_.get(), nullptr, _IONBF, 0);
+  return s;
+}
+
+std::size_t SourceStream::read(std::string& out, std::size_t n) {
+  // Devices, pipes and files that grow are read up to the same caps, never further: each
+  // chunk is checked before the next is read.
+  std::size_t got = 0;
+  while (got < n && !ended_ && !error_) {
+    const std::size_t want = std::min(n - got, chunk_);
+    const std::size_t before = out.size();
+    out.resize(before + want);
+    const std::size_t k = std::fread(out.data() + before, 1, want, file_.get());
+    out.resize(before + k);
+    if (k == 0) {
+      ended_ = true;
+      if (progress_) progress_(done_, size_.value_or(0));
+      if (std::ferror(file_.get()) != 0) {
+        error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
+      }
+      break;
+    }
+    done_ += k;
+    got += k;
+    if (done_ > limits_.max_bytes) {
+      error_ = fail("cannot read", "larger than " + size_text(limits_.max_bytes) +
+                                       ", the largest file rayterm reads");
+      break;
+    }
+    LineCounter lines{line_, line_length_};
+    const bool short_lines = lines.add(out.data() + before, k, limits_.max_line_bytes);
+    line_ = lines.line;
+    line_length_ = lines.length;
+    if (!short_lines) {
+      error_ = fail("cannot read",
+                    "line " + std::to_string(line_) + " is longer than " +
+                        size_text(limits_.max_line_bytes) + ", the longest line rayterm reads",
+                    line_);
+      break;
+    }
+    if (progress_) progress_(done_, size_.value_or(0));  // once a chunk
+  }
+  return got;
+}
+
+bool SourceStream::read_rest(std::string& out) {
+  // A file of known size gets its room at once, so the text is not copied as it grows; the
+  // room includes the last read, which finds its end.
+  if (size_ && *size_ > done_)
+    out.reserve(out.size() + static_cast<std::size_t>(*size_ - done_) + chunk_);
+  while (read(out, chunk_) > 0) {
+  }
+  return !error_;
+}
+
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what,
                                                        const ReadLimits& limits,
                                                        const ReadProgress& progress) {
-  const auto fail = [&](std::string_view step, const std::string& reason, int line = 1) {
-    return ParseError{{path, line, 1}, std::string(step) + " " + std::string(what) + ": " + reason};
-  };
-  const auto fail_errno = [&](std::string_view step, std::error_code reason) {
-    return fail(step, reason.message());
-  };
-  const std::string too_large = "larger than " + size_text(limits.max_bytes) +
-                                ", the largest file rayterm reads";
-  // A directory opens without complaint on some systems and fails only when read: say so
-  // before opening, the same way everywhere. A regular file too large is refused unread; one
-  // of a known size gets its room at once, so the text is not copied as it grows.
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) {
-    return fail_errno("cannot read", std::make_error_code(std::errc::is_a_directory));
-  }
-  std::uint64_t total = 0;  // the size of a regular file: its room, and the progress' total
-  if (std::filesystem::is_regular_file(path, ignored)) {
-    const std::uintmax_t size = std::filesystem::file_size(path, ignored);
-    if (!ignored && size > limits.max_bytes) return fail("cannot read", too_large);
-    if (!ignored) total = size;
-  }
-  errno = 0;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail_errno("cannot open", {errno, std::generic_category()});
-  // Devices, pipes and files that grow are read up to the same caps, never further: each
-  // chunk is checked before the next is read.
-  // The room for a file of known size includes the last read, which finds its end.
-  const std::size_t chunk = std::max<std::size_t>(limits.chunk_bytes, 1);
+  auto opened = SourceStream::open(path, what, limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  SourceStream& in = std::get<SourceStream>(opened);
   std::string text;
-  if (total > 0) text.reserve(static_cast<std::size_t>(total) + chunk);
-  LineCounter lines;
-  for (;;) {
-    const std::size_t before = text.size();
-    text.resize(before + chunk);
-    const std::size_t n = std::fread(text.data() + before, 1, chunk, f);
-    text.resize(before + n);
-    if (n == 0) break;
-    if (text.size() > limits.max_bytes) {
-      std::fclose(f);
-      return fail("cannot read", too_large);
-    }
-    if (!lines.add(text.data() + before, n, limits.max_line_bytes)) {
-      std::fclose(f);
-      return fail("cannot read", "line " + std::to_string(lines.line) + " is longer than " +
-                                     size_text(limits.max_line_bytes) +
-                                     ", the longest line rayterm reads",
-                  lines.line);
-    }
-    if (progress) progress(text.size(), total);  // once a chunk
-  }
-  if (progress) progress(text.size(), total);
-  const bool read_failed = std::ferror(f) != 0;
-  const int read_error = errno;
-  std::fclose(f);
-  if (read_failed) return fail_errno("cannot read", {read_error, std::generic_category()});
+  if (!in.read_rest(text)) return *in.error();
   if (limits.max_line_bytes > 0) {
     auto checked = skip_byte_order_mark(text, path);
     if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);

@@ -5,7 +5,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -49,6 +52,58 @@ using ProgressFor = std::function<ReadProgress(const std::string& path)>;
 // naming the encoding, since rayterm reads UTF-8 (and ASCII) only.
 std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view text,
                                                                 const std::string& file);
+
+// A file read piece by piece under the same caps and messages as read_source_file, so that a
+// reader can look at a header before it reads, or makes room for, the body: a device or a
+// pipe is then never read further than the header allows.
+class SourceStream {
+ public:
+  // The file at `path`, with read_source_file's checks before opening (a directory, a regular
+  // file over the size cap); `what` and the caps as there.
+  static std::variant<SourceStream, ParseError> open(const std::string& path,
+                                                     std::string_view what = "file",
+                                                     const ReadLimits& limits = {},
+                                                     const ReadProgress& progress = {});
+
+  // The file's size when it is a regular file; nullopt for a pipe or a device.
+  std::optional<std::uint64_t> size() const { return size_; }
+  const std::string& path() const { return path_; }
+  std::size_t chunk_bytes() const { return chunk_; }
+  std::uint64_t bytes_read() const { return done_; }
+
+  // Appends up to `n` bytes to `out`, reading chunk by chunk; fewer only at the end of the
+  // file or on an error (see error()). Returns how many were appended.
+  std::size_t read(std::string& out, std::size_t n);
+  // Appends the rest of the file to `out` (with room for all of it first when the size is
+  // known); false on an error.
+  bool read_rest(std::string& out);
+  // Whether the file has no byte left: reads one byte to know, appended to `out`.
+  bool at_end(std::string& out) { return read(out, 1) == 0; }
+
+  // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
+  // long at its line), or the system's reason. nullopt while the reading goes well.
+  const std::optional<ParseError>& error() const { return error_; }
+
+ private:
+  struct Closer {
+    void operator()(std::FILE* f) const;
+  };
+  SourceStream() = default;
+  ParseError fail(std::string_view step, const std::string& reason, int line = 1) const;
+
+  std::unique_ptr<std::FILE, Closer> file_;
+  std::string path_;
+  std::string what_;
+  ReadLimits limits_;
+  ReadProgress progress_;
+  std::optional<std::uint64_t> size_;
+  std::size_t chunk_ = kReadChunkBytes;
+  std::uint64_t done_ = 0;
+  int line_ = 1;                 // the line structure read so far, for the line cap
+  std::size_t line_length_ = 0;  // bytes of the open line
+  bool ended_ = false;
+  std::optional<ParseError> error_;
+};
 
 std::variant<std::string, ParseError> read_source_file(const std::string& path,
                                                        std::string_view what = "file",

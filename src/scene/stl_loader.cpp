@@ -1,6 +1,7 @@
 // The STL reader: the size decides binary or ASCII, then one loop per form.
 #include "scene/stl_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -49,6 +50,51 @@ ParseError binary_error(const std::string& file, std::size_t offset, const std::
   return {{file, 1, 1}, "at byte " + std::to_string(offset) + ": " + what};
 }
 
+std::string size_message(std::uint64_t n, std::uint64_t expected, const std::string& has) {
+  return "the header counts " + std::to_string(n) + " triangles, which take " +
+         std::to_string(expected) + " bytes, but the file has " + has;
+}
+
+// The first coordinate that is not finite or beyond ±1e30: its byte and its triangle.
+struct BadCoordinate {
+  std::uint64_t offset = 0;
+  std::uint64_t triangle = 0;
+};
+
+ParseError bad_coordinate_error(const std::string& file, const BadCoordinate& bad) {
+  return binary_error(file, bad.offset,
+                      "triangle " + std::to_string(bad.triangle + 1) +
+                          ": a coordinate is not finite or beyond ±1e30");
+}
+
+// Appends the whole 50-byte records of `records` to the mesh, the first of them triangle
+// `first`; stops at the first bad coordinate and says where it is.
+std::optional<BadCoordinate> decode_records(std::string_view records, std::uint64_t first,
+                                            MeshData& mesh) {
+  ByteReader in(records);
+  const std::uint64_t count = records.size() / kRecordBytes;
+  const std::uint64_t start = kHeaderBytes + kCountBytes + kRecordBytes * first;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    in.skip(12);  // the facet normal
+    MeshTriangle t;
+    for (int corner = 0; corner < 3; ++corner) {
+      float xyz[3];
+      for (float& c : xyz) {
+        const std::size_t at = in.offset();
+        in.read(ByteOrder::Little, c);
+        if (!std::isfinite(c) || std::fabs(c) > Bvh::kMaxCoordinate) {
+          return BadCoordinate{start + at, first + k};
+        }
+      }
+      t.v[corner] = static_cast<std::uint32_t>(mesh.positions.size());
+      mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
+    }
+    mesh.triangles.push_back(t);
+    in.skip(2);  // the attribute byte count
+  }
+  return std::nullopt;
+}
+
 std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const std::string& file) {
   if (bytes.size() < kHeaderBytes + kCountBytes) {
     return binary_error(file, bytes.size(),
@@ -61,9 +107,7 @@ std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const st
   const std::uint64_t expected = kHeaderBytes + kCountBytes + kRecordBytes * n;
   if (expected != bytes.size()) {
     return binary_error(file, kHeaderBytes,
-                        "the header counts " + std::to_string(n) + " triangles, which take " +
-                            std::to_string(expected) + " bytes, but the file has " +
-                            std::to_string(bytes.size()));
+                        size_message(n, expected, std::to_string(bytes.size())));
   }
   if (n > kMaxTriangles) {
     return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
@@ -71,27 +115,61 @@ std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const st
   MeshData mesh;
   mesh.positions.reserve(3 * n);
   mesh.triangles.reserve(n);
-  ByteReader in(bytes, kHeaderBytes + kCountBytes);
-  for (std::uint64_t k = 0; k < n; ++k) {
-    in.skip(12);  // the facet normal
-    MeshTriangle t;
-    for (int corner = 0; corner < 3; ++corner) {
-      float xyz[3];
-      for (float& c : xyz) {
-        const std::size_t at = in.offset();
-        in.read(ByteOrder::Little, c);
-        if (!std::isfinite(c) || std::fabs(c) > Bvh::kMaxCoordinate) {
-          return binary_error(
-              file, at,
-              "triangle " + std::to_string(k + 1) + ": a coordinate is not finite or beyond ±1e30");
-        }
-      }
-      t.v[corner] = static_cast<std::uint32_t>(mesh.positions.size());
-      mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
-    }
-    mesh.triangles.push_back(t);
-    in.skip(2);  // the attribute byte count
+  if (auto bad = decode_records(bytes.substr(kHeaderBytes + kCountBytes), 0, mesh)) {
+    return bad_coordinate_error(file, *bad);
   }
+  return mesh;
+}
+
+// A binary STL from a file, its 84-byte header read: the count checked against the caps and
+// (for a regular file) the size before the body is read, then the records a chunk at a time.
+// A pipe is read no further than the count allows, plus one byte to find trailing data; its
+// size is checked before a bad coordinate is reported, as for a file.
+std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_view head,
+                                                 const std::string& file) {
+  const std::uint64_t n = triangle_count(head);
+  const std::uint64_t expected = kHeaderBytes + kCountBytes + kRecordBytes * n;
+  const std::optional<std::uint64_t> size = in.size();
+  if (size && *size != expected) {
+    return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(*size)));
+  }
+  if (n > kMaxTriangles) {
+    return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
+  }
+  MeshData mesh;
+  if (size) {
+    mesh.positions.reserve(3 * n);
+    mesh.triangles.reserve(n);
+  }
+  // Batches of at most 64 KiB, below the size malloc maps on its own: a buffer that is
+  // mapped and freed would raise its threshold and leave the BVH's blocks on the heap, a
+  // larger peak.
+  constexpr std::size_t kBatchBytes = std::size_t{1} << 16;
+  const std::uint64_t per_read =
+      std::max<std::size_t>(std::min(in.chunk_bytes(), kBatchBytes) / kRecordBytes, 1);
+  std::optional<BadCoordinate> bad;
+  std::string records;
+  // After a bad coordinate a pipe's bytes are still counted, not decoded: the size error
+  // comes first, as for a file.
+  for (std::uint64_t done = kHeaderBytes + kCountBytes; done < expected;) {
+    const auto want = static_cast<std::size_t>(std::min(expected - done, per_read * kRecordBytes));
+    records.clear();
+    const std::size_t got = in.read(records, want);
+    if (in.error()) return *in.error();
+    if (!bad)
+      bad = decode_records(records, (done - kHeaderBytes - kCountBytes) / kRecordBytes, mesh);
+    if (bad && size) return bad_coordinate_error(file, *bad);
+    done += got;
+    if (got < want) {
+      return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(done)));
+    }
+  }
+  records.clear();
+  if (!in.at_end(records)) {
+    if (in.error()) return *in.error();
+    return binary_error(file, kHeaderBytes, size_message(n, expected, "more"));
+  }
+  if (bad) return bad_coordinate_error(file, *bad);
   return mesh;
 }
 
@@ -197,6 +275,33 @@ bool is_binary_stl(std::string_view bytes) {
   if (bytes.size() < kHeaderBytes + kCountBytes) return false;
   return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(bytes)} ==
          bytes.size();
+}
+
+std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name) {
+  std::string head;
+  in.read(head, kHeaderBytes + kCountBytes);
+  if (in.error()) return *in.error();
+  // A header with a NUL byte, or whose first word is not "solid", is binary whatever the size;
+  // so is one of exactly the size its count gives. Anything else (a short file, a byte-order
+  // mark, a text that may be ASCII STL) is read whole and told apart as parse_stl does.
+  std::size_t first = 0;
+  while (first < head.size() &&
+         std::string_view(" \t\r\n").find(head[first]) != std::string_view::npos) {
+    ++first;
+  }
+  const bool whole_header = head.size() == kHeaderBytes + kCountBytes;
+  const auto unmarked = skip_byte_order_mark(head, file_name);
+  const bool marked = std::holds_alternative<ParseError>(unmarked) ||
+                      std::get<std::string_view>(unmarked).size() != head.size();
+  const bool binary_header = head.find('\0') != std::string::npos ||
+                             (first + 5 <= head.size() && !starts_with_solid(head));
+  const std::uint64_t expected =
+      kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)};
+  if (whole_header && ((binary_header && !marked) || in.size() == expected)) {
+    return stream_binary(in, head, file_name);
+  }
+  if (!in.read_rest(head)) return *in.error();
+  return parse_stl(head, file_name);
 }
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name) {

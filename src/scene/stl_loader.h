@@ -23,6 +23,7 @@
 #include <variant>
 
 #include "geometry/mesh.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -31,5 +32,12 @@ namespace rt {
 bool is_binary_stl(std::string_view bytes);
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);
+
+// The STL file `in`, told apart and refused as parse_stl does, but a binary one's header is
+// checked before its body is read, and the body is read a chunk at a time (never held whole).
+// An error of the reading itself is in.error(), returned as it is. From a pipe (size unknown)
+// a header beginning with "solid" and holding no NUL byte is read whole as parse_stl does; a
+// binary one longer than its count is refused with "… but the file has more".
+std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name);
 
 }  // namespace rt

@@ -2,7 +2,14 @@
 // (mesh_file): hand-written files of each form, binary ones built here in both byte orders,
 // the "solid" header trap, polygons, optional parts left out, and a table of malformed
 // files with their exact messages and locations.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +21,8 @@
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/mesh_file.h"
-#include "scene/source_file.h"
 #include "scene/ply_loader.h"
+#include "scene/source_file.h"
 #include "scene/stl_loader.h"
 
 namespace {
@@ -496,4 +503,226 @@ TEST(Ply, CommonLayoutErrorsAtTheirByte) {
   const CommonPly first{false, true};
   CHECK_EQ(error_of(rt::parse_ply(first.bytes(1.0f, 9), "f")),
            "f:3:1: error: a face names vertex 9, out of range (5 vertices)");
+}
+
+// ---- Reading a file header first, a chunk at a time ----------------------------------------
+
+namespace {
+
+// The file at `path` read by the streaming reader of `format` in chunks of `chunk` bytes,
+// errors inside the file named `name`; `read` is told the most bytes read.
+std::variant<MeshData, ParseError> streamed(const std::string& path, FileFormat format,
+                                            std::size_t chunk, const std::string& name = "f",
+                                            std::uint64_t* read = nullptr) {
+  rt::ReadLimits limits = rt::read_limits(path);
+  limits.chunk_bytes = chunk;
+  const rt::ReadProgress progress = [read](std::uint64_t done, std::uint64_t) {
+    if (read) *read = std::max(*read, done);
+  };
+  auto opened = rt::SourceStream::open(path, "file", limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return *e;
+  rt::SourceStream& in = std::get<rt::SourceStream>(opened);
+  return format == FileFormat::Stl ? rt::load_stl(in, name) : rt::load_ply(in, name);
+}
+
+std::string temp_file(const std::string& name, const std::string& bytes) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+void check_same_mesh(const MeshData& a, const MeshData& b) {
+  REQUIRE(a.positions.size() == b.positions.size());
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  CHECK(a.normals.size() == b.normals.size());
+  CHECK(a.colors.size() == b.colors.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) CHECK(a.positions[i] == b.positions[i]);
+  for (std::size_t i = 0; i < a.triangles.size(); ++i) {
+    CHECK(a.triangles[i].v == b.triangles[i].v);
+    CHECK(a.triangles[i].n == b.triangles[i].n);
+    CHECK(a.triangles[i].part == b.triangles[i].part);
+  }
+  for (std::size_t i = 0; i < a.colors.size() && i < b.colors.size(); ++i) {
+    CHECK(a.colors[i] == b.colors[i]);
+  }
+  CHECK(a.part_names == b.part_names);
+}
+
+}  // namespace
+
+// Every malformed STL and PLY file gives the same message from a file read in chunks of
+// any size as from its bytes in memory: the header-first checks and the chunk borders change
+// nothing.
+TEST(Streamed, MalformedFilesAtEveryChunkSize) {
+  for (const Malformed& m : malformed_table()) {
+    if (m.format != FileFormat::Stl && m.format != FileFormat::Ply) continue;
+    TEST_CONTEXT(m.what);
+    const std::string path = temp_file(
+        m.format == FileFormat::Stl ? "rayterm_streamed.stl" : "rayterm_streamed.ply", m.bytes);
+    for (std::size_t chunk = 1; chunk <= m.bytes.size() + 1; ++chunk) {
+      TEST_CONTEXT("chunks of " << chunk);
+      CHECK_EQ(error_of(streamed(path, m.format, chunk)), m.error);
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+// Valid files of every form read in chunks of any size give the mesh their bytes give.
+TEST(Streamed, ValidFilesAtEveryChunkSize) {
+  struct Case {
+    const char* what;
+    std::string bytes;
+    FileFormat format;
+  };
+  const std::string solid_header = model_bytes::binary_stl("solid trap", kTwo);
+  const std::string rgb[3] = {"red", "green", "blue"};
+  const std::vector<Case> cases = {
+      {"binary STL", model_bytes::binary_stl("x", kTwo), FileFormat::Stl},
+      {"binary STL, 'solid' header", solid_header, FileFormat::Stl},
+      {"ASCII STL", model_bytes::ascii_stl("a b", kTwo), FileFormat::Stl},
+      {"ASCII STL after a UTF-8 mark", "\xEF\xBB\xBF" + model_bytes::ascii_stl("m", kTwo),
+       FileFormat::Stl},
+      {"PLY little endian", CommonPly{false, false}.bytes(), FileFormat::Ply},
+      {"PLY big endian, faces first", CommonPly{true, true}.bytes(), FileFormat::Ply},
+      {"PLY ASCII", ply_ascii(false), FileFormat::Ply},
+      {"PLY after a UTF-8 mark", "\xEF\xBB\xBF" + CommonPly{false, false}.bytes(), FileFormat::Ply},
+      {"PLY with colours", colored_ply("binary_big_endian", "double", rgb), FileFormat::Ply},
+  };
+  for (const Case& c : cases) {
+    TEST_CONTEXT(c.what);
+    const MeshData expected = ok(rt::parse_mesh(c.bytes, c.format, "f"));
+    const std::string path =
+        temp_file(c.format == FileFormat::Stl ? "rayterm_valid.stl" : "rayterm_valid.ply", c.bytes);
+    for (std::size_t chunk = 1; chunk <= c.bytes.size() + 1; ++chunk) {
+      TEST_CONTEXT("chunks of " << chunk);
+      check_same_mesh(ok(streamed(path, c.format, chunk)), expected);
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+// A header whose counts pass a cap, or (for a regular file) need more bytes than the file
+// has, is refused after reading the header alone, before room is made for the body.
+TEST(Streamed, HeaderFirstRefusals) {
+  std::string stl = model_bytes::binary_stl("x", {});
+  stl.replace(80, 4, std::string("\x00\x5a\x62\x02", 4));  // 40,000,000 triangles
+  const std::string short_stl = temp_file("rayterm_short.stl", stl);
+  std::uint64_t read = 0;
+  CHECK_EQ(error_of(streamed(short_stl, FileFormat::Stl, 64, "f", &read)),
+           "f:1:1: error: at byte 80: the header counts 40000000 triangles, which take "
+           "2000000084 bytes, but the file has 84");
+  CHECK(read <= 84);
+  // The size its count needs, with no bytes stored (a sparse file): over the cap.
+  std::filesystem::resize_file(short_stl, 84 + 50 * std::uintmax_t{40'000'000});
+  read = 0;
+  CHECK_EQ(error_of(streamed(short_stl, FileFormat::Stl, 64, "f", &read)),
+           "f:1:1: error: at byte 80: more than 32000000 triangles in one mesh, the most "
+           "rayterm reads");
+  CHECK(read <= 84);
+  std::filesystem::remove(short_stl);
+
+  const std::string head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 40000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 33000000\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const std::string many_faces = temp_file("rayterm_faces.ply", head + std::string(10, '\0'));
+  read = 0;
+  CHECK_EQ(error_of(streamed(many_faces, FileFormat::Ply, 64, "f", &read)),
+           "f:7:14: error: more than 32000000 triangles in one mesh, the most rayterm reads");
+  CHECK(read <= head.size() + 64);
+  std::filesystem::remove(many_faces);
+  // 40M vertices of 12 bytes in 10 bytes: where the value-by-value reading would stop.
+  std::string few = head;
+  few.replace(few.find("33000000"), 8, "1");
+  const std::string short_ply = temp_file("rayterm_short.ply", few + std::string(10, '\0'));
+  read = 0;
+  CHECK_EQ(error_of(streamed(short_ply, FileFormat::Ply, 64, "f", &read)),
+           "f:1:1: error: at byte " + std::to_string(few.size() + 8) +
+               ": the file ends inside the data");
+  CHECK(read <= few.size() + 64);
+  std::filesystem::remove(short_ply);
+}
+
+namespace {
+
+// Feeds the FIFO at `path` from a child process: `bytes`, then (when `endless`) zeros until
+// the reader closes its end, as `<(generate-scene)` or a device would.
+pid_t feed(const std::string& path, const std::string& bytes, bool endless = false) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::signal(SIGPIPE, SIG_IGN);
+  const int fd = ::open(path.c_str(), O_WRONLY);
+  const std::string zeros(4096, '\0');
+  bool first = true;
+  while (fd >= 0 && (first || endless)) {
+    const std::string& out = first ? bytes : zeros;
+    first = false;
+    for (std::size_t at = 0; at < out.size();) {
+      const ssize_t n = ::write(fd, out.data() + at, out.size() - at);
+      if (n <= 0) _exit(0);
+      at += static_cast<std::size_t>(n);
+    }
+  }
+  _exit(0);
+}
+
+// The file `bytes` (and zeros without end, if `endless`) through a FIFO named `name`.
+std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFormat format,
+                                                const std::string& bytes, bool endless,
+                                                std::size_t chunk, std::uint64_t* read) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::filesystem::remove(path);
+  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid = feed(path, bytes, endless);
+  auto result = streamed(path, format, chunk, "f", read);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::filesystem::remove(path);
+  return result;
+}
+
+}  // namespace
+
+// A pipe has no size: it is read no further than the header allows, plus one byte to find
+// bytes past the end; a device of zeros named .stl or .ply is refused at once.
+TEST(Streamed, PipesAndDevices) {
+  const std::string two = model_bytes::binary_stl("x", kTwo);
+  for (const std::size_t chunk : {std::size_t{64}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    std::uint64_t read = 0;
+    CHECK_EQ(
+        ok(through_fifo("rayterm.stl", FileFormat::Stl, two, false, chunk, &read)).triangles.size(),
+        std::size_t{2});
+    CHECK_EQ(
+        error_of(through_fifo("rayterm.stl", FileFormat::Stl, two + "extra", false, chunk, &read)),
+        "f:1:1: error: at byte 80: the header counts 2 triangles, which take 184 bytes, "
+        "but the file has more");
+    CHECK_EQ(error_of(through_fifo("rayterm.stl", FileFormat::Stl, two.substr(0, 183), false, chunk,
+                                   &read)),
+             "f:1:1: error: at byte 80: the header counts 2 triangles, which take 184 bytes, "
+             "but the file has 183");
+    read = 0;
+    CHECK_EQ(error_of(through_fifo("rayterm.stl", FileFormat::Stl, "", true, chunk, &read)),
+             "f:1:1: error: at byte 80: the header counts 0 triangles, which take 84 bytes, "
+             "but the file has more");
+    CHECK(read <= 85);
+    read = 0;
+    CHECK_EQ(error_of(through_fifo("rayterm.ply", FileFormat::Ply, "", true, chunk, &read)),
+             "f:1:1: error: not a PLY file (the first line must be 'ply')");
+    CHECK(read <= chunk);
+    const std::string ply = CommonPly{true, false}.bytes();
+    read = 0;
+    check_same_mesh(ok(through_fifo("rayterm.ply", FileFormat::Ply, ply, true, chunk, &read)),
+                    ok(rt::parse_ply(ply, "f")));
+    CHECK(read <= ply.size() + chunk);
+  }
+  const std::string zero = (std::filesystem::temp_directory_path() / "rayterm_zero.stl").string();
+  std::filesystem::remove(zero);
+  std::filesystem::create_symlink("/dev/zero", zero);
+  std::uint64_t read = 0;
+  CHECK_EQ(error_of(streamed(zero, FileFormat::Stl, rt::kReadChunkBytes, "f", &read)),
+           "f:1:1: error: at byte 80: the header counts 0 triangles, which take 84 bytes, but "
+           "the file has more");
+  CHECK(read <= 85);
+  std::filesystem::remove(zero);
 }
