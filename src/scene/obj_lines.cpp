@@ -59,6 +59,70 @@ std::optional<ParseError> for_each_obj_statement(
   return std::nullopt;
 }
 
+void ObjCounter::add(std::string_view piece) {
+  for (std::size_t start = 0;;) {
+    const std::size_t end = piece.find('\n', start);
+    if (end == std::string_view::npos) {
+      carry_.append(piece.substr(start));
+      return;
+    }
+    if (carry_.empty()) {
+      line(piece.substr(start, end - start));
+    } else {
+      carry_.append(piece.substr(start, end - start));
+      line(carry_);
+      carry_.clear();
+    }
+    start = end + 1;
+  }
+}
+
+void ObjCounter::finish() {
+  if (!carry_.empty()) line(carry_);
+  carry_.clear();
+  end_statement();
+}
+
+// One physical line, as for_each_obj_statement splits it.
+void ObjCounter::line(std::string_view text) {
+  ++line_no_;
+  if (line_no_ == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (const std::size_t hash = text.find('#'); hash != std::string_view::npos) {
+    text = text.substr(0, hash);
+  }
+  while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
+  const bool continued = !text.empty() && text.back() == '\\';
+  if (continued) text.remove_suffix(1);
+  for (std::size_t i = 0; i < text.size();) {
+    if (is_blank(text[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !is_blank(text[j])) ++j;
+    if (words_ == 0) {
+      keyword_.assign(text.substr(i, j - i));
+      keyword_at_ = {"", line_no_, static_cast<int>(i) + 1};
+    }
+    ++words_;
+    i = j;
+  }
+  if (!continued) end_statement();
+}
+
+void ObjCounter::end_statement() {
+  if (words_ == 0) return;
+  if (keyword_ == "v") {
+    ++positions;
+  } else if (keyword_ == "vn") {
+    ++normals;
+  } else if (keyword_ == "f" && words_ >= 4) {
+    triangles += words_ - 3;
+    if (!over_cap && triangles > max_triangles_) over_cap = keyword_at_;
+  }
+  words_ = 0;
+}
+
 std::string rest_of_statement(const ObjStatement& words) {
   std::string out;
   for (std::size_t i = 1; i < words.size(); ++i) {

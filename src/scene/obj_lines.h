@@ -35,4 +35,32 @@ std::optional<ParseError> for_each_obj_statement(
 // words joined from continued lines are separated by one space. "" when there are none.
 std::string rest_of_statement(const ObjStatement& words);
 
+// A cheap pass over OBJ text before it is parsed, by the rules above but without reading a
+// number: how many `v` and `vn` statements there are and how many triangles the `f` ones
+// make (n - 2 for n corners), to size the mesh's vectors exactly; and the first face at
+// which the triangles pass `max_triangles`, where the parser would refuse the file. The
+// text may come in pieces split anywhere (add each, then finish()).
+class ObjCounter {
+ public:
+  explicit ObjCounter(std::size_t max_triangles) : max_triangles_(max_triangles) {}
+  void add(std::string_view piece);
+  void finish();
+
+  std::size_t positions = 0;
+  std::size_t normals = 0;
+  std::size_t triangles = 0;
+  std::optional<SourceLocation> over_cap;  // the `f` of that face (file left empty)
+
+ private:
+  void line(std::string_view text);
+  void end_statement();
+
+  std::size_t max_triangles_;
+  std::string carry_;  // the piece of a line not ended yet
+  int line_no_ = 0;
+  std::string keyword_;
+  std::size_t words_ = 0;  // in the open statement
+  SourceLocation keyword_at_;
+};
+
 }  // namespace rt

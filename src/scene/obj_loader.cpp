@@ -188,7 +188,7 @@ class ObjParser {
  public:
   explicit ObjParser(const std::string& file_name) : file_(file_name) {}
 
-  std::optional<ParseError> run(std::string_view text);
+  std::optional<ParseError> run(std::string_view text, const ObjCounter* counted);
   ObjModel take() { return std::move(model_); }
 
  private:
@@ -228,7 +228,19 @@ class ObjParser {
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
-std::optional<ParseError> ObjParser::run(std::string_view text) {
+std::optional<ParseError> ObjParser::run(std::string_view text, const ObjCounter* counted) {
+  ObjCounter own(kMaxTriangles);
+  if (!counted) {
+    own.add(text);
+    own.finish();
+    counted = &own;
+  }
+  if (const auto& at = counted->over_cap) {
+    return error_at(at->line, at->column, too_many_triangles_message("in one mesh"));
+  }
+  model_.mesh.positions.reserve(counted->positions);
+  model_.mesh.normals.reserve(counted->normals);
+  model_.mesh.triangles.reserve(counted->triangles);
   if (auto err = for_each_obj_statement(
           text, [this](const ObjStatement& words) { return statement(words); })) {
     return err;
@@ -498,9 +510,10 @@ std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
 }  // namespace
 
 std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
-                                                   const std::string& file_name) {
+                                                   const std::string& file_name,
+                                                   const ObjCounter* counted) {
   ObjParser parser(file_name);
-  if (auto err = parser.run(text)) return *err;
+  if (auto err = parser.run(text, counted)) return *err;
   return parser.take();
 }
 

@@ -37,6 +37,7 @@
 
 #include "geometry/mesh.h"
 #include "scene/mtl_loader.h"
+#include "scene/obj_lines.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -54,9 +55,13 @@ struct ObjModel {
 };
 
 // Parses OBJ text and reads the .mtl files it names (relative to `file_name`'s folder);
-// `file_name` is also the file named in error and warning locations.
+// `file_name` is also the file named in error and warning locations. The text is counted
+// first (ObjCounter, unless `counted` has done it as the file was read): a file of more than
+// kMaxTriangles triangles is refused at the face that passes it before anything is parsed,
+// and the mesh's vectors get their exact room.
 std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
-                                                   const std::string& file_name);
+                                                   const std::string& file_name,
+                                                   const ObjCounter* counted = nullptr);
 
 // The mesh of parse_obj_model, its materials and warnings dropped.
 std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name);

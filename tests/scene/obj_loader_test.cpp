@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "harness/test.h"
@@ -467,3 +468,36 @@ TEST(ObjLoader, ByteOrderMarks) {
 }
 
 }  // namespace
+
+// The counting pass sees the statements the parser sees, however the text is split into
+// pieces: comments, CRLF, `\` continuations (a face across three lines), a byte-order mark
+// and a last line without its newline; faces of n corners make n - 2 triangles.
+TEST(ObjCounter, CountsAtEverySplit) {
+  const std::string text =
+      "\xEF\xBB\xBFv 0 0 0\r\nv 1 0 0 # a comment\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
+      "# f 1 2 3 in a comment\nf 1 2 3\nf 1 2 \\\n 3 \\\n4\n\nvt 0 0\nf 1//1 2//1 3//1 4//1 1\n"
+      "v 2 2 2";
+  for (std::size_t split = 0; split <= text.size(); ++split) {
+    TEST_CONTEXT("split at " << split);
+    rt::ObjCounter counter(100);
+    counter.add(std::string_view(text).substr(0, split));
+    counter.add(std::string_view(text).substr(split));
+    counter.finish();
+    CHECK_EQ(counter.positions, std::size_t{5});
+    CHECK_EQ(counter.normals, std::size_t{1});
+    CHECK_EQ(counter.triangles, std::size_t{1 + 2 + 3});
+    CHECK(!counter.over_cap);
+  }
+  // With a cap of 2 triangles, the second face passes it: at its `f`, line 8 column 1.
+  rt::ObjCounter capped(2);
+  capped.add(text);
+  capped.finish();
+  REQUIRE(capped.over_cap.has_value());
+  CHECK_EQ(capped.over_cap->line, 8);
+  CHECK_EQ(capped.over_cap->column, 1);
+  // The parser takes the counts as they are and gives the same mesh.
+  const auto model = rt::parse_obj_model(text, "c.obj");
+  REQUIRE(std::holds_alternative<rt::ObjModel>(model));
+  CHECK_EQ(std::get<rt::ObjModel>(model).mesh.triangles.size(), std::size_t{6});
+  CHECK_EQ(std::get<rt::ObjModel>(model).mesh.positions.size(), std::size_t{5});
+}
