@@ -34,6 +34,7 @@
 #include <bit>  // std::bit_cast, std::countr_zero
 #include <cassert>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -178,6 +179,21 @@ WithPrefetch(Hit, Fetch) -> WithPrefetch<Hit, Fetch>;
 template <typename F>
 concept PrefetchesPrimitives = requires(const F& f, std::uint32_t slot) {
   f.prefetch(slot, slot);
+};
+
+// A primitive functor that also has
+//     bool test_leaf(std::uint32_t first, std::uint32_t count, const Ray&, Interval&,
+//                    std::uint64_t& tested)
+// is given each leaf's run of slots at once (after use_slot_order, so it can test them side
+// by side), meaning the one-primitive call for each slot in turn: for intersect() it
+// narrows t_range to the closest hit and returns whether any slot was hit; for occluded()
+// it returns whether a slot is hit inside t_range. It adds to `tested` the slots that the
+// one-primitive loop would have called: all of them, or for occluded() those up to the
+// first blocker.
+template <typename F>
+concept TestsLeaves = requires(F& f, std::uint32_t slot, const Ray& ray, Interval& range,
+                               std::uint64_t& n) {
+  { f.test_leaf(slot, slot, ray, range, n) } -> std::same_as<bool>;
 };
 
 namespace bvh_detail {
@@ -397,7 +413,13 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
       }
     } else {
       const std::uint32_t first = BvhRef::offset(ref), count = BvhRef::count(ref);
-      for (std::uint32_t k = 0; k < count; ++k) {
+      if constexpr (TestsLeaves<HitPrimitive>) {
+        assert(identity_order_);
+        Interval range = t_range;
+        if (hit_primitive.test_leaf(first, count, ray, kAnyHit ? range : t_range, tested))
+          any = true;
+      }
+      for (std::uint32_t k = 0; !TestsLeaves<HitPrimitive> && k < count; ++k) {
         ++tested;
         if constexpr (kAnyHit) {
           Interval range = t_range;

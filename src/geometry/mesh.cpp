@@ -30,6 +30,7 @@
 #include "geometry/mesh.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -168,13 +169,48 @@ Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3&
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
-// The BVH's prefetch hook (bvh.h): the cache lines of a leaf's corners, one run of memory.
-struct SlotPrefetch {
-  const std::array<Point3, 3>* corners;
-  void operator()(std::uint32_t slot, std::uint32_t count) const {
+// The mesh's primitive functor for the BVH (bvh.h): the filter on each leaf's triangles,
+// four at a time, then `exact(slot, range)`, the double-precision test, on those it lets
+// through, in slot order. kAnyHit stops at the first hit.
+template <bool kAnyHit, typename Exact, typename Block>
+struct LeafTest {
+  Exact exact;
+  const Block* blocks;
+  FilterRay ray;
+
+  bool operator()(std::uint32_t slot, const Ray&, Interval& range) {
+    return (maybe_hits(ray, blocks[slot / 4].corners) >> (slot % 4) & 1u) != 0 &&
+           exact(slot, range);
+  }
+
+  bool test_leaf(std::uint32_t first, std::uint32_t count, const Ray&, Interval& range,
+                 std::uint64_t& tested) {
+    const std::uint32_t end = first + count;
+    bool hit = false;
+    for (std::uint32_t block = first / 4; block * 4 < end; ++block) {
+      // The lanes of this block that belong to the leaf, then those the filter passes.
+      const std::uint32_t lo = std::max(first, block * 4) - block * 4;
+      const std::uint32_t hi = std::min(end, block * 4 + 4) - block * 4;
+      unsigned lanes = ((1u << hi) - 1u) & ~((1u << lo) - 1u);
+      for (lanes &= maybe_hits(ray, blocks[block].corners); lanes != 0; lanes &= lanes - 1) {
+        const std::uint32_t slot = block * 4 + static_cast<std::uint32_t>(std::countr_zero(lanes));
+        if (!exact(slot, range)) continue;
+        hit = true;
+        if constexpr (kAnyHit) {
+          tested += slot - first + 1;  // the one-primitive loop would stop here
+          return true;
+        }
+      }
+    }
+    tested += count;
+    return hit;
+  }
+
+  // The cache lines of a leaf's blocks, asked for as soon as the ray enters its box.
+  void prefetch(std::uint32_t slot, std::uint32_t count) const {
 #if defined(__GNUC__)
-    const char* first = reinterpret_cast<const char*>(corners + slot);
-    const char* end = reinterpret_cast<const char*>(corners + slot + count);
+    const char* first = reinterpret_cast<const char*>(blocks + slot / 4);
+    const char* end = reinterpret_cast<const char*>(blocks + (slot + count - 1) / 4 + 1);
     for (const char* line = first; line < end; line += 64) __builtin_prefetch(line);
 #else
     (void)slot;
@@ -182,6 +218,11 @@ struct SlotPrefetch {
 #endif
   }
 };
+
+template <bool kAnyHit, typename Exact, typename Block>
+LeafTest<kAnyHit, Exact, Block> leaf_test(Exact exact, const Block* blocks, FilterRay ray) {
+  return {exact, blocks, ray};
+}
 
 }  // namespace
 
@@ -230,10 +271,20 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   slot_face_.reserve(live.size());
   for (std::uint32_t prim : bvh_.order()) slot_face_.push_back(live[prim]);
   live = std::vector<std::uint32_t>();
-  slot_corners_.reserve(slot_face_.size());
-  for (std::uint32_t face : slot_face_) {
-    const MeshTriangle& tri = data_.triangles[face];
-    slot_corners_.push_back({pos[tri.v[0]], pos[tri.v[1]], pos[tri.v[2]]});
+  // The slot blocks, four slots to a block; the lanes past the last slot stay 0.
+  slot_blocks_.assign((slot_face_.size() + 3) / 4, SlotBlock{});
+  for (std::size_t s = 0; s < slot_face_.size(); ++s) {
+    const MeshTriangle& tri = data_.triangles[slot_face_[s]];
+    SlotBlock& block = slot_blocks_[s / 4];
+    for (int k = 0; k < 3; ++k) {
+      block.v[k][s % 4] = tri.v[k];
+      for (int a = 0; a < 3; ++a)
+        block.corners.p[k][a][s % 4] = static_cast<float>(pos[tri.v[k]][a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    max_coordinate_ =
+        std::max({max_coordinate_, std::fabs(bounds_.lo[a]), std::fabs(bounds_.hi[a])});
   }
   bvh_.use_slot_order();
   build_time_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -267,9 +318,7 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
 }
 
 Hit Mesh::make_hit(std::uint32_t slot, const TriangleHit& th) const {
-  // The corners from the slot, already in cache after the test; data().triangles is read
-  // only for a mesh with corner normals.
-  const auto& [p0, p1, p2] = slot_corners_[slot];
+  const Point3 &p0 = corner(slot, 0), &p1 = corner(slot, 1), &p2 = corner(slot, 2);
   const std::uint32_t face = slot_face_[slot];
   Hit hit;
   hit.t = th.t;
@@ -297,9 +346,8 @@ std::optional<Hit> Mesh::intersect_counted(const Ray& ray, Interval t_range,
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::uint32_t best = kNone, best_slot = 0;
   TriangleHit best_hit{};
-  const auto test = [&](std::uint32_t slot, const Ray&, Interval& range) {
-    const std::array<Point3, 3>& p = slot_corners_[slot];
-    const auto th = watertight(wray, p[0], p[1], p[2], range);
+  const auto exact = [&](std::uint32_t slot, Interval& range) {
+    const auto th = watertight(wray, corner(slot, 0), corner(slot, 1), corner(slot, 2), range);
     if (!th) return false;
     const std::uint32_t face = slot_face_[slot];
     // A tie in t (a hit on a shared edge) goes to the lower face index, so the answer
@@ -311,7 +359,8 @@ std::optional<Hit> Mesh::intersect_counted(const Ray& ray, Interval t_range,
     best_hit = *th;
     return true;
   };
-  bvh_.intersect(ray, t_range, WithPrefetch{test, SlotPrefetch{slot_corners_.data()}}, stats);
+  bvh_.intersect(ray, t_range, leaf_test<false>(exact, slot_blocks_.data(), filter_ray(wray)),
+                 stats);
   if (best == kNone) return std::nullopt;
   return make_hit(best_slot, best_hit);
 }
@@ -319,11 +368,11 @@ std::optional<Hit> Mesh::intersect_counted(const Ray& ray, Interval t_range,
 bool Mesh::occluded_counted(const Ray& ray, Interval t_range, BvhStats* stats) const {
   const WatertightRay wray(ray);
   if (!wray.valid) return false;
-  const auto test = [&](std::uint32_t slot, const Ray&, Interval& range) {
-    const std::array<Point3, 3>& p = slot_corners_[slot];
-    return watertight(wray, p[0], p[1], p[2], range).has_value();
+  const auto exact = [&](std::uint32_t slot, Interval& range) {
+    return watertight(wray, corner(slot, 0), corner(slot, 1), corner(slot, 2), range).has_value();
   };
-  return bvh_.occluded(ray, t_range, WithPrefetch{test, SlotPrefetch{slot_corners_.data()}}, stats);
+  return bvh_.occluded(ray, t_range, leaf_test<true>(exact, slot_blocks_.data(), filter_ray(wray)),
+                       stats);
 }
 
 std::optional<Hit> Mesh::intersect(const Ray& ray, Interval t_range) const {

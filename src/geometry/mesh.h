@@ -18,6 +18,7 @@
 
 #include "geometry/bvh.h"
 #include "geometry/shape.h"
+#include "geometry/triangle_filter.h"
 
 namespace rt {
 
@@ -125,13 +126,31 @@ class Mesh final : public Shape {
 
  private:
   Hit make_hit(std::uint32_t slot, const TriangleHit& th) const;
+  // Four slots side by side: their corners as floats for the filter, and the indices of
+  // their corners in data().positions for the exact test (three cache lines).
+  struct alignas(64) SlotBlock {
+    CornerBlock corners;
+    std::uint32_t v[3][4];  // [corner][lane]
+  };
+
+  // The corners of a slot's triangle, from data().positions.
+  const Point3& corner(std::uint32_t slot, int k) const {
+    return data_.positions[slot_blocks_[slot / 4].v[k][slot % 4]];
+  }
+  // The filter's view of a ray (triangle_filter.h).
+  FilterRay filter_ray(const WatertightRay& ray) const {
+    return FilterRay(ray.origin, ray.kx, ray.ky, ray.kz, ray.sx, ray.sy, max_coordinate_,
+                     ray.valid);
+  }
 
   MeshData data_;
   // The triangles that can be hit, in the BVH's leaf order (slot s is BVH primitive s), so a
-  // leaf's triangles are contiguous: their corners (copied, so the test reads one run of
-  // memory instead of three scattered vertices) and the face in data().triangles.
-  std::vector<std::array<Point3, 3>> slot_corners_;
+  // leaf's triangles are contiguous: their face in data().triangles, and their corners as
+  // floats for the pre-filter (one run of memory per leaf). The exact test reads the
+  // double corners from data().positions, only for the triangles the filter lets through.
   std::vector<std::uint32_t> slot_face_;
+  std::vector<SlotBlock> slot_blocks_;  // slot s in block s / 4, lane s % 4
+  double max_coordinate_ = 0;           // the largest |coordinate| of a corner in slot_blocks_
   Bvh bvh_;
   Aabb bounds_;
   std::size_t degenerate_ = 0;

@@ -17,5 +17,6 @@ rayterm_add_test(geometry
     hit_t_test.cpp
     mesh_test.cpp
     bvh_test.cpp
+    triangle_filter_test.cpp
   LIBS rayterm_geometry
 )
