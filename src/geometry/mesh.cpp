@@ -243,34 +243,39 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   // The two edges from p0 must be directions (math/vec3.h), and so must the cross product of
   // the edges rescaled to a largest component of 1, so that no product under- or overflows.
   std::vector<Aabb> boxes;
-  std::vector<std::uint32_t> live;  // box i bounds triangle live[i]
+  // The faces left out, in order: box i bounds the i-th face not among them (a list of the
+  // faces kept would cost 4 bytes a triangle at the build's peak of memory).
+  std::vector<std::uint32_t> skipped;
   boxes.reserve(data_.triangles.size());
-  live.reserve(data_.triangles.size());
   for (std::uint32_t f = 0; f < data_.triangles.size(); ++f) {
     const MeshTriangle& tri = data_.triangles[f];
     assert(tri.v[0] < pos.size() && tri.v[1] < pos.size() && tri.v[2] < pos.size());
     const Point3 &p0 = pos[tri.v[0]], &p1 = pos[tri.v[1]], &p2 = pos[tri.v[2]];
     if (!has_area(p0, p1, p2)) {
-      ++degenerate_;
+      skipped.push_back(f);
       continue;
     }
     Aabb box = Aabb::of_points(p0, p1);
     box.expand(p2);
     if (!Bvh::accepts(box)) {  // an extent that overflows, or huge: the tree takes neither
-      ++degenerate_;
+      skipped.push_back(f);
       continue;
     }
-    live.push_back(f);
     boxes.push_back(box);
     bounds_.expand(box);
   }
   bvh_ = Bvh(boxes);
   boxes = std::vector<Aabb>();  // free it before the slot arrays are made
-  // Store the live triangles in leaf order, so a leaf reads one run of memory; `live` is
-  // released before the corners are made, which keeps the peak of memory lower.
-  slot_face_.reserve(live.size());
-  for (std::uint32_t prim : bvh_.order()) slot_face_.push_back(live[prim]);
-  live = std::vector<std::uint32_t>();
+  // Store the live triangles in leaf order, so a leaf reads one run of memory. Primitive i
+  // is face i + #{j : skipped[j] - j <= i}, the faces skipped before it (skipped[j] - j, the
+  // live faces before skipped face j, never decreases).
+  degenerate_ = skipped.size();
+  for (std::size_t j = 0; j < skipped.size(); ++j) skipped[j] -= static_cast<std::uint32_t>(j);
+  slot_face_.reserve(data_.triangles.size() - skipped.size());
+  for (std::uint32_t prim : bvh_.order()) {
+    const auto before = std::upper_bound(skipped.begin(), skipped.end(), prim) - skipped.begin();
+    slot_face_.push_back(prim + static_cast<std::uint32_t>(before));
+  }
   // The slot blocks, four slots to a block; the lanes past the last slot stay 0.
   slot_blocks_.assign((slot_face_.size() + 3) / 4, SlotBlock{});
   for (std::size_t s = 0; s < slot_face_.size(); ++s) {
