@@ -183,8 +183,10 @@ struct LeafTest {
            exact(slot, range);
   }
 
-  bool test_leaf(std::uint32_t first, std::uint32_t count, const Ray&, Interval& range,
-                 std::uint64_t& tested) {
+  // Flattened: the filter and the exact test inlined into the leaf loop, which the
+  // compiler does not do by itself (it keeps maybe_hits out of line), is measurably faster.
+  [[gnu::flatten]] bool test_leaf(std::uint32_t first, std::uint32_t count, const Ray&,
+                                   Interval& range, std::uint64_t& tested) {
     const std::uint32_t end = first + count;
     bool hit = false;
     for (std::uint32_t block = first / 4; block * 4 < end; ++block) {
