@@ -59,10 +59,15 @@ struct Aabb {
   // 1/V per component (±inf for a zero component, which the comparisons handle; a ray
   // lying exactly in a slab's plane is kept, as NaN comparisons fail toward "hit").
   bool hit(const Ray& ray, const Vec3& inv_dir, Interval range) const {
+    return slabs_hit(lo - ray.origin, hi - ray.origin, inv_dir, range);
+  }
+  // The same test from the box's corners less the ray's origin (lo - O, hi - O), for rays
+  // that share an origin and so share these differences: the same answer to the bit.
+  static bool slabs_hit(const Vec3& lo_o, const Vec3& hi_o, const Vec3& inv_dir, Interval range) {
     double t0 = range.min, t1 = range.max;
     for (int axis = 0; axis < 3; ++axis) {
-      double near = (lo[axis] - ray.origin[axis]) * inv_dir[axis];
-      double far = (hi[axis] - ray.origin[axis]) * inv_dir[axis];
+      double near = lo_o[axis] * inv_dir[axis];
+      double far = hi_o[axis] * inv_dir[axis];
       if (near > far) std::swap(near, far);
       // Widen the far side by 2 ulps-worth (gamma(3) of pbrt) so that rounding in the slab
       // computation never rejects a ray that grazes the box.

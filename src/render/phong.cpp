@@ -32,7 +32,7 @@ ShadeFrame shade_frame(const Ray& view_ray, const SceneHit& hit) {
 
 LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
                        const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
-                       ShadeCounters& counters) {
+                       ShadeCounters& counters, const SharedEnd* end) {
   const Material& m = scene.materials[static_cast<size_t>(hit.material)];
   // The surface's colour: its vertex colour where the mesh has them, else its material's.
   const Color albedo = hit.color.value_or(m.color);
@@ -57,7 +57,11 @@ LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& 
     out.shadow_cast = true;
     out.shadow =
         make_shadow_ray(view_ray, hit, directional ? to_light : light.position, directional);
-    out.blocked = scene.occluded(out.shadow.ray, out.shadow.range, &counters.shadow_trace);
+    // The flat walk toward the light's position, when render() made one for it.
+    out.blocked =
+        end && !directional
+            ? scene.occluded(out.shadow.ray, out.shadow.range, *end, &counters.shadow_trace)
+            : scene.occluded(out.shadow.ray, out.shadow.range, &counters.shadow_trace);
     if (out.blocked) return out;
   }
   out.diffuse = (m.diffuse * out.n_dot_l) * hadamard(albedo, radiance);
@@ -78,8 +82,12 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
   const ShadeFrame frame = shade_frame(view_ray, hit);
   Color result;
   bool any_source = false;  // a point or directional light, the only ones with shadows
-  for (const Light& light : scene.lights) {
-    const LightTerms terms = light_terms(scene, view_ray, hit, frame, light, options, counters);
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& light = scene.lights[k];
+    const SharedEnd* end =
+        k < options.light_ends.size() && options.light_ends[k] ? &*options.light_ends[k] : nullptr;
+    const LightTerms terms =
+        light_terms(scene, view_ray, hit, frame, light, options, counters, end);
     if (light.kind == LightKind::Ambient) {
       result += terms.ambient;
       continue;

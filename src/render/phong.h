@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
 
 #include "math/ray.h"
 #include "scene/scene.h"
@@ -20,6 +22,10 @@ namespace rt {
 
 struct ShadeOptions {
   bool shadows = true;
+  // The flat walk's constants for the shadow rays toward each point light, by index into
+  // scene.lights (render() makes them for a scene of few primitives); where there are none,
+  // Scene::occluded walks the tree. Either gives the same answer.
+  std::span<const std::optional<SharedEnd>> light_ends{};
 };
 
 // Counters of the work done, and of the work skipped by each rule, so skipped work can be
@@ -81,8 +87,9 @@ struct LightTerms {
   ShadowRay shadow{};      // when shadow_cast
   Color ambient, diffuse, specular;
 };
+// `end`: the flat walk's constants for this (point) light's shadow rays, if any.
 LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
                        const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
-                       ShadeCounters& counters);
+                       ShadeCounters& counters, const SharedEnd* end = nullptr);
 
 }  // namespace rt

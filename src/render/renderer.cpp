@@ -1,7 +1,9 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <thread>
@@ -75,6 +77,85 @@ Pattern make_pattern(int n) {
 // pair of neighbours).
 double perceptual(double linear) { return std::sqrt(std::clamp(linear, 0.0, 1.0)); }
 
+// For the scene's flat walk: which primitives a sample-point's rays can meet. A box wholly in
+// front of the eye is seen inside the rectangle of its eight corners' projections on the
+// window, so rays through a sample-point outside that rectangle, widened by one sample on
+// every side, miss it by a sample's width, far beyond any rounding of the ray or of the slab
+// test. A primitive without a box, or with a corner not clearly in front (within 89.9999
+// degrees of the view axis), or with any value not finite, is a candidate everywhere.
+class PrimaryCull {
+ public:
+  PrimaryCull(const Scene& scene, const Camera& camera, const Window& win) {
+    for (std::size_t i = 0; i < scene.primitives().size(); ++i) {
+      const Primitive& p = scene.primitives()[i];
+      std::optional<Rect> rect;
+      if (p.has_box) rect = seen_in(p.world_bounds, camera, win);
+      rects_.push_back(rect.value_or(Rect{}));
+      if (!rect) always_ |= std::uint64_t{1} << i;
+    }
+    // Per row, the primitives whose rectangle spans it.
+    by_row_.assign(static_cast<std::size_t>(std::max(win.rows, 0)), 0);
+    for (std::size_t i = 0; i < rects_.size(); ++i) {
+      if ((always_ >> i) & 1u) continue;
+      for (int row = std::max(rects_[i].r0, 0); row <= std::min(rects_[i].r1, win.rows - 1);
+           ++row) {
+        by_row_[static_cast<std::size_t>(row)] |= std::uint64_t{1} << i;
+      }
+    }
+  }
+
+  // The candidate mask of Scene::intersect's flat walk for the rays of (col, row).
+  std::uint64_t candidates(int col, int row) const {
+    std::uint64_t mask = always_;
+    for (std::uint64_t m = by_row_[static_cast<std::size_t>(row)]; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
+      const Rect& r = rects_[static_cast<std::size_t>(i)];
+      if (col >= r.c0 && col <= r.c1) mask |= std::uint64_t{1} << i;
+    }
+    return mask;
+  }
+
+ private:
+  struct Rect {
+    int c0 = 0, c1 = -1, r0 = 0, r1 = -1;  // sample-points, inclusive
+  };
+
+  // The widened rectangle of sample-points in which `box` can be seen, if it is in front.
+  static std::optional<Rect> seen_in(const Aabb& box, const Camera& camera, const Window& win) {
+    double s_lo = Aabb::kInf, s_hi = -Aabb::kInf, q_lo = Aabb::kInf, q_hi = -Aabb::kInf;
+    for (int k = 0; k < 8; ++k) {
+      const Point3 corner{(k & 1) ? box.hi.x : box.lo.x, (k & 2) ? box.hi.y : box.lo.y,
+                          (k & 4) ? box.hi.z : box.lo.z};
+      // Camera coordinates (a, b, z); the ray through window point (x_j, y_j) meets the
+      // corner where x_j = a·d/(-z), y_j = b·d/(-z).
+      const Vec3 rel = corner - camera.eye();
+      const double a = dot(rel, camera.u()), b = dot(rel, camera.v()), z = dot(rel, camera.w());
+      if (!(z < -1e-6 * (std::fabs(a) + std::fabs(b) + std::fabs(z)))) return std::nullopt;
+      const double x_j = a * win.distance / -z, y_j = b * win.distance / -z;
+      // The continuous sample coordinates col + ox and row + oy of that window point.
+      const double s = (x_j + 0.5 * win.width) / win.dx, q = (0.5 * win.height - y_j) / win.dy;
+      s_lo = std::fmin(s_lo, s);
+      s_hi = std::fmax(s_hi, s);
+      q_lo = std::fmin(q_lo, q);
+      q_hi = std::fmax(q_hi, q);
+    }
+    if (!std::isfinite(s_lo) || !std::isfinite(s_hi) || !std::isfinite(q_lo) ||
+        !std::isfinite(q_hi)) {
+      return std::nullopt;
+    }
+    // Clamped before the conversion to int, so any finite value converts safely.
+    const auto cell = [](double x, int count) {
+      return static_cast<int>(std::floor(std::clamp(x, -2.0, count + 2.0)));
+    };
+    return Rect{cell(s_lo, win.columns) - 1, cell(s_hi, win.columns) + 1, cell(q_lo, win.rows) - 1,
+                cell(q_hi, win.rows) + 1};
+  }
+
+  std::vector<Rect> rects_;            // by primitive
+  std::vector<std::uint64_t> by_row_;  // the rectangles spanning each row, as mask bits
+  std::uint64_t always_ = 0;           // primitives tested by every ray
+};
+
 // What each thread needs: the frame's constants and its own counters.
 struct Tracer {
   const Scene& scene;
@@ -82,12 +163,17 @@ struct Tracer {
   const Window& win;
   ShadeOptions shade_options;
   Interval t_range;
+  // The flat walk's per-frame constants, when the scene has few primitives.
+  const SharedOrigin* eye = nullptr;
+  const PrimaryCull* cull = nullptr;
 
   // The colour seen through window offsets (ox, oy) of sample-point (col, row).
   Color sample(int col, int row, double ox, double oy, int& node, RenderStats& st) const {
     const Ray ray = camera.ray_through(win, col, row, ox, oy);
     ++st.primary_rays;
-    const std::optional<SceneHit> hit = scene.intersect(ray, t_range, &st.primary_trace);
+    const std::optional<SceneHit> hit =
+        eye ? scene.intersect(ray, t_range, *eye, cull->candidates(col, row), &st.primary_trace)
+            : scene.intersect(ray, t_range, &st.primary_trace);
     if (!hit) {
       node = -1;
       return scene.background;
@@ -162,9 +248,27 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
   const Window win = render_window(camera, settings);
   Image image(win.columns, win.rows);
   // t > 0 strictly: the smallest positive double above kPrimaryTMin.
-  const Tracer tracer{scene, camera, win, ShadeOptions{settings.shadows},
-                      Interval{std::nextafter(kPrimaryTMin, 1.0),
-                               std::numeric_limits<double>::infinity()}};
+  // A scene of few primitives takes the flat walk, its constants computed once here.
+  std::optional<SharedOrigin> eye;
+  std::optional<PrimaryCull> cull;
+  std::vector<std::optional<SharedEnd>> light_ends;
+  if (scene.flat_walk()) {
+    eye = scene.shared_origin(camera.eye());
+    cull.emplace(scene, camera, win);
+    for (const Light& light : scene.lights) {
+      light_ends.push_back(light.kind == LightKind::Point
+                               ? std::optional<SharedEnd>(scene.shared_end(light.position))
+                               : std::nullopt);
+    }
+  }
+  const Tracer tracer{
+      scene,
+      camera,
+      win,
+      ShadeOptions{settings.shadows, light_ends},
+      Interval{std::nextafter(kPrimaryTMin, 1.0), std::numeric_limits<double>::infinity()},
+      eye ? &*eye : nullptr,
+      cull ? &*cull : nullptr};
   const int threads = std::min(render_threads(settings), std::max(win.rows, 1));
   std::vector<RenderStats> per(static_cast<size_t>(threads));
 

@@ -1,6 +1,7 @@
 // The scene tree flattened into primitives, the top-level BVH over them, and its queries.
 #include "scene/scene.h"
 
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -97,6 +98,34 @@ class RayWalk {
   int frame_ = -1;  // whose frame object_ is in
   Ray object_;
 };
+
+// The cone from E that holds the sphere (centre, radius + margin). It culls only when E lies
+// well outside (|C| > 2R: the cone is narrower than 60 degrees) and every value is finite.
+SharedEnd::Cone cone_from(const Point3& end, const Point3& centre, double radius, double margin) {
+  SharedEnd::Cone cone;
+  cone.c_minus_e = centre - end;
+  const double big_r = radius + margin;
+  const double c2 = length_squared(cone.c_minus_e);
+  cone.k = c2 - big_r * big_r;
+  cone.culls = std::isfinite(c2) && std::isfinite(big_r) && c2 > 4.0 * big_r * big_r;
+  return cone;
+}
+
+// Whether the ray from E along D (|D|² = d2) stays outside the cone's sphere. With C·D <= 0
+// it moves away from the centre: |C - sD|² >= |C|² > R² for s >= 0. Otherwise its closest
+// approach, at s = C·D / |D|², is at distance² |C|² - (C·D)²/|D|², more than R² when
+// (C·D)² < k |D|².
+bool cone_misses(const SharedEnd::Cone& cone, const Vec3& d, double d2) {
+  if (!cone.culls) return false;
+  const double cd = dot(cone.c_minus_e, d);
+  return cd <= 0.0 || cd * cd < cone.k * d2;
+}
+
+// The mask of the first n primitives (n <= 64), for the flat walks.
+std::uint64_t all_primitives(std::size_t n) {
+  assert(n <= 64);
+  return n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+}
 
 }  // namespace
 
@@ -259,6 +288,144 @@ bool Scene::occluded(const Ray& ray, Interval t_range, TraceCounters* counters) 
     if (blocks(index, t_range)) return true;
   }
   return false;
+}
+
+SharedOrigin Scene::shared_origin(const Point3& origin) const {
+  assert(flat_walk());
+  SharedOrigin from{origin, {}};
+  from.parts.reserve(primitives_.size());
+  for (const Primitive& p : primitives_) {
+    // The same differences and the same product as Aabb::hit and object_ray compute per ray.
+    SharedOrigin::Part part{p.world_bounds.lo - origin, p.world_bounds.hi - origin, origin};
+    if (!p.identity) part.object_origin = p.world_from_object.inverse_matrix().apply_point(origin);
+    from.parts.push_back(part);
+  }
+  return from;
+}
+
+std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range, const SharedOrigin& from,
+                                         std::uint64_t candidates, TraceCounters* counters) const {
+  assert(flat_walk() && from.parts.size() == primitives_.size());
+  assert(std::memcmp(&ray.origin, &from.origin, sizeof(Point3)) == 0);
+  const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
+  int best = -1;
+  Hit best_hit;
+  // The object-frame ray of the last run of primitives that needed one (Primitive::frame).
+  int frame = -1;
+  Ray object;
+  // The primitives left out count as box rejections, all at once.
+  std::size_t tested = 0;
+  for (candidates &= all_primitives(primitives_.size()); candidates != 0;
+       candidates &= candidates - 1) {
+    ++tested;
+    const auto i = static_cast<std::size_t>(std::countr_zero(candidates));
+    const Primitive& p = primitives_[i];
+    const SharedOrigin::Part& part = from.parts[i];
+    // Its box missed: the same slab test as intersect()'s.
+    if (p.has_box && !Aabb::slabs_hit(part.lo_minus_o, part.hi_minus_o, inv_dir, t_range)) {
+      if (counters) ++counters->box_rejections;
+      continue;
+    }
+    if (!p.identity && p.frame != frame) {
+      frame = p.frame;
+      object = {part.object_origin,
+                p.world_from_object.inverse_matrix().apply_vector(ray.direction)};
+    }
+    const std::optional<Hit> hit = exact_intersect(p, p.identity ? ray : object, t_range, counters);
+    if (!hit) continue;
+    // In index order a hit at the best t so far replaces it: ties go to the higher index.
+    t_range.max = hit->t;
+    best = static_cast<int>(i);
+    best_hit = *hit;
+  }
+  if (counters) counters->box_rejections += primitives_.size() - tested;
+  if (best < 0) return std::nullopt;
+  return make_scene_hit(ray, best, best_hit);
+}
+
+SharedEnd Scene::shared_end(const Point3& end) const {
+  assert(flat_walk());
+  SharedEnd to;
+  to.end = end;
+  to.parts.resize(primitives_.size());
+  to.uncut = all_primitives(primitives_.size());
+  Aabb all;
+  for (const Primitive& p : primitives_) {
+    if (p.has_box) all.expand(p.world_bounds);
+  }
+  if (!all.is_finite()) return to;  // nothing to cull
+  // The rays culled reach at most 10^4 times the scene's distance from E; the spheres are
+  // widened by 10^-9 of every magnitude in play, far beyond the rounding (about 10^-16 of
+  // them) of the slab test and of the cone test.
+  const double radius = 0.5 * length(all.extent());
+  const double reach = 1e4 * (length(all.centre() - end) + radius);
+  to.reach2 = reach * reach;
+  const double margin = 1e-9 * (reach + largest_magnitude(end) + largest_magnitude(all.lo) +
+                                largest_magnitude(all.hi));
+  if (!std::isfinite(to.reach2) || !std::isfinite(margin)) return to;
+  to.all = cone_from(end, all.centre(), radius, margin);
+  for (std::size_t i = 0; i < primitives_.size(); ++i) {
+    const Aabb& box = primitives_[i].world_bounds;
+    if (primitives_[i].has_box) {
+      to.parts[i] = cone_from(end, box.centre(), 0.5 * length(box.extent()), margin);
+    }
+  }
+  to.uncut = 0;
+  for (std::size_t i = 0; i < primitives_.size(); ++i) {
+    (to.parts[i].culls && to.all.culls ? to.cut : to.uncut) |= std::uint64_t{1} << i;
+  }
+  return to;
+}
+
+bool Scene::occluded(const Ray& ray, Interval t_range, const SharedEnd& to,
+                     TraceCounters* counters) const {
+  assert(flat_walk() && to.parts.size() == primitives_.size());
+  // The cones speak of the segment from O to E: t must stay in [0, 1].
+  if (!(t_range.min >= 0.0 && t_range.max <= 1.0)) return occluded(ray, t_range, counters);
+  // The candidates: the primitives no cone leaves out. D = O - E; rays longer than the
+  // cones' reach (or not finite) are culled by none.
+  const Vec3 d = ray.origin - to.end;
+  const double d2 = length_squared(d);
+  std::uint64_t candidates = to.uncut;
+  if (!(d2 <= to.reach2)) {
+    candidates |= to.cut;
+  } else if (!cone_misses(to.all, d, d2)) {
+    for (std::uint64_t m = to.cut; m != 0; m &= m - 1) {
+      const int i = std::countr_zero(m);
+      if (!cone_misses(to.parts[static_cast<std::size_t>(i)], d, d2)) {
+        candidates |= std::uint64_t{1} << i;
+      }
+    }
+  }
+  RayWalk walk(ray);
+  unsigned tested = 0;
+  const auto test = [&](std::size_t i) {
+    ++tested;
+    const Primitive& p = primitives_[i];
+    if (walk.box_misses(p, t_range)) {
+      if (counters) ++counters->box_rejections;
+      return false;
+    }
+    return exact_occluded(p, walk.object(p), t_range, counters);
+  };
+  // The last blocker first, as occluded() does; then the others in index order. Those left
+  // out by their cones count as box rejections.
+  ShadowCache* cache = counters ? &counters->shadow_cache : nullptr;
+  const int last = cache ? cache->primitive : -1;
+  bool blocked = false;
+  if (last >= 0 && static_cast<std::size_t>(last) < primitives_.size() &&
+      ((candidates >> last) & 1u) != 0) {
+    candidates &= ~(std::uint64_t{1} << last);
+    blocked = test(static_cast<std::size_t>(last));
+  }
+  for (; !blocked && candidates != 0; candidates &= candidates - 1) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(candidates));
+    if (!test(i)) continue;
+    if (cache) cache->primitive = static_cast<int>(i);
+    blocked = true;
+  }
+  if (counters && !blocked) counters->box_rejections += primitives_.size() - tested;
+  return blocked;
 }
 
 std::optional<SceneHit> Scene::intersect_brute_force(const Ray& ray, Interval t_range) const {

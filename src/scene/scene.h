@@ -124,6 +124,45 @@ struct TraceCounters {
 // would make every box around it nearly infinite, and its float bounds would saturate.
 inline constexpr double kHugeBound = 1e12;
 
+// ---- The flat walk: few primitives, many rays from one origin -------------------------
+//
+// For a scene of few primitives (the snowman has nine) the tree's per-ray set-up and node
+// tests cost more than the shapes they choose among. A frame's primary rays all start at the
+// eye, though, so what each primitive's test computes from the origin alone can be computed
+// once per frame: its box less the origin (the slab test's lo - O and hi - O) and the origin
+// in its object frame. The flat query is a loop over the primitives in index order, each
+// tested as intersect() tests it (the same box test, to the bit, then the same exact test in
+// the same object-frame ray), so its answer is intersect()'s.
+inline constexpr std::size_t kFlatWalkMax = 64;  // primitives: a candidate mask has a bit each
+
+struct SharedOrigin {
+  struct Part {
+    Vec3 lo_minus_o, hi_minus_o;  // the world box less the origin (has_box primitives)
+    Point3 object_origin;         // the origin in the primitive's object frame
+  };
+  Point3 origin;
+  std::vector<Part> parts;  // by primitive index
+};
+
+// Rays toward one end point E (the shadow rays of a point light all end at it): per
+// primitive with a box, the cone from E that holds its box's bounding sphere (centre c,
+// radius R, widened). A ray from O whose line through E passes outside that sphere misses
+// the box by far more than any rounding, so its box test would reject it: the flat query
+// leaves it out. One more cone holds every primitive's box at once, the first test.
+struct SharedEnd {
+  struct Cone {
+    Vec3 c_minus_e;      // C = c - E
+    double k = 0.0;      // |C|² - R²: the line from E along D misses when (C·D)² < k |D|²
+    bool culls = false;  // E is well outside the sphere, every value finite
+  };
+  Point3 end;
+  double reach2 = 0.0;      // the cones hold for rays with |O - E|² at most this
+  Cone all;                 // the union of the boxes
+  std::vector<Cone> parts;  // by primitive index
+  std::uint64_t cut = 0;    // primitives left out when their cone (or `all`) is missed
+  std::uint64_t uncut = 0;  // the others: no box, or no cone
+};
+
 class Scene {
  public:
   CameraSpec camera;
@@ -154,6 +193,23 @@ class Scene {
   // With counters, their shadow_cache's primitive is tested first and the blocker found is
   // kept there.
   bool occluded(const Ray& ray, Interval t_range, TraceCounters* counters = nullptr) const;
+  // Whether the flat walk serves this scene: at most kFlatWalkMax primitives.
+  bool flat_walk() const { return primitives_.size() <= kFlatWalkMax; }
+  // The per-origin constants of the flat walk (flat_walk() must hold).
+  SharedOrigin shared_origin(const Point3& origin) const;
+  // intersect() for a ray from `from.origin` by the flat walk, testing only the primitives
+  // whose bit is set in `candidates` (bit i for primitives()[i]). The answer is intersect()'s
+  // when the ray misses the box of every primitive left out. With counters, each primitive
+  // left out or rejected by its box counts as a box rejection, and no tree node is visited.
+  std::optional<SceneHit> intersect(const Ray& ray, Interval t_range, const SharedOrigin& from,
+                                    std::uint64_t candidates, TraceCounters* counters) const;
+  // The per-end-point constants of the flat walk's shadow query (flat_walk() must hold).
+  SharedEnd shared_end(const Point3& end) const;
+  // occluded() for a ray that ends at `to.end` (O + V = E up to rounding) by the flat walk:
+  // the same answer, the shadow cache used and kept as occluded() does. With counters, a
+  // primitive left out by its cone counts as a box rejection.
+  bool occluded(const Ray& ray, Interval t_range, const SharedEnd& to,
+                TraceCounters* counters) const;
   // The same answers by a loop over every primitive, with no tree: the reference for tests.
   std::optional<SceneHit> intersect_brute_force(const Ray& ray, Interval t_range) const;
 

@@ -1,7 +1,17 @@
 // The renderer: background where nothing is hit, node ids, determinism.
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+
 #include "harness/test.h"
 #include "one_sphere_scene.h"
-#include "render/renderer.h"
+#include "scene/parser.h"
 
 namespace {
 
@@ -49,4 +59,46 @@ TEST(Renderer, SameFrameTwice) {
   const rt::Image b = rt::render(scene, rt::Camera(scene.camera), s);
   CHECK(a.color == b.color);
   CHECK(a.node == b.node);
+}
+
+// The flat walk's window rectangles (renderer.cpp's PrimaryCull) leave out only primitives a
+// sample-point's ray cannot meet: on every example scene, with one sample and with a 3x3
+// pattern, each sample-point sees the node the brute-force loop finds for its central ray.
+TEST(Renderer, FlatWalkSeesWhatTheBruteForceLoopSees) {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(RAYTERM_SCENES_DIR)) {
+    if (entry.path().extension() == ".scene") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  int flat = 0;
+  for (const std::string& path : paths) {
+    TEST_CONTEXT("scene " << path);
+    auto loaded = rt::load_scene_file(path);
+    REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+    const rt::Scene& scene = std::get<rt::Scene>(loaded);
+    if (!scene.flat_walk()) continue;
+    ++flat;
+    const rt::Camera camera(scene.camera);
+    for (int spp : {1, 9}) {
+      rt::RenderSettings s;
+      s.columns = 37;
+      s.rows = 13;
+      s.samples_y = 2;
+      s.spp = spp;
+      s.threads = 1;
+      const rt::Image img = rt::render(scene, camera, s);
+      const rt::Window win = rt::render_window(camera, s);
+      const rt::Interval t_range{std::nextafter(rt::kPrimaryTMin, 1.0),
+                                 std::numeric_limits<double>::infinity()};
+      int bad = 0;
+      for (int row = 0; row < win.rows; ++row) {
+        for (int col = 0; col < win.columns; ++col) {
+          const auto hit = scene.intersect_brute_force(camera.ray_through(win, col, row), t_range);
+          if ((hit ? hit->node : -1) != img.node[img.index(col, row)]) ++bad;
+        }
+      }
+      CHECK_EQ(bad, 0);
+    }
+  }
+  CHECK(flat >= 5);
 }
