@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "example_scenes.h"
 #include "geometry/sphere.h"
 #include "harness/test.h"
 #include "scene/parser.h"
@@ -22,13 +23,8 @@ using rt::Point3;
 using rt::Vec3;
 
 std::vector<rt::Scene> flat_example_scenes() {
-  std::vector<std::string> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(RAYTERM_SCENES_DIR)) {
-    if (entry.path().extension() == ".scene") paths.push_back(entry.path().string());
-  }
-  std::sort(paths.begin(), paths.end());
   std::vector<rt::Scene> scenes;
-  for (const std::string& path : paths) {
+  for (const std::string& path : rt::test::example_scenes()) {
     auto loaded = rt::load_scene_file(path);
     if (!std::holds_alternative<rt::Scene>(loaded)) continue;
     if (std::get<rt::Scene>(loaded).flat_walk()) scenes.push_back(std::get<rt::Scene>(loaded));
@@ -36,19 +32,8 @@ std::vector<rt::Scene> flat_example_scenes() {
   return scenes;
 }
 
-rt::Aabb scene_box(const rt::Scene& scene) {
-  rt::Aabb box;
-  for (const rt::Primitive& p : scene.primitives()) {
-    if (p.has_box) box.expand(p.world_bounds);
-  }
-  return box.empty() ? rt::Aabb{{-1, -1, -1}, {1, 1, 1}} : box;
-}
-
-Point3 point_near(const rt::Aabb& box, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-0.5, 1.5);
-  const Vec3 e = box.extent();
-  return box.lo + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z};
-}
+using rt::test::point_near;
+using rt::test::scene_box;
 
 // Targets for rays: random points around the scene, and every primitive box's corners and
 // centre, nudged by a few ulps-worth either way so that some rays graze the slabs.

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "example_scenes.h"
 #include "geometry/sphere.h"
 #include "harness/test.h"
 #include "scene/parser.h"
@@ -20,30 +21,9 @@ namespace {
 using rt::Point3;
 using rt::Vec3;
 
-std::vector<std::string> example_scenes() {
-  std::vector<std::string> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(RAYTERM_SCENES_DIR)) {
-    if (entry.path().extension() == ".scene") paths.push_back(entry.path().string());
-  }
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
-
-// The union of the bounded primitives' boxes, or a unit box around the origin without any.
-rt::Aabb scene_box(const rt::Scene& scene) {
-  rt::Aabb box;
-  for (const rt::Primitive& p : scene.primitives()) {
-    if (p.has_box) box.expand(p.world_bounds);
-  }
-  return box.empty() ? rt::Aabb{{-1, -1, -1}, {1, 1, 1}} : box;
-}
-
-// A point of the box grown by half its size on every side.
-Point3 point_near(const rt::Aabb& box, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-0.5, 1.5);
-  const Vec3 e = box.extent();
-  return box.lo + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z};
-}
+using rt::test::example_scenes;
+using rt::test::point_near;
+using rt::test::scene_box;
 
 bool same_answer(const std::optional<rt::SceneHit>& a, const std::optional<rt::SceneHit>& b) {
   if (a.has_value() != b.has_value()) return false;
