@@ -395,7 +395,14 @@ void Builder::build_both(std::uint32_t index, const Split& split, int threads,
 
 }  // namespace
 
-Bvh::Bvh(std::span<const Aabb> prim_bounds, int threads) {
+Bvh::Bvh(std::span<const Aabb> prim_bounds, int threads) { build(prim_bounds, threads, nullptr); }
+
+Bvh::Bvh(std::vector<Aabb>&& prim_bounds, int threads) {
+  std::vector<Aabb> boxes = std::move(prim_bounds);
+  build(boxes, threads, &boxes);
+}
+
+void Bvh::build(std::span<const Aabb> prim_bounds, int threads, std::vector<Aabb>* release) {
   const std::size_t n = prim_bounds.size();
   if (n == 0) return;
   assert(n <= kMaxPrimitives);
@@ -411,6 +418,7 @@ Bvh::Bvh(std::span<const Aabb> prim_bounds, int threads) {
   nodes.reserve(2 * n - 1);
   Builder(prim_bounds, order_)
       .build({0, static_cast<std::uint32_t>(n), -1, 1, false, {}}, threads, nodes);
+  if (release != nullptr) *release = std::vector<Aabb>();  // the collapse reads `nodes` only
   // The 4-wide tree has at most one node per binary interior node (fewer, as each takes up
   // to three): reserving that much touches no memory it does not fill, and no growth copies.
   nodes_.reserve(std::max<std::size_t>(

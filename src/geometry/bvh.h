@@ -105,6 +105,9 @@ class Bvh {
   // splits large subtrees between up to `threads` threads (0: one per core); the tree is
   // the same whatever the count.
   explicit Bvh(std::span<const Aabb> prim_bounds, int threads = 0);
+  // The same tree, taking the boxes to free them once the binary tree is built and before
+  // it is collapsed into 4-wide nodes, so that a large mesh never holds both at once.
+  explicit Bvh(std::vector<Aabb>&& prim_bounds, int threads = 0);
 
   // Recomputes every node's boxes, bottom-up, from new primitive boxes (same count, same
   // order, all accepted). The topology is kept, so the tree may be less efficient after
@@ -144,6 +147,8 @@ class Bvh {
   }
 
  private:
+  // The constructors' work; `release`, when given, is emptied after the binary build.
+  void build(std::span<const Aabb> prim_bounds, int threads, std::vector<Aabb>* release);
   // The one traversal both queries share; kAnyHit stops at the first hit and keeps
   // t_range as given.
   template <bool kAnyHit, typename HitPrimitive>

@@ -266,8 +266,7 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
     boxes.push_back(box);
     bounds_.expand(box);
   }
-  bvh_ = Bvh(boxes);
-  boxes = std::vector<Aabb>();  // free it before the slot arrays are made
+  bvh_ = Bvh(std::move(boxes));  // freed inside, before the collapse and the slot arrays
   // Store the live triangles in leaf order, so a leaf reads one run of memory. Primitive i
   // is face i + #{j : skipped[j] - j <= i}, the faces skipped before it (skipped[j] - j, the
   // live faces before skipped face j, never decreases).
