@@ -112,9 +112,10 @@ void ObjCounter::line(std::string_view text) {
 
 void ObjCounter::end_statement() {
   if (words_ == 0) return;
-  if (keyword_ == "v") {
+  // Only what the parser could accept makes room: a bare `v` (2 bytes) must not reserve 24.
+  if (keyword_ == "v" && words_ >= 4) {
     ++positions;
-  } else if (keyword_ == "vn") {
+  } else if (keyword_ == "vn" && words_ >= 4) {
     ++normals;
   } else if (keyword_ == "f" && words_ >= 4) {
     triangles += words_ - 3;

@@ -2,6 +2,7 @@
 // polygons into triangles by ear clipping.
 #include "scene/obj_loader.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -238,8 +239,11 @@ std::optional<ParseError> ObjParser::run(std::string_view text, const ObjCounter
   if (const auto& at = counted->over_cap) {
     return error_at(at->line, at->column, too_many_triangles_message("in one mesh"));
   }
-  model_.mesh.positions.reserve(counted->positions);
-  model_.mesh.normals.reserve(counted->normals);
+  // A vertex or normal statement takes at least 8 bytes ("v 1 2 3" and its newline), so the
+  // room is bounded by the text even if the file changed between counting and reading.
+  const std::size_t most = (text.size() + 1) / 8;
+  model_.mesh.positions.reserve(std::min(counted->positions, most));
+  model_.mesh.normals.reserve(std::min(counted->normals, most));
   model_.mesh.triangles.reserve(counted->triangles);
   if (auto err = for_each_obj_statement(
           text, [this](const ObjStatement& words) { return statement(words); })) {

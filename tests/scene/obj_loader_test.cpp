@@ -469,6 +469,16 @@ TEST(ObjLoader, ByteOrderMarks) {
 
 }  // namespace
 
+// Statements the parser refuses make no room: a bare `v` is two bytes, a Point3 24.
+TEST(ObjCounter, CountsOnlyVerticesWithThreeNumbers) {
+  rt::ObjCounter counter(100);
+  counter.add("v\nv 1\nv 1 2\nvn\nvn 1 2\nv 1 2 3\nvn 0 0 1\nv 1 2 3 1\nf 1 2\n");
+  counter.finish();
+  CHECK_EQ(counter.positions, std::size_t{2});
+  CHECK_EQ(counter.normals, std::size_t{1});
+  CHECK_EQ(counter.triangles, std::size_t{0});
+}
+
 // The counting pass sees the statements the parser sees, however the text is split into
 // pieces: comments, CRLF, `\` continuations (a face across three lines), a byte-order mark
 // and a last line without its newline; faces of n corners make n - 2 triangles.
