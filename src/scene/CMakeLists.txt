@@ -3,6 +3,7 @@ add_library(rayterm_scene STATIC
   scene.cpp
   scene_builder.cpp
   source_file.cpp
+  line_blocks.cpp
   statement.cpp
   tokenizer.cpp
   keywords.cpp

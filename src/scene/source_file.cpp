@@ -12,40 +12,33 @@ namespace rt {
 
 namespace {
 
-// "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use.
-std::string size_text(std::uint64_t bytes) {
-  if (bytes >= (1u << 30) && bytes % (1u << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
-  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
-  return std::to_string(bytes) + " bytes";
-}
-
 // The line structure of the bytes read so far: which line is open and how long it is. Lines
 // are found with memchr, and an empty line without a call, so that neither long lines nor
 // many blank ones cost more than a pass over their bytes.
 struct LineCounter {
+  enum Result { Ok, LineTooLong, TooManyLines };
   int line = 1;
   std::size_t length = 0;
-  // Counts `chunk`; false as soon as a line passes `max` bytes (0: no limit).
-  bool add(const char* chunk, std::size_t n, std::size_t max) {
-    if (max == 0) return true;
+  // Counts `chunk` against a line of at most `max` bytes (0: no limit, and no line count)
+  // and at most `max_lines` lines; stops at the first cap passed.
+  Result add(const char* chunk, std::size_t n, std::size_t max, int max_lines) {
+    if (max == 0) return Ok;
     const char* const end = chunk + n;
     for (const char* at = chunk; at < end;) {
-      if (*at == '\n') {
-        ++line;
-        length = 0;
-        ++at;
-        continue;
+      if (line > max_lines) return TooManyLines;  // a byte on the line after the last allowed
+      const char* stop = at;
+      if (*at != '\n') {
+        const void* found = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
+        stop = found ? static_cast<const char*>(found) : end;
+        length += static_cast<std::size_t>(stop - at);
+        if (length > max) return LineTooLong;
+        if (!found) break;
       }
-      const void* found = std::memchr(at, '\n', static_cast<std::size_t>(end - at));
-      const char* stop = found ? static_cast<const char*>(found) : end;
-      length += static_cast<std::size_t>(stop - at);
-      if (length > max) return false;
-      if (!found) break;
       ++line;
       length = 0;
       at = stop + 1;
     }
-    return true;
+    return Ok;
   }
 };
 
@@ -63,6 +56,12 @@ constexpr ByteOrderMark kForeignMarks[] = {
 };
 
 }  // namespace
+
+std::string byte_size_text(std::uint64_t bytes) {
+  if (bytes >= (1u << 30) && bytes % (1u << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
+  if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
 
 std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view text,
                                                                 const std::string& file) {
@@ -102,7 +101,7 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
   if (std::filesystem::is_regular_file(path, ignored)) {
     const std::uintmax_t size = std::filesystem::file_size(path, ignored);
     if (!ignored && size > limits.max_bytes) {
-      return s.fail("cannot read", "larger than " + size_text(limits.max_bytes) +
+      return s.fail("cannot read", "larger than " + byte_size_text(limits.max_bytes) +
                                        ", the largest file rayterm reads");
     }
     if (!ignored) s.size_ = size;
@@ -139,18 +138,26 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
     done_ += k;
     got += k;
     if (done_ > limits_.max_bytes) {
-      error_ = fail("cannot read", "larger than " + size_text(limits_.max_bytes) +
+      error_ = fail("cannot read", "larger than " + byte_size_text(limits_.max_bytes) +
                                        ", the largest file rayterm reads");
       break;
     }
     LineCounter lines{line_, line_length_};
-    const bool short_lines = lines.add(out.data() + before, k, limits_.max_line_bytes);
+    const LineCounter::Result counted =
+        lines.add(out.data() + before, k, limits_.max_line_bytes, limits_.max_lines);
     line_ = lines.line;
     line_length_ = lines.length;
-    if (!short_lines) {
+    if (counted == LineCounter::LineTooLong) {
       error_ = fail("cannot read",
                     "line " + std::to_string(line_) + " is longer than " +
-                        size_text(limits_.max_line_bytes) + ", the longest line rayterm reads",
+                        byte_size_text(limits_.max_line_bytes) + ", the longest line rayterm reads",
+                    line_);
+      break;
+    }
+    if (counted == LineCounter::TooManyLines) {
+      error_ = fail("cannot read",
+                    "more than " + std::to_string(limits_.max_lines) +
+                        " lines, the most rayterm reads in one file",
                     line_);
       break;
     }

@@ -22,6 +22,9 @@ namespace rt {
 // runs out. `/dev/zero`, a pipe or a file that grows while read stop at the same caps.
 inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t{2} << 30;  // 2 GiB
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      // 1 MiB, text formats
+// Lines of one text file: far more than a real file of 2 GiB has (two bytes a line), and few
+// enough that a line number always fits an int, blank lines included.
+inline constexpr int kMaxLines = 1 << 30;
 
 // How much one read asks for: each piece is checked against the caps as it comes.
 inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 22;  // 4 MiB
@@ -30,7 +33,12 @@ struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
   std::size_t chunk_bytes = kReadChunkBytes;   // tests make it small to try the borders
+  int max_lines = kMaxLines;                   // text formats only, as max_line_bytes
 };
+
+// "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
+// name a cap.
+std::string byte_size_text(std::uint64_t bytes);
 
 // Told the bytes read so far and the file's size (0 when unknown, as for a pipe) after every
 // chunk read (ReadLimits::chunk_bytes) and once at its end; app/ draws it.
@@ -69,6 +77,9 @@ class SourceStream {
   std::optional<std::uint64_t> size() const { return size_; }
   const std::string& path() const { return path_; }
   std::size_t chunk_bytes() const { return chunk_; }
+  std::size_t max_line_bytes() const { return limits_.max_line_bytes; }
+  // How the messages name the file ("file", "mesh file 'x.obj'").
+  const std::string& what() const { return what_; }
   std::uint64_t bytes_read() const { return done_; }
 
   // Appends up to `n` bytes to `out`, reading chunk by chunk; fewer only at the end of the

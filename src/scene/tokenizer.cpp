@@ -67,9 +67,9 @@ bool overflows(std::string_view text) {
 
 }  // namespace
 
-std::vector<TokenLine> tokenize(std::string_view text) {
+std::vector<TokenLine> tokenize(std::string_view text, int first_line) {
   std::vector<TokenLine> lines;
-  int number = 1;
+  int number = first_line;
   std::size_t start = 0;
   while (start <= text.size()) {
     // An empty line, the commonest blank one, without a search.

@@ -23,8 +23,9 @@ struct TokenLine {
 
 // Lines end at '\n'; a '\r' before it (CRLF) is whitespace like ' ', '\t', '\v' and '\f'.
 // '#' starts a comment wherever it appears, also inside a word. A UTF-8 byte order mark at
-// the start of the text is skipped (the columns still count its bytes).
-std::vector<TokenLine> tokenize(std::string_view text);
+// the start of the text is skipped (the columns still count its bytes). `first_line` numbers
+// the text's first line: a block of a longer file (LineBlocks) starts where the last ended.
+std::vector<TokenLine> tokenize(std::string_view text, int first_line = 1);
 
 enum class NumberStatus { Ok, NotANumber, NotFinite };
 

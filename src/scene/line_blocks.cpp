@@ -1,0 +1,99 @@
+// Text into blocks of whole lines, read a chunk at a time.
+#include "scene/line_blocks.h"
+
+#include <algorithm>
+#include <utility>
+#include <variant>
+
+namespace rt {
+
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// Whether the line of `text` that ends at text[newline] == '\n' ends in a `\` (blanks after
+// it allowed), which joins the next line to it.
+bool joins_next(std::string_view text, std::size_t newline) {
+  std::size_t i = newline;
+  while (i > 0 && is_blank(text[i - 1])) --i;
+  return i > 0 && text[i - 1] == '\\';
+}
+
+}  // namespace
+
+LineBlocks::LineBlocks(SourceStream& in, Joins joins) : in_(&in), joins_(joins) {}
+
+LineBlocks::LineBlocks(std::string_view text) : memory_(text), started_(true), ended_(true) {}
+
+std::optional<std::string_view> LineBlocks::next() {
+  first_line_ = next_line_;
+  if (in_ == nullptr) {
+    if (memory_.empty()) return std::nullopt;
+    return std::exchange(memory_, std::string_view{});
+  }
+  // What the last call handed out is done with: keep only the line it left open.
+  buffer_.erase(0, taken_);
+  taken_ = 0;
+  if (error_) return std::nullopt;
+  if (!started_) {
+    started_ = true;
+    if (!skip_mark()) return std::nullopt;
+  }
+  for (;;) {
+    std::size_t end = block_end();
+    if (end == 0 && ended_) end = buffer_.size();
+    if (end > 0) {
+      taken_ = end;
+      const std::string_view block(buffer_.data(), end);
+      next_line_ = first_line_ + static_cast<int>(std::count(block.begin(), block.end(), '\n'));
+      return block;
+    }
+    if (ended_ || !fill()) return std::nullopt;
+  }
+}
+
+bool LineBlocks::fill() {
+  const std::size_t chunk = in_->chunk_bytes();
+  const std::size_t got = in_->read(buffer_, chunk);
+  if (in_->error()) {
+    error_ = *in_->error();
+    return false;
+  }
+  if (got < chunk) ended_ = true;
+  // A line is capped by the stream; lines joined by `\` are capped here, as one line.
+  const std::size_t cap = in_->max_line_bytes();
+  if (joins_ == Joins::Backslash && cap > 0 && block_end() == 0 && buffer_.size() > cap) {
+    error_ = ParseError{{in_->path(), first_line_, 1},
+                        "cannot read " + in_->what() + ": line " + std::to_string(first_line_) +
+                            " and the lines joined to it by '\\' are longer than " +
+                            byte_size_text(cap) + ", the longest line rayterm reads"};
+    return false;
+  }
+  return true;
+}
+
+bool LineBlocks::skip_mark() {
+  // Enough bytes to tell the longest mark (four bytes), or the whole of a shorter file.
+  while (buffer_.size() < 4 && !ended_) {
+    if (!fill()) return false;
+  }
+  auto checked = skip_byte_order_mark(buffer_, in_->path());
+  if (auto* e = std::get_if<ParseError>(&checked)) {
+    error_ = std::move(*e);
+    return false;
+  }
+  buffer_.erase(0, buffer_.size() - std::get<std::string_view>(checked).size());
+  return true;
+}
+
+std::size_t LineBlocks::block_end() const {
+  std::size_t newline = buffer_.rfind('\n');
+  if (joins_ == Joins::Backslash) {
+    while (newline != std::string::npos && joins_next(buffer_, newline)) {
+      newline = newline == 0 ? std::string::npos : buffer_.rfind('\n', newline - 1);
+    }
+  }
+  return newline == std::string::npos ? 0 : newline + 1;
+}
+
+}  // namespace rt

@@ -1,0 +1,60 @@
+// A text file handed to its parser a block of whole lines at a time, so that no text format
+// holds a whole file: at most one chunk (ReadLimits::chunk_bytes) and one line
+// (ReadLimits::max_line_bytes) are in memory at once, whatever the file's size. A parser
+// reads `for (auto block = blocks.next(); block; block = blocks.next())`, then checks
+// `blocks.error()`; line numbers run on from block to block (first_line()).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "scene/source_file.h"
+#include "scene/source_location.h"
+
+namespace rt {
+
+class LineBlocks {
+ public:
+  // Where a block may end. Every line ends a block by default; OBJ and MTL join a line ending
+  // in `\` (blanks after it allowed) to the next, so a block never ends after such a line.
+  enum class Joins { None, Backslash };
+
+  // The blocks of a text file being read (its limits must have a line cap). The first block
+  // has its byte-order mark checked as read_source_file does: a UTF-8 one is skipped, a
+  // UTF-16 or UTF-32 one is the error.
+  explicit LineBlocks(SourceStream& in, Joins joins = Joins::None);
+  // Text already in memory: one block, the whole text as given (an empty text has none).
+  explicit LineBlocks(std::string_view text);
+
+  // The next block: one or more whole lines, each ending in '\n' except perhaps the file's
+  // last; never empty. The view lasts until the next call. nullopt at the end of the file,
+  // and when the reading stops on an error (see error()).
+  std::optional<std::string_view> next();
+
+  // The 1-based number of the first line of the block next() returned last.
+  int first_line() const { return first_line_; }
+
+  // Why the reading stopped early: a cap passed, the system's reason, a foreign byte-order
+  // mark. nullopt while all goes well.
+  const std::optional<ParseError>& error() const { return error_; }
+
+ private:
+  bool fill();
+  bool skip_mark();
+  std::size_t block_end() const;
+
+  SourceStream* in_ = nullptr;
+  Joins joins_ = Joins::None;
+  std::string buffer_;       // [taken_, size) is not handed out yet
+  std::size_t taken_ = 0;    // bytes of buffer_ handed out by the last next()
+  std::string_view memory_;  // the text of the in-memory form, until handed out
+  bool started_ = false;
+  bool ended_ = false;
+  int first_line_ = 1;
+  int next_line_ = 1;
+  std::optional<ParseError> error_;
+};
+
+}  // namespace rt
