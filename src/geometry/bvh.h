@@ -36,6 +36,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <cstring>  // std::memcpy
 #include <limits>
 #include <span>
 #include <vector>
@@ -241,9 +242,72 @@ inline float float_above(double x) {
   return static_cast<double>(f) < x ? next_up(f) : f;
 }
 
+// ---- Four lanes: one float per child of a node ----------------------------------------
+//
+// The slab test works on a node's four children at once. With GCC and clang, Lanes is the
+// compilers' vector extension (one SSE register on x86-64, whatever the target flags);
+// elsewhere it is a plain array with the same operations, lane by lane. Both compute the
+// same roundings in the same order, so the answers are the same bit for bit (define
+// RAYTERM_PLAIN_LANES to build the array form with GCC or clang too).
+#if defined(__GNUC__) && !defined(RAYTERM_PLAIN_LANES)
+using Lanes = float __attribute__((vector_size(16)));
+using LaneBits = std::int32_t __attribute__((vector_size(16)));
+
+inline Lanes load_lanes(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline Lanes broadcast(float x) { return Lanes{x, x, x, x}; }
+// a > b ? a : b and a < b ? a : b lane by lane: b where either is NaN (SSE's maxps, minps).
+inline Lanes lanes_max(Lanes a, Lanes b) { return a > b ? a : b; }
+inline Lanes lanes_min(Lanes a, Lanes b) { return a < b ? a : b; }
+// Bit c set when lane c of a <= b.
+inline unsigned lanes_le(Lanes a, Lanes b) {
+  const LaneBits in = a <= b;  // -1 or 0 per lane
+#if defined(__SSE__)
+  return static_cast<unsigned>(__builtin_ia32_movmskps(reinterpret_cast<Lanes>(in)));
+#else
+  return unsigned(in[0] & 1) | unsigned(in[1] & 2) | unsigned(in[2] & 4) | unsigned(in[3] & 8);
+#endif
+}
+#else
+struct Lanes {
+  float v[4];
+  float operator[](int c) const { return v[c]; }
+};
+inline Lanes load_lanes(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline Lanes broadcast(float x) { return {{x, x, x, x}}; }
+inline Lanes operator+(Lanes a, Lanes b) {
+  return {{a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}};
+}
+inline Lanes operator-(Lanes a, Lanes b) {
+  return {{a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]}};
+}
+inline Lanes operator*(Lanes a, Lanes b) {
+  return {{a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]}};
+}
+inline Lanes lanes_max(Lanes a, Lanes b) {
+  Lanes r;
+  for (int c = 0; c < 4; ++c) r.v[c] = a[c] > b[c] ? a[c] : b[c];
+  return r;
+}
+inline Lanes lanes_min(Lanes a, Lanes b) {
+  Lanes r;
+  for (int c = 0; c < 4; ++c) r.v[c] = a[c] < b[c] ? a[c] : b[c];
+  return r;
+}
+inline unsigned lanes_le(Lanes a, Lanes b) {
+  unsigned bits = 0;
+  for (int c = 0; c < 4; ++c) bits |= unsigned(a[c] <= b[c]) << c;
+  return bits;
+}
+#endif
+
 // The ray as the slab test wants it, in float: for each axis the origin O rounded to float
 // (o), 1/V rounded to float, which side of the slab is near (hi when V_a < 0), and a pad
-// for the origin's rounding.
+// for the origin's rounding; o, 1/V and the pad are also kept spread over four lanes, so
+// a node's test starts without moving them.
 //
 // Why the float test never rejects a box the ray meets: t = (P - O)/V for a plane P.
 // Computing (P - o)·(1/V) in float differs from it by (1) the origin's rounding, at most
@@ -251,6 +315,9 @@ inline float float_above(double x) {
 // the subtraction, of 1/V, of the product and of the pad's addition, each a relative error
 // of at most u = 2^-24; widening the entry down and the exit up by kWiden = 8u covers them
 // (a lower entry also keeps a deferred child from being culled by a hit at the same t).
+// The widening w(x) (x moved towards -inf by the factor 1 ± kWiden, rounded) never
+// decreases as x grows, so w(max of the three axes' entries) = max of their w: it is
+// applied once, to the entry and the exit that the three axes give, not to each axis.
 // A zero component of V makes 1/V infinite and the pad 0: the slab then only asks whether
 // o lies between the planes, and rounding to nearest keeps o >= P when O >= P for a float P;
 // 0·inf = NaN when o lies on a plane, and the comparisons keep the current bound for NaN,
@@ -264,6 +331,7 @@ struct BoxRay {
   float inv_dir[3];
   float pad[3];
   int near_side[3];  // 0 for lo, 1 for hi
+  Lanes origin_lanes[3], inv_lanes[3], pad_lanes[3];
 
   explicit BoxRay(const Ray& ray) {
     constexpr double kMax = kFloatMax;
@@ -294,48 +362,39 @@ struct BoxRay {
             abs_inv > kMax ? std::copysign(kInf, static_cast<float>(inv)) : static_cast<float>(inv);
         pad[a] = kInf;
       }
+      origin_lanes[a] = broadcast(origin[a]);
+      inv_lanes[a] = broadcast(inv_dir[a]);
+      pad_lanes[a] = broadcast(pad[a]);
     }
   }
 
   // Slab test of a node's four child boxes for t in [t_min, t_max] (floats, already rounded
   // outward). Returns a mask with bit c set when the ray passes through child c's box;
-  // t_entry[c] is where it enters (clamped to t_min, never above the true entry). Loops
-  // over the children innermost, so the compiler tests them side by side.
+  // t_entry[c] is where it enters (clamped to t_min, never above the true entry).
   unsigned hits(const BvhNode& node, float t_min, float t_max, float t_entry[4]) const {
-    float t0[4], t1[4];
-    for (int c = 0; c < 4; ++c) {
-      t0[c] = t_min;
-      t1[c] = t_max;
-    }
-    slab(node, 0, t0, t1);
-    slab(node, 1, t0, t1);
-    slab(node, 2, t0, t1);
-    int in[4];
-    for (int c = 0; c < 4; ++c) {
-      t_entry[c] = t0[c];
-      in[c] = t0[c] <= t1[c] ? 1 : 0;
-    }
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    // The latest entry and the earliest exit over the three slabs; a NaN (o on a plane of
+    // an infinite-1/V slab) keeps the bound it meets, so each starts from the identity.
+    Lanes near = broadcast(-kInf), far = broadcast(kInf);
+    slab(node, 0, near, far);  // written out: a loop over the axes is not unrolled at -O2
+    slab(node, 1, near, far);
+    slab(node, 2, near, far);
+    // Moved down and up by kWiden whatever their signs (and kept infinite if infinite).
+    const Lanes less = broadcast(1.0f - kWiden), more = broadcast(1.0f + kWiden);
+    const Lanes t0 = lanes_max(lanes_min(near * less, near * more), broadcast(t_min));
+    const Lanes t1 = lanes_min(lanes_max(far * less, far * more), broadcast(t_max));
+    std::memcpy(t_entry, &t0, sizeof t0);
     // Empty slots are never entered (their boxes are inverted), except by a ray with a NaN
     // component, which enters everything: `occupied` keeps those out too.
-    return (unsigned(in[0]) | unsigned(in[1]) << 1 | unsigned(in[2]) << 2 | unsigned(in[3]) << 3) &
-           node.occupied;
+    return lanes_le(t0, t1) & node.occupied;
   }
 
-  // One axis of the slab test, narrowing each child's [t0, t1].
-  void slab(const BvhNode& node, int a, float t0[4], float t1[4]) const {
-    constexpr float kLess = 1.0f - kWiden, kMore = 1.0f + kWiden;
-    const float* near_plane = node.bound[a][near_side[a]];
-    const float* far_plane = node.bound[a][1 - near_side[a]];
-    const float o = origin[a], inv = inv_dir[a], p = pad[a];
-    for (int c = 0; c < 4; ++c) {
-      const float near = (near_plane[c] - o) * inv - p;
-      const float far = (far_plane[c] - o) * inv + p;
-      // Moved down and up by kWiden whatever their signs (and kept infinite if infinite).
-      const float near_lo = near * kLess < near * kMore ? near * kLess : near * kMore;
-      const float far_hi = far * kLess > far * kMore ? far * kLess : far * kMore;
-      t0[c] = near_lo > t0[c] ? near_lo : t0[c];
-      t1[c] = far_hi < t1[c] ? far_hi : t1[c];
-    }
+  // One axis: the four children's entries and exits through its slab narrow near and far.
+  void slab(const BvhNode& node, int a, Lanes& near, Lanes& far) const {
+    const Lanes near_plane = load_lanes(node.bound[a][near_side[a]]);
+    const Lanes far_plane = load_lanes(node.bound[a][1 - near_side[a]]);
+    near = lanes_max((near_plane - origin_lanes[a]) * inv_lanes[a] - pad_lanes[a], near);
+    far = lanes_min((far_plane - origin_lanes[a]) * inv_lanes[a] + pad_lanes[a], far);
   }
 };
 
