@@ -23,11 +23,15 @@ std::optional<double> Plane::hit_t(const Ray& ray, Interval t_range) const {
   // V·n = 0: parallel to the plane (or inside it), so no single hit.
   const double v_n = dot(ray.direction, normal_);
   if (v_n == 0.0) return std::nullopt;
-  t_range = clamp_t_min(t_range, ray, max_component(abs(point_)));
 
   // t = (w·n) / (V·n), w = P0 - O.
   const Vec3 w = point_ - ray.origin;
   const double t = dot(w, normal_) / v_n;
+  // Most rays miss the range as given (a ray leaving the plane has t < 0), and the self-hit
+  // t_min only raises its lower end: they are rejected before it is computed. The tests are
+  // written so that a NaN t or a NaN t_range.min leaves the answer to the full test below.
+  if (!(t <= t_range.max) || t < t_range.min) return std::nullopt;
+  t_range = clamp_t_min(t_range, ray, max_component(abs(point_)));
   if (!t_range.contains(t)) return std::nullopt;
   return t;
 }

@@ -2,8 +2,12 @@
 #include "geometry/plane.h"
 
 #include <array>
+#include <cstring>
+#include <limits>
+#include <optional>
 
 #include "geometry/hit_case.h"
+#include "geometry/offset.h"
 #include "harness/test.h"
 
 namespace {
@@ -83,6 +87,48 @@ TEST(Plane, SampledPointsAreHitAtTheirT) {
     CHECK(geotest::near(hit->point, p, 1e-12));
     CHECK_EQ(hit->normal, plane.unit_normal());
   }
+}
+
+// The reference answer of hit_t: t_min raised first, then the whole range tested, as it
+// was computed before the early rejection. Every t must be the same to the bit.
+std::optional<double> reference_hit_t(const Plane& plane, const rt::Ray& ray, Interval range) {
+  const double v_n = rt::dot(ray.direction, plane.unit_normal());
+  if (v_n == 0.0) return std::nullopt;
+  range = rt::clamp_t_min(range, ray, rt::max_component(rt::abs(plane.point())));
+  const double t = rt::dot(plane.point() - ray.origin, plane.unit_normal()) / v_n;
+  if (!range.contains(t)) return std::nullopt;
+  return t;
+}
+
+// Property: the early rejection never changes an answer, for seeded random rays from either
+// side, rays from on the plane and just off it, ranges that end at the hit, and NaN ends.
+TEST(Plane, EarlyRejectionAgreesWithTheFullTest) {
+  geotest::Sampler rng(20261217);
+  const Vec3 n = rt::normalize(Vec3{0.3, 1, -0.2});
+  const Plane plane{{1, -2, 0.5}, n};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int hits = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Point3 on = Point3{1, -2, 0.5} + Vec3{rng.uniform(-50, 50), 0, rng.uniform(-50, 50)};
+    const double lift = (i % 4 == 0) ? 0.0 : (i % 4 == 1 ? 1e-13 : rng.uniform(-20, 20));
+    const Point3 origin = on + lift * n;
+    const Vec3 dir{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    const rt::Ray ray{origin, dir};
+    const double t_full = rt::dot(plane.point() - origin, n) / rt::dot(dir, n);
+    const std::array<Interval, 6> ranges = {kAll, Interval{0.0, 1.0}, Interval{0.0, t_full},
+                                           Interval{t_full, kInf}, Interval{nan, kInf},
+                                           Interval{0.0, nan}};
+    for (const Interval& range : ranges) {
+      const std::optional<double> want = reference_hit_t(plane, ray, range);
+      const std::optional<double> got = plane.hit_t(ray, range);
+      REQUIRE(got.has_value() == want.has_value());
+      if (got) {
+        CHECK_EQ(std::memcmp(&*got, &*want, sizeof(double)), 0);
+        ++hits;
+      }
+    }
+  }
+  CHECK(hits > 1000);
 }
 
 }  // namespace
