@@ -157,6 +157,20 @@ bool flat(const std::array<Color, n>& s) {
   return true;
 }
 
+// Whether the samples `s` of a cell equal those of cell `col` of the same rows.
+template <int kSx, int kSy>
+bool same_samples(const std::array<Color, kSx * kSy>& s, const Color* const (&lines)[kSy],
+                  int col) {
+  for (int j = 0; j < kSy; ++j) {
+    for (int i = 0; i < kSx; ++i) {
+      const Color& a = s[size_t(j * kSx + i)];
+      const Color& b = lines[j][col * kSx + i];
+      if (!(a.x == b.x && a.y == b.y && a.z == b.z)) return false;
+    }
+  }
+  return true;
+}
+
 // One row of cells per function, with the encoding's sample counts known at compile time:
 // the loops over a cell's samples unroll, and nothing is decided per cell that is the same
 // for the whole row.
@@ -207,6 +221,13 @@ void mosaic_row(const Image& image, int row, CellEncoding encoding, ColorMode mo
     std::array<Color, kSx * kSy> linear;
     for (int j = 0; j < kSy; ++j)
       for (int i = 0; i < kSx; ++i) linear[size_t(j * kSx + i)] = lines[j][col * kSx + i];
+    // Samples equal to the previous cell's (a run of background) make the same cell, unless
+    // dithering, whose thresholds change with the column, moves them apart. Equal values
+    // differ at most in the sign of a zero, which the encoding takes to 0 either way.
+    if (col > 0 && !dither && same_samples<kSx, kSy>(linear, lines, col - 1)) {
+      cells[col] = cells[col - 1];
+      continue;
+    }
     Fit fit;
     std::array<Color, kSx * kSy> samples;
     if (flat(linear)) {

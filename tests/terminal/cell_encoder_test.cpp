@@ -1,6 +1,7 @@
 // Image -> cells: the symbol fit, the glyph mode, mono, dithering.
 #include "terminal/cell_encoder.h"
 
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -69,6 +70,21 @@ void check_draws(const rt::Cell& cell, CellEncoding encoding, unsigned mask) {
   CHECK(as_is || swapped);
   CHECK_EQ(cell.fg, as_is ? kInk : kPaper);
   CHECK_EQ(cell.bg, as_is ? kPaper : kInk);
+}
+
+// A cell of the first row alone: the image holds it at column `col` of its cells, after
+// cells of a colour unlike any test sample (so none is copied from a neighbour), and the
+// dither thresholds, which repeat every 8 columns, are those of col.
+rt::Cell cell_alone(const rt::Image& image, CellEncoding encoding, ColorMode mode, bool dither,
+                    int col) {
+  const rt::SamplesPerCell spc = rt::samples_per_cell(encoding);
+  const int at = dither ? col % 8 : 0;
+  rt::Image alone((at + 1) * spc.sx, spc.sy);
+  for (int y = 0; y < spc.sy; ++y) {
+    for (int x = 0; x < at * spc.sx; ++x) alone.at(x, y) = {0.123 + 0.01 * x, 0.7, 0.31};
+    for (int i = 0; i < spc.sx; ++i) alone.at(at * spc.sx + i, y) = image.at(col * spc.sx + i, y);
+  }
+  return rt::encode_cells(alone, encoding, mode, rt::CellOptions{dither}).at(at, 0);
 }
 
 }  // namespace
@@ -225,4 +241,40 @@ TEST(Encodings, GridSizeFromSamples) {
   CHECK_EQ(grid.rows, 2);
   CHECK(grid.encoding == CellEncoding::Sextants);
   CHECK(grid.mode == ColorMode::Truecolor);
+}
+
+// Runs of equal cells (the background) are copied from their left neighbour: every cell must
+// still be what it is alone, with and without dithering, zeros of either sign and NaN.
+TEST(Runs, EveryCellIsWhatItIsAlone) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<rt::Color> colours = {{0.2, 0.3, 0.4},  {0.2, 0.3, 0.4}, {-0.0, 0.0, 0.5},
+                                          {0.0, -0.0, 0.5}, {nan, 0.1, 0.1}, {nan, 0.1, 0.1},
+                                          {0.9, 0.05, 0.6}, {0.2, 0.3, 0.4}};
+  for (CellEncoding encoding :
+       {CellEncoding::Blocks, CellEncoding::Quadrants, CellEncoding::Sextants}) {
+    const rt::SamplesPerCell spc = rt::samples_per_cell(encoding);
+    const int cols = 24;
+    rt::Image image(cols * spc.sx, spc.sy);
+    // Cells in runs of three; within a cell, the lower samples of odd runs differ.
+    for (int col = 0; col < cols; ++col) {
+      const int run = col / 3;
+      for (int y = 0; y < spc.sy; ++y) {
+        for (int i = 0; i < spc.sx; ++i) {
+          const bool other = run % 2 == 1 && y + 1 == spc.sy;
+          image.at(col * spc.sx + i, y) =
+              colours[static_cast<size_t>((run + (other ? 3 : 0)) % colours.size())];
+        }
+      }
+    }
+    for (ColorMode mode : {ColorMode::Truecolor, ColorMode::Ansi256, ColorMode::Ansi16}) {
+      for (bool dither : {false, true}) {
+        TEST_CONTEXT(rt::to_string(encoding)
+                     << " mode " << static_cast<int>(mode) << (dither ? " dithered" : ""));
+        const rt::CellGrid grid = rt::encode_cells(image, encoding, mode, rt::CellOptions{dither});
+        for (int col = 0; col < cols; ++col) {
+          CHECK(grid.at(col, 0) == cell_alone(image, encoding, mode, dither, col));
+        }
+      }
+    }
+  }
 }
