@@ -30,16 +30,29 @@ ShadeFrame shade_frame(const Ray& view_ray, const SceneHit& hit) {
   return f;
 }
 
-LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
-                       const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
-                       ShadeCounters& counters, const SharedEnd* end) {
+namespace {
+
+// The surface's colour: its vertex colour where the mesh has them, else its material's.
+Color albedo_of(const SceneHit& hit, const Material& m) { return hit.color.value_or(m.color); }
+
+// An ambient light's term, k_a · color · c · I.
+Color ambient_term(const Material& m, const Color& albedo, const Light& light) {
+  return m.ambient * hadamard(albedo, light.intensity * light.color);
+}
+
+// light_terms() itself, inlined into shade() so that the compiler drops the working shade()
+// does not read (R, the shadow ray kept for `explain`) and keeps the rest in registers; both
+// run this one body, so their terms are the same to the bit.
+[[gnu::always_inline]] inline LightTerms terms_of(const Scene& scene, const Ray& view_ray,
+                                                  const SceneHit& hit, const ShadeFrame& frame,
+                                                  const Light& light, const ShadeOptions& options,
+                                                  ShadeCounters& counters, const SharedEnd* end) {
   const Material& m = scene.materials[static_cast<size_t>(hit.material)];
-  // The surface's colour: its vertex colour where the mesh has them, else its material's.
-  const Color albedo = hit.color.value_or(m.color);
+  const Color albedo = albedo_of(hit, m);
   const Color radiance = light.intensity * light.color;
   LightTerms out;
   if (light.kind == LightKind::Ambient) {
-    out.ambient = m.ambient * hadamard(albedo, radiance);
+    out.ambient = ambient_term(m, albedo, light);
     return out;
   }
   const bool directional = light.kind == LightKind::Directional;
@@ -77,6 +90,14 @@ LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& 
   return out;
 }
 
+}  // namespace
+
+LightTerms light_terms(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
+                       const ShadeFrame& frame, const Light& light, const ShadeOptions& options,
+                       ShadeCounters& counters, const SharedEnd* end) {
+  return terms_of(scene, view_ray, hit, frame, light, options, counters, end);
+}
+
 Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
             const ShadeOptions& options, ShadeCounters& counters) {
   const ShadeFrame frame = shade_frame(view_ray, hit);
@@ -86,12 +107,13 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
     const Light& light = scene.lights[k];
     const SharedEnd* end =
         k < options.light_ends.size() && options.light_ends[k] ? &*options.light_ends[k] : nullptr;
-    const LightTerms terms =
-        light_terms(scene, view_ray, hit, frame, light, options, counters, end);
+    // An ambient light needs none of the working: its term alone.
     if (light.kind == LightKind::Ambient) {
-      result += terms.ambient;
+      const Material& m = scene.materials[static_cast<size_t>(hit.material)];
+      result += ambient_term(m, albedo_of(hit, m), light);
       continue;
     }
+    const LightTerms terms = terms_of(scene, view_ray, hit, frame, light, options, counters, end);
     any_source = true;
     // The terms in the order of the model; a term that is not there adds nothing.
     if (terms.behind || terms.blocked) continue;

@@ -1,5 +1,6 @@
 // Phong shading and hard shadows on hand-computed configurations.
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "geometry/plane.h"
@@ -185,4 +186,55 @@ TEST(Phong, ShadowRayAimsAtThePointLight) {
     const rt::Color c = rt::shade(scene, ray, *hit, {true}, counters);
     CHECK_EQ(c.x > 0.1, !on_segment);
   }
+}
+
+// shade() takes an ambient light's term alone and the others from light_terms()'s body: its
+// colour must be the sum of light_terms() (what `explain` prints) in the model's order, to
+// the bit, over rays from many directions, lit, unlit and shadowed, with and without shadows.
+TEST(Phong, ShadeIsTheSumOfTheLightTerms) {
+  rt::Scene scene = sphere_scene();
+  rt::SceneNode ground;
+  ground.name = "ground";
+  ground.shape = std::make_shared<rt::Plane>(rt::Point3{0, -1, 0}, rt::Vec3{0, 1, 0});
+  ground.material = 0;
+  scene.nodes.push_back(ground);
+  rt::Light ambient;
+  ambient.kind = rt::LightKind::Ambient;
+  ambient.color = {0.9, 1.0, 0.7};
+  ambient.intensity = 0.3;
+  scene.lights.push_back(ambient);
+  scene.lights.push_back(point_light({-3, 4, 2}, 0.8));
+  rt::Light sun;
+  sun.kind = rt::LightKind::Directional;
+  sun.direction = rt::normalize(rt::Vec3{1, -2, -0.5});
+  sun.intensity = 0.6;
+  scene.lights.push_back(sun);
+  scene.lights.push_back(ambient);
+  scene.update();
+  int shaded = 0;
+  for (bool shadows : {true, false}) {
+    for (int i = 0; i < 400; ++i) {
+      // Eyes on a spiral around the sphere, looking at points near it and on the ground.
+      const double a = 0.37 * i, y = -0.5 + 0.01 * i;
+      const rt::Point3 eye{6 * std::cos(a), 3 * std::sin(0.11 * i) + 1, 6 * std::sin(a)};
+      const rt::Ray ray{eye, rt::Point3{0.3 * std::sin(a), y, 0.2} - eye};
+      const auto hit = scene.intersect(ray, {1e-9, 1e9});
+      if (!hit) continue;
+      rt::ShadeCounters counters;
+      const rt::ShadeOptions options{shadows};
+      const rt::Color got = rt::shade(scene, ray, *hit, options, counters);
+      const rt::ShadeFrame frame = rt::shade_frame(ray, *hit);
+      rt::Color want;
+      for (const rt::Light& light : scene.lights) {
+        const rt::LightTerms t = rt::light_terms(scene, ray, *hit, frame, light, options, counters);
+        want += t.ambient;
+        if (t.behind || t.blocked) continue;
+        want += t.diffuse;
+        if (t.r_dot_e > 0.0) want += t.specular;
+      }
+      CHECK(std::memcmp(&got, &want, sizeof got) == 0);
+      ++shaded;
+    }
+  }
+  CHECK(shaded > 400);
 }
