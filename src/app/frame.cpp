@@ -36,8 +36,15 @@ std::string encode_ppm(const Image& image) {
   std::string out = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) +
                     "\n255\n";
   out.reserve(out.size() + image.color.size() * 3);
+  // to_rgb8 takes three pow calls; a run of equal colours (the background) takes them once.
+  // Equal values differ at most in the sign of a zero, which encodes to 0 either way.
+  Color last;
+  Rgb8 p = to_rgb8(last);
   for (const Color& c : image.color) {
-    const Rgb8 p = to_rgb8(c);
+    if (!(c.x == last.x && c.y == last.y && c.z == last.z)) {
+      p = to_rgb8(c);
+      last = c;
+    }
     out += static_cast<char>(p.r);
     out += static_cast<char>(p.g);
     out += static_cast<char>(p.b);
