@@ -11,7 +11,9 @@
 # --stats ms.render, both wall clock, the median of RUNS (default 7) runs taken alternately;
 # on a loaded machine compare also the CPU times: POV's own figure for its trace (whole
 # milliseconds at best) and our process's user + system time less that of a 1x1 frame
-# (start-up and parsing), which still holds the encoding: an upper bound.
+# (start-up and parsing), which still holds the encoding: an upper bound. Neither figure
+# holds the writing of a picture file: the timed runs of ours write none (the PPM, exact
+# sRGB for every sample, cost more than the encoding), and one more run writes the picture.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
@@ -29,11 +31,11 @@ status=0
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
 # rayterm's process CPU time in ms (user + system) for a frame of COLSxROWS cells; the
-# picture goes to $work/ours.ppm, the statistics to $work/stats.json.
+# statistics go to $work/stats.json.
 our_cpu_ms() {
   local TIMEFORMAT='%U %S'
   { time "$rayterm" render "$scene" --size "$1" --cells blocks --color truecolor --threads 1 \
-    --image "$work/ours.ppm" --out /dev/null --stats 2>"$work/stats.json"; } 2>"$work/time"
+    --out /dev/null --stats 2>"$work/stats.json"; } 2>"$work/time"
   awk '{ print ($1 + $2) * 1000 }' "$work/time"
 }
 
@@ -60,6 +62,9 @@ for size in 160x96 480x288; do
     our_cpu_ms "${w}x$((h / 2))" | awk -v b="$base_cpu" '{ print $1 - b }' >>"$work/our_cpu"
     sed -n 's/.*"ms.render": *\([0-9.]*\).*/\1/p' "$work/stats.json" >>"$work/our_ms"
   done
+  # The picture of the same frame, untimed.
+  "$rayterm" render "$scene" --size "${w}x$((h / 2))" --cells blocks --color truecolor \
+    --threads 1 --image "$work/ours.ppm" --out /dev/null
   pov_shadow="$(sed -n 's/.*Shadow Ray Tests: *\([0-9]*\).*/\1/p' "$work/pov.log")"
   our_shadow="$(sed -n 's/.*"rays.shadow": *\([0-9]*\).*/\1/p' "$work/stats.json")"
   pov="$(median <"$work/pov_ms")" ours="$(median <"$work/our_ms")"
