@@ -16,8 +16,12 @@
 // t_c is the foot of the perpendicular from C to the ray's line. Writing t = t_c + s moves
 // the origin there, where the quadratic becomes
 //     a s² + 2 (l·V) s + (l·l - r²) = 0,
-// with b = 2 l·V zero up to rounding, so the Δ that solve_quadratic forms is the accurate
-// 4a (r² - l·l). Its stable root pair (q/a and c/q) is then s = ∓sqrt((r² - l·l)/a).
+// with b = 2 l·V zero up to rounding, and Δ/4 = a (r² - l·l) = a r² - |f × V|² (Lagrange's
+// identity a l·l = a f·f - (f·V)²), which the cross product gives as accurately as l does but
+// without waiting for t_c's division. The roots are then s = ∓sqrt(Δ/4) / a, each refined once
+// about its own point l + sV (which accounts for the rounding of l·V), the far one only when
+// the near one is out of range. One square root and three divisions in all (t_c, s, the
+// refinement), the first of them beside the square root rather than before it.
 //
 // Rays from the surface. When the origin lies on the sphere (c = f·f - r² within its
 // rounding, offset.h: origin_on_surface), one root is t = 0, the origin itself, and the
@@ -37,7 +41,8 @@
 
 namespace rt {
 
-Sphere::Sphere(const Point3& centre, double radius) : centre_(centre), radius_(radius) {
+Sphere::Sphere(const Point3& centre, double radius)
+    : centre_(centre), radius_(radius), magnitude_(max_component(abs(centre)) + radius) {
   assert(radius > 0.0 && "a sphere needs a positive radius");
 }
 
@@ -50,7 +55,7 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
-  const double m = ray_magnitude(ray, max_component(abs(centre_)) + radius_);
+  const double m = ray_magnitude(ray, magnitude_);
   t_range = clamp_t_min_at(t_range, ray, m);
   const double r2 = radius_ * radius_;
 
@@ -58,12 +63,11 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3 f = ray.origin - centre_;
   const double t_c = -dot(f, V) / a;
   const Vec3 l = f + t_c * V;
-  const double l_l = dot(l, l);
 
   // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f. F(O) = f·f - r²
   // needs no t_c, so the cheap band runs beside the division, and ||∇F||₁ only inside it.
   const double f_f = dot(f, f);
-  if (may_be_on_surface(f_f - r2, f_f + r2, m)) {
+  if (may_be_on_surface(f_f - r2, f_f + r2, m)) [[unlikely]] {
     if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;
@@ -71,14 +75,20 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
     }
   }
 
-  // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s; Δ = 4a (r² - l·l) < 0 is a miss.
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, V), l_l - r2);
-  if (!roots) return std::nullopt;
+  // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s, has Δ/4 = a (r² - l·l) = a r² - |f × V|²
+  // (Lagrange: a l·l = a f·f - (f·V)² = |f × V|²): formed from f, it need not wait for t_c's
+  // division. Δ < 0 (or NaN) is a miss; otherwise s = ∓sqrt(Δ/4) / a, l·V being zero up to
+  // rounding (which the refinement below takes into account).
+  const Vec3 x = cross(f, V);
+  const double delta = a * r2 - dot(x, x);
+  if (!(delta >= 0.0)) return std::nullopt;
+  const double root = std::sqrt(delta);
 
-  // The roots are sorted, so the first one in range is the nearest hit.
-  for (double s : {roots->t0, roots->t1}) {
+  // The near root first; the far one (a second division) only when the near one is rejected.
+  for (const double signed_root : {-root, root}) {
+    double s = signed_root / a;
     // One refinement step about the estimate l + sV, where c = |l + sV|² - r² is nearly
-    // zero: it removes the error of s that l·l - r² carried for a tiny sphere.
+    // zero: it removes the error of s that the discriminant carried for a tiny sphere.
     const Vec3 l_s = l + s * V;
     s += refinement_step(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2, t_c + s);
     const double t = t_c + s;

@@ -28,6 +28,7 @@ class Sphere final : public Shape {
 
   Point3 centre_;  // C
   double radius_;  // r
+  double magnitude_;  // max |C_i| + r: the shape's scale for t_min and the on-surface band
 };
 
 }  // namespace rt
