@@ -48,6 +48,7 @@ Ellipsoid::Ellipsoid(const Point3& centre, const Vec3& radii) : centre_(centre),
   rho2_ = std::ldexp(1.0, 2 * e);
   const double s_min = std::fmin(shape_.x, std::fmin(shape_.y, shape_.z));
   gradient_scale_ = 4.0 / (s_min * s_min);
+  magnitude_ = max_component(abs(centre)) + max_component(radii);
 }
 
 // The nearest root in t_range, handed with the hit u on the sphere of radius ρ to `report`
@@ -61,7 +62,7 @@ auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3 v = divide(ray.direction, shape_);
   const double a = dot(v, v);
   if (!(a > 0.0)) return std::nullopt;
-  const double m = ray_magnitude(ray, max_component(abs(centre_)) + max_component(radii_));
+  const double m = ray_magnitude(ray, magnitude_);
   t_range = clamp_t_min_at(t_range, ray, m);
 
   // The stable sphere form of sphere.cpp with r = ρ.
@@ -72,7 +73,7 @@ auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
   // O'·O' - ρ² needs no t_c; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and |O'|² + ρ² <= that
   // plus m².
   const double o_o = dot(o, o);
-  if (may_be_on_surface(o_o - rho2_, o_o * gradient_scale_, m)) {
+  if (may_be_on_surface(o_o - rho2_, o_o * gradient_scale_, m)) [[unlikely]] {
     if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, m)) {
       const double t = 2.0 * t_c;
       if (!t_range.contains(t)) return std::nullopt;

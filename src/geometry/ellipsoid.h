@@ -33,6 +33,7 @@ class Ellipsoid final : public Shape {
   Vec3 shape_;         // radii / ρ, ρ = 2^⌊log2 max radius⌋ (ellipsoid.cpp: Scale)
   double rho2_ = 1.0;  // ρ²
   double gradient_scale_ = 4.0;  // 4 / min(radii/ρ)²: bounds ||∇F||₁²/12 by |O'|² (intersect)
+  double magnitude_ = 0.0;       // max |C_i| + max radius: the scale of t_min and the band
 };
 
 }  // namespace rt
