@@ -45,8 +45,9 @@
 namespace rt {
 namespace {
 
-// Q p, with Q the symmetric part [[A D F] [D B E] [F E C]].
-Vec3 apply_q(const std::array<double, 10>& k, const Vec3& p) {
+// Q p, with Q the symmetric part [[A D F] [D B E] [F E C]]. Always inlined: the ray's
+// quadratic calls it five times, and a call each costs more than its nine products.
+[[gnu::always_inline]] inline Vec3 apply_q(const std::array<double, 10>& k, const Vec3& p) {
   return {k[0] * p.x + k[3] * p.y + k[5] * p.z,  //
           k[3] * p.x + k[1] * p.y + k[4] * p.z,  //
           k[5] * p.x + k[4] * p.y + k[2] * p.z};
