@@ -150,4 +150,52 @@ TEST(Sphere, SampledPointsAreHitAtTheirT) {
   }
 }
 
+// The cheap discriminant a r² - |f × V|² (sphere.cpp) against a long-double reference: seeded
+// rays from 1 to 1e6 radii away, aimed within 1.5 r of the centre (hits and misses), agree on
+// hit or miss (rays within 1e-6 of tangent left out) and on t within 1e-14, and hit_t() gives
+// intersect()'s t to the bit.
+TEST(Sphere, RandomRaysAgreeWithLongDoubleReference) {
+  using LD = long double;
+  geotest::Sampler rng(77);
+  int hits = 0, misses = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double r = std::pow(10.0, rng.uniform(-3, 3));
+    const Point3 c = r * std::pow(10.0, rng.uniform(-1, 2)) * rng.unit_vector();
+    const Point3 target = c + 1.5 * r * rng.uniform(0, 1) * rng.unit_vector();
+    const Point3 o = target + r * std::pow(10.0, rng.uniform(0, 6)) * rng.unit_vector();
+    const rt::Ray ray{o, (target - o) * rng.uniform(0.5, 2.0)};
+    const Sphere sphere(c, r);
+    // The reference: the same quadratic in long double, then two Newton steps.
+    const LD f[3] = {LD(o.x) - c.x, LD(o.y) - c.y, LD(o.z) - c.z};
+    const LD v[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+    const LD a = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const LD b = -(f[0] * v[0] + f[1] * v[1] + f[2] * v[2]);
+    const LD x[3] = {f[1] * v[2] - f[2] * v[1], f[2] * v[0] - f[0] * v[2],
+                     f[0] * v[1] - f[1] * v[0]};
+    const LD delta = a * LD(r) * r - (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    if (std::fabs(static_cast<double>(delta / (a * r * r))) < 1e-6) continue;
+    const auto hit = sphere.intersect(ray, kAll);
+    CHECK_EQ(hit.has_value(), delta > 0);
+    if (!hit || !(delta > 0)) {
+      misses += !hit;
+      continue;
+    }
+    LD t = (b - std::sqrt(delta)) / a;
+    if (t < 0) t = (b + std::sqrt(delta)) / a;
+    for (int step = 0; step < 2; ++step) {
+      LD p[3], pp = 0, pv = 0;
+      for (int k = 0; k < 3; ++k) p[k] = f[k] + t * v[k];
+      for (int k = 0; k < 3; ++k) pp += p[k] * p[k], pv += p[k] * v[k];
+      t -= (pp - LD(r) * r) / (2 * pv);
+    }
+    CHECK(geotest::near(hit->t, static_cast<double>(t), 1e-14));
+    const auto t_only = sphere.hit_t(ray, kAll);
+    REQUIRE(t_only.has_value());
+    CHECK_EQ(*t_only, hit->t);
+    ++hits;
+  }
+  CHECK(hits > 5000);
+  CHECK(misses > 1000);
+}
+
 }  // namespace
