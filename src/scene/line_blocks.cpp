@@ -23,7 +23,19 @@ bool joins_next(std::string_view text, std::size_t newline) {
 
 LineBlocks::LineBlocks(SourceStream& in, Joins joins) : in_(&in), joins_(joins) {}
 
-LineBlocks::LineBlocks(std::string_view text) : memory_(text), started_(true), ended_(true) {}
+LineBlocks::LineBlocks(SourceStream& in, std::string read, int first_line)
+    : in_(&in),
+      buffer_(std::move(read)),
+      started_(true),
+      first_line_(first_line),
+      next_line_(first_line) {}
+
+LineBlocks::LineBlocks(std::string_view text, int first_line)
+    : memory_(text),
+      started_(true),
+      ended_(true),
+      first_line_(first_line),
+      next_line_(first_line) {}
 
 std::optional<std::string_view> LineBlocks::next() {
   first_line_ = next_line_;

@@ -25,8 +25,13 @@ class LineBlocks {
   // has its byte-order mark checked as read_source_file does: a UTF-8 one is skipped, a
   // UTF-16 or UTF-32 one is the error.
   explicit LineBlocks(SourceStream& in, Joins joins = Joins::None);
-  // Text already in memory: one block, the whole text as given (an empty text has none).
-  explicit LineBlocks(std::string_view text);
+  // The rest of a text file whose start its reader has read itself (a header): `read` holds
+  // the bytes read and not yet parsed, from the start of line `first_line`; no byte-order
+  // mark is checked. The lines must be counted (SourceStream::count_lines).
+  LineBlocks(SourceStream& in, std::string read, int first_line);
+  // Text already in memory: one block, the whole text as given (an empty text has none), its
+  // first line numbered `first_line`.
+  explicit LineBlocks(std::string_view text, int first_line = 1);
 
   // The next block: one or more whole lines, each ending in '\n' except perhaps the file's
   // last; never empty. The view lasts until the next call. nullopt at the end of the file,

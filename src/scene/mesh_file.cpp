@@ -104,7 +104,7 @@ FileFormat mesh_format(std::string_view path, std::string_view bytes) {
 ReadLimits read_limits(std::string_view path) {
   const std::optional<FileFormat> format = format_from_name(path);
   ReadLimits limits;
-  if (format == FileFormat::Stl || format == FileFormat::Ply) limits.max_line_bytes = 0;
+  if (format == FileFormat::Stl || format == FileFormat::Ply) limits.lines_later = true;
   return limits;
 }
 

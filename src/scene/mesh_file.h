@@ -30,8 +30,9 @@ std::optional<FileFormat> format_from_content(std::string_view bytes);
 // "a .scene, .obj, .stl, .ply or .nff file": the formats, for messages.
 std::string format_list();
 
-// The caps a file of this name is read with: a binary format (.stl, .ply) has no line cap,
-// since its bytes are not lines; every other file has the text formats' caps.
+// The caps a file of this name is read with: a format that may be binary (.stl, .ply) has
+// its lines counted only once its reader knows it is text (ReadLimits::lines_later), since
+// binary bytes are not lines; every other file has the text formats' caps from its start.
 ReadLimits read_limits(std::string_view path);
 
 // The format of a mesh file named on a scene's `mesh` line: by name, else by content, else

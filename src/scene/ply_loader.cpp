@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "scene/block_words.h"
 #include "scene/byte_reader.h"
 #include "scene/limits.h"
+#include "scene/line_blocks.h"
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
@@ -258,15 +260,16 @@ class DataBytes {
 // The values of the data, one at a time, as text words or as binary numbers.
 class DataReader {
  public:
-  DataReader(std::string_view bytes, WordReader words, PlyFormat format, const std::string& file)
-      : words_(words), bytes_(bytes, words.offset()), format_(format), file_(file) {}
+  // Binary data in memory, from `offset` on.
+  DataReader(std::string_view bytes, std::size_t offset, PlyFormat format, const std::string& file)
+      : bytes_(bytes, offset), format_(format), file_(file) {}
   // Binary data from a file: `read` holds the bytes read so far, the data from `offset` on.
   DataReader(SourceStream& in, std::string read, std::size_t offset, PlyFormat format,
              const std::string& file)
-      : words_(std::string_view{}),
-        bytes_(in, std::move(read), offset),
-        format_(format),
-        file_(file) {}
+      : bytes_(in, std::move(read), offset), format_(format), file_(file) {}
+  // ASCII data, in memory or from a file, as words.
+  DataReader(BlockWords& words, const std::string& file)
+      : words_(&words), bytes_(std::string_view{}, 0), format_(PlyFormat::Ascii), file_(file) {}
 
   // The next value, of the given type, converted to double.
   std::optional<ParseError> value(PlyType type, double& out) {
@@ -331,9 +334,9 @@ class DataReader {
   }
 
   std::optional<ParseError> text_value(double& out) {
-    const std::optional<Word> w = words_.next();
+    const std::optional<Word> w = words_->next();
     if (!w)
-      return ParseError{{file_, words_.line(), words_.column()}, "the file ends inside the data"};
+      return ParseError{{file_, words_->line(), words_->column()}, "the file ends inside the data"};
     last_ = *w;
     const ParsedNumber n = parse_number(w->text);
     if (n.status == NumberStatus::NotANumber)
@@ -346,7 +349,7 @@ class DataReader {
     return {{file_, 1, 1}, "at byte " + std::to_string(offset) + ": " + message};
   }
 
-  WordReader words_;
+  BlockWords* words_ = nullptr;  // ASCII data only
   DataBytes bytes_;
   PlyFormat format_;
   const std::string& file_;
@@ -826,28 +829,61 @@ std::variant<MeshData, ParseError> read_body(const Header& h, DataReader& data,
   return mesh.take();
 }
 
+// ASCII data from a file (the header is in `read`, the data from `start` on, at line `line`),
+// a block of lines at a time under the text caps: never held whole. Text after the data is
+// not read, as after binary data.
+std::variant<MeshData, ParseError> stream_text(SourceStream& in, std::string& read,
+                                               std::size_t start, int line, const Header& h,
+                                               std::optional<std::uint64_t> data_bytes,
+                                               const std::string& file_name) {
+  if (!in.count_lines(read)) return *in.error();
+  read.erase(0, start);
+  LineBlocks blocks(in, std::move(read), line);
+  BlockWords text(blocks, line);
+  DataReader data(text, file_name);
+  auto mesh = read_body(h, data, data_bytes, file_name);
+  if (blocks.error()) return *blocks.error();
+  return mesh;
+}
+
 // The largest header rayterm reads from a file before its data.
 constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
 
 // The data of a PLY file whose header is read (`read` holds the bytes so far, after a
 // byte-order mark of `mark` bytes; the data starts at `start`).
 std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
-                                               std::size_t start, std::size_t mark,
+                                               std::size_t start, int line, std::size_t mark,
                                                const std::string& file_name) {
   std::optional<std::uint64_t> data_bytes;
   if (in.size()) data_bytes = *in.size() - std::min<std::uint64_t>(*in.size(), mark + start);
   const std::optional<std::uint64_t> size =
       data_bytes ? std::optional<std::uint64_t>(start + *data_bytes) : std::nullopt;
   if (auto err = check_header(h, start, size, file_name)) return *err;
-  if (h.format == PlyFormat::Ascii) {
-    if (!in.read_rest(read)) return *in.error();
-    return parse_ply(read, file_name);
-  }
+  if (h.format == PlyFormat::Ascii)
+    return stream_text(in, read, start, line, h, data_bytes, file_name);
   // Bytes after the data are not read: parse_ply ignores them too.
   DataReader data(in, std::move(read), start, h.format, file_name);
   auto mesh = read_body(h, data, data_bytes, file_name);
   if (in.error()) return *in.error();
   return mesh;
+}
+
+}  // namespace
+
+namespace {
+
+// A file read whole before its header was parsed (it is shorter than a chunk): parsed as
+// parse_ply does, with the text caps applied first when its header says ASCII.
+std::variant<MeshData, ParseError> parse_whole(SourceStream& in, const std::string& read,
+                                               const std::string& file_name) {
+  auto text = skip_byte_order_mark(read, file_name);
+  if (const auto* unmarked = std::get_if<std::string_view>(&text)) {
+    WordReader words(*unmarked);
+    auto header = HeaderReader(words, file_name).run();
+    const auto* h = std::get_if<Header>(&header);
+    if (h && h->format == PlyFormat::Ascii && !in.count_lines(read)) return *in.error();
+  }
+  return parse_ply(read, file_name);
 }
 
 }  // namespace
@@ -864,7 +900,13 @@ std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::
   const Header& h = std::get<Header>(header);
   const std::size_t start = words.offset();
   if (auto err = check_header(h, start, bytes.size(), file_name)) return *err;
-  DataReader data(bytes, words, h.format, file_name);
+  if (h.format == PlyFormat::Ascii) {
+    LineBlocks blocks(bytes.substr(start), words.line());
+    BlockWords text(blocks, words.line());
+    DataReader data(text, file_name);
+    return read_body(h, data, bytes.size() - start, file_name);
+  }
+  DataReader data(bytes, start, h.format, file_name);
   return read_body(h, data, bytes.size() - start, file_name);
 }
 
@@ -877,7 +919,7 @@ std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string&
   for (;;) {
     const std::size_t got = in.read(read, in.chunk_bytes());
     if (in.error()) return *in.error();
-    if (got < in.chunk_bytes()) return parse_ply(read, file_name);
+    if (got < in.chunk_bytes()) return parse_whole(in, read, file_name);
     if (!marked && read.size() >= 4) {
       auto text = skip_byte_order_mark(read, file_name);
       if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
@@ -899,7 +941,7 @@ std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string&
       HeaderReader reader(words, file_name);
       auto header = reader.run();
       if (auto* h = std::get_if<Header>(&header))
-        return stream_body(in, read, *h, words.offset(), mark, file_name);
+        return stream_body(in, read, *h, words.offset(), words.line(), mark, file_name);
       if (!reader.ran_out()) return std::get<ParseError>(std::move(header));
     }
     if (read.size() > kMaxHeaderBytes) {

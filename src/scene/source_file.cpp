@@ -92,6 +92,7 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
   s.limits_ = limits;
   s.progress_ = progress;
   s.chunk_ = std::max<std::size_t>(limits.chunk_bytes, 1);
+  s.line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
   // A directory opens without complaint on some systems and fails only when read: say so
   // before opening, the same way everywhere. A regular file too large is refused unread.
   std::error_code ignored;
@@ -142,28 +143,39 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
                                        ", the largest file rayterm reads");
       break;
     }
-    LineCounter lines{line_, line_length_};
-    const LineCounter::Result counted =
-        lines.add(out.data() + before, k, limits_.max_line_bytes, limits_.max_lines);
-    line_ = lines.line;
-    line_length_ = lines.length;
-    if (counted == LineCounter::LineTooLong) {
-      error_ = fail("cannot read",
-                    "line " + std::to_string(line_) + " is longer than " +
-                        byte_size_text(limits_.max_line_bytes) + ", the longest line rayterm reads",
-                    line_);
-      break;
-    }
-    if (counted == LineCounter::TooManyLines) {
-      error_ = fail("cannot read",
-                    "more than " + std::to_string(limits_.max_lines) +
-                        " lines, the most rayterm reads in one file",
-                    line_);
-      break;
-    }
+    if (!count(out.data() + before, k)) break;
     if (progress_) progress_(done_, size_.value_or(0));  // once a chunk
   }
   return got;
+}
+
+bool SourceStream::count(const char* bytes, std::size_t n) {
+  LineCounter lines{line_, line_length_};
+  const LineCounter::Result counted = lines.add(bytes, n, line_bytes_, limits_.max_lines);
+  line_ = lines.line;
+  line_length_ = lines.length;
+  if (counted == LineCounter::LineTooLong) {
+    error_ = fail("cannot read",
+                  "line " + std::to_string(line_) + " is longer than " +
+                      byte_size_text(line_bytes_) + ", the longest line rayterm reads",
+                  line_);
+    return false;
+  }
+  if (counted == LineCounter::TooManyLines) {
+    error_ = fail("cannot read",
+                  "more than " + std::to_string(limits_.max_lines) +
+                      " lines, the most rayterm reads in one file",
+                  line_);
+    return false;
+  }
+  return true;
+}
+
+bool SourceStream::count_lines(std::string_view read) {
+  if (error_) return false;
+  if (line_bytes_ > 0 || !limits_.lines_later) return true;
+  line_bytes_ = limits_.max_line_bytes;
+  return count(read.data(), read.size());
 }
 
 bool SourceStream::read_rest(std::string& out) {
@@ -185,7 +197,7 @@ std::variant<std::string, ParseError> read_source_file(const std::string& path,
   SourceStream& in = std::get<SourceStream>(opened);
   std::string text;
   if (!in.read_rest(text)) return *in.error();
-  if (limits.max_line_bytes > 0) {
+  if (limits.max_line_bytes > 0 && !limits.lines_later) {
     auto checked = skip_byte_order_mark(text, path);
     if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
     text.erase(0, text.size() - std::get<std::string_view>(checked).size());

@@ -34,6 +34,9 @@ struct ReadLimits {
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
   std::size_t chunk_bytes = kReadChunkBytes;   // tests make it small to try the borders
   int max_lines = kMaxLines;                   // text formats only, as max_line_bytes
+  // A format that is binary or text by its content (STL, PLY): no line is counted until its
+  // reader knows the file is text and calls SourceStream::count_lines; then both caps apply.
+  bool lines_later = false;
 };
 
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
@@ -77,7 +80,8 @@ class SourceStream {
   std::optional<std::uint64_t> size() const { return size_; }
   const std::string& path() const { return path_; }
   std::size_t chunk_bytes() const { return chunk_; }
-  std::size_t max_line_bytes() const { return limits_.max_line_bytes; }
+  // The line cap in force: 0 for a binary file, or one whose lines are not counted yet.
+  std::size_t max_line_bytes() const { return line_bytes_; }
   // How the messages name the file ("file", "mesh file 'x.obj'").
   const std::string& what() const { return what_; }
   std::uint64_t bytes_read() const { return done_; }
@@ -90,6 +94,10 @@ class SourceStream {
   bool read_rest(std::string& out);
   // Whether the file has no byte left: reads one byte to know, appended to `out`.
   bool at_end(std::string& out) { return read(out, 1) == 0; }
+  // Switches on the line caps of `limits` for a file opened with lines_later, once its reader
+  // knows it is text: `read` (every byte read so far, after a byte-order mark) is counted
+  // first, then each chunk as it comes. False when a cap is passed already (see error()).
+  bool count_lines(std::string_view read);
 
   // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
   // long at its line), or the system's reason. nullopt while the reading goes well.
@@ -101,6 +109,8 @@ class SourceStream {
   };
   SourceStream() = default;
   ParseError fail(std::string_view step, const std::string& reason, int line = 1) const;
+  // Counts `n` bytes just read against the line caps in force; false (error() set) past one.
+  bool count(const char* bytes, std::size_t n);
 
   std::unique_ptr<std::FILE, Closer> file_;
   std::string path_;
@@ -109,6 +119,7 @@ class SourceStream {
   ReadProgress progress_;
   std::optional<std::uint64_t> size_;
   std::size_t chunk_ = kReadChunkBytes;
+  std::size_t line_bytes_ = kMaxLineBytes;  // the line cap in force (0: lines not counted)
   std::uint64_t done_ = 0;
   int line_ = 1;                 // the line structure read so far, for the line cap
   std::size_t line_length_ = 0;  // bytes of the open line

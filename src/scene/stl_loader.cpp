@@ -2,17 +2,19 @@
 #include "scene/stl_loader.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
 
 #include "geometry/bvh.h"
+#include "scene/block_words.h"
 #include "scene/byte_reader.h"
 #include "scene/limits.h"
+#include "scene/line_blocks.h"
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
-#include "scene/word_reader.h"
 
 namespace rt {
 
@@ -95,20 +97,28 @@ std::optional<BadCoordinate> decode_records(std::string_view records, std::uint6
   return std::nullopt;
 }
 
-std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const std::string& file) {
-  if (bytes.size() < kHeaderBytes + kCountBytes) {
-    return binary_error(file, bytes.size(),
+// The error of a binary STL of `size` bytes that begins with `head` (84 bytes, or all of a
+// shorter file), when its size is not the one its count gives.
+std::optional<ParseError> size_error(std::string_view head, std::uint64_t size,
+                                     const std::string& file) {
+  if (size < kHeaderBytes + kCountBytes) {
+    return binary_error(file, static_cast<std::size_t>(size),
                         "the file ends inside the 84-byte header of a binary STL (it has " +
-                            std::to_string(bytes.size()) +
+                            std::to_string(size) +
                             " bytes and does not begin with "
                             "'solid')");
   }
-  const std::uint64_t n = triangle_count(bytes);
+  const std::uint64_t n = triangle_count(head);
   const std::uint64_t expected = kHeaderBytes + kCountBytes + kRecordBytes * n;
-  if (expected != bytes.size()) {
-    return binary_error(file, kHeaderBytes,
-                        size_message(n, expected, std::to_string(bytes.size())));
+  if (expected != size) {
+    return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(size)));
   }
+  return std::nullopt;
+}
+
+std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const std::string& file) {
+  if (auto e = size_error(bytes, bytes.size(), file)) return *e;
+  const std::uint64_t n = triangle_count(bytes);
   if (n > kMaxTriangles) {
     return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
   }
@@ -177,7 +187,7 @@ std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_v
 
 class AsciiStl {
  public:
-  AsciiStl(std::string_view text, const std::string& file) : in_(text), file_(file) {}
+  AsciiStl(BlockWords& in, const std::string& file) : in_(in), file_(file) {}
   std::variant<MeshData, ParseError> run();
 
  private:
@@ -191,7 +201,7 @@ class AsciiStl {
   std::optional<ParseError> number(double& out);
   std::optional<ParseError> facet(std::uint32_t part);
 
-  WordReader in_;
+  BlockWords& in_;
   const std::string& file_;
   MeshData mesh_;
 };
@@ -257,6 +267,10 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
     const auto [it, added] = parts.try_emplace(name, mesh_.part_names.size());
     if (added) mesh_.part_names.push_back(name);
     for (w = in_.next(); w && same_word(w->text, "facet"); w = in_.next()) {
+      // The room grows as the facets come, capped as they come (no count is declared).
+      if (mesh_.triangles.size() >= kMaxTriangles) {
+        return error_at(*w, too_many_triangles_message("in one mesh"));
+      }
       if (auto e = facet(it->second)) return *e;
     }
     if (!w) break;  // no `endsolid`: forgiven at the end of the file
@@ -267,6 +281,43 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
     w = in_.next();
   }
   return std::move(mesh_);
+}
+
+// Whether a file whose first bytes (after a UTF-8 mark) are `text`, of `size` bytes after the
+// mark (nullopt for a pipe), is ASCII STL by them, as parse_stl finds: a whole header that
+// begins with "solid" and holds no NUL byte, whose count does not give the file's size (for
+// a pipe: gives none under the file cap). A NUL byte further on still makes it binary.
+bool ascii_header(std::string_view text, std::optional<std::uint64_t> size) {
+  if (text.size() < kHeaderBytes + kCountBytes || text.find('\0') != std::string_view::npos ||
+      !starts_with_solid(text)) {
+    return false;
+  }
+  const std::uint64_t expected =
+      kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(text)};
+  return size ? *size != expected : expected > kMaxFileBytes;
+}
+
+// An ASCII STL whose first bytes `head` (a UTF-8 mark of `mark` bytes, then the header) are
+// read, the rest read a block of lines at a time under the text caps, never held whole. A NUL
+// byte anywhere makes it the binary file of the wrong size that parse_stl finds, so after an
+// error or a NUL the rest is still read (not parsed): a cap passed comes first, then the
+// size, then the text's own error, as when the file is read whole.
+std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string head,
+                                                std::size_t mark, const std::string& file) {
+  if (!in.count_lines(head)) return *in.error();
+  const std::string header = head.substr(mark, kHeaderBytes + kCountBytes);
+  LineBlocks blocks(in, head.substr(mark), 1);
+  BlockWords words(blocks, 1, BlockWords::Nul::Stops);
+  auto mesh = AsciiStl(words, file).run();
+  words.drain();
+  if (blocks.error()) return *blocks.error();
+  if (words.saw_nul()) {
+    // ascii_header made sure the size is not the one the count gives.
+    std::optional<ParseError> e = size_error(header, in.bytes_read() - mark, file);
+    assert(e);
+    if (e) return *e;
+  }
+  return mesh;
 }
 
 }  // namespace
@@ -282,8 +333,9 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   in.read(head, kHeaderBytes + kCountBytes);
   if (in.error()) return *in.error();
   // A header with a NUL byte, or whose first word is not "solid", is binary whatever the size;
-  // so is one of exactly the size its count gives. Anything else (a short file, a byte-order
-  // mark, a text that may be ASCII STL) is read whole and told apart as parse_stl does.
+  // so is one of exactly the size its count gives. A header that tells ASCII STL is read a
+  // block of lines at a time; anything else (a short file, a foreign byte-order mark) is read
+  // whole and told apart as parse_stl does.
   std::size_t first = 0;
   while (first < head.size() &&
          std::string_view(" \t\r\n").find(head[first]) != std::string_view::npos) {
@@ -300,6 +352,19 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   if (whole_header && ((binary_header && !marked) || in.size() == expected)) {
     return stream_binary(in, head, file_name);
   }
+  // After a UTF-8 mark the header is the 84 bytes after it.
+  const std::size_t mark = head.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+  if (whole_header && mark > 0) {
+    in.read(head, mark);
+    if (in.error()) return *in.error();
+  }
+  // A pipe whose count gives a size under the file cap may yet be that binary file.
+  const bool may_be_binary = !in.size() && expected <= kMaxFileBytes;
+  std::optional<std::uint64_t> text_size;
+  if (in.size()) text_size = *in.size() - std::min<std::uint64_t>(*in.size(), mark);
+  if (whole_header && !may_be_binary &&
+      ascii_header(std::string_view(head).substr(mark), text_size))
+    return stream_ascii(in, std::move(head), mark, file_name);
   if (!in.read_rest(head)) return *in.error();
   return parse_stl(head, file_name);
 }
@@ -315,7 +380,9 @@ std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::
   // triangle count, in small floats): a short binary file beginning with "solid" is binary.
   const bool ascii = starts_with_solid(bytes) && bytes.find('\0') == std::string_view::npos;
   if (is_binary_stl(bytes) || !ascii) return parse_binary(bytes, file_name);
-  return AsciiStl(bytes, file_name).run();
+  LineBlocks blocks(bytes);
+  BlockWords words(blocks, 1);
+  return AsciiStl(words, file_name).run();
 }
 
 }  // namespace rt

@@ -35,9 +35,12 @@ std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::
 
 // The STL file `in`, told apart and refused as parse_stl does, but a binary one's header is
 // checked before its body is read, and the body is read a chunk at a time (never held whole).
-// An error of the reading itself is in.error(), returned as it is. From a pipe (size unknown)
-// a header beginning with "solid" and holding no NUL byte is read whole as parse_stl does; a
-// binary one longer than its count is refused with "… but the file has more".
+// An error of the reading itself is in.error(), returned as it is. A header beginning with
+// "solid" and holding no NUL byte (and whose count cannot give the file's size) is ASCII: the
+// text caps apply from there and the text is read a block of lines at a time, with the
+// results of parse_stl (a NUL byte further on still makes it a binary file of the wrong
+// size). A binary one from a pipe longer than its count is refused with "… but the file has
+// more".
 std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name);
 
 }  // namespace rt

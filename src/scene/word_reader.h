@@ -2,6 +2,8 @@
 // ASCII body), each with its 1-based line and byte column for error messages.
 #pragma once
 
+#include <algorithm>
+#include <climits>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -16,7 +18,9 @@ struct Word {
 
 class WordReader {
  public:
-  explicit WordReader(std::string_view text) : text_(text) {}
+  // The words of `text`, whose first line is line `first_line` of its file (a block of whole
+  // lines, LineBlocks).
+  explicit WordReader(std::string_view text, int first_line = 1) : text_(text), line_(first_line) {}
 
   // The next word, across line ends; nullopt at the end of the text.
   std::optional<Word> next() {
@@ -48,10 +52,14 @@ class WordReader {
   static bool is_blank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
   }
-  int column(std::size_t at) const { return static_cast<int>(at - line_start_) + 1; }
+  // Both numbers stop at INT_MAX: a text that is not capped (2^30 lines of 1 MiB, as
+  // source_file.h caps files) has them wrong there, but never overflows.
+  int column(std::size_t at) const {
+    return static_cast<int>(std::min<std::size_t>(at - line_start_, INT_MAX - 1)) + 1;
+  }
   void new_line() {
     ++pos_;
-    ++line_;
+    if (line_ < INT_MAX) ++line_;
     line_start_ = pos_;
   }
   void skip_blanks(bool lines_too) {

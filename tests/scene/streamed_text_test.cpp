@@ -1,0 +1,318 @@
+// Tests of ASCII STL and ASCII PLY read a block of lines at a time (stl_loader, ply_loader,
+// block_words.h): the same mesh and the same errors, at the same line and column, as their
+// text in memory at every chunk size; and the text caps once a file is known to be text.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <climits>
+#include <csignal>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "harness/test.h"
+#include "model_bytes.h"
+#include "scene/mesh_file.h"
+#include "scene/ply_loader.h"
+#include "scene/source_file.h"
+#include "scene/stl_loader.h"
+#include "scene/word_reader.h"
+
+namespace {
+
+using rt::FileFormat;
+using rt::MeshData;
+using rt::ParseError;
+
+constexpr std::size_t kChunks[] = {1, 2, 7, rt::kReadChunkBytes};
+
+std::string error_of(const std::variant<MeshData, ParseError>& result) {
+  if (const auto* e = std::get_if<ParseError>(&result)) return e->to_string();
+  return "(no error)";
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+std::string temp_file(const std::string& name, const std::string& bytes) {
+  const std::string path = temp_path(name);
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// The file at `path` read by the streaming reader of `format` with the caps of its name,
+// changed by `change`; errors inside the file are named "f"; `read` is told the most bytes
+// read.
+template <class Change>
+std::variant<MeshData, ParseError> streamed(const std::string& path, FileFormat format,
+                                            std::size_t chunk, Change change,
+                                            std::uint64_t* read = nullptr) {
+  rt::ReadLimits limits = rt::read_limits(path);
+  limits.chunk_bytes = chunk;
+  change(limits);
+  const rt::ReadProgress progress = [read](std::uint64_t done, std::uint64_t) {
+    if (read) *read = std::max(*read, done);
+  };
+  auto opened = rt::SourceStream::open(path, "file", limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return *e;
+  rt::SourceStream& in = std::get<rt::SourceStream>(opened);
+  return format == FileFormat::Stl ? rt::load_stl(in, "f") : rt::load_ply(in, "f");
+}
+
+std::variant<MeshData, ParseError> streamed(const std::string& path, FileFormat format,
+                                            std::size_t chunk, std::uint64_t* read = nullptr) {
+  return streamed(
+      path, format, chunk, [](rt::ReadLimits&) {}, read);
+}
+
+// The two results are the same mesh, or the same error.
+void check_same(const std::variant<MeshData, ParseError>& got,
+                const std::variant<MeshData, ParseError>& expected) {
+  CHECK_EQ(error_of(got), error_of(expected));
+  const auto* a = std::get_if<MeshData>(&got);
+  const auto* b = std::get_if<MeshData>(&expected);
+  if (!a || !b) return;
+  REQUIRE(a->positions.size() == b->positions.size());
+  REQUIRE(a->triangles.size() == b->triangles.size());
+  CHECK(a->positions == b->positions);
+  CHECK(a->normals == b->normals);
+  CHECK(a->colors == b->colors);
+  for (std::size_t i = 0; i < a->triangles.size(); ++i) {
+    CHECK(a->triangles[i].v == b->triangles[i].v);
+    CHECK(a->triangles[i].n == b->triangles[i].n);
+    CHECK(a->triangles[i].part == b->triangles[i].part);
+  }
+  CHECK(a->part_names == b->part_names);
+}
+
+// An ASCII STL of `n` facets in solid "grid", one word per line when `tall`, so that its
+// lines cross many chunk borders.
+std::string ascii_stl(int n, bool tall = false) {
+  std::string s = "solid grid\n";
+  const char* gap = tall ? "\n" : " ";
+  for (int k = 0; k < n; ++k) {
+    const std::string x = std::to_string(k);
+    s += std::string("facet") + gap + "normal 0 0 1\n  outer" + gap + "loop\n";
+    s += "    vertex " + x + " 0 0\n    vertex " + x + ".5 1 0\n    vertex " + x + " 1e-3 2\n";
+    s += "  endloop\nendfacet\n";
+  }
+  return s + "endsolid grid\n";
+}
+
+// An ASCII PLY of `n` vertices along x and the n - 2 triangles of a fan over them.
+std::string ascii_ply(int n) {
+  std::string s = "ply\nformat ascii 1.0\ncomment a fan\nelement vertex " + std::to_string(n) +
+                  "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                  "property uchar green\nproperty uchar blue\nelement face " +
+                  std::to_string(n - 2) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int k = 0; k < n; ++k) {
+    s += std::to_string(k) + " " + std::to_string(k % 3) + " 0.25 " + std::to_string(k % 256) +
+         " 7 9\n";
+  }
+  for (int k = 1; k + 1 < n; ++k) {
+    s += "3 0 " + std::to_string(k) + " " + std::to_string(k + 1) + "\n";
+  }
+  return s;
+}
+
+// `text` with the first `word` after byte `after` replaced by `by`.
+std::string replaced(std::string text, std::size_t after, const std::string& word,
+                     const std::string& by) {
+  const std::size_t at = text.find(word, after);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, word.size(), by);
+}
+
+std::string crlf(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  return out;
+}
+
+struct Case {
+  const char* what;
+  std::string bytes;
+  FileFormat format;
+};
+
+std::vector<Case> text_cases() {
+  const std::string stl = ascii_stl(40), tall = ascii_stl(30, true), ply = ascii_ply(60);
+  return {
+      {"STL", stl, FileFormat::Stl},
+      {"STL, a word a line", tall, FileFormat::Stl},
+      {"STL, CRLF and a UTF-8 mark", "\xEF\xBB\xBF" + crlf(stl), FileFormat::Stl},
+      {"STL, no last endsolid", stl.substr(0, stl.rfind("endsolid")), FileFormat::Stl},
+      {"STL, bad number late", replaced(stl, 3000, "0.5", "0.5x"), FileFormat::Stl},
+      {"STL, stray word late", replaced(tall, 2500, "endfacet", "endfacets"), FileFormat::Stl},
+      {"STL, ends in a facet", stl.substr(0, 3001), FileFormat::Stl},
+      {"STL, a NUL late", replaced(stl, 2000, "vertex", std::string("ver\0ex", 6)),
+       FileFormat::Stl},
+      {"STL, a NUL after an error",
+       replaced(replaced(stl, 100, "loop", "lop"), 2000, "vertex", std::string("ver\0ex", 6)),
+       FileFormat::Stl},
+      {"PLY", ply, FileFormat::Ply},
+      {"PLY, text after the data", ply + "trailing words\n", FileFormat::Ply},
+      {"PLY, a UTF-8 mark", "\xEF\xBB\xBF" + ply, FileFormat::Ply},
+      {"PLY, bad number late", replaced(ply, 900, " 7 ", " seven "), FileFormat::Ply},
+      {"PLY, index out of range late", replaced(ply, ply.size() - 30, "3 0 ", "3 60 "),
+       FileFormat::Ply},
+      {"PLY, ends in the faces", ply.substr(0, ply.size() - 10), FileFormat::Ply},
+  };
+}
+
+}  // namespace
+
+// A file read a block of lines at a time gives what its text in memory gives: the mesh, or
+// the error at the same line and column, errors after chunk borders included.
+TEST(StreamedText, SameAsTheTextInMemory) {
+  for (const Case& c : text_cases()) {
+    TEST_CONTEXT(c.what);
+    const auto expected = rt::parse_mesh(c.bytes, c.format, "f");
+    const std::string path =
+        temp_file(c.format == FileFormat::Stl ? "rayterm_text.stl" : "rayterm_text.ply", c.bytes);
+    for (const std::size_t chunk : kChunks) {
+      TEST_CONTEXT("chunks of " << chunk);
+      check_same(streamed(path, c.format, chunk), expected);
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(StreamedText, ExpectedErrors) {
+  const std::string stl = ascii_stl(40);
+  const std::string late = replaced(stl, 3000, "0.5", "0.5x");
+  // The word "30.5x" of facet 30, on its line 4: line 1 + 7 * 30 + 4.
+  const std::size_t at = late.find("30.5x");
+  const std::size_t column = at - late.rfind('\n', at);
+  CHECK_EQ(column, std::size_t{12});
+  CHECK_EQ(error_of(rt::parse_stl(late, "f")), "f:215:12: error: bad number '30.5x'");
+  // A NUL byte anywhere makes the file binary, of the wrong size.
+  const std::string nul = replaced(stl, 2000, "vertex", std::string("ver\0ex", 6));
+  CHECK_EQ(error_of(rt::parse_stl(nul, "f")),
+           "f:1:1: error: at byte 80: the header counts 1981816864 triangles, which take "
+           "99090843284 bytes, but the file has " +
+               std::to_string(nul.size()));
+}
+
+namespace {
+
+// Feeds the FIFO at `path` from a child process: `bytes`, then `filler` over and over until
+// the reader closes its end (when `filler` is not empty).
+pid_t feed(const std::string& path, const std::string& bytes, const std::string& filler) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::signal(SIGPIPE, SIG_IGN);
+  const int fd = ::open(path.c_str(), O_WRONLY);
+  for (bool first = true; fd >= 0 && (first || !filler.empty()); first = false) {
+    const std::string& out = first ? bytes : filler;
+    for (std::size_t at = 0; at < out.size();) {
+      const ssize_t n = ::write(fd, out.data() + at, out.size() - at);
+      if (n <= 0) _exit(0);
+      at += static_cast<std::size_t>(n);
+    }
+  }
+  _exit(0);
+}
+
+std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFormat format,
+                                                const std::string& bytes, const std::string& filler,
+                                                std::size_t chunk, std::uint64_t* read = nullptr) {
+  const std::string path = temp_path(name);
+  std::filesystem::remove(path);
+  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid = feed(path, bytes, filler);
+  auto result = streamed(path, format, chunk, read);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::filesystem::remove(path);
+  return result;
+}
+
+}  // namespace
+
+// From a pipe the text gives what it gives from a file.
+TEST(StreamedText, ThroughAPipe) {
+  for (const Case& c : text_cases()) {
+    TEST_CONTEXT(c.what);
+    const auto expected = rt::parse_mesh(c.bytes, c.format, "f");
+    const char* name = c.format == FileFormat::Stl ? "rayterm_text.stl" : "rayterm_text.ply";
+    for (const std::size_t chunk : {std::size_t{7}, rt::kReadChunkBytes}) {
+      TEST_CONTEXT("chunks of " << chunk);
+      check_same(through_fifo(name, c.format, c.bytes, "", chunk), expected);
+    }
+  }
+}
+
+// Once a file is known to be text, the text caps apply to it: a line past the line cap, or a
+// line past the most lines, stops the reading there.
+TEST(StreamedText, LineCaps) {
+  const std::string long_line = "solid x\nfacet normal 0 0 " + std::string(rt::kMaxLineBytes, '1');
+  const std::string stl = temp_file("rayterm_long.stl", long_line + "\n");
+  std::uint64_t read = 0;
+  CHECK_EQ(error_of(streamed(stl, FileFormat::Stl, 4096, &read)),
+           stl +
+               ":2:1: error: cannot read file: line 2 is longer than 1 MiB, the longest line "
+               "rayterm reads");
+  CHECK(read <= rt::kMaxLineBytes + 4096 + 84);
+  std::filesystem::remove(stl);
+
+  const auto few_lines = [](rt::ReadLimits& limits) { limits.max_lines = 20; };
+  const std::string many = temp_file("rayterm_many.stl", ascii_stl(10));
+  CHECK_EQ(error_of(streamed(many, FileFormat::Stl, 7, few_lines)),
+           many +
+               ":21:1: error: cannot read file: more than 20 lines, the most rayterm reads in "
+               "one file");
+  std::filesystem::remove(many);
+  const std::string ply = temp_file("rayterm_many.ply", ascii_ply(20));
+  CHECK_EQ(error_of(streamed(ply, FileFormat::Ply, 7, few_lines)),
+           ply +
+               ":21:1: error: cannot read file: more than 20 lines, the most rayterm reads in "
+               "one file");
+  // The header's lines count too: 12 lines are a header without its end.
+  CHECK_EQ(error_of(streamed(ply, FileFormat::Ply, 7,
+                             [](rt::ReadLimits& limits) { limits.max_lines = 12; })),
+           ply +
+               ":13:1: error: cannot read file: more than 12 lines, the most rayterm reads in "
+               "one file");
+  // A file shorter than a chunk is read whole at once, under the same caps.
+  std::ofstream(ply, std::ios::binary) << ascii_ply(3) << std::string(rt::kMaxLineBytes + 1, ' ');
+  CHECK_EQ(error_of(streamed(ply, FileFormat::Ply, rt::kReadChunkBytes)),
+           ply +
+               ":18:1: error: cannot read file: line 18 is longer than 1 MiB, the longest line "
+               "rayterm reads");
+  std::filesystem::remove(ply);
+
+  // A binary STL has no lines: 2 MiB without a newline, and 200,000 newlines, read.
+  // (Their floats, 0x61616161 and 0x0A0A0A0A, are in range.)
+  std::string binary = model_bytes::binary_stl("x", {});
+  const std::uint32_t n = 50'000;
+  std::string count;
+  model_bytes::put(count, n);
+  binary.replace(80, 4, count);
+  binary += std::string(50 * n / 2, 'a') + std::string(50 * n / 2, '\n');
+  const std::string bin = temp_file("rayterm_lines.stl", binary);
+  const auto mesh = streamed(bin, FileFormat::Stl, rt::kReadChunkBytes, few_lines);
+  CHECK_EQ(error_of(mesh), std::string("(no error)"));
+  if (const auto* m = std::get_if<MeshData>(&mesh)) CHECK_EQ(m->triangles.size(), std::size_t{n});
+  std::filesystem::remove(bin);
+}
+
+// Line and column numbers stop at INT_MAX rather than overflow.
+TEST(StreamedText, WordReaderNumbersSaturate) {
+  rt::WordReader words("a\n\n\nb c", INT_MAX - 1);
+  const std::optional<rt::Word> a = words.next(), b = words.next(), c = words.next();
+  REQUIRE(a && b && c);
+  CHECK_EQ(a->line, INT_MAX - 1);
+  CHECK_EQ(b->line, INT_MAX);
+  CHECK_EQ(b->column, 1);
+  CHECK_EQ(c->line, INT_MAX);
+  CHECK_EQ(c->column, 3);
+}
