@@ -18,6 +18,9 @@ inline constexpr std::size_t kMaxObjects = 250'000;
 // 10M-triangle scan.
 inline constexpr std::size_t kMaxTriangles = 32'000'000;
 
+// Vertices in one mesh file: as many as its triangle cap (a closed mesh has about half).
+inline constexpr std::size_t kMaxVertices = 32'000'000;
+
 // Groups open inside one another.
 inline constexpr std::size_t kMaxNestingDepth = 1'000;
 
@@ -29,6 +32,10 @@ inline constexpr std::size_t kMaxConcaveFaceCorners = 4096;
 // The messages of the caps, the same wherever a cap is checked.
 inline std::string too_many_triangles_message(std::string_view where) {
   return "more than " + std::to_string(kMaxTriangles) + " triangles " + std::string(where) +
+         ", the most rayterm reads";
+}
+inline std::string too_many_vertices_message(std::string_view where) {
+  return "more than " + std::to_string(kMaxVertices) + " vertices " + std::string(where) +
          ", the most rayterm reads";
 }
 

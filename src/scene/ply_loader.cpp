@@ -712,6 +712,10 @@ std::optional<ParseError> PlyMesh::face(const Element& e, int indices,
     }
     std::uint64_t n = 0;
     if (auto err = list_count(p, n)) return err;
+    // A polygon of n corners is n - 2 triangles: one over the cap is refused before its
+    // corners are held.
+    if (static_cast<int>(i) == indices && n > 2 && mesh_.triangles.size() + (n - 2) > kMaxTriangles)
+      return in_.error(too_many_triangles_message("in one mesh"));
     if (static_cast<int>(i) == indices) corners.clear();
     for (; n > 0; --n) {
       if (auto err = in_.value(p.type, v)) return err;
@@ -733,6 +737,8 @@ std::optional<ParseError> PlyMesh::face(const Element& e, int indices,
 }
 
 std::optional<ParseError> PlyMesh::skip(const Element& e) {
+  // Records of no property take no bytes: however many, there is nothing to read.
+  if (e.properties.empty()) return std::nullopt;
   double ignored = 0;
   for (std::uint64_t k = 0; k < e.count; ++k) {
     for (const Property& p : e.properties) {
@@ -770,11 +776,15 @@ std::optional<ParseError> PlyMesh::finish(const Element& faces) {
 // file is refused before room is made for it, at the byte where reading would have stopped.
 std::optional<ParseError> check_header(const Header& h, std::size_t start,
                                        std::optional<std::uint64_t> size, const std::string& file) {
-  const auto faces = std::find_if(h.elements.begin(), h.elements.end(),
-                                  [](const Element& e) { return e.name == "face"; });
-  if (faces != h.elements.end() && faces->count > kMaxTriangles) {
-    return ParseError{{file, faces->line, faces->count_column},
-                      too_many_triangles_message("in one mesh")};
+  // The elements read into the mesh are the first of each name; the caps, in header order.
+  bool vertices = false, faces = false;
+  for (const Element& e : h.elements) {
+    if (e.name == "vertex" && !std::exchange(vertices, true) && e.count > kMaxVertices) {
+      return ParseError{{file, e.line, e.count_column}, too_many_vertices_message("in one mesh")};
+    }
+    if (e.name == "face" && !std::exchange(faces, true) && e.count > kMaxTriangles) {
+      return ParseError{{file, e.line, e.count_column}, too_many_triangles_message("in one mesh")};
+    }
   }
   if (!size || h.format == PlyFormat::Ascii) return std::nullopt;
   std::uint64_t at = start;

@@ -33,11 +33,13 @@ namespace rt {
 std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name);
 
 // The PLY file `in`, parsed as parse_ply does, but its header is read first and checked (the
-// face count against the cap, and for a regular file the fixed-size records against its size:
-// "the file ends inside the data" at the byte where the reading would stop) before the data
-// is read; binary data is read a chunk at a time, and ASCII data a block of lines at a time
-// under the text caps, never held whole (bytes after the data are not read). An error of the
-// reading itself is in.error(), returned as it is. The header must end within 1 MiB.
+// vertex and face counts against their caps, and for a regular file the fixed-size records
+// against its size: "the file ends inside the data" at the byte where the reading would
+// stop) before the data is read; a face's list of more corners than the triangle cap allows
+// is refused at its count. Binary data is read a chunk at a time, and ASCII data a block of
+// lines at a time under the text caps, never held whole (bytes after the data are not read).
+// An error of the reading itself is in.error(), returned as it is. The header must end
+// within 1 MiB.
 std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string& file_name);
 
 }  // namespace rt

@@ -622,7 +622,7 @@ TEST(Streamed, HeaderFirstRefusals) {
   std::filesystem::remove(short_stl);
 
   const std::string head =
-      "ply\nformat binary_little_endian 1.0\nelement vertex 40000000\nproperty float x\n"
+      "ply\nformat binary_little_endian 1.0\nelement vertex 30000000\nproperty float x\n"
       "property float y\nproperty float z\nelement face 33000000\n"
       "property list uchar int vertex_indices\nend_header\n";
   const std::string many_faces = temp_file("rayterm_faces.ply", head + std::string(10, '\0'));
@@ -631,7 +631,8 @@ TEST(Streamed, HeaderFirstRefusals) {
            "f:7:14: error: more than 32000000 triangles in one mesh, the most rayterm reads");
   CHECK(read <= head.size() + 64);
   std::filesystem::remove(many_faces);
-  // 40M vertices of 12 bytes in 10 bytes: where the value-by-value reading would stop.
+  // 30M vertices (under the vertex cap) of 12 bytes in 10 bytes: where the value-by-value
+  // reading would stop.
   std::string few = head;
   few.replace(few.find("33000000"), 8, "1");
   const std::string short_ply = temp_file("rayterm_short.ply", few + std::string(10, '\0'));

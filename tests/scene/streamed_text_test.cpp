@@ -1,6 +1,7 @@
 // Tests of ASCII STL and ASCII PLY read a block of lines at a time (stl_loader, ply_loader,
 // block_words.h): the same mesh and the same errors, at the same line and column, as their
-// text in memory at every chunk size; and the text caps once a file is known to be text.
+// text in memory at every chunk size; the text caps once a file is known to be text; and the
+// vertex and list caps, checked before room is made.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -315,4 +316,83 @@ TEST(StreamedText, WordReaderNumbersSaturate) {
   CHECK_EQ(b->column, 1);
   CHECK_EQ(c->line, INT_MAX);
   CHECK_EQ(c->column, 3);
+}
+
+namespace {
+
+const std::string kBinaryVertices =
+    "ply\nformat binary_little_endian 1.0\nelement vertex N\nproperty float x\n"
+    "property float y\nproperty float z\nelement face 1\n"
+    "property list uchar int vertex_indices\nend_header\n";
+const std::string kAsciiVertices =
+    "ply\nformat ascii 1.0\nelement vertex N\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+std::string with_count(const std::string& head, const std::string& n) {
+  return replaced(head, 0, "vertex N", "vertex " + n);
+}
+
+}  // namespace
+
+// A vertex count over the cap is refused at the header's count, before room is made or the
+// data read: from a file, a pipe, or a pipe of endless data.
+TEST(StreamedText, VertexCap) {
+  const std::string message =
+      "f:3:16: error: more than 32000000 vertices in one mesh, the most rayterm reads";
+  for (const std::string& head : {kBinaryVertices, kAsciiVertices}) {
+    TEST_CONTEXT(head.substr(4, 20));
+    const std::string over = with_count(head, "32000001");
+    CHECK_EQ(error_of(rt::parse_ply(over + "0 0 0\n", "f")), message);
+    const std::string path = temp_file("rayterm_vertices.ply", over + "0 0 0\n");
+    std::uint64_t read = 0;
+    CHECK_EQ(error_of(streamed(path, FileFormat::Ply, 64, &read)), message);
+    CHECK(read <= over.size() + 64);
+    std::filesystem::remove(path);
+    const std::string most = with_count(head, "2147483647");
+    for (const std::string& filler : {std::string(4096, '\0'), std::string("1 2 3\n")}) {
+      read = 0;
+      CHECK_EQ(error_of(through_fifo("rayterm_vertices.ply", FileFormat::Ply, most, filler,
+                                     rt::kReadChunkBytes, &read)),
+               message);
+      CHECK(read <= most.size() + rt::kReadChunkBytes);
+    }
+  }
+  // At the cap, a file too small for its vertices: binary refused at the byte where the
+  // reading would stop, before the data is read; ASCII where its text ends.
+  const std::string binary = with_count(kBinaryVertices, "32000000");
+  const std::string small = temp_file("rayterm_small.ply", binary + std::string(30, '\0'));
+  std::uint64_t read = 0;
+  CHECK_EQ(error_of(streamed(small, FileFormat::Ply, 64, &read)),
+           "f:1:1: error: at byte " + std::to_string(binary.size() + 28) +
+               ": the file ends inside the data");
+  CHECK(read <= binary.size() + 64);
+  const std::string ascii = with_count(kAsciiVertices, "32000000");
+  std::ofstream(small, std::ios::binary) << ascii << "0 0 0\n1 0 0\n";
+  CHECK_EQ(error_of(streamed(small, FileFormat::Ply, 64)),
+           "f:12:1: error: the file ends inside the data");
+  std::filesystem::remove(small);
+}
+
+// A face's list of more corners than the triangle cap allows is refused at its count, before
+// its corners are held; records of no property cost nothing, however many.
+TEST(StreamedText, ListAndElementCaps) {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement nothing 4294967295\nelement face 1\n"
+      "property list uint uint vertex_indices\nend_header\n";
+  const std::size_t data = ply.size();
+  for (int k = 0; k < 9; ++k) model_bytes::put(ply, k == 3 || k == 7 ? 1.0f : 0.0f);
+  model_bytes::put(ply, std::uint32_t{4'000'000'000});
+  CHECK_EQ(error_of(rt::parse_ply(ply + std::string(64, '\0'), "f")),
+           "f:1:1: error: at byte " + std::to_string(data + 36) +
+               ": more than 32000000 triangles in one mesh, the most rayterm reads");
+  const std::string path = temp_file("rayterm_list.ply", ply);
+  CHECK_EQ(error_of(streamed(path, FileFormat::Ply, 64)),
+           "f:1:1: error: at byte " + std::to_string(data + 36) +
+               ": more than 32000000 triangles in one mesh, the most rayterm reads");
+  CHECK_EQ(error_of(through_fifo("rayterm_list.ply", FileFormat::Ply, ply, std::string(4096, '\1'),
+                                 rt::kReadChunkBytes)),
+           "f:1:1: error: at byte " + std::to_string(data + 36) +
+               ": more than 32000000 triangles in one mesh, the most rayterm reads");
+  std::filesystem::remove(path);
 }
