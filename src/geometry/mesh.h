@@ -113,6 +113,7 @@ class Mesh final : public Shape {
 
   const MeshData& data() const { return data_; }
   std::size_t triangle_count() const override { return data_.triangles.size(); }
+  std::size_t vertex_count() const override { return data_.positions.size(); }
   const Bvh& bvh() const { return bvh_; }
   std::size_t degenerate_count() const { return degenerate_; }
   // How long the constructor took to build the BVH (for `render --stats`).

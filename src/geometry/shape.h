@@ -70,6 +70,9 @@ class Shape {
   virtual std::chrono::nanoseconds build_time() const { return std::chrono::nanoseconds{0}; }
   // How many triangles the shape holds (a mesh's), for the scene's cap; zero for the others.
   virtual std::size_t triangle_count() const { return 0; }
+  // How many vertices the shape holds (a mesh's positions), for the scene's cap; zero for
+  // the others.
+  virtual std::size_t vertex_count() const { return 0; }
   // The intersection's working in the handout's names (geometry/working.h), for `rayterm
   // explain`. The default lists only intersect()'s answer; each quadric and flat shape
   // overrides it beside its intersect().

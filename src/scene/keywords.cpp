@@ -368,7 +368,7 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
   const std::string what = "mesh file '" + path.string() + "'";
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
-  // STL and PLY by name: header first, never held whole.
+  // STL, PLY and OBJ by name: read a chunk at a time, never held whole.
   bool read_failed = false;
   if (auto streamed = load_streamed_mesh_file(path.string(), what, progress, read_failed)) {
     if (auto* e = std::get_if<ParseError>(&*streamed)) {

@@ -18,8 +18,15 @@ inline constexpr std::size_t kMaxObjects = 250'000;
 // 10M-triangle scan.
 inline constexpr std::size_t kMaxTriangles = 32'000'000;
 
-// Vertices in one mesh file: as many as its triangle cap (a closed mesh has about half).
+// Vertices (`v`) of one mesh file, and its normals (`vn`) apart: a closed mesh has about half as
+// many vertices as triangles, so a 32M-triangle one needs 16M; a vertex takes 24 B (48 B with
+// a colour), so a mesh at the cap holds 0.8 GB of positions.
 inline constexpr std::size_t kMaxVertices = 32'000'000;
+
+// Vertices of all the meshes of a scene together: an STL lists three per triangle, so this
+// is what the triangle cap lets unwelded STL meshes hold; it also bounds a scene of many
+// OBJ files that list vertices but few faces.
+inline constexpr std::size_t kMaxSceneVertices = 3 * kMaxTriangles;
 
 // Groups open inside one another.
 inline constexpr std::size_t kMaxNestingDepth = 1'000;
@@ -30,13 +37,19 @@ inline constexpr std::size_t kMaxNestingDepth = 1'000;
 inline constexpr std::size_t kMaxConcaveFaceCorners = 4096;
 
 // The messages of the caps, the same wherever a cap is checked.
-inline std::string too_many_triangles_message(std::string_view where) {
-  return "more than " + std::to_string(kMaxTriangles) + " triangles " + std::string(where) +
+inline std::string too_many_triangles_message(std::string_view where,
+                                              std::size_t cap = kMaxTriangles) {
+  return "more than " + std::to_string(cap) + " triangles " + std::string(where) +
+         ", the most rayterm reads";
+}
+// `what` is "vertices" or "normals"; `cap` the cap passed (a test may make it small).
+inline std::string too_many_vertices_message(std::string_view what, std::string_view where,
+                                             std::size_t cap = kMaxVertices) {
+  return "more than " + std::to_string(cap) + " " + std::string(what) + " " + std::string(where) +
          ", the most rayterm reads";
 }
 inline std::string too_many_vertices_message(std::string_view where) {
-  return "more than " + std::to_string(kMaxVertices) + " vertices " + std::string(where) +
-         ", the most rayterm reads";
+  return too_many_vertices_message("vertices", where);
 }
 
 }  // namespace rt

@@ -4,12 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <filesystem>
 #include <unordered_map>
 #include <utility>
 
 #include "scene/keywords.h"
-#include "scene/limits.h"
 #include "scene/obj_loader.h"
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
@@ -131,56 +129,24 @@ std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileF
   return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
 }
 
-namespace {
-
-// An OBJ regular file: counted a chunk at a time first (ObjCounter), so that one over the
-// triangle cap is refused without being held, then read whole and parsed with exact room.
-std::variant<MeshFile, ParseError> load_counted_obj(const std::string& path, std::string_view what,
-                                                    const ReadProgress& progress,
-                                                    bool& read_failed) {
-  read_failed = true;
-  const ReadLimits limits = read_limits(path);
-  auto opened = SourceStream::open(path, what, limits);
-  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
-  SourceStream& in = std::get<SourceStream>(opened);
-  ObjCounter counter(kMaxTriangles);
-  std::string piece;
-  do {
-    piece.clear();
-    in.read(piece, in.chunk_bytes());
-    if (in.error()) return *in.error();
-    counter.add(piece);
-  } while (!piece.empty() && !counter.over_cap);
-  counter.finish();
-  if (const auto& at = counter.over_cap) {
-    read_failed = false;
-    return ParseError{{path, at->line, at->column}, too_many_triangles_message("in one mesh")};
-  }
-  auto text = read_source_file(path, what, limits, progress);
-  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
-  read_failed = false;
-  auto obj = parse_obj_model(std::get<std::string>(text), path, &counter);
-  if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
-  ObjModel& m = std::get<ObjModel>(obj);
-  return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
-                  std::move(m.warnings)};
-}
-
-}  // namespace
-
 std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
     const std::string& path, std::string_view what, const ReadProgress& progress,
     bool& read_failed) {
   const std::optional<FileFormat> format = format_from_name(path);
-  std::error_code ignored;
-  if (format == FileFormat::Obj && std::filesystem::is_regular_file(path, ignored)) {
-    return load_counted_obj(path, what, progress, read_failed);
+  if (format != FileFormat::Obj && format != FileFormat::Stl && format != FileFormat::Ply) {
+    return std::nullopt;
   }
-  if (format != FileFormat::Stl && format != FileFormat::Ply) return std::nullopt;
   read_failed = true;
   auto opened = SourceStream::open(path, what, read_limits(path), progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
   SourceStream& in = std::get<SourceStream>(opened);
+  if (format == FileFormat::Obj) {
+    auto obj = load_obj(in, path, {}, &read_failed);
+    if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
+    ObjModel& m = std::get<ObjModel>(obj);
+    return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
+                    std::move(m.warnings)};
+  }
   auto mesh = format == FileFormat::Stl ? load_stl(in, path) : load_ply(in, path);
   read_failed = in.error().has_value();
   if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);

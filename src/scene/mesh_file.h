@@ -58,14 +58,14 @@ struct MeshFile {
 std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileFormat format,
                                                    const std::string& file_name);
 
-// The mesh file at `path` when its name says STL or PLY (format_from_name), read header
-// first and a chunk at a time (load_stl, load_ply), so that a device, a pipe or a large file
-// refused by its header is never read whole; when it says OBJ and it is a regular file,
-// counted a chunk at a time before it is read (a file over the triangle cap is refused
-// unheld, a valid one parsed with exact room). nullopt for any other name or an OBJ pipe,
-// read whole by the caller. `what` and `progress` as for read_source_file. `read_failed` tells an
-// error of the reading (cannot open, cannot read, a cap of source_file.h), which a caller may
-// report elsewhere, from an error inside the file.
+// The mesh file at `path` when its name says STL, PLY or OBJ (format_from_name), read a chunk
+// at a time and never held whole, so that a device, a pipe or a large file over a cap is
+// refused unheld: STL and PLY header first (load_stl, load_ply); OBJ a block of lines at a
+// time (load_obj), a regular file counted first (one over a cap is refused before any room is
+// made, a valid one parsed with exact room). nullopt for any other name, read whole by the
+// caller. `what` and `progress` as for read_source_file. `read_failed` tells an error of the
+// reading (cannot open, cannot read, a cap of source_file.h), which a caller may report
+// elsewhere, from an error inside the file.
 std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
     const std::string& path, std::string_view what, const ReadProgress& progress,
     bool& read_failed);

@@ -198,7 +198,7 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
                                                     const ModelOptions& options,
                                                     std::vector<ParseError>* warnings) {
   const ReadProgress progress = options.progress ? options.progress(path) : ReadProgress{};
-  // STL and PLY by name: header first, never held whole.
+  // STL, PLY and OBJ by name: read a chunk at a time, never held whole.
   bool read_failed = false;
   if (auto streamed = load_streamed_mesh_file(path, "file", progress, read_failed)) {
     if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);

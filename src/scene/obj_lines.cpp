@@ -1,21 +1,21 @@
 // Physical lines into statements of words, for OBJ and MTL.
 #include "scene/obj_lines.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace rt {
 
 namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-}  // namespace
-
-std::optional<ParseError> for_each_obj_statement(
-    std::string_view text,
-    const std::function<std::optional<ParseError>(const ObjStatement&)>& each) {
-  // A UTF-8 byte order mark is not part of the first statement.
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  ObjStatement words;
-  int line_no = 0;
+// The statements of one block of whole lines whose first line is `first_line`; `words` is
+// empty between statements. A line continued at the block's end (only at the file's end)
+// ends its statement there.
+std::optional<ParseError> block_statements(std::string_view text, int first_line,
+                                           ObjStatement& words, const ObjStatementFn& each) {
+  int line_no = first_line - 1;
   std::size_t pos = 0;
   while (pos < text.size()) {
     // An empty line between statements, the commonest blank one, without a search.
@@ -57,6 +57,27 @@ std::optional<ParseError> for_each_obj_statement(
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ParseError> for_each_obj_statement(LineBlocks& blocks, const ObjStatementFn& each) {
+  ObjStatement words;
+  bool first = true;
+  for (auto block = blocks.next(); block; block = blocks.next()) {
+    std::string_view text = *block;
+    // A UTF-8 byte order mark is not part of the first statement.
+    if (first && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+    first = false;
+    if (auto err = block_statements(text, blocks.first_line(), words, each)) return err;
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> for_each_obj_statement(std::string_view text,
+                                                 const ObjStatementFn& each) {
+  LineBlocks blocks(text);
+  return for_each_obj_statement(blocks, each);
 }
 
 void ObjCounter::add(std::string_view piece) {
@@ -113,13 +134,23 @@ void ObjCounter::line(std::string_view text) {
 void ObjCounter::end_statement() {
   if (words_ == 0) return;
   // Only what the parser could accept makes room: a bare `v` (2 bytes) must not reserve 24.
+  std::string over;
   if (keyword_ == "v" && words_ >= 4) {
-    ++positions;
+    if (++positions > max_vertices_) {
+      over = too_many_vertices_message("vertices", "in one mesh", max_vertices_);
+    }
   } else if (keyword_ == "vn" && words_ >= 4) {
-    ++normals;
+    if (++normals > max_vertices_) {
+      over = too_many_vertices_message("normals", "in one mesh", max_vertices_);
+    }
   } else if (keyword_ == "f" && words_ >= 4) {
     triangles += words_ - 3;
-    if (!over_cap && triangles > max_triangles_) over_cap = keyword_at_;
+    if (triangles > max_triangles_)
+      over = too_many_triangles_message("in one mesh", max_triangles_);
+  }
+  if (!over_cap && !over.empty()) {
+    over_cap = keyword_at_;
+    over_cap_message = std::move(over);
   }
   words_ = 0;
 }

@@ -10,12 +10,15 @@
 #include <string_view>
 #include <vector>
 
+#include "scene/limits.h"
+#include "scene/line_blocks.h"
 #include "scene/source_location.h"
 
 namespace rt {
 
 // A word of a statement and where it starts. Words never span physical lines, so a view
-// into the text is enough.
+// into the text is enough; it lasts only as long as the statement's call (a block of a
+// stream is gone after it), so anything kept is copied.
 struct ObjWord {
   std::string_view text;
   int line = 0;
@@ -24,11 +27,15 @@ struct ObjWord {
 
 using ObjStatement = std::vector<ObjWord>;
 
+using ObjStatementFn = std::function<std::optional<ParseError>(const ObjStatement&)>;
+
 // Calls `each` with the words of every statement (never empty) in order, and stops at the
-// first error it returns.
-std::optional<ParseError> for_each_obj_statement(
-    std::string_view text,
-    const std::function<std::optional<ParseError>(const ObjStatement&)>& each);
+// first error it returns. The blocks of a stream must be read with LineBlocks::Joins::
+// Backslash, so that no statement spans two blocks; line numbers run on from block to block.
+// A reading error ends the statements too: the caller checks blocks.error().
+std::optional<ParseError> for_each_obj_statement(LineBlocks& blocks, const ObjStatementFn& each);
+// The same over text in memory (LineBlocks' in-memory form: one code path).
+std::optional<ParseError> for_each_obj_statement(std::string_view text, const ObjStatementFn& each);
 
 // The words after the keyword as the file spells them: a name that may hold spaces
 // (`newmtl my red`, `usemtl my red`). Blanks between words on one line are kept as written;
@@ -37,25 +44,29 @@ std::string rest_of_statement(const ObjStatement& words);
 
 // A cheap pass over OBJ text before it is parsed, by the rules above but without reading a
 // number: how many `v` and `vn` statements there are and how many triangles the `f` ones
-// make (n - 2 for n corners), to size the mesh's vectors exactly; and the first face at
-// which the triangles pass `max_triangles`, where the parser would refuse the file. The
-// text may come in pieces split anywhere (add each, then finish()).
+// make (n - 2 for n corners), to size the mesh's vectors exactly; and the first statement at
+// which the triangles pass `max_triangles`, or the vertices or the normals pass
+// `max_vertices`, where the parser would refuse the file. The text may come in pieces split
+// anywhere (add each, then finish()).
 class ObjCounter {
  public:
-  explicit ObjCounter(std::size_t max_triangles) : max_triangles_(max_triangles) {}
+  explicit ObjCounter(std::size_t max_triangles, std::size_t max_vertices = kMaxVertices)
+      : max_triangles_(max_triangles), max_vertices_(max_vertices) {}
   void add(std::string_view piece);
   void finish();
 
   std::size_t positions = 0;
   std::size_t normals = 0;
   std::size_t triangles = 0;
-  std::optional<SourceLocation> over_cap;  // the `f` of that face (file left empty)
+  std::optional<SourceLocation> over_cap;  // the keyword of that statement (file left empty)
+  std::string over_cap_message;            // the parser's words for it
 
  private:
   void line(std::string_view text);
   void end_statement();
 
   std::size_t max_triangles_;
+  std::size_t max_vertices_;
   std::string carry_;  // the piece of a line not ended yet
   int line_no_ = 0;
   std::string keyword_;

@@ -187,9 +187,11 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
 
 class ObjParser {
  public:
-  explicit ObjParser(const std::string& file_name) : file_(file_name) {}
+  ObjParser(const std::string& file_name, const ObjCaps& caps) : file_(file_name), caps_(caps) {}
 
-  std::optional<ParseError> run(std::string_view text, const ObjCounter* counted);
+  // The statements of `blocks`; `counted` (if the text was counted first) gives each vector
+  // its room, bounded by the text's `bytes`.
+  std::optional<ParseError> run(LineBlocks& blocks, const ObjCounter* counted, std::uint64_t bytes);
   ObjModel take() { return std::move(model_); }
 
  private:
@@ -219,6 +221,7 @@ class ObjParser {
                            const std::string& name);
 
   std::string file_;
+  ObjCaps caps_;
   ObjModel model_;
   std::size_t texcoords_ = 0;
   std::uint32_t part_ = 0;
@@ -229,24 +232,24 @@ class ObjParser {
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
-std::optional<ParseError> ObjParser::run(std::string_view text, const ObjCounter* counted) {
-  ObjCounter own(kMaxTriangles);
-  if (!counted) {
-    own.add(text);
-    own.finish();
-    counted = &own;
+std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter* counted,
+                                         std::uint64_t bytes) {
+  if (counted) {
+    if (const auto& at = counted->over_cap) {
+      return error_at(at->line, at->column, counted->over_cap_message);
+    }
+    // A vertex or normal statement takes at least 8 bytes ("v 1 2 3" and its newline), so the
+    // room is bounded by the text even if the file changed between counting and reading.
+    const std::uint64_t most = bytes / 8 + 1;
+    const auto room = [most](std::size_t n) {
+      return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
+    };
+    model_.mesh.positions.reserve(room(counted->positions));
+    model_.mesh.normals.reserve(room(counted->normals));
+    model_.mesh.triangles.reserve(counted->triangles);  // at most the cap
   }
-  if (const auto& at = counted->over_cap) {
-    return error_at(at->line, at->column, too_many_triangles_message("in one mesh"));
-  }
-  // A vertex or normal statement takes at least 8 bytes ("v 1 2 3" and its newline), so the
-  // room is bounded by the text even if the file changed between counting and reading.
-  const std::size_t most = (text.size() + 1) / 8;
-  model_.mesh.positions.reserve(std::min(counted->positions, most));
-  model_.mesh.normals.reserve(std::min(counted->normals, most));
-  model_.mesh.triangles.reserve(counted->triangles);
   if (auto err = for_each_obj_statement(
-          text, [this](const ObjStatement& words) { return statement(words); })) {
+          blocks, [this](const ObjStatement& words) { return statement(words); })) {
     return err;
   }
   // Each material name with the .mtl block that defines it, if one does.
@@ -265,6 +268,10 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
     if (words.size() != 4) {
       return error_at(
           words[0], "a normal needs 3 numbers (vn x y z), got " + std::to_string(words.size() - 1));
+    }
+    if (model_.mesh.normals.size() >= caps_.vertices) {
+      return error_at(words[0],
+                      too_many_vertices_message("normals", "in one mesh", caps_.vertices));
     }
     Vec3 n;
     for (int i = 0; i < 3; ++i) {
@@ -335,6 +342,9 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
   if (words.size() < 4) {
     return error_at(words[0],
                     "a vertex needs 3 numbers (v x y z), got " + std::to_string(words.size() - 1));
+  }
+  if (model_.mesh.positions.size() >= caps_.vertices) {
+    return error_at(words[0], too_many_vertices_message("vertices", "in one mesh", caps_.vertices));
   }
   Point3 p;
   for (int i = 0; i < 3; ++i) {
@@ -438,8 +448,8 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   }
   // The caps, before any triangle is made: the mesh's size, and the size of a face that
   // needs ear clipping (quadratic in its corners).
-  if (model_.mesh.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
-    return error_at(words[0], too_many_triangles_message("in one mesh"));
+  if (model_.mesh.triangles.size() + (corners.size() - 2) > caps_.triangles) {
+    return error_at(words[0], too_many_triangles_message("in one mesh", caps_.triangles));
   }
   const auto triangles = triangulate(model_.mesh.positions, corners, kMaxConcaveFaceCorners);
   if (!triangles) {
@@ -515,9 +525,52 @@ std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
 
 std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
                                                    const std::string& file_name,
-                                                   const ObjCounter* counted) {
-  ObjParser parser(file_name);
-  if (auto err = parser.run(text, counted)) return *err;
+                                                   const ObjCaps& caps) {
+  ObjCounter counter(caps.triangles, caps.vertices);
+  counter.add(text);
+  counter.finish();
+  LineBlocks blocks(text);
+  ObjParser parser(file_name, caps);
+  if (auto err = parser.run(blocks, &counter, text.size())) return *err;
+  return parser.take();
+}
+
+namespace {
+
+// The counting pass over a stream, a chunk at a time, stopping at the first cap passed; an
+// error is the reading's.
+std::optional<ParseError> count_obj(SourceStream& in, ObjCounter& counter) {
+  std::string piece;
+  do {
+    piece.clear();
+    in.read(piece, in.chunk_bytes());
+    if (in.error()) return *in.error();
+    counter.add(piece);
+  } while (!piece.empty() && !counter.over_cap);
+  counter.finish();
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string& path,
+                                            const ObjCaps& caps, bool* read_failed) {
+  bool failed = false;
+  if (!read_failed) read_failed = &failed;
+  *read_failed = true;
+  // A regular file: counted first, then read again from its start.
+  std::optional<ObjCounter> counter;
+  if (in.size() && in.bytes_read() == 0) {
+    counter.emplace(caps.triangles, caps.vertices);
+    if (auto err = count_obj(in, *counter)) return *err;
+    if (!counter->over_cap && !in.rewind()) return *in.error();
+  }
+  ObjParser parser(path, caps);
+  LineBlocks blocks(in, LineBlocks::Joins::Backslash);
+  auto err = parser.run(blocks, counter ? &*counter : nullptr, in.size().value_or(0));
+  if (blocks.error()) return *blocks.error();
+  *read_failed = false;
+  if (err) return *err;
   return parser.take();
 }
 
@@ -528,9 +581,11 @@ std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::s
 }
 
 std::variant<MeshData, ParseError> load_obj(const std::string& path) {
-  std::variant<std::string, ParseError> text = read_source_file(path, "mesh file '" + path + "'");
-  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
-  return parse_obj(std::get<std::string>(text), path);
+  auto opened = SourceStream::open(path, "mesh file '" + path + "'");
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  auto model = load_obj(std::get<SourceStream>(opened), path);
+  if (auto* e = std::get_if<ParseError>(&model)) return std::move(*e);
+  return std::move(std::get<ObjModel>(model).mesh);
 }
 
 }  // namespace rt

@@ -29,15 +29,18 @@
 // Errors are located at the offending token's line and 1-based byte column.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
-#include <optional>
 #include <variant>
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "scene/limits.h"
 #include "scene/mtl_loader.h"
 #include "scene/obj_lines.h"
+#include "scene/source_file.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -54,20 +57,36 @@ struct ObjModel {
   std::vector<ParseError> warnings;
 };
 
+// The caps an OBJ is read under (scene/limits.h); tests make them small.
+struct ObjCaps {
+  std::size_t triangles = kMaxTriangles;
+  std::size_t vertices = kMaxVertices;  // `v` statements, and `vn` ones apart
+};
+
 // Parses OBJ text and reads the .mtl files it names (relative to `file_name`'s folder);
 // `file_name` is also the file named in error and warning locations. The text is counted
-// first (ObjCounter, unless `counted` has done it as the file was read): a file of more than
-// kMaxTriangles triangles is refused at the face that passes it before anything is parsed,
-// and the mesh's vectors get their exact room.
+// first (ObjCounter): a file over a cap is refused at the statement that passes it before
+// anything is parsed, and the mesh's vectors get their exact room.
 std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
                                                    const std::string& file_name,
-                                                   const ObjCounter* counted = nullptr);
+                                                   const ObjCaps& caps = {});
+
+// The OBJ file being read by `in` (its limits must have a line cap), parsed a block of lines
+// at a time (LineBlocks) and never held whole, by the same code as parse_obj_model. A
+// regular file not read from yet is counted first, a chunk at a time, then read again: one
+// over a cap is refused unheld, a valid one parsed with exact room. A pipe or a device is
+// parsed in one pass, its vectors growing, and refused at the statement that passes a cap.
+// `read_failed`, when given, tells an error of the reading (a cap of source_file.h, the
+// system's reason, a foreign byte-order mark) from an error inside the file.
+std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string& path,
+                                            const ObjCaps& caps = {}, bool* read_failed = nullptr);
 
 // The mesh of parse_obj_model, its materials and warnings dropped.
 std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::string& file_name);
 
-// Reads and parses the file at `path` (used as given, and as the file name in errors). A file
-// that cannot be read is a ParseError at 1:1 of that path, worded by read_source_file.
+// Reads and parses the file at `path` (used as given, and as the file name in errors), as the
+// load_obj above. A file that cannot be read is a ParseError at 1:1 of that path, worded by
+// read_source_file.
 std::variant<MeshData, ParseError> load_obj(const std::string& path);
 
 }  // namespace rt

@@ -154,6 +154,11 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
     if (triangles_ > kMaxTriangles) {
       return s.error(s.keyword, too_many_triangles_message("in one scene"));
     }
+    vertices_ += shape->vertex_count();
+    if (vertices_ > kMaxSceneVertices) {
+      return s.error(s.keyword,
+                     too_many_vertices_message("vertices", "in one scene", kMaxSceneVertices));
+    }
   }
   SceneNode node;
   node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;

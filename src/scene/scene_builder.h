@@ -91,6 +91,7 @@ class SceneBuilder {
   std::vector<OpenGroup> open_groups_;
   Transform last_world_;  // world_from_node of the node added last
   std::size_t triangles_ = 0;  // in all the meshes so far
+  std::size_t vertices_ = 0;   // their positions
   bool any_light_line_ = false;
 };
 

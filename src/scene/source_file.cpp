@@ -178,6 +178,21 @@ bool SourceStream::count_lines(std::string_view read) {
   return count(read.data(), read.size());
 }
 
+bool SourceStream::rewind() {
+  if (!size_ || error_) return false;
+  errno = 0;
+  if (std::fseek(file_.get(), 0, SEEK_SET) != 0) {
+    error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
+    return false;
+  }
+  std::clearerr(file_.get());
+  done_ = 0;
+  line_ = 1;
+  line_length_ = 0;
+  ended_ = false;
+  return true;
+}
+
 bool SourceStream::read_rest(std::string& out) {
   // A file of known size gets its room at once, so the text is not copied as it grows; the
   // room includes the last read, which finds its end.

@@ -98,6 +98,10 @@ class SourceStream {
   // knows it is text: `read` (every byte read so far, after a byte-order mark) is counted
   // first, then each chunk as it comes. False when a cap is passed already (see error()).
   bool count_lines(std::string_view read);
+  // Back to the first byte of a regular file, for a second pass over it (a count, then the
+  // parse): the caps and the progress start again. False for a pipe or a device (nothing
+  // done), after an error, or when the system cannot seek (then error() says why).
+  bool rewind();
 
   // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
   // long at its line), or the system's reason. nullopt while the reading goes well.

@@ -1,0 +1,265 @@
+// Tests of load_obj over a stream (src/scene/obj_loader.cpp, obj_lines.cpp): a regular file
+// (counted, then parsed again from its start) and a FIFO (parsed in one pass) give what
+// parse_obj_model gives for the same text in memory, at every chunk size, and both are
+// refused at the statement that passes a cap.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <variant>
+
+#include "harness/test.h"
+#include "scene/mesh_file.h"
+#include "scene/obj_loader.h"
+#include "scene/source_file.h"
+
+namespace {
+
+using rt::ParseError;
+
+// Everything a load gives, as text, so two loads compare with one CHECK_EQ that prints both.
+std::string dump(const std::variant<rt::ObjModel, ParseError>& result) {
+  if (const auto* e = std::get_if<ParseError>(&result)) return "error " + e->to_string();
+  const rt::ObjModel& m = std::get<rt::ObjModel>(result);
+  std::ostringstream out;
+  out.precision(17);
+  for (const rt::Point3& p : m.mesh.positions)
+    out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  for (const rt::Vec3& n : m.mesh.normals) out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+  for (const rt::Color& c : m.mesh.colors) out << "c " << c.x << ' ' << c.y << ' ' << c.z << '\n';
+  for (const rt::MeshTriangle& t : m.mesh.triangles) {
+    out << "f";
+    for (int k = 0; k < 3; ++k) out << ' ' << t.v[k] << '/' << t.n[k];
+    out << " part " << t.part << " material " << t.material << '\n';
+  }
+  for (const std::string& name : m.mesh.part_names) out << "part '" << name << "'\n";
+  for (const std::string& name : m.mesh.material_names) out << "material '" << name << "'\n";
+  for (const auto& mtl : m.materials) out << "mtl " << (mtl ? mtl->name : "-") << '\n';
+  for (const rt::SourceLocation& at : m.first_use)
+    out << "use " << at.line << ':' << at.column << '\n';
+  for (const ParseError& w : m.warnings) out << "warning " << w.to_string() << '\n';
+  return out.str();
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// load_obj over the file at `path` read in chunks of `chunk` bytes.
+std::variant<rt::ObjModel, ParseError> streamed(const std::string& path, std::size_t chunk,
+                                                const rt::ObjCaps& caps = {},
+                                                bool* read_failed = nullptr) {
+  rt::ReadLimits limits;
+  limits.chunk_bytes = chunk;
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  if (auto* e = std::get_if<ParseError>(&opened)) return *e;
+  return rt::load_obj(std::get<rt::SourceStream>(opened), path, caps, read_failed);
+}
+
+// The same through a FIFO of that name, fed `bytes` by a child process.
+std::variant<rt::ObjModel, ParseError> through_fifo(const std::string& path,
+                                                    const std::string& bytes, std::size_t chunk,
+                                                    const rt::ObjCaps& caps = {}) {
+  std::filesystem::remove(path);
+  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::signal(SIGPIPE, SIG_IGN);
+    const int fd = ::open(path.c_str(), O_WRONLY);
+    for (std::size_t at = 0; fd >= 0 && at < bytes.size();) {
+      const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  auto result = streamed(path, chunk, caps);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::filesystem::remove(path);
+  return result;
+}
+
+// Every border a block may fall on: a BOM, CRLF, comments, a face continued over three lines
+// (one of them blank after its `\`), negative indices reaching back over many lines, names
+// with spaces (usemtl, mtllib, o, g), vertex colours, skipped statements, no final newline.
+const std::string kValid =
+    "\xEF\xBB\xBF# made by hand\r\nmtllib my lib.mtl\r\nv 0 0 0\r\nv 1 0 0 0.5 0.25 1\n"
+    "v 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\n\n\no the part\nusemtl warm red\n"
+    "f 1//1 2//1 3//1 \\\n 4//1\ns off\ng left  side\nusemtl\nf -4 -3 \\   \n\\\n -2\n"
+    "l 1 2\nusemtl plain\nf 1/1 3/1 4/1 # a comment\nusemtl warm red\nf 2 3 4";
+
+const std::string kMtl = "newmtl warm red\nKd 0.9 0.2 0.1\nillum 2\nnewmtl plain\nKd 0.5\n";
+
+}  // namespace
+
+// A regular file and a FIFO each read at chunks of 1, 2, 7 bytes and the default: the same
+// mesh, names, materials and warnings (with their lines and columns) as the text in memory.
+TEST(ObjStream, SameAsTextInMemory) {
+  const std::string dir = temp_path("rayterm_obj_stream");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/m.obj";
+  write_file(dir + "/my lib.mtl", kMtl);
+  write_file(path, kValid);
+  const std::string expected = dump(rt::parse_obj_model(kValid, path));
+  CHECK(expected.find("material 'warm red'") != std::string::npos);
+  CHECK(expected.find("mtl warm red") != std::string::npos);
+  CHECK(expected.find("warning " + path + ":21:1: error: 'l' ignored") != std::string::npos);
+  for (const std::size_t chunk :
+       {std::size_t{1}, std::size_t{2}, std::size_t{7}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    CHECK_EQ(dump(streamed(path, chunk)), expected);
+    CHECK_EQ(dump(through_fifo(dir + "/fifo.obj", kValid, chunk)),
+             dump(rt::parse_obj_model(kValid, dir + "/fifo.obj")));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Errors deep in the file keep their line and column however the blocks fall.
+TEST(ObjStream, ErrorsAtTheirLineAndColumn) {
+  const std::string path = temp_path("rayterm_obj_errors.obj");
+  const std::string lines = "v 0 0 0\r\nv 1 0 0\nv 0 1 \\\n 0\n";
+  struct Case {
+    const char* tail;  // line 5 on
+    const char* at;    // where its error is, worked out by hand
+  };
+  const Case cases[] = {{"f 1 2 \\\n 9\n", ":6:2: error: vertex index 9 is out of range"},
+                        {"v 1 2 x3\n", ":5:7: error: bad number 'x3'"},
+                        {"vn 1 2\n", ":5:1: error: a normal needs 3 numbers"},
+                        {"what 1\n", ":5:1: error: unknown statement 'what'"},
+                        {"f 1 2 3 0\n", ":5:9: error: face index 0 is not valid"}};
+  for (const Case& c : cases) {
+    const std::string text = lines + c.tail;
+    const std::string expected = dump(rt::parse_obj_model(text, path));
+    CHECK_EQ(expected.substr(0, 6 + path.size() + std::string(c.at).size()),
+             "error " + path + c.at);
+    for (const std::size_t chunk :
+         {std::size_t{1}, std::size_t{2}, std::size_t{7}, rt::kReadChunkBytes}) {
+      TEST_CONTEXT(c.tail << " in chunks of " << chunk);
+      write_file(path, text);
+      bool read_failed = true;
+      CHECK_EQ(dump(streamed(path, chunk, {}, &read_failed)), expected);
+      CHECK(!read_failed);
+      CHECK_EQ(dump(through_fifo(path, text, chunk)), expected);
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+// The vertex and normal caps, small here: refused at the `v` or `vn` that passes the cap. A
+// regular file is counted first, so it is refused there even when a statement before it is
+// wrong (nothing was parsed); a FIFO is parsed as it comes, and stops at the first.
+TEST(ObjStream, VertexAndNormalCaps) {
+  const std::string path = temp_path("rayterm_obj_caps.obj");
+  rt::ObjCaps caps;
+  caps.vertices = 3;
+  const std::string four = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nv 1 1 0\nf 1 2 3\n";
+  const std::string over = "more than 3 vertices in one mesh, the most rayterm reads";
+  for (const std::size_t chunk : {std::size_t{2}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    write_file(path, four);
+    CHECK_EQ(dump(streamed(path, chunk, caps)), "error " + path + ":5:1: error: " + over);
+    CHECK_EQ(dump(through_fifo(path, four, chunk, caps)), "error " + path + ":5:1: error: " + over);
+    CHECK_EQ(dump(rt::parse_obj_model(four, path, caps)), "error " + path + ":5:1: error: " + over);
+    // Three vertices are within the cap.
+    const std::string three = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    write_file(path, three);
+    CHECK_EQ(dump(streamed(path, chunk, caps)), dump(rt::parse_obj_model(three, path)));
+    // A bad statement before the cap: the count refuses a regular file first.
+    const std::string bad = "v 0 0 0\nf 7 8 9\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+    write_file(path, bad);
+    CHECK_EQ(dump(streamed(path, chunk, caps)), "error " + path + ":5:1: error: " + over);
+    CHECK(dump(through_fifo(path, bad, chunk, caps)).starts_with("error " + path + ":2:3:"));
+    // Normals have the same cap, counted apart from the vertices.
+    caps.vertices = 1;
+    const std::string normals = "v 0 0 0\nvn 0 0 1\n# two\nvn 0 1 0\n";
+    write_file(path, normals);
+    const std::string n_over = "error " + path +
+                               ":4:1: error: more than 1 normals in one mesh, the most rayterm "
+                               "reads";
+    CHECK_EQ(dump(streamed(path, chunk, caps)), n_over);
+    CHECK_EQ(dump(through_fifo(path, normals, chunk, caps)), n_over);
+    caps.vertices = 3;
+  }
+  // The triangle cap as given, in the counter and in the parser.
+  caps.triangles = 1;
+  const std::string two = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n";
+  write_file(path, two);
+  const std::string t_over = "error " + path +
+                             ":5:1: error: more than 1 triangles in one mesh, the most rayterm "
+                             "reads";
+  CHECK_EQ(dump(streamed(path, 7, caps)), t_over);
+  CHECK_EQ(dump(through_fifo(path, two, 7, caps)), t_over);
+  std::filesystem::remove(path);
+}
+
+// The counter stops at the first cap passed and says which, at every split of the text.
+TEST(ObjStream, CounterNamesTheCapPassed) {
+  const std::string text = "v 0 0 0\nvn 0 0 1\nvn 0 \\\n 1 0\nv 1 0 0\n";
+  for (std::size_t split = 0; split <= text.size(); ++split) {
+    TEST_CONTEXT("split at " << split);
+    rt::ObjCounter counter(100, 1);
+    counter.add(std::string_view(text).substr(0, split));
+    counter.add(std::string_view(text).substr(split));
+    counter.finish();
+    REQUIRE(counter.over_cap.has_value());
+    CHECK_EQ(counter.over_cap->line, 3);
+    CHECK_EQ(counter.over_cap->column, 1);
+    CHECK_EQ(counter.over_cap_message, std::string("more than 1 normals in one mesh, the most "
+                                                   "rayterm reads"));
+  }
+}
+
+// `mesh file x.obj` and `rayterm x.obj` read a FIFO named .obj through load_streamed_mesh_file:
+// the same mesh as from the regular file, and a read error is told from a parse error.
+TEST(ObjStream, PipeNamedObjStreamed) {
+  const std::string path = temp_path("rayterm_pipe.obj");
+  const std::string regular = temp_path("rayterm_regular.obj");
+  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n";
+  write_file(regular, text);
+  bool read_failed = true;
+  auto from_file = rt::load_streamed_mesh_file(regular, "file", {}, read_failed);
+  REQUIRE(from_file.has_value());
+  REQUIRE(std::holds_alternative<rt::MeshFile>(*from_file));
+  CHECK(!read_failed);
+  CHECK_EQ(std::get<rt::MeshFile>(*from_file).data.triangles.size(), std::size_t{2});
+  std::filesystem::remove(path);
+  REQUIRE(::mkfifo(path.c_str(), 0600) == 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(path.c_str(), O_WRONLY);
+    if (fd >= 0 && ::write(fd, text.data(), text.size()) < 0) _exit(1);
+    _exit(0);
+  }
+  auto from_pipe = rt::load_streamed_mesh_file(path, "file", {}, read_failed);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(from_pipe.has_value());
+  REQUIRE(std::holds_alternative<rt::MeshFile>(*from_pipe));
+  const rt::MeshData& a = std::get<rt::MeshFile>(*from_file).data;
+  const rt::MeshData& b = std::get<rt::MeshFile>(*from_pipe).data;
+  REQUIRE(a.triangles.size() == b.triangles.size());
+  CHECK(a.positions == b.positions);
+  for (std::size_t i = 0; i < a.triangles.size(); ++i) CHECK(a.triangles[i].v == b.triangles[i].v);
+  // A directory named .obj is the reading's error.
+  const std::string dir = temp_path("rayterm_dir.obj");
+  std::filesystem::create_directories(dir);
+  auto from_dir = rt::load_streamed_mesh_file(dir, "file", {}, read_failed);
+  REQUIRE(from_dir.has_value());
+  CHECK(std::holds_alternative<ParseError>(*from_dir));
+  CHECK(read_failed);
+  std::filesystem::remove(dir);
+  std::filesystem::remove(path);
+  std::filesystem::remove(regular);
+}
