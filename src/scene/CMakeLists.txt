@@ -4,6 +4,7 @@ add_library(rayterm_scene STATIC
   scene_builder.cpp
   source_file.cpp
   line_blocks.cpp
+  token_lines.cpp
   statement.cpp
   tokenizer.cpp
   keywords.cpp

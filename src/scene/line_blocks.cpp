@@ -21,7 +21,8 @@ bool joins_next(std::string_view text, std::size_t newline) {
 
 }  // namespace
 
-LineBlocks::LineBlocks(SourceStream& in, Joins joins) : in_(&in), joins_(joins) {}
+LineBlocks::LineBlocks(SourceStream& in, Joins joins, int first_line)
+    : in_(&in), joins_(joins), started_(first_line > 1), next_line_(first_line) {}
 
 LineBlocks::LineBlocks(SourceStream& in, std::string read, int first_line)
     : in_(&in),

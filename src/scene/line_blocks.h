@@ -23,8 +23,9 @@ class LineBlocks {
 
   // The blocks of a text file being read (its limits must have a line cap). The first block
   // has its byte-order mark checked as read_source_file does: a UTF-8 one is skipped, a
-  // UTF-16 or UTF-32 one is the error.
-  explicit LineBlocks(SourceStream& in, Joins joins = Joins::None);
+  // UTF-16 or UTF-32 one is the error. A stream whose first lines were read already (to tell
+  // its format) starts at `first_line` > 1, its mark checked then.
+  explicit LineBlocks(SourceStream& in, Joins joins = Joins::None, int first_line = 1);
   // The rest of a text file whose start its reader has read itself (a header): `read` holds
   // the bytes read and not yet parsed, from the start of line `first_line`; no byte-order
   // mark is checked. The lines must be counted (SourceStream::count_lines).

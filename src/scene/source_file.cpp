@@ -121,7 +121,9 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
 std::size_t SourceStream::read(std::string& out, std::size_t n) {
   // Devices, pipes and files that grow are read up to the same caps, never further: each
   // chunk is checked before the next is read.
-  std::size_t got = 0;
+  std::size_t got = std::min(n, pending_.size());
+  out.append(pending_, 0, got);
+  pending_.erase(0, got);
   while (got < n && !ended_ && !error_) {
     const std::size_t want = std::min(n - got, chunk_);
     const std::size_t before = out.size();
@@ -186,6 +188,7 @@ bool SourceStream::rewind() {
     return false;
   }
   std::clearerr(file_.get());
+  pending_.clear();
   done_ = 0;
   line_ = 1;
   line_length_ = 0;
@@ -197,7 +200,7 @@ bool SourceStream::read_rest(std::string& out) {
   // A file of known size gets its room at once, so the text is not copied as it grows; the
   // room includes the last read, which finds its end.
   if (size_ && *size_ > done_)
-    out.reserve(out.size() + static_cast<std::size_t>(*size_ - done_) + chunk_);
+    out.reserve(out.size() + pending_.size() + static_cast<std::size_t>(*size_ - done_) + chunk_);
   while (read(out, chunk_) > 0) {
   }
   return !error_;

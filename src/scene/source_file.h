@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 
 #include "scene/source_location.h"
@@ -102,6 +103,9 @@ class SourceStream {
   // parse): the caps and the progress start again. False for a pipe or a device (nothing
   // done), after an error, or when the system cannot seek (then error() says why).
   bool rewind();
+  // Hands back bytes read from this stream (a prefix looked at to tell the format): the next
+  // reads serve them first, before reading on. They are not counted or checked again.
+  void put_back(std::string bytes) { pending_ = std::move(bytes) + pending_; }
 
   // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
   // long at its line), or the system's reason. nullopt while the reading goes well.
@@ -128,6 +132,7 @@ class SourceStream {
   int line_ = 1;                 // the line structure read so far, for the line cap
   std::size_t line_length_ = 0;  // bytes of the open line
   bool ended_ = false;
+  std::string pending_;  // bytes handed back by put_back, served first
   std::optional<ParseError> error_;
 };
 
