@@ -17,6 +17,7 @@
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
 #include "scene/statement.h"
+#include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -83,11 +84,22 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
                                             const ProgressFor& progress) {
+  LineBlocks blocks(text);
+  return parse_scene(blocks, file_name, warnings, progress);
+}
+
+std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::string& file_name,
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress) {
   SceneBuilder b(file_name);
   b.progress = progress;
-  for (const TokenLine& line : tokenize(text)) {
-    if (std::optional<ParseError> e = parse_line(b, line)) return *e;
+  // One line at a time: the builder copies what it keeps (names, paths), never a token.
+  TokenLines lines(blocks);
+  for (const TokenLine* line = lines.take(); line; line = lines.take()) {
+    if (std::optional<ParseError> e = parse_line(b, *line)) return *e;
+    lines.release();
   }
+  if (lines.error()) return *lines.error();
   if (warnings) *warnings = b.warnings;
   return b.finish();
 }
@@ -98,9 +110,10 @@ std::variant<Scene, ParseError> load_scene_file(const std::string& path) {
 
 std::variant<Scene, ParseError> load_scene_file(const std::string& path,
                                                 std::vector<ParseError>* warnings) {
-  std::variant<std::string, ParseError> text = read_source_file(path);
-  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
-  return parse_scene(std::get<std::string>(text), path, warnings);
+  auto opened = SourceStream::open(path);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  LineBlocks blocks(std::get<SourceStream>(opened));
+  return parse_scene(blocks, path, warnings);
 }
 
 }  // namespace rt

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "scene/line_blocks.h"
 #include "scene/scene.h"
 #include "scene/source_file.h"
 #include "scene/source_location.h"
@@ -20,6 +21,12 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 // triangles skipped" for a mesh; the caller prints them as FILE:LINE:COL: warning: ….
 // `progress`, when given, reports the reading of each mesh file a `mesh` line names.
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress = {});
+// The same for a file being read (LineBlocks over a SourceStream): each block's lines are
+// parsed as they come and dropped, so the file is never held whole. A reading error (a cap
+// passed, the system's reason) ends the parse where the reading stopped.
+std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
                                             const ProgressFor& progress = {});
 

@@ -216,7 +216,7 @@ std::optional<ParseError> SceneBuilder::add_part(const Statement& s, int group, 
 
 void SceneBuilder::open_group(const Statement& s) {
   open_groups_.push_back(
-      {static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword, last_world_});
+      {static_cast<int>(scene.nodes.size()) - 1, s.line, s.keyword.column, last_world_});
 }
 
 bool SceneBuilder::close_group() {
@@ -230,7 +230,7 @@ std::variant<Scene, ParseError> SceneBuilder::finish() {
     const OpenGroup& g = open_groups_.back();
     const std::string& name = scene.nodes[g.node].name;
     const std::string which = name.empty() ? "this group" : "group '" + name + "'";
-    return error(g.line, g.keyword, "group: missing 'end' for " + which);
+    return error(g.line, Token{{}, g.column}, "group: missing 'end' for " + which);
   }
   name_unnamed_nodes();
   if (!any_light_line_) add_default_lights();

@@ -76,7 +76,7 @@ class SceneBuilder {
   struct OpenGroup {
     int node;
     int line;
-    Token keyword;
+    int column;                  // of its keyword (the line's text is gone by the end of the file)
     Transform world_from_group;  // composed once, for each of its parts
   };
 
