@@ -28,6 +28,7 @@
 #include "scene/limits.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
+#include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -43,7 +44,7 @@ std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"
 
 class NffReader {
  public:
-  NffReader(std::string_view text, const std::string& file) : lines_(tokenize(text)), file_(file) {}
+  NffReader(LineBlocks& blocks, const std::string& file) : lines_(blocks), file_(file) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -56,7 +57,10 @@ class NffReader {
   Result numbers(const TokenLine& line, std::size_t first, std::span<double> out,
                  const std::string& form) const;
   Result number(const TokenLine& line, const Token& t, double& out) const;
-  const TokenLine* take_line() { return next_ < lines_.size() ? &lines_[next_++] : nullptr; }
+  const TokenLine* take_line() { return lines_.take(); }
+  // An error of the reading, found while reading a statement, comes first: the file is read
+  // whole before anything else is reported.
+  ParseError first(ParseError e) const { return lines_.error() ? *lines_.error() : e; }
 
   Result statement(const TokenLine& line);
   Result view(const TokenLine& line);
@@ -67,13 +71,21 @@ class NffReader {
   Result cone(const TokenLine& line);
   Result cone_end(const TokenLine& keyword, std::array<double, 4>& end);
   Result polygon(const TokenLine& line, bool patch);
+  // How the vertex lines of a polygon were read: all of them, or where they stopped.
+  struct VertexLines {
+    enum Stop { All, End, NotVertex, Error } stop = All;
+    std::size_t taken = 0;                  // lines taken, the one that stopped them included
+    const TokenLine* not_vertex = nullptr;  // NotVertex: that line
+    ParseError error;                       // Error: what is wrong in a vertex line
+  };
+  VertexLines vertices(bool patch, double count, std::vector<Point3>& corners,
+                       std::vector<Vec3>& normals);
   void add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals);
   Result add_leaf(const TokenLine& line, std::string kind, int& counter,
                   std::shared_ptr<const Shape> shape);
   void finish();
 
-  std::vector<TokenLine> lines_;
-  std::size_t next_ = 0;  // the next line to read
+  TokenLines lines_;  // the statement being read: its lines last until the next one
   std::string file_;
   NffScene out_;
   std::optional<int> view_line_;  // the line of the `v`, once read
@@ -119,8 +131,10 @@ Result NffReader::numbers(const TokenLine& line, std::size_t first, std::span<do
 
 std::variant<NffScene, ParseError> NffReader::read() {
   while (const TokenLine* line = take_line()) {
-    if (Result e = statement(*line)) return *e;
+    if (Result e = statement(*line)) return first(*e);
+    lines_.release();
   }
+  if (lines_.error()) return *lines_.error();
   finish();
   return std::move(out_);
 }
@@ -162,13 +176,13 @@ Result NffReader::view(const TokenLine& line) {
   CameraSpec camera;
   std::set<std::string_view> seen;
   static constexpr std::string_view kKeys[] = {"from", "at", "up", "angle", "hither", "resolution"};
-  while (next_ < lines_.size()) {
-    const TokenLine& l = lines_[next_];
+  while (const TokenLine* next = lines_.peek()) {
+    const TokenLine& l = *next;
     const std::string_view key = l.tokens[0].text;
     if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) break;
     if (!seen.insert(key).second)
       return error(l, l.tokens[0], "repeated " + quoted(key) + " in the view");
-    ++next_;
+    lines_.take();
     if (Result e = view_line(l, camera)) return e;
   }
   for (const std::string_view key : {"from", "at", "up", "angle"}) {
@@ -324,27 +338,28 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   if (Result e = number(line, line.tokens[1], count)) return e;
   if (!(count >= 3 && count == std::floor(count)))
     return error(line, line.tokens[1], name + " needs a whole number of vertices, 3 or more");
-  // Compared as doubles: a count beyond size_t (1e30) must not be converted.
-  const std::size_t left = lines_.size() - next_;
-  if (count > static_cast<double>(left))
-    return error(line, line.tokens[1],
-                 name + " announces " + std::string(line.tokens[1].text) + " vertices, but only " +
-                     std::to_string(left) + (left == 1 ? " line follows" : " lines follow"));
-  const auto n = static_cast<std::size_t>(count);
-  const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
-                                 : "a vertex of 'p' takes 3 numbers (x y z)";
   std::vector<Point3> corners;
   std::vector<Vec3> normals;
-  for (std::size_t k = 0; k < n; ++k) {
-    const TokenLine& l = *take_line();
-    if (parse_number(l.tokens[0].text).status == NumberStatus::NotANumber)
-      return error(l, l.tokens[0],
-                   name + " on line " + std::to_string(line.number) + " announces " +
-                       std::to_string(n) + " vertices, found " + std::to_string(k));
-    std::array<double, 6> v{};
-    if (Result e = numbers(l, 0, std::span(v).first(patch ? 6 : 3), form)) return e;
-    corners.push_back({v[0], v[1], v[2]});
-    normals.push_back({v[3], v[4], v[5]});
+  const VertexLines read = vertices(patch, count, corners, normals);
+  if (read.stop != VertexLines::All) {
+    // Fewer lines than announced in the rest of the file is said first, whatever is wrong in
+    // those lines. Compared as doubles: a count beyond size_t (1e30) must not be converted;
+    // no file has more than kMaxLines lines to skip.
+    const double rest = count - static_cast<double>(read.taken);
+    const std::size_t left =
+        read.taken + lines_.skip(rest < kMaxLines ? static_cast<std::size_t>(rest)
+                                                  : static_cast<std::size_t>(kMaxLines));
+    if (count > static_cast<double>(left))
+      return error(line, line.tokens[1],
+                   name + " announces " + std::string(line.tokens[1].text) +
+                       " vertices, but only " + std::to_string(left) +
+                       (left == 1 ? " line follows" : " lines follow"));
+    if (read.stop == VertexLines::Error) return read.error;
+    const TokenLine& l = *read.not_vertex;
+    return error(l, l.tokens[0],
+                 name + " on line " + std::to_string(line.number) + " announces " +
+                     std::to_string(static_cast<std::size_t>(count)) + " vertices, found " +
+                     std::to_string(corners.size()));
   }
   if (polygons_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
     return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
@@ -352,6 +367,36 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   add_polygon(corners, patch ? &normals : nullptr);
   ++out_.primitives;
   return std::nullopt;
+}
+
+// The `count` vertex lines of a `p` or `pp`, until one is not a vertex or is wrong.
+NffReader::VertexLines NffReader::vertices(bool patch, double count, std::vector<Point3>& corners,
+                                           std::vector<Vec3>& normals) {
+  const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
+                                 : "a vertex of 'p' takes 3 numbers (x y z)";
+  VertexLines read;
+  while (static_cast<double>(read.taken) < count) {
+    const TokenLine* l = take_line();
+    if (!l) {
+      read.stop = VertexLines::End;
+      return read;
+    }
+    ++read.taken;
+    if (parse_number(l->tokens[0].text).status == NumberStatus::NotANumber) {
+      read.stop = VertexLines::NotVertex;
+      read.not_vertex = l;
+      return read;
+    }
+    std::array<double, 6> v{};
+    if (Result e = numbers(*l, 0, std::span(v).first(patch ? 6 : 3), form)) {
+      read.stop = VertexLines::Error;
+      read.error = std::move(*e);
+      return read;
+    }
+    corners.push_back({v[0], v[1], v[2]});
+    normals.push_back({v[3], v[4], v[5]});
+  }
+  return read;
 }
 
 // The corners join the mesh as triangles of the current material; `normals` (a patch's, or
@@ -410,13 +455,19 @@ void NffReader::finish() {
 }  // namespace
 
 std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name) {
-  return NffReader(text, file_name).read();
+  LineBlocks blocks(text);
+  return parse_nff(blocks, file_name);
+}
+
+std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::string& file_name) {
+  return NffReader(blocks, file_name).read();
 }
 
 std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {
-  auto file = read_source_file(path, "file", {}, progress);
-  if (auto* e = std::get_if<ParseError>(&file)) return std::move(*e);
-  return parse_nff(std::get<std::string>(file), path);
+  auto opened = SourceStream::open(path, "file", {}, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  LineBlocks blocks(std::get<SourceStream>(opened));
+  return parse_nff(blocks, path);
 }
 
 }  // namespace rt

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "scene/line_blocks.h"
 #include "scene/scene.h"
 #include "scene/source_file.h"
 #include "scene/source_location.h"
@@ -33,8 +34,11 @@ struct NffScene {
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
 // nodes; every polygon, triangulated, goes into one mesh node with a material per face.
 std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name);
+// The same for a file being read (LineBlocks over a SourceStream): one statement's lines are
+// held at a time. A reading error comes back as it is.
+std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::string& file_name);
 
-// Reads (through read_source_file, told to `progress`) and parses the NFF file at `path`.
+// Reads (a block at a time, told to `progress`) and parses the NFF file at `path`.
 std::variant<NffScene, ParseError> load_nff(const std::string& path,
                                             const ReadProgress& progress = {});
 
