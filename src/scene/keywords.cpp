@@ -18,6 +18,7 @@
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
+#include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
 #include "scene/nff_loader.h"
 #include "scene/scene_builder.h"
@@ -314,9 +315,9 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
 // An NFF file on a mesh line: a group (the line's name, material and transform) of the
 // file's spheres, cones and polygon mesh, with the file's materials (its default one is the
 // line's). The file's view, lights and background are the scene's business: one warning.
-std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, std::string_view bytes,
+std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, LineBlocks& blocks,
                                         const std::string& path) {
-  auto parsed = parse_nff(bytes, path);
+  auto parsed = parse_nff(blocks, path);
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
   NffScene& nff = std::get<NffScene>(parsed);
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
@@ -376,15 +377,21 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     }
     return add_mesh_file(b, s, shading, std::get<MeshFile>(*streamed));
   }
-  auto text = read_source_file(path.string(), what, read_limits(path.string()), progress);
-  if (auto* e = std::get_if<ParseError>(&text)) return s.error(file, e->message);
-  const std::string& bytes = std::get<std::string>(text);
-  const FileFormat format = mesh_format(path.string(), bytes);
-  if (format == FileFormat::Nff) return add_nff_group(b, s, bytes, path.string());
-  auto loaded = parse_mesh_file(bytes, format, path.string());
-  if (auto* e = std::get_if<ParseError>(&loaded)) return *e;
-  // The file's bytes are no longer needed: free them before the mesh builds its BVH.
-  text.emplace<std::string>();
+  // Any other file is read as it is parsed; an error of the reading is reported at the line.
+  auto opened = SourceStream::open(path.string(), what, read_limits(path.string()), progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return s.error(file, e->message);
+  SourceStream& in = std::get<SourceStream>(opened);
+  const auto found = mesh_format(in);
+  if (auto* e = std::get_if<ParseError>(&found)) return s.error(file, e->message);
+  const SniffedFormat format = std::get<SniffedFormat>(found);
+  if (format.format == FileFormat::Nff) {
+    LineBlocks blocks(in, LineBlocks::Joins::None, format.first_line);
+    std::optional<ParseError> e = add_nff_group(b, s, blocks, path.string());
+    return e && in.error() ? s.error(file, e->message) : e;
+  }
+  auto loaded = load_mesh_stream(in, *format.format, path.string());
+  if (auto* e = std::get_if<ParseError>(&loaded))
+    return in.error() ? s.error(file, e->message) : *e;
   return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded));
 }
 

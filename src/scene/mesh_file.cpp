@@ -38,9 +38,10 @@ std::string lower(std::string_view text) {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v'; }
 
-// The first word of the first line that is neither blank nor a `#` comment, or "".
-std::string_view first_word(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+// The first word of the first line that is neither blank nor a `#` comment, or "". A byte
+// order mark is skipped at the start of a file only (`file_start`).
+std::string_view first_word(std::string_view text, bool file_start = true) {
+  if (file_start && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::size_t i = 0;
   while (i < text.size()) {
     while (i < text.size() && is_space(text[i])) ++i;
@@ -81,11 +82,12 @@ std::optional<FileFormat> format_from_name(std::string_view path) {
   return std::nullopt;
 }
 
-std::optional<FileFormat> format_from_content(std::string_view bytes) {
-  // Binary formats first: a binary STL's header may begin with "solid".
-  if (is_binary_stl(bytes)) return FileFormat::Stl;
+namespace {
+
+// format_from_content after the binary STL: by the first bytes and the first word.
+std::optional<FileFormat> format_from_words(std::string_view bytes, bool file_start) {
   if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) return FileFormat::Ply;
-  const std::string_view word = first_word(bytes);
+  const std::string_view word = first_word(bytes, file_start);
   // Nothing but blanks and comments: an empty scene, as it always was.
   if (word.empty() || is_scene_keyword(word)) return FileFormat::Scene;
   if (is_obj_statement(word)) return FileFormat::Obj;
@@ -93,10 +95,75 @@ std::optional<FileFormat> format_from_content(std::string_view bytes) {
   return std::nullopt;
 }
 
+// Whether `prefix` holds the whole first word of the file: one follows it in the prefix.
+bool first_word_whole(std::string_view prefix) {
+  const std::string_view word = first_word(prefix);
+  return !word.empty() && word.data() + word.size() < prefix.data() + prefix.size();
+}
+
+constexpr std::size_t kStlHeadBytes = 84;  // a binary STL's header and triangle count
+
+}  // namespace
+
+std::optional<FileFormat> format_from_content(std::string_view bytes) {
+  // Binary formats first: a binary STL's header may begin with "solid".
+  if (is_binary_stl(bytes)) return FileFormat::Stl;
+  return format_from_words(bytes, true);
+}
+
+std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
+  std::string prefix;
+  bool more = in.read(prefix, kStlHeadBytes) == kStlHeadBytes;
+  if (in.error()) return *in.error();
+  // A binary STL by its size, when the size is known; from a pipe, bytes that are not text
+  // are told apart as before, from the whole file.
+  if (more && in.size() && is_binary_stl(prefix, *in.size())) {
+    in.put_back(std::move(prefix));
+    return SniffedFormat{FileFormat::Stl, 1};
+  }
+  if (more && !in.size() && prefix.find('\0') != std::string::npos) {
+    if (!in.read_rest(prefix)) return *in.error();
+    const std::optional<FileFormat> format = format_from_content(prefix);
+    in.put_back(std::move(prefix));
+    return SniffedFormat{format, 1};
+  }
+  // Read on to the end of the first word. Every whole line before it is blank or a comment:
+  // past a chunk of them, they are counted and dropped.
+  int dropped = 0;
+  while (more && !first_word_whole(prefix)) {
+    const std::size_t newline = prefix.rfind('\n');
+    if (prefix.size() > in.chunk_bytes() && newline != std::string::npos) {
+      dropped += static_cast<int>(std::count(prefix.begin(), prefix.begin() + newline + 1, '\n'));
+      prefix.erase(0, newline + 1);
+    }
+    more = in.read(prefix, in.chunk_bytes()) == in.chunk_bytes();
+    if (in.error()) return *in.error();
+  }
+  const std::optional<FileFormat> format = format_from_words(prefix, dropped == 0);
+  if (dropped == 0 || format == FileFormat::Scene || format == FileFormat::Nff) {
+    in.put_back(std::move(prefix));
+    return SniffedFormat{format, 1 + dropped};
+  }
+  in.put_back(std::string(static_cast<std::size_t>(dropped), '\n') + prefix);
+  return SniffedFormat{format, 1};
+}
+
 FileFormat mesh_format(std::string_view path, std::string_view bytes) {
   std::optional<FileFormat> format = format_from_name(path);
   if (!format || *format == FileFormat::Scene) format = format_from_content(bytes);
   return format && *format != FileFormat::Scene ? *format : FileFormat::Obj;
+}
+
+std::variant<SniffedFormat, ParseError> mesh_format(SourceStream& in) {
+  const std::optional<FileFormat> named = format_from_name(in.path());
+  if (named && *named != FileFormat::Scene) return SniffedFormat{named, 1};
+  auto found = format_from_stream(in);
+  if (auto* e = std::get_if<ParseError>(&found)) return std::move(*e);
+  SniffedFormat sniffed = std::get<SniffedFormat>(found);
+  if (sniffed.format && *sniffed.format != FileFormat::Scene) return sniffed;
+  // Read as OBJ: the blank and comment lines dropped while looking come back as empty lines.
+  in.put_back(std::string(static_cast<std::size_t>(sniffed.first_line - 1), '\n'));
+  return SniffedFormat{FileFormat::Obj, 1};
 }
 
 ReadLimits read_limits(std::string_view path) {
@@ -129,6 +196,25 @@ std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileF
   return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
 }
 
+std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat format,
+                                                    const std::string& path, bool* read_failed) {
+  if (format == FileFormat::Obj) {
+    auto obj = load_obj(in, path, {}, read_failed);
+    if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
+    ObjModel& m = std::get<ObjModel>(obj);
+    return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
+                    std::move(m.warnings)};
+  }
+  if (format == FileFormat::Stl || format == FileFormat::Ply) {
+    auto mesh = format == FileFormat::Stl ? load_stl(in, path) : load_ply(in, path);
+    if (read_failed) *read_failed = in.error().has_value();
+    if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
+    return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
+  }
+  if (read_failed) *read_failed = false;
+  return parse_mesh_file({}, format, path);  // NFF or a scene: the message saying so
+}
+
 std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
     const std::string& path, std::string_view what, const ReadProgress& progress,
     bool& read_failed) {
@@ -139,18 +225,7 @@ std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
   read_failed = true;
   auto opened = SourceStream::open(path, what, read_limits(path), progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
-  SourceStream& in = std::get<SourceStream>(opened);
-  if (format == FileFormat::Obj) {
-    auto obj = load_obj(in, path, {}, &read_failed);
-    if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
-    ObjModel& m = std::get<ObjModel>(obj);
-    return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
-                    std::move(m.warnings)};
-  }
-  auto mesh = format == FileFormat::Stl ? load_stl(in, path) : load_ply(in, path);
-  read_failed = in.error().has_value();
-  if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
-  return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
+  return load_mesh_stream(std::get<SourceStream>(opened), *format, path, &read_failed);
 }
 
 std::vector<int> face_materials(const MeshData& data, const MeshFile& file,

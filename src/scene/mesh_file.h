@@ -27,6 +27,17 @@ std::optional<FileFormat> format_from_name(std::string_view path);
 // its header says), an ASCII STL by "solid", a PLY by its "ply" line, a scene or an OBJ by
 // the first word of the first statement. nullopt when they look like none of these.
 std::optional<FileFormat> format_from_content(std::string_view bytes);
+// The format of a file being read, as format_from_content tells it, read only as far as that
+// needs (a binary STL's header, the first word of the first statement) and handed back
+// (SourceStream::put_back), so that its reader starts at the first byte. Leading blank and
+// comment lines beyond one chunk are dropped as read, not held: a scene or NFF reader then
+// starts at `first_line`; for the other formats they come back as empty lines. An error of
+// the reading is returned as it is.
+struct SniffedFormat {
+  std::optional<FileFormat> format;
+  int first_line = 1;
+};
+std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in);
 // "a .scene, .obj, .stl, .ply or .nff file": the formats, for messages.
 std::string format_list();
 
@@ -38,6 +49,8 @@ ReadLimits read_limits(std::string_view path);
 // The format of a mesh file named on a scene's `mesh` line: by name, else by content, else
 // OBJ (what every mesh file was before the other formats).
 FileFormat mesh_format(std::string_view path, std::string_view bytes);
+// The same for the file being read from `in` (its first bytes by format_from_stream).
+std::variant<SniffedFormat, ParseError> mesh_format(SourceStream& in);
 
 // The mesh in `bytes` in the given mesh format (not Scene); `file_name` is used only in
 // error locations.
@@ -57,6 +70,14 @@ struct MeshFile {
 // parse_mesh, keeping the materials and the warnings.
 std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileFormat format,
                                                    const std::string& file_name);
+
+// The mesh file being read from `in` in the given mesh format: STL and PLY header first and
+// a chunk at a time (load_stl, load_ply), OBJ a block of lines at a time (load_obj), never
+// held whole; NFF or a scene is the error saying it is not a mesh. `read_failed`, when given,
+// tells an error of the reading (see load_streamed_mesh_file) from one inside the file.
+std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat format,
+                                                    const std::string& path,
+                                                    bool* read_failed = nullptr);
 
 // The mesh file at `path` when its name says STL, PLY or OBJ (format_from_name), read a chunk
 // at a time and never held whole, so that a device, a pipe or a large file over a cap is

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "geometry/plane.h"
+#include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
 #include "scene/nff_loader.h"
 #include "scene/parser.h"
@@ -161,9 +162,9 @@ void add_file_materials(Scene& scene, const Mesh& mesh, const MeshFile& file,
 
 
 // An NFF file carries its own view, lights and background: its scene as it is.
-std::variant<Scene, ParseError> nff_scene(std::string_view bytes, const std::string& path,
+std::variant<Scene, ParseError> nff_scene(LineBlocks& blocks, const std::string& path,
                                           std::vector<ParseError>* warnings) {
-  std::variant<NffScene, ParseError> nff = parse_nff(bytes, path);
+  std::variant<NffScene, ParseError> nff = parse_nff(blocks, path);
   if (auto* e = std::get_if<ParseError>(&nff)) return std::move(*e);
   NffScene& loaded = std::get<NffScene>(nff);
   if (warnings) warnings->insert(warnings->end(), loaded.warnings.begin(), loaded.warnings.end());
@@ -204,22 +205,28 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
     if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);
     return mesh_file_scene(std::get<MeshFile>(*streamed), path, options, warnings);
   }
-  std::variant<std::string, ParseError> read =
-      read_source_file(path, "file", read_limits(path), progress);
-  if (auto* e = std::get_if<ParseError>(&read)) return std::move(*e);
-  const std::string& bytes = std::get<std::string>(read);
-  std::optional<FileFormat> format = format_from_name(path);
-  if (!format) format = format_from_content(bytes);
-  if (!format) {
+  // Every other file is read as it is parsed: its format from its name, else from its first
+  // bytes, which are handed back to its reader.
+  auto opened = SourceStream::open(path, "file", read_limits(path), progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  SourceStream& in = std::get<SourceStream>(opened);
+  SniffedFormat sniffed{format_from_name(path), 1};
+  if (!sniffed.format) {
+    auto found = format_from_stream(in);
+    if (auto* e = std::get_if<ParseError>(&found)) return std::move(*e);
+    sniffed = std::get<SniffedFormat>(found);
+  }
+  if (!sniffed.format) {
     return ParseError{{path, 1, 1},
                       "cannot tell what kind of file this is: rayterm opens " + format_list()};
   }
-  if (*format == FileFormat::Scene) return parse_scene(bytes, path, warnings, options.progress);
-  if (*format == FileFormat::Nff) return nff_scene(bytes, path, warnings);
-  std::variant<MeshFile, ParseError> loaded = parse_mesh_file(bytes, *format, path);
+  if (*sniffed.format == FileFormat::Scene || *sniffed.format == FileFormat::Nff) {
+    LineBlocks blocks(in, LineBlocks::Joins::None, sniffed.first_line);
+    if (*sniffed.format == FileFormat::Nff) return nff_scene(blocks, path, warnings);
+    return parse_scene(blocks, path, warnings, options.progress);
+  }
+  std::variant<MeshFile, ParseError> loaded = load_mesh_stream(in, *sniffed.format, path);
   if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
-  // The file's bytes are no longer needed: free them before the mesh builds its BVH.
-  read.emplace<std::string>();
   return mesh_file_scene(std::get<MeshFile>(loaded), path, options, warnings);
 }
 

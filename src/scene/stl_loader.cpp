@@ -322,10 +322,11 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
 
 }  // namespace
 
-bool is_binary_stl(std::string_view bytes) {
-  if (bytes.size() < kHeaderBytes + kCountBytes) return false;
-  return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(bytes)} ==
-         bytes.size();
+bool is_binary_stl(std::string_view bytes) { return is_binary_stl(bytes, bytes.size()); }
+
+bool is_binary_stl(std::string_view head, std::uint64_t size) {
+  if (head.size() < kHeaderBytes + kCountBytes) return false;
+  return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)} == size;
 }
 
 std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name) {

@@ -18,6 +18,7 @@
 // message ("at byte 134: …").
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -30,6 +31,8 @@ namespace rt {
 
 // Whether the bytes are a binary STL by their size (see above).
 bool is_binary_stl(std::string_view bytes);
+// The same for a file of `size` bytes that begins with `head` (at least its 84-byte header).
+bool is_binary_stl(std::string_view head, std::uint64_t size);
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);
 
