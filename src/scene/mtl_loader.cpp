@@ -15,11 +15,22 @@ class MtlParser {
   MtlParser(const std::string& file, std::set<std::string>& warned)
       : file_(file), warned_(warned) {}
 
-  MtlLibrary run(std::string_view text) {
-    for_each_obj_statement(text, [this](const ObjStatement& words) {
-      statement(words);
-      return std::nullopt;
-    });
+  MtlLibrary run(LineBlocks& blocks) {
+    for (auto block = blocks.next(); block; block = blocks.next()) {
+      // A block's words are numbered from its first line on.
+      const int shift = blocks.first_line() - 1;
+      ObjStatement moved;
+      for_each_obj_statement(*block, [&](const ObjStatement& words) -> std::optional<ParseError> {
+        if (shift == 0) {
+          statement(words);
+          return std::nullopt;
+        }
+        moved = words;
+        for (ObjWord& w : moved) w.line += shift;
+        statement(moved);
+        return std::nullopt;
+      });
+    }
     return std::move(out_);
   }
 
@@ -115,7 +126,13 @@ double mean(const Color& c) { return (c.x + c.y + c.z) / 3.0; }
 
 MtlLibrary parse_mtl(std::string_view text, const std::string& file_name,
                      std::set<std::string>& warned) {
-  return MtlParser(file_name, warned).run(text);
+  LineBlocks blocks(text);
+  return parse_mtl(blocks, file_name, warned);
+}
+
+MtlLibrary parse_mtl(LineBlocks& blocks, const std::string& file_name,
+                     std::set<std::string>& warned) {
+  return MtlParser(file_name, warned).run(blocks);
 }
 
 Material to_material(const MtlMaterial& mtl, const Material& base) {

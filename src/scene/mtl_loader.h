@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "math/vec3.h"
+#include "scene/line_blocks.h"
 #include "scene/material.h"
 #include "scene/source_location.h"
 
@@ -40,6 +41,10 @@ struct MtlLibrary {
 // statement already warned about (shared with the OBJ and its other .mtl files, so each kind
 // is said once per model).
 MtlLibrary parse_mtl(std::string_view text, const std::string& file_name,
+                     std::set<std::string>& warned);
+// The same for a file being read (LineBlocks over a SourceStream, Joins::Backslash): a block
+// at a time. The caller checks blocks.error(): a file that stops on an error is not whole.
+MtlLibrary parse_mtl(LineBlocks& blocks, const std::string& file_name,
                      std::set<std::string>& warned);
 
 // The project's material for an MTL block (README, "Model files"): `base` with

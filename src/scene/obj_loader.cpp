@@ -503,12 +503,20 @@ void ObjParser::material_library(const ObjStatement& words) {
 // geometry is whole without it.
 void ObjParser::read_library(const std::filesystem::path& path, const Token& at) {
   const std::string name = path.string();
-  auto text = read_source_file(name, "material file '" + name + "'");
-  if (const auto* e = std::get_if<ParseError>(&text)) {
+  auto opened = SourceStream::open(name, "material file '" + name + "'");
+  if (const auto* e = std::get_if<ParseError>(&opened)) {
     model_.warnings.push_back(error_at(at, e->message + " (its materials are left out)"));
     return;
   }
-  MtlLibrary lib = parse_mtl(std::get<std::string>(text), name, warned_);
+  // Read a block at a time; a file the reading stops in is left out whole, as if unread.
+  LineBlocks blocks(std::get<SourceStream>(opened), LineBlocks::Joins::Backslash);
+  const std::set<std::string> warned_before = warned_;
+  MtlLibrary lib = parse_mtl(blocks, name, warned_);
+  if (const auto& e = blocks.error()) {
+    warned_ = warned_before;
+    model_.warnings.push_back(error_at(at, e->message + " (its materials are left out)"));
+    return;
+  }
   for (MtlMaterial& m : lib.materials) library_.try_emplace(m.name, std::move(m));
   for (ParseError& w : lib.warnings) model_.warnings.push_back(std::move(w));
 }
