@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -160,17 +161,18 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
   return false;
 }
 
-// A file read and parsed whole (a --rays or --events file), or nullopt after its error is
-// printed as FILE:LINE:COL: error: ….
+// A file read a block at a time and parsed (a --rays or --events file), or nullopt after
+// its error is printed as FILE:LINE:COL: error: ….
 template <class Parse>
-auto read_parsed(const std::string& path, Parse parse)
-    -> std::optional<std::variant_alternative_t<0, decltype(parse(std::string_view{}, path))>> {
-  const auto file = rt::read_source_file(path);
+auto read_parsed(const std::string& path, Parse parse) -> std::optional<
+    std::variant_alternative_t<0, decltype(parse(std::declval<rt::LineBlocks&>(), path))>> {
+  auto file = rt::SourceStream::open(path);
   if (const auto* e = std::get_if<rt::ParseError>(&file)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return std::nullopt;
   }
-  auto parsed = parse(std::get<std::string>(file), path);
+  rt::LineBlocks blocks(std::get<rt::SourceStream>(file));
+  auto parsed = parse(blocks, path);
   if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
     std::fprintf(stderr, "%s\n", e->to_string().c_str());
     return std::nullopt;
@@ -180,7 +182,8 @@ auto read_parsed(const std::string& path, Parse parse)
 
 // `trace --rays FILE`: the whole file is checked before anything is printed.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
-  const auto rays = read_parsed(*cmd.rays_path, rt::parse_rays);
+  const auto rays = read_parsed(
+      *cmd.rays_path, [](rt::LineBlocks& b, const std::string& f) { return rt::parse_rays(b, f); });
   if (!rays) return kExitBadInput;
   std::string out;
   const rt::TraceOptions options{cmd.light};
@@ -191,7 +194,11 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
 // The steps of --events FILE or --keys STRING (none without either), or nullopt after the
 // script's error is printed.
 std::optional<std::vector<rt::ScriptStep>> script_steps(const rt::Command& cmd) {
-  if (cmd.events_path) return read_parsed(*cmd.events_path, rt::parse_event_script);
+  if (cmd.events_path) {
+    return read_parsed(*cmd.events_path, [](rt::LineBlocks& b, const std::string& f) {
+      return rt::parse_event_script(b, f);
+    });
+  }
   if (cmd.keys) return rt::key_script(*cmd.keys);
   return std::vector<rt::ScriptStep>{};
 }

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "input/input_decoder.h"
+#include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 #include "terminal/frame_encoder.h"
 
@@ -34,8 +35,17 @@ std::string step_marker(int step, const std::string& text) {
 
 std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string_view text,
                                                                      const std::string& file) {
+  LineBlocks blocks(text);
+  return parse_event_script(blocks, file);
+}
+
+std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(LineBlocks& blocks,
+                                                                     const std::string& file) {
   std::vector<ScriptStep> steps;
-  for (const TokenLine& line : tokenize(text)) {
+  // One line at a time, each done with before the next is read.
+  TokenLines lines(blocks);
+  for (const TokenLine* next = lines.take(); next; lines.release(), next = lines.take()) {
+    const TokenLine& line = *next;
     const int line_no = line.number;
     std::vector<Word> w;
     for (const Token& t : line.tokens) w.push_back({std::string(t.text), t.column});
@@ -98,6 +108,7 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
     }
     steps.push_back(std::move(step));
   }
+  if (lines.error()) return *lines.error();
   return steps;
 }
 

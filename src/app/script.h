@@ -18,6 +18,7 @@
 #include "app/cli.h"
 #include "app/viewer.h"
 #include "input/event.h"
+#include "scene/line_blocks.h"
 #include "scene/scene.h"
 #include "scene/source_location.h"
 
@@ -30,6 +31,10 @@ struct ScriptStep {
 };
 
 std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string_view text,
+                                                                     const std::string& file);
+// The same for a file being read (LineBlocks over a SourceStream), a line at a time; an
+// error of the reading comes back as it is.
+std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(LineBlocks& blocks,
                                                                      const std::string& file);
 // --keys: the bytes of STRING decoded as a terminal would send them; one step per event.
 std::vector<ScriptStep> key_script(std::string_view keys);

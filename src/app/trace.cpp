@@ -6,6 +6,7 @@
 
 #include "render/phong.h"
 #include "render/renderer.h"
+#include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 
 namespace rt {
@@ -40,8 +41,16 @@ std::string json_string(const std::string& s) {
 
 std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
                                                       const std::string& file) {
+  LineBlocks blocks(text);
+  return parse_rays(blocks, file);
+}
+
+std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const std::string& file) {
   std::vector<Ray> rays;
-  for (const TokenLine& line : tokenize(text)) {
+  // One line at a time, each done with before the next is read.
+  TokenLines lines(blocks);
+  for (const TokenLine* next = lines.take(); next; lines.release(), next = lines.take()) {
+    const TokenLine& line = *next;
     const auto error = [&](const Token& at, const std::string& message) {
       return ParseError{{file, line.number, at.column}, message};
     };
@@ -63,6 +72,7 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
       return error(line.tokens[3], "the ray's direction is zero");
     rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }
+  if (lines.error()) return *lines.error();
   return rays;
 }
 

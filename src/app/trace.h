@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "math/ray.h"
+#include "scene/line_blocks.h"
 #include "scene/scene.h"
 #include "scene/source_location.h"
 
@@ -29,6 +30,9 @@ std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& o
 // skipped (the tokenizer of the .scene format). Errors: FILE:LINE:COL of the bad word.
 std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
                                                       const std::string& file);
+// The same for a file being read (LineBlocks over a SourceStream), a line at a time; an
+// error of the reading comes back as it is.
+std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const std::string& file);
 
 // "%.17g" of a double (JSON has no inf or nan; those are written as null).
 std::string json_number(double x);
