@@ -1,6 +1,6 @@
 rayterm_add_test(scene SOURCES parser_test.cpp statement_test.cpp scene_builder_test.cpp
                  keywords_test.cpp tokenizer_test.cpp source_file_test.cpp line_blocks_test.cpp
-                 obj_loader_test.cpp obj_stream_test.cpp
+                 obj_loader_test.cpp obj_stream_test.cpp streamed_scene_test.cpp
                  model_files_test.cpp nff_loader_test.cpp streamed_text_test.cpp
                  scene_bvh_test.cpp scene_walk_test.cpp flat_walk_test.cpp
                  LIBS rayterm_scene)
