@@ -115,6 +115,11 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   std::string prefix;
   bool more = in.read(prefix, kStlHeadBytes) == kStlHeadBytes;
   if (in.error()) return *in.error();
+  // A text read refuses a foreign byte-order mark before anything else, as a whole read did.
+  if (in.max_line_bytes() > 0) {
+    auto checked = skip_byte_order_mark(prefix, in.path());
+    if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
+  }
   // A binary STL by its size, when the size is known; from a pipe, bytes that are not text
   // are told apart as before, from the whole file.
   if (more && in.size() && is_binary_stl(prefix, *in.size())) {

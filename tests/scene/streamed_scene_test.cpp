@@ -283,6 +283,18 @@ TEST(StreamedText, FormatsByContentMatchTheirNamedCopies) {
   }
 }
 
+// A foreign byte-order mark is refused before the format is looked for, as by a whole read.
+TEST(StreamedText, ForeignByteOrderMarkComesFirst) {
+  const std::string bare = std::filesystem::temp_directory_path().string() + "/stext_bom.data";
+  write_file(bare, std::string("\xFF\xFEs\0", 4));
+  const auto r = rt::load_scene_or_model(bare, {}, nullptr);
+  REQUIRE(std::holds_alternative<rt::ParseError>(r));
+  CHECK_EQ(std::get<rt::ParseError>(r).to_string(),
+           bare + ":1:1: error: the file is in UTF-16 (little-endian) (by its byte-order mark): "
+                  "rayterm reads UTF-8 text; convert it, e.g. with iconv -t UTF-8");
+  std::remove(bare.c_str());
+}
+
 // An NFF file has no first word of its own ("v" is OBJ's too): by content it is read as
 // OBJ, and refused there, as before streaming.
 TEST(StreamedText, NffByContentIsReadAsObj) {
