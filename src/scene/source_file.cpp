@@ -125,7 +125,12 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
   out.append(pending_, 0, got);
   pending_.erase(0, got);
   while (got < n && !ended_ && !error_) {
-    const std::size_t want = std::min(n - got, chunk_);
+    std::size_t want = std::min(n - got, chunk_);
+    // A regular file needs room for no more than its bytes left and one more, which finds
+    // its end or that it grew: a small file is not given (and zero-filled) a whole chunk.
+    if (size_ && *size_ >= done_) {
+      want = static_cast<std::size_t>(std::min<std::uint64_t>(want, *size_ - done_ + 1));
+    }
     const std::size_t before = out.size();
     out.resize(before + want);
     const std::size_t k = std::fread(out.data() + before, 1, want, file_.get());
