@@ -1,10 +1,17 @@
 // Runs the registered tests: `--list` prints their names, `--filter TEXT` runs only the tests
-// whose "Suite.Name" contains TEXT. Exit code 0 when every test passed.
+// whose "Suite.Name" contains TEXT. Exit code 0 when every test passed. Each run gets a
+// temporary folder of its own (TMPDIR, removed at the end), so that the files tests write
+// under fixed names never meet those of another run at the same time.
+#include <stdlib.h>  // mkdtemp, setenv (POSIX)
+
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "harness/test.h"
 
@@ -108,6 +115,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // A folder of this run's own inside the usual temporary one.
+  const char* parent = std::getenv("TMPDIR");
+  std::string pattern = std::string(parent && *parent ? parent : "/tmp") + "/rayterm-test-XXXXXX";
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const bool own_folder = mkdtemp(name.data()) != nullptr;
+  if (own_folder) setenv("TMPDIR", name.data(), 1);
   int passed = 0;
   int failed = 0;
   for (const test::Case& c : test::registry()) {
@@ -122,5 +136,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!list) std::printf("%d passed, %d failed\n", passed, failed);
+  std::error_code ignored;
+  if (own_folder) std::filesystem::remove_all(name.data(), ignored);
   return failed == 0 ? 0 : 1;
 }

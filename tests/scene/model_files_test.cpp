@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/mesh_file.h"
@@ -646,38 +647,17 @@ TEST(Streamed, HeaderFirstRefusals) {
 
 namespace {
 
-// Feeds the FIFO at `path` from a child process: `bytes`, then (when `endless`) zeros until
-// the reader closes its end, as `<(generate-scene)` or a device would.
-pid_t feed(const std::string& path, const std::string& bytes, bool endless = false) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  std::signal(SIGPIPE, SIG_IGN);
-  const int fd = ::open(path.c_str(), O_WRONLY);
-  const std::string zeros(4096, '\0');
-  bool first = true;
-  while (fd >= 0 && (first || endless)) {
-    const std::string& out = first ? bytes : zeros;
-    first = false;
-    for (std::size_t at = 0; at < out.size();) {
-      const ssize_t n = ::write(fd, out.data() + at, out.size() - at);
-      if (n <= 0) _exit(0);
-      at += static_cast<std::size_t>(n);
-    }
-  }
-  _exit(0);
-}
-
 // The file `bytes` (and zeros without end, if `endless`) through a FIFO named `name`.
 std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFormat format,
                                                 const std::string& bytes, bool endless,
                                                 std::size_t chunk, std::uint64_t* read) {
   const std::string path = (std::filesystem::temp_directory_path() / name).string();
   std::filesystem::remove(path);
-  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
-  const pid_t pid = feed(path, bytes, endless);
+  if (!rt_test::make_fifo(path)) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid =
+      rt_test::feed_fifo(path, bytes, endless ? std::string(4096, '\0') : std::string());
   auto result = streamed(path, format, chunk, "f", read);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  rt_test::wait_for(pid);
   std::filesystem::remove(path);
   return result;
 }

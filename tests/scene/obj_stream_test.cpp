@@ -15,6 +15,7 @@
 #include <string>
 #include <variant>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/mesh_file.h"
 #include "scene/obj_loader.h"
@@ -71,22 +72,10 @@ std::variant<rt::ObjModel, ParseError> streamed(const std::string& path, std::si
 std::variant<rt::ObjModel, ParseError> through_fifo(const std::string& path,
                                                     const std::string& bytes, std::size_t chunk,
                                                     const rt::ObjCaps& caps = {}) {
-  std::filesystem::remove(path);
-  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::signal(SIGPIPE, SIG_IGN);
-    const int fd = ::open(path.c_str(), O_WRONLY);
-    for (std::size_t at = 0; fd >= 0 && at < bytes.size();) {
-      const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-    _exit(0);
-  }
+  if (!rt_test::make_fifo(path)) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid = rt_test::feed_fifo(path, bytes);
   auto result = streamed(path, chunk, caps);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  rt_test::wait_for(pid);
   std::filesystem::remove(path);
   return result;
 }
@@ -234,17 +223,10 @@ TEST(ObjStream, PipeNamedObjStreamed) {
   REQUIRE(std::holds_alternative<rt::MeshFile>(*from_file));
   CHECK(!read_failed);
   CHECK_EQ(std::get<rt::MeshFile>(*from_file).data.triangles.size(), std::size_t{2});
-  std::filesystem::remove(path);
-  REQUIRE(::mkfifo(path.c_str(), 0600) == 0);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(path.c_str(), O_WRONLY);
-    if (fd >= 0 && ::write(fd, text.data(), text.size()) < 0) _exit(1);
-    _exit(0);
-  }
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, text);
   auto from_pipe = rt::load_streamed_mesh_file(path, "file", {}, read_failed);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  rt_test::wait_for(pid);
   REQUIRE(from_pipe.has_value());
   REQUIRE(std::holds_alternative<rt::MeshFile>(*from_pipe));
   const rt::MeshData& a = std::get<rt::MeshFile>(*from_file).data;

@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/mesh_file.h"
@@ -205,34 +206,15 @@ TEST(StreamedText, ExpectedErrors) {
 
 namespace {
 
-// Feeds the FIFO at `path` from a child process: `bytes`, then `filler` over and over until
-// the reader closes its end (when `filler` is not empty).
-pid_t feed(const std::string& path, const std::string& bytes, const std::string& filler) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  std::signal(SIGPIPE, SIG_IGN);
-  const int fd = ::open(path.c_str(), O_WRONLY);
-  for (bool first = true; fd >= 0 && (first || !filler.empty()); first = false) {
-    const std::string& out = first ? bytes : filler;
-    for (std::size_t at = 0; at < out.size();) {
-      const ssize_t n = ::write(fd, out.data() + at, out.size() - at);
-      if (n <= 0) _exit(0);
-      at += static_cast<std::size_t>(n);
-    }
-  }
-  _exit(0);
-}
-
 std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFormat format,
                                                 const std::string& bytes, const std::string& filler,
                                                 std::size_t chunk, std::uint64_t* read = nullptr) {
   const std::string path = temp_path(name);
   std::filesystem::remove(path);
-  if (::mkfifo(path.c_str(), 0600) != 0) return ParseError{{path, 1, 1}, "no FIFO"};
-  const pid_t pid = feed(path, bytes, filler);
+  if (!rt_test::make_fifo(path)) return ParseError{{path, 1, 1}, "no FIFO"};
+  const pid_t pid = rt_test::feed_fifo(path, bytes, filler);
   auto result = streamed(path, format, chunk, read);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  rt_test::wait_for(pid);
   std::filesystem::remove(path);
   return result;
 }
