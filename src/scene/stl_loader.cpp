@@ -313,9 +313,10 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
   if (blocks.error()) return *blocks.error();
   if (words.saw_nul()) {
     // ascii_header made sure the size is not the one the count gives.
+    // (A file that grew while read to the size the count gives is refused all the same.)
     std::optional<ParseError> e = size_error(header, in.bytes_read() - mark, file);
-    assert(e);
     if (e) return *e;
+    return ParseError{{file, 1, 1}, "the file changed while it was read"};
   }
   return mesh;
 }
@@ -367,6 +368,9 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
       ascii_header(std::string_view(head).substr(mark), text_size))
     return stream_ascii(in, std::move(head), mark, file_name);
   if (!in.read_rest(head)) return *in.error();
+  // Held whole to be told apart (only a pipe whose count bytes could make it binary, or a
+  // file too short for a header): text gets the text caps all the same.
+  if (!is_binary_stl(head) && !in.count_lines(head)) return *in.error();
   return parse_stl(head, file_name);
 }
 

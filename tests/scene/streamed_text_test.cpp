@@ -378,3 +378,20 @@ TEST(StreamedText, ListAndElementCaps) {
                ": more than 32000000 triangles in one mesh, the most rayterm reads");
   std::filesystem::remove(path);
 }
+
+// A pipe whose count bytes could make it a binary STL is held whole to be told apart; as
+// text it still gets the text caps, as the same bytes in a regular file do.
+TEST(StreamedText, StlPipeThatMayBeBinaryKeepsTheLineCap) {
+  std::string text = "solid x";
+  text.resize(80, ' ');
+  text += std::string("   \x01", 4);
+  text += "\nfacet normal 0 0 " + std::string((std::size_t{1} << 20) + 10, '1') + "\n";
+  const std::string tail =
+      ":2:1: error: cannot read file: line 2 is longer than 1 MiB, the longest line rayterm reads";
+  const std::string regular = temp_file("rayterm_maybe.stl", text);
+  CHECK_EQ(error_of(streamed(regular, FileFormat::Stl, rt::kReadChunkBytes)), regular + tail);
+  CHECK_EQ(error_of(through_fifo("rayterm_maybe_fifo.stl", FileFormat::Stl, text, "",
+                                 rt::kReadChunkBytes)),
+           temp_path("rayterm_maybe_fifo.stl") + tail);
+  std::filesystem::remove(regular);
+}
