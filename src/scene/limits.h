@@ -4,6 +4,7 @@
 // the root (path names, a group's centre) stay short.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -28,6 +29,17 @@ inline constexpr std::size_t kMaxVertices = 32'000'000;
 // OBJ files that list vertices but few faces.
 inline constexpr std::size_t kMaxSceneVertices = 3 * kMaxTriangles;
 
+// Distinct part and material names of one mesh file, and the bytes they hold together: a
+// name is kept twice (its list and its lookup), so a file of a new name on every line would
+// otherwise take several times its size in memory.
+inline constexpr std::size_t kMaxNames = 1'000'000;
+inline constexpr std::size_t kMaxNameBytes = std::size_t{64} << 20;  // 64 MiB
+
+// Whether one more name of `bytes` bytes passes those caps, after `count` names of `total`.
+inline bool passes_name_caps(std::size_t count, std::size_t total, std::size_t bytes) {
+  return count >= kMaxNames || bytes > kMaxNameBytes - std::min(total, kMaxNameBytes);
+}
+
 // Groups open inside one another.
 inline constexpr std::size_t kMaxNestingDepth = 1'000;
 
@@ -47,6 +59,10 @@ inline std::string too_many_vertices_message(std::string_view what, std::string_
                                              std::size_t cap = kMaxVertices) {
   return "more than " + std::to_string(cap) + " " + std::string(what) + " " + std::string(where) +
          ", the most rayterm reads";
+}
+inline std::string too_many_names_message() {
+  return "more than " + std::to_string(kMaxNames) + " part and material names, or more than " +
+         std::to_string(kMaxNameBytes >> 20) + " MiB of them, in one mesh: the most rayterm reads";
 }
 inline std::string too_many_vertices_message(std::string_view where) {
   return too_many_vertices_message("vertices", where);

@@ -213,12 +213,13 @@ class ObjParser {
   std::optional<ParseError> corner(const Token& word, Corner& out) const;
   std::optional<ParseError> index(std::string_view text, const Token& word, int column,
                                   std::size_t defined, const char* what, std::uint32_t& out) const;
-  void use_material(const ObjStatement& words);
+  std::optional<ParseError> use_material(const ObjStatement& words);
   void material_library(const ObjStatement& words);
   void read_library(const std::filesystem::path& path, const Token& at);
-  std::uint32_t name_index(std::vector<std::string>& names,
-                           std::unordered_map<std::string, std::uint32_t>& lookup,
-                           const std::string& name);
+  std::optional<ParseError> name_index(std::vector<std::string>& names,
+                                       std::unordered_map<std::string, std::uint32_t>& lookup,
+                                       const std::string& name, const Token& at,
+                                       std::uint32_t& out);
 
   std::string file_;
   ObjCaps caps_;
@@ -226,6 +227,7 @@ class ObjParser {
   std::size_t texcoords_ = 0;
   std::uint32_t part_ = 0;
   std::uint32_t material_ = 0;
+  std::size_t name_bytes_ = 0;  // of the part and material names, against kMaxNameBytes
   std::unordered_map<std::string, std::uint32_t> part_lookup_{{"", 0}};
   std::unordered_map<std::string, std::uint32_t> material_lookup_{{"", 0}};
   std::unordered_map<std::string, MtlMaterial> library_;  // by name; the first block wins
@@ -299,13 +301,9 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
       if (i > 1) name += ' ';
       name += words[i].text;
     }
-    part_ = name_index(model_.mesh.part_names, part_lookup_, name);
-    return std::nullopt;
+    return name_index(model_.mesh.part_names, part_lookup_, name, words[0], part_);
   }
-  if (keyword == "usemtl") {
-    use_material(words);
-    return std::nullopt;
-  }
+  if (keyword == "usemtl") return use_material(words);
   if (keyword == "mtllib") {
     material_library(words);
     return std::nullopt;
@@ -473,11 +471,13 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
 
 // `usemtl NAME`: the material of the faces that follow, its name the rest of the line;
 // `usemtl` alone goes back to the default material.
-void ObjParser::use_material(const ObjStatement& words) {
+std::optional<ParseError> ObjParser::use_material(const ObjStatement& words) {
   const std::string name = rest_of_statement(words);
   const std::size_t known = model_.mesh.material_names.size();
-  material_ = name_index(model_.mesh.material_names, material_lookup_, name);
+  if (auto e = name_index(model_.mesh.material_names, material_lookup_, name, words[0], material_))
+    return e;
   if (material_ == known) model_.first_use.push_back({file_, words[0].line, words[0].column});
+  return std::nullopt;
 }
 
 // `mtllib FILE…`: one or more material files, relative to the OBJ's folder. The whole rest of
@@ -521,12 +521,24 @@ void ObjParser::read_library(const std::filesystem::path& path, const Token& at)
   for (ParseError& w : lib.warnings) model_.warnings.push_back(std::move(w));
 }
 
-std::uint32_t ObjParser::name_index(std::vector<std::string>& names,
-                                    std::unordered_map<std::string, std::uint32_t>& lookup,
-                                    const std::string& name) {
-  const auto [it, inserted] = lookup.try_emplace(name, static_cast<std::uint32_t>(names.size()));
-  if (inserted) names.push_back(name);
-  return it->second;
+// The index of `name` in `names`, added when new unless the name caps (limits.h) refuse it
+// at `at`, the statement's keyword.
+std::optional<ParseError> ObjParser::name_index(
+    std::vector<std::string>& names, std::unordered_map<std::string, std::uint32_t>& lookup,
+    const std::string& name, const Token& at, std::uint32_t& out) {
+  if (const auto found = lookup.find(name); found != lookup.end()) {
+    out = found->second;
+    return std::nullopt;
+  }
+  const std::size_t count = model_.mesh.part_names.size() + model_.mesh.material_names.size();
+  if (passes_name_caps(count, name_bytes_, name.size())) {
+    return error_at(at, too_many_names_message());
+  }
+  name_bytes_ += name.size();
+  out = static_cast<std::uint32_t>(names.size());
+  lookup.emplace(name, out);
+  names.push_back(name);
+  return std::nullopt;
 }
 
 }  // namespace

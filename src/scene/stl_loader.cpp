@@ -258,14 +258,20 @@ std::optional<ParseError> AsciiStl::facet(std::uint32_t part) {
 
 std::variant<MeshData, ParseError> AsciiStl::run() {
   std::unordered_map<std::string, std::uint32_t> parts{{"", 0}};
+  std::size_t name_bytes = 0;  // of the part names, against kMaxNameBytes
   std::optional<Word> w = in_.next();
   while (w) {
     if (!same_word(w->text, "solid")) {
       return error_at(*w, "expected 'solid', got '" + std::string(w->text) + "'");
     }
     const std::string name(in_.rest_of_line());
+    if (!parts.contains(name) && passes_name_caps(mesh_.part_names.size(), name_bytes, name.size()))
+      return error_at(*w, too_many_names_message());
     const auto [it, added] = parts.try_emplace(name, mesh_.part_names.size());
-    if (added) mesh_.part_names.push_back(name);
+    if (added) {
+      mesh_.part_names.push_back(name);
+      name_bytes += name.size();
+    }
     for (w = in_.next(); w && same_word(w->text, "facet"); w = in_.next()) {
       // The room grows as the facets come, capped as they come (no count is declared).
       if (mesh_.triangles.size() >= kMaxTriangles) {

@@ -17,6 +17,7 @@
 
 #include "fifo_feed.h"
 #include "harness/test.h"
+#include "scene/limits.h"
 #include "scene/mesh_file.h"
 #include "scene/obj_loader.h"
 #include "scene/source_file.h"
@@ -244,4 +245,27 @@ TEST(ObjStream, PipeNamedObjStreamed) {
   std::filesystem::remove(dir);
   std::filesystem::remove(path);
   std::filesystem::remove(regular);
+}
+
+// Part and material names are capped together, in count and in bytes: a file of a new name
+// on every line is refused at the name that passes, not held at several times its size.
+TEST(ObjStream, NameCaps) {
+  CHECK(!rt::passes_name_caps(0, 0, rt::kMaxNameBytes));
+  CHECK(rt::passes_name_caps(0, 0, rt::kMaxNameBytes + 1));
+  CHECK(rt::passes_name_caps(0, rt::kMaxNameBytes, 1));
+  CHECK(!rt::passes_name_caps(0, rt::kMaxNameBytes - 1, 1));
+  CHECK(!rt::passes_name_caps(rt::kMaxNames - 1, 0, 1));
+  CHECK(rt::passes_name_caps(rt::kMaxNames, 0, 0));
+  // Half the names parts, half materials: index 0 of each list is the unnamed one, so the
+  // (kMaxNames - 1)th line is the first refused.
+  std::string text;
+  for (std::size_t i = 0; i < rt::kMaxNames / 2; ++i) text += "o p" + std::to_string(i) + "\n";
+  for (std::size_t i = 0; i < rt::kMaxNames / 2; ++i) text += "usemtl m" + std::to_string(i) + "\n";
+  const auto r = rt::parse_obj_model(text, "f");
+  REQUIRE(std::holds_alternative<ParseError>(r));
+  CHECK_EQ(std::get<ParseError>(r).to_string(),
+           "f:" + std::to_string(rt::kMaxNames - 1) + ":1: error: " + rt::too_many_names_message());
+  CHECK_EQ(rt::too_many_names_message(),
+           std::string("more than 1000000 part and material names, or more than 64 MiB of them, "
+                       "in one mesh: the most rayterm reads"));
 }
