@@ -11,12 +11,15 @@ namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-// Whether the line of `text` that ends at text[newline] == '\n' ends in a `\` (blanks after
-// it allowed), which joins the next line to it.
+// Whether the line of `text` that ends at text[newline] == '\n' joins the next one to it, by
+// the OBJ rule (obj_lines.h): its text before any `#` ends in a `\`, blanks after it allowed.
 bool joins_next(std::string_view text, std::size_t newline) {
-  std::size_t i = newline;
-  while (i > 0 && is_blank(text[i - 1])) --i;
-  return i > 0 && text[i - 1] == '\\';
+  const std::size_t before = newline == 0 ? std::string_view::npos : text.rfind('\n', newline - 1);
+  const std::size_t start = before == std::string_view::npos ? 0 : before + 1;
+  std::size_t end = text.substr(start, newline - start).find('#');
+  end = end == std::string_view::npos ? newline : start + end;
+  while (end > start && is_blank(text[end - 1])) --end;
+  return end > start && text[end - 1] == '\\';
 }
 
 }  // namespace
@@ -75,9 +78,13 @@ bool LineBlocks::fill() {
   if (got < chunk) ended_ = true;
   // A line is capped by the stream; lines joined by `\` are capped here, as one line.
   const std::size_t cap = in_->max_line_bytes();
-  if (joins_ == Joins::Backslash && cap > 0 && block_end() == 0 && buffer_.size() > cap) {
-    error_ = ParseError{{in_->path(), first_line_, 1},
-                        "cannot read " + in_->what() + ": line " + std::to_string(first_line_) +
+  const std::size_t end = block_end();
+  if (joins_ == Joins::Backslash && cap > 0 && buffer_.size() - end > cap) {
+    // The joined lines start after the last line that may end a block.
+    const int line = first_line_ + static_cast<int>(std::count(buffer_.begin(),
+                                                               buffer_.begin() + end, '\n'));
+    error_ = ParseError{{in_->path(), line, 1},
+                        "cannot read " + in_->what() + ": line " + std::to_string(line) +
                             " and the lines joined to it by '\\' are longer than " +
                             byte_size_text(cap) + ", the longest line rayterm reads"};
     return false;

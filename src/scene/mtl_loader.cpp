@@ -16,21 +16,12 @@ class MtlParser {
       : file_(file), warned_(warned) {}
 
   MtlLibrary run(LineBlocks& blocks) {
-    for (auto block = blocks.next(); block; block = blocks.next()) {
-      // A block's words are numbered from its first line on.
-      const int shift = blocks.first_line() - 1;
-      ObjStatement moved;
-      for_each_obj_statement(*block, [&](const ObjStatement& words) -> std::optional<ParseError> {
-        if (shift == 0) {
-          statement(words);
-          return std::nullopt;
-        }
-        moved = words;
-        for (ObjWord& w : moved) w.line += shift;
-        statement(moved);
-        return std::nullopt;
-      });
-    }
+    // One pass over the blocks, numbered as the file's lines and with its byte-order mark
+    // looked at only at its start, as for OBJ.
+    for_each_obj_statement(blocks, [&](const ObjStatement& words) -> std::optional<ParseError> {
+      statement(words);
+      return std::nullopt;
+    });
     return std::move(out_);
   }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -18,7 +19,9 @@
 #include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/limits.h"
+#include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
+#include "scene/mtl_loader.h"
 #include "scene/obj_loader.h"
 #include "scene/source_file.h"
 
@@ -268,4 +271,49 @@ TEST(ObjStream, NameCaps) {
   CHECK_EQ(rt::too_many_names_message(),
            std::string("more than 1000000 part and material names, or more than 64 MiB of them, "
                        "in one mesh: the most rayterm reads"));
+}
+
+// A `\` before a comment still joins the next line (the comment goes first), while a comment
+// that ends in `\` joins nothing: a block border after either line must not change the mesh.
+TEST(ObjStream, JoinsAcrossBlocksByTheParsersRule) {
+  const std::string path = temp_path("rayterm_obj_joins.obj");
+  const std::string text =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 \\ # more\n 3\n# a note \\\nf 1 2 3\n";
+  write_file(path, text);
+  const std::string expected = dump(rt::parse_obj_model(text, path));
+  CHECK(expected.find("error") == std::string::npos);
+  for (const std::size_t chunk : {std::size_t{1}, std::size_t{2}, std::size_t{7}}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    CHECK_EQ(dump(streamed(path, chunk)), expected);
+  }
+  auto model = rt::parse_obj_model(text, path);
+  REQUIRE(std::holds_alternative<rt::ObjModel>(model));
+  CHECK_EQ(std::get<rt::ObjModel>(model).mesh.triangles.size(), std::size_t{2});
+  std::filesystem::remove(path);
+}
+
+// An MTL read in blocks looks for a byte-order mark at the file's start only, as in memory.
+TEST(ObjStream, MtlMarkOnlyAtTheStart) {
+  const std::string path = temp_path("rayterm_mark.mtl");
+  const std::string text = "# a.mtl\n\xEF\xBB\xBFnewmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n";
+  write_file(path, text);
+  std::set<std::string> warned;
+  const rt::MtlLibrary whole = rt::parse_mtl(text, path, warned);
+  for (const std::size_t chunk : {std::size_t{1}, std::size_t{8}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    rt::ReadLimits limits;
+    limits.chunk_bytes = chunk;
+    auto opened = rt::SourceStream::open(path, "file", limits);
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    rt::LineBlocks blocks(std::get<rt::SourceStream>(opened), rt::LineBlocks::Joins::Backslash);
+    std::set<std::string> warned_too;
+    const rt::MtlLibrary lib = rt::parse_mtl(blocks, path, warned_too);
+    REQUIRE(lib.materials.size() == whole.materials.size());
+    for (std::size_t i = 0; i < lib.materials.size(); ++i)
+      CHECK_EQ(lib.materials[i].name, whole.materials[i].name);
+    REQUIRE(lib.warnings.size() == whole.warnings.size());
+    for (std::size_t i = 0; i < lib.warnings.size(); ++i)
+      CHECK_EQ(lib.warnings[i].to_string(), whole.warnings[i].to_string());
+  }
+  std::filesystem::remove(path);
 }
