@@ -121,9 +121,13 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
 std::size_t SourceStream::read(std::string& out, std::size_t n) {
   // Devices, pipes and files that grow are read up to the same caps, never further: each
   // chunk is checked before the next is read.
-  std::size_t got = std::min(n, pending_.size());
-  out.append(pending_, 0, got);
-  pending_.erase(0, got);
+  std::size_t got = std::min(n, pending_.size() - pending_at_);
+  out.append(pending_, pending_at_, got);
+  pending_at_ += got;
+  if (pending_at_ == pending_.size()) {
+    pending_ = std::string();  // all served: its memory goes
+    pending_at_ = 0;
+  }
   while (got < n && !ended_ && !error_) {
     std::size_t want = std::min(n - got, chunk_);
     // A regular file needs room for no more than its bytes left and one more, which finds
@@ -193,7 +197,8 @@ bool SourceStream::rewind() {
     return false;
   }
   std::clearerr(file_.get());
-  pending_.clear();
+  pending_ = std::string();
+  pending_at_ = 0;
   done_ = 0;
   line_ = 1;
   line_length_ = 0;
@@ -205,7 +210,7 @@ bool SourceStream::read_rest(std::string& out) {
   // A file of known size gets its room at once, so the text is not copied as it grows; the
   // room includes the last read, which finds its end.
   if (size_ && *size_ > done_)
-    out.reserve(out.size() + pending_.size() + static_cast<std::size_t>(*size_ - done_) + chunk_);
+    out.reserve(out.size() + (pending_.size() - pending_at_) + static_cast<std::size_t>(*size_ - done_) + chunk_);
   while (read(out, chunk_) > 0) {
   }
   return !error_;

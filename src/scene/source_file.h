@@ -105,7 +105,10 @@ class SourceStream {
   bool rewind();
   // Hands back bytes read from this stream (a prefix looked at to tell the format): the next
   // reads serve them first, before reading on. They are not counted or checked again.
-  void put_back(std::string bytes) { pending_ = std::move(bytes) + pending_; }
+  void put_back(std::string bytes) {
+    pending_ = std::move(bytes) + pending_.substr(pending_at_);
+    pending_at_ = 0;
+  }
 
   // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
   // long at its line), or the system's reason. nullopt while the reading goes well.
@@ -132,7 +135,8 @@ class SourceStream {
   int line_ = 1;                 // the line structure read so far, for the line cap
   std::size_t line_length_ = 0;  // bytes of the open line
   bool ended_ = false;
-  std::string pending_;  // bytes handed back by put_back, served first
+  std::string pending_;         // bytes handed back by put_back, served first,
+  std::size_t pending_at_ = 0;  // from here on (not erased piece by piece: that is quadratic)
   std::optional<ParseError> error_;
 };
 
