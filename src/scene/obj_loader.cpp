@@ -578,9 +578,11 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   bool failed = false;
   if (!read_failed) read_failed = &failed;
   *read_failed = true;
-  // A regular file: counted first, then read again from its start.
+  // A regular file: counted first, then read again from its start (also when its first bytes
+  // were read already, to tell its format).
   std::optional<ObjCounter> counter;
-  if (in.size() && in.bytes_read() == 0) {
+  if (in.size()) {
+    if (in.bytes_read() > 0 && !in.rewind()) return *in.error();
     counter.emplace(caps.triangles, caps.vertices);
     if (auto err = count_obj(in, *counter)) return *err;
     if (!counter->over_cap && !in.rewind()) return *in.error();

@@ -317,3 +317,28 @@ TEST(ObjStream, MtlMarkOnlyAtTheStart) {
   }
   std::filesystem::remove(path);
 }
+
+// An OBJ regular file told apart by its first bytes (no .obj name) is counted first like a
+// named one, so the caps refuse it at the same statement.
+TEST(ObjStream, SniffedRegularFileIsCountedToo) {
+  const std::string text = "# made\nv 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  rt::ObjCaps caps;
+  caps.vertices = 2;
+  for (const char* name : {"rayterm_sniffed.obj", "rayterm_sniffed.dat"}) {
+    TEST_CONTEXT(name);
+    const std::string path = temp_path(name);
+    write_file(path, text);
+    auto opened = rt::SourceStream::open(path, "file");
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    rt::SourceStream& in = std::get<rt::SourceStream>(opened);
+    if (std::string(name).ends_with(".dat")) {
+      const auto sniffed = rt::format_from_stream(in);
+      REQUIRE(std::holds_alternative<rt::SniffedFormat>(sniffed));
+      CHECK(std::get<rt::SniffedFormat>(sniffed).format == rt::FileFormat::Obj);
+    }
+    CHECK_EQ(dump(rt::load_obj(in, path, caps)),
+             "error " + path + ":5:1: error: more than 2 vertices in one mesh, the most "
+                               "rayterm reads");
+    std::filesystem::remove(path);
+  }
+}
