@@ -138,28 +138,33 @@ void SceneBuilder::add_light(const Light& light) {
   any_light_line_ = true;
 }
 
-std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
-                                                 std::shared_ptr<const Shape> shape) {
+std::optional<ParseError> SceneBuilder::count_against_caps(const Statement& s,
+                                                           const Shape* shape) {
   // The caps (scene/limits.h), checked before the node is made.
   if (scene.nodes.size() >= kMaxObjects) {
     return s.error(s.keyword, "more than " + std::to_string(kMaxObjects) +
                                   " objects and groups, the most a scene holds");
   }
+  if (!shape) return std::nullopt;
+  triangles_ += shape->triangle_count();
+  if (triangles_ > kMaxTriangles) {
+    return s.error(s.keyword, too_many_triangles_message("in one scene"));
+  }
+  vertices_ += shape->vertex_count();
+  if (vertices_ > kMaxSceneVertices) {
+    return s.error(s.keyword,
+                   too_many_vertices_message("vertices", "in one scene", kMaxSceneVertices));
+  }
+  return std::nullopt;
+}
+
+std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
+                                                 std::shared_ptr<const Shape> shape) {
   if (!shape && open_groups_.size() >= kMaxNestingDepth) {
     return s.error(s.keyword, "more than " + std::to_string(kMaxNestingDepth) +
                                   " groups inside one another, the most rayterm reads");
   }
-  if (shape) {
-    triangles_ += shape->triangle_count();
-    if (triangles_ > kMaxTriangles) {
-      return s.error(s.keyword, too_many_triangles_message("in one scene"));
-    }
-    vertices_ += shape->vertex_count();
-    if (vertices_ > kMaxSceneVertices) {
-      return s.error(s.keyword,
-                     too_many_vertices_message("vertices", "in one scene", kMaxSceneVertices));
-    }
-  }
+  if (std::optional<ParseError> e = count_against_caps(s, shape.get())) return e;
   SceneNode node;
   node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
   node.parent_from_local = transform_of(s);
@@ -200,6 +205,9 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
 }
 
 std::optional<ParseError> SceneBuilder::add_part(const Statement& s, int group, SceneNode node) {
+  // A file's parts count against the scene's caps like the scene's own objects: the same
+  // file named on many mesh lines must not pass them.
+  if (std::optional<ParseError> e = count_against_caps(s, node.shape.get())) return e;
   node.parent = group;
   const Transform world = scene.world_from_node(group) * node.parent_from_local;
   if (std::optional<ParseError> e = check_composed(s, world)) return e;

@@ -62,7 +62,8 @@ class SceneBuilder {
 
   // A part under the group node `group` (already added), for a file whose own shapes the
   // line brings in (an NFF file on a `mesh` line): `node` as given (name, shape, material,
-  // transform), its composed transform and bounds checked as add_node does, errors at `s`.
+  // transform), its composed transform, bounds and the scene's caps checked as add_node does,
+  // errors at `s`.
   std::optional<ParseError> add_part(const Statement& s, int group, SceneNode node);
 
   // The node just added becomes the group the following nodes go into, until close_group().
@@ -73,6 +74,9 @@ class SceneBuilder {
   std::variant<Scene, ParseError> finish();
 
  private:
+  // Counts one more node (`shape`, or a group when null) against the scene's caps on
+  // objects, triangles and vertices; the error at `s`'s keyword when one passes.
+  std::optional<ParseError> count_against_caps(const Statement& s, const Shape* shape);
   struct OpenGroup {
     int node;
     int line;

@@ -3,6 +3,8 @@
 #include "scene/scene_builder.h"
 
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -147,4 +149,22 @@ TEST(SceneBuilder, NestingPastTheCapIsRefused) {
   CHECK_EQ(std::get<rt::ParseError>(result).to_string(),
            std::string("deep.scene:1001:1: error: group: more than 1000 groups inside one "
                        "another, the most rayterm reads"));
+}
+
+// An NFF file's shapes count against the scene's object cap like its own: the same file on
+// two mesh lines is refused at the line that passes, not loaded at twice the cap.
+TEST(SceneBuilder, NffPartsCountAgainstTheObjectCap) {
+  const std::string nff =
+      (std::filesystem::temp_directory_path() / "rayterm_many.nff").string();
+  {
+    std::ofstream out(nff, std::ios::binary);
+    for (std::size_t i = 0; i < rt::kMaxObjects / 2 + 10; ++i) out << "s 0 0 0 1\n";
+  }
+  const std::string text = "mesh file " + nff + "\nmesh file " + nff + "\n";
+  const auto r = rt::parse_scene(text, "t.scene");
+  std::filesystem::remove(nff);
+  REQUIRE(std::holds_alternative<rt::ParseError>(r));
+  CHECK_EQ(std::get<rt::ParseError>(r).to_string(),
+           std::string("t.scene:2:1: error: mesh: more than 250000 objects and groups, the most a "
+                       "scene holds"));
 }
