@@ -389,9 +389,9 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     std::optional<ParseError> e = add_nff_group(b, s, blocks, path.string());
     return e && in.error() ? s.error(file, e->message) : e;
   }
-  auto loaded = load_mesh_stream(in, *format.format, path.string());
+  auto loaded = load_mesh_stream(in, *format.format, path.string(), &read_failed);
   if (auto* e = std::get_if<ParseError>(&loaded))
-    return in.error() ? s.error(file, e->message) : *e;
+    return read_failed ? s.error(file, e->message) : *e;
   return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded));
 }
 
