@@ -100,14 +100,16 @@ void Cone::find(const Ray& ray, Nearest& nearest) const {
   if (capped_) nearest.offer_disc(base_cap_, slack, kBaseCap, kSide);
 }
 
-std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
+// Both queries are flattened: GCC kept the root search and its offer lambdas out of line,
+// and each call spilled the query's live doubles around it.
+[[gnu::flatten]] std::optional<Hit> Cone::intersect(const Ray& ray, Interval t_range) const {
   if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
   NearestHit nearest(ray, t_range, magnitude_);
   find(ray, nearest);
   return nearest.hit();
 }
 
-std::optional<double> Cone::hit_t(const Ray& ray, Interval t_range) const {
+[[gnu::flatten]] std::optional<double> Cone::hit_t(const Ray& ray, Interval t_range) const {
   if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
   NearestT nearest(ray, t_range, magnitude_);
   find(ray, nearest);

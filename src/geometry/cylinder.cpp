@@ -77,13 +77,15 @@ void Cylinder::find(const Ray& ray, Nearest& nearest) const {
   }
 }
 
-std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
+// Both queries are flattened: GCC kept the root search and its offer lambdas out of line,
+// and each call spilled the query's live doubles around it.
+[[gnu::flatten]] std::optional<Hit> Cylinder::intersect(const Ray& ray, Interval t_range) const {
   NearestHit nearest(ray, t_range, magnitude_);
   find(ray, nearest);
   return nearest.hit();
 }
 
-std::optional<double> Cylinder::hit_t(const Ray& ray, Interval t_range) const {
+[[gnu::flatten]] std::optional<double> Cylinder::hit_t(const Ray& ray, Interval t_range) const {
   NearestT nearest(ray, t_range, magnitude_);
   find(ray, nearest);
   return nearest.t();

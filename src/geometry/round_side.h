@@ -11,8 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "geometry/aabb.h"
 #include "geometry/working.h"
@@ -36,6 +39,66 @@ inline Aabb rim_circles_box(const Point3& c0, double r0, const Point3& c1, doubl
   return box;
 }
 
+// Exact products without fma. Built without -mfma, std::fma is a call into libm, and a call
+// spills every live double of the query around it; the side's discriminant needs two of
+// them whenever 4αγ > 0 (the cone's α < 0 inside the nappe, every refinement). Dekker's
+// two-product gives the same exact error inline: Veltkamp's split x = x_hi + x_lo (C·x,
+// C = 2^27 + 1) leaves halves of at most 26 significant bits, so the four partial products
+// are exact, and Dekker's sum of them, less the rounded p = fl(x y), is the exact
+// e = x y - p (Dekker 1971). Why the range below makes that hold: x_lo is a multiple of
+// ulp(x) >= 2^(e_x - 52), so every partial product and e are multiples of
+// 2^(e_x + e_y - 104); with |x|, |y| >= 2^-450 that is >= 2^-1004, above the subnormal
+// quantum 2^-1074, so no product underflows into lost bits; with |x|, |y| <= 2^450 neither C·x
+// (< 2^478) nor a product (< 2^901) overflows. e is then the very number fma returns.
+inline bool exact_product_range(double x) {
+  const double m = std::fabs(x);
+  return m >= 0x1p-450 && m <= 0x1p450;  // NaN fails both
+}
+
+// e = x y - p for p = fl(x y): the exact rounding error of the product, both factors in
+// exact_product_range (see above).
+inline double product_error(double x, double y, double p) {
+  constexpr double kSplit = 0x1p27 + 1.0;
+  const double cx = kSplit * x, cy = kSplit * y;
+  const double x_hi = cx - (cx - x), y_hi = cy - (cy - y);
+  const double x_lo = x - x_hi, y_lo = y - y_hi;
+  return ((x_hi * y_hi - p) + x_hi * y_lo + x_lo * y_hi) + x_lo * y_lo;
+}
+
+// discriminant(a, b, c) of math/quadratic.h, to the bit: the same plain branch, then the
+// same sum (bb - 4ac) + (err_bb + err) with the two fma errors taken from product_error when
+// 4a, c and b are all in its range (-err is the error of (4a)·c, 4a exact), else from
+// discriminant() itself.
+inline double side_discriminant(double a, double b, double c) {
+  const double four_a = 4.0 * a;
+  const double four_ac = four_a * c;
+  const double bb = b * b;
+  const double plain = bb - four_ac;
+  if (four_ac <= 0.0 && plain <= std::numeric_limits<double>::max()) return plain;
+  if (!(exact_product_range(four_a) && exact_product_range(c) && exact_product_range(b))) {
+    return discriminant(a, b, c);
+  }
+  return plain + (product_error(b, b, bb) - product_error(four_a, c, four_ac));
+}
+
+// solve_quadratic(a, b, c) of math/quadratic.h, to the bit, with side_discriminant: the
+// sorted real roots, the linear root twice when a = 0, nothing when Δ < 0 or a = b = 0.
+inline std::optional<QuadraticRoots> solve_side_quadratic(double a, double b, double c) {
+  if (a == 0.0) {
+    if (b == 0.0) return std::nullopt;
+    const double t = -c / b;
+    return QuadraticRoots{t, t};
+  }
+  const double delta = side_discriminant(a, b, c);
+  if (delta < 0.0) return std::nullopt;
+  const double root = std::sqrt(delta);
+  const double q = -0.5 * (b + std::copysign(root, b));
+  double t0 = q / a;
+  double t1 = (q != 0.0) ? c / q : -t0;
+  if (t0 > t1) std::swap(t0, t1);
+  return QuadraticRoots{t0, t1};
+}
+
 // The roots of α x² + β x + γ = 0, the side's quadratic about W_c, the ray's point at t_c
 // (t = t_c + x; β, γ formed there), in order, each refined once: the quadratic re-formed about
 // the estimate's own point W(x) = W_c + x U, where γ is nearly zero and accurate, and its root
@@ -45,7 +108,7 @@ inline Aabb rim_circles_box(const Point3& c0, double r0, const Point3& c1, doubl
 template <class BetaAt, class GammaAt, class Offer>
 void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c, const Vec3& w_c,
                          const Vec3& u, BetaAt beta_at, GammaAt gamma_at, Offer offer) {
-  const auto roots = solve_quadratic(alpha, beta_c, gamma_c);
+  const auto roots = solve_side_quadratic(alpha, beta_c, gamma_c);
   if (!roots) return;
   for (double x : {roots->t0, roots->t1}) {
     const Vec3 w_x = w_c + x * u;

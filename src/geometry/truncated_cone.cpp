@@ -62,7 +62,10 @@ TruncatedCone::TruncatedCone(const Point3& base, double base_radius, const Point
   assert(height_ > 0.0 && "a truncated cone needs base != top");
 }
 
-std::optional<Hit> TruncatedCone::intersect(const Ray& ray, Interval t_range) const {
+// Both queries are flattened: GCC kept the root search and its offer lambdas out of line,
+// and each call spilled the query's live doubles around it.
+[[gnu::flatten]] std::optional<Hit> TruncatedCone::intersect(const Ray& ray,
+                                                             Interval t_range) const {
   if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
   NearestHit nearest(ray, t_range, magnitude_);
   // The height range accepts `slack` past each rim, and a radial part below it is an apex.
@@ -70,7 +73,8 @@ std::optional<Hit> TruncatedCone::intersect(const Ray& ray, Interval t_range) co
   return nearest.hit();
 }
 
-std::optional<double> TruncatedCone::hit_t(const Ray& ray, Interval t_range) const {
+[[gnu::flatten]] std::optional<double> TruncatedCone::hit_t(const Ray& ray,
+                                                            Interval t_range) const {
   if (!(dot(ray.direction, ray.direction) > 0.0)) return std::nullopt;
   NearestT nearest(ray, t_range, magnitude_);
   intersect_side(ray, rim_slack_at(nearest.m()), nearest);

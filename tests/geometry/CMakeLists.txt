@@ -18,5 +18,6 @@ rayterm_add_test(geometry
     mesh_test.cpp
     bvh_test.cpp
     triangle_filter_test.cpp
+    round_side_test.cpp
   LIBS rayterm_geometry
 )
