@@ -99,6 +99,21 @@ inline std::optional<QuadraticRoots> solve_side_quadratic(double a, double b, do
   return QuadraticRoots{t0, t1};
 }
 
+// refinement_step(a, b, c, t) of math/quadratic.h, without its division when the step is
+// provably negligible: |c| <= 2^-70 |t| |b| (no division needed to test it) returns 0.
+// Proof that the step it skips is below 2^-69 |t| (with the test's own rounding, (1 + ε)
+// times that): refinement_step returns either Newton's -c/b, of magnitude <= 2^-70 |t|; or the
+// root of a s² + b s + c nearest 0, which is 2c / (-b ∓ sqrt(b² - 4ac)) with the larger
+// denominator, of magnitude <= 2|c| / |b| <= 2^-69 |t|; or, when b² < 4ac, the vertex -b / 2a,
+// where b² < 4|a||c| <= 2^-68 |a||t||b| gives |b / 2a| < 2^-69 |t|; or 0 when b = c = 0. As
+// ulp(t) >= 2^-53 |t|, the skipped step is under 2^-16 of an ulp of t: t = t_c + x moves by an
+// ulp only when t_c + x lies that close to a rounding boundary. NaN (any comparison false),
+// and b = 0 with c != 0, take the full step.
+inline double side_refinement_step(double a, double b, double c, double t) {
+  if (std::fabs(c) <= 0x1p-70 * std::fabs(t) * std::fabs(b)) return 0.0;
+  return refinement_step(a, b, c, t);
+}
+
 // The roots of α x² + β x + γ = 0, the side's quadratic about W_c, the ray's point at t_c
 // (t = t_c + x; β, γ formed there), in order, each refined once: the quadratic re-formed about
 // the estimate's own point W(x) = W_c + x U, where γ is nearly zero and accurate, and its root
@@ -112,7 +127,7 @@ void offer_refined_roots(double alpha, double beta_c, double gamma_c, double t_c
   if (!roots) return;
   for (double x : {roots->t0, roots->t1}) {
     const Vec3 w_x = w_c + x * u;
-    x += refinement_step(alpha, beta_at(w_x), gamma_at(w_x), t_c + x);
+    x += side_refinement_step(alpha, beta_at(w_x), gamma_at(w_x), t_c + x);
     if (offer(t_c + x, w_c + x * u)) return;
   }
 }

@@ -2,7 +2,9 @@
 // solve_side_quadratic return, to the bit, what math/quadratic.h's discriminant and
 // solve_quadratic return, on seeded coefficients across the whole exponent range, on
 // near-double roots where b² and 4ac cancel, and at the edges of exact_product_range
-// (2^±450, just inside and just outside), zeros, subnormals, infinities and NaN.
+// (2^±450, just inside and just outside), zeros, subnormals, infinities and NaN; and
+// side_refinement_step skips only steps below 2^-69 |t|, tested at the edge of its bound in
+// each of refinement_step's branches.
 #include "geometry/round_side.h"
 
 #include <cmath>
@@ -95,6 +97,44 @@ TEST(RoundSide, SideDiscriminantMatchesNearDoubleRoots) {
       check_triple(-a, -b, -c);
     }
   }
+}
+
+// One refinement case: a s² + b s + c = 0 refined about an estimate t.
+struct StepCase {
+  const char* branch;
+  double a, b, t;
+};
+
+// At the bound |c| = 2^-70 |t| |b| the step is skipped, and the full step it skips is below
+// 2^-69 |t| (the proof in round_side.h); one ulp of c past it, the full step is taken, bit for
+// bit.
+TEST(RoundSide, RefinementSkipsOnlyNegligibleSteps) {
+  const StepCase cases[] = {
+      {"Newton", 1.0, 1.0, 1.0},
+      {"Newton, far t", 0.5, -3.0, 1e8},
+      {"nearest real root (a s large next to b)", -0x1p70, 1.0, 1.0},
+      {"a s large next to b, a > 0 (vertex or real root by the sign of c)", 0x1p70, -1.0, 4.0},
+      {"vertex (b^2 < 4ac)", 0x1p80, 0x1p-70, 1.0},
+      {"vertex, negative t", -0x1p80, -0x1p-70, -2.0},
+  };
+  for (const StepCase& k : cases) {
+    TEST_CONTEXT(k.branch);
+    for (double sign : {1.0, -1.0}) {
+      const double edge = sign * 0x1p-70 * std::fabs(k.t) * std::fabs(k.b);
+      CHECK_EQ(rt::side_refinement_step(k.a, k.b, edge, k.t), 0.0);
+      CHECK(std::fabs(rt::refinement_step(k.a, k.b, edge, k.t)) <=
+            0x1p-69 * (1 + 0x1p-50) * std::fabs(k.t));
+      const double past = std::nextafter(edge, sign * kInf);
+      CHECK(same_bits(rt::side_refinement_step(k.a, k.b, past, k.t),
+                      rt::refinement_step(k.a, k.b, past, k.t)));
+    }
+  }
+  // b = 0 skips only c = 0 (a step of 0 either way); NaN always takes the full step.
+  CHECK_EQ(rt::side_refinement_step(1.0, 0.0, 0.0, 1.0), 0.0);
+  CHECK(same_bits(rt::side_refinement_step(1.0, 0.0, 0x1p-70, 1.0),
+                  rt::refinement_step(1.0, 0.0, 0x1p-70, 1.0)));
+  CHECK(std::isnan(rt::side_refinement_step(1.0, kNaN, 1.0, 1.0)) ==
+        std::isnan(rt::refinement_step(1.0, kNaN, 1.0, 1.0)));
 }
 
 }  // namespace
