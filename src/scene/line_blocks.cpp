@@ -11,18 +11,24 @@ namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-// Whether the line of `text` that ends at text[newline] == '\n' joins the next one to it, by
-// the OBJ rule (obj_lines.h): its text before any `#` ends in a `\`, blanks after it allowed.
+// Whether the line of `text` that ends at text[newline] == '\n' joins the next one to it.
 bool joins_next(std::string_view text, std::size_t newline) {
   const std::size_t before = newline == 0 ? std::string_view::npos : text.rfind('\n', newline - 1);
   const std::size_t start = before == std::string_view::npos ? 0 : before + 1;
-  std::size_t end = text.substr(start, newline - start).find('#');
-  end = end == std::string_view::npos ? newline : start + end;
-  while (end > start && is_blank(text[end - 1])) --end;
-  return end > start && text[end - 1] == '\\';
+  return cut_statement_line(text.substr(start, newline - start)).continues;
 }
 
 }  // namespace
+
+StatementLine cut_statement_line(std::string_view line) {
+  if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+    line = line.substr(0, hash);
+  }
+  while (!line.empty() && is_blank(line.back())) line.remove_suffix(1);
+  if (line.empty() || line.back() != '\\') return {line, false};
+  line.remove_suffix(1);
+  return {line, true};
+}
 
 LineBlocks::LineBlocks(SourceStream& in, Joins joins, int first_line)
     : in_(&in), joins_(joins), started_(first_line > 1), next_line_(first_line) {}

@@ -15,6 +15,16 @@
 
 namespace rt {
 
+// OBJ's and MTL's rule for a line that continues (scene/obj_lines.h), here so that LineBlocks
+// ends its blocks by the rule their parsers join by. A physical line (its '\n' left off)
+// loses its `#` comment, then its trailing blanks (and the '\r' of "\r\n"); a `\` then at
+// its end is taken off too, and joins the next line to it.
+struct StatementLine {
+  std::string_view text;  // what is left of the line: its words
+  bool continues = false;
+};
+StatementLine cut_statement_line(std::string_view line);
+
 class LineBlocks {
  public:
   // Where a block may end. Every line ends a block by default; OBJ and MTL join a line ending

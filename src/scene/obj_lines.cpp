@@ -29,16 +29,9 @@ std::optional<ParseError> block_statements(std::string_view text, int first_line
     const std::size_t line_start = pos;
     pos = end + 1;
     ++line_no;
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-      line = line.substr(0, hash);
-    }
-    // Trailing blanks (and the \r of \r\n) go; a final backslash continues the statement.
-    while (!line.empty() && is_blank(line.back())) line.remove_suffix(1);
-    bool continued = false;
-    if (!line.empty() && line.back() == '\\') {
-      continued = true;
-      line.remove_suffix(1);
-    }
+    // The comment and trailing blanks go; a final backslash continues the statement.
+    const auto [words_text, continued] = cut_statement_line(line);
+    line = words_text;
     // Split into words; a column counts bytes from the physical line's start.
     for (std::size_t i = 0; i < line.size();) {
       if (is_blank(line[i])) {
@@ -108,12 +101,8 @@ void ObjCounter::finish() {
 void ObjCounter::line(std::string_view text) {
   ++line_no_;
   if (line_no_ == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  if (const std::size_t hash = text.find('#'); hash != std::string_view::npos) {
-    text = text.substr(0, hash);
-  }
-  while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
-  const bool continued = !text.empty() && text.back() == '\\';
-  if (continued) text.remove_suffix(1);
+  const auto [words_text, continued] = cut_statement_line(text);
+  text = words_text;
   for (std::size_t i = 0; i < text.size();) {
     if (is_blank(text[i])) {
       ++i;

@@ -1,7 +1,8 @@
 // The lexical rules OBJ and its material files (.mtl) share: statements of words, one per
 // line. `#` starts a comment; `\r\n` and `\n` both end lines; a `\` at the end of a line
-// (trailing blanks allowed) joins the next line to it, as if by a space; blank lines and a
-// leading UTF-8 byte order mark are skipped.
+// (trailing blanks allowed) joins the next line to it, as if by a space (the rule is
+// cut_statement_line, line_blocks.h); blank lines and a leading UTF-8 byte order mark are
+// skipped.
 #pragma once
 
 #include <functional>

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -98,6 +99,33 @@ TEST(LineBlocks, BackslashJoinsLinesIntoOneBlock) {
   const Blocks plain = read_blocks("line_blocks_tmp.txt", {1000, 100, 1});
   CHECK_EQ(plain.blocks.front().text, std::string("f 1 2 \\\n"));
   std::remove("line_blocks_tmp.txt");
+}
+
+// The one rule by which OBJ and MTL lines continue, for LineBlocks and both parsers alike:
+// the comment goes first, then the trailing blanks, then a final `\`.
+TEST(LineBlocks, StatementLineRule) {
+  struct Case {
+    std::string_view line, text;
+    bool continues;
+  };
+  const Case cases[] = {
+      {"f 1 2 3", "f 1 2 3", false},
+      {"f 1 2 \\", "f 1 2 ", true},
+      {"f 1 2 \\ \t\r", "f 1 2 ", true},
+      {"f 1 2 \\ # more", "f 1 2 ", true},
+      {"f 1 2 # a note \\", "f 1 2", false},
+      {"# a note \\", "", false},
+      {"\\", "", true},
+      {"a\\b", "a\\b", false},
+      {"  \r", "", false},
+      {"", "", false},
+  };
+  for (const Case& c : cases) {
+    TEST_CONTEXT("line '" << c.line << "'");
+    const rt::StatementLine got = rt::cut_statement_line(c.line);
+    CHECK_EQ(got.text, c.text);
+    CHECK_EQ(got.continues, c.continues);
+  }
 }
 
 TEST(LineBlocks, JoinedLinesAreCappedAsOneLine) {

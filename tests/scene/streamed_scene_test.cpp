@@ -236,6 +236,28 @@ TEST(StreamedText, MtlMatchesWholeTextAtEveryChunkSize) {
   std::remove(path.c_str());
 }
 
+// MTL joins lines by OBJ's rule: a `\` before a comment joins, a comment ending in `\` does
+// not; a block border after either line leaves the materials as in memory.
+TEST(StreamedText, MtlJoinsByTheObjRule) {
+  const std::string text =
+      "newmtl red \\ # the name goes on\n shiny\nKd 1 \\ # more\n 0 0\n# a note \\\nKs 1 1 1\n";
+  const std::string path = std::filesystem::temp_directory_path().string() + "/sjoin.mtl";
+  write_file(path, text);
+  std::set<std::string> warned_whole;
+  const std::string whole = mtl_outcome(rt::parse_mtl(text, path, warned_whole));
+  CHECK_EQ(whole, std::string("newmtl red shiny kd 1 0 0 ks 1 1 1\n"));
+  for (const std::size_t chunk : kChunks) {
+    TEST_CONTEXT("chunks of " << chunk);
+    auto opened = rt::SourceStream::open(path, "file", chunked(chunk));
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    rt::LineBlocks blocks(std::get<rt::SourceStream>(opened), rt::LineBlocks::Joins::Backslash);
+    std::set<std::string> warned;
+    CHECK_EQ(mtl_outcome(rt::parse_mtl(blocks, path, warned)), whole);
+    CHECK(!blocks.error());
+  }
+  std::remove(path.c_str());
+}
+
 // A scene, an OBJ, STL and PLY under names that say nothing: told apart by their bytes, and
 // opened as their named copies are.
 TEST(StreamedText, FormatsByContentMatchTheirNamedCopies) {
