@@ -387,7 +387,7 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (format.format == FileFormat::Nff) {
     LineBlocks blocks(in, LineBlocks::Joins::None, format.first_line);
     std::optional<ParseError> e = add_nff_group(b, s, blocks, path.string());
-    return e && in.error() ? s.error(file, e->message) : e;
+    return e && blocks.error() ? s.error(file, e->message) : e;
   }
   auto loaded = load_mesh_stream(in, *format.format, path.string(), &read_failed);
   if (auto* e = std::get_if<ParseError>(&loaded))

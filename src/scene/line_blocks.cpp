@@ -63,23 +63,45 @@ std::optional<std::string_view> LineBlocks::next() {
   }
   for (;;) {
     std::size_t end = block_end();
-    if (end == 0 && ended_) end = buffer_.size();
+    if (end == 0 && ended_ && !stop_) end = buffer_.size();
     if (end > 0) {
       taken_ = end;
       const std::string_view block(buffer_.data(), end);
       next_line_ = first_line_ + static_cast<int>(std::count(block.begin(), block.end(), '\n'));
       return block;
     }
-    if (ended_ || !fill()) return std::nullopt;
+    if (stop_) {
+      error_ = std::exchange(stop_, std::nullopt);
+      return std::nullopt;
+    }
+    if (ended_) return std::nullopt;
+    fill();
   }
 }
 
-bool LineBlocks::fill() {
+// The reading stops on `error`, once the lines before `line` are handed out: a parser then
+// meets the first error in reading order (its own in those lines, else this one), whatever
+// the chunk that brought both. The lines from `line` on are dropped.
+void LineBlocks::stop_before(int line, ParseError error) {
+  std::size_t keep = 0;
+  for (int n = next_line_; n < line; ++n) {
+    const std::size_t newline = buffer_.find('\n', keep);
+    if (newline == std::string::npos) break;
+    keep = newline + 1;
+  }
+  buffer_.resize(keep);
+  stop_ = std::move(error);
+  ended_ = true;
+}
+
+void LineBlocks::fill() {
   const std::size_t chunk = in_->chunk_bytes();
   const std::size_t got = in_->read(buffer_, chunk);
-  if (in_->error()) {
-    error_ = *in_->error();
-    return false;
+  if (const auto& e = in_->error()) {
+    // A line cap names the line it stopped at; the size cap and the system's errors stop at
+    // 1:1, before every line this chunk brought.
+    stop_before(e->where.line, *e);
+    return;
   }
   if (got < chunk) ended_ = true;
   // A line is capped by the stream; lines joined by `\` are capped here, as one line.
@@ -89,20 +111,16 @@ bool LineBlocks::fill() {
     // The joined lines start after the last line that may end a block.
     const int line = first_line_ + static_cast<int>(std::count(buffer_.begin(),
                                                                buffer_.begin() + end, '\n'));
-    error_ = ParseError{{in_->path(), line, 1},
-                        "cannot read " + in_->what() + ": line " + std::to_string(line) +
-                            " and the lines joined to it by '\\' are longer than " +
-                            byte_size_text(cap) + ", the longest line rayterm reads"};
-    return false;
+    stop_before(line, ParseError{{in_->path(), line, 1},
+                                 "cannot read " + in_->what() + ": line " + std::to_string(line) +
+                                     " and the lines joined to it by '\\' are longer than " +
+                                     byte_size_text(cap) + ", the longest line rayterm reads"});
   }
-  return true;
 }
 
 bool LineBlocks::skip_mark() {
   // Enough bytes to tell the longest mark (four bytes), or the whole of a shorter file.
-  while (buffer_.size() < 4 && !ended_) {
-    if (!fill()) return false;
-  }
+  while (buffer_.size() < 4 && !ended_) fill();
   auto checked = skip_byte_order_mark(buffer_, in_->path());
   if (auto* e = std::get_if<ParseError>(&checked)) {
     error_ = std::move(*e);

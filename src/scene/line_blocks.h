@@ -46,7 +46,9 @@ class LineBlocks {
 
   // The next block: one or more whole lines, each ending in '\n' except perhaps the file's
   // last; never empty. The view lasts until the next call. nullopt at the end of the file,
-  // and when the reading stops on an error (see error()).
+  // and when the reading stops on an error (see error()): an error at a line (a line cap) is
+  // reported after the lines before it are handed out, whatever the chunk size, so that a
+  // parser's own error in them comes first, as in reading order.
   std::optional<std::string_view> next();
 
   // The 1-based number of the first line of the block next() returned last.
@@ -57,7 +59,8 @@ class LineBlocks {
   const std::optional<ParseError>& error() const { return error_; }
 
  private:
-  bool fill();
+  void fill();
+  void stop_before(int line, ParseError error);
   bool skip_mark();
   std::size_t block_end() const;
 
@@ -71,6 +74,7 @@ class LineBlocks {
   int first_line_ = 1;
   int next_line_ = 1;
   std::optional<ParseError> error_;
+  std::optional<ParseError> stop_;  // met while reading; error_ once the lines before it are out
 };
 
 }  // namespace rt

@@ -25,7 +25,8 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
                                             const ProgressFor& progress = {});
 // The same for a file being read (LineBlocks over a SourceStream): each block's lines are
 // parsed as they come and dropped, so the file is never held whole. A reading error (a cap
-// passed, the system's reason) ends the parse where the reading stopped.
+// passed, the system's reason) ends the parse where the reading stopped; an error in the
+// lines before it comes first, whatever the chunk size (LineBlocks::next).
 std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
                                             const ProgressFor& progress = {});

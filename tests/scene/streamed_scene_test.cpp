@@ -148,6 +148,69 @@ TEST(StreamedText, SceneErrorsKeepTheirLocations) {
   }
 }
 
+// A parse of `path` read in chunks of `chunk` under a line cap of 64 bytes and of 4 lines.
+template <class Parse>
+std::string capped(const std::string& path, std::size_t chunk, Parse parse) {
+  rt::ReadLimits limits = chunked(chunk);
+  limits.max_line_bytes = 64;
+  limits.max_lines = 4;
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  rt::LineBlocks blocks(std::get<rt::SourceStream>(opened));
+  const auto r = parse(blocks, path);
+  if (const auto* e = std::get_if<rt::ParseError>(&r)) return e->to_string();
+  return "parsed";
+}
+
+// A parse error and a line cap passed later (or the other way round) are reported in reading
+// order, whether one chunk brings both lines or each comes in a chunk of its own.
+TEST(StreamedText, FirstErrorInReadingOrderAtEveryChunkSize) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string long_line = "# " + std::string(80, 'x') + "\n";
+  const std::string unknown = ": error: unknown keyword 'wibble'";
+  const std::string too_long = ":3:1: error: cannot read file: line 3 is longer than 64 bytes";
+  const std::string too_many = ":5:1: error: cannot read file: more than 4 lines";
+  struct Case {
+    std::string text, expected;  // the error after the file's name
+  };
+  const Case scenes[] = {
+      {"sphere center 0 0 0 radius 1\nwibble\n" + long_line, ":2:1" + unknown},
+      {"sphere center 0 0 0 radius 1\n\n" + long_line + "wibble\n", too_long},
+      {"sphere center 0 0 0 radius 1\n\n\nwibble\n\n\n", ":4:1" + unknown},
+      {"sphere center 0 0 0 radius 1\n\n\n\nwibble\n", too_many},
+  };
+  const Case nffs[] = {
+      {"s 0 0 0 1\ns 0 0 0 y\n" + long_line, ":2:9: error: 'y' is not a number"},
+      {"s 0 0 0 1\n\n" + long_line + "s 0 0 0 y\n", too_long},
+      {"s 0 0 0 1\n\n\n\ns 0 0 0 y\n", too_many},
+  };
+  const auto scene = [](rt::LineBlocks& b, const std::string& f) {
+    return rt::parse_scene(b, f, nullptr);
+  };
+  const auto nff = [](rt::LineBlocks& b, const std::string& f) { return rt::parse_nff(b, f); };
+  const std::size_t chunks[] = {1, 7, rt::kReadChunkBytes};
+  for (const Case& c : scenes) {
+    const std::string path = dir + "/stext_order.scene";
+    write_file(path, c.text);
+    for (const std::size_t chunk : chunks) {
+      TEST_CONTEXT(c.text << " in chunks of " << chunk);
+      CHECK_EQ(capped(path, chunk, scene).substr(0, path.size() + c.expected.size()),
+               path + c.expected);
+    }
+    std::remove(path.c_str());
+  }
+  for (const Case& c : nffs) {
+    const std::string path = dir + "/stext_order.nff";
+    write_file(path, c.text);
+    for (const std::size_t chunk : chunks) {
+      TEST_CONTEXT(c.text << " in chunks of " << chunk);
+      CHECK_EQ(capped(path, chunk, nff).substr(0, path.size() + c.expected.size()),
+               path + c.expected);
+    }
+    std::remove(path.c_str());
+  }
+}
+
 const std::string kNff =
     "# every statement\n"
     "v\nfrom 0 -10 2\nat 0 0 0\nup 0 0 1\nangle 40\nhither 0.5\nresolution 64 48\n"
