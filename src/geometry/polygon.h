@@ -20,6 +20,9 @@ namespace rt {
 // minute for 2000 corners); past kEarTestBudget of them the rest is fanned, so a polygon
 // costs at most the budget plus linear work. The budget is ample for the concave faces of
 // real models, and a fraction of a second of work.
+// The OBJ loader keeps its own clipper (scene/obj_loader.cpp, "Ear clipping"): it fans a
+// convex face about its last corner, not the first, and its frames were made with those
+// triangles, as the SPD scenes' were with these.
 inline constexpr std::size_t kEarTestBudget = std::size_t{1} << 24;
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners);
 

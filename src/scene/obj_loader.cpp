@@ -51,6 +51,15 @@ struct Corner {
 // turns the same way as the polygon, orient(a, b, c)·sign(N_k) > 0, and whose triangle
 // holds no other corner; cutting it leaves a polygon with one corner fewer. Every simple
 // polygon has an ear (the two-ears theorem), so n corners give n-2 triangles.
+//
+// Why not geometry/polygon.h's triangulate_polygon, which NFF uses: the two cut the same
+// polygon into different triangles, and each format's frames were made with its own. Here a
+// convex face is fanned about its last corner (the triangles this clipper cut before the
+// fan; a quad's diagonal decides how the torus's smooth normals blend), there about its
+// first (the SPD goldens' gears and teapot); here a polygon without an ear loses a convex
+// corner so that it still gives n-2 triangles, there the rest is fanned; and here a concave
+// face over kMaxConcaveFaceCorners is an error at its statement. One clipper for both would
+// change the frames of one of the formats.
 
 struct Point2 {
   double u, v;
