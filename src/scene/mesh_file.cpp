@@ -115,23 +115,20 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   std::string prefix;
   bool more = in.read(prefix, kStlHeadBytes) == kStlHeadBytes;
   if (in.error()) return *in.error();
-  // A text read refuses a foreign byte-order mark before anything else, as a whole read did.
-  if (in.max_line_bytes() > 0) {
-    auto checked = skip_byte_order_mark(prefix, in.path());
-    if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
-  }
-  // A binary STL by its size, when the size is known; from a pipe, bytes that are not text
-  // are told apart as before, from the whole file.
-  if (more && in.size() && is_binary_stl(prefix, *in.size())) {
+  // A foreign byte-order mark is refused before anything else, as a whole read of text did.
+  auto checked = skip_byte_order_mark(prefix, in.path());
+  if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
+  // The binary formats by their first bytes, before any line is counted (a file of a name
+  // that says nothing counts its lines only from here, read_limits): a binary STL by its
+  // header and count (and the size when known), a PLY by its first line.
+  const bool binary_stl =
+      more && (in.size() ? is_binary_stl(prefix, *in.size()) : may_be_binary_stl(prefix));
+  if (binary_stl || prefix.starts_with("ply\n") || prefix.starts_with("ply\r\n")) {
     in.put_back(std::move(prefix));
-    return SniffedFormat{FileFormat::Stl, 1};
+    return SniffedFormat{binary_stl ? FileFormat::Stl : FileFormat::Ply, 1};
   }
-  if (more && !in.size() && prefix.find('\0') != std::string::npos) {
-    if (!in.read_rest(prefix)) return *in.error();
-    const std::optional<FileFormat> format = format_from_content(prefix);
-    in.put_back(std::move(prefix));
-    return SniffedFormat{format, 1};
-  }
+  // Text from here on: the caps count what was read, then every chunk.
+  if (!in.count_lines(std::get<std::string_view>(checked))) return *in.error();
   // Read on to the end of the first word. Every whole line before it is blank or a comment:
   // past a chunk of them, they are counted and dropped.
   int dropped = 0;
@@ -174,7 +171,7 @@ std::variant<SniffedFormat, ParseError> mesh_format(SourceStream& in) {
 ReadLimits read_limits(std::string_view path) {
   const std::optional<FileFormat> format = format_from_name(path);
   ReadLimits limits;
-  if (format == FileFormat::Stl || format == FileFormat::Ply) limits.lines_later = true;
+  if (!format || format == FileFormat::Stl || format == FileFormat::Ply) limits.lines_later = true;
   return limits;
 }
 

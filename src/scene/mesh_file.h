@@ -32,7 +32,9 @@ std::optional<FileFormat> format_from_content(std::string_view bytes);
 // (SourceStream::put_back), so that its reader starts at the first byte. Leading blank and
 // comment lines beyond one chunk are dropped as read, not held: a scene or NFF reader then
 // starts at `first_line`; for the other formats they come back as empty lines. An error of
-// the reading is returned as it is.
+// the reading is returned as it is. A binary STL (by its header and count, and its size when
+// known) or a PLY is told apart before a line is counted; once the file is text,
+// SourceStream::count_lines switches its line caps on (a no-op when they are on already).
 struct SniffedFormat {
   std::optional<FileFormat> format;
   int first_line = 1;
@@ -41,9 +43,10 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in);
 // "a .scene, .obj, .stl, .ply or .nff file": the formats, for messages.
 std::string format_list();
 
-// The caps a file of this name is read with: a format that may be binary (.stl, .ply) has
-// its lines counted only once its reader knows it is text (ReadLimits::lines_later), since
-// binary bytes are not lines; every other file has the text formats' caps from its start.
+// The caps a file of this name is read with: a format that may be binary (.stl, .ply), or a
+// name that says nothing (a pipe, `model`), has its lines counted only once its reader (or
+// format_from_stream) knows it is text (ReadLimits::lines_later), since binary bytes are not
+// lines; every other file has the text formats' caps from its start.
 ReadLimits read_limits(std::string_view path);
 
 // The format of a mesh file named on a scene's `mesh` line: by name, else by content, else

@@ -33,6 +33,10 @@ namespace rt {
 bool is_binary_stl(std::string_view bytes);
 // The same for a file of `size` bytes that begins with `head` (at least its 84-byte header).
 bool is_binary_stl(std::string_view head, std::uint64_t size);
+// Whether the first bytes `head` of a file of unknown size (a pipe) may begin a binary STL:
+// its 84-byte header and count hold a NUL byte (no text does), and the count gives a file of
+// at least one triangle within the file cap (so /dev/zero is not one).
+bool may_be_binary_stl(std::string_view head);
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);
 

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/line_blocks.h"
@@ -431,6 +432,46 @@ TEST(StreamedText, SceneFromAFifo) {
   REQUIRE(std::holds_alternative<rt::Scene>(r));
   CHECK_EQ(std::get<rt::Scene>(r).nodes.size(), std::size_t{2000});
   std::remove(fifo.c_str());
+}
+
+// A binary STL of more than 1 MiB with no newline in it, under names that say nothing (a file
+// `model`, a FIFO as `<(cat x.stl)` gives, a scene's mesh line): told apart by its first 84
+// bytes before the text caps apply, it loads as its .stl copy does.
+TEST(StreamedText, BinaryStlUnderABareNamePassesTheLineCap) {
+  // 21000 copies of one triangle: 84 + 50 * 21000 bytes, none of them a '\n'.
+  const model_bytes::Tri tri = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}};
+  const std::string bytes = model_bytes::binary_stl("binary", std::vector(21000, tri));
+  REQUIRE(bytes.size() > rt::kMaxLineBytes);
+  REQUIRE(bytes.find('\n') == std::string::npos);
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string named = dir + "/stext_big.stl", bare = dir + "/stext_big_model";
+  write_file(named, bytes);
+  write_file(bare, bytes);
+  const auto loaded = [](const std::string& path, const std::string& stem) {
+    const auto r = rt::load_scene_or_model(path, {}, nullptr);
+    if (const auto* e = std::get_if<rt::ParseError>(&r)) return "error " + e->to_string();
+    std::string d = describe(std::get<rt::Scene>(r));
+    const std::size_t at = d.find("node " + stem + " ");
+    return at == std::string::npos ? d : d.replace(at + 5, stem.size(), "MODEL");
+  };
+  const std::string expected = loaded(named, "stext_big");
+  CHECK(expected.find("node MODEL ") != std::string::npos);
+  CHECK_EQ(loaded(bare, "stext_big_model"), expected);
+  // Through a FIFO, whose size is not known.
+  const std::string fifo = dir + "/stext_big_fifo";
+  REQUIRE(rt_test::make_fifo(fifo));
+  const pid_t feeder = rt_test::feed_fifo(fifo, bytes);
+  const std::string piped = loaded(fifo, "stext_big_fifo");
+  rt_test::wait_for(feeder);
+  CHECK_EQ(piped, expected);
+  // A scene's mesh line sniffs it the same way.
+  const std::string scene = dir + "/stext_big_mesh.scene";
+  write_file(scene, "mesh file stext_big_model\n");
+  const auto r = rt::load_scene_or_model(scene, {}, nullptr);
+  CHECK_EQ(std::holds_alternative<rt::ParseError>(r) ? std::get<rt::ParseError>(r).to_string()
+                                                     : std::string("loaded"),
+           std::string("loaded"));
+  for (const std::string& path : {named, bare, fifo, scene}) std::remove(path.c_str());
 }
 
 // A file of comments only is an empty scene at any length; one over a cap is refused with
