@@ -44,6 +44,10 @@ std::string progress_line(const std::string& name, std::uint64_t done, std::uint
   return line;
 }
 
+bool read_to_end(std::uint64_t before, std::uint64_t done, std::uint64_t total) {
+  return total != 0 ? done >= total : done == before;
+}
+
 LoadProgress::LoadProgress(std::string name, int fd, bool enabled)
     : name_(std::move(name)), fd_(fd) {
   if (enabled) thread_ = std::thread([this] { draw_until_done(); });
@@ -65,9 +69,9 @@ LoadProgress::~LoadProgress() {
 
 ReadProgress LoadProgress::reporter() {
   return [this](std::uint64_t done, std::uint64_t total) {
-    done_.store(done, std::memory_order_relaxed);
+    const std::uint64_t before = done_.exchange(done, std::memory_order_relaxed);
     total_.store(total, std::memory_order_relaxed);
-    if (total != 0 && done >= total) read_all_.store(true, std::memory_order_relaxed);
+    if (read_to_end(before, done, total)) read_all_.store(true, std::memory_order_relaxed);
   };
 }
 

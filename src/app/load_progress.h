@@ -2,7 +2,7 @@
 // load has taken more than kProgressDelay, redrawn a few times a second, erased when done.
 //
 //   reading bunny.obj [##########..........]  50%  12.3 of 24.6 MB
-//   parsing bunny.obj (24.6 MB read)
+//   parsing bunny.obj (24.6 MB read)        (also a pipe's, once it is read to its end)
 //
 // The readers report the bytes read (ReadProgress, scene/source_file.h) from the loading
 // thread; a thread of the bar's own draws, so that the bar also moves while a file is parsed
@@ -28,6 +28,11 @@ inline constexpr std::chrono::milliseconds kProgressRedraw{100};
 // The bar's line for `done` of `total` bytes (total 0: unknown), at most `width` columns.
 std::string progress_line(const std::string& name, std::uint64_t done, std::uint64_t total,
                           bool read_all, int width);
+// Whether a report (ReadProgress) of `done` of `total` bytes, after one of `before`, says the
+// file is read to its end, so that what follows is the parse: all its bytes when its size
+// is known; for a pipe (total 0), the report at its end, the only one that adds no byte
+// (each chunk read adds some).
+bool read_to_end(std::uint64_t before, std::uint64_t done, std::uint64_t total);
 
 class LoadProgress {
  public:

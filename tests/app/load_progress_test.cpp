@@ -22,6 +22,18 @@ TEST(LoadProgress, UnknownSizeAndParsing) {
            "parsing bunny.obj (24.6 MB read)");
 }
 
+// A pipe's size is not known: its end is the report that adds no byte, and the bar then
+// says the parse, as for a file read whole.
+TEST(LoadProgress, ReadToTheEnd) {
+  CHECK(!rt::read_to_end(0, 4'194'304, 0));          // a pipe's first chunk
+  CHECK(!rt::read_to_end(4'194'304, 5'000'000, 0));  // its last, shorter one
+  CHECK(rt::read_to_end(5'000'000, 5'000'000, 0));   // the report at its end
+  CHECK(rt::read_to_end(0, 0, 0));                   // an empty pipe
+  CHECK(!rt::read_to_end(0, 1, 2));
+  CHECK(rt::read_to_end(1, 2, 2));
+  CHECK(rt::read_to_end(0, 3, 2));  // a file that grew while read
+}
+
 TEST(LoadProgress, LineIsCutToTheWidth) {
   CHECK_EQ(rt::progress_line("bunny.obj", 1, 2, false, 12), "reading bunn");
 }
