@@ -86,6 +86,27 @@ inline Interval clamp_t_min_at(Interval t_range, const Ray& ray, double m) {
   return t_range;
 }
 
+// max(floor, |v.x|, |v.y|, |v.z|) for a floor that is not NaN, a NaN coordinate skipped (its
+// comparison fails): the value of nan_skipping_max's chain, in max instructions with no
+// branch. Which coordinate is largest changes from ray to ray, and a mispredicted branch
+// costs more than the whole maximum. max_magnitude(O, magnitude) is ray_magnitude().
+inline double max_magnitude(const Vec3& v, double floor) {
+  const double x = std::fabs(v.x), y = std::fabs(v.y), z = std::fabs(v.z);
+  double m = x > floor ? x : floor;
+  m = y > m ? y : m;
+  return z > m ? z : m;
+}
+
+// clamp_t_min_at(t_range, ray, m), the same interval bit for bit, without branches on the
+// direction's coordinates: max_magnitude(V, 0) is 0 exactly when max_component(abs(V)) is 0
+// or NaN, and equal to it otherwise.
+inline Interval clamp_t_min_at_branchless(Interval t_range, const Ray& ray, double m) {
+  const double v = max_magnitude(ray.direction, 0.0);
+  const double t_min = v > 0.0 ? kTMinRelative * m / v : 0.0;
+  t_range.min = nan_skipping_max(t_range.min, t_min);
+  return t_range;
+}
+
 // t_range with its lower end raised to self_hit_t_min.
 inline Interval clamp_t_min(Interval t_range, const Ray& ray, double magnitude) {
   return clamp_t_min_at(t_range, ray, ray_magnitude(ray, magnitude));

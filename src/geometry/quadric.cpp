@@ -82,6 +82,9 @@ Quadric::Quadric(const std::array<double, 10>& coefficients)
   g0_ = apply_q(s_, centre_) + linear_part(s_);
   f0_ = dot(centre_, apply_q(s_, centre_)) + 2.0 * dot(linear_part(s_), centre_) + s_[9];
   for (int i = 0; i < 6; ++i) q_max_ = std::fmax(q_max_, std::fabs(s_[i]));
+  // ray_magnitude's scale; a NaN centre (never from centre()) would count as 0, as it skips.
+  magnitude_ = max_component(abs(centre_));
+  if (!(magnitude_ >= 0.0)) magnitude_ = 0.0;
   size0_ = 2.0 * norm_l1(g0_) * norm_l1(g0_) + std::fabs(f0_);
 }
 
@@ -98,8 +101,8 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3& V = ray.direction;
   const double vv = dot(V, V);
   if (!(vv > 0.0)) return std::nullopt;
-  const double m = ray_magnitude(ray, max_component(abs(centre_)));
-  t_range = clamp_t_min_at(t_range, ray, m);
+  const double m = max_magnitude(ray.origin, magnitude_);  // ray_magnitude(), branch-free
+  t_range = clamp_t_min_at_branchless(t_range, ray, m);
 
   // About the reference point P0 = centre_, u = P - P0 and g' = Q P0 + g (zero at a true
   // centre): F(P) = uᵀ Q u + 2 g'·u + F(P0), ∇F/2 = Q u + g'. Forming F this way keeps the

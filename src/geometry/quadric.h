@@ -41,6 +41,7 @@ class Quadric final : public Shape {
   Vec3 g0_;                   // Q P0 + g: the linear part about P0 (zero at a true centre)
   double f0_ = 0.0;           // F(P0)
   double q_max_ = 0.0;        // the largest |Qij| of s_
+  double magnitude_ = 0.0;    // max |P0_i|: the shape's scale for t_min and the on-surface band
   double size0_ = 0.0;        // 2 ||g'||₁² + |F(P0)|: the constant part of the on-surface size
 };
 

@@ -8,10 +8,10 @@
 // with one rounding instead of two.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <utility>
 
 namespace rt {
 
@@ -46,10 +46,12 @@ inline std::optional<QuadraticRoots> solve_quadratic(double a, double b, double 
   if (delta < 0.0) return std::nullopt;
   const double root = std::sqrt(delta);
   const double q = -0.5 * (b + std::copysign(root, b));
-  double t0 = q / a;
-  double t1 = (q != 0.0) ? c / q : -t0;  // q == 0 only when b == 0 and Δ == 0: t = 0
-  if (t0 > t1) std::swap(t0, t1);
-  return QuadraticRoots{t0, t1};
+  const double t0 = q / a;
+  const double t1 = (q != 0.0) ? c / q : -t0;  // q == 0 only when b == 0 and Δ == 0: t = 0
+  // Sorted without a branch (which root is smaller follows the sign of b, which changes from
+  // ray to ray, so a branch is mispredicted half the time): the pair that swapping when
+  // t0 > t1 gives, bit for bit, NaN and signed zeros included: both select on t1 < t0.
+  return QuadraticRoots{std::min(t0, t1), std::max(t1, t0)};  // (t1 < t0) ? ... : ...
 }
 
 // The root of a s² + b s + c = 0 nearest to s = 0, for one refinement step: after a first
