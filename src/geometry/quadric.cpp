@@ -107,8 +107,11 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
   // About the reference point P0 = centre_, u = P - P0 and g' = Q P0 + g (zero at a true
   // centre): F(P) = uᵀ Q u + 2 g'·u + F(P0), ∇F/2 = Q u + g'. Forming F this way keeps the
   // digits that Pᵀ Q P + 2 g·P + J cancels away when the surface is far from the origin.
-  const auto f_at = [&](const Vec3& u) { return dot(u, apply_q(s_, u)) + 2.0 * dot(g0_, u) + f0_; };
-  const auto half_b_at = [&](const Vec3& u) { return dot(V, apply_q(s_, u) + g0_); };
+  // Q u is formed once per point and shared by F and the half slope b/2 = V·(Q u + g').
+  const auto f_at = [&](const Vec3& u, const Vec3& qu) {
+    return dot(u, qu) + 2.0 * dot(g0_, u) + f0_;
+  };
+  const auto half_b_at = [&](const Vec3& qu) { return dot(V, qu + g0_); };
   const double a = dot(V, apply_q(s_, V));
   const Vec3 u0 = ray.origin - centre_;
 
@@ -116,16 +119,17 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
   // formed from the smallest u on the ray; then a s² + b s + c = 0, t = t_c + s.
   const double t_c = -dot(u0, V) / vv;
   const Vec3 u_c = u0 + t_c * V;
-  const double half_b_c = half_b_at(u_c), c_c = f_at(u_c);
+  const Vec3 qu_c = apply_q(s_, u_c);
+  const double half_b_c = half_b_at(qu_c), c_c = f_at(u_c, qu_c);
 
   // An origin on the quadric: the roots are 0 and -b/a; ∇F = 2 (Q u0 + g'). F(O) is first
   // rebuilt as a t_c² - b_c t_c + c_c (u0 = u_c - t_c V). With |Qij| < 2 (Scale), ||∇F||₁²/12
   // and the terms of F(O) are at most 80 |u0|² + size0_ (|u0|² formed from u0, not u_c).
   const double u0_u0 = dot(u0, u0);
   if (may_be_on_surface((a * t_c - 2.0 * half_b_c) * t_c + c_c, 80.0 * u0_u0 + size0_, m) &&
-      origin_on_surface_at(u0, m)) {
+      origin_on_surface_at(u0, m)) [[unlikely]] {
     if (a == 0.0) return std::nullopt;
-    const double t = -2.0 * half_b_at(u0) / a;
+    const double t = -2.0 * half_b_at(apply_q(s_, u0)) / a;
     if (!t_range.contains(t)) return std::nullopt;
     return report(t, u0 + t * V);
   }
@@ -134,9 +138,11 @@ auto Quadric::nearest(const Ray& ray, Interval t_range, Report report) const
 
   // Sorted roots (a linear equation gives its root twice): the first in range is nearest.
   for (double s : {roots->t0, roots->t1}) {
-    // One refinement step about the estimate u(s), where c = F(P(s)) is nearly zero.
+    // One refinement step about the estimate u(s), where c = F(P(s)) is nearly zero; the
+    // slope b is formed before c, so its reciprocal is taken while c is formed.
     const Vec3 u_s = u_c + s * V;
-    s += refinement_step(a, 2.0 * half_b_at(u_s), f_at(u_s), t_c + s);
+    const Vec3 qu_s = apply_q(s_, u_s);
+    s += refinement_step_reciprocal(a, 2.0 * half_b_at(qu_s), f_at(u_s, qu_s), t_c + s);
     const double t = t_c + s;
     if (!t_range.contains(t)) continue;
     return report(t, u_c + s * V);

@@ -83,4 +83,26 @@ inline double refinement_step(double a, double b, double c, double t) {
   return root_nearest_zero(a, b, c);
 }
 
+// root_nearest_zero, kept out of line for the rare estimate that Newton's step cannot refine.
+[[gnu::noinline, gnu::cold]] inline double root_nearest_zero_cold(double a, double b, double c) {
+  return root_nearest_zero(a, b, c);
+}
+
+// refinement_step with the Newton step formed as -c · (1/b): b is known before c on every
+// quadric's ray, so the division runs while c is formed rather than after it. The step is
+// kept under refinement_step's two conditions and |s| <= 2^-7 |t|: rounding twice instead of
+// once moves s by at most 2u |s| = ε |s| <= 2^-7 ε |t| (u = ε/2), so the kept step is within
+// 2^-5 ε |t| + 2^-7 ε |t| < 2^-4 ε |t| of the nearest root, far below the rounding of t + s.
+// Otherwise (b = 0, inf or NaN included: every comparison is false) root_nearest_zero decides.
+inline double refinement_step_reciprocal(double a, double b, double c, double t) {
+  const double s = -c * (b != 0.0 ? 1.0 / b : 0.0);
+  const double as = std::fabs(a * s), abs_b = std::fabs(b), abs_t = std::fabs(t);
+  constexpr double kTolerance = 0x1p-7 * 0x1p-52;  // 2^-7 ε, as in refinement_step
+  if (b != 0.0 && as <= 0.25 * abs_b && as * std::fabs(s) <= kTolerance * abs_t * abs_b &&
+      std::fabs(s) <= 0x1p-7 * abs_t) [[likely]] {
+    return s;
+  }
+  return root_nearest_zero_cold(a, b, c);
+}
+
 }  // namespace rt
