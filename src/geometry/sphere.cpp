@@ -20,8 +20,10 @@
 // identity a l·l = a f·f - (f·V)²), which the cross product gives as accurately as l does but
 // without waiting for t_c's division. The roots are then s = ∓sqrt(Δ/4) / a, each refined once
 // about its own point l + sV (which accounts for the rounding of l·V), the far one only when
-// the near one is out of range. One square root and three divisions in all (t_c, s, the
-// refinement), the first of them beside the square root rather than before it.
+// the near one is out of range. The code is sphere_root.h, shared with the ellipsoid: one
+// square root, and divisions (t_c, 1/a, the refinement's 1/(l·V + s a)) that all run beside
+// it or beside the residual rather than after them; the refinement's Newton step is kept
+// under a proven bound and re-taken by refinement_step otherwise (grazing rays).
 //
 // Rays from the surface. When the origin lies on the sphere (c = f·f - r² within its
 // rounding, offset.h: origin_on_surface), one root is t = 0, the origin itself, and the
@@ -37,7 +39,7 @@
 #include <cassert>
 
 #include "geometry/offset.h"
-#include "math/quadratic.h"
+#include "geometry/sphere_root.h"
 
 namespace rt {
 
@@ -55,47 +57,23 @@ auto Sphere::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3& V = ray.direction;
   const double a = dot(V, V);
   if (!(a > 0.0)) return std::nullopt;  // no direction: nothing is hit
-  const double m = ray_magnitude(ray, magnitude_);
-  t_range = clamp_t_min_at(t_range, ray, m);
+  const double m = max_magnitude(ray.origin, magnitude_);  // ray_magnitude(), branch-free
+  t_range = clamp_t_min_at_branchless(t_range, ray, m);
   const double r2 = radius_ * radius_;
 
-  // f = O - C; the foot of the perpendicular t_c = b'/a, b' = -f·V; l = f + t_c V.
+  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c, t_c = -(f·V)/a; ∇F = 2f.
+  // F(O) = f·f - r² needs no t_c, so the cheap band runs first, and ||∇F||₁ only inside it.
   const Vec3 f = ray.origin - centre_;
-  const double t_c = -dot(f, V) / a;
-  const Vec3 l = f + t_c * V;
-
-  // An origin on the sphere: the roots are 0 (the origin) and 2 t_c; ∇F = 2f. F(O) = f·f - r²
-  // needs no t_c, so the cheap band runs beside the division, and ||∇F||₁ only inside it.
   const double f_f = dot(f, f);
   if (may_be_on_surface(f_f - r2, f_f + r2, m)) [[unlikely]] {
     if (origin_on_surface(f_f - r2, 2.0 * norm_l1(f), f_f + r2, m)) {
-      const double t = 2.0 * t_c;
+      const double t = 2.0 * (-dot(f, V) / a);
       if (!t_range.contains(t)) return std::nullopt;
       return report(t, f + t * V);
     }
   }
-
-  // a s² + 2 (l·V) s + (l·l - r²) = 0, t = t_c + s, has Δ/4 = a (r² - l·l) = a r² - |f × V|²
-  // (Lagrange: a l·l = a f·f - (f·V)² = |f × V|²): formed from f, it need not wait for t_c's
-  // division. Δ < 0 (or NaN) is a miss; otherwise s = ∓sqrt(Δ/4) / a, l·V being zero up to
-  // rounding (which the refinement below takes into account).
-  const Vec3 x = cross(f, V);
-  const double delta = a * r2 - dot(x, x);
-  if (!(delta >= 0.0)) return std::nullopt;
-  const double root = std::sqrt(delta);
-
-  // The near root first; the far one (a second division) only when the near one is rejected.
-  for (const double signed_root : {-root, root}) {
-    double s = signed_root / a;
-    // One refinement step about the estimate l + sV, where c = |l + sV|² - r² is nearly
-    // zero: it removes the error of s that the discriminant carried for a tiny sphere.
-    const Vec3 l_s = l + s * V;
-    s += refinement_step(a, 2.0 * dot(l_s, V), dot(l_s, l_s) - r2, t_c + s);
-    const double t = t_c + s;
-    if (!t_range.contains(t)) continue;
-    return report(t, l + s * V);  // P - C, without forming P first
-  }
-  return std::nullopt;
+  // Otherwise the stable roots about the closest approach, refined once (sphere_root.h).
+  return nearest_on_sphere(f, V, a, r2, t_range, report);
 }
 
 std::optional<Hit> Sphere::intersect(const Ray& ray, Interval t_range) const {

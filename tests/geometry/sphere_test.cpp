@@ -199,3 +199,49 @@ TEST(Sphere, RandomRaysAgreeWithLongDoubleReference) {
 }
 
 }  // namespace
+
+// The fast refinement's bound (sphere_root.h) at its edge: condition (D), h² > a L² / 64,
+// holds while the closest approach d stays under r sqrt(63/65) ≈ 0.98450 r (then h² ≈
+// a (r² - d²) and L² ≈ d² + r²). Rays aimed at d = r sqrt(63/65) (1 + k 1e-9), k = -4..4,
+// from 2 to 2e6 radii away at radii 1e-3..1e3, take either path; both must give the long-double
+// root within 8 ε / sin θ (sin θ = sqrt(1 - d²/r²) ≈ 0.176, the root's conditioning), and
+// hit_t() intersect()'s t to the bit.
+TEST(Sphere, RefinementBoundEdge) {
+  using LD = long double;
+  geotest::Sampler rng(2026);
+  int hits = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double r = std::pow(10.0, rng.uniform(-3, 3));
+    const Point3 c = r * rng.uniform(0, 10) * rng.unit_vector();
+    const Vec3 dir = rng.unit_vector();
+    // A unit vector perpendicular to dir, for the offset of the closest approach.
+    const Vec3 side = rt::normalize(rt::cross(dir, rng.unit_vector()));
+    const double d = r * std::sqrt(63.0 / 65.0) * (1.0 + 1e-9 * (i % 9 - 4));
+    const double far = r * 2.0 * std::pow(10.0, rng.uniform(0, 6));
+    const rt::Ray ray{c + d * side - far * dir, dir * rng.uniform(0.5, 2.0)};
+    const Sphere sphere(c, r);
+    const auto hit = sphere.intersect(ray, kAll);
+    REQUIRE(hit.has_value());
+    // The reference: the closest-approach form in long double, then two Newton steps.
+    const LD f[3] = {LD(ray.origin.x) - c.x, LD(ray.origin.y) - c.y, LD(ray.origin.z) - c.z};
+    const LD v[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+    const LD a = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const LD x[3] = {f[1] * v[2] - f[2] * v[1], f[2] * v[0] - f[0] * v[2],
+                     f[0] * v[1] - f[1] * v[0]};
+    const LD delta = a * LD(r) * r - (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    LD t = (-(f[0] * v[0] + f[1] * v[1] + f[2] * v[2]) - std::sqrt(delta)) / a;
+    for (int step = 0; step < 2; ++step) {
+      LD p[3], pp = 0, pv = 0;
+      for (int k = 0; k < 3; ++k) p[k] = f[k] + t * v[k];
+      for (int k = 0; k < 3; ++k) pp += p[k] * p[k], pv += p[k] * v[k];
+      t -= (pp - LD(r) * r) / (2 * pv);
+    }
+    TEST_CONTEXT("ray " + std::to_string(i));
+    CHECK(geotest::near(hit->t, static_cast<double>(t), 8.0 * 2.2e-16 / 0.176, 0.0));
+    const auto t_only = sphere.hit_t(ray, kAll);
+    REQUIRE(t_only.has_value());
+    CHECK_EQ(*t_only, hit->t);
+    ++hits;
+  }
+  CHECK_EQ(hits, 4000);
+}
