@@ -8,9 +8,9 @@
 // and because the map is affine, t is the same in both frames. Substituting gives the
 // sphere's quadratic with r = 1:
 //     (V'·V') t² + 2 (O'·V') t + (O'·O' - 1) = 0,
-// which is solved exactly as in sphere.cpp (the stable form: move the origin to the foot of
-// the perpendicular, t_c = -(O'·V')/(V'·V'), l = O' + t_c V', then solve_quadratic on
-//     (V'·V') s² + 2 (l·V') s + (l·l - 1) = 0,   t = t_c + s).
+// which is solved exactly as in sphere.cpp, by the same code (sphere_root.h: move the origin
+// to the foot of the perpendicular, t_c = -(O'·V')/(V'·V'), l = O' + t_c V', t = t_c + s,
+// s = ∓sqrt((V'·V') - |O' × V'|²) / (V'·V'), refined once).
 //
 // Scale. The radii are divided by ρ, the power of two nearest below the largest radius,
 // and the unit sphere becomes the sphere of radius ρ: every quantity then keeps the size of
@@ -30,7 +30,7 @@
 #include <cmath>
 
 #include "geometry/offset.h"
-#include "math/quadratic.h"
+#include "geometry/sphere_root.h"
 
 namespace rt {
 namespace {
@@ -62,36 +62,23 @@ auto Ellipsoid::nearest(const Ray& ray, Interval t_range, Report report) const
   const Vec3 v = divide(ray.direction, shape_);
   const double a = dot(v, v);
   if (!(a > 0.0)) return std::nullopt;
-  const double m = ray_magnitude(ray, magnitude_);
-  t_range = clamp_t_min_at(t_range, ray, m);
+  const double m = max_magnitude(ray.origin, magnitude_);  // ray_magnitude(), branch-free
+  t_range = clamp_t_min_at_branchless(t_range, ray, m);
 
-  // The stable sphere form of sphere.cpp with r = ρ.
-  const double t_c = -dot(o, v) / a;
-  const Vec3 l = o + t_c * v;
-  const double l_l = dot(l, l);
-  // An origin on the surface: the roots are 0 and 2 t_c; ∇F = 2 O' ⊘ (radii/ρ). F(O) =
-  // O'·O' - ρ² needs no t_c; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and |O'|² + ρ² <= that
-  // plus m².
+  // An origin on the surface: the roots are 0 and 2 t_c, t_c = -(O'·V')/a; ∇F = 2 O' ⊘
+  // (radii/ρ). F(O) = O'·O' - ρ² needs no t_c; ||∇F||₁²/12 <= 4 |O'|² / min(radii/ρ)², and
+  // |O'|² + ρ² <= that plus m².
   const double o_o = dot(o, o);
   if (may_be_on_surface(o_o - rho2_, o_o * gradient_scale_, m)) [[unlikely]] {
     if (origin_on_surface(o_o - rho2_, 2.0 * norm_l1(divide(o, shape_)), o_o + rho2_, m)) {
-      const double t = 2.0 * t_c;
+      const double t = 2.0 * (-dot(o, v) / a);
       if (!t_range.contains(t)) return std::nullopt;
       return report(t, o + t * v);
     }
   }
-  const auto roots = solve_quadratic(a, 2.0 * dot(l, v), l_l - rho2_);
-  if (!roots) return std::nullopt;
-
-  for (double s : {roots->t0, roots->t1}) {
-    // One refinement step about the estimate l + sV' (see sphere.cpp).
-    const Vec3 l_s = l + s * v;
-    s += refinement_step(a, 2.0 * dot(l_s, v), dot(l_s, l_s) - rho2_, t_c + s);
-    const double t = t_c + s;
-    if (!t_range.contains(t)) continue;
-    return report(t, l + s * v);  // u = l + s V', the hit on the sphere of radius ρ
-  }
-  return std::nullopt;
+  // Otherwise the sphere's stable roots with r = ρ (sphere_root.h); u = l + sV' is the hit
+  // on the sphere of radius ρ.
+  return nearest_on_sphere(o, v, a, rho2_, t_range, report);
 }
 
 std::optional<Hit> Ellipsoid::intersect(const Ray& ray, Interval t_range) const {
