@@ -35,6 +35,7 @@
 #include <cassert>
 #include <cmath>
 #include <concepts>
+#include <cstddef>  // offsetof
 #include <cstdint>
 #include <cstring>  // std::memcpy
 #include <limits>
@@ -84,6 +85,7 @@ struct alignas(64) BvhNode {
   }
 };
 static_assert(sizeof(BvhNode) == 128, "BvhNode should fill two cache lines");
+static_assert(offsetof(BvhNode, bound) == 0, "BoxRay reads the planes at byte offsets");
 
 class Bvh {
  public:
@@ -253,15 +255,22 @@ inline float float_above(double x) {
 using Lanes = float __attribute__((vector_size(16)));
 using LaneBits = std::int32_t __attribute__((vector_size(16)));
 
-inline Lanes load_lanes(const float* p) {
+inline Lanes load_lanes(const void* p) {
   Lanes v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 inline Lanes broadcast(float x) { return Lanes{x, x, x, x}; }
 // a > b ? a : b and a < b ? a : b lane by lane: b where either is NaN (SSE's maxps, minps).
+// With SSE these are maxps and minps themselves: GCC writes the selects as a compare and
+// three logic instructions where it cannot prove the operands' order.
+#if defined(__SSE__)
+inline Lanes lanes_max(Lanes a, Lanes b) { return __builtin_ia32_maxps(a, b); }
+inline Lanes lanes_min(Lanes a, Lanes b) { return __builtin_ia32_minps(a, b); }
+#else
 inline Lanes lanes_max(Lanes a, Lanes b) { return a > b ? a : b; }
 inline Lanes lanes_min(Lanes a, Lanes b) { return a < b ? a : b; }
+#endif
 // Bit c set when lane c of a <= b.
 inline unsigned lanes_le(Lanes a, Lanes b) {
   const LaneBits in = a <= b;  // -1 or 0 per lane
@@ -276,7 +285,11 @@ struct Lanes {
   float v[4];
   float operator[](int c) const { return v[c]; }
 };
-inline Lanes load_lanes(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline Lanes load_lanes(const void* p) {
+  Lanes v;
+  std::memcpy(v.v, p, sizeof v.v);
+  return v;
+}
 inline Lanes broadcast(float x) { return {{x, x, x, x}}; }
 inline Lanes operator+(Lanes a, Lanes b) {
   return {{a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}};
@@ -326,46 +339,57 @@ inline unsigned lanes_le(Lanes a, Lanes b) {
 // conservatively. Entries beyond the float range are +inf; a waiting child with such an
 // entry is never culled (the traversal below).
 struct BoxRay {
+  static constexpr int kPlaneBytes = sizeof(BvhNode::bound[0][0]);  // four floats
   static constexpr float kWiden = 8.0f * 0.5f * std::numeric_limits<float>::epsilon();
   float origin[3];
   float inv_dir[3];
   float pad[3];
   int near_side[3];  // 0 for lo, 1 for hi
+  // Where axis a's near and far planes start in a node, in bytes (`bound` is its first
+  // member), so a node's test reads them without working out [a][side] for each.
+  int near_plane[3], far_plane[3];
   Lanes origin_lanes[3], inv_lanes[3], pad_lanes[3];
 
+  // Written out per axis with the components as plain values: a loop over Vec3's
+  // operator[] is neither unrolled nor free of its index tests at -O2.
   explicit BoxRay(const Ray& ray) {
+    set_axis(0, ray.origin.x, ray.direction.x);
+    set_axis(1, ray.origin.y, ray.direction.y);
+    set_axis(2, ray.origin.z, ray.direction.z);
+  }
+
+  [[gnu::always_inline]] void set_axis(int a, double o, double v) {
     constexpr double kMax = kFloatMax;
     constexpr double kMinNormal = std::numeric_limits<float>::min();
     constexpr float kInf = std::numeric_limits<float>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      const double o = ray.origin[a];
-      const double inv = 1.0 / ray.direction[a];  // ±inf for a zero component
-      const double abs_inv = std::fabs(inv);
-      // An origin beyond the float range is clamped: the pad below then covers the rest.
-      origin[a] = static_cast<float>(o < -kMax ? -kMax : (o > kMax ? kMax : o));
-      near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
-      if (abs_inv >= kMinNormal && abs_inv <= kMax) {
-        // The usual case. |O - o| is exact in double; its product with |1/V| is rounded
-        // up a little.
-        inv_dir[a] = static_cast<float>(inv);
-        const double off = std::fabs(o - static_cast<double>(origin[a]));
-        const double p = off * abs_inv * (1.0 + 1e-6);
-        pad[a] = off == 0.0 ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
-      } else if (std::isinf(inv)) {
-        inv_dir[a] = std::copysign(kInf, static_cast<float>(inv));  // a zero component
-        pad[a] = 0.0f;
-      } else {
-        // 1/V finite but not a normal float (|V| below about 3e-39: infinite as a float;
-        // above 2^126: subnormal or 0, with a large relative error), or NaN: an infinite
-        // pad, so that slab is always entered.
-        inv_dir[a] =
-            abs_inv > kMax ? std::copysign(kInf, static_cast<float>(inv)) : static_cast<float>(inv);
-        pad[a] = kInf;
-      }
-      origin_lanes[a] = broadcast(origin[a]);
-      inv_lanes[a] = broadcast(inv_dir[a]);
-      pad_lanes[a] = broadcast(pad[a]);
+    const double inv = 1.0 / v;  // ±inf for a zero component
+    const double abs_inv = std::fabs(inv);
+    // An origin beyond the float range is clamped: the pad below then covers the rest.
+    origin[a] = static_cast<float>(o < -kMax ? -kMax : (o > kMax ? kMax : o));
+    near_side[a] = inv < 0.0 ? 1 : 0;  // -0.0 gives -inf: treated as negative
+    near_plane[a] = (2 * a + near_side[a]) * kPlaneBytes;
+    far_plane[a] = (2 * a + 1 - near_side[a]) * kPlaneBytes;
+    if (abs_inv >= kMinNormal && abs_inv <= kMax) {
+      // The usual case. |O - o| is exact in double; its product with |1/V| is rounded
+      // up a little.
+      inv_dir[a] = static_cast<float>(inv);
+      const double off = std::fabs(o - static_cast<double>(origin[a]));
+      const double p = off * abs_inv * (1.0 + 1e-6);
+      pad[a] = off == 0.0 ? 0.0f : (p > kMax ? kInf : static_cast<float>(p));
+    } else if (std::isinf(inv)) {
+      inv_dir[a] = std::copysign(kInf, static_cast<float>(inv));  // a zero component
+      pad[a] = 0.0f;
+    } else {
+      // 1/V finite but not a normal float (|V| below about 3e-39: infinite as a float;
+      // above 2^126: subnormal or 0, with a large relative error), or NaN: an infinite
+      // pad, so that slab is always entered.
+      inv_dir[a] =
+          abs_inv > kMax ? std::copysign(kInf, static_cast<float>(inv)) : static_cast<float>(inv);
+      pad[a] = kInf;
     }
+    origin_lanes[a] = broadcast(origin[a]);
+    inv_lanes[a] = broadcast(inv_dir[a]);
+    pad_lanes[a] = broadcast(pad[a]);
   }
 
   // Slab test of a node's four child boxes for t in [t_min, t_max] (floats, already rounded
@@ -391,10 +415,11 @@ struct BoxRay {
 
   // One axis: the four children's entries and exits through its slab narrow near and far.
   void slab(const BvhNode& node, int a, Lanes& near, Lanes& far) const {
-    const Lanes near_plane = load_lanes(node.bound[a][near_side[a]]);
-    const Lanes far_plane = load_lanes(node.bound[a][1 - near_side[a]]);
-    near = lanes_max((near_plane - origin_lanes[a]) * inv_lanes[a] - pad_lanes[a], near);
-    far = lanes_min((far_plane - origin_lanes[a]) * inv_lanes[a] + pad_lanes[a], far);
+    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&node);
+    const Lanes near_lanes = load_lanes(bytes + near_plane[a]);
+    const Lanes far_lanes = load_lanes(bytes + far_plane[a]);
+    near = lanes_max((near_lanes - origin_lanes[a]) * inv_lanes[a] - pad_lanes[a], near);
+    far = lanes_min((far_lanes - origin_lanes[a]) * inv_lanes[a] + pad_lanes[a], far);
   }
 };
 
@@ -454,6 +479,26 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
         continue;
       }
       if (mask != 0) {
+        for (unsigned m = mask; m != 0; m &= m - 1) {
+          const std::uint32_t child = node.child[std::countr_zero(m)];
+          if (!BvhRef::is_leaf(child)) {
+            bvh_detail::prefetch_node(nodes_[child]);
+          } else if constexpr (PrefetchesPrimitives<HitPrimitive>) {
+            hit_primitive.prefetch(BvhRef::offset(child), BvhRef::count(child));
+          }
+        }
+        const unsigned rest = mask & (mask - 1);
+        if ((rest & (rest - 1)) == 0) {
+          // Two children, the commonest case after one: the nearer is next and the other
+          // waits, a tie going to the lower child, which is the order the sort below gives.
+          const int a = std::countr_zero(mask), b = std::countr_zero(rest);
+          const bool swap = t[a] > t[b];
+          const int nearer = swap ? b : a, farther = swap ? a : b;
+          assert(top + 1 <= (kWidth - 1) * kMaxDepth);
+          stack[top++] = {node.child[farther], t[farther]};
+          ref = node.child[nearer];
+          continue;
+        }
         // The entered children, sorted by entry t (insertion sort: ties keep child order);
         // the nearest is next, the others wait, the farthest deepest in the stack.
         bvh_detail::Deferred entered[4];
@@ -461,11 +506,6 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
         for (; mask != 0; mask &= mask - 1) {
           const int c = std::countr_zero(mask);
           const std::uint32_t child = node.child[c];
-          if (!BvhRef::is_leaf(child)) {
-            bvh_detail::prefetch_node(nodes_[child]);
-          } else if constexpr (PrefetchesPrimitives<HitPrimitive>) {
-            hit_primitive.prefetch(BvhRef::offset(child), BvhRef::count(child));
-          }
           int k = n++;
           for (; k > 0 && entered[k - 1].t_entry > t[c]; --k) entered[k] = entered[k - 1];
           entered[k] = {child, t[c]};

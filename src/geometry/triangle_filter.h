@@ -30,6 +30,7 @@
 // both comparisons, which also passes the triangle.
 #pragma once
 
+#include <algorithm>  // std::max
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -53,8 +54,9 @@ struct FilterRay {
   // kx, ky, kz, sx, sy as WatertightRay has them; max_coordinate is R.
   FilterRay(const Point3& origin, int kx, int ky, int kz, double sx, double sy,
             double max_coordinate, bool valid) {
+    // Plain comparisons, not std::fmax (a library call): a NaN origin is not valid anyway.
     const double om =
-        std::fmax(std::fabs(origin.x), std::fmax(std::fabs(origin.y), std::fabs(origin.z)));
+        std::max(std::fabs(origin.x), std::max(std::fabs(origin.y), std::fabs(origin.z)));
     const double magnitude = max_coordinate + om;
     on = valid && magnitude <= kMaxMagnitude;  // false for NaN too
     if (!on) return;
