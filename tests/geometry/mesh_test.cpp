@@ -5,6 +5,8 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -524,4 +526,49 @@ TEST(Mesh, AgreesWithBruteForceRayForRay) {
   std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
   CHECK_EQ(differ, 0);
   CHECK(hits > 1000);
+}
+
+TEST(Mesh, ThinOverlappingTrianglesAgreeWithBruteForce) {
+  // Long slivers across a unit circle at random angles and heights, whose boxes all
+  // overlap: nodes where two, three or four children are entered at close t, so every
+  // branch of the traversal's ordering (one child, two, the sort) runs. Seeded rays from
+  // the front and from random places, rays at apexes and along a sliver's long edge: the
+  // same hit or miss, face and t as the brute-force loop, and the same any-hit answer.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  MeshData data;
+  for (std::uint32_t i = 0; i < 600; ++i) {
+    const double angle = 6.283185307179586 * unit(rng), z = unit(rng) - 0.5;
+    const double c = std::cos(angle), s = std::sin(angle);
+    data.positions.push_back({c + 0.004 * s, s - 0.004 * c, z});
+    data.positions.push_back({c - 0.004 * s, s + 0.004 * c, z});
+    data.positions.push_back({-c, -s, z + 0.01 * (unit(rng) - 0.5)});
+    MeshTriangle t;
+    t.v = {3 * i, 3 * i + 1, 3 * i + 2};
+    data.triangles.push_back(t);
+  }
+  const Mesh mesh(data, MeshShading::Flat);
+  std::normal_distribution<double> g;
+  std::vector<Ray> rays;
+  for (int i = 0; i < 2000; ++i) {
+    rays.push_back({{0.0, 0.0, 2.6}, Vec3{0.4 * (unit(rng) - 0.5), 0.4 * (unit(rng) - 0.5), -1}});
+    rays.push_back({{2 * g(rng), 2 * g(rng), 2 * g(rng)}, Vec3{g(rng), g(rng), g(rng)}});
+  }
+  for (std::size_t i = 0; i < data.triangles.size(); i += 3) {
+    const Point3 &a = data.positions[3 * i], &apex = data.positions[3 * i + 2];
+    rays.push_back({{0.1 * g(rng), 0.1 * g(rng), 3.0}, apex - Point3{0.0, 0.0, 3.0}});
+    rays.push_back({a + 2.0 * (a - apex), apex - a});  // grazing: along the long edge
+  }
+  int differ = 0, hits = 0;
+  for (const Ray& ray : rays) {
+    const Reference want = reference_hit(data, ray, kPositive);
+    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
+    hits += want.hit;
+    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
+      ++differ;
+    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
+  }
+  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
+  CHECK_EQ(differ, 0);
+  CHECK(hits > 1500);
 }
