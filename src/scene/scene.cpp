@@ -71,16 +71,21 @@ bool same_bits(const Transform& a, const Transform& b) {
   return std::memcmp(&a.inverse_matrix(), &b.inverse_matrix(), sizeof(Mat4)) == 0;
 }
 
-// What a ray's walk over the primitives computes once: 1/V for the box tests, and the ray
-// in the object frame of the last run of primitives that needed one (Primitive::frame).
+// What a ray's walk over the primitives computes once: 1/V for the box tests, at the first
+// box tested (a shadow ray whose candidates are all unbounded needs none), and the ray in the
+// object frame of the last run of primitives that needed one (Primitive::frame).
 class RayWalk {
  public:
-  explicit RayWalk(const Ray& ray)
-      : ray_(ray), inv_dir_{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z} {}
+  explicit RayWalk(const Ray& ray) : ray_(ray) {}
 
   // Whether p's box rules it out for t in range (a primitive without a box never is).
-  bool box_misses(const Primitive& p, const Interval& range) const {
-    return p.has_box && !p.world_bounds.hit(ray_, inv_dir_, range);
+  bool box_misses(const Primitive& p, const Interval& range) {
+    if (!p.has_box) return false;
+    if (!has_inv_dir_) {
+      inv_dir_ = {1.0 / ray_.direction.x, 1.0 / ray_.direction.y, 1.0 / ray_.direction.z};
+      has_inv_dir_ = true;
+    }
+    return !p.world_bounds.hit(ray_, inv_dir_, range);
   }
   // The ray in p's object frame, the same bits as object_ray(p, ray) gives.
   const Ray& object(const Primitive& p) {
@@ -94,6 +99,7 @@ class RayWalk {
 
  private:
   const Ray& ray_;
+  bool has_inv_dir_ = false;
   Vec3 inv_dir_;
   int frame_ = -1;  // whose frame object_ is in
   Ray object_;
