@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "example_scenes.h"
+#include "geometry/plane.h"
 #include "geometry/sphere.h"
 #include "harness/test.h"
 #include "scene/parser.h"
@@ -145,4 +146,42 @@ TEST(FlatWalk, SharedEndLeavesOutOnlyBoxesTheSegmentMisses) {
   CHECK_EQ(d.box_rejections, std::uint64_t{2});
   // A range beyond the segment falls back to the tree walk, with the same answer.
   CHECK(scene.occluded({{-5, 0, 0}, {1, 0, 0}}, {0.0, 20.0}, to, &d));
+}
+
+// A shadow ray whose only candidate after the cones is a plane needs no box test (nor 1/V):
+// it answers as the tree walk and the brute-force loop do, blocked or not, and counts the
+// same work.
+TEST(FlatWalk, SharedEndWithOnlyAnUnboundedCandidate) {
+  rt::Scene scene;
+  rt::SceneNode ground;
+  ground.name = "ground";
+  ground.shape = std::make_shared<rt::Plane>(Point3{0, 0, 0}, Vec3{0, 1, 0});
+  scene.nodes.push_back(ground);
+  rt::SceneNode ball;
+  ball.name = "ball";
+  ball.shape = std::make_shared<rt::Sphere>(Point3{10, 1, 0}, 1.0);
+  scene.nodes.push_back(ball);
+  scene.update();
+  const Point3 end{0, 20, 0};
+  const rt::SharedEnd to = scene.shared_end(end);
+  const rt::Interval range{0.0, std::nextafter(1.0, 0.0)};
+  const auto plane_tests = [&](const rt::TraceCounters& c) {
+    return c.tests[static_cast<std::size_t>(scene.primitives()[0].kind)];
+  };
+  // From above the ground, straight up: nothing blocks; the plane is tested, the ball is not.
+  const rt::Ray up{{0, 0.5, 0}, end - Point3{0, 0.5, 0}};
+  rt::TraceCounters c;
+  CHECK(!scene.occluded(up, range, to, &c));
+  CHECK(!scene.intersect_brute_force(up, range).has_value());
+  CHECK_EQ(plane_tests(c), std::uint64_t{1});
+  CHECK_EQ(c.box_rejections, std::uint64_t{1});
+  CHECK_EQ(c.tests[static_cast<std::size_t>(scene.primitives()[1].kind)], std::uint64_t{0});
+  // From below the ground: the plane blocks, at t = 1/21, and becomes the cached blocker.
+  const rt::Ray below{{0, -1, 0}, end - Point3{0, -1, 0}};
+  rt::TraceCounters d;
+  CHECK(scene.occluded(below, range, to, &d));
+  CHECK(scene.occluded(below, range));
+  CHECK(scene.intersect_brute_force(below, range).has_value());
+  CHECK_EQ(plane_tests(d), std::uint64_t{1});
+  CHECK_EQ(d.shadow_cache.primitive, 0);
 }
