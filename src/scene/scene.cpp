@@ -44,15 +44,21 @@ void add_own_work(TraceCounters& counters, const BvhStats& own) {
   counters.mesh_triangles += own.primitives_tested;
 }
 
-// The exact test of one primitive, counted by kind, with the shape's own work.
+// The exact test of one primitive, counted by kind, with the shape's own work. One named
+// result and one return, so the Hit is built in the caller's result, not copied there.
+std::optional<Hit> counted_intersect(const Primitive& p, const Ray& object, Interval range,
+                                     TraceCounters& counters) {
+  ++counters.tests[static_cast<std::size_t>(p.kind)];
+  BvhStats own;
+  std::optional<Hit> hit = p.shape->intersect_counted(object, range, &own);
+  add_own_work(counters, own);
+  return hit;
+}
+
 std::optional<Hit> exact_intersect(const Primitive& p, const Ray& object, Interval range,
                                    TraceCounters* counters) {
   if (!counters) return p.shape->intersect(object, range);
-  ++counters->tests[static_cast<std::size_t>(p.kind)];
-  BvhStats own;
-  const auto hit = p.shape->intersect_counted(object, range, &own);
-  add_own_work(*counters, own);
-  return hit;
+  return counted_intersect(p, object, range, *counters);
 }
 
 bool exact_occluded(const Primitive& p, const Ray& object, Interval range,
