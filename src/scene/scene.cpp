@@ -215,10 +215,17 @@ void Scene::rebuild() {
   build_top_level(false);
 }
 
-SceneHit Scene::make_scene_hit(const Ray& ray, int index, const Hit& hit) const {
+std::optional<SceneHit> Scene::make_scene_hit(const Ray& ray, int index, const Hit& hit) const {
   const Primitive& p = primitives_[static_cast<size_t>(index)];
+  // Built in the queries' result, which a SceneHit returned and converted would be copied to.
+  std::optional<SceneHit> out(std::in_place);
+  SceneHit& sh = *out;
+  sh.hit = hit;
+  sh.primitive = index;
+  sh.node = p.node;
+  sh.material = p.material;
   // The surface's own colour from the hit in the shape's frame, before it moves to the world.
-  SceneHit sh{hit, index, p.node, p.material, p.shape->color_at(hit.face, hit.point)};
+  sh.color = p.shape->color_at(hit.face, hit.point);
   // The node's own list, not p.face_materials, so a copied Scene never reads its original.
   const std::vector<int>& faces = nodes[static_cast<size_t>(p.node)].face_materials;
   if (hit.face < faces.size()) sh.material = faces[hit.face];
@@ -227,7 +234,7 @@ SceneHit Scene::make_scene_hit(const Ray& ray, int index, const Hit& hit) const 
     sh.hit.normal = normalize(p.world_from_object.apply_normal(hit.normal));
     sh.hit.shading_normal = normalize(p.world_from_object.apply_normal(hit.shading_normal));
   }
-  return sh;
+  return out;
 }
 
 std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range,

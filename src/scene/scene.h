@@ -229,7 +229,7 @@ class Scene {
  private:
   void flatten();
   void build_top_level(bool allow_refit);
-  SceneHit make_scene_hit(const Ray& ray, int index, const Hit& hit) const;
+  std::optional<SceneHit> make_scene_hit(const Ray& ray, int index, const Hit& hit) const;
 
   std::vector<Primitive> primitives_;
   std::vector<std::uint32_t> bounded_;    // primitives in the tree, by tree index
