@@ -2,6 +2,7 @@
 #include "scene/source_file.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -118,12 +119,22 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
   return s;
 }
 
+void SourceStream::put_back(std::string bytes) {
+  // The newlines are served first: bytes handed back after them would have to come before.
+  assert(pending_newlines_ == 0);
+  pending_ = std::move(bytes) + pending_.substr(pending_at_);
+  pending_at_ = 0;
+}
+
 std::size_t SourceStream::read(std::string& out, std::size_t n) {
   // Devices, pipes and files that grow are read up to the same caps, never further: each
   // chunk is checked before the next is read.
-  std::size_t got = std::min(n, pending_.size() - pending_at_);
-  out.append(pending_, pending_at_, got);
-  pending_at_ += got;
+  const std::size_t newlines = std::min(n, pending_newlines_);
+  out.append(newlines, '\n');
+  pending_newlines_ -= newlines;
+  std::size_t got = newlines + std::min(n - newlines, pending_.size() - pending_at_);
+  out.append(pending_, pending_at_, got - newlines);
+  pending_at_ += got - newlines;
   if (pending_at_ == pending_.size()) {
     pending_ = std::string();  // all served: its memory goes
     pending_at_ = 0;
@@ -137,14 +148,11 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
     }
     const std::size_t before = out.size();
     out.resize(before + want);
-    const std::size_t k = std::fread(out.data() + before, 1, want, file_.get());
+    const std::size_t k = fetch(out.data() + before, want);
     out.resize(before + k);
     if (k == 0) {
       ended_ = true;
       if (progress_) progress_(done_, size_.value_or(0));
-      if (std::ferror(file_.get()) != 0) {
-        error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
-      }
       break;
     }
     done_ += k;
@@ -158,6 +166,116 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
     if (progress_) progress_(done_, size_.value_or(0));  // once a chunk
   }
   return got;
+}
+
+std::size_t SourceStream::fetch(char* out, std::size_t want) {
+  if (filling_) return read_source(out, want);
+  if (held_at_ < held_.size()) {
+    const std::size_t k = std::min(want, held_.size() - held_at_);
+    std::memcpy(out, held_.data() + held_at_, k);
+    held_at_ += k;
+    return k;
+  }
+  if (spill_ && !spill_served_) {
+    errno = 0;
+    const std::size_t k = std::fread(out, 1, want, spill_.get());
+    if (k > 0) return k;
+    if (std::ferror(spill_.get()) != 0) {
+      error_ = fail("cannot read", "cannot hold the pipe in a temporary file: " +
+                                       std::error_code(errno, std::generic_category()).message());
+      return 0;
+    }
+    spill_served_ = true;
+  }
+  return source_ended_ ? 0 : read_source(out, want);
+}
+
+std::size_t SourceStream::read_source(char* out, std::size_t want) {
+  errno = 0;
+  const std::size_t k = std::fread(out, 1, want, file_.get());
+  if (k == 0 && std::ferror(file_.get()) != 0) {
+    error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
+  }
+  return k;
+}
+
+bool SourceStream::store(std::string_view bytes) {
+  if (!spill_ && held_.size() + bytes.size() <= limits_.hold_memory_bytes) {
+    held_.append(bytes);
+    return true;
+  }
+  // Past the memory threshold, the bytes held so far and the rest go to a temporary file.
+  errno = 0;
+  if (!spill_) {
+    if (!limits_.no_temporary_file) spill_.reset(std::tmpfile());
+    if (limits_.no_temporary_file) errno = ENOSPC;
+    if (spill_ && std::fwrite(held_.data(), 1, held_.size(), spill_.get()) == held_.size()) {
+      held_ = std::string();
+    } else {
+      spill_.reset();
+    }
+  }
+  if (!spill_ || std::fwrite(bytes.data(), 1, bytes.size(), spill_.get()) != bytes.size()) {
+    const int reason = errno != 0 ? errno : EIO;
+    error_ = fail("cannot read", "cannot hold the pipe in a temporary file: " +
+                                     std::error_code(reason, std::generic_category()).message());
+    return false;
+  }
+  return true;
+}
+
+bool SourceStream::hold(std::uint64_t most) {
+  if (error_) return false;
+  if (size_ || holding_) return true;
+  holding_ = true;
+  hold_start_ = {done_,
+                 line_,
+                 line_length_,
+                 pending_.substr(pending_at_),
+                 pending_newlines_,
+                 done_ == pending_.size() - pending_at_ + pending_newlines_};
+  // Read on from the source alone, with its caps and progress, the bytes handed back aside.
+  std::string pending = std::exchange(pending_, std::string());
+  const std::size_t pending_at = std::exchange(pending_at_, 0);
+  const std::size_t newlines = std::exchange(pending_newlines_, 0);
+  std::string piece;
+  std::uint64_t held = 0;
+  bool whole = false;
+  filling_ = true;
+  while (!error_) {
+    // One byte more than `most`, to know whether the source has more.
+    const std::uint64_t left = most - held;
+    const std::size_t want = left >= chunk_ ? chunk_ : static_cast<std::size_t>(left) + 1;
+    piece.clear();
+    const std::size_t got = read(piece, want);
+    if (error_ || !store(piece)) break;
+    held += got;
+    if (got < want) {
+      whole = true;
+      break;
+    }
+    if (held > most) break;
+  }
+  filling_ = false;
+  if (error_) return false;
+  if (whole) size_ = done_;
+  source_ended_ = whole;
+  errno = 0;
+  if (spill_ && (std::fflush(spill_.get()) != 0 || std::fseek(spill_.get(), 0, SEEK_SET) != 0)) {
+    error_ = fail("cannot read",
+                  "cannot hold the pipe in a temporary file: " +
+                      std::error_code(errno != 0 ? errno : EIO, std::generic_category()).message());
+    return false;
+  }
+  // Back to where the reading stood: the held bytes are read (and counted) as they come.
+  pending_ = std::move(pending);
+  pending_at_ = pending_at;
+  pending_newlines_ = newlines;
+  done_ = hold_start_.done;
+  line_ = hold_start_.line;
+  line_length_ = hold_start_.line_length;
+  ended_ = false;
+  return true;
 }
 
 bool SourceStream::count(const char* bytes, std::size_t n) {
@@ -189,8 +307,31 @@ bool SourceStream::count_lines(std::string_view read) {
   return count(read.data(), read.size());
 }
 
+bool SourceStream::rewind_held() {
+  if (!size_ || !hold_start_.first_byte) return false;
+  held_at_ = 0;
+  if (spill_) {
+    errno = 0;
+    if (std::fseek(spill_.get(), 0, SEEK_SET) != 0) {
+      error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
+      return false;
+    }
+    std::clearerr(spill_.get());
+    spill_served_ = false;
+  }
+  pending_ = hold_start_.pending;
+  pending_at_ = 0;
+  pending_newlines_ = hold_start_.pending_newlines;
+  done_ = hold_start_.done;
+  line_ = hold_start_.line;
+  line_length_ = hold_start_.line_length;
+  ended_ = false;
+  return true;
+}
+
 bool SourceStream::rewind() {
   if (!size_ || error_) return false;
+  if (holding_) return rewind_held();
   errno = 0;
   if (std::fseek(file_.get(), 0, SEEK_SET) != 0) {
     error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
@@ -199,6 +340,7 @@ bool SourceStream::rewind() {
   std::clearerr(file_.get());
   pending_ = std::string();
   pending_at_ = 0;
+  pending_newlines_ = 0;
   done_ = 0;
   line_ = 1;
   line_length_ = 0;
@@ -210,7 +352,8 @@ bool SourceStream::read_rest(std::string& out) {
   // A file of known size gets its room at once, so the text is not copied as it grows; the
   // room includes the last read, which finds its end.
   if (size_ && *size_ > done_)
-    out.reserve(out.size() + (pending_.size() - pending_at_) + static_cast<std::size_t>(*size_ - done_) + chunk_);
+    out.reserve(out.size() + pending_newlines_ + (pending_.size() - pending_at_) +
+                static_cast<std::size_t>(*size_ - done_) + chunk_);
   while (read(out, chunk_) > 0) {
   }
   return !error_;

@@ -30,6 +30,10 @@ inline constexpr int kMaxLines = 1 << 30;
 // How much one read asks for: each piece is checked against the caps as it comes.
 inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 22;  // 4 MiB
 
+// How much of a pipe or a device SourceStream::hold keeps in memory; past it, the bytes held
+// go to an anonymous temporary file (std::tmpfile: gone when closed, or when rayterm exits).
+inline constexpr std::size_t kHoldMemoryBytes = std::size_t{64} << 20;  // 64 MiB
+
 struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
@@ -38,6 +42,8 @@ struct ReadLimits {
   // A format that is binary or text by its content (STL, PLY): no line is counted until its
   // reader knows the file is text and calls SourceStream::count_lines; then both caps apply.
   bool lines_later = false;
+  std::size_t hold_memory_bytes = kHoldMemoryBytes;  // tests make it small, to spill
+  bool no_temporary_file = false;  // tests: as if the system could make no temporary file
 };
 
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
@@ -100,15 +106,27 @@ class SourceStream {
   // first, then each chunk as it comes. False when a cap is passed already (see error()).
   bool count_lines(std::string_view read);
   // Back to the first byte of a regular file, for a second pass over it (a count, then the
-  // parse): the caps and the progress start again. False for a pipe or a device (nothing
-  // done), after an error, or when the system cannot seek (then error() says why).
+  // parse): the caps and the progress start again. The same for a pipe or a device held whole
+  // (hold()), whose first bytes are served again as they were handed back. False for a pipe
+  // or a device not held (nothing done), after an error, or when the system cannot seek
+  // (then error() says why).
   bool rewind();
+  // Makes a pipe or a device what a regular file is for a reader that needs two passes or the
+  // size before it makes room: reads it on to its end, under the caps in force, and holds the
+  // bytes (kHoldMemoryBytes in memory, the rest in a temporary file); then size() is known and
+  // the next reads serve the held bytes. rewind() works when every byte read before was put
+  // back. At most `most` bytes past those read are held: a source with more is held no
+  // further (most + 1 bytes, to know), its size() stays nullopt and the reads go on from it.
+  // Nothing is done for a regular file or a second time. False on an error (see error()):
+  // a cap passed, the system's reason, or no temporary file ("cannot hold the pipe in a
+  // temporary file: REASON").
+  bool hold(std::uint64_t most = UINT64_MAX);
   // Hands back bytes read from this stream (a prefix looked at to tell the format): the next
   // reads serve them first, before reading on. They are not counted or checked again.
-  void put_back(std::string bytes) {
-    pending_ = std::move(bytes) + pending_.substr(pending_at_);
-    pending_at_ = 0;
-  }
+  void put_back(std::string bytes);
+  // Hands back `n` newlines, served before the bytes put back: blank and comment lines read
+  // while telling the format, kept as a count, not as bytes.
+  void put_back_newlines(std::size_t n) { pending_newlines_ += n; }
 
   // What stopped the reading: a cap passed ("cannot read WHAT: larger than …", or a line too
   // long at its line), or the system's reason. nullopt while the reading goes well.
@@ -122,6 +140,13 @@ class SourceStream {
   ParseError fail(std::string_view step, const std::string& reason, int line = 1) const;
   // Counts `n` bytes just read against the line caps in force; false (error() set) past one.
   bool count(const char* bytes, std::size_t n);
+  // Up to `want` bytes from where the reading stands, to `out`: the held bytes first, then
+  // the source's. 0 at the end, or on an error (error() set).
+  std::size_t fetch(char* out, std::size_t want);
+  std::size_t read_source(char* out, std::size_t want);
+  // Adds `bytes` to the held ones, spilling to a temporary file past the memory threshold.
+  bool store(std::string_view bytes);
+  bool rewind_held();
 
   std::unique_ptr<std::FILE, Closer> file_;
   std::string path_;
@@ -137,6 +162,26 @@ class SourceStream {
   bool ended_ = false;
   std::string pending_;         // bytes handed back by put_back, served first,
   std::size_t pending_at_ = 0;  // from here on (not erased piece by piece: that is quadratic)
+  std::size_t pending_newlines_ = 0;  // newlines handed back, served before pending_
+  // What hold() read ahead: in memory (held_, served from held_at_ on) or in a temporary file
+  // (spill_, read from its start), served after the bytes handed back.
+  std::string held_;
+  std::size_t held_at_ = 0;
+  std::unique_ptr<std::FILE, Closer> spill_;
+  bool spill_served_ = false;  // every byte of spill_ read
+  bool holding_ = false;       // hold() was called
+  bool filling_ = false;       // hold() is reading ahead: fetch reads the source
+  bool source_ended_ = false;  // the source has no byte past the held ones
+  // Where the reading stood when hold() began, to come back to on rewind().
+  struct HoldStart {
+    std::uint64_t done = 0;
+    int line = 1;
+    std::size_t line_length = 0;
+    std::string pending;
+    std::size_t pending_newlines = 0;
+    bool first_byte = false;  // every byte read before was handed back
+  };
+  HoldStart hold_start_;
   std::optional<ParseError> error_;
 };
 

@@ -3,10 +3,12 @@
 #include "scene/source_file.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 
 namespace {
@@ -128,4 +130,118 @@ TEST(SourceFile, ChunkBorders) {
     }
   }
   std::remove(path.c_str());
+}
+
+namespace {
+
+// What a stream over a FIFO fed `bytes` gives after `step` (which may hold, read, rewind):
+// the bytes it read, or its error.
+template <class Step>
+std::string through_fifo(const std::string& bytes, const rt::ReadLimits& limits, Step step) {
+  const std::string path = "source_file_fifo";
+  if (!rt_test::make_fifo(path)) return "no FIFO";
+  const pid_t pid = rt_test::feed_fifo(path, bytes);
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  std::string got = "not opened";
+  if (auto* in = std::get_if<rt::SourceStream>(&opened)) {
+    got = step(*in);
+    if (in->error()) got = in->error()->to_string();
+  }
+  // The feeder writes all its bytes (or finds the FIFO closed) before it ends.
+  opened = rt::ParseError{};
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  return got;
+}
+
+}  // namespace
+
+// A pipe held (SourceStream::hold) is what a regular file is: its size known, read again from
+// the first byte, the bytes looked at first handed back; in memory or, past the threshold
+// (made small here), in a temporary file; at every chunk size.
+TEST(SourceFile, HeldPipe) {
+  const std::string bytes = "ab\ncdefgh\nij";
+  for (const std::size_t memory : {std::size_t{3}, rt::kHoldMemoryBytes}) {
+    for (std::size_t chunk = 1; chunk <= bytes.size() + 1; ++chunk) {
+      TEST_CONTEXT("chunks of " << chunk << ", " << memory << " bytes in memory");
+      rt::ReadLimits limits;
+      limits.chunk_bytes = chunk;
+      limits.hold_memory_bytes = memory;
+      const auto twice = [](rt::SourceStream& in) {
+        std::string out;
+        in.read(out, 4);
+        in.put_back(out);
+        if (in.size() || !in.hold() || in.size() != 12u || in.bytes_read() != 4) return out;
+        in.read_rest(out);
+        if (!in.rewind() || in.bytes_read() != 4) return out;
+        in.read_rest(out);
+        return out;
+      };
+      CHECK_EQ(through_fifo(bytes, limits, twice), "ab\nc" + bytes + bytes);
+      // Held at most 5 bytes past the 4 read: it has more, so no size, and no second pass.
+      const auto partly = [](rt::SourceStream& in) {
+        std::string out;
+        in.read(out, 4);
+        if (!in.hold(5) || in.size()) return std::string("held whole");
+        in.read_rest(out);
+        return out + (in.rewind() ? " rewound" : "");
+      };
+      CHECK_EQ(through_fifo(bytes, limits, partly), bytes);
+      // Exactly 8 bytes past the 4 read: held whole.
+      const auto exactly = [](rt::SourceStream& in) {
+        std::string out;
+        in.read(out, 4);
+        return in.hold(8) ? std::to_string(in.size().value_or(0)) : "not held";
+      };
+      CHECK_EQ(through_fifo(bytes, limits, exactly), "12");
+    }
+  }
+}
+
+// Held under the caps in force, as read: a line too long or a pipe too large stops the hold
+// there; /dev/zero as text stops at its 1 MiB line, not at 2 GiB. No temporary file is the
+// error saying so.
+TEST(SourceFile, HoldStopsAtTheCaps) {
+  const auto hold = [](rt::SourceStream& in) { return std::string(in.hold() ? "held" : "no"); };
+  rt::ReadLimits lines{100, 5};
+  lines.chunk_bytes = 2;
+  lines.hold_memory_bytes = 1;
+  CHECK_EQ(through_fifo("ab\ncdefgh\n", lines, hold),
+           std::string("source_file_fifo:2:1: error: cannot read file: line 2 is longer than 5 "
+                       "bytes, the longest line rayterm reads"));
+  CHECK_EQ(through_fifo("ab\ncdefgh\n", {9, 0}, hold),
+           std::string("source_file_fifo:1:1: error: cannot read file: larger than 9 bytes, the "
+                       "largest file rayterm reads"));
+  rt::ReadLimits no_file;
+  no_file.hold_memory_bytes = 3;
+  no_file.no_temporary_file = true;
+  CHECK_EQ(through_fifo("ab\ncd\n", no_file, hold),
+           std::string("source_file_fifo:1:1: error: cannot read file: cannot hold the pipe in a "
+                       "temporary file: No space left on device"));
+  no_file.hold_memory_bytes = 6;
+  CHECK_EQ(through_fifo("ab\ncd\n", no_file, hold), std::string("held"));
+  auto zero = rt::SourceStream::open("/dev/zero");
+  REQUIRE(std::holds_alternative<rt::SourceStream>(zero));
+  rt::SourceStream& in = std::get<rt::SourceStream>(zero);
+  CHECK(!in.hold());
+  CHECK(in.bytes_read() <= rt::kMaxLineBytes + rt::kReadChunkBytes);
+  REQUIRE(in.error().has_value());
+  CHECK_EQ(in.error()->to_string(),
+           std::string("/dev/zero:1:1: error: cannot read file: line 1 is longer than 1 MiB, the "
+                       "longest line rayterm reads"));
+}
+
+// Newlines handed back are served first, before the bytes handed back, as a count.
+TEST(SourceFile, NewlinesHandedBack) {
+  const auto back = [](rt::SourceStream& in) {
+    std::string out;
+    in.read(out, 2);
+    in.put_back(out);
+    in.put_back_newlines(3);
+    out.clear();
+    in.read(out, 4);
+    in.read_rest(out);
+    return out;
+  };
+  CHECK_EQ(through_fifo("ab\ncd", {}, back), std::string("\n\n\nab\ncd"));
 }
