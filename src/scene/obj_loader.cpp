@@ -198,9 +198,9 @@ class ObjParser {
  public:
   ObjParser(const std::string& file_name, const ObjCaps& caps) : file_(file_name), caps_(caps) {}
 
-  // The statements of `blocks`; `counted` (if the text was counted first) gives each vector
-  // its room, bounded by the text's `bytes`.
-  std::optional<ParseError> run(LineBlocks& blocks, const ObjCounter* counted, std::uint64_t bytes);
+  // The statements of `blocks`, counted first: `counted` refuses a text over a cap, or gives
+  // each vector its room, bounded by the text's `bytes`.
+  std::optional<ParseError> run(LineBlocks& blocks, const ObjCounter& counted, std::uint64_t bytes);
   ObjModel take() { return std::move(model_); }
 
  private:
@@ -243,22 +243,20 @@ class ObjParser {
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
-std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter* counted,
+std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& counted,
                                          std::uint64_t bytes) {
-  if (counted) {
-    if (const auto& at = counted->over_cap) {
-      return error_at(at->line, at->column, counted->over_cap_message);
-    }
-    // A vertex or normal statement takes at least 8 bytes ("v 1 2 3" and its newline), so the
-    // room is bounded by the text even if the file changed between counting and reading.
-    const std::uint64_t most = bytes / 8 + 1;
-    const auto room = [most](std::size_t n) {
-      return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
-    };
-    model_.mesh.positions.reserve(room(counted->positions));
-    model_.mesh.normals.reserve(room(counted->normals));
-    model_.mesh.triangles.reserve(counted->triangles);  // at most the cap
+  if (const auto& at = counted.over_cap) {
+    return error_at(at->line, at->column, counted.over_cap_message);
   }
+  // A vertex or normal statement takes at least 8 bytes ("v 1 2 3" and its newline), so the
+  // room is bounded by the text even if the file changed between counting and reading.
+  const std::uint64_t most = bytes / 8 + 1;
+  const auto room = [most](std::size_t n) {
+    return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
+  };
+  model_.mesh.positions.reserve(room(counted.positions));
+  model_.mesh.normals.reserve(room(counted.normals));
+  model_.mesh.triangles.reserve(counted.triangles);  // at most the cap
   if (auto err = for_each_obj_statement(
           blocks, [this](const ObjStatement& words) { return statement(words); })) {
     return err;
@@ -560,7 +558,7 @@ std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
   counter.finish();
   LineBlocks blocks(text);
   ObjParser parser(file_name, caps);
-  if (auto err = parser.run(blocks, &counter, text.size())) return *err;
+  if (auto err = parser.run(blocks, counter, text.size())) return *err;
   return parser.take();
 }
 
@@ -587,18 +585,15 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   bool failed = false;
   if (!read_failed) read_failed = &failed;
   *read_failed = true;
-  // A regular file: counted first, then read again from its start (also when its first bytes
-  // were read already, to tell its format).
-  std::optional<ObjCounter> counter;
-  if (in.size()) {
-    if (in.bytes_read() > 0 && !in.rewind()) return *in.error();
-    counter.emplace(caps.triangles, caps.vertices);
-    if (auto err = count_obj(in, *counter)) return *err;
-    if (!counter->over_cap && !in.rewind()) return *in.error();
-  }
+  // Counted first, then read again from its start (also when its first bytes were read
+  // already, to tell its format): a pipe or a device is held to be read twice.
+  if (!in.hold() || (in.bytes_read() > 0 && !in.rewind())) return *in.error();
+  ObjCounter counter(caps.triangles, caps.vertices);
+  if (auto err = count_obj(in, counter)) return *err;
+  if (!counter.over_cap && !in.rewind()) return *in.error();
   ObjParser parser(path, caps);
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
-  auto err = parser.run(blocks, counter ? &*counter : nullptr, in.size().value_or(0));
+  auto err = parser.run(blocks, counter, in.size().value_or(0));
   if (blocks.error()) return *blocks.error();
   *read_failed = false;
   if (err) return *err;

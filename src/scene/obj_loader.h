@@ -72,10 +72,10 @@ std::variant<ObjModel, ParseError> parse_obj_model(std::string_view text,
                                                    const ObjCaps& caps = {});
 
 // The OBJ file being read by `in` (its limits must have a line cap), parsed a block of lines
-// at a time (LineBlocks) and never held whole, by the same code as parse_obj_model. A
-// regular file not read from yet is counted first, a chunk at a time, then read again: one
-// over a cap is refused unheld, a valid one parsed with exact room. A pipe or a device is
-// parsed in one pass, its vectors growing, and refused at the statement that passes a cap.
+// at a time (LineBlocks) and never held in memory whole, by the same code as parse_obj_model.
+// It is counted first, a chunk at a time, then read again: one over a cap is refused unheld,
+// a valid one parsed with exact room. A pipe or a device is held first (SourceStream::hold),
+// in a temporary file past kHoldMemoryBytes, to be read twice as a regular file is.
 // `read_failed`, when given, tells an error of the reading (a cap of source_file.h, the
 // system's reason, a foreign byte-order mark) from an error inside the file.
 std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string& path,

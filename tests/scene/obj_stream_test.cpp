@@ -1,7 +1,7 @@
 // Tests of load_obj over a stream (src/scene/obj_loader.cpp, obj_lines.cpp): a regular file
-// (counted, then parsed again from its start) and a FIFO (parsed in one pass) give what
-// parse_obj_model gives for the same text in memory, at every chunk size, and both are
-// refused at the statement that passes a cap.
+// (counted, then parsed again from its start) and a FIFO (held, in memory or spilled to a
+// temporary file, then the same) give what parse_obj_model gives for the same text in memory,
+// at every chunk size, and both are refused at the statement that passes a cap.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -61,24 +61,27 @@ void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-// load_obj over the file at `path` read in chunks of `chunk` bytes.
+// load_obj over the file at `path` read in chunks of `chunk` bytes; a pipe is held in memory
+// up to `hold_memory` bytes, past them in a temporary file.
 std::variant<rt::ObjModel, ParseError> streamed(const std::string& path, std::size_t chunk,
                                                 const rt::ObjCaps& caps = {},
-                                                bool* read_failed = nullptr) {
+                                                bool* read_failed = nullptr,
+                                                std::size_t hold_memory = rt::kHoldMemoryBytes) {
   rt::ReadLimits limits;
   limits.chunk_bytes = chunk;
+  limits.hold_memory_bytes = hold_memory;
   auto opened = rt::SourceStream::open(path, "file", limits);
   if (auto* e = std::get_if<ParseError>(&opened)) return *e;
   return rt::load_obj(std::get<rt::SourceStream>(opened), path, caps, read_failed);
 }
 
 // The same through a FIFO of that name, fed `bytes` by a child process.
-std::variant<rt::ObjModel, ParseError> through_fifo(const std::string& path,
-                                                    const std::string& bytes, std::size_t chunk,
-                                                    const rt::ObjCaps& caps = {}) {
+std::variant<rt::ObjModel, ParseError> through_fifo(
+    const std::string& path, const std::string& bytes, std::size_t chunk,
+    const rt::ObjCaps& caps = {}, std::size_t hold_memory = rt::kHoldMemoryBytes) {
   if (!rt_test::make_fifo(path)) return ParseError{{path, 1, 1}, "no FIFO"};
   const pid_t pid = rt_test::feed_fifo(path, bytes);
-  auto result = streamed(path, chunk, caps);
+  auto result = streamed(path, chunk, caps, nullptr, hold_memory);
   rt_test::wait_for(pid);
   std::filesystem::remove(path);
   return result;
@@ -145,14 +148,16 @@ TEST(ObjStream, ErrorsAtTheirLineAndColumn) {
       CHECK_EQ(dump(streamed(path, chunk, {}, &read_failed)), expected);
       CHECK(!read_failed);
       CHECK_EQ(dump(through_fifo(path, text, chunk)), expected);
+      // Past 5 bytes held in memory, the pipe spills to a temporary file.
+      CHECK_EQ(dump(through_fifo(path, text, chunk, {}, 5)), expected);
     }
   }
   std::filesystem::remove(path);
 }
 
 // The vertex and normal caps, small here: refused at the `v` or `vn` that passes the cap. A
-// regular file is counted first, so it is refused there even when a statement before it is
-// wrong (nothing was parsed); a FIFO is parsed as it comes, and stops at the first.
+// file is counted first, so it is refused there even when a statement before it is wrong
+// (nothing was parsed); a FIFO too, held to be counted as the regular file is.
 TEST(ObjStream, VertexAndNormalCaps) {
   const std::string path = temp_path("rayterm_obj_caps.obj");
   rt::ObjCaps caps;
@@ -173,7 +178,9 @@ TEST(ObjStream, VertexAndNormalCaps) {
     const std::string bad = "v 0 0 0\nf 7 8 9\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
     write_file(path, bad);
     CHECK_EQ(dump(streamed(path, chunk, caps)), "error " + path + ":5:1: error: " + over);
-    CHECK(dump(through_fifo(path, bad, chunk, caps)).starts_with("error " + path + ":2:3:"));
+    CHECK_EQ(dump(through_fifo(path, bad, chunk, caps)), "error " + path + ":5:1: error: " + over);
+    CHECK_EQ(dump(through_fifo(path, bad, chunk, caps, 5)),
+             "error " + path + ":5:1: error: " + over);
     // Normals have the same cap, counted apart from the vertices.
     caps.vertices = 1;
     const std::string normals = "v 0 0 0\nvn 0 0 1\n# two\nvn 0 1 0\n";
