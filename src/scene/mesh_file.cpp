@@ -146,7 +146,8 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
     in.put_back(std::move(prefix));
     return SniffedFormat{format, 1 + dropped};
   }
-  in.put_back(std::string(static_cast<std::size_t>(dropped), '\n') + prefix);
+  in.put_back(std::move(prefix));
+  in.put_back_newlines(static_cast<std::size_t>(dropped));
   return SniffedFormat{format, 1};
 }
 
@@ -164,7 +165,7 @@ std::variant<SniffedFormat, ParseError> mesh_format(SourceStream& in) {
   SniffedFormat sniffed = std::get<SniffedFormat>(found);
   if (sniffed.format && *sniffed.format != FileFormat::Scene) return sniffed;
   // Read as OBJ: the blank and comment lines dropped while looking come back as empty lines.
-  in.put_back(std::string(static_cast<std::size_t>(sniffed.first_line - 1), '\n'));
+  in.put_back_newlines(static_cast<std::size_t>(sniffed.first_line - 1));
   return SniffedFormat{FileFormat::Obj, 1};
 }
 

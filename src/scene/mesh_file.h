@@ -31,10 +31,11 @@ std::optional<FileFormat> format_from_content(std::string_view bytes);
 // needs (a binary STL's header, the first word of the first statement) and handed back
 // (SourceStream::put_back), so that its reader starts at the first byte. Leading blank and
 // comment lines beyond one chunk are dropped as read, not held: a scene or NFF reader then
-// starts at `first_line`; for the other formats they come back as empty lines. An error of
-// the reading is returned as it is. A binary STL (by its header and count, and its size when
-// known) or a PLY is told apart before a line is counted; once the file is text,
-// SourceStream::count_lines switches its line caps on (a no-op when they are on already).
+// starts at `first_line`; for the other formats they come back as empty lines (a count,
+// SourceStream::put_back_newlines). An error of the reading is returned as it is. A binary
+// STL (by its header and count, and its size when known) or a PLY is told apart before a line
+// is counted; once the file is text, SourceStream::count_lines switches its line caps on (a
+// no-op when they are on already).
 struct SniffedFormat {
   std::optional<FileFormat> format;
   int first_line = 1;
