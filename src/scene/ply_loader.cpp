@@ -859,11 +859,32 @@ std::variant<MeshData, ParseError> stream_text(SourceStream& in, std::string& re
 // The largest header rayterm reads from a file before its data.
 constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
 
+// The bytes check_header checks against a file's size: those of the leading elements of
+// fixed-size records, up to the first with a list (UINT64_MAX when that does not fit).
+std::uint64_t fixed_data_bytes(const Header& h) {
+  std::uint64_t total = 0;
+  for (const Element& e : h.elements) {
+    std::size_t record = 0;
+    if (!scalar_offsets(e, record)) break;
+    if (record != 0 && e.count > (UINT64_MAX - total) / record) return UINT64_MAX;
+    total += e.count * record;
+  }
+  return total;
+}
+
 // The data of a PLY file whose header is read (`read` holds the bytes so far, after a
-// byte-order mark of `mark` bytes; the data starts at `start`).
+// byte-order mark of `mark` bytes; the data starts at `start`). Binary data from a pipe or a
+// device is held first, as far as check_header checks a file's size and one byte more: one
+// that ends there is refused before room is made, as a regular file is.
 std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
                                                std::size_t start, int line, std::size_t mark,
                                                const std::string& file_name) {
+  if (!in.size() && h.format != PlyFormat::Ascii) {
+    if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
+    const std::uint64_t data_read = read.size() - std::min(read.size(), start);
+    const std::uint64_t most = fixed_data_bytes(h);
+    if (!in.hold(most - std::min(most, data_read))) return *in.error();
+  }
   std::optional<std::uint64_t> data_bytes;
   if (in.size()) data_bytes = *in.size() - std::min<std::uint64_t>(*in.size(), mark + start);
   const std::optional<std::uint64_t> size =
