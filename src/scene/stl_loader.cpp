@@ -131,44 +131,45 @@ std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const st
   return mesh;
 }
 
-// A binary STL from a file, its 84-byte header read: the count checked against the caps and
-// (for a regular file) the size before the body is read, then the records a chunk at a time.
-// A pipe is read no further than the count allows, plus one byte to find trailing data; its
-// size is checked before a bad coordinate is reported, as for a file.
+// A binary STL from a file, its 84-byte header read: the size and the count checked against
+// the caps before the body is read, then the records a chunk at a time. A pipe or a device is
+// held first (its count checked first), no further than the count allows plus one byte to
+// find trailing data: then its size is checked as a regular file's.
 std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_view head,
                                                  const std::string& file) {
   const std::uint64_t n = triangle_count(head);
   const std::uint64_t expected = kHeaderBytes + kCountBytes + kRecordBytes * n;
-  const std::optional<std::uint64_t> size = in.size();
-  if (size && *size != expected) {
-    return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(*size)));
+  if (!in.size()) {
+    if (n > kMaxTriangles) {
+      return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
+    }
+    if (!in.hold(expected - std::min(expected, in.bytes_read()))) return *in.error();
+    if (!in.size()) return binary_error(file, kHeaderBytes, size_message(n, expected, "more"));
+  }
+  const std::uint64_t size = *in.size();
+  if (size != expected) {
+    return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(size)));
   }
   if (n > kMaxTriangles) {
     return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
   }
   MeshData mesh;
-  if (size) {
-    mesh.positions.reserve(3 * n);
-    mesh.triangles.reserve(n);
-  }
+  mesh.positions.reserve(3 * n);
+  mesh.triangles.reserve(n);
   // Batches of at most 64 KiB, below the size malloc maps on its own: a buffer that is
   // mapped and freed would raise its threshold and leave the BVH's blocks on the heap, a
   // larger peak.
   constexpr std::size_t kBatchBytes = std::size_t{1} << 16;
   const std::uint64_t per_read =
       std::max<std::size_t>(std::min(in.chunk_bytes(), kBatchBytes) / kRecordBytes, 1);
-  std::optional<BadCoordinate> bad;
   std::string records;
-  // After a bad coordinate a pipe's bytes are still counted, not decoded: the size error
-  // comes first, as for a file.
   for (std::uint64_t done = kHeaderBytes + kCountBytes; done < expected;) {
     const auto want = static_cast<std::size_t>(std::min(expected - done, per_read * kRecordBytes));
     records.clear();
     const std::size_t got = in.read(records, want);
     if (in.error()) return *in.error();
-    if (!bad)
-      bad = decode_records(records, (done - kHeaderBytes - kCountBytes) / kRecordBytes, mesh);
-    if (bad && size) return bad_coordinate_error(file, *bad);
+    const std::uint64_t first = (done - kHeaderBytes - kCountBytes) / kRecordBytes;
+    if (auto bad = decode_records(records, first, mesh)) return bad_coordinate_error(file, *bad);
     done += got;
     if (got < want) {
       return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(done)));
@@ -179,7 +180,6 @@ std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_v
     if (in.error()) return *in.error();
     return binary_error(file, kHeaderBytes, size_message(n, expected, "more"));
   }
-  if (bad) return bad_coordinate_error(file, *bad);
   return mesh;
 }
 
@@ -364,6 +364,14 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
                              (first + 5 <= head.size() && !starts_with_solid(head));
   const std::uint64_t expected =
       kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)};
+  // A pipe or a device whose count gives a size under the file cap may be that binary file:
+  // it is held as far as that size and one byte more, then told apart by its size as a
+  // regular file is. `longer`: held, and longer than that.
+  bool longer = false;
+  if (whole_header && !in.size() && expected <= kMaxFileBytes) {
+    if (!in.hold(expected - std::min(expected, in.bytes_read()))) return *in.error();
+    longer = !in.size();
+  }
   if (whole_header && ((binary_header && !marked) || in.size() == expected)) {
     return stream_binary(in, head, file_name);
   }
@@ -373,16 +381,15 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
     in.read(head, mark);
     if (in.error()) return *in.error();
   }
-  // A pipe whose count gives a size under the file cap may yet be that binary file.
-  const bool may_be_binary = !in.size() && expected <= kMaxFileBytes;
+  // A pipe longer than its count gives has a size that is not the count's.
   std::optional<std::uint64_t> text_size;
   if (in.size()) text_size = *in.size() - std::min<std::uint64_t>(*in.size(), mark);
-  if (whole_header && !may_be_binary &&
-      ascii_header(std::string_view(head).substr(mark), text_size))
+  if (longer) text_size = UINT64_MAX;
+  if (whole_header && ascii_header(std::string_view(head).substr(mark), text_size))
     return stream_ascii(in, std::move(head), mark, file_name);
   if (!in.read_rest(head)) return *in.error();
-  // Held whole to be told apart (only a pipe whose count bytes could make it binary, or a
-  // file too short for a header): text gets the text caps all the same.
+  // Read whole to be told apart (a file too short for a header, or whose size is the one its
+  // count bytes give): text gets the text caps all the same.
   if (!is_binary_stl(head) && !in.count_lines(head)) return *in.error();
   return parse_stl(head, file_name);
 }

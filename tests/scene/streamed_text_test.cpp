@@ -356,26 +356,32 @@ TEST(StreamedText, VertexCap) {
 }
 
 // A binary PLY from a pipe is held as far as its fixed-size elements go (its vertices, here),
-// in memory or spilled to a temporary file: one whose data ends there is refused at the byte
-// a regular file is, before room is made; a valid one is the same mesh.
-TEST(StreamedText, BinaryPlyPipeHeld) {
+// a binary STL as far as its count gives, in memory or spilled to a temporary file: one whose
+// data ends there is refused at the byte a regular file is, before room is made; a valid one
+// is the same mesh.
+TEST(StreamedText, BinaryPipesHeld) {
   std::string valid = with_count(kBinaryVertices, "3");
   for (int k = 0; k < 9; ++k) model_bytes::put(valid, k == 3 || k == 7 ? 1.0f : 0.0f);
   valid += '\3';
   for (const std::uint32_t v : {0u, 1u, 2u}) model_bytes::put(valid, v);
+  const std::string stl = model_bytes::binary_stl(
+      "x", {{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, {{{1, 0, 0}, {1, 1, 0}, {0, 1, 0}}}});
+  std::string short_stl = stl;
+  short_stl.replace(80, 4, std::string("\x00\x48\xE8\x01", 4));  // 32,000,000 triangles
   const std::string cut = with_count(kBinaryVertices, "32000000") + std::string(30, '\0');
   const std::string cut_error =
       "f:1:1: error: at byte " + std::to_string(cut.size() - 2) + ": the file ends inside the data";
   for (const std::size_t memory : {std::size_t{16}, rt::kHoldMemoryBytes}) {
     for (const std::size_t chunk : {std::size_t{7}, rt::kReadChunkBytes}) {
       TEST_CONTEXT(memory << " bytes in memory, chunks of " << chunk);
-      const auto through = [&](const std::string& bytes, std::uint64_t* read) {
+      const auto through = [&](const std::string& bytes, std::uint64_t* read,
+                               FileFormat format = FileFormat::Ply) {
         const std::string path = temp_path("rayterm_held.ply");
         std::filesystem::remove(path);
         if (!rt_test::make_fifo(path)) return std::variant<MeshData, ParseError>(ParseError{});
         const pid_t pid = rt_test::feed_fifo(path, bytes);
         auto result = streamed(
-            path, FileFormat::Ply, chunk,
+            path, format, chunk,
             [memory](rt::ReadLimits& limits) { limits.hold_memory_bytes = memory; }, read);
         rt_test::wait_for(pid);
         std::filesystem::remove(path);
@@ -385,6 +391,13 @@ TEST(StreamedText, BinaryPlyPipeHeld) {
       std::uint64_t read = 0;
       CHECK_EQ(error_of(through(cut, &read)), cut_error);
       CHECK_EQ(read, cut.size());
+      check_same(through(stl, nullptr, FileFormat::Stl), rt::parse_stl(stl, "f"));
+      CHECK_EQ(error_of(through(short_stl, nullptr, FileFormat::Stl)),
+               "f:1:1: error: at byte 80: the header counts 32000000 triangles, which take "
+               "1600000084 bytes, but the file has 184");
+      CHECK_EQ(error_of(through(stl + "more", nullptr, FileFormat::Stl)),
+               "f:1:1: error: at byte 80: the header counts 2 triangles, which take 184 bytes, "
+               "but the file has more");
     }
   }
 }
