@@ -587,10 +587,14 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   *read_failed = true;
   // Counted first, then read again from its start (also when its first bytes were read
   // already, to tell its format): a pipe or a device is held to be read twice.
-  if (!in.hold() || (in.bytes_read() > 0 && !in.rewind())) return *in.error();
+  const auto cannot_reread = [&in] {
+    return in.error() ? *in.error()
+                      : ParseError{{in.path(), 1, 1}, "cannot read " + in.what() + " twice"};
+  };
+  if (!in.hold() || (in.bytes_read() > 0 && !in.rewind())) return cannot_reread();
   ObjCounter counter(caps.triangles, caps.vertices);
   if (auto err = count_obj(in, counter)) return *err;
-  if (!counter.over_cap && !in.rewind()) return *in.error();
+  if (!counter.over_cap && !in.rewind()) return cannot_reread();
   ObjParser parser(path, caps);
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));

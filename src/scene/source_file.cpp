@@ -228,12 +228,7 @@ bool SourceStream::hold(std::uint64_t most) {
   if (error_) return false;
   if (size_ || holding_) return true;
   holding_ = true;
-  hold_start_ = {done_,
-                 line_,
-                 line_length_,
-                 pending_.substr(pending_at_),
-                 pending_newlines_,
-                 done_ == pending_.size() - pending_at_ + pending_newlines_};
+  hold_start_ = {done_, line_, line_length_, pending_.substr(pending_at_), pending_newlines_};
   // Read on from the source alone, with its caps and progress, the bytes handed back aside.
   std::string pending = std::exchange(pending_, std::string());
   const std::size_t pending_at = std::exchange(pending_at_, 0);
@@ -308,7 +303,6 @@ bool SourceStream::count_lines(std::string_view read) {
 }
 
 bool SourceStream::rewind_held() {
-  if (!size_ || !hold_start_.first_byte) return false;
   held_at_ = 0;
   if (spill_) {
     errno = 0;

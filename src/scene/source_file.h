@@ -106,19 +106,20 @@ class SourceStream {
   // first, then each chunk as it comes. False when a cap is passed already (see error()).
   bool count_lines(std::string_view read);
   // Back to the first byte of a regular file, for a second pass over it (a count, then the
-  // parse): the caps and the progress start again. The same for a pipe or a device held whole
-  // (hold()), whose first bytes are served again as they were handed back. False for a pipe
+  // parse): the caps and the progress start again. For a pipe or a device held whole, back
+  // to where hold() began (see there). False for a pipe
   // or a device not held (nothing done), after an error, or when the system cannot seek
   // (then error() says why).
   bool rewind();
   // Makes a pipe or a device what a regular file is for a reader that needs two passes or the
   // size before it makes room: reads it on to its end, under the caps in force, and holds the
   // bytes (kHoldMemoryBytes in memory, the rest in a temporary file); then size() is known and
-  // the next reads serve the held bytes. rewind() works when every byte read before was put
-  // back. At most `most` bytes past those read are held: a source with more is held no
-  // further (most + 1 bytes, to know), its size() stays nullopt and the reads go on from it.
-  // Nothing is done for a regular file or a second time. False on an error (see error()):
-  // a cap passed, the system's reason, or no temporary file ("cannot hold the pipe in a
+  // the next reads serve the held bytes. rewind() goes back to where the hold began, the bytes
+  // handed back then served again: the first byte, for a reader that handed back all it read
+  // (or newlines for lines it dropped). At most `most` bytes past those read are held: a source
+  // with more is held no further (most + 1 bytes, to know), its size() stays nullopt and the reads
+  // go on from it. Nothing is done for a regular file or a second time. False on an error (see
+  // error()): a cap passed, the system's reason, or no temporary file ("cannot hold the pipe in a
   // temporary file: REASON").
   bool hold(std::uint64_t most = UINT64_MAX);
   // Hands back bytes read from this stream (a prefix looked at to tell the format): the next
@@ -179,7 +180,6 @@ class SourceStream {
     std::size_t line_length = 0;
     std::string pending;
     std::size_t pending_newlines = 0;
-    bool first_byte = false;  // every byte read before was handed back
   };
   HoldStart hold_start_;
   std::optional<ParseError> error_;

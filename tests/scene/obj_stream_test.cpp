@@ -349,3 +349,42 @@ TEST(ObjStream, SniffedRegularFileIsCountedToo) {
     std::filesystem::remove(path);
   }
 }
+
+// An OBJ pipe told apart by its first bytes, after more than a chunk of blank and comment
+// lines: held (spilled past 16 bytes here) and counted as the regular file, its lines
+// numbered as in the file, the caps refusing it at the same statement.
+TEST(ObjStream, SniffedPipeAfterManyCommentLines) {
+  std::string text;
+  for (int k = 0; k < 40; ++k) text += k % 2 ? "\n" : "# c\n";
+  text += "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nv 1 1 0\n";
+  const std::string path = temp_path("rayterm_sniffed_pipe");
+  const auto load = [&](const rt::ObjCaps& caps, std::size_t memory) {
+    if (!rt_test::make_fifo(path)) return std::string("no FIFO");
+    const pid_t pid = rt_test::feed_fifo(path, text);
+    rt::ReadLimits limits;
+    limits.chunk_bytes = 8;
+    limits.hold_memory_bytes = memory;
+    auto opened = rt::SourceStream::open(path, "file", limits);
+    std::string got = "not opened";
+    if (auto* in = std::get_if<rt::SourceStream>(&opened)) {
+      const auto sniffed = rt::format_from_stream(*in);
+      const auto* f = std::get_if<rt::SniffedFormat>(&sniffed);
+      got = f && f->format == rt::FileFormat::Obj && f->first_line == 1
+                ? dump(rt::load_obj(*in, path, caps))
+                : std::string("not sniffed as OBJ");
+    }
+    opened = ParseError{};
+    rt_test::wait_for(pid);
+    std::filesystem::remove(path);
+    return got;
+  };
+  rt::ObjCaps caps;
+  caps.vertices = 3;
+  for (const std::size_t memory : {std::size_t{16}, rt::kHoldMemoryBytes}) {
+    TEST_CONTEXT(memory << " bytes in memory");
+    CHECK_EQ(load({}, memory), dump(rt::parse_obj_model(text, path)));
+    CHECK_EQ(load(caps, memory), "error " + path +
+                                     ":45:1: error: more than 3 vertices in one mesh, the most "
+                                     "rayterm reads");
+  }
+}
