@@ -86,8 +86,8 @@ std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat
 // The mesh file at `path` when its name says STL, PLY or OBJ (format_from_name), read a chunk
 // at a time and never held whole, so that a device, a pipe or a large file over a cap is
 // refused unheld: STL and PLY header first (load_stl, load_ply); OBJ a block of lines at a
-// time (load_obj), a regular file counted first (one over a cap is refused before any room is
-// made, a valid one parsed with exact room). nullopt for any other name, read whole by the
+// time (load_obj), counted first (one over a cap is refused before any room is made, a valid
+// one parsed with exact room; a pipe or a device is held for it, SourceStream::hold). nullopt for any other name, read whole by the
 // caller. `what` and `progress` as for read_source_file. `read_failed` tells an error of the
 // reading (cannot open, cannot read, a cap of source_file.h), which a caller may report
 // elsewhere, from an error inside the file.

@@ -290,9 +290,10 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
 }
 
 // Whether a file whose first bytes (after a UTF-8 mark) are `text`, of `size` bytes after the
-// mark (nullopt for a pipe), is ASCII STL by them, as parse_stl finds: a whole header that
-// begins with "solid" and holds no NUL byte, whose count does not give the file's size (for
-// a pipe: gives none under the file cap). A NUL byte further on still makes it binary.
+// mark (nullopt for a pipe not held), is ASCII STL by them, as parse_stl finds: a whole header
+// that begins with "solid" and holds no NUL byte, whose count does not give the file's size
+// (for a pipe not held: gives none under the file cap). A NUL byte further on still makes it
+// binary.
 bool ascii_header(std::string_view text, std::optional<std::uint64_t> size) {
   if (text.size() < kHeaderBytes + kCountBytes || text.find('\0') != std::string_view::npos ||
       !starts_with_solid(text)) {

@@ -46,8 +46,9 @@ std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::
 // "solid" and holding no NUL byte (and whose count cannot give the file's size) is ASCII: the
 // text caps apply from there and the text is read a block of lines at a time, with the
 // results of parse_stl (a NUL byte further on still makes it a binary file of the wrong
-// size). A binary one from a pipe longer than its count is refused with "… but the file has
-// more".
+// size). A pipe or a device that may be binary is held first (SourceStream::hold) as far as
+// its count gives and one byte more, and told apart by its size as a regular file is; one
+// longer than its count is refused with "… but the file has more".
 std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name);
 
 }  // namespace rt
