@@ -210,8 +210,13 @@ std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat
   }
   if (format == FileFormat::Stl || format == FileFormat::Ply) {
     auto mesh = format == FileFormat::Stl ? load_stl(in, path) : load_ply(in, path);
-    if (read_failed) *read_failed = in.error().has_value();
-    if (auto* e = std::get_if<ParseError>(&mesh)) return std::move(*e);
+    // The reading failed when the error returned is the stream's own: a reader that stops at a
+    // parse error in the lines before a cap (LineBlocks hands those out first) has its own.
+    auto* e = std::get_if<ParseError>(&mesh);
+    if (read_failed) {
+      *read_failed = e && in.error() && e->to_string() == in.error()->to_string();
+    }
+    if (e) return std::move(*e);
     return MeshFile{std::get<MeshData>(std::move(mesh)), {}, {}, {}};
   }
   if (read_failed) *read_failed = false;

@@ -474,6 +474,34 @@ TEST(StreamedText, BinaryStlUnderABareNamePassesTheLineCap) {
   for (const std::string& path : {named, bare, fifo, scene}) std::remove(path.c_str());
 }
 
+// A PLY named on a scene's mesh line keeps its own location for a parse error that comes
+// before a line cap in the same chunk (the lines before the cap are parsed first); the cap
+// alone is reported at the mesh line.
+TEST(StreamedText, PlyParseErrorBeforeACapKeepsItsLocation) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string ply = dir + "/stext_cap.ply", scene = dir + "/stext_cap.scene";
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 800002\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string long_line = std::string(rt::kMaxLineBytes + 10, '0') + "\n";
+  write_file(scene, "mesh name m file stext_cap.ply\n");
+  // 800,000 vertex lines (4.8 MB) put the bad number and the long line in one later chunk.
+  std::string vertices;
+  for (int i = 0; i < 800000; ++i) vertices += "0 0 0\n";
+  write_file(ply, header + vertices + "1 0 x\n" + long_line + "3 0 1 2\n");
+  const auto error_of = [&] {
+    const auto r = rt::load_scene_or_model(scene, {}, nullptr);
+    const auto* e = std::get_if<rt::ParseError>(&r);
+    return e ? e->to_string() : std::string("loaded");
+  };
+  CHECK_EQ(error_of(), ply + ":800010:5: error: bad number 'x'");
+  write_file(ply, header + vertices + "0 0 0\n" + long_line + "3 0 1 2\n");
+  const std::string capped = error_of();
+  CHECK(capped.starts_with(scene + ":1:"));
+  CHECK(capped.find("longer than 1 MiB") != std::string::npos);
+  for (const std::string& path : {ply, scene}) std::remove(path.c_str());
+}
+
 // A file of comments only is an empty scene at any length; one over a cap is refused with
 // the reading's message, at the line where it stopped.
 TEST(StreamedText, LongCommentFiles) {
