@@ -115,6 +115,13 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   std::string prefix;
   bool more = in.read(prefix, kStlHeadBytes) == kStlHeadBytes;
   if (in.error()) return *in.error();
+  // An empty binary STL from a pipe (a header counting no triangle, and no byte after it) is
+  // told apart by looking one byte further; the byte, if any, is handed back with the rest.
+  bool empty_stl = false;
+  if (more && !in.size() && is_binary_stl(prefix, kStlHeadBytes)) {
+    empty_stl = in.at_end(prefix);
+    if (in.error()) return *in.error();
+  }
   // A foreign byte-order mark is refused before anything else, as a whole read of text did.
   auto checked = skip_byte_order_mark(prefix, in.path());
   if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
@@ -122,7 +129,8 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   // that says nothing counts its lines only from here, read_limits): a binary STL by its
   // header and count (and the size when known), a PLY by its first line.
   const bool binary_stl =
-      more && (in.size() ? is_binary_stl(prefix, *in.size()) : may_be_binary_stl(prefix));
+      empty_stl ||
+      (more && (in.size() ? is_binary_stl(prefix, *in.size()) : may_be_binary_stl(prefix)));
   if (binary_stl || prefix.starts_with("ply\n") || prefix.starts_with("ply\r\n")) {
     in.put_back(std::move(prefix));
     return SniffedFormat{binary_stl ? FileFormat::Stl : FileFormat::Ply, 1};

@@ -474,6 +474,31 @@ TEST(StreamedText, BinaryStlUnderABareNamePassesTheLineCap) {
   for (const std::string& path : {named, bare, fifo, scene}) std::remove(path.c_str());
 }
 
+// An empty binary STL (a header counting no triangle) through a FIFO loads, as the file does:
+// the sniffing looks one byte past the header to know that nothing follows.
+TEST(StreamedText, EmptyBinaryStlThroughAFifo) {
+  const std::string bytes = model_bytes::binary_stl("empty", {});
+  REQUIRE(bytes.size() == 84);
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string fifo = dir + "/stext_empty_fifo", bare = dir + "/stext_empty_model";
+  write_file(bare, bytes);
+  const auto outcome = [](const std::string& path) {
+    const auto r = rt::load_scene_or_model(path, {}, nullptr);
+    const auto* e = std::get_if<rt::ParseError>(&r);
+    return e ? "error " + e->message : std::string("loaded");
+  };
+  CHECK_EQ(outcome(bare), std::string("loaded"));
+  REQUIRE(rt_test::make_fifo(fifo));
+  const pid_t feeder = rt_test::feed_fifo(fifo, bytes);
+  CHECK_EQ(outcome(fifo), std::string("loaded"));
+  rt_test::wait_for(feeder);
+  // One byte more is no empty STL (and no text either).
+  const pid_t feeder2 = rt_test::feed_fifo(fifo, bytes + "x");
+  CHECK(outcome(fifo) != std::string("loaded"));
+  rt_test::wait_for(feeder2);
+  for (const std::string& path : {fifo, bare}) std::remove(path.c_str());
+}
+
 // A PLY named on a scene's mesh line keeps its own location for a parse error that comes
 // before a line cap in the same chunk (the lines before the cap are parsed first); the cap
 // alone is reported at the mesh line.
