@@ -65,6 +65,10 @@ inline double product_error(double x, double y, double p) {
   return ((x_hi * y_hi - p) + x_hi * y_lo + x_lo * y_hi) + x_lo * y_lo;
 }
 
+// Why not in math/quadratic.h for every shape: the sphere, ellipsoid and quadric measured
+// 4-10% slower in bench intersect with these products inline in their discriminant (more
+// instructions than the fma call they save, on their paths); the round sides gain.
+//
 // discriminant(a, b, c) of math/quadratic.h, to the bit: the same plain branch, then the
 // same sum (bb - 4ac) + (err_bb + err) with the two fma errors taken from product_error when
 // 4a, c and b are all in its range (-err is the error of (4a)·c, 4a exact), else from
