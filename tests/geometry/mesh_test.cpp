@@ -490,6 +490,24 @@ Reference reference_hit(const MeshData& data, const Ray& ray, Interval range) {
   return best;
 }
 
+// Traces every ray through `mesh` (closest hit and any-hit) and through the brute-force loop
+// over `data`: checks that they agree (hit or miss, face, t to the bit) and returns the hits.
+int hits_agreeing_with_brute_force(const MeshData& data, const Mesh& mesh,
+                                   const std::vector<Ray>& rays) {
+  int differ = 0, hits = 0;
+  for (const Ray& ray : rays) {
+    const Reference want = reference_hit(data, ray, kPositive);
+    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
+    hits += want.hit;
+    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
+      ++differ;
+    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
+  }
+  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
+  CHECK_EQ(differ, 0);
+  return hits;
+}
+
 }  // namespace
 
 TEST(Mesh, AgreesWithBruteForceRayForRay) {
@@ -514,17 +532,7 @@ TEST(Mesh, AgreesWithBruteForceRayForRay) {
     rays.push_back({3.0 * mid, -mid});           // at an edge's midpoint
     rays.push_back({a - 2.0 * (b - a), b - a});  // grazing: along an edge
   }
-  int differ = 0, hits = 0;
-  for (const Ray& ray : rays) {
-    const Reference want = reference_hit(data, ray, kPositive);
-    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
-    hits += want.hit;
-    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
-      ++differ;
-    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
-  }
-  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
-  CHECK_EQ(differ, 0);
+  const int hits = hits_agreeing_with_brute_force(data, mesh, rays);
   CHECK(hits > 1000);
 }
 
@@ -559,16 +567,6 @@ TEST(Mesh, ThinOverlappingTrianglesAgreeWithBruteForce) {
     rays.push_back({{0.1 * g(rng), 0.1 * g(rng), 3.0}, apex - Point3{0.0, 0.0, 3.0}});
     rays.push_back({a + 2.0 * (a - apex), apex - a});  // grazing: along the long edge
   }
-  int differ = 0, hits = 0;
-  for (const Ray& ray : rays) {
-    const Reference want = reference_hit(data, ray, kPositive);
-    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
-    hits += want.hit;
-    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
-      ++differ;
-    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
-  }
-  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
-  CHECK_EQ(differ, 0);
+  const int hits = hits_agreeing_with_brute_force(data, mesh, rays);
   CHECK(hits > 1500);
 }

@@ -189,27 +189,21 @@ TEST(StreamedText, FirstErrorInReadingOrderAtEveryChunkSize) {
     return rt::parse_scene(b, f, nullptr);
   };
   const auto nff = [](rt::LineBlocks& b, const std::string& f) { return rt::parse_nff(b, f); };
-  const std::size_t chunks[] = {1, 7, rt::kReadChunkBytes};
-  for (const Case& c : scenes) {
-    const std::string path = dir + "/stext_order.scene";
-    write_file(path, c.text);
-    for (const std::size_t chunk : chunks) {
-      TEST_CONTEXT(c.text << " in chunks of " << chunk);
-      CHECK_EQ(capped(path, chunk, scene).substr(0, path.size() + c.expected.size()),
-               path + c.expected);
+  // Each case at each chunk size, through one reader.
+  const auto check_all = [&](const auto& cases, const std::string& ext, const auto& parse) {
+    const std::string path = dir + "/stext_order" + ext;
+    for (const Case& c : cases) {
+      write_file(path, c.text);
+      for (const std::size_t chunk : {std::size_t{1}, std::size_t{7}, rt::kReadChunkBytes}) {
+        TEST_CONTEXT(c.text << " in chunks of " << chunk);
+        CHECK_EQ(capped(path, chunk, parse).substr(0, path.size() + c.expected.size()),
+                 path + c.expected);
+      }
     }
     std::remove(path.c_str());
-  }
-  for (const Case& c : nffs) {
-    const std::string path = dir + "/stext_order.nff";
-    write_file(path, c.text);
-    for (const std::size_t chunk : chunks) {
-      TEST_CONTEXT(c.text << " in chunks of " << chunk);
-      CHECK_EQ(capped(path, chunk, nff).substr(0, path.size() + c.expected.size()),
-               path + c.expected);
-    }
-    std::remove(path.c_str());
-  }
+  };
+  check_all(scenes, ".scene", scene);
+  check_all(nffs, ".nff", nff);
 }
 
 const std::string kNff =
