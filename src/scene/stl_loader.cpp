@@ -368,14 +368,15 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   // A pipe or a device whose count gives a size under the file cap may be that binary file:
   // it is held as far as that size and one byte more, then told apart by its size as a
   // regular file is. `longer`: held, and longer than that.
+  // A header that is binary whatever the size goes straight on: stream_binary checks its
+  // count against the triangle cap before it holds anything.
+  if (whole_header && binary_header && !marked) return stream_binary(in, head, file_name);
   bool longer = false;
   if (whole_header && !in.size() && expected <= kMaxFileBytes) {
     if (!in.hold(expected - std::min(expected, in.bytes_read()))) return *in.error();
     longer = !in.size();
   }
-  if (whole_header && ((binary_header && !marked) || in.size() == expected)) {
-    return stream_binary(in, head, file_name);
-  }
+  if (whole_header && in.size() == expected) return stream_binary(in, head, file_name);
   // After a UTF-8 mark the header is the 84 bytes after it.
   const std::size_t mark = head.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   if (whole_header && mark > 0) {

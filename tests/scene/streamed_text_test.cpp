@@ -402,6 +402,25 @@ TEST(StreamedText, BinaryPipesHeld) {
   }
 }
 
+// A binary STL from a pipe counting more triangles than the cap is refused at its count, before
+// anything is held: the feeder never stops, and no more than a chunk past the header is read.
+TEST(StreamedText, BinaryStlPipeOverTheCapIsNotHeld) {
+  std::string head(80, '\0');
+  model_bytes::put(head, std::uint32_t{40'000'000});  // 2,000,000,084 bytes: under the file cap
+  const std::string path = temp_path("rayterm_capped.stl");
+  std::filesystem::remove(path);
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, head, std::string(4096, '\0'));
+  std::uint64_t read = 0;
+  const auto result = streamed(path, FileFormat::Stl, rt::kReadChunkBytes, &read);
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  CHECK_EQ(error_of(result),
+           "f:1:1: error: at byte 80: more than 32000000 triangles in one mesh, the most rayterm "
+           "reads");
+  CHECK(read <= 84 + rt::kReadChunkBytes);
+}
+
 // A face's list of more corners than the triangle cap allows is refused at its count, before
 // its corners are held; records of no property cost nothing, however many.
 TEST(StreamedText, ListAndElementCaps) {
