@@ -272,6 +272,22 @@ std::string mtl_outcome(const rt::MtlLibrary& lib) {
   return out;
 }
 
+// The MTL file at `path` read a block of lines at a time, at every chunk size: the same
+// materials and warnings (`whole`, `warned_whole`) as the text parsed in memory.
+void check_mtl_streamed(const std::string& path, const std::string& whole,
+                        const std::set<std::string>& warned_whole) {
+  for (const std::size_t chunk : kChunks) {
+    TEST_CONTEXT("chunks of " << chunk);
+    auto opened = rt::SourceStream::open(path, "file", chunked(chunk));
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    rt::LineBlocks blocks(std::get<rt::SourceStream>(opened), rt::LineBlocks::Joins::Backslash);
+    std::set<std::string> warned;
+    CHECK_EQ(mtl_outcome(rt::parse_mtl(blocks, path, warned)), whole);
+    CHECK(!blocks.error());
+    CHECK(warned == warned_whole);
+  }
+}
+
 TEST(StreamedText, MtlMatchesWholeTextAtEveryChunkSize) {
   const std::string text =
       "# every statement\nnewmtl red\nKd 1 0 0\nKa 0.1 0.1 0.1\nKs 0.5 0.5 0.5\nNs 20\n"
@@ -282,15 +298,7 @@ TEST(StreamedText, MtlMatchesWholeTextAtEveryChunkSize) {
   std::set<std::string> warned_whole;
   const std::string whole = mtl_outcome(rt::parse_mtl(text, path, warned_whole));
   CHECK(whole.find("newmtl my blue kd 0 0 1") != std::string::npos);
-  for (const std::size_t chunk : kChunks) {
-    auto opened = rt::SourceStream::open(path, "file", chunked(chunk));
-    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
-    rt::LineBlocks blocks(std::get<rt::SourceStream>(opened), rt::LineBlocks::Joins::Backslash);
-    std::set<std::string> warned;
-    CHECK_EQ(mtl_outcome(rt::parse_mtl(blocks, path, warned)), whole);
-    CHECK(!blocks.error());
-    CHECK(warned == warned_whole);
-  }
+  check_mtl_streamed(path, whole, warned_whole);
   std::remove(path.c_str());
 }
 
@@ -304,15 +312,7 @@ TEST(StreamedText, MtlJoinsByTheObjRule) {
   std::set<std::string> warned_whole;
   const std::string whole = mtl_outcome(rt::parse_mtl(text, path, warned_whole));
   CHECK_EQ(whole, std::string("newmtl red shiny kd 1 0 0 ks 1 1 1\n"));
-  for (const std::size_t chunk : kChunks) {
-    TEST_CONTEXT("chunks of " << chunk);
-    auto opened = rt::SourceStream::open(path, "file", chunked(chunk));
-    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
-    rt::LineBlocks blocks(std::get<rt::SourceStream>(opened), rt::LineBlocks::Joins::Backslash);
-    std::set<std::string> warned;
-    CHECK_EQ(mtl_outcome(rt::parse_mtl(blocks, path, warned)), whole);
-    CHECK(!blocks.error());
-  }
+  check_mtl_streamed(path, whole, warned_whole);
   std::remove(path.c_str());
 }
 
