@@ -162,9 +162,9 @@ void add_file_materials(Scene& scene, const Mesh& mesh, const MeshFile& file,
 
 
 // An NFF file carries its own view, lights and background: its scene as it is.
-std::variant<Scene, ParseError> nff_scene(LineBlocks& blocks, const std::string& path,
+std::variant<Scene, ParseError> nff_scene(SourceStream& in, int first_line, const std::string& path,
                                           std::vector<ParseError>* warnings) {
-  std::variant<NffScene, ParseError> nff = parse_nff(blocks, path);
+  std::variant<NffScene, ParseError> nff = load_nff(in, first_line, path);
   if (auto* e = std::get_if<ParseError>(&nff)) return std::move(*e);
   NffScene& loaded = std::get<NffScene>(nff);
   if (warnings) warnings->insert(warnings->end(), loaded.warnings.begin(), loaded.warnings.end());
@@ -220,9 +220,9 @@ std::variant<Scene, ParseError> load_scene_or_model(const std::string& path,
     return ParseError{{path, 1, 1},
                       "cannot tell what kind of file this is: rayterm opens " + format_list()};
   }
-  if (*sniffed.format == FileFormat::Scene || *sniffed.format == FileFormat::Nff) {
+  if (*sniffed.format == FileFormat::Nff) return nff_scene(in, sniffed.first_line, path, warnings);
+  if (*sniffed.format == FileFormat::Scene) {
     LineBlocks blocks(in, LineBlocks::Joins::None, sniffed.first_line);
-    if (*sniffed.format == FileFormat::Nff) return nff_scene(blocks, path, warnings);
     return parse_scene(blocks, path, warnings, options.progress);
   }
   std::variant<MeshFile, ParseError> loaded = load_mesh_stream(in, *sniffed.format, path);

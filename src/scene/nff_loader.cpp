@@ -44,7 +44,10 @@ std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"
 
 class NffReader {
  public:
-  NffReader(LineBlocks& blocks, const std::string& file) : lines_(blocks), file_(file) {}
+  // `store` false: a validating pass (kStoreBudgetBytes), which reads every statement as the
+  // storing one does but keeps no polygon, so that its errors are the same.
+  NffReader(LineBlocks& blocks, const std::string& file, bool store = true)
+      : lines_(blocks), file_(file), store_(store) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -90,7 +93,9 @@ class NffReader {
   NffScene out_;
   std::optional<int> view_line_;  // the line of the `v`, once read
   int material_ = 0;              // the current `f`'s material, 0 (default) before any
-  MeshData polygons_;             // every polygon's triangles
+  bool store_ = true;
+  MeshData polygons_;          // every polygon's triangles
+  std::size_t triangles_ = 0;  // their count, stored or not
   std::vector<int> face_materials_;
   std::vector<Light> lights_;
   std::set<std::string> warned_;
@@ -135,7 +140,7 @@ std::variant<NffScene, ParseError> NffReader::read() {
     lines_.release();
   }
   if (lines_.error()) return *lines_.error();
-  finish();
+  if (store_) finish();
   return std::move(out_);
 }
 
@@ -361,7 +366,7 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
                      std::to_string(static_cast<std::size_t>(count)) + " vertices, found " +
                      std::to_string(corners.size()));
   }
-  if (polygons_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+  if (triangles_ + (corners.size() - 2) > kMaxTriangles) {
     return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
   }
   add_polygon(corners, patch ? &normals : nullptr);
@@ -402,6 +407,10 @@ NffReader::VertexLines NffReader::vertices(bool patch, double count, std::vector
 // The corners join the mesh as triangles of the current material; `normals` (a patch's, or
 // null) become their shading normals where all three corners have one.
 void NffReader::add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals) {
+  if (!store_) {
+    triangles_ += corners.size() - 2;  // what triangulate_polygon makes of 3 or more
+    return;
+  }
   const auto first = static_cast<std::uint32_t>(polygons_.positions.size());
   polygons_.positions.insert(polygons_.positions.end(), corners.begin(), corners.end());
   if (normals) polygons_.normals.insert(polygons_.normals.end(), normals->begin(), normals->end());
@@ -418,6 +427,7 @@ void NffReader::add_polygon(const std::vector<Point3>& corners, const std::vecto
     polygons_.triangles.push_back(t);
     face_materials_.push_back(material_);
   }
+  triangles_ = polygons_.triangles.size();
 }
 
 // The mesh of polygons, the lights, and the primitives.
@@ -463,11 +473,33 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
   return NffReader(blocks, file_name).read();
 }
 
+std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
+                                            const std::string& file_name) {
+  // A vertex line of a polygon ("0 0 0" and its newline, 6 bytes) stores at most 60 bytes:
+  // a position, a triangle and its material.
+  constexpr std::uint64_t kStoredPerByte = 10;
+  const std::uint64_t most = in.size().value_or(0);
+  if (in.size() &&
+      in.must_validate(most > UINT64_MAX / kStoredPerByte ? UINT64_MAX : most * kStoredPerByte)) {
+    LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
+    auto checked = NffReader(blocks, file_name, false).read();
+    if (std::holds_alternative<ParseError>(checked)) return checked;
+    // Read again from the first byte: the blank lines a format sniff dropped come back.
+    if (!in.rewind()) {
+      if (in.error()) return *in.error();
+      return ParseError{{file_name, 1, 1}, "cannot read " + in.what() + " twice"};
+    }
+    first_line = 1;
+  }
+  in.storing();
+  LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
+  return parse_nff(blocks, file_name);
+}
+
 std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {
   auto opened = SourceStream::open(path, "file", {}, progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
-  LineBlocks blocks(std::get<SourceStream>(opened));
-  return parse_nff(blocks, path);
+  return load_nff(std::get<SourceStream>(opened), 1, path);
 }
 
 }  // namespace rt

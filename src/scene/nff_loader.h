@@ -38,6 +38,13 @@ std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::s
 // held at a time. A reading error comes back as it is.
 std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::string& file_name);
 
+// The NFF file being read from `in`, its lines from `first_line` on (1, or after the lines a
+// format sniff dropped). A regular file whose size lets its polygons store more than the
+// budget (SourceStream::must_validate) is read twice: once storing nothing, then, when that
+// finds no error, again from its first byte. A pipe is read once.
+std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
+                                            const std::string& file_name);
+
 // Reads (a block at a time, told to `progress`) and parses the NFF file at `path`.
 std::variant<NffScene, ParseError> load_nff(const std::string& path,
                                             const ReadProgress& progress = {});

@@ -194,9 +194,13 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
 
 // ---- Statements -------------------------------------------------------------------------
 
+// The parser stores what it reads, or (a validating pass, `store` false) only counts it, so
+// that a file refused at its end is refused before anything is stored, with the same message
+// at the same place: the checks read the counts, never the vectors.
 class ObjParser {
  public:
-  ObjParser(const std::string& file_name, const ObjCaps& caps) : file_(file_name), caps_(caps) {}
+  ObjParser(const std::string& file_name, const ObjCaps& caps, bool store = true)
+      : file_(file_name), caps_(caps), store_(store) {}
 
   // The statements of `blocks`, counted first: `counted` refuses a text over a cap, or gives
   // each vector its room, bounded by the text's `bytes`.
@@ -232,6 +236,11 @@ class ObjParser {
 
   std::string file_;
   ObjCaps caps_;
+  bool store_ = true;
+  // Positions are kept by a validating pass too when a face may need them (one of more
+  // corners than kMaxConcaveFaceCorners: whether it is convex decides its error).
+  bool keep_positions_ = true;
+  std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
   std::size_t texcoords_ = 0;
   std::uint32_t part_ = 0;
@@ -254,9 +263,12 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
   const auto room = [most](std::size_t n) {
     return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
   };
-  model_.mesh.positions.reserve(room(counted.positions));
-  model_.mesh.normals.reserve(room(counted.normals));
-  model_.mesh.triangles.reserve(counted.triangles);  // at most the cap
+  keep_positions_ = store_ || counted.largest_face > kMaxConcaveFaceCorners;
+  if (keep_positions_) model_.mesh.positions.reserve(room(counted.positions));
+  if (store_) {
+    model_.mesh.normals.reserve(room(counted.normals));
+    model_.mesh.triangles.reserve(counted.triangles);  // at most the cap
+  }
   if (auto err = for_each_obj_statement(
           blocks, [this](const ObjStatement& words) { return statement(words); })) {
     return err;
@@ -278,7 +290,7 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
       return error_at(
           words[0], "a normal needs 3 numbers (vn x y z), got " + std::to_string(words.size() - 1));
     }
-    if (model_.mesh.normals.size() >= caps_.vertices) {
+    if (normals_ >= caps_.vertices) {
       return error_at(words[0],
                       too_many_vertices_message("normals", "in one mesh", caps_.vertices));
     }
@@ -286,7 +298,8 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
     for (int i = 0; i < 3; ++i) {
       if (auto err = number(words[i + 1], n[i])) return err;
     }
-    model_.mesh.normals.push_back(n);
+    if (store_) model_.mesh.normals.push_back(n);
+    ++normals_;
     return std::nullopt;
   }
   if (keyword == "vt") {
@@ -348,7 +361,7 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
     return error_at(words[0],
                     "a vertex needs 3 numbers (v x y z), got " + std::to_string(words.size() - 1));
   }
-  if (model_.mesh.positions.size() >= caps_.vertices) {
+  if (positions_ >= caps_.vertices) {
     return error_at(words[0], too_many_vertices_message("vertices", "in one mesh", caps_.vertices));
   }
   Point3 p;
@@ -366,14 +379,15 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
     if (auto err = number(words[i], extra[std::min<std::size_t>(i - 4, 3)])) return err;
   }
   const std::size_t n = words.size() - 1;
-  if (n == 6 || n == 7) {
+  if (store_ && (n == 6 || n == 7)) {
     const std::size_t r = n - 6;  // where r is in `extra`: after the w, if there is one
     vertex_color({std::max(0.0, extra[r]), std::max(0.0, extra[r + 1]),
                   std::max(0.0, extra[r + 2])});
-  } else if (!model_.mesh.colors.empty()) {
+  } else if (store_ && !model_.mesh.colors.empty()) {
     vertex_color({1.0, 1.0, 1.0});
   }
-  model_.mesh.positions.push_back(p);
+  if (keep_positions_) model_.mesh.positions.push_back(p);
+  ++positions_;
   return std::nullopt;
 }
 
@@ -421,7 +435,7 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
                               "or v/vt/vn)");
   }
   const std::string_view v_text = s.substr(0, slash1);
-  if (auto err = index(v_text, word, word.column, model_.mesh.positions.size(), "vertex", out.v)) {
+  if (auto err = index(v_text, word, word.column, positions_, "vertex", out.v)) {
     return err;
   }
   if (slash1 == std::string_view::npos) return std::nullopt;
@@ -438,8 +452,8 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
   }
   if (slash2 == std::string_view::npos) return std::nullopt;
   const std::string_view vn_text = s.substr(slash2 + 1);
-  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1,
-               model_.mesh.normals.size(), "normal", out.n);
+  return index(vn_text, word, word.column + static_cast<int>(slash2) + 1, normals_, "normal",
+               out.n);
 }
 
 std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
@@ -453,8 +467,13 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   }
   // The caps, before any triangle is made: the mesh's size, and the size of a face that
   // needs ear clipping (quadratic in its corners).
-  if (model_.mesh.triangles.size() + (corners.size() - 2) > caps_.triangles) {
+  if (triangles_ + (corners.size() - 2) > caps_.triangles) {
     return error_at(words[0], too_many_triangles_message("in one mesh", caps_.triangles));
+  }
+  triangles_ += corners.size() - 2;
+  // A validating pass cuts only the faces whose cut may fail, when it kept the positions.
+  if (!store_ && (corners.size() <= kMaxConcaveFaceCorners || !keep_positions_)) {
+    return std::nullopt;
   }
   const auto triangles = triangulate(model_.mesh.positions, corners, kMaxConcaveFaceCorners);
   if (!triangles) {
@@ -463,6 +482,7 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
                                   std::to_string(kMaxConcaveFaceCorners) +
                                   ", the most rayterm cuts into triangles");
   }
+  if (!store_) return std::nullopt;
   for (const std::array<int, 3>& tri : *triangles) {
     MeshTriangle t;
     for (int k = 0; k < 3; ++k) {
@@ -578,6 +598,14 @@ std::optional<ParseError> count_obj(SourceStream& in, ObjCounter& counter) {
   return std::nullopt;
 }
 
+// What the mesh of a counted file takes once stored: its positions (with a colour each, at
+// most), normals and triangles.
+std::uint64_t stored_bytes(const ObjCounter& counted) {
+  return std::uint64_t{counted.positions} * (sizeof(Point3) + sizeof(Color)) +
+         std::uint64_t{counted.normals} * sizeof(Vec3) +
+         std::uint64_t{counted.triangles} * sizeof(MeshTriangle);
+}
+
 }  // namespace
 
 std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string& path,
@@ -595,6 +623,20 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   ObjCounter counter(caps.triangles, caps.vertices);
   if (auto err = count_obj(in, counter)) return *err;
   if (!counter.over_cap && !in.rewind()) return cannot_reread();
+  // A file that would store more than the budget is parsed once storing nothing (the same
+  // parser, so the same first error), and stored only when that pass finds none.
+  if (!counter.over_cap && in.must_validate(stored_bytes(counter))) {
+    ObjParser check(path, caps, false);
+    LineBlocks blocks(in, LineBlocks::Joins::Backslash);
+    auto err = check.run(blocks, counter, in.size().value_or(0));
+    if (blocks.error()) return *blocks.error();
+    if (err) {
+      *read_failed = false;
+      return *err;
+    }
+    if (!in.rewind()) return cannot_reread();
+  }
+  in.storing();
   ObjParser parser(path, caps);
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));

@@ -483,18 +483,39 @@ std::size_t record_bound(const Element& e, bool ascii, std::optional<std::uint64
   return static_cast<std::size_t>(std::min({e.count, bound, std::uint64_t{1} << 24}));
 }
 
+// What one pass over the data does (kStoreBudgetBytes): store the mesh, or validate it,
+// storing nothing, so that a file refused at its end is refused with nothing stored and with
+// the same message (the checks read the counts, never the vectors).
+struct PlyPass {
+  bool store = true;
+  // Triangles a storing pass that was not validated first may make: past them it gives up
+  // (PlyMesh::gave_up), to be validated and read again.
+  std::uint64_t triangle_budget = UINT64_MAX;
+  // The first vertex element's count: a validating pass checks the indices of faces read
+  // before the vertices against it, as the storing one does once it has them.
+  std::uint64_t declared_vertices = 0;
+};
+
 class PlyMesh {
  public:
   PlyMesh(DataReader& in, const std::string& file, bool ascii,
-          std::optional<std::uint64_t> data_bytes)
-      : in_(in), file_(file), ascii_(ascii), data_bytes_(data_bytes) {}
+          std::optional<std::uint64_t> data_bytes, const PlyPass& pass)
+      : in_(in), file_(file), ascii_(ascii), data_bytes_(data_bytes), pass_(pass) {}
   std::optional<ParseError> vertices(const Element& e);
   std::optional<ParseError> faces(const Element& e);
   std::optional<ParseError> skip(const Element& e);
   std::optional<ParseError> finish(const Element& faces);
   MeshData take() { return std::move(mesh_); }
+  bool gave_up() const { return gave_up_; }
 
  private:
+  // A validating pass's record of face corners read before the vertices: the first out of
+  // the declared count, which the storing pass's finish() would name.
+  void note_early_corner(std::uint32_t v) {
+    if (!pass_.store && !vertices_read_ && !first_bad_ && v >= pass_.declared_vertices) {
+      first_bad_ = v;
+    }
+  }
   std::optional<ParseError> list_count(const Property& p, std::uint64_t& count);
   std::optional<ParseError> vertex(const Element& e, const VertexLayout& at, bool has_colors,
                                    std::uint64_t k, std::vector<double>& record);
@@ -509,7 +530,11 @@ class PlyMesh {
   const std::string& file_;
   bool ascii_ = false;
   std::optional<std::uint64_t> data_bytes_;  // the size of the data, when known
+  PlyPass pass_;
   MeshData mesh_;
+  std::uint64_t vertices_ = 0, triangles_ = 0;  // read so far, stored or not
+  std::optional<std::uint32_t> first_bad_;
+  bool gave_up_ = false;
   bool vertices_read_ = false;
   bool has_normals_ = false;
 };
@@ -542,7 +567,7 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     if (at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0) break;
   }
   const bool has_colors = at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0;
-  const std::size_t reserve = record_bound(e, ascii_, data_bytes_);
+  const std::size_t reserve = pass_.store ? record_bound(e, ascii_, data_bytes_) : 0;
   mesh_.positions.reserve(reserve);
   if (has_normals_) mesh_.normals.reserve(reserve);
   if (has_colors) mesh_.colors.reserve(reserve);
@@ -579,6 +604,8 @@ std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& 
                        ": a coordinate is not finite or beyond ±1e30");
     }
   }
+  ++vertices_;
+  if (!pass_.store) return std::nullopt;
   mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
   if (has_normals_) {
     mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
@@ -615,6 +642,7 @@ std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, b
           std::fabs(p.z) <= Bvh::kMaxCoordinate)) {
       break;
     }
+    if (!pass_.store) continue;
     mesh_.positions.push_back(p);
     if (has_normals_) {
       mesh_.normals.push_back(
@@ -630,6 +658,7 @@ std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, b
     }
   }
   in_.skip(static_cast<std::size_t>(k) * size);
+  vertices_ += k;
   return k;
 }
 
@@ -644,10 +673,11 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
   const std::size_t size = count_size + 3 * item_size;
   const bool native = in_.native_order();
   // Before the vertex element, indices are checked against its count at the end.
-  const double limit = vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
+  const double limit = vertices_read_ ? static_cast<double>(vertices_) : 4294967295.0;
   const std::uint64_t whole = std::min<std::uint64_t>(left, bytes.size() / size);
+  const std::uint64_t most = std::min<std::uint64_t>(kMaxTriangles, pass_.triangle_budget);
   std::uint64_t k = 0;
-  for (; k < whole && mesh_.triangles.size() < kMaxTriangles; ++k) {
+  for (; k < whole && triangles_ < most; ++k) {
     const char* record = bytes.data() + k * size;
     if (load_value(p.count_type, record, native) != 3.0) break;
     MeshTriangle t;
@@ -658,7 +688,9 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
       t.v[c] = in_range ? static_cast<std::uint32_t>(v) : 0;
     }
     if (!in_range) break;
-    mesh_.triangles.push_back(t);
+    for (const std::uint32_t v : t.v) note_early_corner(v);
+    ++triangles_;
+    if (pass_.store) mesh_.triangles.push_back(t);
   }
   in_.skip(static_cast<std::size_t>(k) * size);
   return k;
@@ -670,9 +702,16 @@ std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& cor
   if (corners.size() < 3) {
     return in_.error("a face needs at least 3 vertices, got " + std::to_string(corners.size()));
   }
-  if (mesh_.triangles.size() + (corners.size() - 2) > kMaxTriangles) {
+  if (triangles_ + (corners.size() - 2) > kMaxTriangles) {
     return in_.error(too_many_triangles_message("in one mesh"));
   }
+  if (triangles_ + (corners.size() - 2) > pass_.triangle_budget) {
+    gave_up_ = true;
+    return in_.error("more than the triangles a pass stores unvalidated");
+  }
+  triangles_ += corners.size() - 2;
+  for (const std::uint32_t v : corners) note_early_corner(v);
+  if (!pass_.store) return std::nullopt;
   for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
     MeshTriangle t;
     t.v = {corners[0], corners[i], corners[i + 1]};
@@ -687,7 +726,7 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (indices < 0) {
     return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
   }
-  mesh_.triangles.reserve(record_bound(e, ascii_, data_bytes_));
+  if (pass_.store) mesh_.triangles.reserve(record_bound(e, ascii_, data_bytes_));
   std::vector<std::uint32_t> corners;
   const bool one_list = e.properties.size() == 1;
   for (std::uint64_t k = 0; k < e.count; ++k) {
@@ -714,18 +753,17 @@ std::optional<ParseError> PlyMesh::face(const Element& e, int indices,
     if (auto err = list_count(p, n)) return err;
     // A polygon of n corners is n - 2 triangles: one over the cap is refused before its
     // corners are held.
-    if (static_cast<int>(i) == indices && n > 2 && mesh_.triangles.size() + (n - 2) > kMaxTriangles)
+    if (static_cast<int>(i) == indices && n > 2 && triangles_ + (n - 2) > kMaxTriangles)
       return in_.error(too_many_triangles_message("in one mesh"));
     if (static_cast<int>(i) == indices) corners.clear();
     for (; n > 0; --n) {
       if (auto err = in_.value(p.type, v)) return err;
       if (static_cast<int>(i) != indices) continue;
       // Before the vertex element, indices are checked against its count at the end.
-      const double limit =
-          vertices_read_ ? static_cast<double>(mesh_.positions.size()) : 4294967295.0;
+      const double limit = vertices_read_ ? static_cast<double>(vertices_) : 4294967295.0;
       if (!(v >= 0 && v < limit) || v != std::floor(v)) {
         return in_.error("vertex index " + number_text(v) + " is out of range (" +
-                         std::to_string(mesh_.positions.size()) + " vertices)");
+                         std::to_string(vertices_) + " vertices)");
       }
       corners.push_back(static_cast<std::uint32_t>(v));
     }
@@ -756,7 +794,12 @@ std::optional<ParseError> PlyMesh::skip(const Element& e) {
 
 // The indices of faces read before the vertices, checked now; and each corner's normal.
 std::optional<ParseError> PlyMesh::finish(const Element& faces) {
-  const std::size_t count = mesh_.positions.size();
+  const std::uint64_t count = vertices_;
+  if (first_bad_) {
+    return ParseError{{file_, faces.line, 1},
+                      "a face names vertex " + std::to_string(*first_bad_) + ", out of range (" +
+                          std::to_string(count) + " vertices)"};
+  }
   for (MeshTriangle& t : mesh_.triangles) {
     for (const std::uint32_t v : t.v) {
       if (v >= count) {
@@ -813,8 +856,9 @@ std::optional<ParseError> check_header(const Header& h, std::size_t start,
 // The data after the header, element by element, into the mesh.
 std::variant<MeshData, ParseError> read_body(const Header& h, DataReader& data,
                                              std::optional<std::uint64_t> data_bytes,
-                                             const std::string& file_name) {
-  PlyMesh mesh(data, file_name, h.format == PlyFormat::Ascii, data_bytes);
+                                             const std::string& file_name, const PlyPass& pass,
+                                             bool* gave_up = nullptr) {
+  PlyMesh mesh(data, file_name, h.format == PlyFormat::Ascii, data_bytes, pass);
   const Element* vertices = nullptr;
   const Element* faces = nullptr;
   for (const Element& e : h.elements) {
@@ -828,6 +872,7 @@ std::variant<MeshData, ParseError> read_body(const Header& h, DataReader& data,
     } else {
       err = mesh.skip(e);
     }
+    if (gave_up) *gave_up = mesh.gave_up();
     if (err) return *err;
   }
   if (!vertices) return ParseError{{file_name, 1, 1}, "no 'vertex' element in the header"};
@@ -839,19 +884,54 @@ std::variant<MeshData, ParseError> read_body(const Header& h, DataReader& data,
   return mesh.take();
 }
 
+// What a PLY's mesh takes stored, by its header: a position, a normal and a colour for each
+// vertex at most, and a triangle for each face at least (a face of more corners makes more:
+// a storing pass not validated gives up past its budget, PlyPass::triangle_budget).
+std::uint64_t vertex_count(const Header& h) {
+  for (const Element& e : h.elements) {
+    if (e.name == "vertex") return e.count;
+  }
+  return 0;
+}
+
+// The storing pass a file may make before it is validated, when its header's counts fit the
+// budget; nullopt when they do not (it is validated first).
+std::optional<PlyPass> unvalidated_pass(const Header& h, std::uint64_t budget) {
+  constexpr std::uint64_t kVertexBytes = sizeof(Point3) + sizeof(Vec3) + sizeof(Color);
+  const std::uint64_t vertices = vertex_count(h);
+  if (vertices > budget / kVertexBytes) return std::nullopt;
+  const std::uint64_t triangles = (budget - vertices * kVertexBytes) / sizeof(MeshTriangle);
+  for (const Element& e : h.elements) {
+    if (e.name == "face") {
+      if (e.count > triangles) return std::nullopt;
+      break;
+    }
+  }
+  return PlyPass{true, triangles, vertices};
+}
+
+// How a pass over a file goes: stored when its counts fit the budget (giving up past it),
+// or validated, or stored after it was validated.
+enum class PlyMode { Auto, Validate, Store };
+
+PlyPass pass_for(PlyMode mode, const Header& h) {
+  return PlyPass{mode != PlyMode::Validate, UINT64_MAX, vertex_count(h)};
+}
+
 // ASCII data from a file (the header is in `read`, the data from `start` on, at line `line`),
 // a block of lines at a time under the text caps: never held whole. Text after the data is
 // not read, as after binary data.
 std::variant<MeshData, ParseError> stream_text(SourceStream& in, std::string& read,
                                                std::size_t start, int line, const Header& h,
                                                std::optional<std::uint64_t> data_bytes,
-                                               const std::string& file_name) {
+                                               const std::string& file_name, const PlyPass& pass,
+                                               bool* gave_up) {
   if (!in.count_lines(read)) return *in.error();
   read.erase(0, start);
   LineBlocks blocks(in, std::move(read), line);
   BlockWords text(blocks, line);
   DataReader data(text, file_name);
-  auto mesh = read_body(h, data, data_bytes, file_name);
+  auto mesh = read_body(h, data, data_bytes, file_name, pass, gave_up);
   if (blocks.error()) return *blocks.error();
   return mesh;
 }
@@ -872,15 +952,38 @@ std::uint64_t fixed_data_bytes(const Header& h) {
   return total;
 }
 
+// A file to be validated before it is stored, told after its header: a pipe or a device is
+// held whole from its first byte (the bytes read so far handed back), to be read again.
+// `validate_first` tells the caller to read it again, validating; the error returned then is
+// a placeholder, or the reading's own.
+ParseError read_again(SourceStream& in, std::string& read, std::size_t mark, bool& validate_first) {
+  if (!in.size()) {
+    in.put_back(std::string("\xEF\xBB\xBF", mark) + read);
+    if (!in.hold()) return *in.error();
+  }
+  validate_first = true;
+  return ParseError{{in.path(), 1, 1}, "read again, validating first"};
+}
+
 // The data of a PLY file whose header is read (`read` holds the bytes so far, after a
 // byte-order mark of `mark` bytes; the data starts at `start`). Binary data from a pipe or a
 // device is held first, as far as check_header checks a file's size and one byte more: one
-// that ends there is refused before room is made, as a regular file is.
+// that ends there is refused before room is made, as a regular file is. In PlyMode::Auto, a
+// file whose counts pass the store budget, or a regular file whose storing pass gives up, sets
+// `validate_first`: the caller reads it again (read_again), validating first.
 std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
                                                std::size_t start, int line, std::size_t mark,
-                                               const std::string& file_name) {
-  if (!in.size() && h.format != PlyFormat::Ascii) {
+                                               const std::string& file_name, PlyMode mode,
+                                               bool& validate_first) {
+  std::optional<PlyPass> pass = pass_for(mode, h);
+  if (mode == PlyMode::Auto) pass = unvalidated_pass(h, in.store_budget());
+  if (!in.size()) {
     if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
+    if (!pass) return read_again(in, read, mark, validate_first);
+    // A pipe is not read again once its data is read: its storing pass never gives up.
+    pass->triangle_budget = UINT64_MAX;
+  }
+  if (!in.size() && h.format != PlyFormat::Ascii) {
     const std::uint64_t data_read = read.size() - std::min(read.size(), start);
     const std::uint64_t most = fixed_data_bytes(h);
     if (!in.hold(most - std::min(most, data_read))) return *in.error();
@@ -890,13 +993,66 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   const std::optional<std::uint64_t> size =
       data_bytes ? std::optional<std::uint64_t>(start + *data_bytes) : std::nullopt;
   if (auto err = check_header(h, start, size, file_name)) return *err;
-  if (h.format == PlyFormat::Ascii)
-    return stream_text(in, read, start, line, h, data_bytes, file_name);
-  // Bytes after the data are not read: parse_ply ignores them too.
-  DataReader data(in, std::move(read), start, h.format, file_name);
-  auto mesh = read_body(h, data, data_bytes, file_name);
-  if (in.error()) return *in.error();
+  if (!pass) return read_again(in, read, mark, validate_first);
+  if (pass->store) in.storing();
+  bool gave_up = false;
+  std::variant<MeshData, ParseError> mesh;
+  if (h.format == PlyFormat::Ascii) {
+    mesh = stream_text(in, read, start, line, h, data_bytes, file_name, *pass, &gave_up);
+  } else {
+    // Bytes after the data are not read: parse_ply ignores them too.
+    DataReader data(in, std::move(read), start, h.format, file_name);
+    mesh = read_body(h, data, data_bytes, file_name, *pass, &gave_up);
+    if (in.error()) return *in.error();
+  }
+  if (gave_up) validate_first = true;
   return mesh;
+}
+
+// The body of a PLY in memory (the data from `start` on, at line `line`), in one pass.
+std::variant<MeshData, ParseError> body_in_memory(std::string_view bytes, std::size_t start,
+                                                  int line, const Header& h,
+                                                  const std::string& file_name, const PlyPass& pass,
+                                                  bool* gave_up) {
+  if (h.format == PlyFormat::Ascii) {
+    LineBlocks blocks(bytes.substr(start), line);
+    BlockWords text(blocks, line);
+    DataReader data(text, file_name);
+    return read_body(h, data, bytes.size() - start, file_name, pass, gave_up);
+  }
+  DataReader data(bytes, start, h.format, file_name);
+  return read_body(h, data, bytes.size() - start, file_name, pass, gave_up);
+}
+
+// parse_ply with a store budget (kStoreBudgetBytes): a mesh that would store more is
+// validated first, as from a stream. `in`, when given, is told when the storing begins.
+std::variant<MeshData, ParseError> parse_ply_budget(std::string_view bytes,
+                                                    const std::string& file_name,
+                                                    std::uint64_t budget, const SourceStream* in) {
+  // The header is text: a UTF-8 byte-order mark is skipped (offsets count from after it), a
+  // UTF-16 or UTF-32 one is refused.
+  auto text = skip_byte_order_mark(bytes, file_name);
+  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
+  bytes = std::get<std::string_view>(text);
+  WordReader words(bytes);
+  auto header = HeaderReader(words, file_name).run();
+  if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);
+  const Header& h = std::get<Header>(header);
+  const std::size_t start = words.offset();
+  if (auto err = check_header(h, start, bytes.size(), file_name)) return *err;
+  const std::optional<PlyPass> unvalidated = unvalidated_pass(h, budget);
+  bool gave_up = !unvalidated;
+  if (unvalidated) {
+    if (in) in->storing();
+    auto mesh = body_in_memory(bytes, start, words.line(), h, file_name, *unvalidated, &gave_up);
+    if (!gave_up) return mesh;
+  }
+  auto checked = body_in_memory(bytes, start, words.line(), h, file_name,
+                                pass_for(PlyMode::Validate, h), nullptr);
+  if (std::holds_alternative<ParseError>(checked)) return checked;
+  if (in) in->storing();
+  return body_in_memory(bytes, start, words.line(), h, file_name, pass_for(PlyMode::Store, h),
+                        nullptr);
 }
 
 }  // namespace
@@ -914,34 +1070,20 @@ std::variant<MeshData, ParseError> parse_whole(SourceStream& in, const std::stri
     const auto* h = std::get_if<Header>(&header);
     if (h && h->format == PlyFormat::Ascii && !in.count_lines(read)) return *in.error();
   }
-  return parse_ply(read, file_name);
+  return parse_ply_budget(read, file_name, in.store_budget(), &in);
 }
 
 }  // namespace
 
 std::variant<MeshData, ParseError> parse_ply(std::string_view bytes, const std::string& file_name) {
-  // The header is text: a UTF-8 byte-order mark is skipped (offsets count from after it), a
-  // UTF-16 or UTF-32 one is refused.
-  auto text = skip_byte_order_mark(bytes, file_name);
-  if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
-  bytes = std::get<std::string_view>(text);
-  WordReader words(bytes);
-  auto header = HeaderReader(words, file_name).run();
-  if (auto* e = std::get_if<ParseError>(&header)) return std::move(*e);
-  const Header& h = std::get<Header>(header);
-  const std::size_t start = words.offset();
-  if (auto err = check_header(h, start, bytes.size(), file_name)) return *err;
-  if (h.format == PlyFormat::Ascii) {
-    LineBlocks blocks(bytes.substr(start), words.line());
-    BlockWords text(blocks, words.line());
-    DataReader data(text, file_name);
-    return read_body(h, data, bytes.size() - start, file_name);
-  }
-  DataReader data(bytes, start, h.format, file_name);
-  return read_body(h, data, bytes.size() - start, file_name);
+  return parse_ply_budget(bytes, file_name, kStoreBudgetBytes, nullptr);
 }
 
-std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string& file_name) {
+namespace {
+
+// One pass over a PLY file being read, as `mode` says (stream_body).
+std::variant<MeshData, ParseError> load_ply_pass(SourceStream& in, const std::string& file_name,
+                                                 PlyMode mode, bool& validate_first) {
   // The header a chunk at a time, parsed once its whole lines hold it; a file that ends first
   // is all in memory, and read as parse_ply reads it.
   std::string read;
@@ -964,7 +1106,7 @@ std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string&
     if (magic != std::string::npos && read.size() >= magic + 4 &&
         (read.compare(magic, 3, "ply") != 0 ||
          std::string_view(" \t\r\v\f\n").find(read[magic + 3]) == std::string_view::npos)) {
-      return parse_ply(read, file_name);
+      return rt::parse_ply(read, file_name);
     }
     const std::size_t cut = read.rfind('\n');
     if (cut != std::string::npos) {
@@ -972,7 +1114,8 @@ std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string&
       HeaderReader reader(words, file_name);
       auto header = reader.run();
       if (auto* h = std::get_if<Header>(&header))
-        return stream_body(in, read, *h, words.offset(), words.line(), mark, file_name);
+        return stream_body(in, read, *h, words.offset(), words.line(), mark, file_name, mode,
+                           validate_first);
       if (!reader.ran_out()) return std::get<ParseError>(std::move(header));
     }
     if (read.size() > kMaxHeaderBytes) {
@@ -981,6 +1124,24 @@ std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string&
                             " MiB, the longest header rayterm reads"};
     }
   }
+}
+
+}  // namespace
+
+std::variant<MeshData, ParseError> load_ply(SourceStream& in, const std::string& file_name) {
+  bool validate_first = false;
+  auto mesh = load_ply_pass(in, file_name, PlyMode::Auto, validate_first);
+  if (!validate_first) return mesh;
+  // Validated from the first byte, storing nothing, then read again and stored.
+  const auto cannot_reread = [&in] {
+    return in.error() ? *in.error()
+                      : ParseError{{in.path(), 1, 1}, "cannot read " + in.what() + " twice"};
+  };
+  if (!in.rewind()) return cannot_reread();
+  auto checked = load_ply_pass(in, file_name, PlyMode::Validate, validate_first);
+  if (std::holds_alternative<ParseError>(checked)) return checked;
+  if (!in.rewind()) return cannot_reread();
+  return load_ply_pass(in, file_name, PlyMode::Store, validate_first);
 }
 
 }  // namespace rt

@@ -34,6 +34,13 @@ inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 22;  // 4 MiB
 // go to an anonymous temporary file (std::tmpfile: gone when closed, or when rayterm exits).
 inline constexpr std::size_t kHoldMemoryBytes = std::size_t{64} << 20;  // 64 MiB
 
+// How much a mesh reader may store before it knows that the file is valid: a mesh whose
+// counts (or whose file's size) say it could store more is first read through once by the
+// same parser storing nothing, so that a file refused at its end never holds its valid part.
+// Below it, a refused file holds at most this much (and its vectors' growth), well under
+// 256 MB; small and medium files are read once, as before.
+inline constexpr std::uint64_t kStoreBudgetBytes = std::uint64_t{128} << 20;  // 128 MiB
+
 struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
@@ -44,6 +51,11 @@ struct ReadLimits {
   bool lines_later = false;
   std::size_t hold_memory_bytes = kHoldMemoryBytes;  // tests make it small, to spill
   bool no_temporary_file = false;  // tests: as if the system could make no temporary file
+  // kStoreBudgetBytes; tests make it 0 to validate every mesh first, or UINT64_MAX never to.
+  std::uint64_t store_budget_bytes = kStoreBudgetBytes;
+  // Tests: told when a mesh reader begins to store (SourceStream::storing), to show that a
+  // file refused by its validating pass stored nothing.
+  std::function<void()> on_store = nullptr;
 };
 
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
@@ -92,6 +104,14 @@ class SourceStream {
   // How the messages name the file ("file", "mesh file 'x.obj'").
   const std::string& what() const { return what_; }
   std::uint64_t bytes_read() const { return done_; }
+  // ReadLimits::store_budget_bytes: a reader that would store more validates first.
+  std::uint64_t store_budget() const { return limits_.store_budget_bytes; }
+  // Whether a mesh predicted to take `bytes` must be validated before it is stored.
+  bool must_validate(std::uint64_t bytes) const { return bytes > limits_.store_budget_bytes; }
+  // Said by a mesh reader as its storing pass begins (ReadLimits::on_store, for tests).
+  void storing() const {
+    if (limits_.on_store) limits_.on_store();
+  }
 
   // Appends up to `n` bytes to `out`, reading chunk by chunk; fewer only at the end of the
   // file or on an error (see error()). Returns how many were appended.

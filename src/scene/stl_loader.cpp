@@ -131,6 +131,45 @@ std::variant<MeshData, ParseError> parse_binary(std::string_view bytes, const st
   return mesh;
 }
 
+// What a triangle of a binary STL takes stored: three positions and the triangle.
+constexpr std::uint64_t kStoredBytesPerTriangle = 3 * sizeof(Point3) + sizeof(MeshTriangle);
+
+// The `n` records of a binary STL of `expected` bytes, after its header, a batch at a time:
+// into `mesh`, or (a validating pass, `store` false) decoded and dropped batch by batch. An
+// error when a coordinate is bad or the file is not `expected` bytes after all.
+std::optional<ParseError> read_records(SourceStream& in, std::uint64_t n, std::uint64_t expected,
+                                       const std::string& file, MeshData& mesh, bool store) {
+  // Batches of at most 64 KiB, below the size malloc maps on its own: a buffer that is
+  // mapped and freed would raise its threshold and leave the BVH's blocks on the heap, a
+  // larger peak.
+  constexpr std::size_t kBatchBytes = std::size_t{1} << 16;
+  const std::uint64_t per_read =
+      std::max<std::size_t>(std::min(in.chunk_bytes(), kBatchBytes) / kRecordBytes, 1);
+  std::string records;
+  for (std::uint64_t done = kHeaderBytes + kCountBytes; done < expected;) {
+    const auto want = static_cast<std::size_t>(std::min(expected - done, per_read * kRecordBytes));
+    records.clear();
+    const std::size_t got = in.read(records, want);
+    if (in.error()) return *in.error();
+    const std::uint64_t first = (done - kHeaderBytes - kCountBytes) / kRecordBytes;
+    if (auto bad = decode_records(records, first, mesh)) return bad_coordinate_error(file, *bad);
+    if (!store) {
+      mesh.positions.clear();
+      mesh.triangles.clear();
+    }
+    done += got;
+    if (got < want) {
+      return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(done)));
+    }
+  }
+  records.clear();
+  if (!in.at_end(records)) {
+    if (in.error()) return *in.error();
+    return binary_error(file, kHeaderBytes, size_message(n, expected, "more"));
+  }
+  return std::nullopt;
+}
+
 // A binary STL from a file, its 84-byte header read: the size and the count checked against
 // the caps before the body is read, then the records a chunk at a time. A pipe or a device is
 // held first (its count checked first), no further than the count allows plus one byte to
@@ -153,33 +192,29 @@ std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_v
   if (n > kMaxTriangles) {
     return binary_error(file, kHeaderBytes, too_many_triangles_message("in one mesh"));
   }
+  // A body that would store more than the budget is read once storing nothing (the same
+  // decoding, so the same first error), then again from after its header.
+  if (in.must_validate(n * kStoredBytesPerTriangle)) {
+    MeshData scratch;
+    if (auto e = read_records(in, n, expected, file, scratch, false)) return *e;
+    if (!in.rewind()) {
+      if (in.error()) return *in.error();
+      return ParseError{{file, 1, 1}, "cannot read " + in.what() + " twice"};
+    }
+    // A regular file starts again at its first byte, a held pipe where it was held (after
+    // its header).
+    std::string again;
+    if (in.bytes_read() == 0 &&
+        in.read(again, kHeaderBytes + kCountBytes) != kHeaderBytes + kCountBytes) {
+      return in.error() ? *in.error()
+                        : ParseError{{file, 1, 1}, "the file changed while it was read"};
+    }
+  }
+  in.storing();
   MeshData mesh;
   mesh.positions.reserve(3 * n);
   mesh.triangles.reserve(n);
-  // Batches of at most 64 KiB, below the size malloc maps on its own: a buffer that is
-  // mapped and freed would raise its threshold and leave the BVH's blocks on the heap, a
-  // larger peak.
-  constexpr std::size_t kBatchBytes = std::size_t{1} << 16;
-  const std::uint64_t per_read =
-      std::max<std::size_t>(std::min(in.chunk_bytes(), kBatchBytes) / kRecordBytes, 1);
-  std::string records;
-  for (std::uint64_t done = kHeaderBytes + kCountBytes; done < expected;) {
-    const auto want = static_cast<std::size_t>(std::min(expected - done, per_read * kRecordBytes));
-    records.clear();
-    const std::size_t got = in.read(records, want);
-    if (in.error()) return *in.error();
-    const std::uint64_t first = (done - kHeaderBytes - kCountBytes) / kRecordBytes;
-    if (auto bad = decode_records(records, first, mesh)) return bad_coordinate_error(file, *bad);
-    done += got;
-    if (got < want) {
-      return binary_error(file, kHeaderBytes, size_message(n, expected, std::to_string(done)));
-    }
-  }
-  records.clear();
-  if (!in.at_end(records)) {
-    if (in.error()) return *in.error();
-    return binary_error(file, kHeaderBytes, size_message(n, expected, "more"));
-  }
+  if (auto e = read_records(in, n, expected, file, mesh, true)) return *e;
   return mesh;
 }
 
@@ -187,7 +222,10 @@ std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_v
 
 class AsciiStl {
  public:
-  AsciiStl(BlockWords& in, const std::string& file) : in_(in), file_(file) {}
+  // `store` false: a validating pass, which reads every facet and stores none (only the
+  // part names, which the caps count), so that its errors are the storing pass's.
+  AsciiStl(BlockWords& in, const std::string& file, bool store = true)
+      : in_(in), file_(file), store_(store) {}
   std::variant<MeshData, ParseError> run();
 
  private:
@@ -203,6 +241,8 @@ class AsciiStl {
 
   BlockWords& in_;
   const std::string& file_;
+  bool store_ = true;
+  std::size_t triangles_ = 0;  // read so far, stored or not
   MeshData mesh_;
 };
 
@@ -248,11 +288,12 @@ std::optional<ParseError> AsciiStl::facet(std::uint32_t part) {
       if (auto e = number(p[i])) return e;
     }
     t.v[corner] = static_cast<std::uint32_t>(mesh_.positions.size());
-    mesh_.positions.push_back(p);
+    if (store_) mesh_.positions.push_back(p);
   }
   if (auto e = expect("endloop")) return e;
   if (auto e = expect("endfacet")) return e;
-  mesh_.triangles.push_back(t);
+  ++triangles_;
+  if (store_) mesh_.triangles.push_back(t);
   return std::nullopt;
 }
 
@@ -274,7 +315,7 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
     }
     for (w = in_.next(); w && same_word(w->text, "facet"); w = in_.next()) {
       // The room grows as the facets come, capped as they come (no count is declared).
-      if (mesh_.triangles.size() >= kMaxTriangles) {
+      if (triangles_ >= kMaxTriangles) {
         return error_at(*w, too_many_triangles_message("in one mesh"));
       }
       if (auto e = facet(it->second)) return *e;
@@ -310,12 +351,14 @@ bool ascii_header(std::string_view text, std::optional<std::uint64_t> size) {
 // error or a NUL the rest is still read (not parsed): a cap passed comes first, then the
 // size, then the text's own error, as when the file is read whole.
 std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string head,
-                                                std::size_t mark, const std::string& file) {
+                                                std::size_t mark, const std::string& file,
+                                                bool store = true) {
   if (!in.count_lines(head)) return *in.error();
   const std::string header = head.substr(mark, kHeaderBytes + kCountBytes);
   LineBlocks blocks(in, head.substr(mark), 1);
   BlockWords words(blocks, 1, BlockWords::Nul::Stops);
-  auto mesh = AsciiStl(words, file).run();
+  if (store) in.storing();
+  auto mesh = AsciiStl(words, file, store).run();
   words.drain();
   if (blocks.error()) return *blocks.error();
   if (words.saw_nul()) {
@@ -326,6 +369,28 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
     return ParseError{{file, 1, 1}, "the file changed while it was read"};
   }
   return mesh;
+}
+
+// A facet of ASCII STL takes at least 93 bytes ("facet normal 0 0 0 outer loop", three
+// "vertex 0 0 0", "endloop endfacet", one blank or newline between words) and stores
+// three positions and a triangle.
+constexpr std::uint64_t kLeastFacetBytes = 93;
+
+// stream_ascii, validating first a regular file whose size lets it store more than the budget:
+// read once storing nothing, then again from its first byte. A pipe is read once.
+std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::string head,
+                                                        std::size_t mark, const std::string& file) {
+  const std::uint64_t most = in.size().value_or(0) / kLeastFacetBytes * kStoredBytesPerTriangle;
+  if (!in.size() || !in.must_validate(most)) return stream_ascii(in, std::move(head), mark, file);
+  const std::size_t head_bytes = head.size();
+  auto checked = stream_ascii(in, head, mark, file, false);
+  if (std::holds_alternative<ParseError>(checked)) return checked;
+  std::string again;
+  if (!in.rewind() || in.read(again, head_bytes) != head_bytes || again != head) {
+    if (in.error()) return *in.error();
+    return ParseError{{file, 1, 1}, "the file changed while it was read"};
+  }
+  return stream_ascii(in, std::move(again), mark, file);
 }
 
 }  // namespace
@@ -388,7 +453,7 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   if (in.size()) text_size = *in.size() - std::min<std::uint64_t>(*in.size(), mark);
   if (longer) text_size = UINT64_MAX;
   if (whole_header && ascii_header(std::string_view(head).substr(mark), text_size))
-    return stream_ascii(in, std::move(head), mark, file_name);
+    return stream_ascii_checked(in, std::move(head), mark, file_name);
   if (!in.read_rest(head)) return *in.error();
   // Read whole to be told apart (a file too short for a header, or whose size is the one its
   // count bytes give): text gets the text caps all the same.

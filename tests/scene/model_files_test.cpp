@@ -25,6 +25,7 @@
 #include "scene/ply_loader.h"
 #include "scene/source_file.h"
 #include "scene/stl_loader.h"
+#include "store_budget.h"
 
 namespace {
 
@@ -384,6 +385,10 @@ TEST(ModelFiles, MalformedFilesAndTheirMessages) {
   for (const Malformed& m : malformed_table()) {
     TEST_CONTEXT(m.what);
     CHECK_EQ(error_of(rt::parse_mesh(m.bytes, m.format, "f")), m.error);
+    // Validated before it is stored or not (the store budget), a file gives the same error.
+    const char* name = m.format == FileFormat::Stl ? "f.stl" : "f.ply";
+    CHECK_EQ(store_budget::load_bytes(name, m.bytes, store_budget::kAlways),
+             store_budget::load_bytes(name, m.bytes, store_budget::kNever));
   }
 }
 

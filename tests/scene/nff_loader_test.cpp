@@ -9,6 +9,7 @@
 
 #include "geometry/mesh.h"
 #include "harness/test.h"
+#include "store_budget.h"
 
 namespace {
 
@@ -172,6 +173,9 @@ TEST(NffLoader, MalformedFiles) {
   };
   for (const BadCase& c : cases) {
     TEST_CONTEXT("file \"" << c.text << "\"");
+    // Validated before it is stored or not (the store budget), a file gives the same error.
+    CHECK_EQ(store_budget::load_bytes("t.nff", c.text, store_budget::kAlways),
+             store_budget::load_bytes("t.nff", c.text, store_budget::kNever));
     auto result = rt::parse_nff(c.text, "t.nff");
     const auto* err = std::get_if<ParseError>(&result);
     REQUIRE(err != nullptr);

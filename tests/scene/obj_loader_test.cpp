@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "harness/test.h"
+#include "store_budget.h"
 
 namespace {
 
@@ -273,6 +274,9 @@ TEST(ObjLoader, ErrorsNameLineAndColumn) {
   }};
   for (const ErrorCase& c : cases) {
     TEST_CONTEXT("obj " << test::to_text(c.text));
+    // Validated before it is stored or not (the store budget), a file gives the same error.
+    CHECK_EQ(store_budget::load_bytes("m.obj", c.text, store_budget::kAlways),
+             store_budget::load_bytes("m.obj", c.text, store_budget::kNever));
     const auto result = rt::parse_obj(c.text, "m.obj");
     const auto* err = std::get_if<ParseError>(&result);
     CHECK(err != nullptr);

@@ -1,0 +1,229 @@
+// Tests of the store budget (source_file.h, kStoreBudgetBytes): a mesh file that would store
+// more than the budget is read once by the same parser storing nothing, then stored. Forcing
+// that pass on every file (budget 0) gives the same bytes as never making it (the same error,
+// or the same mesh), and a file it refuses has begun no storing pass at all.
+#include "store_budget.h"
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "harness/test.h"
+#include "scene/obj_loader.h"
+#include "scene/source_file.h"
+
+namespace {
+
+using store_budget::kAlways;
+using store_budget::kNever;
+using store_budget::load_bytes;
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void put_float(std::string& b, float f) {
+  char bytes[4];
+  std::memcpy(bytes, &f, 4);
+  b.append(bytes, 4);
+}
+
+// A binary STL (little endian) of `n` triangles, each (0 0 0) (1 0 0) (0 1 0) shifted by its
+// index; `bad`, when true, makes the last one's first x a NaN.
+std::string binary_stl(int n, bool bad) {
+  std::string b(80, 'h');
+  const auto count = static_cast<std::uint32_t>(n);
+  b.append(reinterpret_cast<const char*>(&count), 4);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < 3; ++i) put_float(b, 0.0f);
+    const float z = static_cast<float>(k);
+    const float corners[3][3] = {{0, 0, z}, {1, 0, z}, {0, 1, z}};
+    for (const auto& c : corners) {
+      for (float v : c) put_float(b, v);
+    }
+    b.append(2, '\0');
+  }
+  if (bad) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(&b[b.size() - 38], &nan, 4);
+  }
+  return b;
+}
+
+std::string obj_grid(int n, const std::string& last) {
+  std::string text;
+  for (int k = 0; k < n; ++k)
+    text += "v " + std::to_string(k) + " 0 0\nv 0 1 " + std::to_string(k) + "\n";
+  for (int k = 1; k + 2 <= 2 * n; ++k) {
+    text +=
+        "f " + std::to_string(k) + " " + std::to_string(k + 1) + " " + std::to_string(k + 2) + "\n";
+  }
+  return text + last;
+}
+
+const std::string kPlyAscii =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+
+struct Case {
+  const char* what;
+  const char* name;  // its extension says the format
+  std::string bytes;
+};
+
+// Files refused at their end, after a valid part, in every format the budget covers.
+std::vector<Case> refused_at_the_end() {
+  return {
+      {"OBJ, a bad last line", "a.obj", obj_grid(50, "v 1 2 x\n")},
+      {"OBJ, a bad last face index", "a.obj", obj_grid(50, "f 1 2 999\n")},
+      {"PLY ASCII, ends short", "a.ply", kPlyAscii + "3 0 1 2\n"},
+      {"PLY ASCII, last index out of range", "a.ply", kPlyAscii + "3 0 1 2\n3 0 2 4\n"},
+      {"PLY, faces first, an index out of range", "a.ply",
+       "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\n"
+       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+       "3 0 1 2\n4 0 1 5 3\n0 0 0\n1 0 0\n0 1 0\n"},
+      {"binary STL, a NaN in the last triangle", "a.stl", binary_stl(40, true)},
+      {"ASCII STL, a bad last facet", "a.stl",
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+       "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+       "vertex 0 1 y\n"},
+      {"NFF, a bad line after polygons", "a.nff", "p 3\n0 0 0\n1 0 0\n0 1 0\np 3\n0 0 0\n1 0 0\n"},
+      {"OBJ, a concave face over the cap", "a.obj",
+       [] {
+         // A comb: every other corner dips in, so the outline is not convex.
+         std::string text;
+         std::string face = "f";
+         for (int k = 0; k < 5000; ++k) {
+           text += "v " + std::to_string(k) + " " + (k % 2 ? "1" : "2") + " 0\n";
+           face += " " + std::to_string(k + 1);
+         }
+         return text + "v 5000 0 0\nv 0 0 0\n" + face + " 5001 5002\n";
+       }()},
+  };
+}
+
+std::vector<Case> accepted() {
+  return {
+      {"OBJ grid", "a.obj", obj_grid(50, "")},
+      {"PLY ASCII", "a.ply", kPlyAscii + "3 0 1 2\n4 0 1 2 3\n"},
+      {"PLY, faces first", "a.ply",
+       "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+       "3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n"},
+      {"binary STL", "a.stl", binary_stl(40, false)},
+      {"NFF", "a.nff", "s 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n"},
+  };
+}
+
+}  // namespace
+
+// Every input that a fuzz target ever failed on, and every seed, gives the same bytes whether
+// it is validated first or not, at the usual chunk size and at a small one.
+TEST(StoreBudget, FuzzInputsGiveTheSameBytesEitherWay) {
+  namespace fs = std::filesystem;
+  const std::pair<const char*, const char*> formats[] = {{"obj", "rayterm_budget.obj"},
+                                                         {"ply", "rayterm_budget.ply"},
+                                                         {"stl", "rayterm_budget.stl"},
+                                                         {"nff", "rayterm_budget.nff"}};
+  int files = 0;
+  for (const auto& [folder, name] : formats) {
+    for (const char* kind : {"regressions", "corpus"}) {
+      const fs::path dir = fs::path(RAYTERM_FUZZ_DIR) / kind / folder;
+      if (!fs::is_directory(dir)) continue;
+      for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+        if (!e.is_regular_file() || e.path().filename() == "README") continue;
+        TEST_CONTEXT(e.path().string());
+        const std::string bytes = read_bytes(e.path());
+        for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{7}}) {
+          TEST_CONTEXT("chunks of " << chunk);
+          CHECK_EQ(load_bytes(name, bytes, kAlways, chunk), load_bytes(name, bytes, kNever, chunk));
+        }
+        ++files;
+      }
+    }
+  }
+  CHECK(files >= 20);
+}
+
+// A file refused at its end is refused by the validating pass: no storing pass begins. Without
+// it, the one storing pass meets the same error.
+TEST(StoreBudget, RefusedAtTheEndStoresNothing) {
+  for (const Case& c : refused_at_the_end()) {
+    TEST_CONTEXT(c.what);
+    for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+      TEST_CONTEXT("chunks of " << chunk);
+      int validated_stores = 0, direct_stores = 0;
+      const std::string validated = load_bytes(c.name, c.bytes, kAlways, chunk, &validated_stores);
+      const std::string direct = load_bytes(c.name, c.bytes, kNever, chunk, &direct_stores);
+      CHECK(validated.starts_with("error "));
+      CHECK_EQ(validated, direct);
+      CHECK_EQ(validated_stores, 0);
+      CHECK_EQ(direct_stores, 1);
+    }
+  }
+}
+
+// A valid file is stored once after its validating pass, and gives the mesh it gives unvalidated.
+TEST(StoreBudget, AcceptedFilesLoadTheSame) {
+  for (const Case& c : accepted()) {
+    TEST_CONTEXT(c.what);
+    int stores = 0;
+    const std::string validated =
+        load_bytes(c.name, c.bytes, kAlways, rt::kReadChunkBytes, &stores);
+    CHECK(!validated.starts_with("error "));
+    CHECK_EQ(validated, load_bytes(c.name, c.bytes, kNever));
+    CHECK_EQ(stores, 1);
+  }
+}
+
+// A PLY whose counts fit the budget but whose faces have more corners than three makes more
+// triangles than it said: its storing pass gives up at the budget, and the file is validated,
+// then stored again from its start, giving the same mesh (or refused, storing nothing more).
+TEST(StoreBudget, PlyStoringPassGivesUpPastTheBudget) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 2 0\n-1 1 0\n";
+  // Room for the 6 vertices (72 bytes each at most) and two triangles, one for each face the
+  // header counts (one or two below): the hexagon makes four.
+  const std::uint64_t budget = 6 * 72 + 2 * 32;
+  int stores = 0;
+  const std::string hexagon = head + "6 0 1 2 3 4 5\n";
+  const std::string loaded = load_bytes("a.ply", hexagon, budget, rt::kReadChunkBytes, &stores);
+  CHECK_EQ(loaded, load_bytes("a.ply", hexagon, kNever));
+  CHECK(loaded.find("f 0/") != std::string::npos);
+  CHECK_EQ(stores, 2);  // the pass that gave up, then the one after the validating pass
+  stores = 0;
+  std::string bad = hexagon;
+  bad.replace(bad.find("element face 1"), 14, "element face 2");
+  bad += "3 0 1 9\n";
+  const std::string refused = load_bytes("a.ply", bad, budget, rt::kReadChunkBytes, &stores);
+  CHECK_EQ(refused, load_bytes("a.ply", bad, kNever));
+  CHECK(refused.find("vertex index 9 is out of range (6 vertices)") != std::string::npos);
+  CHECK_EQ(stores, 1);
+}
+
+// A file that changes between its validating pass and its storing pass is read as it is then:
+// the storing pass reports what it finds (here a line added at the end), at its place.
+TEST(StoreBudget, FileChangedBetweenThePasses) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rayterm_changed.obj").string();
+  std::ofstream(path, std::ios::binary) << obj_grid(3, "");
+  rt::ReadLimits limits;
+  limits.store_budget_bytes = kAlways;
+  limits.on_store = [&path] { std::ofstream(path, std::ios::app) << "f 1 2 99\n"; };
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  auto model = rt::load_obj(std::get<rt::SourceStream>(opened), path);
+  REQUIRE(std::holds_alternative<rt::ParseError>(model));
+  CHECK_EQ(std::get<rt::ParseError>(model).to_string(),
+           path + ":11:7: error: vertex index 99 is out of range (6 defined so far)");
+  std::filesystem::remove(path);
+}
