@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/obj_loader.h"
 #include "scene/source_file.h"
@@ -226,4 +227,26 @@ TEST(StoreBudget, FileChangedBetweenThePasses) {
   CHECK_EQ(std::get<rt::ParseError>(model).to_string(),
            path + ":11:7: error: vertex index 99 is out of range (6 defined so far)");
   std::filesystem::remove(path);
+}
+
+// Through a FIFO, a file validated first (held whole, then read as a file of that size) gives
+// the same bytes as one read once, unheld where its format allows.
+TEST(StoreBudget, PipesGiveTheSameBytesEitherWay) {
+  std::vector<Case> cases = refused_at_the_end();
+  for (const Case& c : accepted()) cases.push_back(c);
+  for (const Case& c : cases) {
+    TEST_CONTEXT(c.what);
+    const std::string path =
+        (std::filesystem::temp_directory_path() / (std::string("rayterm_budget_fifo_") + c.name))
+            .string();
+    std::string results[2];
+    for (int i = 0; i < 2; ++i) {
+      REQUIRE(rt_test::make_fifo(path));
+      const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+      results[i] = store_budget::load(path, i == 0 ? kAlways : kNever, 5);
+      rt_test::wait_for(pid);
+      std::filesystem::remove(path);
+    }
+    CHECK_EQ(results[0], results[1]);
+  }
 }
