@@ -87,6 +87,19 @@ std::optional<double> Sphere::hit_t(const Ray& ray, Interval t_range) const {
   return nearest(ray, t_range, [](double t, const Vec3&) { return t; });
 }
 
+bool Sphere::occluded(const Ray& ray, Interval t_range) const {
+  return nearest(ray, t_range, [](double t, const Vec3&) { return t; }).has_value();
+}
+
+// No structure of its own: the counted queries are the plain ones.
+std::optional<Hit> Sphere::intersect_counted(const Ray& ray, Interval t_range, BvhStats*) const {
+  return intersect(ray, t_range);
+}
+
+bool Sphere::occluded_counted(const Ray& ray, Interval t_range, BvhStats*) const {
+  return occluded(ray, t_range);
+}
+
 // The working: the handout's a, b, c about the ray origin and its schoolbook roots, then the
 // stable form's terms (t_c, l.l and its discriminant 4a (r^2 - l.l)) for comparison.
 Working Sphere::working(const Ray& ray, Interval t_range) const {

@@ -13,6 +13,11 @@ class Sphere final : public Shape {
   std::string_view kind_name() const override { return "sphere"; }
   std::optional<Hit> intersect(const Ray& ray, Interval t_range) const override;
   std::optional<double> hit_t(const Ray& ray, Interval t_range) const override;
+  // The queries the scene calls, each one call deep: the defaults would dispatch again.
+  bool occluded(const Ray& ray, Interval t_range) const override;
+  std::optional<Hit> intersect_counted(const Ray& ray, Interval t_range,
+                                       BvhStats* stats) const override;
+  bool occluded_counted(const Ray& ray, Interval t_range, BvhStats* stats) const override;
   Working working(const Ray& ray, Interval t_range) const override;
   Vec3 normal(const Point3& p) const override;
   Aabb bounds() const override;

@@ -57,7 +57,9 @@ cells = of("rt::encode_cells")
 frame = sum(n for name, n in counts.items()
             if name.startswith("rt::encode_frame[abi:cxx11](rt::CellGrid const&, rt::Frame")
             and "{lambda" not in name)
-shapes = sum(of(f"rt::{s}::intersect") for s in ("Plane", "Sphere", "Cylinder", "Cone"))
+# A shape that overrides the counted query (called with --stats) is measured there.
+shapes = sum(of(f"rt::{s}::intersect_counted") or of(f"rt::{s}::intersect")
+             for s in ("Plane", "Sphere", "Cylinder", "Cone"))
 rows = [
     ("primary rays: Scene::intersect (walk, shapes, hit record)", primary),
     ("shadow rays: make_shadow_ray + Scene::occluded", shadow_ray + occluded),
