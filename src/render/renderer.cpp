@@ -85,7 +85,7 @@ double perceptual(double linear) { return std::sqrt(std::clamp(linear, 0.0, 1.0)
 // degrees of the view axis), or with any value not finite, is a candidate everywhere.
 class PrimaryCull {
  public:
-  PrimaryCull(const Scene& scene, const Camera& camera, const Window& win) {
+  PrimaryCull(const Scene& scene, const Camera& camera, const Window& win) : columns_(win.columns) {
     for (std::size_t i = 0; i < scene.primitives().size(); ++i) {
       const Primitive& p = scene.primitives()[i];
       std::optional<Rect> rect;
@@ -104,15 +104,27 @@ class PrimaryCull {
     }
   }
 
-  // The candidate mask of Scene::intersect's flat walk for the rays of (col, row).
-  std::uint64_t candidates(int col, int row) const {
+  // The candidate mask of Scene::intersect's flat walk for the rays of (col, row), and in
+  // `last` the last column of the row from col on that has the same mask: the next column
+  // where a rectangle begins or ends is where it may change.
+  std::uint64_t candidates(int col, int row, int& last) const {
     std::uint64_t mask = always_;
+    last = columns_ - 1;
     for (std::uint64_t m = by_row_[static_cast<std::size_t>(row)]; m != 0; m &= m - 1) {
       const int i = std::countr_zero(m);
       const Rect& r = rects_[static_cast<std::size_t>(i)];
-      if (col >= r.c0 && col <= r.c1) mask |= std::uint64_t{1} << i;
+      if (col >= r.c0 && col <= r.c1) {
+        mask |= std::uint64_t{1} << i;
+        last = std::min(last, r.c1);
+      } else if (col < r.c0) {
+        last = std::min(last, r.c0 - 1);
+      }
     }
     return mask;
+  }
+  std::uint64_t candidates(int col, int row) const {
+    int last = 0;
+    return candidates(col, row, last);
   }
 
  private:
@@ -154,6 +166,7 @@ class PrimaryCull {
   std::vector<Rect> rects_;            // by primitive
   std::vector<std::uint64_t> by_row_;  // the rectangles spanning each row, as mask bits
   std::uint64_t always_ = 0;           // primitives tested by every ray
+  int columns_ = 0;                    // sample-points across
 };
 
 // What each thread needs: the frame's constants and its own counters.
@@ -167,12 +180,14 @@ struct Tracer {
   const SharedOrigin* eye = nullptr;
   const PrimaryCull* cull = nullptr;
 
-  // The colour seen through window offsets (ox, oy) of sample-point (col, row).
-  Color sample(int col, int row, double ox, double oy, int& node, RenderStats& st) const {
+  // The colour seen through window offsets (ox, oy) of sample-point (col, row), whose
+  // candidates for the flat walk (when there is one) are `candidates`.
+  Color sample(int col, int row, double ox, double oy, std::uint64_t candidates, int& node,
+               RenderStats& st) const {
     const Ray ray = camera.ray_through(win, col, row, ox, oy);
     ++st.primary_rays;
     const std::optional<SceneHit> hit =
-        eye ? scene.intersect(ray, t_range, *eye, cull->candidates(col, row), &st.primary_trace)
+        eye ? scene.intersect(ray, t_range, *eye, candidates, &st.primary_trace)
             : scene.intersect(ray, t_range, &st.primary_trace);
     if (!hit) {
       node = -1;
@@ -183,13 +198,14 @@ struct Tracer {
   }
 
   // The mean over a pattern, and the node of its central stratum.
-  Color pattern_mean(int col, int row, const Pattern& p, int& node, RenderStats& st) const {
-    if (p.count() == 1) return sample(col, row, 0.5, 0.5, node, st);
+  Color pattern_mean(int col, int row, const Pattern& p, std::uint64_t candidates, int& node,
+                     RenderStats& st) const {
+    if (p.count() == 1) return sample(col, row, 0.5, 0.5, candidates, node, st);
     Color sum, first;
     bool uniform = true;
     for (int k = 0; k < p.count(); ++k) {
       int seen = -1;
-      const Color c = sample(col, row, p.ox(k), p.oy(k), seen, st);
+      const Color c = sample(col, row, p.ox(k), p.oy(k), candidates, seen, st);
       if (k == 0) first = c;
       uniform = uniform && c == first;
       sum += c;
@@ -277,9 +293,13 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
   const int used = for_each_row(
       win.rows, threads,
       [&](int row, RenderStats& st) {
+        // The flat walk's candidates, found again only where the row's run of them ends.
+        std::uint64_t candidates = 0;
+        int run_last = -1;
         for (int col = 0; col < win.columns; ++col) {
+          if (cull && col > run_last) candidates = cull->candidates(col, row, run_last);
           const size_t i = image.index(col, row);
-          image.color[i] = tracer.pattern_mean(col, row, base, image.node[i], st);
+          image.color[i] = tracer.pattern_mean(col, row, base, candidates, image.node[i], st);
         }
       },
       per);
@@ -315,7 +335,8 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
             if (!refine) continue;
             ++st.refined_points;
             int node = -1;  // the first pass's node stays: picking sees the same ids
-            image.color[i] = tracer.pattern_mean(col, row, dense, node, st);
+            const std::uint64_t candidates = cull ? cull->candidates(col, row) : 0;
+            image.color[i] = tracer.pattern_mean(col, row, dense, candidates, node, st);
           }
         },
         per);
