@@ -232,7 +232,10 @@ std::optional<SceneHit> Scene::make_scene_hit(const Ray& ray, int index, const H
   if (!p.identity) {
     sh.hit.point = ray.at(hit.t);
     sh.hit.normal = normalize(p.world_from_object.apply_normal(hit.normal));
-    sh.hit.shading_normal = normalize(p.world_from_object.apply_normal(hit.shading_normal));
+    // The analytic shapes shade with their geometric normal: the same bits, moved once.
+    sh.hit.shading_normal = std::memcmp(&hit.shading_normal, &hit.normal, sizeof(Vec3)) == 0
+                                ? sh.hit.normal
+                                : normalize(p.world_from_object.apply_normal(hit.shading_normal));
   }
   return out;
 }
