@@ -126,11 +126,14 @@ SharedEnd::Cone cone_from(const Point3& end, const Point3& centre, double radius
 // Whether the ray from E along D (|D|² = d2) stays outside the cone's sphere. With C·D <= 0
 // it moves away from the centre: |C - sD|² >= |C|² > R² for s >= 0. Otherwise its closest
 // approach, at s = C·D / |D|², is at distance² |C|² - (C·D)²/|D|², more than R² when
-// (C·D)² < k |D|².
-bool cone_misses(const SharedEnd::Cone& cone, const Vec3& d, double d2) {
-  if (!cone.culls) return false;
+// (C·D)² < k |D|². This for a cone known to cull (the parts in SharedEnd::cut, whose loop
+// needs no test of the flag); cone_misses() for any.
+bool misses_culling(const SharedEnd::Cone& cone, const Vec3& d, double d2) {
   const double cd = dot(cone.c_minus_e, d);
   return cd <= 0.0 || cd * cd < cone.k * d2;
+}
+bool cone_misses(const SharedEnd::Cone& cone, const Vec3& d, double d2) {
+  return cone.culls && misses_culling(cone, d, d2);
 }
 
 // The mask of the first n primitives (n <= 64), for the flat walks.
@@ -414,7 +417,7 @@ bool Scene::occluded(const Ray& ray, Interval t_range, const SharedEnd& to,
   } else if (!cone_misses(to.all, d, d2)) {
     for (std::uint64_t m = to.cut; m != 0; m &= m - 1) {
       const int i = std::countr_zero(m);
-      if (!cone_misses(to.parts[static_cast<std::size_t>(i)], d, d2)) {
+      if (!misses_culling(to.parts[static_cast<std::size_t>(i)], d, d2)) {
         candidates |= std::uint64_t{1} << i;
       }
     }
