@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <new>
+#include <type_traits>
 
 #include "scene/keywords.h"
 
@@ -333,15 +335,21 @@ std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range, const
   assert(flat_walk() && from.parts.size() == primitives_.size());
   assert(std::memcmp(&ray.origin, &from.origin, sizeof(Point3)) == 0);
   const Vec3 inv_dir{1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z};
+  const std::size_t count = primitives_.size();
   int best = -1;
-  Hit best_hit;
+  // The best hit so far, built by the first hit (most rays have one at most, and a default
+  // Hit costs its zeros on every ray): it holds a Hit exactly when best >= 0.
+  static_assert(std::is_trivially_destructible_v<Hit> && std::is_trivially_copyable_v<Hit>);
+  union Slot {
+    Slot() {}
+    Hit hit;
+  } best_hit;
   // The object-frame ray of the last run of primitives that needed one (Primitive::frame).
   int frame = -1;
   Ray object;
   // The primitives left out count as box rejections, all at once.
   std::size_t tested = 0;
-  for (candidates &= all_primitives(primitives_.size()); candidates != 0;
-       candidates &= candidates - 1) {
+  for (candidates &= all_primitives(count); candidates != 0; candidates &= candidates - 1) {
     ++tested;
     const auto i = static_cast<std::size_t>(std::countr_zero(candidates));
     const Primitive& p = primitives_[i];
@@ -361,11 +369,11 @@ std::optional<SceneHit> Scene::intersect(const Ray& ray, Interval t_range, const
     // In index order a hit at the best t so far replaces it: ties go to the higher index.
     t_range.max = hit->t;
     best = static_cast<int>(i);
-    best_hit = *hit;
+    new (&best_hit.hit) Hit(*hit);  // Hit is trivially destructible: no end to its life
   }
-  if (counters) counters->box_rejections += primitives_.size() - tested;
+  if (counters) counters->box_rejections += count - tested;
   if (best < 0) return std::nullopt;
-  return make_scene_hit(ray, best, best_hit);
+  return make_scene_hit(ray, best, best_hit.hit);
 }
 
 SharedEnd Scene::shared_end(const Point3& end) const {
