@@ -299,7 +299,10 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
         for (int col = 0; col < win.columns; ++col) {
           if (cull && col > run_last) candidates = cull->candidates(col, row, run_last);
           const size_t i = image.index(col, row);
-          image.color[i] = tracer.pattern_mean(col, row, base, candidates, image.node[i], st);
+          // One ray a sample-point (no --spp): the ray itself, without the pattern's loop.
+          image.color[i] = base.count() == 1
+                               ? tracer.sample(col, row, 0.5, 0.5, candidates, image.node[i], st)
+                               : tracer.pattern_mean(col, row, base, candidates, image.node[i], st);
         }
       },
       per);
