@@ -103,16 +103,18 @@ Color shade(const Scene& scene, const Ray& view_ray, const SceneHit& hit,
   const ShadeFrame frame = shade_frame(view_ray, hit);
   Color result;
   bool any_source = false;  // a point or directional light, the only ones with shadows
-  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+  // The counts taken once: the shadow queries called below could, for all the compiler
+  // knows, change the vectors.
+  const std::size_t lights = scene.lights.size(), ends = options.light_ends.size();
+  for (std::size_t k = 0; k < lights; ++k) {
     const Light& light = scene.lights[k];
-    const SharedEnd* end =
-        k < options.light_ends.size() && options.light_ends[k] ? &*options.light_ends[k] : nullptr;
     // An ambient light needs none of the working: its term alone.
     if (light.kind == LightKind::Ambient) {
       const Material& m = scene.materials[static_cast<size_t>(hit.material)];
       result += ambient_term(m, albedo_of(hit, m), light);
       continue;
     }
+    const SharedEnd* end = k < ends && options.light_ends[k] ? &*options.light_ends[k] : nullptr;
     const LightTerms terms = terms_of(scene, view_ray, hit, frame, light, options, counters, end);
     any_source = true;
     // The terms in the order of the model; a term that is not there adds nothing.
