@@ -98,19 +98,28 @@ class RayWalk {
   // The ray in p's object frame, the same bits as object_ray(p, ray) gives.
   const Ray& object(const Primitive& p) {
     if (p.identity) return ray_;
+    assert(p.frame >= 0 && "flatten() gives every primitive its frame");
     if (p.frame != frame_) {
       frame_ = p.frame;
-      object_ = object_ray(p, ray_);
+      new (&object_.ray) Ray(object_ray(p, ray_));
     }
-    return object_;
+    return object_.ray;
   }
 
  private:
+  // A ray built only when a primitive needs it (most walks need none): zeroing one on every
+  // walk costs more than the walk's own set-up. Ray is trivially destructible.
+  static_assert(std::is_trivially_destructible_v<Ray>);
+  union Slot {
+    Slot() {}
+    Ray ray;
+  };
+
   const Ray& ray_;
   bool has_inv_dir_ = false;
   Vec3 inv_dir_;
-  int frame_ = -1;  // whose frame object_ is in
-  Ray object_;
+  int frame_ = -1;  // whose frame object_ is in; it holds a ray once frame_ >= 0
+  Slot object_;
 };
 
 // The cone from E that holds the sphere (centre, radius + margin). It culls only when E lies
