@@ -18,13 +18,49 @@
 #include "geometry/bvh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <optional>
+#include <string_view>
 #include <system_error>
 #include <thread>
 
 namespace rt {
+
+// ---- The node test's lanes -----------------------------------------------------------
+
+namespace bvh_detail {
+
+namespace {
+
+bool cpu_has_wide_lanes() {
+#if RAYTERM_WIDE_LANES
+  __builtin_cpu_init();  // safe before main: the CPU's flags may be asked from a constructor
+  return __builtin_cpu_supports("avx2") != 0;
+#else
+  return false;
+#endif
+}
+
+std::atomic<bool>& wide_setting() {
+  static std::atomic<bool> on{[] {
+    const char* lanes = std::getenv("RAYTERM_LANES");
+    return cpu_has_wide_lanes() && !(lanes != nullptr && std::string_view(lanes) == "base");
+  }()};
+  return on;
+}
+
+}  // namespace
+
+bool wide_lanes() { return wide_setting().load(std::memory_order_relaxed); }
+
+bool use_wide_lanes(bool on) {
+  return wide_setting().exchange(on && cpu_has_wide_lanes(), std::memory_order_relaxed);
+}
+
+}  // namespace bvh_detail
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Bvh: a bounding volume hierarchy over a list of boxes, built with the binned surface area
-// heuristic and stored as a flat array of 4-wide, 128-byte nodes.
+// heuristic and stored as a flat array of 8-wide, 256-byte nodes.
 //
 // The tree knows nothing about what the boxes bound. Both queries take a functor that tests
 // one primitive,
@@ -13,14 +13,14 @@
 // its way while the traversal looks at nearer children.
 //
 // Layout. The build makes a binary tree (see bvh.cpp) and then collapses it: a stored node
-// holds up to four children, taken from the binary tree by opening, at most twice, the
-// child with the largest surface. A child is another node, a leaf of 1..kMaxLeafSize
+// holds up to eight children, taken from the binary tree by opening, at most six times,
+// the child with the largest surface. A child is another node, a leaf of 1..kMaxLeafSize
 // primitives (a run of slots in order(), which lists primitive indices so that every
 // leaf's are contiguous), or empty. The root is node 0; a node's interior children sit
 // next to each other in the array, after their parent (entering two of them reads
-// neighbouring lines), and the subtrees are laid out depth first. A node stores its four
-// children's boxes side by side, one array of four floats per plane, so the slab test runs
-// on the four children at once (the compiler's vector instructions do that).
+// neighbouring lines), and the subtrees are laid out depth first. A node stores its eight
+// children's boxes side by side, one array of eight floats per plane, so the slab test runs
+// on them four or eight at a time (vector instructions; see BaseLanes and WideLanes).
 //
 // Precision. Boxes are floats rounded outward, so each contains the double-precision box it
 // was made from, and the slab test runs in float with every rounding accounted for (see
@@ -46,12 +46,20 @@
 #include "math/interval.h"
 #include "math/ray.h"
 
+// Whether the eight-lane AVX2 node test (bvh_detail::WideLanes) is built: x86-64 with GCC or
+// clang. The CPU is asked at run time; the baseline test stays for every other machine.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(RAYTERM_PLAIN_LANES)
+#define RAYTERM_WIDE_LANES 1
+#else
+#define RAYTERM_WIDE_LANES 0
+#endif
+
 namespace rt {
 
 // Counters a caller may read after queries; `nodes_visited` is reported as
 // "bvh.nodes_visited" by `render --stats`.
 struct BvhStats {
-  std::uint64_t nodes_visited = 0;      // nodes whose (up to four) child boxes were tested
+  std::uint64_t nodes_visited = 0;      // nodes whose (up to eight) child boxes were tested
   std::uint64_t primitives_tested = 0;  // calls of the primitive functor
 };
 
@@ -74,9 +82,12 @@ struct BvhRef {
   }
 };
 
+// Children per node: eight, so one AVX2 operation covers a node's planes (see Lanes below).
+inline constexpr int kBvhWidth = 8;
+
 struct alignas(64) BvhNode {
-  float bound[3][2][4];    // [axis][0: lo, 1: hi][child]
-  std::uint32_t child[4];  // BvhRef encoding
+  float bound[3][2][kBvhWidth];    // [axis][0: lo, 1: hi][child]
+  std::uint32_t child[kBvhWidth];  // BvhRef encoding
   std::uint32_t occupied;  // bit c set when child[c] is not empty
 
   Aabb child_box(int c) const {
@@ -84,13 +95,13 @@ struct alignas(64) BvhNode {
             {bound[0][1][c], bound[1][1][c], bound[2][1][c]}};
   }
 };
-static_assert(sizeof(BvhNode) == 128, "BvhNode should fill two cache lines");
+static_assert(sizeof(BvhNode) == 256, "BvhNode should fill four cache lines");
 static_assert(offsetof(BvhNode, bound) == 0, "BoxRay reads the planes at byte offsets");
 
 class Bvh {
  public:
   static constexpr int kMaxLeafSize = 4;
-  static constexpr int kWidth = 4;
+  static constexpr int kWidth = kBvhWidth;
   static constexpr int kBins = 16;
   // No path from the root of the binary tree is longer than this (see the build), and the
   // collapsed tree is no deeper, which sizes the traversal stack.
@@ -153,10 +164,19 @@ class Bvh {
   // The constructors' work; `release`, when given, is emptied after the binary build.
   void build(std::span<const Aabb> prim_bounds, int threads, std::vector<Aabb>* release);
   // The one traversal both queries share; kAnyHit stops at the first hit and keeps
-  // t_range as given.
+  // t_range as given. traverse picks the node test (bvh_detail::wide_lanes) and runs
+  // traverse_with, compiled for AVX2 in traverse_wide.
   template <bool kAnyHit, typename HitPrimitive>
   bool traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitive,
                 BvhStats* stats) const;
+  template <bool kAnyHit, typename NodeTest, typename HitPrimitive>
+  [[gnu::always_inline]] bool traverse_with(const Ray& ray, Interval& t_range,
+                                            HitPrimitive& hit_primitive, BvhStats* stats) const;
+#if RAYTERM_WIDE_LANES
+  template <bool kAnyHit, typename HitPrimitive>
+  [[gnu::target("avx2")]] bool traverse_wide(const Ray& ray, Interval& t_range,
+                                             HitPrimitive& hit_primitive, BvhStats* stats) const;
+#endif
   // The primitive in slot s of order().
   std::uint32_t primitive(std::uint32_t slot) const {
     return identity_order_ ? slot : order_[slot];
@@ -246,10 +266,10 @@ inline float float_above(double x) {
 
 // ---- Four lanes: one float per child of a node ----------------------------------------
 //
-// The slab test works on a node's four children at once. With GCC and clang, Lanes is the
-// compilers' vector extension (one SSE register on x86-64, whatever the target flags);
-// elsewhere it is a plain array with the same operations, lane by lane. Both compute the
-// same roundings in the same order, so the answers are the same bit for bit (define
+// The baseline slab test works on four of a node's children at once. With GCC and clang,
+// Lanes is the compilers' vector extension (one SSE register on x86-64, whatever the target
+// flags); elsewhere it is a plain array with the same operations, lane by lane. Both compute
+// the same roundings in the same order, so the answers are the same bit for bit (define
 // RAYTERM_PLAIN_LANES to build the array form with GCC or clang too).
 #if defined(__GNUC__) && !defined(RAYTERM_PLAIN_LANES)
 using Lanes = float __attribute__((vector_size(16)));
@@ -339,7 +359,7 @@ inline unsigned lanes_le(Lanes a, Lanes b) {
 // conservatively. Entries beyond the float range are +inf; a waiting child with such an
 // entry is never culled (the traversal below).
 struct BoxRay {
-  static constexpr int kPlaneBytes = sizeof(BvhNode::bound[0][0]);  // four floats
+  static constexpr int kPlaneBytes = sizeof(BvhNode::bound[0][0]);  // eight floats
   static constexpr float kWiden = 8.0f * 0.5f * std::numeric_limits<float>::epsilon();
   float origin[3];
   float inv_dir[3];
@@ -392,17 +412,27 @@ struct BoxRay {
     pad_lanes[a] = broadcast(pad[a]);
   }
 
-  // Slab test of a node's four child boxes for t in [t_min, t_max] (floats, already rounded
-  // outward). Returns a mask with bit c set when the ray passes through child c's box;
-  // t_entry[c] is where it enters (clamped to t_min, never above the true entry).
-  unsigned hits(const BvhNode& node, float t_min, float t_max, float t_entry[4]) const {
+  // Slab test of a node's eight child boxes for t in [t_min, t_max] (floats, already
+  // rounded outward), four lanes at a time. Returns a mask with bit c set when the ray
+  // passes through child c's box; t_entry[c] is where it enters (clamped to t_min, never
+  // above the true entry).
+  unsigned hits(const BvhNode& node, float t_min, float t_max, float t_entry[kBvhWidth]) const {
+    static_assert(kBvhWidth == 8, "two halves of four lanes");
+    return (half_hits(node, 0, t_min, t_max, t_entry) |
+            half_hits(node, 1, t_min, t_max, t_entry + 4) << 4) &
+           node.occupied;
+  }
+
+  // Children 4h..4h+3: their planes start 16h bytes into each plane of eight floats.
+  unsigned half_hits(const BvhNode& node, int h, float t_min, float t_max, float t_entry[4]) const {
     constexpr float kInf = std::numeric_limits<float>::infinity();
     // The latest entry and the earliest exit over the three slabs; a NaN (o on a plane of
     // an infinite-1/V slab) keeps the bound it meets, so each starts from the identity.
     Lanes near = broadcast(-kInf), far = broadcast(kInf);
-    slab(node, 0, near, far);  // written out: a loop over the axes is not unrolled at -O2
-    slab(node, 1, near, far);
-    slab(node, 2, near, far);
+    const unsigned char* half = reinterpret_cast<const unsigned char*>(&node) + 16 * h;
+    slab(half, 0, near, far);  // written out: a loop over the axes is not unrolled at -O2
+    slab(half, 1, near, far);
+    slab(half, 2, near, far);
     // Moved down and up by kWiden whatever their signs (and kept infinite if infinite).
     const Lanes less = broadcast(1.0f - kWiden), more = broadcast(1.0f + kWiden);
     const Lanes t0 = lanes_max(lanes_min(near * less, near * more), broadcast(t_min));
@@ -410,18 +440,75 @@ struct BoxRay {
     std::memcpy(t_entry, &t0, sizeof t0);
     // Empty slots are never entered (their boxes are inverted), except by a ray with a NaN
     // component, which enters everything: `occupied` keeps those out too.
-    return lanes_le(t0, t1) & node.occupied;
+    return lanes_le(t0, t1);
   }
 
-  // One axis: the four children's entries and exits through its slab narrow near and far.
-  void slab(const BvhNode& node, int a, Lanes& near, Lanes& far) const {
-    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&node);
-    const Lanes near_lanes = load_lanes(bytes + near_plane[a]);
-    const Lanes far_lanes = load_lanes(bytes + far_plane[a]);
+  // One axis: four children's entries and exits through its slab narrow near and far.
+  void slab(const unsigned char* half, int a, Lanes& near, Lanes& far) const {
+    const Lanes near_lanes = load_lanes(half + near_plane[a]);
+    const Lanes far_lanes = load_lanes(half + far_plane[a]);
     near = lanes_max((near_lanes - origin_lanes[a]) * inv_lanes[a] - pad_lanes[a], near);
     far = lanes_min((far_lanes - origin_lanes[a]) * inv_lanes[a] + pad_lanes[a], far);
   }
 };
+
+// How the traversal tests a node: BaseLanes in two halves of four lanes (SSE on x86-64,
+// plain arrays elsewhere), WideLanes all eight at once with AVX2 where the compiler and the
+// CPU have it. Both compute every lane's entry and exit by the same float operations in the
+// same order, none fused (the project compiles with -ffp-contract=off, and the AVX2 target
+// has no FMA), so they agree bit for bit and the rounding argument above holds for both.
+struct BaseLanes {
+  static unsigned hits(const BoxRay& ray, const BvhNode& node, float t_min, float t_max,
+                       float t_entry[kBvhWidth]) {
+    return ray.hits(node, t_min, t_max, t_entry);
+  }
+};
+
+#if RAYTERM_WIDE_LANES
+struct WideLanes {
+  using Wide = float __attribute__((vector_size(32)));
+
+  // The same steps as BoxRay::half_hits on eight lanes.
+  [[gnu::target("avx2")]] static unsigned hits(const BoxRay& ray, const BvhNode& node, float t_min,
+                                               float t_max, float t_entry[kBvhWidth]) {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&node);
+    Wide near = spread(-kInf), far = spread(kInf);
+    slab(ray, bytes, 0, near, far);
+    slab(ray, bytes, 1, near, far);
+    slab(ray, bytes, 2, near, far);
+    const Wide less = spread(1.0f - BoxRay::kWiden), more = spread(1.0f + BoxRay::kWiden);
+    const Wide t0 =
+        __builtin_ia32_maxps256(__builtin_ia32_minps256(near * less, near * more), spread(t_min));
+    const Wide t1 =
+        __builtin_ia32_minps256(__builtin_ia32_maxps256(far * less, far * more), spread(t_max));
+    std::memcpy(t_entry, &t0, sizeof t0);
+    const Wide in = reinterpret_cast<Wide>(t0 <= t1);
+    return static_cast<unsigned>(__builtin_ia32_movmskps256(in)) & node.occupied;
+  }
+
+  [[gnu::target("avx2")]] static Wide spread(float x) { return Wide{x, x, x, x, x, x, x, x}; }
+
+  [[gnu::target("avx2")]] static void slab(const BoxRay& ray, const unsigned char* bytes, int a,
+                                           Wide& near, Wide& far) {
+    Wide near_planes, far_planes;
+    std::memcpy(&near_planes, bytes + ray.near_plane[a], sizeof near_planes);
+    std::memcpy(&far_planes, bytes + ray.far_plane[a], sizeof far_planes);
+    const Wide o = spread(ray.origin[a]), inv = spread(ray.inv_dir[a]);
+    const Wide pad = spread(ray.pad[a]);
+    near = __builtin_ia32_maxps256((near_planes - o) * inv - pad, near);
+    far = __builtin_ia32_minps256((far_planes - o) * inv + pad, far);
+  }
+};
+#endif
+
+// Whether the traversal takes WideLanes: true when built with them and the CPU has AVX2,
+// unless the environment variable RAYTERM_LANES is "base" at start-up or a test has set it
+// with use_wide_lanes (the two paths give the same answers; this is for comparing them).
+bool wide_lanes();
+// Returns the previous setting; `on` is ignored (false) where WideLanes is not built or
+// the CPU lacks AVX2.
+bool use_wide_lanes(bool on);
 
 // A child still to visit, with the t where the ray enters its box.
 struct Deferred {
@@ -443,7 +530,7 @@ inline void prefetch_node(const BvhNode& node) {
 
 }  // namespace bvh_detail
 
-// From the root down: at a node all four child boxes are tested; the entered children are
+// From the root down: at a node all eight child boxes are tested; the entered children are
 // ordered by entry t, the nearest is visited next (front to back, so the first leaves
 // reached are the likeliest to hold the closest hit) and the others wait on the stack, the
 // farthest deepest. A waiting child is dropped when popped if a hit nearer than its entry
@@ -452,6 +539,26 @@ inline void prefetch_node(const BvhNode& node) {
 template <bool kAnyHit, typename HitPrimitive>
 bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitive,
                    BvhStats* stats) const {
+#if RAYTERM_WIDE_LANES
+  if (bvh_detail::wide_lanes()) return traverse_wide<kAnyHit>(ray, t_range, hit_primitive, stats);
+#endif
+  return traverse_with<kAnyHit, bvh_detail::BaseLanes>(ray, t_range, hit_primitive, stats);
+}
+
+#if RAYTERM_WIDE_LANES
+// The same traversal with every function it inlines compiled for AVX2 (no FMA).
+template <bool kAnyHit, typename HitPrimitive>
+[[gnu::target("avx2")]] bool Bvh::traverse_wide(const Ray& ray, Interval& t_range,
+                                                HitPrimitive& hit_primitive,
+                                                BvhStats* stats) const {
+  return traverse_with<kAnyHit, bvh_detail::WideLanes>(ray, t_range, hit_primitive, stats);
+}
+#endif
+
+template <bool kAnyHit, typename NodeTest, typename HitPrimitive>
+[[gnu::always_inline]] inline bool Bvh::traverse_with(const Ray& ray, Interval& t_range,
+                                                      HitPrimitive& hit_primitive,
+                                                      BvhStats* stats) const {
   if (nodes_.empty()) return false;
   const bvh_detail::BoxRay box_ray(ray);
   // Each node pushes at most kWidth - 1 children and no path is longer than kMaxDepth.
@@ -472,8 +579,8 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
         t_max = t_range.max;
         t_max_float = bvh_detail::float_above(t_max);
       }
-      float t[4];
-      unsigned mask = box_ray.hits(node, t_min, t_max_float, t);
+      float t[kWidth];
+      unsigned mask = NodeTest::hits(box_ray, node, t_min, t_max_float, t);
       if (mask != 0 && (mask & (mask - 1)) == 0) {  // one child entered: nothing to order
         ref = node.child[std::countr_zero(mask)];
         continue;
@@ -501,7 +608,7 @@ bool Bvh::traverse(const Ray& ray, Interval& t_range, HitPrimitive& hit_primitiv
         }
         // The entered children, sorted by entry t (insertion sort: ties keep child order);
         // the nearest is next, the others wait, the farthest deepest in the stack.
-        bvh_detail::Deferred entered[4];
+        bvh_detail::Deferred entered[kWidth];
         int n = 0;
         for (; mask != 0; mask &= mask - 1) {
           const int c = std::countr_zero(mask);

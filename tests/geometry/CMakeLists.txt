@@ -21,3 +21,8 @@ rayterm_add_test(geometry
     round_side_test.cpp
   LIBS rayterm_geometry
 )
+
+# The same suite on the baseline node test (geometry/bvh.h), so both lane paths are tested
+# on a CPU that would pick AVX2's.
+add_test(NAME geometry_base_lanes COMMAND geometry_test)
+set_tests_properties(geometry_base_lanes PROPERTIES ENVIRONMENT RAYTERM_LANES=base)

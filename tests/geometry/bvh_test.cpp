@@ -174,9 +174,58 @@ void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
   CHECK(bvh.depth() <= Bvh::kMaxDepth);
 }
 
-TEST(Bvh, NodeIsTwoAlignedCacheLines) {
-  CHECK_EQ(sizeof(rt::BvhNode), std::size_t{128});
+TEST(Bvh, NodeIsFourAlignedCacheLines) {
+  CHECK_EQ(sizeof(rt::BvhNode), std::size_t{256});
   CHECK_EQ(alignof(rt::BvhNode), std::size_t{64});
+}
+
+// The two node tests (bvh.h, BaseLanes and WideLanes) give every node the same mask and
+// the same entry floats, bit for bit: on random soups and on far, flat and huge boxes, for
+// random rays, rays along axes (infinite 1/V), tiny and huge components (infinite pads),
+// a NaN component, origins no float represents, and t ranges cut short. Without AVX2 on
+// this CPU only the baseline runs, and the test says so.
+TEST(Bvh, BaseAndWideNodeTestsAgreeBitForBit) {
+  const bool was = rt::bvh_detail::use_wide_lanes(true);
+  const bool wide = rt::bvh_detail::wide_lanes();
+  rt::bvh_detail::use_wide_lanes(was);
+  if (!wide) {
+    std::printf("  no AVX2 here: only the baseline node test runs\n");
+    return;
+  }
+#if RAYTERM_WIDE_LANES
+  std::mt19937 rng(88);
+  std::vector<Aabb> far_boxes;
+  for (int i = 0; i < 40; ++i) {
+    const double x = 1e29 + i * 1e23;
+    far_boxes.push_back({{x, -1e-30, 5.0}, {x + 1e22, 1e-30, 5.0}});
+  }
+  const std::vector<Bvh> trees{Bvh(random_soup(rng, 3000, 0.05).boxes()),
+                               Bvh(random_soup(rng, 200, 0.8).boxes()), Bvh(far_boxes)};
+  std::normal_distribution<double> g;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double odd[] = {0.0, -0.0, 1e-40, -1e-40, 1e46, 1.7014118346046923e38, nan};
+  long nodes = 0, differ = 0;
+  for (int r = 0; r < 3000; ++r) {
+    Ray ray = random_ray(rng);
+    if (r % 5 == 1) ray.direction.y = odd[rng() % std::size(odd)];
+    if (r % 7 == 2) ray.origin = {1e29 + 1e13 * g(rng), 1e-9 * g(rng), 5.0 + 1e-9 * g(rng)};
+    const rt::bvh_detail::BoxRay box_ray(ray);
+    const float t_min = r % 3 == 0 ? 0.0f : static_cast<float>(std::fabs(g(rng)));
+    const float t_max = r % 4 == 0 ? std::numeric_limits<float>::infinity() : t_min + 1.0f;
+    for (const Bvh& bvh : trees) {
+      for (const rt::BvhNode& node : bvh.nodes()) {
+        float base_t[Bvh::kWidth], wide_t[Bvh::kWidth];
+        const unsigned base = rt::bvh_detail::BaseLanes::hits(box_ray, node, t_min, t_max, base_t);
+        const unsigned wide = rt::bvh_detail::WideLanes::hits(box_ray, node, t_min, t_max, wide_t);
+        ++nodes;
+        if (base != wide || std::memcmp(base_t, wide_t, sizeof base_t) != 0) ++differ;
+      }
+    }
+  }
+  std::printf("  %ld node tests, %ld differ between the two paths\n", nodes, differ);
+  CHECK(nodes > 100000);
+  CHECK_EQ(differ, 0);
+#endif
 }
 
 // A child box is its contents' exact union rounded outward to float: never smaller, and

@@ -492,18 +492,27 @@ Reference reference_hit(const MeshData& data, const Ray& ray, Interval range) {
 
 // Traces every ray through `mesh` (closest hit and any-hit) and through the brute-force loop
 // over `data`: checks that they agree (hit or miss, face, t to the bit) and returns the hits.
+// Both node tests run (bvh.h: the baseline lanes, then AVX2's where the CPU has it), so the
+// two paths agree ray for ray as well.
 int hits_agreeing_with_brute_force(const MeshData& data, const Mesh& mesh,
                                    const std::vector<Ray>& rays) {
   int differ = 0, hits = 0;
-  for (const Ray& ray : rays) {
-    const Reference want = reference_hit(data, ray, kPositive);
-    const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
-    hits += want.hit;
-    if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
-      ++differ;
-    if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
+  const bool was = rt::bvh_detail::use_wide_lanes(false);
+  for (const bool wide : {false, true}) {
+    rt::bvh_detail::use_wide_lanes(wide);
+    hits = 0;
+    for (const Ray& ray : rays) {
+      const Reference want = reference_hit(data, ray, kPositive);
+      const std::optional<rt::Hit> got = mesh.intersect(ray, kPositive);
+      hits += want.hit;
+      if (got.has_value() != want.hit || (got && (got->face != want.face || got->t != want.t)))
+        ++differ;
+      if (mesh.occluded(ray, kPositive) != want.hit) ++differ;
+    }
+    std::printf("  %s lanes: %zu rays, %d hits, %d differ from the reference so far\n",
+                rt::bvh_detail::wide_lanes() ? "AVX2" : "baseline", rays.size(), hits, differ);
   }
-  std::printf("  %zu rays, %d hits, %d differ from the reference\n", rays.size(), hits, differ);
+  rt::bvh_detail::use_wide_lanes(was);
   CHECK_EQ(differ, 0);
   return hits;
 }
