@@ -10,7 +10,7 @@
 // kMaxLeafSize primitives and no split is cheaper; larger nodes are always split.
 //
 // The binary tree (float boxes, 32-byte nodes) lives only during the build: it is then
-// collapsed into the 4-wide nodes the queries read (see bvh.h) and freed.
+// collapsed into the 8-wide nodes the queries read (see bvh.h) and freed.
 //
 // Threads. Where both sides of a split hold at least kParallelMin primitives, the second
 // side may be built on another thread; its nodes are appended after the first side's, where
@@ -183,7 +183,7 @@ RunBounds Builder::bounds_of(std::uint32_t begin, std::uint32_t end) const {
 
 }  // namespace
 
-// ---- Quantised 4-wide nodes -----------------------------------------------------------
+// ---- Quantised 8-wide nodes -----------------------------------------------------------
 
 namespace {
 
@@ -455,8 +455,8 @@ void Bvh::build(std::span<const Aabb> prim_bounds, int threads, std::vector<Aabb
   Builder(prim_bounds, order_)
       .build({0, static_cast<std::uint32_t>(n), -1, 1, false, {}}, threads, nodes);
   if (release != nullptr) *release = std::vector<Aabb>();  // the collapse reads `nodes` only
-  // The 4-wide tree has at most one node per binary interior node (fewer, as each takes up
-  // to three): reserving that much touches no memory it does not fill, and no growth copies.
+  // The 8-wide tree has at most one node per binary interior node (fewer, as each takes up
+  // to seven): reserving that much touches no memory it does not fill, and no growth copies.
   nodes_.reserve(std::max<std::size_t>(
       1,
       std::count_if(nodes.begin(), nodes.end(), [](const BinaryNode& b) { return !b.is_leaf(); })));

@@ -120,7 +120,7 @@ class Bvh {
   // the same whatever the count.
   explicit Bvh(std::span<const Aabb> prim_bounds, int threads = 0);
   // The same tree, taking the boxes to free them once the binary tree is built and before
-  // it is collapsed into 4-wide nodes, so that a large mesh never holds both at once.
+  // it is collapsed into 8-wide nodes, so that a large mesh never holds both at once.
   explicit Bvh(std::vector<Aabb>&& prim_bounds, int threads = 0);
 
   // Recomputes every node's boxes, bottom-up, from new primitive boxes (same count, same
