@@ -122,15 +122,19 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
     empty_stl = in.at_end(prefix);
     if (in.error()) return *in.error();
   }
+  // A pipe that may be a binary STL is held as far as its count gives and one byte more, then
+  // told apart by its size as a regular file is: one shorter or longer is not one.
+  if (more && !in.size() && !empty_stl && may_be_binary_stl(prefix)) {
+    const std::uint64_t size = binary_stl_size(prefix);
+    if (!in.hold(size - std::min(size, in.bytes_read()))) return *in.error();
+  }
   // A foreign byte-order mark is refused before anything else, as a whole read of text did.
   auto checked = skip_byte_order_mark(prefix, in.path());
   if (auto* e = std::get_if<ParseError>(&checked)) return std::move(*e);
   // The binary formats by their first bytes, before any line is counted (a file of a name
   // that says nothing counts its lines only from here, read_limits): a binary STL by its
   // header and count (and the size when known), a PLY by its first line.
-  const bool binary_stl =
-      empty_stl ||
-      (more && (in.size() ? is_binary_stl(prefix, *in.size()) : may_be_binary_stl(prefix)));
+  const bool binary_stl = empty_stl || (more && in.size() && is_binary_stl(prefix, *in.size()));
   if (binary_stl || prefix.starts_with("ply\n") || prefix.starts_with("ply\r\n")) {
     in.put_back(std::move(prefix));
     return SniffedFormat{binary_stl ? FileFormat::Stl : FileFormat::Ply, 1};

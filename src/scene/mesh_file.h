@@ -33,9 +33,9 @@ std::optional<FileFormat> format_from_content(std::string_view bytes);
 // comment lines beyond one chunk are dropped as read, not held: a scene or NFF reader then
 // starts at `first_line`; for the other formats they come back as empty lines (a count,
 // SourceStream::put_back_newlines). An error of the reading is returned as it is. A binary
-// STL (by its header and count, and its size when known) or a PLY is told apart before a line
-// is counted; once the file is text, SourceStream::count_lines switches its line caps on (a
-// no-op when they are on already).
+// STL (by its header, count and size: a pipe that may be one is held to know its size) or a
+// PLY is told apart before a line is counted; once the file is text, SourceStream::count_lines
+// switches its line caps on (a no-op when they are on already).
 struct SniffedFormat {
   std::optional<FileFormat> format;
   int first_line = 1;

@@ -402,11 +402,13 @@ bool is_binary_stl(std::string_view head, std::uint64_t size) {
   return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)} == size;
 }
 
+std::uint64_t binary_stl_size(std::string_view head) {
+  return kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)};
+}
+
 bool may_be_binary_stl(std::string_view head) {
   if (head.size() < kHeaderBytes + kCountBytes) return false;
-  const std::uint64_t n = triangle_count(head);
-  return head.substr(0, kHeaderBytes + kCountBytes).find('\0') != std::string_view::npos && n > 0 &&
-         kHeaderBytes + kCountBytes + kRecordBytes * n <= kMaxFileBytes;
+  return triangle_count(head) > 0 && binary_stl_size(head) <= kMaxFileBytes;
 }
 
 std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string& file_name) {

@@ -33,9 +33,13 @@ namespace rt {
 bool is_binary_stl(std::string_view bytes);
 // The same for a file of `size` bytes that begins with `head` (at least its 84-byte header).
 bool is_binary_stl(std::string_view head, std::uint64_t size);
+// The size of a binary STL that begins with `head` (at least its 84-byte header): 84 bytes,
+// and 50 for each triangle its count gives.
+std::uint64_t binary_stl_size(std::string_view head);
 // Whether the first bytes `head` of a file of unknown size (a pipe) may begin a binary STL:
-// its 84-byte header and count hold a NUL byte (no text does), and the count gives a file of
-// at least one triangle within the file cap (so /dev/zero is not one).
+// its count gives a file of at least one triangle within the file cap (so /dev/zero is not
+// one; nor is text, whose count bytes give at least 0x20202020 triangles). Such a pipe is held
+// as far as that size to be told apart by its size, as a regular file is.
 bool may_be_binary_stl(std::string_view head);
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);

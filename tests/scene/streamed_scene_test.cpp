@@ -428,6 +428,37 @@ TEST(StreamedText, SceneFromAFifo) {
   std::remove(fifo.c_str());
 }
 
+// Bytes that begin as a binary STL but are shorter or longer than its count gives: under a
+// name that says nothing, a regular file is not an STL by its size, and a FIFO is held as far
+// as that size to be told apart the same way (found by fuzz_source).
+TEST(StreamedText, BinaryStlOfTheWrongSizeFromAFifoIsToldApartBySize) {
+  using model_bytes::Tri;
+  const std::vector<Tri> tris = {Tri{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}},
+                                 Tri{{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}}};
+  const std::string stl = model_bytes::binary_stl("binary", tris);  // 84 + 2 * 50 bytes
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string bare = dir + "/stext_wrong_size", fifo = dir + "/stext_wrong_size_fifo";
+  for (const std::string& bytes : {stl.substr(0, 172), stl + "extra"}) {
+    TEST_CONTEXT(bytes.size() << " bytes");
+    write_file(bare, bytes);
+    const auto file = rt::load_scene_or_model(bare, {}, nullptr);
+    REQUIRE(std::holds_alternative<rt::ParseError>(file));
+    CHECK_EQ(std::get<rt::ParseError>(file).to_string(),
+             bare +
+                 ":1:1: error: cannot tell what kind of file this is: rayterm opens a .scene, "
+                 ".obj, .stl, .ply or .nff file");
+    std::remove(fifo.c_str());
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    std::thread writer([&] { write_file(fifo, bytes); });
+    const auto piped = rt::load_scene_or_model(fifo, {}, nullptr);
+    writer.join();
+    REQUIRE(std::holds_alternative<rt::ParseError>(piped));
+    CHECK_EQ(std::get<rt::ParseError>(piped).message, std::get<rt::ParseError>(file).message);
+  }
+  std::remove(bare.c_str());
+  std::remove(fifo.c_str());
+}
+
 // A binary STL of more than 1 MiB with no newline in it, under names that say nothing (a file
 // `model`, a FIFO as `<(cat x.stl)` gives, a scene's mesh line): told apart by its first 84
 // bytes before the text caps apply, it loads as its .stl copy does.
