@@ -58,6 +58,24 @@ constexpr ByteOrderMark kForeignMarks[] = {
 
 }  // namespace
 
+namespace {
+thread_local const ReadTuning* current_tuning = nullptr;
+}  // namespace
+
+ReadTuning::ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes)
+    : chunk_bytes_(chunk_bytes), hold_memory_bytes_(hold_memory_bytes), outer_(current_tuning) {
+  current_tuning = this;
+}
+
+ReadTuning::~ReadTuning() { current_tuning = outer_; }
+
+const ReadTuning* ReadTuning::current() { return current_tuning; }
+
+void ReadTuning::apply(ReadLimits& limits) const {
+  limits.chunk_bytes = chunk_bytes_;
+  limits.hold_memory_bytes = hold_memory_bytes_;
+}
+
 std::string byte_size_text(std::uint64_t bytes) {
   if (bytes >= (1u << 30) && bytes % (1u << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
   if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
@@ -91,8 +109,9 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
   s.path_ = path;
   s.what_ = std::string(what);
   s.limits_ = limits;
+  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(s.limits_);
   s.progress_ = progress;
-  s.chunk_ = std::max<std::size_t>(limits.chunk_bytes, 1);
+  s.chunk_ = std::max<std::size_t>(s.limits_.chunk_bytes, 1);
   s.line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
   // A directory opens without complaint on some systems and fails only when read: say so
   // before opening, the same way everywhere. A regular file too large is refused unread.

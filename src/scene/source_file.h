@@ -58,6 +58,26 @@ struct ReadLimits {
   std::function<void()> on_store = nullptr;
 };
 
+// A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
+// `chunk_bytes` and holds at most `hold_memory_bytes` of a pipe in memory, whatever its opener
+// asked, so that a test of a whole load (a scene, its mesh files, an OBJ's .mtl) tries chunk
+// borders and the temporary file of every file it reads. rayterm itself never makes one.
+class ReadTuning {
+ public:
+  ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes);
+  ~ReadTuning();
+  ReadTuning(const ReadTuning&) = delete;
+  ReadTuning& operator=(const ReadTuning&) = delete;
+  // The innermost one alive on this thread, or null.
+  static const ReadTuning* current();
+  void apply(ReadLimits& limits) const;
+
+ private:
+  std::size_t chunk_bytes_;
+  std::size_t hold_memory_bytes_;
+  const ReadTuning* outer_;
+};
+
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
 // name a cap.
 std::string byte_size_text(std::uint64_t bytes);
