@@ -1,5 +1,6 @@
 #include "app/trace.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -76,12 +77,42 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const 
   return rays;
 }
 
-std::string trace_json(const Scene& scene, const Ray& ray, const TraceOptions& options) {
+namespace {
+
+// The ray as traced, V' = 2^-e V, and its exponent e: t for V is t' for V' times 2^-e, since
+// O + t' V' = O + (t' 2^-e) V.
+struct ScaledRay {
+  Ray ray;
+  int exponent = 0;
+};
+
+// A direction whose largest component lies outside [2^-32, 2^33) is traced as its multiple
+// by the power of two that brings that component into [1, 2): the shapes' arithmetic (V·V,
+// 1/(V·V), ...) overflows for directions below about 1e-154 and above about 1e154, and a
+// power of two scales exactly. Every other direction is traced as given, so its t is too.
+ScaledRay near_unit(const Ray& ray) {
+  const Vec3& d = ray.direction;
+  const double largest = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+  // A zero or non-finite direction is refused when read; largest is in [2^e, 2^(e+1)).
+  if (!(largest > 0.0) || !std::isfinite(largest)) return {ray, 0};
+  const int e = std::ilogb(largest);
+  if (e >= -32 && e <= 32) return {ray, 0};
+  const Vec3 scaled{std::ldexp(d.x, -e), std::ldexp(d.y, -e), std::ldexp(d.z, -e)};
+  return {{ray.origin, scaled}, e};
+}
+
+}  // namespace
+
+std::string trace_json(const Scene& scene, const Ray& given, const TraceOptions& options) {
   const Interval t_range{std::nextafter(kPrimaryTMin, 1.0),
                          std::numeric_limits<double>::infinity()};
+  const ScaledRay scaled = near_unit(given);
+  const Ray& ray = scaled.ray;
   const std::optional<SceneHit> hit = scene.intersect(ray, t_range);
   if (!hit) return "{\"hit\": false}";
-  std::string out = "{\"hit\": true, \"t\": " + json_number(hit->hit.t) +
+  // t in units of the direction given (null when that overflows: the JSON has no inf).
+  const double t = std::ldexp(hit->hit.t, -scaled.exponent);
+  std::string out = "{\"hit\": true, \"t\": " + json_number(t) +
                     ", \"object\": " + json_string(scene.hit_name(*hit)) +
                     ", \"point\": " + json_vec(hit->hit.point) +
                     ", \"normal\": " + json_vec(hit->hit.normal);

@@ -1,7 +1,9 @@
 // `rayterm trace`: one ray in, one JSON object out, every number with 17 significant digits.
 //     {"hit": true, "t": …, "object": "snowman/nose", "point": [x, y, z], "normal": [x, y, z]}
 // The normal is the outward geometric normal; t is for P(t) = O + t·V with V as given. A mesh
-// with vertex colours adds "color": [r, g, b], the colour interpolated at the point.
+// with vertex colours adds "color": [r, g, b], the colour interpolated at the point. A tiny or
+// huge V (largest component outside [2^-32, 2^33)) is traced as V scaled by a power of two to
+// near unit length, so it hits what its unit vector hits; t is still for V as given.
 #pragma once
 
 #include <optional>

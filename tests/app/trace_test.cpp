@@ -1,11 +1,14 @@
 // `trace` against hand computation, on the embedded snowman and on small scenes.
 #include "app/trace.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <string>
 #include <variant>
 
 #include "app/default_scene.h"
 #include "harness/test.h"
+#include "json_value.h"
 #include "scene/parser.h"
 #include "test_scenes.h"
 
@@ -126,4 +129,70 @@ TEST(Trace, QuadricOfTinyCoefficients) {
       parse("quadric name q coefficients 1e-300 1e-300 1e-300 0 0 0 0 0 0 -1e-300\n");
   CHECK(rt::trace_json(s, {{0, 0, 10}, {0, 0, -1}}, {}).find("\"t\": 9, \"object\": \"q\"") !=
         std::string::npos);
+}
+
+namespace {
+
+// The number after "KEY": in a trace's JSON (NaN when absent or null).
+double json_field(const std::string& json, const std::string& key) {
+  const std::optional<json::Value> v = json::parse(json);
+  const json::Value* field = v ? v->member(key) : nullptr;
+  const auto* n = field ? std::get_if<json::Number>(&field->v) : nullptr;
+  return n ? n->value : std::nan("");
+}
+
+// The point of a trace's JSON, (NaN, NaN, NaN) when absent.
+rt::Point3 json_point(const std::string& json) {
+  const std::optional<json::Value> v = json::parse(json);
+  const json::Value* field = v ? v->member("point") : nullptr;
+  const auto* xyz = field ? std::get_if<json::Array>(&field->v) : nullptr;
+  rt::Point3 p{std::nan(""), std::nan(""), std::nan("")};
+  for (std::size_t i = 0; xyz && i < 3 && i < xyz->size(); ++i) {
+    if (const auto* n = std::get_if<json::Number>(&(*xyz)[i].v)) p[static_cast<int>(i)] = n->value;
+  }
+  return p;
+}
+
+std::string json_object(const std::string& json) {
+  const std::optional<json::Value> v = json::parse(json);
+  const json::Value* field = v ? v->member("object") : nullptr;
+  const auto* name = field ? std::get_if<std::string>(&field->v) : nullptr;
+  return name ? *name : "(none)";
+}
+
+}  // namespace
+
+TEST(Trace, TinyAndHugeDirectionsHitWhatTheirUnitVectorHits) {
+  // Each shape on the z axis, seen from (0, 0, 10) along d = (0.01, -0.02, -1). The direction
+  // s·d hits the same object at the same point, t scaled by 1/s (t is for V as given), for s
+  // from 1e-300 (V·V underflows to 0 unscaled: the sphere's 1/(V·V) would be inf) to 1e150.
+  const char* const shapes[] = {
+      "sphere name s center 0 0 0 radius 1\n",
+      "ellipsoid name s center 0 0 0 radii 1 2 0.5\n",
+      "quadric name s coefficients 1 1 1 0 0 0 0 0 0 -1\n",
+      "cylinder name s base 0 -1 0 top 0 1 0 radius 0.5\n",
+      "cone name s base 0 -1 0 apex 0 1 0 radius 1\n",
+      "triangle name s v -1 -1 0 v 1 -1 0 v 0 1 0\n",
+      "plane name s point 0 0 -1 normal 0 0 1\n",
+  };
+  const rt::Point3 eye{0, 0, 10};
+  const rt::Vec3 d{0.01, -0.02, -1};
+  for (const char* shape : shapes) {
+    const rt::Scene scene = parse(shape);
+    const std::string unit = rt::trace_json(scene, {eye, d}, {});
+    TEST_CONTEXT(shape << unit);
+    REQUIRE(json_object(unit) == "s");
+    const double t = json_field(unit, "t");
+    for (const double s : {1e-300, 1e-200, 1e-160, 1e150}) {
+      const std::string json = rt::trace_json(scene, {eye, s * d}, {});
+      TEST_CONTEXT("s = " << s << ": " << json);
+      CHECK_EQ(json_object(json), std::string("s"));
+      CHECK_NEAR(json_field(json, "t") * s, t, 1e-12 * t);
+      CHECK(length(json_point(json) - json_point(unit)) < 1e-12);
+    }
+    // A subnormal direction hits too; its t (about 1e312) has no JSON number: null.
+    const std::string subnormal = rt::trace_json(scene, {eye, 1e-312 * d}, {});
+    CHECK_EQ(json_object(subnormal), std::string("s"));
+    CHECK(subnormal.find("\"t\": null") != std::string::npos);
+  }
 }
