@@ -57,6 +57,8 @@ constexpr std::string_view kStem = "zq9";
 constexpr std::string_view kMtlMarker = "\n#%mtl\n";
 constexpr std::size_t npos = std::string::npos;
 
+void remove_work_dir();
+
 // A folder of this process holding the input file, its .mtl, and the small meshes of
 // tests/fuzz/meshes/ that a scene may name (read with the tuned chunks too).
 const fs::path& work_dir() {
@@ -69,7 +71,16 @@ const fs::path& work_dir() {
     }
     return fs::path(name);
   }();
+  // Registered after `dir` is made, so run before it is destroyed.
+  static const bool removed_at_exit = std::atexit(remove_work_dir) == 0;
+  FUZZ_CHECK(removed_at_exit);
   return dir;
+}
+
+// The work folder goes when the process ends normally (a crash leaves it, with the input).
+void remove_work_dir() {
+  std::error_code ignored;
+  fs::remove_all(work_dir(), ignored);
 }
 
 void write_file(const fs::path& path, std::string_view bytes) {
@@ -269,9 +280,13 @@ void check_in_memory(std::string_view bytes, const Format& format, const std::st
   if (const auto* e = std::get_if<rt::ParseError>(&mesh)) {
     return check_same("error " + e->to_string(), expected, "the in-memory mesh's error");
   }
+  // As the model's Mesh holds it (its normals made unit), without a weld (no --smooth).
+  const rt::Mesh built(std::get<rt::MeshFile>(mesh).data, rt::MeshShading::Auto);
   std::string data;
-  put_mesh(data, std::get<rt::MeshFile>(mesh).data);
-  FUZZ_CHECK((expected + "\n").find(data + "\n") != std::string::npos);
+  put_mesh(data, built.data());
+  if ((expected + "\n").find(data + "\n") == npos) {
+    check_same(data, expected, "the in-memory mesh (not in the scene)");
+  }
 }
 
 }  // namespace
