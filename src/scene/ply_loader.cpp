@@ -1089,10 +1089,13 @@ std::variant<MeshData, ParseError> load_ply_pass(SourceStream& in, const std::st
   std::string read;
   std::size_t mark = 0;  // the byte-order mark's length, once known
   bool marked = false;
+  // The file's bytes from its first, for parse_ply, which checks the mark itself: a UTF-8 mark
+  // taken off `read` goes back in front (else a second mark after it would be taken as one).
+  const auto whole = [&] { return (mark > 0 ? std::string("\xEF\xBB\xBF") : "") + read; };
   for (;;) {
     const std::size_t got = in.read(read, in.chunk_bytes());
     if (in.error()) return *in.error();
-    if (got < in.chunk_bytes()) return parse_whole(in, read, file_name);
+    if (got < in.chunk_bytes()) return parse_whole(in, whole(), file_name);
     if (!marked && read.size() >= 4) {
       auto text = skip_byte_order_mark(read, file_name);
       if (auto* e = std::get_if<ParseError>(&text)) return std::move(*e);
@@ -1106,7 +1109,7 @@ std::variant<MeshData, ParseError> load_ply_pass(SourceStream& in, const std::st
     if (magic != std::string::npos && read.size() >= magic + 4 &&
         (read.compare(magic, 3, "ply") != 0 ||
          std::string_view(" \t\r\v\f\n").find(read[magic + 3]) == std::string_view::npos)) {
-      return rt::parse_ply(read, file_name);
+      return rt::parse_ply(whole(), file_name);
     }
     const std::size_t cut = read.rfind('\n');
     if (cut != std::string::npos) {

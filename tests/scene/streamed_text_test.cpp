@@ -204,6 +204,22 @@ TEST(StreamedText, ExpectedErrors) {
                std::to_string(nul.size()));
 }
 
+// A UTF-8 byte-order mark then a UTF-16 one: the first is skipped, and what follows it is not
+// a `ply` line, at every chunk size (found by fuzz_source: a chunk that took the UTF-8 mark
+// off before the first line was refused read the UTF-16 one as the file's own mark).
+TEST(StreamedText, PlyMarkAfterAMarkAtEveryChunk) {
+  const std::string bytes = "\xEF\xBB\xBF\xFE\xFFply\nformat ascii 1.0\nend_header\n";
+  const auto expected = rt::parse_ply(bytes, "f");
+  CHECK_EQ(error_of(expected), "f:1:1: error: not a PLY file (the first line must be 'ply')");
+  const std::string path = temp_file("rayterm_marks.ply", bytes);
+  for (const std::size_t chunk : {std::size_t{1}, std::size_t{2}, std::size_t{4}, std::size_t{7},
+                                  std::size_t{8}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    check_same(streamed(path, FileFormat::Ply, chunk), expected);
+  }
+  std::filesystem::remove(path);
+}
+
 namespace {
 
 std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFormat format,
