@@ -122,15 +122,15 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
     empty_stl = in.at_end(prefix);
     if (in.error()) return *in.error();
   }
-  // A pipe that may be a binary STL is held as far as its count gives and one byte more, then
-  // told apart by its size as a regular file is: one shorter or longer is not one. The bytes
-  // read are handed back first, so that a reader's rewind (SourceStream::rewind, a second
-  // pass) comes back to the first byte, and read again from there.
+  // A pipe that may be a binary STL is held whole (under the caps), then told apart by its
+  // size as a regular file is: one shorter or longer than its count gives is not one. Whole,
+  // not as far as the count: a text reader after it may need two passes (load_obj), and a
+  // pipe is held once. The bytes read are handed back first, so that a rewind comes back to
+  // the first byte, and read again from there.
   if (more && !in.size() && !empty_stl && may_be_binary_stl(prefix)) {
-    const std::uint64_t size = binary_stl_size(prefix);
     const std::size_t looked_at = prefix.size();
     in.put_back(std::exchange(prefix, std::string()));
-    if (!in.hold(size - std::min(size, in.bytes_read()))) return *in.error();
+    if (!in.hold()) return *in.error();
     in.read(prefix, looked_at);
   }
   // A foreign byte-order mark is refused before anything else, as a whole read of text did.

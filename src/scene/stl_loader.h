@@ -38,8 +38,8 @@ bool is_binary_stl(std::string_view head, std::uint64_t size);
 std::uint64_t binary_stl_size(std::string_view head);
 // Whether the first bytes `head` of a file of unknown size (a pipe) may begin a binary STL:
 // its count gives a file of at least one triangle within the file cap (so /dev/zero is not
-// one; nor is text, whose count bytes give at least 0x20202020 triangles). Such a pipe is held
-// as far as that size to be told apart by its size, as a regular file is.
+// one; nor is text, whose count bytes give at least 0x20202020 triangles). Such a pipe under a
+// bare name is held to be told apart by its size, as a regular file is (format_from_stream).
 bool may_be_binary_stl(std::string_view head);
 
 std::variant<MeshData, ParseError> parse_stl(std::string_view bytes, const std::string& file_name);

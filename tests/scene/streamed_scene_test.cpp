@@ -462,26 +462,30 @@ TEST(StreamedText, BinaryStlOfTheWrongSizeFromAFifoIsToldApartBySize) {
 // An OBJ whose bytes 80 to 83 read as a small triangle count (a comment with control bytes)
 // may be a binary STL by its first 84 bytes: from a FIFO under a bare name it is held to know
 // its size, then read twice by the OBJ reader (a count, then the parse), both passes from its
-// first byte, as its regular file is (found by fuzz_source: the second pass lost the 84).
+// first byte, as its regular file is; shorter (5 triangles: 334 bytes) or longer (1: 134) than
+// the count gives (found by fuzz_source: the second pass lost the 84 bytes, or had no hold).
 TEST(StreamedText, ObjFromAFifoHeldWhileSniffedIsReadFromItsStart) {
-  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n# ";
-  obj.resize(80, '-');
-  obj += std::string("\x05\0\0\0", 4) + "\nf 1 2 3\n";
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string bare = dir + "/stext_count_bytes", fifo = dir + "/stext_count_bytes_fifo";
-  write_file(bare, obj);
-  std::remove(fifo.c_str());
-  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
-  std::thread writer([&] { write_file(fifo, obj); });
-  const auto piped = rt::load_scene_or_model(fifo, {}, nullptr);
-  writer.join();
-  REQUIRE(std::holds_alternative<rt::Scene>(piped));
-  const auto file = rt::load_scene_or_model(bare, {}, nullptr);
-  REQUIRE(std::holds_alternative<rt::Scene>(file));
-  for (const rt::Scene* s : {&std::get<rt::Scene>(file), &std::get<rt::Scene>(piped)}) {
-    REQUIRE(!s->nodes.empty() && s->nodes[0].shape);
-    CHECK_EQ(s->nodes[0].shape->vertex_count(), std::size_t{3});
-    CHECK_EQ(s->nodes[0].shape->triangle_count(), std::size_t{1});
+  for (const char count : {'\x05', '\x01'}) {
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n# ";
+    obj.resize(80, '-');
+    obj += std::string(1, count) + std::string(3, '\0') + "\nf 1 2 3\n" + std::string(60, '#');
+    TEST_CONTEXT(obj.size() << " bytes");
+    write_file(bare, obj);
+    std::remove(fifo.c_str());
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    std::thread writer([&] { write_file(fifo, obj); });
+    const auto piped = rt::load_scene_or_model(fifo, {}, nullptr);
+    writer.join();
+    REQUIRE(std::holds_alternative<rt::Scene>(piped));
+    const auto file = rt::load_scene_or_model(bare, {}, nullptr);
+    REQUIRE(std::holds_alternative<rt::Scene>(file));
+    for (const rt::Scene* s : {&std::get<rt::Scene>(file), &std::get<rt::Scene>(piped)}) {
+      REQUIRE(!s->nodes.empty() && s->nodes[0].shape);
+      CHECK_EQ(s->nodes[0].shape->vertex_count(), std::size_t{3});
+      CHECK_EQ(s->nodes[0].shape->triangle_count(), std::size_t{1});
+    }
   }
   std::remove(bare.c_str());
   std::remove(fifo.c_str());
