@@ -86,7 +86,10 @@ namespace {
 
 // format_from_content after the binary STL: by the first bytes and the first word.
 std::optional<FileFormat> format_from_words(std::string_view bytes, bool file_start) {
-  if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) return FileFormat::Ply;
+  // A PLY's magic line is its first: not one after comment lines dropped while sniffing.
+  if (file_start && (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n"))) {
+    return FileFormat::Ply;
+  }
   const std::string_view word = first_word(bytes, file_start);
   // Nothing but blanks and comments: an empty scene, as it always was.
   if (word.empty() || is_scene_keyword(word)) return FileFormat::Scene;

@@ -412,6 +412,24 @@ TEST(StreamedText, LongCommentHeadersKeepLineNumbers) {
   std::remove(bare.c_str());
 }
 
+// A `ply` line after a chunk of comment lines is no PLY (its magic line is the file's first),
+// whether the sniffing dropped the comments or not (found by fuzz_source).
+TEST(StreamedText, PlyLineAfterLongCommentsIsNoPly) {
+  const std::string bare = std::filesystem::temp_directory_path().string() + "/stext_late_ply";
+  std::string text;
+  for (int i = 0; i < 40; ++i) text += "# comment line " + std::to_string(i) + "\n";
+  write_file(bare, text + "ply\nformat ascii 1.0\nend_header\n");
+  for (const std::size_t chunk : {std::size_t{1}, std::size_t{64}, rt::kReadChunkBytes}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    auto opened = rt::SourceStream::open(bare, "file", chunked(chunk));
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    const auto sniffed = rt::format_from_stream(std::get<rt::SourceStream>(opened));
+    REQUIRE(std::holds_alternative<rt::SniffedFormat>(sniffed));
+    CHECK(!std::get<rt::SniffedFormat>(sniffed).format);
+  }
+  std::remove(bare.c_str());
+}
+
 // A scene from a FIFO (as from `<(generate-scene)`): its format by its bytes, read once.
 TEST(StreamedText, SceneFromAFifo) {
   const std::string fifo = std::filesystem::temp_directory_path().string() + "/stext_fifo";
