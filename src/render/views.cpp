@@ -363,7 +363,10 @@ Image render_view(const Scene& scene, const Camera& camera, const RenderSettings
   const int threads = std::min(render_threads(settings), std::max(win.rows, 1));
   std::vector<ShadeCounters> per(static_cast<size_t>(threads));
   // Pass 1: one ray per sample-point, each written at its own index.
+  // Each row starts with an empty shadow cache, as render()'s rows do, so the counts a row
+  // adds are the same whichever worker takes it.
   const int used = WorkerPool::shared().run(win.rows, threads, [&](int row, int worker) {
+    per[static_cast<size_t>(worker)].shadow_trace.shadow_cache = {};
     for (int col = 0; col < win.columns; ++col) {
       const size_t i = image.index(col, row);
       probes[i] = prober.probe(col, row, image.node[i], per[static_cast<size_t>(worker)]);

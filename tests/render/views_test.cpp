@@ -172,3 +172,38 @@ TEST(Views, SameImageForAnyThreadCount) {
     CHECK(one.node == four.node);
   }
 }
+
+// The counters too: the shadow cache a worker carries from one row to the next made
+// skipped.box depend on which rows a worker took (238, 220, 172 or 139 on the cylinder scene
+// at 33x11 with three threads, for 238 with one).
+TEST(Views, SameCountersForAnyThreadCount) {
+  for (const char* name : {"/cylinder.scene", "/snowman.scene"}) {
+    TEST_CONTEXT(name);
+    auto loaded = rt::load_scene_file(std::string(RAYTERM_SCENES_DIR) + name);
+    REQUIRE(std::holds_alternative<rt::Scene>(loaded));
+    const rt::Scene& scene = std::get<rt::Scene>(loaded);
+    rt::ViewRequest request;
+    request.view = rt::View::Outside;
+    rt::RenderSettings s;
+    s.columns = 33;
+    s.rows = 11;
+    s.samples_y = 2;
+    s.threads = 1;
+    rt::RenderStats one;
+    rt::render_view(scene, rt::Camera(scene.camera), s, request, nullptr, &one);
+    for (int threads : {2, 3, 4, 8}) {
+      TEST_CONTEXT("threads " + std::to_string(threads));
+      s.threads = threads;
+      for (int run = 0; run < 20; ++run) {
+        rt::RenderStats many;
+        rt::render_view(scene, rt::Camera(scene.camera), s, request, nullptr, &many);
+        const rt::TraceCounters& a = one.shading.shadow_trace;
+        const rt::TraceCounters& b = many.shading.shadow_trace;
+        CHECK(a.box_rejections == b.box_rejections);
+        CHECK(a.nodes_visited == b.nodes_visited);
+        CHECK(a.tests == b.tests);
+        CHECK(one.shading.shadow_rays == many.shading.shadow_rays);
+      }
+    }
+  }
+}
