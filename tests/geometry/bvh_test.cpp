@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -177,6 +179,23 @@ void check_structure(const Bvh& bvh, const std::vector<Aabb>& boxes) {
 TEST(Bvh, NodeIsFourAlignedCacheLines) {
   CHECK_EQ(sizeof(rt::BvhNode), std::size_t{256});
   CHECK_EQ(alignof(rt::BvhNode), std::size_t{64});
+}
+
+// The path the process chose is the one it says: the baseline under RAYTERM_LANES=base (the
+// geometry_base_lanes run of this suite), otherwise AVX2's exactly when the CPU has it, so
+// neither run can pass while the other path is the one that ran.
+TEST(Bvh, LanePathIsTheOneChosen) {
+  const char* lanes = std::getenv("RAYTERM_LANES");
+  if (lanes != nullptr && std::string_view(lanes) == "base") {
+    CHECK(!rt::bvh_detail::wide_lanes());
+    return;
+  }
+#if RAYTERM_WIDE_LANES
+  __builtin_cpu_init();
+  CHECK(rt::bvh_detail::wide_lanes() == (__builtin_cpu_supports("avx2") != 0));
+#else
+  CHECK(!rt::bvh_detail::wide_lanes());
+#endif
 }
 
 // The two node tests (bvh.h, BaseLanes and WideLanes) give every node the same mask and
