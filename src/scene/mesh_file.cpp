@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "scene/keywords.h"
+#include "scene/limits.h"
 #include "scene/obj_loader.h"
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
@@ -105,6 +106,7 @@ bool first_word_whole(std::string_view prefix) {
 }
 
 constexpr std::size_t kStlHeadBytes = 84;  // a binary STL's header and triangle count
+constexpr std::uint64_t kStlRecordBytes = 50;  // one triangle of a binary STL
 
 }  // namespace
 
@@ -131,6 +133,16 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   // pipe is held once. The bytes read are handed back first, so that a rewind comes back to
   // the first byte, and read again from there.
   if (more && !in.size() && !empty_stl && may_be_binary_stl(prefix)) {
+    // Not held when the first bytes already say enough: a foreign byte-order mark is refused,
+    // and a count over the triangle cap goes to the STL reader, which refuses it at its count
+    // (no text has such bytes 80-83: the last is 0, 1 or 2). Holding would read on to the end
+    // of the pipe, up to 2 GiB, first.
+    auto marked = skip_byte_order_mark(prefix, in.path());
+    if (auto* e = std::get_if<ParseError>(&marked)) return std::move(*e);
+    if (binary_stl_size(prefix) > kStlHeadBytes + kStlRecordBytes * std::uint64_t{kMaxTriangles}) {
+      in.put_back(std::move(prefix));
+      return SniffedFormat{FileFormat::Stl, 1};
+    }
     const std::size_t looked_at = prefix.size();
     in.put_back(std::exchange(prefix, std::string()));
     if (!in.hold()) return *in.error();

@@ -22,6 +22,7 @@
 #include "harness/test.h"
 #include "model_bytes.h"
 #include "scene/mesh_file.h"
+#include "scene/model_file.h"
 #include "scene/ply_loader.h"
 #include "scene/source_file.h"
 #include "scene/stl_loader.h"
@@ -435,6 +436,43 @@ TEST(StreamedText, BinaryStlPipeOverTheCapIsNotHeld) {
            "f:1:1: error: at byte 80: more than 32000000 triangles in one mesh, the most rayterm "
            "reads");
   CHECK(read <= 84 + rt::kReadChunkBytes);
+}
+
+// A bare-named pipe whose count bytes could make it a binary STL is held to be told apart,
+// but not when its first bytes already decide (found by review: a never-closing feeder was
+// read on to the 2 GiB cap, into a temporary file, before a refusal that main gave at once):
+// a count over the triangle cap is refused at its count, a foreign byte-order mark as such.
+TEST(StreamedText, BarePipeRefusedByItsFirstBytesIsNotHeld) {
+  std::string head(80, '\0');
+  model_bytes::put(head, std::uint32_t{40'000'000});
+  std::string utf16 = "\xFF\xFE";
+  for (const char c : std::string(100, 'a')) utf16 += std::string{c, '\0'};
+  struct Case {
+    std::string bytes, filler, message;
+  };
+  const Case cases[] = {
+      {head, std::string(4096, '\0'),
+       ":1:1: error: at byte 80: more than 32000000 triangles in one mesh, the most rayterm "
+       "reads"},
+      {utf16, std::string("a\0", 2), ""},
+  };
+  for (const Case& c : cases) {
+    const std::string path = temp_path("rayterm_bare_pipe");
+    REQUIRE(rt_test::make_fifo(path));
+    const pid_t pid = rt_test::feed_fifo(path, c.bytes, c.filler);
+    std::vector<ParseError> warnings;
+    const auto result = rt::load_scene_or_model(path, {}, &warnings);
+    rt_test::wait_for(pid);
+    std::filesystem::remove(path);
+    REQUIRE(std::holds_alternative<ParseError>(result));
+    const std::string message = std::get<ParseError>(result).to_string();
+    TEST_CONTEXT(message);
+    if (!c.message.empty()) {
+      CHECK(message.ends_with(c.message));
+    } else {
+      CHECK(message.find("UTF-16") != std::string::npos);
+    }
+  }
 }
 
 // A face's list of more corners than the triangle cap allows is refused at its count, before
