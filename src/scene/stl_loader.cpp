@@ -385,8 +385,12 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
   const std::size_t head_bytes = head.size();
   auto checked = stream_ascii(in, head, mark, file, false);
   if (std::holds_alternative<ParseError>(checked)) return checked;
-  std::string again;
-  if (!in.rewind() || in.read(again, head_bytes) != head_bytes || again != head) {
+  // A regular file starts again at its first byte, a held pipe where it was held (after the
+  // header's count bytes): only the head's bytes after that are read again and compared.
+  const bool rewound = in.rewind();
+  const std::size_t kept = std::min<std::uint64_t>(in.bytes_read(), head_bytes);
+  std::string again = head.substr(0, kept);
+  if (!rewound || in.read(again, head_bytes - kept) != head_bytes - kept || again != head) {
     if (in.error()) return *in.error();
     return ParseError{{file, 1, 1}, "the file changed while it was read"};
   }

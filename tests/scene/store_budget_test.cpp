@@ -250,3 +250,24 @@ TEST(StoreBudget, PipesGiveTheSameBytesEitherWay) {
     CHECK_EQ(results[0], results[1]);
   }
 }
+
+// An ASCII STL whose count bytes give a size under the file cap is held through a pipe as far
+// as that size; one shorter is then validated and read again from where the hold began (after
+// the header), not from its first byte: it loads as the same file does read once.
+TEST(StoreBudget, HeldAsciiStlPipeLoads) {
+  std::string text = "solid " + std::string(74, 'n') + "AAA\x01\n";
+  for (int k = 0; k < 3; ++k) {
+    text += "facet normal 0 0 1\nouter loop\nvertex 0 0 " + std::to_string(k) +
+            "\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  }
+  text += "endsolid\n";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rayterm_budget_held.stl").string();
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, text);
+  const std::string held = store_budget::load(path, kAlways, 5);
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  CHECK(!held.starts_with("error "));
+  CHECK_EQ(held, load_bytes("a.stl", text, kNever));
+}
