@@ -324,8 +324,10 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
     return name_index(model_.mesh.part_names, part_lookup_, name, words[0], part_);
   }
   if (keyword == "usemtl") return use_material(words);
+  // A material library gives materials and warnings, never an error: the validating pass
+  // leaves it unread, so that it is opened once (a FIFO gives its bytes once).
   if (keyword == "mtllib") {
-    material_library(words);
+    if (store_) material_library(words);
     return std::nullopt;
   }
   for (std::string_view ignored : kIgnored) {

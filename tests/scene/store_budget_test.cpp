@@ -271,3 +271,30 @@ TEST(StoreBudget, HeldAsciiStlPipeLoads) {
   CHECK(!held.starts_with("error "));
   CHECK_EQ(held, load_bytes("a.stl", text, kNever));
 }
+
+// The validating pass of an OBJ leaves its material files unread (they give materials and
+// warnings, never an error): a FIFO named by `mtllib` gives its bytes once, to the storing
+// pass. Read twice, the second open would wait for a writer for ever: an alarm ends the test.
+TEST(StoreBudget, MaterialFileReadOnce) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rayterm_budget_mtl";
+  std::filesystem::create_directories(dir);
+  const std::string obj = (dir / "a.obj").string(), mtl = (dir / "m.mtl").string();
+  std::ofstream(obj, std::ios::binary) << "mtllib m.mtl\nusemtl x\n" + obj_grid(3, "");
+  REQUIRE(rt_test::make_fifo(mtl));
+  const pid_t pid = rt_test::feed_fifo(mtl, "newmtl x\nKd 1 0 0\n");
+  rt::ReadLimits limits = rt::read_limits(obj);
+  limits.store_budget_bytes = kAlways;
+  auto opened = rt::SourceStream::open(obj, "file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  ::alarm(30);
+  auto model = rt::load_obj(std::get<rt::SourceStream>(opened), obj);
+  ::alarm(0);
+  rt_test::wait_for(pid);
+  std::filesystem::remove_all(dir);
+  REQUIRE(std::holds_alternative<rt::ObjModel>(model));
+  const rt::ObjModel& m = std::get<rt::ObjModel>(model);
+  REQUIRE(m.materials.size() == 2);
+  REQUIRE(m.materials[1].has_value());
+  CHECK(m.materials[1]->kd.has_value() && m.materials[1]->kd->x == 1.0);
+  CHECK(m.warnings.empty());
+}
