@@ -293,6 +293,14 @@ bool SourceStream::hold(std::uint64_t most) {
 }
 
 bool SourceStream::count(const char* bytes, std::size_t n) {
+  // A mark left out of the count on the first pass is left out again.
+  constexpr std::string_view kMark = "\xEF\xBB\xBF";
+  while (mark_uncounted_ > 0 && n > 0 && *bytes == kMark[kMark.size() - mark_uncounted_]) {
+    ++bytes;
+    --n;
+    --mark_uncounted_;
+  }
+  if (n > 0) mark_uncounted_ = 0;
   LineCounter lines{line_, line_length_};
   const LineCounter::Result counted = lines.add(bytes, n, line_bytes_, limits_.max_lines);
   line_ = lines.line;
@@ -358,6 +366,8 @@ bool SourceStream::rewind() {
   line_ = 1;
   line_length_ = 0;
   ended_ = false;
+  // Lines counted once the reader knew the file was text were counted after its mark.
+  mark_uncounted_ = limits_.lines_later && line_bytes_ > 0 ? 3 : 0;
   return true;
 }
 

@@ -201,6 +201,9 @@ class SourceStream {
   int line_ = 1;                 // the line structure read so far, for the line cap
   std::size_t line_length_ = 0;  // bytes of the open line
   bool ended_ = false;
+  // Bytes of a UTF-8 mark at the first byte still to be left out of the line count: after a
+  // rewind, a file whose lines were counted from after its mark (ReadLimits::lines_later).
+  std::size_t mark_uncounted_ = 0;
   std::string pending_;         // bytes handed back by put_back, served first,
   std::size_t pending_at_ = 0;  // from here on (not erased piece by piece: that is quadratic)
   std::size_t pending_newlines_ = 0;  // newlines handed back, served before pending_
