@@ -952,15 +952,10 @@ std::uint64_t fixed_data_bytes(const Header& h) {
   return total;
 }
 
-// A file to be validated before it is stored, told after its header: a pipe or a device is
-// held whole from its first byte (the bytes read so far handed back), to be read again.
-// `validate_first` tells the caller to read it again, validating; the error returned then is
-// a placeholder, or the reading's own.
-ParseError read_again(SourceStream& in, std::string& read, std::size_t mark, bool& validate_first) {
-  if (!in.size()) {
-    in.put_back(std::string("\xEF\xBB\xBF", mark) + read);
-    if (!in.hold()) return *in.error();
-  }
+// A regular file to be validated before it is stored, told after its header (a pipe or a
+// device is read once, stream_body). `validate_first` tells the caller to read it again,
+// validating; the error returned then is a placeholder.
+ParseError read_again(SourceStream& in, bool& validate_first) {
   validate_first = true;
   return ParseError{{in.path(), 1, 1}, "read again, validating first"};
 }
@@ -979,9 +974,10 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   if (mode == PlyMode::Auto) pass = unvalidated_pass(h, in.store_budget());
   if (!in.size()) {
     if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
-    if (!pass) return read_again(in, read, mark, validate_first);
-    // A pipe is not read again once its data is read: its storing pass never gives up.
-    pass->triangle_budget = UINT64_MAX;
+    // A pipe or a device is read once, stored as it comes (never held whole to be validated
+    // first: its text after the data is not read, its lines are capped as they come), so its
+    // storing pass never gives up.
+    pass = pass_for(PlyMode::Store, h);
   }
   if (!in.size() && h.format != PlyFormat::Ascii) {
     const std::uint64_t data_read = read.size() - std::min(read.size(), start);
@@ -993,7 +989,7 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   const std::optional<std::uint64_t> size =
       data_bytes ? std::optional<std::uint64_t>(start + *data_bytes) : std::nullopt;
   if (auto err = check_header(h, start, size, file_name)) return *err;
-  if (!pass) return read_again(in, read, mark, validate_first);
+  if (!pass) return read_again(in, validate_first);
   if (pass->store) in.storing();
   bool gave_up = false;
   std::variant<MeshData, ParseError> mesh;

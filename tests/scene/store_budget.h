@@ -60,11 +60,13 @@ std::string dump(const std::variant<T, rt::ParseError>& result) {
 
 // The file at `path` (its format by its name, else by its bytes, as `rayterm FILE` tells it),
 // read in chunks of `chunk` bytes under `budget`; `stores`, when given, counts the storing
-// passes begun (ReadLimits::on_store).
+// passes begun (ReadLimits::on_store); `max_bytes` is the file cap (ReadLimits::max_bytes).
 inline std::string load(const std::string& path, std::uint64_t budget,
-                        std::size_t chunk = rt::kReadChunkBytes, int* stores = nullptr) {
+                        std::size_t chunk = rt::kReadChunkBytes, int* stores = nullptr,
+                        std::uint64_t max_bytes = rt::kMaxFileBytes) {
   rt::ReadLimits limits = rt::read_limits(path);
   limits.store_budget_bytes = budget;
+  limits.max_bytes = max_bytes;
   limits.chunk_bytes = chunk;
   if (stores) limits.on_store = [stores] { ++*stores; };
   auto opened = rt::SourceStream::open(path, "file", limits);

@@ -230,7 +230,8 @@ TEST(StoreBudget, FileChangedBetweenThePasses) {
 }
 
 // Through a FIFO, a file validated first (held whole, then read as a file of that size) gives
-// the same bytes as one read once, unheld where its format allows.
+// the same bytes as one read once, unheld where its format allows (ASCII STL, NFF and PLY
+// pipes are always read once).
 TEST(StoreBudget, PipesGiveTheSameBytesEitherWay) {
   std::vector<Case> cases = refused_at_the_end();
   for (const Case& c : accepted()) cases.push_back(c);
@@ -314,4 +315,27 @@ TEST(StoreBudget, MarkLeftOutOfTheLineCapAfterARewind) {
   const std::string direct = load_bytes("a.ply", bytes, kNever, chunk);
   CHECK(!direct.starts_with("error "));
   CHECK_EQ(load_bytes("a.ply", bytes, kAlways, chunk), direct);
+}
+
+// A PLY through a pipe is read once, stored as it comes, as ASCII STL and NFF pipes are: its
+// text after the data is not read (here endless), and its lines are capped as they come (a
+// pipe of zeros after the header), both long before the file cap.
+TEST(StoreBudget, PlyPipesReadOnce) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rayterm_budget_once.ply").string();
+  const std::string valid = kPlyAscii + "3 0 1 2\n4 0 1 2 3\n";
+  const std::uint64_t cap = std::uint64_t{8} << 20;
+  REQUIRE(rt_test::make_fifo(path));
+  pid_t pid = rt_test::feed_fifo(path, valid, "junk after the data\n");
+  const std::string trailed = store_budget::load(path, kAlways, 5, nullptr, cap);
+  rt_test::wait_for(pid);
+  CHECK_EQ(trailed, load_bytes("a.ply", valid, kNever));
+  REQUIRE(rt_test::make_fifo(path));
+  pid = rt_test::feed_fifo(path, kPlyAscii.substr(0, kPlyAscii.find("0 0 0")),
+                           std::string(4096, '\0'));
+  const std::string zeros = store_budget::load(path, kAlways, rt::kReadChunkBytes, nullptr, cap);
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  CHECK(zeros.find(":10:1: error: cannot read file: line 10 is longer than 1 MiB") !=
+        std::string::npos);
 }
