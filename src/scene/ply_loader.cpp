@@ -894,10 +894,32 @@ std::uint64_t vertex_count(const Header& h) {
   return 0;
 }
 
+// What one vertex stores: its position, and a normal and a colour when the vertex element
+// has their three properties (as PlyMesh::vertices finds them).
+std::uint64_t vertex_bytes(const Header& h) {
+  std::uint64_t bytes = sizeof(Point3);
+  for (const Element& e : h.elements) {
+    if (e.name != "vertex") continue;
+    const auto has = [&e](const std::string_view (&names)[3]) {
+      return find_property(e, names[0], false) >= 0 && find_property(e, names[1], false) >= 0 &&
+             find_property(e, names[2], false) >= 0;
+    };
+    constexpr std::string_view kNormal[] = {"nx", "ny", "nz"};
+    if (has(kNormal)) bytes += sizeof(Vec3);
+    for (const auto& names : kColorNames) {
+      if (!has(names)) continue;
+      bytes += sizeof(Color);
+      break;
+    }
+    break;
+  }
+  return bytes;
+}
+
 // The storing pass a file may make before it is validated, when its header's counts fit the
 // budget; nullopt when they do not (it is validated first).
 std::optional<PlyPass> unvalidated_pass(const Header& h, std::uint64_t budget) {
-  constexpr std::uint64_t kVertexBytes = sizeof(Point3) + sizeof(Vec3) + sizeof(Color);
+  const std::uint64_t kVertexBytes = vertex_bytes(h);
   const std::uint64_t vertices = vertex_count(h);
   if (vertices > budget / kVertexBytes) return std::nullopt;
   const std::uint64_t triangles = (budget - vertices * kVertexBytes) / sizeof(MeshTriangle);

@@ -192,9 +192,9 @@ TEST(StoreBudget, PlyStoringPassGivesUpPastTheBudget) {
       "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 2 0\n-1 1 0\n";
-  // Room for the 6 vertices (72 bytes each at most) and two triangles, one for each face the
-  // header counts (one or two below): the hexagon makes four.
-  const std::uint64_t budget = 6 * 72 + 2 * 32;
+  // Room for the 6 vertices (24 bytes each: positions only) and two triangles, one for each
+  // face the header counts (one or two below): the hexagon makes four.
+  const std::uint64_t budget = 6 * 24 + 2 * 32;
   int stores = 0;
   const std::string hexagon = head + "6 0 1 2 3 4 5\n";
   const std::string loaded = load_bytes("a.ply", hexagon, budget, rt::kReadChunkBytes, &stores);
@@ -338,4 +338,16 @@ TEST(StoreBudget, PlyPipesReadOnce) {
   std::filesystem::remove(path);
   CHECK(zeros.find(":10:1: error: cannot read file: line 10 is longer than 1 MiB") !=
         std::string::npos);
+}
+
+// A vertex stores a normal and a colour only when it has them: a quad PLY of positions whose
+// quads fit the budget is stored at once, its storing pass not given up (with room counted for
+// a normal and a colour too, 72 bytes a vertex, it gave up and was read three times).
+TEST(StoreBudget, PlyVertexRoomByItsProperties) {
+  const std::string quad = kPlyAscii + "4 0 1 2 3\n4 0 1 2 3\n";
+  const std::uint64_t budget = 4 * 72 + 2 * 32;  // two triangles, not four, after 72 bytes
+  int stores = 0;
+  const std::string loaded = load_bytes("a.ply", quad, budget, rt::kReadChunkBytes, &stores);
+  CHECK_EQ(loaded, load_bytes("a.ply", quad, kNever));
+  CHECK_EQ(stores, 1);
 }
