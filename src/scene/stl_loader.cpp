@@ -371,10 +371,10 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
   return mesh;
 }
 
-// A facet of ASCII STL takes at least 93 bytes ("facet normal 0 0 0 outer loop", three
+// A facet of ASCII STL takes at least 86 bytes ("facet normal 0 0 0", "outer loop", three
 // "vertex 0 0 0", "endloop endfacet", one blank or newline between words) and stores
 // three positions and a triangle.
-constexpr std::uint64_t kLeastFacetBytes = 93;
+constexpr std::uint64_t kLeastFacetBytes = 86;
 
 // stream_ascii, validating first a regular file whose size lets it store more than the budget:
 // read once storing nothing, then again from its first byte. A pipe is read once.

@@ -351,3 +351,22 @@ TEST(StoreBudget, PlyVertexRoomByItsProperties) {
   CHECK_EQ(loaded, load_bytes("a.ply", quad, kNever));
   CHECK_EQ(stores, 1);
 }
+
+// The shortest facet of ASCII STL is 86 bytes (one newline between words): a file of such
+// facets whose size lets it store more than the budget is validated first, and refused at its
+// end without a storing pass.
+TEST(StoreBudget, ShortestAsciiFacetsValidated) {
+  std::string text = "solid s\n";
+  for (int k = 0; k < 20; ++k) {
+    text += "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+            "endloop\nendfacet\n";
+  }
+  text += "facet normal 0 0 y\n";
+  // What the file could store at 93 bytes a facet: 104 bytes a triangle (three positions and
+  // the triangle).
+  const std::uint64_t budget = text.size() / 93 * 104;
+  int stores = 0;
+  const std::string refused = load_bytes("a.stl", text, budget, rt::kReadChunkBytes, &stores);
+  CHECK(refused.find("bad number 'y'") != std::string::npos);
+  CHECK_EQ(stores, 0);
+}
