@@ -315,9 +315,10 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
 // An NFF file on a mesh line: a group (the line's name, material and transform) of the
 // file's spheres, cones and polygon mesh, with the file's materials (its default one is the
 // line's). The file's view, lights and background are the scene's business: one warning.
-std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, LineBlocks& blocks,
-                                        const std::string& path) {
-  auto parsed = parse_nff(blocks, path);
+// It is read by load_nff, validated first when it could store more than the budget.
+std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
+                                        int first_line, const std::string& path) {
+  auto parsed = load_nff(in, first_line, path);
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
   NffScene& nff = std::get<NffScene>(parsed);
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
@@ -385,9 +386,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (auto* e = std::get_if<ParseError>(&found)) return s.error(file, e->message);
   const SniffedFormat format = std::get<SniffedFormat>(found);
   if (format.format == FileFormat::Nff) {
-    LineBlocks blocks(in, LineBlocks::Joins::None, format.first_line);
-    std::optional<ParseError> e = add_nff_group(b, s, blocks, path.string());
-    return e && blocks.error() ? s.error(file, e->message) : e;
+    std::optional<ParseError> e = add_nff_group(b, s, in, format.first_line, path.string());
+    return e && in.error() ? s.error(file, e->message) : e;
   }
   auto loaded = load_mesh_stream(in, *format.format, path.string(), &read_failed);
   if (auto* e = std::get_if<ParseError>(&loaded))

@@ -16,6 +16,7 @@
 #include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/obj_loader.h"
+#include "scene/parser.h"
 #include "scene/source_file.h"
 
 namespace {
@@ -369,4 +370,31 @@ TEST(StoreBudget, ShortestAsciiFacetsValidated) {
   const std::string refused = load_bytes("a.stl", text, budget, rt::kReadChunkBytes, &stores);
   CHECK(refused.find("bad number 'y'") != std::string::npos);
   CHECK_EQ(stores, 0);
+}
+
+// An NFF on a scene's `mesh file` line is read as `rayterm FILE` reads it: one that could store
+// more than the budget (by its size) is validated first, so its reading starts again from its
+// first byte, as the progress it reports shows.
+TEST(StoreBudget, SceneNffMeshValidated) {
+  const std::string pad(90, '0');
+  std::string nff;
+  while (nff.size() * 10 <= rt::kStoreBudgetBytes) {
+    nff += "p 3\n0." + pad + " 0 0\n1." + pad + " 0 0\n0 1." + pad + " 0\n";
+  }
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rayterm_budget_scene.nff").string();
+  std::ofstream(path, std::ios::binary) << nff;
+  bool restarted = false;
+  std::uint64_t last = 0;
+  const rt::ProgressFor progress = [&](const std::string&) {
+    return [&](std::uint64_t done, std::uint64_t) {
+      restarted = restarted || done < last;
+      last = done;
+    };
+  };
+  std::vector<rt::ParseError> warnings;
+  const auto scene = rt::parse_scene("mesh file " + path + "\n", "s.scene", &warnings, progress);
+  std::filesystem::remove(path);
+  CHECK(std::holds_alternative<rt::Scene>(scene));
+  CHECK(restarted);
 }
