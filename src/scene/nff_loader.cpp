@@ -248,7 +248,8 @@ Result NffReader::light(const TokenLine& line) {
   light.kind = LightKind::Point;
   light.position = {n[0], n[1], n[2]};
   light.color = {n[3], n[4], n[5]};
-  lights_.push_back(light);
+  // The validating pass stores nothing: a light gives no error after its numbers.
+  if (store_) lights_.push_back(light);
   return std::nullopt;
 }
 
@@ -260,6 +261,8 @@ Result NffReader::material(const TokenLine& line) {
     warn_once("transmission", line, line.tokens[7],
               "transmission (T) and the index of refraction are not rendered");
   }
+  // The validating pass stores nothing: what follows takes the default material there.
+  if (!store_) return std::nullopt;
   Material m;
   m.name = "f" + std::to_string(out_.scene.materials.size());
   m.color = {n[0], n[1], n[2]};

@@ -97,6 +97,8 @@ std::vector<Case> refused_at_the_end() {
        "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
        "vertex 0 1 y\n"},
       {"NFF, a bad line after polygons", "a.nff", "p 3\n0 0 0\n1 0 0\n0 1 0\np 3\n0 0 0\n1 0 0\n"},
+      {"NFF, a bad line after lights and materials", "a.nff",
+       "l 0 0 0\nl 1 1 1 0.5 0.5 0.5\nf 1 0 0 1 0 0 0 1\ns 0 0 0 1\nf 0 1 0 1 0 0 0 1\nx 1 2\n"},
       {"OBJ, a concave face over the cap", "a.obj",
        [] {
          // A comb: every other corner dips in, so the outline is not convex.
@@ -121,6 +123,8 @@ std::vector<Case> accepted() {
        "3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n"},
       {"binary STL", "a.stl", binary_stl(40, false)},
       {"NFF", "a.nff", "s 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n"},
+      {"NFF with lights and materials", "a.nff",
+       "l 0 0 0\nf 1 0 0 1 0 0 0 1\ns 0 0 0 1\nf 0 1 0 1 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n"},
   };
 }
 
