@@ -78,7 +78,9 @@ inline std::string load(const std::string& path, std::uint64_t budget,
   return dump(rt::load_mesh_stream(in, *std::get<rt::SniffedFormat>(found).format, path));
 }
 
-// `bytes` written to a temporary file `name` and loaded as above.
+// `bytes` written to a temporary file `name` and loaded as above. The temporary folder is the
+// test run's own (the harness's main makes one and points TMPDIR at it), so concurrent runs
+// never share a name; the name stays fixed so that two loads' messages compare equal.
 inline std::string load_bytes(const std::string& name, const std::string& bytes,
                               std::uint64_t budget, std::size_t chunk = rt::kReadChunkBytes,
                               int* stores = nullptr) {
