@@ -34,6 +34,7 @@
 #include "scene/model_file.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
+#include "scene/stl_loader.h"
 
 namespace {
 
@@ -260,6 +261,17 @@ std::string as_from_pipe(const std::string& expected) {
   return expected.substr(0, at - digits) + "more" + rest;
 }
 
+// A bare-named pipe whose count bytes pass the triangle cap is refused at its count, as an
+// STL, before it is held (format_from_stream: holding would read on up to 2 GiB); its regular
+// file is told apart by its size instead, so the two messages differ by design.
+bool refused_at_its_count_from_a_pipe(std::string_view bytes) {
+  if (bytes.size() < 84) return false;
+  const std::string_view head = bytes.substr(0, 84);
+  if (!rt::may_be_binary_stl(head)) return false;
+  if (std::holds_alternative<rt::ParseError>(rt::skip_byte_order_mark(head, "f"))) return false;
+  return rt::binary_stl_size(head) > 84 + 50 * std::uint64_t{rt::kMaxTriangles};
+}
+
 // A mismatch: both descriptions, then abort.
 void check_same(const std::string& got, const std::string& expected, const char* how) {
   if (got == expected) return;
@@ -335,7 +347,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rt::ReadTuning tuning(chunk, hold);
     const std::string got = loaded(path);
     if (pipe_end >= 0 && got != expected) {
-      check_same(got, as_from_pipe(expected), "the pipe's scene");
+      const std::string from_pipe =
+          bare && refused_at_its_count_from_a_pipe(bytes)
+              ? "error " + path + ":1:1: error: at byte 80: " +
+                    rt::too_many_triangles_message("in one mesh")
+              : as_from_pipe(expected);
+      check_same(got, from_pipe, "the pipe's scene");
     } else {
       check_same(got, expected, "the chunked scene");
     }
