@@ -482,17 +482,26 @@ std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
   // a position, a triangle and its material.
   constexpr std::uint64_t kStoredPerByte = 10;
   const std::uint64_t most = in.size().value_or(0);
-  if (in.size() &&
+  // A pipe or a device has no size to tell: every one is validated as it is read (tee keeps
+  // the bytes read, the pass stops at its first error), then stored from the bytes kept. The
+  // same parser makes the messages the same by construction; the cost is a second parse.
+  const bool teed = !in.size();
+  if (teed ||
       in.must_validate(most > UINT64_MAX / kStoredPerByte ? UINT64_MAX : most * kStoredPerByte)) {
+    if (!in.tee()) return *in.error();
     LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
     auto checked = NffReader(blocks, file_name, false).read();
-    if (std::holds_alternative<ParseError>(checked)) return checked;
-    // Read again from the first byte: the blank lines a format sniff dropped come back.
+    if (std::holds_alternative<ParseError>(checked)) {
+      in.end_tee();
+      return checked;
+    }
+    // Read again from the first byte (the blank lines a format sniff dropped come back), or a
+    // teed pipe from where its tee began.
     if (!in.rewind()) {
       if (in.error()) return *in.error();
       return ParseError{{file_name, 1, 1}, "cannot read " + in.what() + " twice"};
     }
-    first_line = 1;
+    if (!teed) first_line = 1;
   }
   in.storing();
   LineBlocks blocks(in, LineBlocks::Joins::None, first_line);

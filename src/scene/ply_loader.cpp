@@ -975,33 +975,78 @@ std::uint64_t fixed_data_bytes(const Header& h) {
 }
 
 // A regular file to be validated before it is stored, told after its header (a pipe or a
-// device is read once, stream_body). `validate_first` tells the caller to read it again,
+// device is validated as it is read, tee_data). `validate_first` tells the caller to read it again,
 // validating; the error returned then is a placeholder.
 ParseError read_again(SourceStream& in, bool& validate_first) {
   validate_first = true;
   return ParseError{{in.path(), 1, 1}, "read again, validating first"};
 }
 
+// One pass over the data of a PLY file whose header is read, as `pass` says: ASCII a block
+// of lines at a time, binary a chunk at a time (bytes after the data are not read: parse_ply
+// ignores them too).
+std::variant<MeshData, ParseError> data_pass(SourceStream& in, std::string read, const Header& h,
+                                             std::size_t start, int line,
+                                             std::optional<std::uint64_t> data_bytes,
+                                             const std::string& file_name, const PlyPass& pass,
+                                             bool* gave_up) {
+  if (pass.store) in.storing();
+  if (h.format == PlyFormat::Ascii)
+    return stream_text(in, read, start, line, h, data_bytes, file_name, pass, gave_up);
+  DataReader data(in, std::move(read), start, h.format, file_name);
+  auto mesh = read_body(h, data, data_bytes, file_name, pass, gave_up);
+  if (in.error()) return *in.error();
+  return mesh;
+}
+
+// The data of a pipe or a device whose counts pass the store budget: validated as it is read
+// (SourceStream::tee keeps the bytes the pass reads, and no more), so that an error is
+// reported at once with nothing stored, then stored from the bytes kept and the rest of the
+// pipe. It cannot be read from its first byte again, so both passes start after the header.
+std::variant<MeshData, ParseError> tee_data(SourceStream& in, const std::string& read,
+                                            const Header& h, std::size_t start, int line,
+                                            std::optional<std::uint64_t> data_bytes,
+                                            const std::string& file_name) {
+  // The lines read so far are counted before the tee begins, so that its rewind comes back
+  // to them counted.
+  if (h.format == PlyFormat::Ascii && !in.count_lines(read)) return *in.error();
+  if (!in.tee()) return *in.error();
+  auto checked = data_pass(in, read, h, start, line, data_bytes, file_name,
+                           pass_for(PlyMode::Validate, h), nullptr);
+  if (std::holds_alternative<ParseError>(checked)) {
+    in.end_tee();
+    return checked;
+  }
+  if (!in.rewind()) {
+    return in.error() ? *in.error()
+                      : ParseError{{file_name, 1, 1}, "cannot read " + in.what() + " twice"};
+  }
+  return data_pass(in, read, h, start, line, data_bytes, file_name, pass_for(PlyMode::Store, h),
+                   nullptr);
+}
+
 // The data of a PLY file whose header is read (`read` holds the bytes so far, after a
 // byte-order mark of `mark` bytes; the data starts at `start`). Binary data from a pipe or a
 // device is held first, as far as check_header checks a file's size and one byte more: one
 // that ends there is refused before room is made, as a regular file is. In PlyMode::Auto, a
-// file whose counts pass the store budget, or a regular file whose storing pass gives up, sets
-// `validate_first`: the caller reads it again (read_again), validating first.
+// regular file whose counts pass the store budget, or whose storing pass gives up, sets
+// `validate_first`: the caller reads it again (read_again), validating first. A pipe or a
+// device whose counts pass it is validated as it is read (tee_data).
 std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
                                                std::size_t start, int line, std::size_t mark,
                                                const std::string& file_name, PlyMode mode,
                                                bool& validate_first) {
   std::optional<PlyPass> pass = pass_for(mode, h);
   if (mode == PlyMode::Auto) pass = unvalidated_pass(h, in.store_budget());
-  if (!in.size()) {
+  const bool pipe = !in.size();
+  if (pipe) {
     if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
-    // A pipe or a device is read once, stored as it comes (never held whole to be validated
-    // first: its text after the data is not read, its lines are capped as they come), so its
-    // storing pass never gives up.
-    pass = pass_for(PlyMode::Store, h);
+    // A pipe whose counts fit is stored as it comes, never giving up: it cannot be read from
+    // its first byte again (its text after the data is not read, its lines are capped as they
+    // come).
+    if (pass) pass->triangle_budget = UINT64_MAX;
   }
-  if (!in.size() && h.format != PlyFormat::Ascii) {
+  if (pipe && h.format != PlyFormat::Ascii) {
     const std::uint64_t data_read = read.size() - std::min(read.size(), start);
     const std::uint64_t most = fixed_data_bytes(h);
     if (!in.hold(most - std::min(most, data_read))) return *in.error();
@@ -1011,18 +1056,11 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   const std::optional<std::uint64_t> size =
       data_bytes ? std::optional<std::uint64_t>(start + *data_bytes) : std::nullopt;
   if (auto err = check_header(h, start, size, file_name)) return *err;
+  if (!pass && pipe) return tee_data(in, read, h, start, line, data_bytes, file_name);
   if (!pass) return read_again(in, validate_first);
-  if (pass->store) in.storing();
   bool gave_up = false;
-  std::variant<MeshData, ParseError> mesh;
-  if (h.format == PlyFormat::Ascii) {
-    mesh = stream_text(in, read, start, line, h, data_bytes, file_name, *pass, &gave_up);
-  } else {
-    // Bytes after the data are not read: parse_ply ignores them too.
-    DataReader data(in, std::move(read), start, h.format, file_name);
-    mesh = read_body(h, data, data_bytes, file_name, *pass, &gave_up);
-    if (in.error()) return *in.error();
-  }
+  auto mesh = data_pass(in, std::move(read), h, start, line, data_bytes, file_name, *pass,
+                        &gave_up);
   if (gave_up) validate_first = true;
   return mesh;
 }

@@ -206,7 +206,55 @@ std::size_t SourceStream::fetch(char* out, std::size_t want) {
     }
     spill_served_ = true;
   }
-  return source_ended_ ? 0 : read_source(out, want);
+  if (source_ended_) return 0;
+  const std::size_t k = read_source(out, want);
+  if (!teeing_ || error_) return k;
+  // Teed: what the source gives is kept; its end is its size, for a rewind.
+  if (k == 0) {
+    source_ended_ = true;
+    teed_size_ = done_;
+    return 0;
+  }
+  return keep(out, k) ? k : 0;
+}
+
+bool SourceStream::keep(const char* bytes, std::size_t n) {
+  // The temporary file was read to its end (or only written): the new bytes go after it.
+  errno = 0;
+  if (spill_ && std::fseek(spill_.get(), 0, SEEK_END) != 0) {
+    error_ = fail("cannot read", "cannot hold the pipe in a temporary file: " +
+                                     std::error_code(errno, std::generic_category()).message());
+    return false;
+  }
+  if (!store(std::string_view(bytes, n))) return false;
+  // Kept as served: the reading goes on from the source.
+  held_at_ = held_.size();
+  spill_served_ = true;
+  return true;
+}
+
+bool SourceStream::tee() {
+  if (error_) return false;
+  if (size_) return true;
+  if (!holding_) {
+    holding_ = true;
+    hold_start_ = {done_, line_, line_length_, pending_.substr(pending_at_), pending_newlines_};
+  }
+  teeing_ = true;
+  return true;
+}
+
+void SourceStream::end_tee() {
+  if (!teeing_) return;
+  teeing_ = false;
+  teed_size_.reset();
+  // The bytes kept go at once when all are served (as they are once the teed pass read on
+  // past them), else as they are (a rewind is refused either way: size_ stays unknown).
+  if (held_at_ == held_.size() && (!spill_ || spill_served_)) {
+    held_ = std::string();
+    held_at_ = 0;
+    spill_.reset();
+  }
 }
 
 std::size_t SourceStream::read_source(char* out, std::size_t want) {
@@ -351,7 +399,15 @@ bool SourceStream::rewind_held() {
 }
 
 bool SourceStream::rewind() {
-  if (!size_ || error_) return false;
+  if (error_) return false;
+  if (teeing_) {
+    // Back to where tee() began; the source, if it did not end, is read on after the bytes
+    // kept, no longer kept.
+    teeing_ = false;
+    size_ = teed_size_;
+    return rewind_held();
+  }
+  if (!size_) return false;
   if (holding_) return rewind_held();
   errno = 0;
   if (std::fseek(file_.get(), 0, SEEK_SET) != 0) {

@@ -147,7 +147,7 @@ class SourceStream {
   bool count_lines(std::string_view read);
   // Back to the first byte of a regular file, for a second pass over it (a count, then the
   // parse): the caps and the progress start again. For a pipe or a device held whole, back
-  // to where hold() began (see there). False for a pipe
+  // to where hold() began (see there); for one teed, to where tee() began. False for a pipe
   // or a device not held (nothing done), after an error, or when the system cannot seek
   // (then error() says why).
   bool rewind();
@@ -162,6 +162,18 @@ class SourceStream {
   // error()): a cap passed, the system's reason, or no temporary file ("cannot hold the pipe in a
   // temporary file: REASON").
   bool hold(std::uint64_t most = UINT64_MAX);
+  // Makes a pipe or a device readable again from where the reading stands, without reading
+  // ahead: from here on every byte read from the source is kept as hold() keeps them (memory,
+  // then the temporary file), as it is handed out. A validating pass then reads the live pipe
+  // and stops where its parser stops (an error is reported at once, the pipe not read
+  // further), and rewind() comes back here, the bytes kept served first, then the source's
+  // from where the pass stopped. Continues a hold() that stopped short of the end (rewind()
+  // then comes back to where that hold began). Nothing is done for a regular file or a pipe
+  // held whole (rewind() works already). False after an error.
+  bool tee();
+  // Stops keeping the bytes read (a validating pass that failed reads no more that it needs
+  // again): the bytes kept go once served, and rewind() is refused from then on.
+  void end_tee();
   // Hands back bytes read from this stream (a prefix looked at to tell the format): the next
   // reads serve them first, before reading on. They are not counted or checked again.
   void put_back(std::string bytes);
@@ -187,6 +199,8 @@ class SourceStream {
   std::size_t read_source(char* out, std::size_t want);
   // Adds `bytes` to the held ones, spilling to a temporary file past the memory threshold.
   bool store(std::string_view bytes);
+  // tee(): keeps `n` bytes just read from the source after the held ones, as served.
+  bool keep(const char* bytes, std::size_t n);
   bool rewind_held();
 
   std::unique_ptr<std::FILE, Closer> file_;
@@ -216,6 +230,8 @@ class SourceStream {
   bool holding_ = false;       // hold() was called
   bool filling_ = false;       // hold() is reading ahead: fetch reads the source
   bool source_ended_ = false;  // the source has no byte past the held ones
+  bool teeing_ = false;        // tee() keeps what fetch reads from the source
+  std::optional<std::uint64_t> teed_size_;  // the source's size, when it ended while teed
   // Where the reading stood when hold() began, to come back to on rewind().
   struct HoldStart {
     std::uint64_t done = 0;

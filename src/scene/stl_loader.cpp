@@ -359,6 +359,8 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
   BlockWords words(blocks, 1, BlockWords::Nul::Stops);
   if (store) in.storing();
   auto mesh = AsciiStl(words, file, store).run();
+  // A validating pass that failed is not read again: a teed pipe keeps no more of its bytes.
+  if (!store && (std::holds_alternative<ParseError>(mesh) || words.saw_nul())) in.end_tee();
   words.drain();
   if (blocks.error()) return *blocks.error();
   if (words.saw_nul()) {
@@ -377,16 +379,24 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
 constexpr std::uint64_t kLeastFacetBytes = 86;
 
 // stream_ascii, validating first a regular file whose size lets it store more than the budget:
-// read once storing nothing, then again from its first byte. A pipe is read once.
+// read once storing nothing, then again from its first byte. A pipe or a device has no size
+// to tell: every one is validated as it is read (SourceStream::tee keeps its bytes), then
+// stored from the bytes kept. Validating by the same parser is what makes the messages the
+// same by construction; a storing pass that turned into a validating one at the budget would
+// save the second parse, but not the holding, and would be a third way through the parser.
 std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::string head,
                                                         std::size_t mark, const std::string& file) {
   const std::uint64_t most = in.size().value_or(0) / kLeastFacetBytes * kStoredBytesPerTriangle;
-  if (!in.size() || !in.must_validate(most)) return stream_ascii(in, std::move(head), mark, file);
+  if (in.size() && !in.must_validate(most)) return stream_ascii(in, std::move(head), mark, file);
+  // The head's lines are counted before the tee begins, so that its rewind comes back to them
+  // counted.
+  if (!in.size() && (!in.count_lines(head) || !in.tee())) return *in.error();
   const std::size_t head_bytes = head.size();
   auto checked = stream_ascii(in, head, mark, file, false);
   if (std::holds_alternative<ParseError>(checked)) return checked;
   // A regular file starts again at its first byte, a held pipe where it was held (after the
-  // header's count bytes): only the head's bytes after that are read again and compared.
+  // header's count bytes), a teed one after the head: only the head's bytes after that are read
+  // again and compared.
   const bool rewound = in.rewind();
   const std::size_t kept = std::min<std::uint64_t>(in.bytes_read(), head_bytes);
   std::string again = head.substr(0, kept);
