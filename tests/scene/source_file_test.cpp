@@ -198,6 +198,82 @@ TEST(SourceFile, HeldPipe) {
   }
 }
 
+// A pipe teed (SourceStream::tee) keeps only what it reads after the tee began: a pass that
+// stops early leaves the rest of the pipe unread, and a rewind serves the bytes kept (from
+// memory or, past the threshold, the temporary file), then the pipe from where the pass
+// stopped; its size is known only when the pass read to the end. At every chunk size.
+TEST(SourceFile, TeedPipe) {
+  const std::string bytes = "ab\ncdefgh\nij";
+  for (const std::size_t memory : {std::size_t{0}, std::size_t{3}, rt::kHoldMemoryBytes}) {
+    for (std::size_t chunk = 1; chunk <= bytes.size() + 1; ++chunk) {
+      TEST_CONTEXT("chunks of " << chunk << ", " << memory << " bytes in memory");
+      rt::ReadLimits limits;
+      limits.chunk_bytes = chunk;
+      limits.hold_memory_bytes = memory;
+      // Two bytes read, two handed back: the tee begins with them waiting to be served.
+      const auto early = [](rt::SourceStream& in) {
+        std::string out;
+        in.read(out, 4);
+        in.put_back(out.substr(2));
+        out.resize(2);
+        if (!in.tee()) return out;
+        std::string pass;
+        in.read(pass, 5);
+        if (!in.rewind() || in.size() || in.bytes_read() != 4) return out + " no rewind";
+        in.read_rest(out);
+        return out + (in.rewind() ? " rewound again" : "");
+      };
+      CHECK_EQ(through_fifo(bytes, limits, early), bytes);
+      // Read to the end while teed: the size is known, and the stream rewinds as a file does.
+      const auto whole = [](rt::SourceStream& in) {
+        std::string out;
+        in.read(out, 3);
+        if (!in.tee()) return out;
+        std::string pass;
+        in.read_rest(pass);
+        if (!in.rewind() || in.size() != 12u || in.bytes_read() != 3) return out + " no size";
+        in.read_rest(out);
+        if (!in.rewind()) return out + " no second rewind";
+        std::string again;
+        in.read_rest(again);
+        return out + "|" + again;
+      };
+      CHECK_EQ(through_fifo(bytes, limits, whole), bytes + "|" + bytes.substr(3));
+      // A tee ended keeps nothing more, and refuses a rewind.
+      const auto ended = [](rt::SourceStream& in) {
+        std::string out;
+        if (!in.tee()) return out;
+        in.read(out, 4);
+        in.end_tee();
+        in.read_rest(out);
+        return out + (in.rewind() ? " rewound" : "");
+      };
+      CHECK_EQ(through_fifo(bytes, limits, ended), bytes);
+    }
+  }
+}
+
+// A teed pass is read under the caps in force: a line too long stops it there.
+TEST(SourceFile, TeeStopsAtTheCaps) {
+  rt::ReadLimits lines{100, 5};
+  lines.chunk_bytes = 2;
+  lines.hold_memory_bytes = 1;
+  const auto teed = [](rt::SourceStream& in) {
+    std::string out;
+    if (!in.tee() || !in.read_rest(out)) return std::string("stopped");
+    return out;
+  };
+  CHECK_EQ(through_fifo("ab\ncdefgh\n", lines, teed),
+           std::string("source_file_fifo:2:1: error: cannot read file: line 2 is longer than 5 "
+                       "bytes, the longest line rayterm reads"));
+  rt::ReadLimits no_file;
+  no_file.hold_memory_bytes = 3;
+  no_file.no_temporary_file = true;
+  CHECK_EQ(through_fifo("ab\ncd\n", no_file, teed),
+           std::string("source_file_fifo:1:1: error: cannot read file: cannot hold the pipe in a "
+                       "temporary file: No space left on device"));
+}
+
 // Held under the caps in force, as read: a line too long or a pipe too large stops the hold
 // there; /dev/zero as text stops at its 1 MiB line, not at 2 GiB. No temporary file is the
 // error saying so.

@@ -234,9 +234,9 @@ TEST(StoreBudget, FileChangedBetweenThePasses) {
   std::filesystem::remove(path);
 }
 
-// Through a FIFO, a file validated first (held whole, then read as a file of that size) gives
-// the same bytes as one read once, unheld where its format allows (ASCII STL, NFF and PLY
-// pipes are always read once).
+// Through a FIFO, a file validated first (an OBJ or a binary STL held whole, then read as a
+// file of that size; an ASCII STL, NFF or PLY teed, validated as it is read) gives the same
+// bytes as one read once.
 TEST(StoreBudget, PipesGiveTheSameBytesEitherWay) {
   std::vector<Case> cases = refused_at_the_end();
   for (const Case& c : accepted()) cases.push_back(c);
@@ -322,9 +322,9 @@ TEST(StoreBudget, MarkLeftOutOfTheLineCapAfterARewind) {
   CHECK_EQ(load_bytes("a.ply", bytes, kAlways, chunk), direct);
 }
 
-// A PLY through a pipe is read once, stored as it comes, as ASCII STL and NFF pipes are: its
-// text after the data is not read (here endless), and its lines are capped as they come (a
-// pipe of zeros after the header), both long before the file cap.
+// A PLY through a pipe is never held whole: validated as it is read (teed), its text after the
+// data is not read (here endless), and its lines are capped as they come (a pipe of zeros
+// after the header), both long before the file cap.
 TEST(StoreBudget, PlyPipesReadOnce) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "rayterm_budget_once.ply").string();
@@ -401,4 +401,61 @@ TEST(StoreBudget, SceneNffMeshValidated) {
   std::filesystem::remove(path);
   CHECK(std::holds_alternative<rt::Scene>(scene));
   CHECK(restarted);
+}
+
+// A pipe that must be validated is validated as it is read (SourceStream::tee): one refused by
+// that pass has begun no storing pass and gives the regular file's message; one accepted gives
+// the file's mesh, stored once. At the usual chunk size and at a tiny one.
+TEST(StoreBudget, PipesValidatedAsTheyAreRead) {
+  std::vector<Case> cases = refused_at_the_end();
+  const std::size_t refused = cases.size();
+  for (const Case& c : accepted()) cases.push_back(c);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    TEST_CONTEXT(c.what);
+    const std::string path = (std::filesystem::temp_directory_path() / c.name).string();
+    for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+      TEST_CONTEXT("chunks of " << chunk);
+      REQUIRE(rt_test::make_fifo(path));
+      const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+      int stores = 0;
+      const std::string piped = store_budget::load(path, kAlways, chunk, &stores);
+      rt_test::wait_for(pid);
+      std::filesystem::remove(path);
+      CHECK_EQ(piped, load_bytes(c.name, c.bytes, kAlways, chunk));
+      CHECK_EQ(piped.starts_with("error "), k < refused);
+      CHECK_EQ(stores, k < refused ? 0 : 1);
+    }
+  }
+}
+
+// A pipe whose writer never closes it, and whose first data line is bad, is refused at that
+// line, not read on (a PLY counting more vertices than the budget stores, an NFF): the call
+// returns at all. The alarm only guards against a hang.
+TEST(StoreBudget, EndlessPipeRefusedAtItsFirstBadLine) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 32000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const struct {
+    const char* name;
+    std::string bytes, filler, message;
+  } cases[] = {
+      {"endless.ply", ply + "0 0 0\n1 2 x\n", "0 0 0\n", ":11:5: error: bad number 'x'"},
+      {"endless.nff", "s 0 0 0 1\nbogus 1\n", "s 0 0 0 1\n", ":2:1: error: "},
+  };
+  for (const auto& c : cases) {
+    TEST_CONTEXT(c.name);
+    const std::string path = (std::filesystem::temp_directory_path() / c.name).string();
+    REQUIRE(rt_test::make_fifo(path));
+    const pid_t pid = rt_test::feed_fifo(path, c.bytes, c.filler);
+    int stores = 0;
+    ::alarm(60);
+    const std::string piped = store_budget::load(path, rt::kStoreBudgetBytes,
+                                                 rt::kReadChunkBytes, &stores);
+    ::alarm(0);
+    rt_test::wait_for(pid);
+    std::filesystem::remove(path);
+    CHECK(piped.starts_with("error " + path + c.message));
+    CHECK_EQ(stores, 0);
+  }
 }
