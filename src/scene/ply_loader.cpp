@@ -1059,8 +1059,8 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   if (!pass && pipe) return tee_data(in, read, h, start, line, data_bytes, file_name);
   if (!pass) return read_again(in, validate_first);
   bool gave_up = false;
-  auto mesh = data_pass(in, std::move(read), h, start, line, data_bytes, file_name, *pass,
-                        &gave_up);
+  auto mesh =
+      data_pass(in, std::move(read), h, start, line, data_bytes, file_name, *pass, &gave_up);
   if (gave_up) validate_first = true;
   return mesh;
 }

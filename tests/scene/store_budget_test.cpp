@@ -450,8 +450,8 @@ TEST(StoreBudget, EndlessPipeRefusedAtItsFirstBadLine) {
     const pid_t pid = rt_test::feed_fifo(path, c.bytes, c.filler);
     int stores = 0;
     ::alarm(60);
-    const std::string piped = store_budget::load(path, rt::kStoreBudgetBytes,
-                                                 rt::kReadChunkBytes, &stores);
+    const std::string piped =
+        store_budget::load(path, rt::kStoreBudgetBytes, rt::kReadChunkBytes, &stores);
     ::alarm(0);
     rt_test::wait_for(pid);
     std::filesystem::remove(path);
