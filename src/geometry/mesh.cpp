@@ -237,6 +237,58 @@ bool has_area(const Point3& p0, const Point3& p1, const Point3& p2) {
 
 }  // namespace
 
+std::optional<Aabb> hittable_box(const Point3& p0, const Point3& p1, const Point3& p2) {
+  if (!has_area(p0, p1, p2)) return std::nullopt;
+  Aabb box = Aabb::of_points(p0, p1);
+  box.expand(p2);
+  // An extent that overflows, or huge: the tree takes neither.
+  if (!Bvh::accepts(box)) return std::nullopt;
+  return box;
+}
+
+Aabb hittable_bounds(const MeshData& data, std::size_t& skipped) {
+  Aabb bounds;
+  skipped = 0;
+  for (const MeshTriangle& tri : data.triangles) {
+    const auto box =
+        hittable_box(data.positions[tri.v[0]], data.positions[tri.v[1]], data.positions[tri.v[2]]);
+    if (box) {
+      bounds.expand(*box);
+    } else {
+      ++skipped;
+    }
+  }
+  return bounds;
+}
+
+std::uint64_t mesh_data_bytes(const MeshData& data) {
+  std::uint64_t bytes =
+      data.positions.capacity() * sizeof(Point3) + data.normals.capacity() * sizeof(Vec3) +
+      data.colors.capacity() * sizeof(Color) + data.triangles.capacity() * sizeof(MeshTriangle);
+  for (const auto* names : {&data.part_names, &data.material_names}) {
+    bytes += names->capacity() * sizeof(std::string);
+    for (const std::string& name : *names) bytes += name.capacity();
+  }
+  return bytes;
+}
+
+std::uint64_t Mesh::predicted_bytes(const MeshData& data) {
+  // Each triangle that can be hit takes a slot (its face and a quarter of a block) and a
+  // share of the BVH's nodes, known only once built: a grid takes 14 bytes a triangle, a soup
+  // of small boxes (8-wide nodes about half full) 63. The guess lies between, so that a
+  // 1M-triangle grid (110 MB) fits kStoreBudgetBytes; a soup takes up to 31 bytes more.
+  constexpr std::uint64_t kNodeBytesPerTriangle = 32;
+  const std::uint64_t per_triangle =
+      sizeof(std::uint32_t) + sizeof(SlotBlock) / 4 + kNodeBytesPerTriangle;
+  return mesh_data_bytes(data) + std::uint64_t{data.triangles.size()} * per_triangle;
+}
+
+std::uint64_t Mesh::memory_bytes() const {
+  return mesh_data_bytes(data_) + slot_face_.capacity() * sizeof(std::uint32_t) +
+         slot_blocks_.capacity() * sizeof(SlotBlock) + bvh_.nodes().capacity() * sizeof(BvhNode) +
+         bvh_.order().capacity() * sizeof(std::uint32_t);
+}
+
 Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   const auto start = std::chrono::steady_clock::now();
   const auto& pos = data_.positions;
@@ -252,19 +304,13 @@ Mesh::Mesh(MeshData data, MeshShading shading) : data_(std::move(data)) {
   for (std::uint32_t f = 0; f < data_.triangles.size(); ++f) {
     const MeshTriangle& tri = data_.triangles[f];
     assert(tri.v[0] < pos.size() && tri.v[1] < pos.size() && tri.v[2] < pos.size());
-    const Point3 &p0 = pos[tri.v[0]], &p1 = pos[tri.v[1]], &p2 = pos[tri.v[2]];
-    if (!has_area(p0, p1, p2)) {
+    const std::optional<Aabb> box = hittable_box(pos[tri.v[0]], pos[tri.v[1]], pos[tri.v[2]]);
+    if (!box) {
       skipped.push_back(f);
       continue;
     }
-    Aabb box = Aabb::of_points(p0, p1);
-    box.expand(p2);
-    if (!Bvh::accepts(box)) {  // an extent that overflows, or huge: the tree takes neither
-      skipped.push_back(f);
-      continue;
-    }
-    boxes.push_back(box);
-    bounds_.expand(box);
+    boxes.push_back(*box);
+    bounds_.expand(*box);
   }
   bvh_ = Bvh(std::move(boxes));  // freed inside, before the collapse and the slot arrays
   // Store the live triangles in leaf order, so a leaf reads one run of memory. Primitive i

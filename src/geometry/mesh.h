@@ -81,6 +81,15 @@ struct MeshData {
 //    (`smooth on`).
 enum class MeshShading { Auto, Flat, Smooth };
 
+// The box of a triangle that a Mesh can hit: finite corners, an area that gives a normal, a
+// box the BVH takes; nullopt for a triangle the Mesh leaves out (and counts as degenerate).
+std::optional<Aabb> hittable_box(const Point3& p0, const Point3& p1, const Point3& p2);
+// What Mesh(data).bounds() and degenerate_count() will be, without building the BVH: the
+// union of the hittable boxes in triangle order, and how many triangles are left out.
+Aabb hittable_bounds(const MeshData& data, std::size_t& skipped);
+// The bytes the vectors of `data` take (their capacity, names included).
+std::uint64_t mesh_data_bytes(const MeshData& data);
+
 // ---- The shape -------------------------------------------------------------------------
 
 class Mesh final : public Shape {
@@ -116,6 +125,11 @@ class Mesh final : public Shape {
   std::size_t vertex_count() const override { return data_.positions.size(); }
   const Bvh& bvh() const { return bvh_; }
   std::size_t degenerate_count() const { return degenerate_; }
+  // The bytes the mesh holds (its data, the BVH's nodes, the slots), and about what a Mesh
+  // of `data` will hold once built (its nodes guessed): for a caller that keeps meshes within
+  // a budget.
+  std::uint64_t memory_bytes() const;
+  static std::uint64_t predicted_bytes(const MeshData& data);
   // How long the constructor took to build the BVH (for `render --stats`).
   std::chrono::nanoseconds build_time() const override { return build_time_; }
   std::string_view part_name(std::uint32_t face) const override {

@@ -349,7 +349,16 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
 }
 
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
-                                        MeshFile& mesh_file);
+                                        MeshFile& mesh_file, const std::string& path);
+
+// The limits a scene reads the mesh file at `path` with: its format's, under the scene's
+// store budget and storing hook.
+ReadLimits mesh_limits(const SceneBuilder& b, const std::string& path) {
+  ReadLimits limits = read_limits(path);
+  limits.store_budget_bytes = b.reading.store_budget_bytes;
+  limits.on_store = b.reading.on_store;
+  return limits;
+}
 
 // mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
 // folder. A file that cannot be read is reported at the `file` value; errors inside it come
@@ -370,16 +379,18 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
   const std::string what = "mesh file '" + path.string() + "'";
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
+  const ReadLimits limits = mesh_limits(b, path.string());
   // STL, PLY and OBJ by name: read a chunk at a time, never held whole.
   bool read_failed = false;
-  if (auto streamed = load_streamed_mesh_file(path.string(), what, progress, read_failed)) {
+  if (auto streamed =
+          load_streamed_mesh_file(path.string(), what, progress, read_failed, &limits)) {
     if (auto* e = std::get_if<ParseError>(&*streamed)) {
       return read_failed ? s.error(file, e->message) : *e;
     }
-    return add_mesh_file(b, s, shading, std::get<MeshFile>(*streamed));
+    return add_mesh_file(b, s, shading, std::get<MeshFile>(*streamed), path.string());
   }
   // Any other file is read as it is parsed; an error of the reading is reported at the line.
-  auto opened = SourceStream::open(path.string(), what, read_limits(path.string()), progress);
+  auto opened = SourceStream::open(path.string(), what, limits, progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return s.error(file, e->message);
   SourceStream& in = std::get<SourceStream>(opened);
   const auto found = mesh_format(in);
@@ -392,24 +403,150 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   auto loaded = load_mesh_stream(in, *format.format, path.string(), &read_failed);
   if (auto* e = std::get_if<ParseError>(&loaded))
     return read_failed ? s.error(file, e->message) : *e;
-  return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded));
+  return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded), path.string());
 }
 
-// The mesh of a `mesh` line, read: its node, face materials and warnings.
-std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
-                                        MeshFile& mesh_file) {
+// The warning for the triangles a Mesh leaves out.
+ParseError degenerate_warning(const Statement& s, std::size_t n) {
+  return s.error(s.find("file")->values[0], std::to_string(n) + " degenerate triangle" +
+                                                (n == 1 ? "" : "s") + " skipped (zero area)");
+}
+
+// What stands in the node of a mesh let go while the scene is parsed: the mesh's kind,
+// counts and bounds, all that the scene's checks read. It is never drawn: the mesh itself
+// replaces it before the scene is finished (store_stood_in_meshes).
+class MeshStandIn final : public Shape {
+ public:
+  MeshStandIn(const Aabb& bounds, std::size_t triangles, std::size_t vertices)
+      : bounds_(bounds), triangles_(triangles), vertices_(vertices) {}
+  std::string_view kind_name() const override { return "mesh"; }
+  std::optional<Hit> intersect(const Ray&, Interval) const override { return std::nullopt; }
+  Vec3 normal(const Point3&) const override { return {}; }
+  Aabb bounds() const override { return bounds_; }
+  std::size_t triangle_count() const override { return triangles_; }
+  std::size_t vertex_count() const override { return vertices_; }
+
+ private:
+  Aabb bounds_;
+  std::size_t triangles_;
+  std::size_t vertices_;
+};
+
+// The mesh of a mesh line, let go: its node gets a stand-in and the scene every material and
+// warning the mesh gives, as add_mesh_file does; what the faces got is kept per material name.
+std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, MeshShading shading,
+                                       const MeshFile& mesh_file, const std::string& path) {
+  const MeshData& data = mesh_file.data;
+  StoodInMesh kept;
+  kept.bounds = hittable_bounds(data, kept.degenerate);
+  kept.triangles = data.triangles.size();
+  kept.vertices = data.positions.size();
+  const auto stand_in =
+      std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
+  if (std::optional<ParseError> e = b.add_node(s, stand_in)) return e;
+  SceneNode& node = b.scene.nodes.back();
+  map_face_materials(b, data, mesh_file, node);
+  kept.face_material_by_name.assign(data.material_names.size(), -1);
+  for (std::size_t f = 0; f < data.triangles.size(); ++f) {
+    kept.face_material_by_name[data.triangles[f].material] =
+        node.face_materials.empty() ? node.material : node.face_materials[f];
+  }
+  node.face_materials = {};
+  if (kept.degenerate) b.warnings.push_back(degenerate_warning(s, kept.degenerate));
   const Token& file = s.find("file")->values[0];
+  kept.node = static_cast<int>(b.scene.nodes.size()) - 1;
+  kept.path = path;
+  kept.what = "mesh file '" + path + "'";
+  kept.file_value = {b.file(), s.line, file.column};
+  kept.shading = shading;
+  kept.material_names = data.material_names;
+  b.stood_in.push_back(std::move(kept));
+  return std::nullopt;
+}
+
+// The mesh of a `mesh` line, read: its node, face materials and warnings. A mesh that would
+// take the meshes kept past the store budget stands in (add_stand_in).
+std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
+                                        MeshFile& mesh_file, const std::string& path) {
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
+  if (b.must_stand_in(path, Mesh::predicted_bytes(mesh_file.data))) {
+    return add_stand_in(b, s, shading, mesh_file, path);
+  }
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
+  b.keep(mesh->memory_bytes());
   map_face_materials(b, mesh->data(), mesh_file, b.scene.nodes.back());
   if (const std::size_t n = mesh->degenerate_count()) {
-    b.warnings.push_back(s.error(file, std::to_string(n) + " degenerate triangle" +
-                                           (n == 1 ? "" : "s") + " skipped (zero area)"));
+    b.warnings.push_back(degenerate_warning(s, n));
   }
   return std::nullopt;
 }
+
+// The file of a mesh let go, read again to be stored: validated already, so under no store
+// budget (no validating pass), and its material files left unread (their materials are the
+// scene's already). `read_failed` as for load_streamed_mesh_file.
+std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const StoodInMesh& m,
+                                                 bool& read_failed) {
+  const ReadProgress progress = b.progress ? b.progress(m.path) : ReadProgress{};
+  ReadLimits limits = mesh_limits(b, m.path);
+  limits.store_budget_bytes = UINT64_MAX;
+  read_failed = true;
+  if (auto streamed =
+          load_streamed_mesh_file(m.path, m.what, progress, read_failed, &limits, false)) {
+    return std::move(*streamed);
+  }
+  auto opened = SourceStream::open(m.path, m.what, limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  SourceStream& in = std::get<SourceStream>(opened);
+  const auto found = mesh_format(in);
+  if (auto* e = std::get_if<ParseError>(&found)) return *e;
+  const FileFormat format = *std::get<SniffedFormat>(found).format;
+  if (format == FileFormat::Nff) return ParseError{{m.path, 1, 1}, "not a mesh file any more"};
+  return load_mesh_stream(in, format, m.path, &read_failed, false);
+}
+
+// A mesh read again put in its node, with its face materials; an error at the line's `file`
+// value when it is not the mesh that stood in (its file changed since).
+std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m, MeshData data) {
+  const ParseError changed{m.file_value, m.what + " changed while the scene was read"};
+  if (m.shading == MeshShading::Smooth) weld_vertices(data);
+  if (data.material_names != m.material_names) return changed;
+  std::vector<int> faces(data.triangles.size());
+  SceneNode& node = b.scene.nodes[m.node];
+  bool any_other = false;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    faces[f] = m.face_material_by_name[data.triangles[f].material];
+    if (faces[f] < 0) return changed;
+    any_other = any_other || faces[f] != node.material;
+  }
+  const auto mesh = std::make_shared<const Mesh>(std::move(data), m.shading);
+  if (mesh->triangle_count() != m.triangles || mesh->vertex_count() != m.vertices ||
+      mesh->degenerate_count() != m.degenerate || !(mesh->bounds().lo == m.bounds.lo) ||
+      !(mesh->bounds().hi == m.bounds.hi)) {
+    return changed;
+  }
+  node.shape = mesh;
+  if (any_other) node.face_materials = std::move(faces);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ParseError> store_stood_in_meshes(SceneBuilder& b) {
+  for (const StoodInMesh& m : b.stood_in) {
+    bool read_failed = false;
+    auto read = read_stood_in(b, m, read_failed);
+    if (auto* e = std::get_if<ParseError>(&read)) {
+      return read_failed ? ParseError{m.file_value, e->message} : *e;
+    }
+    if (auto e = install_stood_in(b, m, std::move(std::get<MeshFile>(read).data))) return e;
+  }
+  b.stood_in.clear();
+  return std::nullopt;
+}
+
+namespace {
 
 std::optional<ParseError> handle_group(SceneBuilder& b, const Statement& s, const KeywordRow&) {
   if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;

@@ -40,6 +40,11 @@ struct KeywordRow {
 // are next to each other and told apart by their kind.
 std::span<const KeywordRow> keyword_table();
 
+// The second pass over a scene whose meshes did not all fit the store budget while it was
+// parsed (SceneBuilder::stood_in): each such mesh file is read again and its mesh put in its
+// node. Called once the scene is accepted; an error is the reading's, or a file changed since.
+std::optional<ParseError> store_stood_in_meshes(SceneBuilder& b);
+
 // The kinds of shape a scene can hold: the shape_kind of each shape row, in table order.
 std::span<const std::string_view> shape_kinds();
 // The index of a shape's kind_name() in shape_kinds(), or -1 when no row builds that kind.

@@ -232,9 +232,12 @@ std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileF
 }
 
 std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat format,
-                                                    const std::string& path, bool* read_failed) {
+                                                    const std::string& path, bool* read_failed,
+                                                    bool material_files) {
   if (format == FileFormat::Obj) {
-    auto obj = load_obj(in, path, {}, read_failed);
+    ObjCaps caps;
+    caps.material_files = material_files;
+    auto obj = load_obj(in, path, caps, read_failed);
     if (auto* e = std::get_if<ParseError>(&obj)) return std::move(*e);
     ObjModel& m = std::get<ObjModel>(obj);
     return MeshFile{std::move(m.mesh), std::move(m.materials), std::move(m.first_use),
@@ -256,16 +259,17 @@ std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat
 }
 
 std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
-    const std::string& path, std::string_view what, const ReadProgress& progress,
-    bool& read_failed) {
+    const std::string& path, std::string_view what, const ReadProgress& progress, bool& read_failed,
+    const ReadLimits* limits, bool material_files) {
   const std::optional<FileFormat> format = format_from_name(path);
   if (format != FileFormat::Obj && format != FileFormat::Stl && format != FileFormat::Ply) {
     return std::nullopt;
   }
   read_failed = true;
-  auto opened = SourceStream::open(path, what, read_limits(path), progress);
+  auto opened = SourceStream::open(path, what, limits ? *limits : read_limits(path), progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
-  return load_mesh_stream(std::get<SourceStream>(opened), *format, path, &read_failed);
+  return load_mesh_stream(std::get<SourceStream>(opened), *format, path, &read_failed,
+                          material_files);
 }
 
 std::vector<int> face_materials(const MeshData& data, const MeshFile& file,

@@ -79,21 +79,24 @@ std::variant<MeshFile, ParseError> parse_mesh_file(std::string_view bytes, FileF
 // a chunk at a time (load_stl, load_ply), OBJ a block of lines at a time (load_obj), never
 // held whole; NFF or a scene is the error saying it is not a mesh. `read_failed`, when given,
 // tells an error of the reading (see load_streamed_mesh_file) from one inside the file.
+// `material_files` false leaves an OBJ's material files unread (ObjCaps::material_files).
 std::variant<MeshFile, ParseError> load_mesh_stream(SourceStream& in, FileFormat format,
                                                     const std::string& path,
-                                                    bool* read_failed = nullptr);
+                                                    bool* read_failed = nullptr,
+                                                    bool material_files = true);
 
 // The mesh file at `path` when its name says STL, PLY or OBJ (format_from_name), read a chunk
 // at a time and never held whole, so that a device, a pipe or a large file over a cap is
 // refused unheld: STL and PLY header first (load_stl, load_ply); OBJ a block of lines at a
 // time (load_obj), counted first (one over a cap is refused before any room is made, a valid
-// one parsed with exact room; a pipe or a device is held for it, SourceStream::hold). nullopt for any other name, read whole by the
-// caller. `what` and `progress` as for read_source_file. `read_failed` tells an error of the
-// reading (cannot open, cannot read, a cap of source_file.h), which a caller may report
-// elsewhere, from an error inside the file.
+// one parsed with exact room; a pipe or a device is held for it, SourceStream::hold). nullopt for
+// any other name, read whole by the caller. `what` and `progress` as for read_source_file.
+// `read_failed` tells an error of the reading (cannot open, cannot read, a cap of source_file.h),
+// which a caller may report elsewhere, from an error inside the file. `limits`, when given,
+// replaces read_limits(path) (a scene's store budget); `material_files` as for load_mesh_stream.
 std::optional<std::variant<MeshFile, ParseError>> load_streamed_mesh_file(
-    const std::string& path, std::string_view what, const ReadProgress& progress,
-    bool& read_failed);
+    const std::string& path, std::string_view what, const ReadProgress& progress, bool& read_failed,
+    const ReadLimits* limits = nullptr, bool material_files = true);
 
 // Scene materials for the faces of `data` (the mesh of `file`, which may have been moved out
 // of it), one per triangle: a name the caller already has a

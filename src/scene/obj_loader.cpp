@@ -327,7 +327,7 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
   // A material library gives materials and warnings, never an error: the validating pass
   // leaves it unread, so that it is opened once (a FIFO gives its bytes once).
   if (keyword == "mtllib") {
-    if (store_) material_library(words);
+    if (store_ && caps_.material_files) material_library(words);
     return std::nullopt;
   }
   for (std::string_view ignored : kIgnored) {

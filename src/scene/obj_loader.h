@@ -61,6 +61,9 @@ struct ObjModel {
 struct ObjCaps {
   std::size_t triangles = kMaxTriangles;
   std::size_t vertices = kMaxVertices;  // `v` statements, and `vn` ones apart
+  // Whether `mtllib` files are read: a second reading of a file whose materials are known
+  // leaves them unread (a FIFO gives its bytes once).
+  bool material_files = true;
 };
 
 // Parses OBJ text and reads the .mtl files it names (relative to `file_name`'s folder);

@@ -84,15 +84,24 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
                                             const ProgressFor& progress) {
+  return parse_scene(text, file_name, warnings, progress, MeshReading{});
+}
+
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress,
+                                            const MeshReading& reading) {
   LineBlocks blocks(text);
-  return parse_scene(blocks, file_name, warnings, progress);
+  return parse_scene(blocks, file_name, warnings, progress, reading);
 }
 
 std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
-                                            const ProgressFor& progress) {
+                                            const ProgressFor& progress,
+                                            const MeshReading& reading) {
   SceneBuilder b(file_name);
   b.progress = progress;
+  b.reading = reading;
   // One line at a time: the builder copies what it keeps (names, paths), never a token.
   TokenLines lines(blocks);
   for (const TokenLine* line = lines.take(); line; line = lines.take()) {
@@ -100,6 +109,11 @@ std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::strin
     lines.release();
   }
   if (lines.error()) return *lines.error();
+  // The meshes let go are stored once the whole text is accepted (a group left open is
+  // refused by finish(), storing nothing).
+  if (!b.unclosed_group()) {
+    if (std::optional<ParseError> e = store_stood_in_meshes(b)) return *e;
+  }
   if (warnings) *warnings = b.warnings;
   return b.finish();
 }

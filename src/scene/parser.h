@@ -9,6 +9,7 @@
 
 #include "scene/line_blocks.h"
 #include "scene/scene.h"
+#include "scene/scene_builder.h"
 #include "scene/source_file.h"
 #include "scene/source_location.h"
 
@@ -27,9 +28,19 @@ std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::st
 // parsed as they come and dropped, so the file is never held whole. A reading error (a cap
 // passed, the system's reason) ends the parse where the reading stopped; an error in the
 // lines before it comes first, whatever the chunk size (LineBlocks::next).
+// Meshes are kept while they fit the store budget (MeshReading, for all the meshes kept
+// together); past it, each is read, checked and let go, standing in by its counts and bounds,
+// so that a scene refused on a later line never holds them all. Once the scene is accepted,
+// their files are read again and stored (their validating pass is not made again).
 std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::string& file_name,
                                             std::vector<ParseError>* warnings,
-                                            const ProgressFor& progress = {});
+                                            const ProgressFor& progress = {},
+                                            const MeshReading& reading = {});
+// The text form with a MeshReading (tests).
+std::variant<Scene, ParseError> parse_scene(std::string_view text, const std::string& file_name,
+                                            std::vector<ParseError>* warnings,
+                                            const ProgressFor& progress,
+                                            const MeshReading& reading);
 
 // Reads and parses a file. A file that cannot be read is a ParseError located at 1:1 of
 // that file, its message naming the reason.

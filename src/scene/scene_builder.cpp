@@ -5,7 +5,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <system_error>
 
 #include "scene/limits.h"
 
@@ -233,13 +235,23 @@ bool SceneBuilder::close_group() {
   return true;
 }
 
+bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes) const {
+  const std::uint64_t budget = reading.store_budget_bytes;
+  if (bytes <= budget && kept_bytes_ <= budget - bytes) return false;
+  std::error_code ignored;
+  return std::filesystem::is_regular_file(path, ignored);
+}
+
+std::optional<ParseError> SceneBuilder::unclosed_group() const {
+  if (open_groups_.empty()) return std::nullopt;
+  const OpenGroup& g = open_groups_.back();
+  const std::string& name = scene.nodes[g.node].name;
+  const std::string which = name.empty() ? "this group" : "group '" + name + "'";
+  return error(g.line, Token{{}, g.column}, "group: missing 'end' for " + which);
+}
+
 std::variant<Scene, ParseError> SceneBuilder::finish() {
-  if (!open_groups_.empty()) {
-    const OpenGroup& g = open_groups_.back();
-    const std::string& name = scene.nodes[g.node].name;
-    const std::string which = name.empty() ? "this group" : "group '" + name + "'";
-    return error(g.line, Token{{}, g.column}, "group: missing 'end' for " + which);
-  }
+  if (std::optional<ParseError> e = unclosed_group()) return *e;
   name_unnamed_nodes();
   if (!any_light_line_) add_default_lights();
   scene.update();

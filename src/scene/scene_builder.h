@@ -3,6 +3,8 @@
 // The keyword handlers (keywords.cpp) call it; it knows no keyword's own keys.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +15,8 @@
 #include <variant>
 #include <vector>
 
+#include "geometry/aabb.h"
+#include "geometry/mesh.h"
 #include "geometry/shape.h"
 #include "math/vec3.h"
 #include "scene/scene.h"
@@ -26,6 +30,35 @@ namespace rt {
 // written: translate, scale, rotate and the `about` point that may follow a rotate.
 std::span<const KeySpec> transform_keys();
 
+// How a scene reads the mesh files its lines name (tests change it; rayterm uses the
+// defaults): each file under this store budget and storing hook (ReadLimits), and the meshes
+// the scene keeps while it is parsed within the same budget (SceneBuilder::must_stand_in).
+struct MeshReading {
+  std::uint64_t store_budget_bytes = kStoreBudgetBytes;
+  std::function<void()> on_store = nullptr;
+};
+
+// A mesh line whose mesh was read, checked and let go while the scene was parsed, because
+// keeping it would have passed the store budget: its node holds a stand-in with the mesh's
+// counts and bounds, so that every later check ran as with the mesh. Once the whole scene is
+// accepted, the file is read again and stored (store_stood_in_meshes, keywords.h).
+struct StoodInMesh {
+  int node = 0;
+  std::string path;           // as opened
+  std::string what;           // "mesh file '…'", for messages
+  SourceLocation file_value;  // the line's `file` value, where reading errors go
+  MeshShading shading = MeshShading::Auto;
+  // What the mesh gave, to find a file changed since: its counts (after welding), bounds,
+  // left-out triangles and material names.
+  std::size_t triangles = 0;
+  std::size_t vertices = 0;
+  std::size_t degenerate = 0;
+  Aabb bounds;
+  std::vector<std::string> material_names;
+  // Per material name: the scene material its faces got (-1: no face had it).
+  std::vector<int> face_material_by_name;
+};
+
 class SceneBuilder {
  public:
   explicit SceneBuilder(std::string file) : file_(std::move(file)) {}
@@ -35,6 +68,16 @@ class SceneBuilder {
   std::vector<ParseError> warnings;
   // Told of the reading of each mesh file (may be empty).
   ProgressFor progress;
+  MeshReading reading;
+  // The meshes let go while parsing, in the order of their lines.
+  std::vector<StoodInMesh> stood_in;
+
+  // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
+  // far it would pass the store budget, and its file at `path` can be read again (a regular
+  // file; a pipe or a device is kept, as it gives its bytes once).
+  bool must_stand_in(const std::string& path, std::uint64_t bytes) const;
+  // Counts a mesh kept, of `bytes`, against the budget.
+  void keep(std::uint64_t bytes) { kept_bytes_ += bytes; }
 
   // The scene file as the user named it (relative paths inside it start from its folder).
   const std::string& file() const { return file_; }
@@ -70,6 +113,8 @@ class SceneBuilder {
   void open_group(const Statement& s);
   bool close_group();  // false: no group is open
 
+  // The error of a group left open at the end of the text, or nullopt.
+  std::optional<ParseError> unclosed_group() const;
   // The end of the text: every group closed, names and lights completed, primitives built.
   std::variant<Scene, ParseError> finish();
 
@@ -96,6 +141,7 @@ class SceneBuilder {
   Transform last_world_;  // world_from_node of the node added last
   std::size_t triangles_ = 0;  // in all the meshes so far
   std::size_t vertices_ = 0;   // their positions
+  std::uint64_t kept_bytes_ = 0;  // what the meshes kept take (MeshReading's budget)
   bool any_light_line_ = false;
 };
 

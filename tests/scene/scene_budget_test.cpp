@@ -1,0 +1,243 @@
+// Tests of a scene's meshes under the store budget (parser.h, MeshReading): past the budget a
+// mesh stands in by its counts and bounds while the scene is parsed, and is read again and
+// stored once the scene is accepted. Whatever the budget, a refused scene gives the message a
+// full load gives, and an accepted one the same scene with the same warnings.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fifo_feed.h"
+#include "geometry/mesh.h"
+#include "harness/test.h"
+#include "scene/parser.h"
+#include "scene/source_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::uint64_t kAlways = 0;          // every mesh of a regular file stands in
+constexpr std::uint64_t kSmall = 3000;        // the first small mesh is kept, then not
+constexpr std::uint64_t kNever = UINT64_MAX;  // every mesh is kept
+
+const std::uint64_t kBudgets[] = {kAlways, kSmall, rt::kStoreBudgetBytes, kNever};
+
+// The mesh files the scenes name, in the test run's own temporary folder (the harness points
+// TMPDIR at one per run): an OBJ with a material file and a degenerate triangle, a binary
+// STL, a PLY, an NFF and an OBJ refused at its last line.
+fs::path mesh_folder() {
+  const fs::path dir = fs::temp_directory_path() / "rayterm_scene_budget";
+  fs::create_directories(dir);
+  std::ofstream(dir / "m.mtl") << "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n";
+  std::string obj = "mtllib m.mtl\n";
+  for (int k = 0; k < 20; ++k)
+    obj += "v " + std::to_string(k) + " 0 0\nv 0 1 " + std::to_string(k) + "\n";
+  obj += "usemtl red\n";
+  for (int k = 1; k + 2 <= 20; ++k)
+    obj +=
+        "f " + std::to_string(k) + " " + std::to_string(k + 1) + " " + std::to_string(k + 2) + "\n";
+  obj += "usemtl blue\nf 1 2 3 4\nusemtl nowhere\nf 1 1 2\n";
+  std::ofstream(dir / "a.obj") << obj;
+  std::ofstream(dir / "b.ply")
+      << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+         "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n4 0 1 2 3\n";
+  std::ofstream(dir / "c.stl")
+      << "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 3 0 0\nvertex 0 3 0\n"
+         "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 3 0 0\nvertex 3 3 0\n"
+         "vertex 0 3 0\nendloop\nendfacet\nendsolid s\n";
+  std::ofstream(dir / "d.nff") << "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n";
+  std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
+  return dir;
+}
+
+std::string text(const rt::Aabb& box) {
+  std::ostringstream out;
+  out.precision(17);
+  out << box.lo.x << ' ' << box.lo.y << ' ' << box.lo.z << " .. " << box.hi.x << ' ' << box.hi.y
+      << ' ' << box.hi.z;
+  return out.str();
+}
+
+// Everything a scene holds that its meshes decide, as text.
+std::string dump(const rt::Scene& scene) {
+  std::ostringstream out;
+  for (const rt::Material& m : scene.materials) {
+    out << "material " << m.name << ' ' << m.color.x << ' ' << m.color.y << ' ' << m.color.z
+        << '\n';
+  }
+  for (const rt::SceneNode& node : scene.nodes) {
+    out << "node " << node.name << " parent " << node.parent << " material " << node.material;
+    if (node.shape) {
+      out << ' ' << node.shape->kind_name() << ' ' << node.shape->triangle_count() << ' '
+          << node.shape->vertex_count() << ' ' << text(node.shape->bounds());
+      if (const auto* mesh = dynamic_cast<const rt::Mesh*>(node.shape.get())) {
+        out << " degenerate " << mesh->degenerate_count() << " bvh " << mesh->bvh().nodes().size();
+      }
+    }
+    out << " faces";
+    for (int m : node.face_materials) out << ' ' << m;
+    out << '\n';
+  }
+  return out.str();
+}
+
+// The scene `text`, as the file s.scene in `dir`, read under `budget`: "error …" or its dump
+// and warnings. `stores`, when given, counts the storing passes begun (ReadLimits::on_store).
+std::string load(const fs::path& dir, const std::string& scene_text, std::uint64_t budget,
+                 int* stores = nullptr) {
+  rt::MeshReading reading;
+  reading.store_budget_bytes = budget;
+  if (stores) reading.on_store = [stores] { ++*stores; };
+  std::vector<rt::ParseError> warnings;
+  const auto parsed =
+      rt::parse_scene(scene_text, (dir / "s.scene").string(), &warnings, {}, reading);
+  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
+  std::string out = dump(std::get<rt::Scene>(parsed));
+  for (const rt::ParseError& w : warnings) out += "warning " + w.to_string() + "\n";
+  return out;
+}
+
+const std::string kMeshes[] = {
+    "mesh file a.obj name a material shiny translate 1 2 3",
+    "mesh file b.ply smooth on scale 2",
+    "mesh file c.stl smooth on",
+};
+
+// Errors a line may give after the meshes have been read: its own, and those that depend on
+// what the meshes gave (a material of a material file, the bounds of a mesh moved far).
+const std::string kErrorLines[] = {
+    "bogus",
+    "sphere center 0 0 0 radius 1 material nowhere",
+    "material red color 1 1 1",
+    "mesh file c.stl scale 4e29",
+    "mesh file bad.obj",
+    "mesh file missing.obj",
+};
+
+}  // namespace
+
+// An accepted scene is the same scene, with the same warnings once each, whatever the budget:
+// stood-in meshes come back as the meshes a full load keeps.
+TEST(SceneBudget, AcceptedScenesLoadTheSame) {
+  const fs::path dir = mesh_folder();
+  std::string scene = "material shiny color 0 1 0\n";
+  for (const std::string& line : kMeshes) scene += line + "\n";
+  scene +=
+      "group name g translate 0 1 0\nmesh file a.obj\nmesh file d.nff name n\nend\n"
+      "sphere center 0 0 0 radius 1 material red\n";
+  const std::string full = load(dir, scene, kNever);
+  CHECK(!full.starts_with("error "));
+  CHECK(full.find("material red 1 0 0") != std::string::npos);
+  CHECK(full.find("1 degenerate triangle skipped") != std::string::npos);
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, scene, budget), full);
+  }
+  fs::remove_all(dir);
+}
+
+// A scene refused on any line gives the message a full load gives, wherever the line is:
+// before, between and after the meshes, and inside a mesh file. After the error no storing
+// pass begins: the meshes that stood in are not read again.
+TEST(SceneBudget, RefusedScenesGiveTheFullLoadsMessage) {
+  const fs::path dir = mesh_folder();
+  int cases = 0, errors = 0;
+  for (const std::string& bad : kErrorLines) {
+    for (std::size_t at = 0; at <= std::size(kMeshes); ++at) {
+      std::string scene = "material shiny\n";
+      for (std::size_t k = 0; k < std::size(kMeshes); ++k) {
+        if (k == at) scene += bad + "\n";
+        scene += kMeshes[k] + "\n";
+      }
+      if (at == std::size(kMeshes)) scene += bad + "\n";
+      TEST_CONTEXT(scene);
+      int full_stores = 0;
+      const std::string full = load(dir, scene, kNever, &full_stores);
+      errors += full.starts_with("error ") ? 1 : 0;
+      for (const std::uint64_t budget : kBudgets) {
+        TEST_CONTEXT("budget " << budget);
+        int stores = 0;
+        CHECK_EQ(load(dir, scene, budget, &stores), full);
+        // No storing pass after the error (the mesh file refused by its own validating pass
+        // under a small budget begins none at all).
+        if (full.starts_with("error ")) CHECK(stores <= full_stores);
+      }
+      ++cases;
+    }
+  }
+  CHECK_EQ(cases, 24);
+  CHECK_EQ(errors, 23);  // `material red` before the OBJ whose material file defines red passes
+  fs::remove_all(dir);
+}
+
+// A group left open refuses the scene at its end: the meshes in it are not stored again.
+TEST(SceneBudget, OpenGroupStoresNothingMore) {
+  const fs::path dir = mesh_folder();
+  const std::string scene = "group name g\nmesh file a.obj\nmesh file c.stl\n";
+  int full_stores = 0, stores = 0;
+  const std::string full = load(dir, scene, kNever, &full_stores);
+  CHECK(full.find("missing 'end' for group 'g'") != std::string::npos);
+  CHECK_EQ(load(dir, scene, kAlways, &stores), full);
+  CHECK_EQ(stores, full_stores);  // each mesh stored once, while the scene was parsed
+  fs::remove_all(dir);
+}
+
+// Stood-in meshes are read again once: one storing pass more for each, none for the kept.
+TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
+  const fs::path dir = mesh_folder();
+  const std::string scene = "mesh file a.obj\nmesh file b.ply\nmesh file c.stl\n";
+  int kept = 0, stood_in = 0, first_kept = 0;
+  load(dir, scene, kNever, &kept);
+  load(dir, scene, kAlways, &stood_in);
+  load(dir, scene, kSmall, &first_kept);
+  CHECK_EQ(kept, 3);
+  CHECK_EQ(stood_in, 6);
+  CHECK(first_kept > 3 && first_kept < 6);  // some kept, some stood in
+  fs::remove_all(dir);
+}
+
+// A mesh file that changes between the two readings is refused at its line's `file` value,
+// not stored as something the scene's checks never saw.
+TEST(SceneBudget, FileChangedBeforeItIsStored) {
+  const fs::path dir = mesh_folder();
+  const fs::path obj = dir / "a.obj";
+  int stores = 0;
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kAlways;
+  reading.on_store = [&] {
+    if (++stores == 2) std::ofstream(obj, std::ios::app) << "f 1 2 3\n";
+  };
+  const std::string scene_path = (dir / "s.scene").string();
+  const auto parsed = rt::parse_scene("mesh file a.obj\n", scene_path, nullptr, {}, reading);
+  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":1:11: error: mesh file '" +
+                                                             obj.string() +
+                                                             "' changed while the scene was read");
+  fs::remove_all(dir);
+}
+
+// A mesh from a pipe gives its bytes once: it is kept whatever the budget, and loads as its
+// file does.
+TEST(SceneBudget, PipeMeshKept) {
+  const fs::path dir = mesh_folder();
+  const fs::path fifo = dir / "p.obj";
+  std::ifstream in(dir / "a.obj");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string expected = load(dir, "mesh file a.obj\n", kNever);
+  REQUIRE(rt_test::make_fifo(fifo.string()));
+  const pid_t pid = rt_test::feed_fifo(fifo.string(), bytes);
+  int stores = 0;
+  const std::string piped = load(dir, "mesh file p.obj\n", kAlways, &stores);
+  rt_test::wait_for(pid);
+  std::string named = piped;  // the pipe's warnings name it
+  for (std::size_t at = named.find("p.obj:"); at != std::string::npos; at = named.find("p.obj:"))
+    named.replace(at, 5, "a.obj");
+  CHECK_EQ(named, expected);
+  CHECK_EQ(stores, 1);
+  fs::remove_all(dir);
+}
