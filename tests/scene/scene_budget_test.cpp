@@ -188,14 +188,17 @@ TEST(SceneBudget, OpenGroupStoresNothingMore) {
 }
 
 // Stood-in meshes are read again once: one storing pass more for each, none for the kept.
+// Small meshes under the default budget are all kept.
 TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
   const fs::path dir = mesh_folder();
   const std::string scene = "mesh file a.obj\nmesh file b.ply\nmesh file c.stl\n";
-  int kept = 0, stood_in = 0, first_kept = 0;
+  int kept = 0, stood_in = 0, first_kept = 0, by_default = 0;
   load(dir, scene, kNever, &kept);
+  load(dir, scene, rt::kStoreBudgetBytes, &by_default);
   load(dir, scene, kAlways, &stood_in);
   load(dir, scene, kSmall, &first_kept);
   CHECK_EQ(kept, 3);
+  CHECK_EQ(by_default, 3);  // the common case: every mesh fits, no second reading
   CHECK_EQ(stood_in, 6);
   CHECK(first_kept > 3 && first_kept < 6);  // some kept, some stood in
   fs::remove_all(dir);
