@@ -470,10 +470,14 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   if (longer) text_size = UINT64_MAX;
   if (whole_header && ascii_header(std::string_view(head).substr(mark), text_size))
     return stream_ascii_checked(in, std::move(head), mark, file_name);
+  // What is left is text by its size (a file whose size is its count's went to stream_binary
+  // above, and a file too short for a header is no binary STL): the text caps apply before the
+  // rest is read, so that a line too long stops the reading there, not after holding it all.
+  // (A regular file that changes while read to the size its count gives is counted all the
+  // same.)
+  if (!in.count_lines(head)) return *in.error();
+  // Read whole to be told apart as parse_stl does (a short file, a foreign byte-order mark).
   if (!in.read_rest(head)) return *in.error();
-  // Read whole to be told apart (a file too short for a header, or whose size is the one its
-  // count bytes give): text gets the text caps all the same.
-  if (!is_binary_stl(head) && !in.count_lines(head)) return *in.error();
   return parse_stl(head, file_name);
 }
 

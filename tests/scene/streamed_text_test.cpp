@@ -515,3 +515,35 @@ TEST(StreamedText, StlPipeThatMayBeBinaryKeepsTheLineCap) {
            temp_path("rayterm_maybe_fifo.stl") + tail);
   std::filesystem::remove(regular);
 }
+
+// A UTF-8 mark before a header that is not ASCII STL's (NUL bytes here) makes it neither the
+// binary file nor the streamed text: it is read whole to be told apart, with the line caps on
+// before the rest is read (found by review: a marked pipe of zeros was held whole, 528 MB for
+// 300 MB, before "line 1 is longer"). A file and a pipe that never ends stop at the first line
+// too long, a chunk past it at most, with the same message.
+TEST(StreamedText, MarkedStlStopsAtItsFirstLongLine) {
+  const std::string mark = "\xEF\xBB\xBF";
+  constexpr std::size_t kLine = 1000, kChunk = 64;
+  const auto small_caps = [](rt::ReadLimits& limits) {
+    limits.max_line_bytes = kLine;
+    limits.max_bytes = std::uint64_t{1} << 20;  // where a pipe read whole first would stop
+  };
+  const std::string tail =
+      ":1:1: error: cannot read file: line 1 is longer than 1000 bytes, the "
+      "longest line rayterm reads";
+  const std::string regular = temp_file("rayterm_marked.stl", mark + std::string(500'000, '\0'));
+  std::uint64_t read = 0;
+  CHECK_EQ(error_of(streamed(regular, FileFormat::Stl, kChunk, small_caps, &read)), regular + tail);
+  CHECK(read <= kLine + kChunk + 87);
+  std::filesystem::remove(regular);
+
+  const std::string path = temp_path("rayterm_marked_fifo.stl");
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, mark, std::string(4096, '\0'));
+  read = 0;
+  const auto piped = streamed(path, FileFormat::Stl, kChunk, small_caps, &read);
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  CHECK_EQ(error_of(piped), path + tail);
+  CHECK(read <= kLine + kChunk + 87);
+}
