@@ -263,15 +263,36 @@ std::string as_from_pipe(const std::string& expected) {
   return expected.substr(0, at - digits) + "more" + rest;
 }
 
-// A bare-named pipe whose count bytes pass the triangle cap is refused at its count, as an
-// STL, before it is held (format_from_stream: holding would read on up to 2 GiB); its regular
-// file is told apart by its size instead, so the two messages differ by design.
-bool refused_at_its_count_from_a_pipe(std::string_view bytes) {
+// Whether a bare-named pipe is taken for an STL by its count bytes alone (format_from_stream):
+// they pass the triangle cap (holding would read on up to 2 GiB), read as the sniffer reads
+// them, from the first 84 bytes, a UTF-8 mark included. Its regular file is told apart by its
+// size instead, so the two differ by design.
+bool sniffed_stl_by_its_count(std::string_view bytes) {
   if (bytes.size() < 84) return false;
   const std::string_view head = bytes.substr(0, 84);
   if (!rt::may_be_binary_stl(head)) return false;
   if (std::holds_alternative<rt::ParseError>(rt::skip_byte_order_mark(head, "f"))) return false;
   return rt::binary_stl_size(head) > 84 + 50 * std::uint64_t{rt::kMaxTriangles};
+}
+
+// What such a pipe gives. Unmarked, the STL reader refuses it at its count. After a UTF-8
+// mark the header is not binary whatever it holds (load_stl): the pipe is held as far as its
+// count gives (under the file cap, as may_be_binary_stl found) and read as its regular file
+// named .stl is, whose load is the answer (its path written as the pipe's).
+std::string from_a_pipe_sniffed_by_its_count(std::string_view bytes, const std::string& path) {
+  if (!bytes.starts_with("\xEF\xBB\xBF")) {
+    return "error " + path +
+           ":1:1: error: at byte 80: " + rt::too_many_triangles_message("in one mesh");
+  }
+  const std::string named = path + ".stl";
+  write_file(named, bytes);
+  std::string out = loaded(named);
+  std::error_code ignored;
+  fs::remove(named, ignored);
+  for (std::size_t at = out.find(named); at != npos; at = out.find(named, at + path.size())) {
+    out.replace(at, named.size(), path);
+  }
+  return out;
 }
 
 // A mismatch: both descriptions, then abort.
@@ -349,11 +370,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rt::ReadTuning tuning(chunk, hold);
     const std::string got = loaded(path);
     if (pipe_end >= 0 && got != expected) {
-      const std::string from_pipe =
-          bare && refused_at_its_count_from_a_pipe(bytes)
-              ? "error " + path + ":1:1: error: at byte 80: " +
-                    rt::too_many_triangles_message("in one mesh")
-              : as_from_pipe(expected);
+      const std::string from_pipe = bare && sniffed_stl_by_its_count(bytes)
+                                        ? from_a_pipe_sniffed_by_its_count(bytes, path)
+                                        : as_from_pipe(expected);
       check_same(got, from_pipe, "the pipe's scene");
     } else {
       check_same(got, expected, "the chunked scene");
