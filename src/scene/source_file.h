@@ -3,6 +3,7 @@
 // with the same words.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -124,6 +125,13 @@ class SourceStream {
   // How the messages name the file ("file", "mesh file 'x.obj'").
   const std::string& what() const { return what_; }
   std::uint64_t bytes_read() const { return done_; }
+  // Where in the file the next byte served comes from: the bytes read less those handed back
+  // and not served again yet (put_back; a newline handed back counts as one byte). After a
+  // rewind to a hold that began with bytes handed back, it is before bytes_read().
+  std::uint64_t next_offset() const {
+    const std::uint64_t back = pending_newlines_ + (pending_.size() - pending_at_);
+    return done_ - std::min(done_, back);
+  }
   // ReadLimits::store_budget_bytes: a reader that would store more validates first.
   std::uint64_t store_budget() const { return limits_.store_budget_bytes; }
   // Whether a mesh predicted to take `bytes` must be validated before it is stored.

@@ -201,10 +201,10 @@ std::variant<MeshData, ParseError> stream_binary(SourceStream& in, std::string_v
       if (in.error()) return *in.error();
       return ParseError{{file, 1, 1}, "cannot read " + in.what() + " twice"};
     }
-    // A regular file starts again at its first byte, a held pipe where it was held (after
-    // its header).
+    // A regular file starts again at its first byte, a held pipe where it was held: after its
+    // header, or at its first byte when the sniffing held it (its header handed back).
     std::string again;
-    if (in.bytes_read() == 0 &&
+    if (in.next_offset() == 0 &&
         in.read(again, kHeaderBytes + kCountBytes) != kHeaderBytes + kCountBytes) {
       return in.error() ? *in.error()
                         : ParseError{{file, 1, 1}, "the file changed while it was read"};
@@ -395,10 +395,10 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
   auto checked = stream_ascii(in, head, mark, file, false);
   if (std::holds_alternative<ParseError>(checked)) return checked;
   // A regular file starts again at its first byte, a held pipe where it was held (after the
-  // header's count bytes), a teed one after the head: only the head's bytes after that are read
-  // again and compared.
+  // header's count bytes, or at its first byte when the sniffing held it), a teed one after
+  // the head: only the head's bytes after that are read again and compared.
   const bool rewound = in.rewind();
-  const std::size_t kept = std::min<std::uint64_t>(in.bytes_read(), head_bytes);
+  const std::size_t kept = std::min<std::uint64_t>(in.next_offset(), head_bytes);
   std::string again = head.substr(0, kept);
   if (!rewound || in.read(again, head_bytes - kept) != head_bytes - kept || again != head) {
     if (in.error()) return *in.error();

@@ -459,3 +459,34 @@ TEST(StoreBudget, EndlessPipeRefusedAtItsFirstBadLine) {
     CHECK_EQ(stores, 0);
   }
 }
+
+// A bare-named pipe that may be a binary STL by its count is held whole by the sniffing, its
+// first bytes handed back: a validating pass rewinds to its first byte, not past its header
+// (found by the source fuzzer under a budget of 0: "… but the file has more", and "the file
+// changed while it was read" for text, where its regular file gives the mesh).
+TEST(StoreBudget, BarePipeHeldBySniffingValidatedFromItsFirstByte) {
+  std::string text = "solid x";
+  text.resize(80, ' ');
+  text += std::string("   \x01", 4);  // a count of 18,882,592: it may be binary
+  text +=
+      "\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+      "endloop\nendfacet\nendsolid x\n";
+  const Case cases[] = {
+      {"binary STL", "bare_binary", binary_stl(40, false)},
+      {"ASCII STL", "bare_text", text},
+      {"ASCII STL after a UTF-8 mark", "bare_marked",
+       "\xEF\xBB\xBF" + text.substr(0, 77) + text.substr(80)},
+  };
+  for (const Case& c : cases) {
+    TEST_CONTEXT(c.what);
+    const std::string file = load_bytes(c.name, c.bytes, kNever);
+    CHECK(!file.starts_with("error "));
+    const std::string path = (std::filesystem::temp_directory_path() / c.name).string();
+    REQUIRE(rt_test::make_fifo(path));
+    const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+    const std::string piped = store_budget::load(path, kAlways);
+    rt_test::wait_for(pid);
+    std::filesystem::remove(path);
+    CHECK_EQ(piped, file);
+  }
+}
