@@ -62,8 +62,12 @@ namespace {
 thread_local const ReadTuning* current_tuning = nullptr;
 }  // namespace
 
-ReadTuning::ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes)
-    : chunk_bytes_(chunk_bytes), hold_memory_bytes_(hold_memory_bytes), outer_(current_tuning) {
+ReadTuning::ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes,
+                       std::optional<std::uint64_t> store_budget_bytes)
+    : chunk_bytes_(chunk_bytes),
+      hold_memory_bytes_(hold_memory_bytes),
+      store_budget_bytes_(store_budget_bytes),
+      outer_(current_tuning) {
   current_tuning = this;
 }
 
@@ -74,6 +78,7 @@ const ReadTuning* ReadTuning::current() { return current_tuning; }
 void ReadTuning::apply(ReadLimits& limits) const {
   limits.chunk_bytes = chunk_bytes_;
   limits.hold_memory_bytes = hold_memory_bytes_;
+  if (store_budget_bytes_) limits.store_budget_bytes = *store_budget_bytes_;
 }
 
 std::string byte_size_text(std::uint64_t bytes) {

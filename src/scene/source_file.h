@@ -62,10 +62,13 @@ struct ReadLimits {
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
 // `chunk_bytes` and holds at most `hold_memory_bytes` of a pipe in memory, whatever its opener
 // asked, so that a test of a whole load (a scene, its mesh files, an OBJ's .mtl) tries chunk
-// borders and the temporary file of every file it reads. rayterm itself never makes one.
+// borders and the temporary file of every file it reads; with `store_budget_bytes`, every
+// stream has that store budget too (0: every mesh validated first). rayterm itself never
+// makes one.
 class ReadTuning {
  public:
-  ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes);
+  ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes,
+             std::optional<std::uint64_t> store_budget_bytes = std::nullopt);
   ~ReadTuning();
   ReadTuning(const ReadTuning&) = delete;
   ReadTuning& operator=(const ReadTuning&) = delete;
@@ -76,6 +79,7 @@ class ReadTuning {
  private:
   std::size_t chunk_bytes_;
   std::size_t hold_memory_bytes_;
+  std::optional<std::uint64_t> store_budget_bytes_;
   const ReadTuning* outer_;
 };
 

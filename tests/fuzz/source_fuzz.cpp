@@ -6,9 +6,15 @@
 // bounds, mesh positions and triangles, materials, lights, warnings) or the same error, byte
 // for byte: a difference aborts.
 //
+// The tuned load also varies the store budget (ReadTuning): the default, or 0, so that every
+// mesh is validated before it is stored (a pipe teed, SourceStream::tee); either gives the
+// same scene or error.
+//
 // Input: a format byte (scene, OBJ, STL, PLY, NFF, or OBJ with a .mtl after a line "#%mtl"),
-// a chunk byte, a hold byte and a way byte (bit 0: a pipe; bit 1: a bare name, so the format
-// is sniffed), then the file's bytes.
+// a chunk byte (bits 0-5: the chunk less one; bit 6: a store budget of 0), a hold byte and a
+// way byte (bit 0: a pipe; bit 1: a bare name, so the format is sniffed), then the file's
+// bytes. Bit 6 of the chunk byte was unused before the budget, and is clear in every input
+// kept from then, which keep their meaning.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -339,7 +345,10 @@ void check_in_memory(std::string_view bytes, const Format& format, const std::st
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::Options options(data, size);
   const Format& format = kFormats[options.pick(static_cast<int>(std::size(kFormats)))];
-  const std::size_t chunk = 1 + static_cast<std::size_t>(options.pick(64));
+  const int chunk_byte = options.pick(256);
+  const std::size_t chunk = 1 + static_cast<std::size_t>(chunk_byte % 64);
+  const std::optional<std::uint64_t> budget =
+      (chunk_byte & 64) != 0 ? std::optional<std::uint64_t>(0) : std::nullopt;
   const std::size_t hold = static_cast<std::size_t>(options.pick(65));
   const int way = options.pick(4);
   const bool pipe = (way & 1) != 0, bare = (way & 2) != 0;
@@ -367,7 +376,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The same bytes in small chunks, from a regular file or a pipe.
   const int pipe_end = pipe ? pipe_at(path, bytes) : -1;
   {
-    const rt::ReadTuning tuning(chunk, hold);
+    const rt::ReadTuning tuning(chunk, hold, budget);
     const std::string got = loaded(path);
     if (pipe_end >= 0 && got != expected) {
       const std::string from_pipe = bare && sniffed_stl_by_its_count(bytes)
