@@ -388,8 +388,13 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
                                                         std::size_t mark, const std::string& file) {
   const std::uint64_t most = in.size().value_or(0) / kLeastFacetBytes * kStoredBytesPerTriangle;
   if (in.size() && !in.must_validate(most)) return stream_ascii(in, std::move(head), mark, file);
-  // The head's lines are counted before the tee begins, so that its rewind comes back to them
-  // counted.
+  // The head's lines are counted before the tee begins: when tee() starts the hold, its rewind
+  // comes back to them counted. When it continues a hold() that stopped short (a pipe longer
+  // than its count gives), the rewind goes back to where that hold began, whose line state was
+  // saved before the head was counted, so the storing pass counts fewer and shorter lines than
+  // there are. That is harmless: the validating pass read the same bytes to their end under the
+  // true count and passed every cap, so a pass that counts less passes them too (and the line
+  // numbers of parse errors are LineBlocks', not the stream's).
   if (!in.size() && (!in.count_lines(head) || !in.tee())) return *in.error();
   const std::size_t head_bytes = head.size();
   auto checked = stream_ascii(in, head, mark, file, false);

@@ -431,7 +431,11 @@ TEST(StoreBudget, PipesValidatedAsTheyAreRead) {
 
 // A pipe whose writer never closes it, and whose first data line is bad, is refused at that
 // line, not read on (a PLY counting more vertices than the budget stores, an NFF): the call
-// returns at all. The alarm only guards against a hang.
+// returns at all. The alarm only guards against a hang. ASCII STL is not in it: after an error
+// it reads on to the end, unparsed, since a NUL byte further on would make it a binary file of
+// the wrong size (stream_ascii), so an endless one reads up to the file cap. The writer here
+// writes without end: one that wrote the bad line and then went quiet without closing would be
+// waited for until the chunk fills or it closes (a read asks for a whole chunk, as fread does).
 TEST(StoreBudget, EndlessPipeRefusedAtItsFirstBadLine) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 32000000\nproperty float x\nproperty float y\n"
