@@ -236,6 +236,7 @@ bool SceneBuilder::close_group() {
 }
 
 bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes) const {
+  if (kept_meshes_ == 0 && stood_in.empty()) return false;
   const std::uint64_t budget = reading.store_budget_bytes;
   if (bytes <= budget && kept_bytes_ <= budget - bytes) return false;
   std::error_code ignored;

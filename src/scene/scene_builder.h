@@ -74,10 +74,14 @@ class SceneBuilder {
 
   // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
   // far it would pass the store budget, and its file at `path` can be read again (a regular
-  // file; a pipe or a device is kept, as it gives its bytes once).
+  // file; a pipe or a device is kept, as it gives its bytes once). The first mesh is always
+  // kept (none kept or stood in yet), so a scene of one mesh reads it once.
   bool must_stand_in(const std::string& path, std::uint64_t bytes) const;
   // Counts a mesh kept, of `bytes`, against the budget.
-  void keep(std::uint64_t bytes) { kept_bytes_ += bytes; }
+  void keep(std::uint64_t bytes) {
+    kept_bytes_ += bytes;
+    ++kept_meshes_;
+  }
 
   // The scene file as the user named it (relative paths inside it start from its folder).
   const std::string& file() const { return file_; }
@@ -142,6 +146,7 @@ class SceneBuilder {
   std::size_t triangles_ = 0;  // in all the meshes so far
   std::size_t vertices_ = 0;   // their positions
   std::uint64_t kept_bytes_ = 0;  // what the meshes kept take (MeshReading's budget)
+  std::size_t kept_meshes_ = 0;   // how many meshes were kept
   bool any_light_line_ = false;
 };
 

@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kAlways = 0;          // every mesh of a regular file stands in
+constexpr std::uint64_t kAlways = 0;          // every mesh of a file but the first stands in
 constexpr std::uint64_t kSmall = 3000;        // the first small mesh is kept, then not
 constexpr std::uint64_t kNever = UINT64_MAX;  // every mesh is kept
 
@@ -188,7 +188,7 @@ TEST(SceneBudget, OpenGroupStoresNothingMore) {
 }
 
 // Stood-in meshes are read again once: one storing pass more for each, none for the kept.
-// Small meshes under the default budget are all kept.
+// Small meshes under the default budget are all kept, and so is the first under any budget.
 TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
   const fs::path dir = mesh_folder();
   const std::string scene = "mesh file a.obj\nmesh file b.ply\nmesh file c.stl\n";
@@ -199,8 +199,23 @@ TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
   load(dir, scene, kSmall, &first_kept);
   CHECK_EQ(kept, 3);
   CHECK_EQ(by_default, 3);  // the common case: every mesh fits, no second reading
-  CHECK_EQ(stood_in, 6);
+  CHECK_EQ(stood_in, 5);                   // the first kept, two stood in
   CHECK(first_kept > 3 && first_kept < 6);  // some kept, some stood in
+  fs::remove_all(dir);
+}
+
+// A scene of one mesh reads it as a plain load does, whatever the budget: the first mesh is
+// kept (nothing kept or stood in yet), so it is stored once, and the scene is the same.
+TEST(SceneBudget, OneMeshStoredOnce) {
+  const fs::path dir = mesh_folder();
+  for (const std::string& line : kMeshes) {
+    TEST_CONTEXT(line);
+    int full_stores = 0, stores = 0;
+    const std::string full = load(dir, line + "\n", kNever, &full_stores);
+    CHECK_EQ(load(dir, line + "\n", kAlways, &stores), full);
+    CHECK_EQ(full_stores, 1);
+    CHECK_EQ(stores, 1);
+  }
   fs::remove_all(dir);
 }
 
@@ -213,12 +228,14 @@ TEST(SceneBudget, FileChangedBeforeItIsStored) {
   rt::MeshReading reading;
   reading.store_budget_bytes = kAlways;
   reading.on_store = [&] {
-    if (++stores == 2) std::ofstream(obj, std::ios::app) << "f 1 2 3\n";
+    if (++stores == 3) std::ofstream(obj, std::ios::app) << "f 1 2 3\n";
   };
+  // The STL is kept (the first mesh), the OBJ stands in and changes as it is read again.
   const std::string scene_path = (dir / "s.scene").string();
-  const auto parsed = rt::parse_scene("mesh file a.obj\n", scene_path, nullptr, {}, reading);
+  const auto parsed =
+      rt::parse_scene("mesh file c.stl\nmesh file a.obj\n", scene_path, nullptr, {}, reading);
   REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
-  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":1:11: error: mesh file '" +
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
                                                              obj.string() +
                                                              "' changed while the scene was read");
   fs::remove_all(dir);
