@@ -272,7 +272,7 @@ std::uint64_t mesh_data_bytes(const MeshData& data) {
   return bytes;
 }
 
-std::uint64_t Mesh::predicted_bytes(const MeshData& data) {
+std::uint64_t Mesh::predicted_bytes(const MeshData& data, MeshShading shading) {
   // Each triangle that can be hit takes a slot (its face and a quarter of a block) and a
   // share of the BVH's nodes, known only once built: a grid takes 14 bytes a triangle, a soup
   // of small boxes (8-wide nodes about half full) 63. The guess lies between, so that a
@@ -280,12 +280,16 @@ std::uint64_t Mesh::predicted_bytes(const MeshData& data) {
   constexpr std::uint64_t kNodeBytesPerTriangle = 32;
   const std::uint64_t per_triangle =
       sizeof(std::uint32_t) + sizeof(SlotBlock) / 4 + kNodeBytesPerTriangle;
-  return mesh_data_bytes(data) + std::uint64_t{data.triangles.size()} * per_triangle;
+  // `smooth on` adds a normal a vertex.
+  const std::uint64_t normals =
+      shading == MeshShading::Smooth ? std::uint64_t{data.positions.size()} * sizeof(Vec3) : 0;
+  return mesh_data_bytes(data) + normals + std::uint64_t{data.triangles.size()} * per_triangle;
 }
 
+// The BVH's nodes count by size: its reserve past them is never touched, so never resident.
 std::uint64_t Mesh::memory_bytes() const {
   return mesh_data_bytes(data_) + slot_face_.capacity() * sizeof(std::uint32_t) +
-         slot_blocks_.capacity() * sizeof(SlotBlock) + bvh_.nodes().capacity() * sizeof(BvhNode) +
+         slot_blocks_.capacity() * sizeof(SlotBlock) + bvh_.nodes().size() * sizeof(BvhNode) +
          bvh_.order().capacity() * sizeof(std::uint32_t);
 }
 

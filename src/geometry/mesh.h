@@ -127,9 +127,9 @@ class Mesh final : public Shape {
   std::size_t degenerate_count() const { return degenerate_; }
   // The bytes the mesh holds (its data, the BVH's nodes, the slots), and about what a Mesh
   // of `data` will hold once built (its nodes guessed): for a caller that keeps meshes within
-  // a budget.
+  // a budget, with `shading` as the Mesh will be built.
   std::uint64_t memory_bytes() const;
-  static std::uint64_t predicted_bytes(const MeshData& data);
+  static std::uint64_t predicted_bytes(const MeshData& data, MeshShading shading);
   // How long the constructor took to build the BVH (for `render --stats`).
   std::chrono::nanoseconds build_time() const override { return build_time_; }
   std::string_view part_name(std::uint32_t face) const override {

@@ -470,13 +470,14 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
                                         MeshFile& mesh_file, const std::string& path) {
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
-  if (b.must_stand_in(path, Mesh::predicted_bytes(mesh_file.data))) {
+  if (b.must_stand_in(path, Mesh::predicted_bytes(mesh_file.data, shading))) {
     return add_stand_in(b, s, shading, mesh_file, path);
   }
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
-  b.keep(mesh->memory_bytes());
-  map_face_materials(b, mesh->data(), mesh_file, b.scene.nodes.back());
+  SceneNode& node = b.scene.nodes.back();
+  map_face_materials(b, mesh->data(), mesh_file, node);
+  b.keep(mesh->memory_bytes() + node.face_materials.capacity() * sizeof(int));
   if (const std::size_t n = mesh->degenerate_count()) {
     b.warnings.push_back(degenerate_warning(s, n));
   }

@@ -579,3 +579,33 @@ TEST(Mesh, ThinOverlappingTrianglesAgreeWithBruteForce) {
   const int hits = hits_agreeing_with_brute_force(data, mesh, rays);
   CHECK(hits > 1500);
 }
+
+// Mesh::predicted_bytes (before the build) against Mesh::memory_bytes (after), on the two
+// ends the guess lies between: a grid (few BVH nodes a triangle) and a soup of small scattered
+// triangles (more); flat and with the normals `smooth` adds. The guess is within a margin of
+// what the mesh holds (-15% to +20%), so that meshes that fit a store budget are kept.
+TEST(Mesh, PredictedBytesAgreeWithMemoryBytes) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0), offset(0.0, 0.5);
+  MeshData soup;
+  for (std::uint32_t k = 0; k < 60000; ++k) {
+    const Point3 p{coordinate(random), coordinate(random), coordinate(random)};
+    soup.positions.push_back(p);
+    soup.positions.push_back(p + Vec3{offset(random) + 0.1, offset(random), 0});
+    soup.positions.push_back(p + Vec3{0, offset(random), offset(random) + 0.1});
+    soup.triangles.push_back(tri(3 * k, 3 * k + 1, 3 * k + 2));
+  }
+  const std::pair<const char*, MeshData> cases[] = {{"grid", grid(200)}, {"soup", soup}};
+  for (const auto& [name, data] : cases) {
+    for (const MeshShading shading : {MeshShading::Flat, MeshShading::Smooth}) {
+      MeshData copy = data;  // the capacities the Mesh will hold
+      const double predicted = static_cast<double>(Mesh::predicted_bytes(copy, shading));
+      const double held = static_cast<double>(Mesh(std::move(copy), shading).memory_bytes());
+      std::printf("  %s %s: predicted %.0f, holds %.0f bytes (%.3f)\n", name,
+                  shading == MeshShading::Smooth ? "smooth" : "flat", predicted, held,
+                  predicted / held);
+      TEST_CONTEXT(name << (shading == MeshShading::Smooth ? " smooth" : " flat"));
+      CHECK(predicted >= 0.85 * held && predicted <= 1.20 * held);  // grid 1.15, soup 0.96
+    }
+  }
+}
