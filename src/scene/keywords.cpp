@@ -513,19 +513,22 @@ std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m
   const ParseError changed{m.file_value, m.what + " changed while the scene was read"};
   if (m.shading == MeshShading::Smooth) weld_vertices(data);
   if (data.material_names != m.material_names) return changed;
-  std::vector<int> faces(data.triangles.size());
-  SceneNode& node = b.scene.nodes[m.node];
-  bool any_other = false;
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    faces[f] = m.face_material_by_name[data.triangles[f].material];
-    if (faces[f] < 0) return changed;
-    any_other = any_other || faces[f] != node.material;
-  }
+  // The Mesh first, as a plain load builds it: the per-face vector is not alive through the
+  // BVH's build.
   const auto mesh = std::make_shared<const Mesh>(std::move(data), m.shading);
   if (mesh->triangle_count() != m.triangles || mesh->vertex_count() != m.vertices ||
       mesh->degenerate_count() != m.degenerate || !(mesh->bounds().lo == m.bounds.lo) ||
       !(mesh->bounds().hi == m.bounds.hi)) {
     return changed;
+  }
+  const std::vector<MeshTriangle>& triangles = mesh->data().triangles;
+  std::vector<int> faces(triangles.size());
+  SceneNode& node = b.scene.nodes[m.node];
+  bool any_other = false;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    faces[f] = m.face_material_by_name[triangles[f].material];
+    if (faces[f] < 0) return changed;
+    any_other = any_other || faces[f] != node.material;
   }
   node.shape = mesh;
   if (any_other) node.face_materials = std::move(faces);
