@@ -486,10 +486,11 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
 
 // The file of a mesh let go, read again to be stored: validated already, so under no store
 // budget (no validating pass), and its material files left unread (their materials are the
-// scene's already). `read_failed` as for load_streamed_mesh_file.
+// scene's already). `read_failed` as for load_streamed_mesh_file. Its progress is labelled
+// ", again", so that the bar does not seem to restart the same file.
 std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const StoodInMesh& m,
                                                  bool& read_failed) {
-  const ReadProgress progress = b.progress ? b.progress(m.path) : ReadProgress{};
+  const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
   read_failed = true;
@@ -503,7 +504,9 @@ std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const St
   const auto found = mesh_format(in);
   if (auto* e = std::get_if<ParseError>(&found)) return *e;
   const FileFormat format = *std::get<SniffedFormat>(found).format;
-  if (format == FileFormat::Nff) return ParseError{{m.path, 1, 1}, "not a mesh file any more"};
+  if (format == FileFormat::Nff) {
+    return ParseError{m.file_value, m.what + " changed while the scene was read"};
+  }
   return load_mesh_stream(in, format, m.path, &read_failed, false);
 }
 

@@ -241,6 +241,25 @@ TEST(SceneBudget, FileChangedBeforeItIsStored) {
   fs::remove_all(dir);
 }
 
+// A stood-in OBJ's material file is read once, by the first reading: the second leaves it
+// unread (its materials are the scene's already). A FIFO gives its bytes once, so a second
+// open would wait for a writer for ever: an alarm ends the test then.
+TEST(SceneBudget, StoodInMaterialFileReadOnce) {
+  const fs::path dir = mesh_folder();
+  std::ofstream(dir / "f.obj") << "mtllib f.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  REQUIRE(rt_test::make_fifo((dir / "f.mtl").string()));
+  const pid_t pid = rt_test::feed_fifo((dir / "f.mtl").string(), "newmtl x\nKd 0 1 0\n");
+  int stores = 0;
+  ::alarm(30);
+  const std::string got = load(dir, "mesh file c.stl\nmesh file f.obj\n", kAlways, &stores);
+  ::alarm(0);
+  rt_test::wait_for(pid);
+  CHECK(got.find("material x 0 1 0") != std::string::npos);
+  CHECK(!got.starts_with("error "));
+  CHECK_EQ(stores, 3);  // the STL kept; the OBJ stood in and read again
+  fs::remove_all(dir);
+}
+
 // A mesh from a pipe gives its bytes once: it is kept whatever the budget, and loads as its
 // file does.
 TEST(SceneBudget, PipeMeshKept) {
