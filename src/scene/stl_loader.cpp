@@ -412,6 +412,46 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
   return stream_ascii(in, std::move(again), mark, file);
 }
 
+// A header of blanks only (spaces, tabs, newlines) is binary by its count only at a size past
+// the file cap (its count is at least 0x09090909 triangles), so what follows decides, as
+// parse_stl finds: text whose first word begins with "solid" and that holds no NUL byte is
+// ASCII STL, anything else a binary file of the wrong size. The blanks up to that word are
+// read under the text caps and kept as a count of their newlines (the lines that hold nothing
+// else), never held whole; the text from there is streamed as any ASCII STL, and anything
+// else read on to its end, unparsed, for its size.
+std::variant<MeshData, ParseError> stream_blank_header(SourceStream& in, std::string head,
+                                                       const std::string& file) {
+  if (!in.count_lines(head)) return *in.error();
+  constexpr std::string_view kBlanks = " \t\r\n";
+  std::string rest;  // what follows the header, from the start of the first line not blank
+  std::size_t newlines = 0;
+  std::size_t word = std::string::npos;
+  for (;;) {
+    word = rest.find_first_not_of(kBlanks);
+    if (word != std::string::npos && rest.size() >= word + 5) break;
+    if (word == std::string::npos) {
+      const std::size_t cut = rest.rfind('\n');
+      if (cut != std::string::npos) {
+        newlines +=
+            static_cast<std::size_t>(std::count(rest.begin(), rest.begin() + cut, '\n')) + 1;
+        rest.erase(0, cut + 1);
+      }
+    }
+    const std::size_t got = in.read(rest, in.chunk_bytes());
+    if (in.error()) return *in.error();
+    if (got == 0) break;
+  }
+  if (word != std::string::npos && same_word(std::string_view(rest).substr(word, 5), "solid")) {
+    in.put_back(std::move(rest));
+    in.put_back_newlines(newlines);
+    return stream_ascii_checked(in, std::move(head), 0, file);
+  }
+  for (rest.clear(); in.read(rest, in.chunk_bytes()) > 0;) rest.clear();
+  if (in.error()) return *in.error();
+  if (auto e = size_error(head, in.bytes_read(), file)) return *e;
+  return ParseError{{file, 1, 1}, "the file changed while it was read"};
+}
+
 }  // namespace
 
 bool is_binary_stl(std::string_view bytes) { return is_binary_stl(bytes, bytes.size()); }
@@ -457,6 +497,9 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   // A header that is binary whatever the size goes straight on: stream_binary checks its
   // count against the triangle cap before it holds anything.
   if (whole_header && binary_header && !marked) return stream_binary(in, head, file_name);
+  // A header of blanks only is told apart by what follows it, never held.
+  if (whole_header && first == head.size())
+    return stream_blank_header(in, std::move(head), file_name);
   bool longer = false;
   if (whole_header && !in.size() && expected <= kMaxFileBytes) {
     if (!in.hold(expected - std::min(expected, in.bytes_read()))) return *in.error();

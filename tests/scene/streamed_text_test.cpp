@@ -547,3 +547,57 @@ TEST(StreamedText, MarkedStlStopsAtItsFirstLongLine) {
   CHECK_EQ(error_of(piped), path + tail);
   CHECK(read <= kLine + kChunk + 87);
 }
+
+// A header of blanks only (its count bytes too: at least 0x09090909 triangles, a binary size
+// past the file cap) says nothing; what follows decides, as parse_stl finds: text beginning
+// with "solid" and holding no NUL is ASCII STL, anything else a binary file of the wrong
+// size. A regular file and a pipe read it as the bytes in memory are read, at every chunk and
+// whether validated first or not (before, a pipe of such a header was read whole first: a
+// 300 MB FIFO peaked at 528 MB); a pipe refused begins no storing pass.
+TEST(StreamedText, BlankHeaderStlToldApartByWhatFollows) {
+  const std::string blank = std::string(40, ' ') + "\t\r\n" + std::string(41, ' ');
+  const std::string facets = ascii_stl(3).substr(std::string("solid grid\n").size());
+  const Case cases[] = {
+      {"ASCII after blank lines", blank + "\n \n\n\t\n  solid x\n" + facets, FileFormat::Stl},
+      {"ASCII right after the header", blank + "SOLID x\n" + facets, FileFormat::Stl},
+      {"ASCII, a bad last facet", blank + "\n\nsolid x\n" + facets + "facet normal 0 0 y\n",
+       FileFormat::Stl},
+      {"ASCII with a NUL further on", blank + "\nsolid x\n" + facets + std::string(3, '\0'),
+       FileFormat::Stl},
+      {"NUL bytes after blank lines", blank + "\n   \n" + std::string(300, '\0'), FileFormat::Stl},
+      {"another word", blank + "\n\n  hello\n", FileFormat::Stl},
+      {"a short word", blank + "\n\nsoli", FileFormat::Stl},
+      {"blanks only", blank + std::string(5000, ' ') + "\n\n", FileFormat::Stl},
+  };
+  for (const Case& c : cases) {
+    TEST_CONTEXT(c.what);
+    const auto expected = rt::parse_mesh(c.bytes, c.format, "f");
+    const bool refused = std::holds_alternative<ParseError>(expected);
+    for (const std::uint64_t budget : {std::uint64_t{0}, rt::kStoreBudgetBytes}) {
+      TEST_CONTEXT("budget " << budget);
+      int stores = 0;
+      const auto tuned = [&](rt::ReadLimits& limits) {
+        limits.store_budget_bytes = budget;
+        limits.on_store = [&stores] { ++stores; };
+      };
+      const std::string regular = temp_file("rayterm_blank.stl", c.bytes);
+      for (const std::size_t chunk : kChunks) {
+        TEST_CONTEXT("chunks of " << chunk);
+        check_same(streamed(regular, FileFormat::Stl, chunk, tuned), expected);
+      }
+      std::filesystem::remove(regular);
+      for (const std::size_t chunk : {std::size_t{5}, rt::kReadChunkBytes}) {
+        TEST_CONTEXT("a pipe, chunks of " << chunk);
+        const std::string path = temp_path("rayterm_blank_fifo.stl");
+        REQUIRE(rt_test::make_fifo(path));
+        const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+        stores = 0;
+        const auto piped = streamed(path, FileFormat::Stl, chunk, tuned);
+        rt_test::wait_for(pid);
+        std::filesystem::remove(path);
+        check_same(piped, expected);
+        CHECK_EQ(stores, refused ? 0 : 1);
+      }
+    }
+  }
+}
