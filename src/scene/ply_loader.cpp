@@ -1025,13 +1025,43 @@ std::variant<MeshData, ParseError> tee_data(SourceStream& in, const std::string&
                    nullptr);
 }
 
+// The data of a pipe or a device whose counts fit the store budget: stored as it comes while
+// every byte the pass reads is kept (SourceStream::tee), so that a storing pass that gives up
+// at the budget (faces of more corners than three make more triangles than the header
+// counts) comes back to the start of the data, as a file's comes back to its first byte: the
+// data is then validated from the bytes kept, and stored (tee_data). A pipe cannot be read
+// again, and its header cannot tell: any face list may make many triangles of one face. So
+// every such pipe is teed, rather than validated first when its counts could pass the budget
+// once polygons are cut, which would be every pipe with a face list: a pipe that does not
+// give up is read and parsed once, at the price of its bytes kept while it is stored (at
+// most kHoldMemoryBytes in memory, the rest in the temporary file), let go when it ends.
+std::variant<MeshData, ParseError> store_teed(SourceStream& in, const std::string& read,
+                                              const Header& h, std::size_t start, int line,
+                                              std::optional<std::uint64_t> data_bytes,
+                                              const std::string& file_name, const PlyPass& pass) {
+  if (h.format == PlyFormat::Ascii && !in.count_lines(read)) return *in.error();
+  if (!in.tee()) return *in.error();
+  bool gave_up = false;
+  auto mesh = data_pass(in, read, h, start, line, data_bytes, file_name, pass, &gave_up);
+  if (!gave_up) {
+    in.end_tee();
+    return mesh;
+  }
+  if (!in.rewind()) {
+    return in.error() ? *in.error()
+                      : ParseError{{file_name, 1, 1}, "cannot read " + in.what() + " twice"};
+  }
+  return tee_data(in, read, h, start, line, data_bytes, file_name);
+}
+
 // The data of a PLY file whose header is read (`read` holds the bytes so far, after a
 // byte-order mark of `mark` bytes; the data starts at `start`). Binary data from a pipe or a
 // device is held first, as far as check_header checks a file's size and one byte more: one
 // that ends there is refused before room is made, as a regular file is. In PlyMode::Auto, a
 // regular file whose counts pass the store budget, or whose storing pass gives up, sets
 // `validate_first`: the caller reads it again (read_again), validating first. A pipe or a
-// device whose counts pass it is validated as it is read (tee_data).
+// device whose counts pass it is validated as it is read (tee_data); one whose counts fit it
+// is stored teed, to be validated from the bytes kept if it gives up (store_teed).
 std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& read, const Header& h,
                                                std::size_t start, int line, std::size_t mark,
                                                const std::string& file_name, PlyMode mode,
@@ -1041,10 +1071,6 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   const bool pipe = !in.size();
   if (pipe) {
     if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
-    // A pipe whose counts fit is stored as it comes, never giving up: it cannot be read from
-    // its first byte again (its text after the data is not read, its lines are capped as they
-    // come).
-    if (pass) pass->triangle_budget = UINT64_MAX;
   }
   if (pipe && h.format != PlyFormat::Ascii) {
     const std::uint64_t data_read = read.size() - std::min(read.size(), start);
@@ -1058,6 +1084,8 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   if (auto err = check_header(h, start, size, file_name)) return *err;
   if (!pass && pipe) return tee_data(in, read, h, start, line, data_bytes, file_name);
   if (!pass) return read_again(in, validate_first);
+  if (pipe && pass->triangle_budget < kMaxTriangles)
+    return store_teed(in, read, h, start, line, data_bytes, file_name, *pass);
   bool gave_up = false;
   auto mesh =
       data_pass(in, std::move(read), h, start, line, data_bytes, file_name, *pass, &gave_up);

@@ -494,3 +494,90 @@ TEST(StoreBudget, BarePipeHeldBySniffingValidatedFromItsFirstByte) {
     CHECK_EQ(piped, file);
   }
 }
+
+namespace {
+
+// A PLY of the hexagon's six vertices and `faces` (each a list of indices), ASCII or binary
+// (little endian), its face element first when `faces_first`.
+std::string hexagon_ply(const std::vector<std::vector<int>>& faces, bool binary,
+                        bool faces_first = false) {
+  const float xy[6][2] = {{0, 0}, {1, 0}, {2, 1}, {1, 2}, {0, 2}, {-1, 1}};
+  const std::string vertex_element =
+      "element vertex 6\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face_element = "element face " + std::to_string(faces.size()) +
+                                   "\nproperty list uchar int vertex_indices\n";
+  std::string vertex_data, face_data;
+  for (const auto& p : xy) {
+    if (!binary) {
+      vertex_data += std::to_string(p[0]) + " " + std::to_string(p[1]) + " 0\n";
+      continue;
+    }
+    for (const float v : {p[0], p[1], 0.0f}) put_float(vertex_data, v);
+  }
+  for (const std::vector<int>& f : faces) {
+    if (binary) {
+      face_data += static_cast<char>(f.size());
+      for (const int i : f) face_data.append(reinterpret_cast<const char*>(&i), 4);
+      continue;
+    }
+    face_data += std::to_string(f.size());
+    for (const int i : f) face_data += " " + std::to_string(i);
+    face_data += "\n";
+  }
+  const std::string format = binary ? "binary_little_endian" : "ascii";
+  std::string text = "ply\nformat " + format + " 1.0\n";
+  text += faces_first ? face_element + vertex_element : vertex_element + face_element;
+  text += "end_header\n";
+  return text + (faces_first ? face_data + vertex_data : vertex_data + face_data);
+}
+
+}  // namespace
+
+// A PLY pipe whose faces make more triangles than its header counts is stored teed: its
+// storing pass gives up at the budget, comes back to the start of its data, and the pipe is
+// validated from the bytes kept, then stored, as the same file is from its first byte (before,
+// a pipe was stored as it came, unvalidated: 1,057 MB for a 94 MB pipe whose last face was
+// bad). ASCII and binary, faces first too, at the usual chunk and a tiny one, the bytes kept in
+// memory or in the temporary file: the file's mesh or message, and as many storing passes.
+TEST(StoreBudget, PlyPipeThatGivesUpIsValidatedFromTheBytesKept) {
+  const std::vector<int> hexagon = {0, 1, 2, 3, 4, 5};
+  const std::vector<std::vector<int>> accepted = {hexagon, {0, 1, 2}};
+  const std::vector<std::vector<int>> refused = {hexagon, {0, 1, 9}};
+  const struct {
+    const char* what;
+    std::string bytes;
+    bool refused;
+  } cases[] = {
+      {"ASCII", hexagon_ply(accepted, false), false},
+      {"ASCII, a bad last face", hexagon_ply(refused, false), true},
+      {"binary", hexagon_ply(accepted, true), false},
+      {"binary, a bad last face", hexagon_ply(refused, true), true},
+      {"ASCII, faces first", hexagon_ply(accepted, false, true), false},
+      {"binary, faces first, a bad face", hexagon_ply(refused, true, true), true},
+  };
+  // Room for the 6 vertices (24 bytes each) and the two triangles the header counts.
+  const std::uint64_t budget = 6 * 24 + 2 * 32;
+  for (const auto& c : cases) {
+    TEST_CONTEXT(c.what);
+    int file_stores = 0;
+    const std::string file = load_bytes("a.ply", c.bytes, budget, 5, &file_stores);
+    CHECK_EQ(file, load_bytes("a.ply", c.bytes, kNever));
+    CHECK_EQ(file.starts_with("error "), c.refused);
+    CHECK_EQ(file_stores, c.refused ? 1 : 2);  // the pass that gave up, then the one after
+    const std::string path = (std::filesystem::temp_directory_path() / "a.ply").string();
+    for (const std::size_t hold : {std::size_t{0}, rt::kHoldMemoryBytes}) {
+      for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+        TEST_CONTEXT("chunks of " << chunk << ", " << hold << " bytes kept in memory");
+        const rt::ReadTuning tuning(chunk, hold);
+        REQUIRE(rt_test::make_fifo(path));
+        const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+        int stores = 0;
+        const std::string piped = store_budget::load(path, budget, chunk, &stores);
+        rt_test::wait_for(pid);
+        std::filesystem::remove(path);
+        CHECK_EQ(piped, file);
+        CHECK_EQ(stores, file_stores);
+      }
+    }
+  }
+}
