@@ -525,6 +525,8 @@ class PlyMesh {
                               std::uint64_t left);
   std::uint64_t fast_triangles(const Element& e, std::uint64_t left);
   std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
+  bool may_store(std::uint64_t n) const;
+  std::size_t room_for(const Element& e) const;
 
   DataReader& in_;
   const std::string& file_;
@@ -567,7 +569,7 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     if (at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0) break;
   }
   const bool has_colors = at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0;
-  const std::size_t reserve = pass_.store ? record_bound(e, ascii_, data_bytes_) : 0;
+  const std::size_t reserve = pass_.store ? room_for(e) : 0;
   mesh_.positions.reserve(reserve);
   if (has_normals_) mesh_.normals.reserve(reserve);
   if (has_colors) mesh_.colors.reserve(reserve);
@@ -677,7 +679,7 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
   const std::uint64_t whole = std::min<std::uint64_t>(left, bytes.size() / size);
   const std::uint64_t most = std::min<std::uint64_t>(kMaxTriangles, pass_.triangle_budget);
   std::uint64_t k = 0;
-  for (; k < whole && triangles_ < most; ++k) {
+  for (; k < whole && triangles_ < most && may_store(1); ++k) {
     const char* record = bytes.data() + k * size;
     if (load_value(p.count_type, record, native) != 3.0) break;
     MeshTriangle t;
@@ -696,6 +698,29 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
   return k;
 }
 
+// Whether the pass may store `n` triangles more: a storing pass that gives up at a budget
+// (PlyPass::triangle_budget) stores no more than it, nor grows its room for triangles once the
+// copy that growing makes would pass it: the old room and the new are both held while the
+// triangles move (a file of 4.19M quads, whose room for its 4.19M faces filled at the budget's
+// half, peaked at 270 MB as its room doubled to 268 MB).
+bool PlyMesh::may_store(std::uint64_t n) const {
+  if (triangles_ + n > pass_.triangle_budget) return false;
+  const std::vector<MeshTriangle>& room = mesh_.triangles;
+  return !pass_.store || room.size() + n <= room.capacity() ||
+         2 * (room.size() + n) <= pass_.triangle_budget;
+}
+
+// The room a storing pass makes for the records of `e`: as many as its data can hold
+// (record_bound). A pipe's data has no size to tell, so a pass that gives up at a budget makes
+// room for the count, which fits the budget (unvalidated_pass): room made at once is never
+// moved, and what the records leave of it is never touched.
+std::size_t PlyMesh::room_for(const Element& e) const {
+  if (pass_.triangle_budget < kMaxTriangles && !data_bytes_) {
+    return static_cast<std::size_t>(e.count);
+  }
+  return record_bound(e, ascii_, data_bytes_);
+}
+
 // One polygon, 0-based indices already checked against the vertices read so far, as a fan
 // of triangles from its first corner.
 std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& corners) {
@@ -705,7 +730,7 @@ std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& cor
   if (triangles_ + (corners.size() - 2) > kMaxTriangles) {
     return in_.error(too_many_triangles_message("in one mesh"));
   }
-  if (triangles_ + (corners.size() - 2) > pass_.triangle_budget) {
+  if (!may_store(corners.size() - 2)) {
     gave_up_ = true;
     return in_.error("more than the triangles a pass stores unvalidated");
   }
@@ -726,7 +751,7 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (indices < 0) {
     return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
   }
-  if (pass_.store) mesh_.triangles.reserve(record_bound(e, ascii_, data_bytes_));
+  if (pass_.store) mesh_.triangles.reserve(room_for(e));
   std::vector<std::uint32_t> corners;
   const bool one_list = e.properties.size() == 1;
   for (std::uint64_t k = 0; k < e.count; ++k) {

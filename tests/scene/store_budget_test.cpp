@@ -17,6 +17,7 @@
 #include "harness/test.h"
 #include "scene/obj_loader.h"
 #include "scene/parser.h"
+#include "scene/ply_loader.h"
 #include "scene/source_file.h"
 
 namespace {
@@ -580,4 +581,45 @@ TEST(StoreBudget, PlyPipeThatGivesUpIsValidatedFromTheBytesKept) {
       }
     }
   }
+}
+
+// A storing pass that may give up never grows its room for triangles once the copy that
+// growing makes would pass the budget: the old room and the new are both held while the
+// triangles move (a file of 4.19M quads peaked at 270 MB as its room for 4.19M faces doubled).
+// Here the quads' triangles fit the budget exactly, but the room made for the faces fills at
+// half of them: the pass gives up there, the file is validated, and stored as before. And a
+// pipe's pass makes its room once, for the count the header gives (not grown from a guess).
+TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
+  const int faces = 1000;
+  std::string quads = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                      "property float y\nproperty float z\nelement face " +
+                      std::to_string(faces) +
+                      "\nproperty list uchar int vertex_indices\nend_header\n"
+                      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  for (int k = 0; k < faces; ++k) quads += "4 0 1 2 3\n";
+  const std::uint64_t budget = 4 * 24 + 2 * faces * 32;
+  for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+    TEST_CONTEXT("chunks of " << chunk);
+    int stores = 0;
+    const std::string loaded = load_bytes("a.ply", quads, budget, chunk, &stores);
+    CHECK_EQ(loaded, load_bytes("a.ply", quads, kNever));
+    CHECK_EQ(stores, 2);
+  }
+  const int triangles = 70'000;  // past the 65,536 records a pass guesses for unknown data
+  std::string fan = kPlyAscii;
+  fan.replace(fan.find("element face 2"), 14, "element face " + std::to_string(triangles));
+  for (int k = 0; k < triangles; ++k) fan += k % 2 ? "3 0 1 2\n" : "3 0 2 3\n";
+  const std::string path = (std::filesystem::temp_directory_path() / "fan.ply").string();
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, fan);
+  rt::ReadLimits limits = rt::read_limits(path);
+  limits.chunk_bytes = 4096;  // streamed, not read whole
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  auto mesh = rt::load_ply(std::get<rt::SourceStream>(opened), path);
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  REQUIRE(std::holds_alternative<rt::MeshData>(mesh));
+  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.size(), std::size_t{triangles});
+  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{triangles});
 }
