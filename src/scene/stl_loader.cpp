@@ -224,9 +224,13 @@ class AsciiStl {
  public:
   // `store` false: a validating pass, which reads every facet and stores none (only the
   // part names, which the caps count), so that its errors are the storing pass's.
-  AsciiStl(BlockWords& in, const std::string& file, bool store = true)
-      : in_(in), file_(file), store_(store) {}
+  // `budget`: the most a storing pass may hold before it gives up (gave_up()), to be read
+  // again validated first.
+  AsciiStl(BlockWords& in, const std::string& file, bool store = true,
+           std::uint64_t budget = UINT64_MAX)
+      : in_(in), file_(file), store_(store), budget_(budget) {}
   std::variant<MeshData, ParseError> run();
+  bool gave_up() const { return gave_up_; }
 
  private:
   ParseError error_at(const Word& w, const std::string& message) const {
@@ -238,11 +242,15 @@ class AsciiStl {
   std::optional<ParseError> expect(std::string_view keyword);
   std::optional<ParseError> number(double& out);
   std::optional<ParseError> facet(std::uint32_t part);
+  bool over_budget() const;
 
   BlockWords& in_;
   const std::string& file_;
   bool store_ = true;
-  std::size_t triangles_ = 0;  // read so far, stored or not
+  std::uint64_t budget_ = UINT64_MAX;
+  bool gave_up_ = false;
+  std::size_t name_bytes_ = 0;  // of the part names, against kMaxNameBytes
+  std::size_t triangles_ = 0;   // read so far, stored or not
   MeshData mesh_;
 };
 
@@ -268,6 +276,20 @@ std::optional<ParseError> AsciiStl::number(double& out) {
   }
   out = n.value;
   return std::nullopt;
+}
+
+// Whether storing one facet more could hold more than the budget: the bytes of the vectors'
+// elements, twice those of a vector that must grow for it, since growing copies the elements
+// while the old room is held; and the part names, each in the list and in the map (their
+// text twice, and about 128 bytes for the strings and the map's node).
+bool AsciiStl::over_budget() const {
+  if (!store_ || budget_ == UINT64_MAX) return false;
+  const auto held = [](const auto& v, std::size_t more) {
+    const std::uint64_t bytes = (v.size() + more) * sizeof(v[0]);
+    return v.size() + more > v.capacity() ? bytes + v.size() * sizeof(v[0]) : bytes;
+  };
+  const std::uint64_t names = 2 * std::uint64_t{name_bytes_} + 128 * mesh_.part_names.size();
+  return held(mesh_.positions, 3) + held(mesh_.triangles, 1) + names > budget_;
 }
 
 // The rest of a facet, after its `facet` keyword.
@@ -299,24 +321,28 @@ std::optional<ParseError> AsciiStl::facet(std::uint32_t part) {
 
 std::variant<MeshData, ParseError> AsciiStl::run() {
   std::unordered_map<std::string, std::uint32_t> parts{{"", 0}};
-  std::size_t name_bytes = 0;  // of the part names, against kMaxNameBytes
   std::optional<Word> w = in_.next();
   while (w) {
     if (!same_word(w->text, "solid")) {
       return error_at(*w, "expected 'solid', got '" + std::string(w->text) + "'");
     }
     const std::string name(in_.rest_of_line());
-    if (!parts.contains(name) && passes_name_caps(mesh_.part_names.size(), name_bytes, name.size()))
+    if (!parts.contains(name) &&
+        passes_name_caps(mesh_.part_names.size(), name_bytes_, name.size()))
       return error_at(*w, too_many_names_message());
     const auto [it, added] = parts.try_emplace(name, mesh_.part_names.size());
     if (added) {
       mesh_.part_names.push_back(name);
-      name_bytes += name.size();
+      name_bytes_ += name.size();
     }
     for (w = in_.next(); w && same_word(w->text, "facet"); w = in_.next()) {
       // The room grows as the facets come, capped as they come (no count is declared).
       if (triangles_ >= kMaxTriangles) {
         return error_at(*w, too_many_triangles_message("in one mesh"));
+      }
+      if (over_budget()) {
+        gave_up_ = true;
+        return error_at(*w, "more than a pass stores unvalidated");
       }
       if (auto e = facet(it->second)) return *e;
     }
@@ -349,18 +375,26 @@ bool ascii_header(std::string_view text, std::optional<std::uint64_t> size) {
 // read, the rest read a block of lines at a time under the text caps, never held whole. A NUL
 // byte anywhere makes it the binary file of the wrong size that parse_stl finds, so after an
 // error or a NUL the rest is still read (not parsed): a cap passed comes first, then the
-// size, then the text's own error, as when the file is read whole.
+// size, then the text's own error, as when the file is read whole. A storing pass given a
+// `budget` that gives up there sets `gave_up` and returns at once: the stream is read again.
 std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string head,
                                                 std::size_t mark, const std::string& file,
-                                                bool store = true) {
+                                                bool store = true,
+                                                std::uint64_t budget = UINT64_MAX,
+                                                bool* gave_up = nullptr) {
   if (!in.count_lines(head)) return *in.error();
   const std::string header = head.substr(mark, kHeaderBytes + kCountBytes);
   LineBlocks blocks(in, head.substr(mark), 1);
   BlockWords words(blocks, 1, BlockWords::Nul::Stops);
   if (store) in.storing();
-  auto mesh = AsciiStl(words, file, store).run();
-  // A validating pass that failed is not read again: a teed pipe keeps no more of its bytes.
-  if (!store && (std::holds_alternative<ParseError>(mesh) || words.saw_nul())) in.end_tee();
+  AsciiStl reader(words, file, store, budget);
+  auto mesh = reader.run();
+  if (reader.gave_up()) {
+    if (gave_up) *gave_up = true;
+    return mesh;
+  }
+  // A pass that failed is not read again: a teed pipe keeps no more of its bytes.
+  if (std::holds_alternative<ParseError>(mesh) || words.saw_nul()) in.end_tee();
   words.drain();
   if (blocks.error()) return *blocks.error();
   if (words.saw_nul()) {
@@ -378,14 +412,35 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
 // three positions and a triangle.
 constexpr std::uint64_t kLeastFacetBytes = 86;
 
+// After a pass over a teed pipe or a file: back to where it began, the head's bytes after that
+// read again and compared. A regular file starts again at its first byte, a held pipe where it
+// was held (after the header's count bytes, or at its first byte when the sniffing held it), a
+// teed one after the head.
+std::optional<ParseError> come_back(SourceStream& in, const std::string& head,
+                                    const std::string& file) {
+  const bool rewound = in.rewind();
+  const std::size_t kept = std::min<std::uint64_t>(in.next_offset(), head.size());
+  std::string again = head.substr(0, kept);
+  if (rewound && in.read(again, head.size() - kept) == head.size() - kept && again == head) {
+    return std::nullopt;
+  }
+  if (in.error()) return *in.error();
+  return ParseError{{file, 1, 1}, "the file changed while it was read"};
+}
+
 // stream_ascii, validating first a regular file whose size lets it store more than the budget:
 // read once storing nothing, then again from its first byte. A pipe or a device has no size
-// to tell: every one is validated as it is read (SourceStream::tee keeps its bytes), then
-// stored from the bytes kept. Validating by the same parser is what makes the messages the
-// same by construction; a storing pass that turned into a validating one at the budget would
-// save the second parse, but not the holding, and would be a third way through the parser.
+// to tell: it is stored as it is read, every byte kept (SourceStream::tee), by a pass that
+// gives up before it holds more than the budget; then (or at once, under a budget too small
+// for a facet, or for a pipe held as far as its count bytes give, `store_first` false) it is
+// validated from the bytes kept and the rest of the pipe, which are kept too, then stored
+// from them. The storing pass gives up at half the budget, the bytes kept in memory taking
+// about as much again (kHoldMemoryBytes): so a pipe of up to about 600,000 facets is read
+// once, and one refused holds about the budget at most, as a file does. Every pass is the
+// same parser, which makes the messages the same by construction.
 std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::string head,
-                                                        std::size_t mark, const std::string& file) {
+                                                        std::size_t mark, const std::string& file,
+                                                        bool store_first = true) {
   const std::uint64_t most = in.size().value_or(0) / kLeastFacetBytes * kStoredBytesPerTriangle;
   if (in.size() && !in.must_validate(most)) return stream_ascii(in, std::move(head), mark, file);
   // The head's lines are counted before the tee begins: when tee() starts the hold, its rewind
@@ -395,21 +450,23 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
   // there are. That is harmless: the validating pass read the same bytes to their end under the
   // true count and passed every cap, so a pass that counts less passes them too (and the line
   // numbers of parse errors are LineBlocks', not the stream's).
+  // (A pipe held short is validated first: its rewind comes back to a line count taken before
+  // the head, so only a pass that read everything under the true count may go first.)
   if (!in.size() && (!in.count_lines(head) || !in.tee())) return *in.error();
-  const std::size_t head_bytes = head.size();
+  if (!in.size() && store_first && !in.must_validate(kStoredBytesPerTriangle)) {
+    bool gave_up = false;
+    auto stored = stream_ascii(in, head, mark, file, true, in.store_budget() / 2, &gave_up);
+    if (!gave_up) {
+      in.end_tee();
+      return stored;
+    }
+    if (auto e = come_back(in, head, file)) return *e;
+    if (!in.tee()) return *in.error();
+  }
   auto checked = stream_ascii(in, head, mark, file, false);
   if (std::holds_alternative<ParseError>(checked)) return checked;
-  // A regular file starts again at its first byte, a held pipe where it was held (after the
-  // header's count bytes, or at its first byte when the sniffing held it), a teed one after
-  // the head: only the head's bytes after that are read again and compared.
-  const bool rewound = in.rewind();
-  const std::size_t kept = std::min<std::uint64_t>(in.next_offset(), head_bytes);
-  std::string again = head.substr(0, kept);
-  if (!rewound || in.read(again, head_bytes - kept) != head_bytes - kept || again != head) {
-    if (in.error()) return *in.error();
-    return ParseError{{file, 1, 1}, "the file changed while it was read"};
-  }
-  return stream_ascii(in, std::move(again), mark, file);
+  if (auto e = come_back(in, head, file)) return *e;
+  return stream_ascii(in, std::move(head), mark, file);
 }
 
 // A header of blanks only (spaces, tabs, newlines) is binary by its count only at a size past
@@ -517,7 +574,7 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
   if (in.size()) text_size = *in.size() - std::min<std::uint64_t>(*in.size(), mark);
   if (longer) text_size = UINT64_MAX;
   if (whole_header && ascii_header(std::string_view(head).substr(mark), text_size))
-    return stream_ascii_checked(in, std::move(head), mark, file_name);
+    return stream_ascii_checked(in, std::move(head), mark, file_name, !longer);
   // What is left is text by its size (a file whose size is its count's went to stream_binary
   // above, and a file too short for a header is no binary STL): the text caps apply before the
   // rest is read, so that a line too long stops the reading there, not after holding it all.

@@ -623,3 +623,49 @@ TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
   CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.size(), std::size_t{triangles});
   CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{triangles});
 }
+
+// An ASCII STL pipe is stored as it is read, every byte kept (teed), by a pass that gives up
+// before it holds more than the budget: one that fits is read once, one past the budget is
+// then validated from the bytes kept and stored again, one refused is refused by whichever
+// pass meets its error first, with the file's message. Under a budget too small for a facet
+// it is validated first, as before (PipesValidatedAsTheyAreRead).
+TEST(StoreBudget, AsciiStlPipeStoredAsItIsRead) {
+  std::string facets = "solid s\n";
+  for (int k = 0; k < 12; ++k) {
+    facets += "facet normal 0 0 1\nouter loop\nvertex 0 0 " + std::to_string(k) +
+              "\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  }
+  const std::string accepted = facets + "endsolid s\n";
+  const std::string refused = facets + "facet normal 0 0 y\n";
+  const struct {
+    const char* what;
+    const std::string& bytes;
+    std::uint64_t budget;
+    int stores;
+  } cases[] = {
+      {"fits", accepted, kNever - 1, 1},
+      {"refused, fits", refused, kNever - 1, 1},
+      {"past the budget", accepted, 5 * 104, 2},
+      {"refused past the budget", refused, 5 * 104, 1},
+  };
+  for (const auto& c : cases) {
+    TEST_CONTEXT(c.what);
+    const std::string file = load_bytes("a.stl", c.bytes, kNever);
+    CHECK_EQ(file.starts_with("error "), &c.bytes == &refused);
+    const std::string path = (std::filesystem::temp_directory_path() / "a.stl").string();
+    for (const std::size_t hold : {std::size_t{0}, rt::kHoldMemoryBytes}) {
+      for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+        TEST_CONTEXT("chunks of " << chunk << ", " << hold << " bytes kept in memory");
+        const rt::ReadTuning tuning(chunk, hold);
+        REQUIRE(rt_test::make_fifo(path));
+        const pid_t pid = rt_test::feed_fifo(path, c.bytes);
+        int stores = 0;
+        const std::string piped = store_budget::load(path, c.budget, chunk, &stores);
+        rt_test::wait_for(pid);
+        std::filesystem::remove(path);
+        CHECK_EQ(piped, file);
+        CHECK_EQ(stores, c.stores);
+      }
+    }
+  }
+}

@@ -553,25 +553,28 @@ TEST(StreamedText, MarkedStlStopsAtItsFirstLongLine) {
 // with "solid" and holding no NUL is ASCII STL, anything else a binary file of the wrong
 // size. A regular file and a pipe read it as the bytes in memory are read, at every chunk and
 // whether validated first or not (before, a pipe of such a header was read whole first: a
-// 300 MB FIFO peaked at 528 MB); a pipe refused begins no storing pass.
+// 300 MB FIFO peaked at 528 MB). A pipe refused begins no storing pass when validated first;
+// under the usual budget an ASCII one is stored as it is read (teed), and refused by that pass.
 TEST(StreamedText, BlankHeaderStlToldApartByWhatFollows) {
   const std::string blank = std::string(40, ' ') + "\t\r\n" + std::string(41, ' ');
   const std::string facets = ascii_stl(3).substr(std::string("solid grid\n").size());
-  const Case cases[] = {
-      {"ASCII after blank lines", blank + "\n \n\n\t\n  solid x\n" + facets, FileFormat::Stl},
-      {"ASCII right after the header", blank + "SOLID x\n" + facets, FileFormat::Stl},
-      {"ASCII, a bad last facet", blank + "\n\nsolid x\n" + facets + "facet normal 0 0 y\n",
-       FileFormat::Stl},
-      {"ASCII with a NUL further on", blank + "\nsolid x\n" + facets + std::string(3, '\0'),
-       FileFormat::Stl},
-      {"NUL bytes after blank lines", blank + "\n   \n" + std::string(300, '\0'), FileFormat::Stl},
-      {"another word", blank + "\n\n  hello\n", FileFormat::Stl},
-      {"a short word", blank + "\n\nsoli", FileFormat::Stl},
-      {"blanks only", blank + std::string(5000, ' ') + "\n\n", FileFormat::Stl},
+  const struct {
+    const char* what;
+    std::string bytes;
+    bool ascii;  // read by the ASCII reader
+  } cases[] = {
+      {"ASCII after blank lines", blank + "\n \n\n\t\n  solid x\n" + facets, true},
+      {"ASCII right after the header", blank + "SOLID x\n" + facets, true},
+      {"ASCII, a bad last facet", blank + "\n\nsolid x\n" + facets + "facet normal 0 0 y\n", true},
+      {"ASCII with a NUL further on", blank + "\nsolid x\n" + facets + std::string(3, '\0'), true},
+      {"NUL bytes after blank lines", blank + "\n   \n" + std::string(300, '\0'), false},
+      {"another word", blank + "\n\n  hello\n", false},
+      {"a short word", blank + "\n\nsoli", false},
+      {"blanks only", blank + std::string(5000, ' ') + "\n\n", false},
   };
-  for (const Case& c : cases) {
+  for (const auto& c : cases) {
     TEST_CONTEXT(c.what);
-    const auto expected = rt::parse_mesh(c.bytes, c.format, "f");
+    const auto expected = rt::parse_mesh(c.bytes, FileFormat::Stl, "f");
     const bool refused = std::holds_alternative<ParseError>(expected);
     for (const std::uint64_t budget : {std::uint64_t{0}, rt::kStoreBudgetBytes}) {
       TEST_CONTEXT("budget " << budget);
@@ -596,7 +599,7 @@ TEST(StreamedText, BlankHeaderStlToldApartByWhatFollows) {
         rt_test::wait_for(pid);
         std::filesystem::remove(path);
         check_same(piped, expected);
-        CHECK_EQ(stores, refused ? 0 : 1);
+        CHECK_EQ(stores, !refused || (c.ascii && budget > 0) ? 1 : 0);
       }
     }
   }
