@@ -7,14 +7,15 @@
 // for byte: a difference aborts.
 //
 // The tuned load also varies the store budget (ReadTuning): the default, or 0, so that every
-// mesh is validated before it is stored (a pipe teed, SourceStream::tee); either gives the
-// same scene or error.
+// mesh is validated before it is stored (a pipe teed, SourceStream::tee), or 512 bytes, so
+// that storing passes give up part way (a PLY whose faces make more triangles than it counts,
+// an ASCII STL pipe stored while teed); each gives the same scene or error.
 //
 // Input: a format byte (scene, OBJ, STL, PLY, NFF, or OBJ with a .mtl after a line "#%mtl"),
-// a chunk byte (bits 0-5: the chunk less one; bit 6: a store budget of 0), a hold byte and a
-// way byte (bit 0: a pipe; bit 1: a bare name, so the format is sniffed), then the file's
-// bytes. Bit 6 of the chunk byte was unused before the budget, and is clear in every input
-// kept from then, which keep their meaning.
+// a chunk byte (bits 0-5: the chunk less one; bit 6: a store budget of 0; bit 7 without bit 6:
+// one of 512 bytes), a hold byte and a way byte (bit 0: a pipe; bit 1: a bare name, so the
+// format is sniffed), then the file's bytes. Bits 6 and 7 of the chunk byte were unused before
+// the budgets, and are clear in every input kept from then, which keep their meaning.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -347,8 +348,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Format& format = kFormats[options.pick(static_cast<int>(std::size(kFormats)))];
   const int chunk_byte = options.pick(256);
   const std::size_t chunk = 1 + static_cast<std::size_t>(chunk_byte % 64);
-  const std::optional<std::uint64_t> budget =
-      (chunk_byte & 64) != 0 ? std::optional<std::uint64_t>(0) : std::nullopt;
+  std::optional<std::uint64_t> budget;
+  if ((chunk_byte & 64) != 0) {
+    budget = 0;
+  } else if ((chunk_byte & 128) != 0) {
+    budget = 512;
+  }
   const std::size_t hold = static_cast<std::size_t>(options.pick(65));
   const int way = options.pick(4);
   const bool pipe = (way & 1) != 0, bare = (way & 2) != 0;
