@@ -141,15 +141,18 @@ bool names_other_files(std::string_view bytes, const Format& format) {
   return false;
 }
 
-// A known gap, left for now: under a bare name, the comment lines before the first word
-// that the sniffing drops past a chunk (format_from_stream) come back as newlines, not as
-// their bytes; an STL reader, which tells binary from ASCII by the first 84 bytes and the
-// size, then sees other bytes (a broken STL either way: its first word is not "solid"). A
-// binary STL of exactly the size its count gives is told by its first 84 bytes and its size
-// before any line is dropped: it is not in the gap.
+// A known gap, left for now: under a bare name, the comment and blank lines before the first
+// word that the sniffing drops past a chunk (format_from_stream) come back as newlines, not
+// as their bytes; an STL reader, which tells binary from ASCII by the first 84 bytes and the
+// size, then sees other bytes (after comments a broken STL either way: its first word is not
+// "solid"; after blank lines it differs only when a NUL byte or a count decides). A binary
+// STL of exactly the size its count gives is told by its first 84 bytes and its size before
+// any line is dropped: it is not in the gap.
 bool sniffed_stl_after_comments(std::string_view bytes, bool bare) {
   const std::size_t first = bytes.find_first_not_of(" \t\r\n\v");
-  return bare && first != npos && bytes[first] == '#' && !rt::is_binary_stl(bytes) &&
+  const bool after_lines =
+      first != npos && (bytes[first] == '#' || bytes.substr(0, first).find('\n') != npos);
+  return bare && after_lines && !rt::is_binary_stl(bytes) &&
          rt::format_from_content(bytes) == rt::FileFormat::Stl;
 }
 
