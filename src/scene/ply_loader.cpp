@@ -780,6 +780,12 @@ std::optional<ParseError> PlyMesh::face(const Element& e, int indices,
     // corners are held.
     if (static_cast<int>(i) == indices && n > 2 && triangles_ + (n - 2) > kMaxTriangles)
       return in_.error(too_many_triangles_message("in one mesh"));
+    // A pass that may give up gives up before it holds the corners of a polygon past its
+    // budget: only the validating pass, which stores no vertices, reads such a list.
+    if (static_cast<int>(i) == indices && n > 2 && !may_store(n - 2)) {
+      gave_up_ = true;
+      return in_.error("more than the triangles a pass stores unvalidated");
+    }
     if (static_cast<int>(i) == indices) corners.clear();
     for (; n > 0; --n) {
       if (auto err = in_.value(p.type, v)) return err;

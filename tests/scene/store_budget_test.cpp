@@ -4,6 +4,7 @@
 // or the same mesh), and a file it refuses has begun no storing pass at all.
 #include "store_budget.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -667,5 +668,46 @@ TEST(StoreBudget, AsciiStlPipeStoredAsItIsRead) {
         CHECK_EQ(stores, c.stores);
       }
     }
+  }
+}
+
+// A storing pass that may give up gives up at a face whose polygon passes its budget before
+// it reads the face's corners (they were held whole first: 128 MB for a face of 32M corners).
+// Observed by the bytes the first pass read (the progress told each chunk, until the rewind
+// starts again from the first byte): the header, the vertices and the face's count, not its
+// corners. The message is the one of a load never stored first.
+TEST(StoreBudget, PlyStoringPassGivesUpBeforeTheCornersOfABigFace) {
+  std::vector<int> corners;
+  for (int k = 0; k < 250; ++k) corners.push_back(k % 6);
+  corners.back() = 9;
+  for (const bool binary : {false, true}) {
+    TEST_CONTEXT((binary ? "binary" : "ASCII"));
+    // In ASCII, a corner a line: the lines the first pass reads stop where it does.
+    std::string bytes = hexagon_ply({corners}, binary);
+    const std::size_t before_corners =
+        binary ? bytes.size() - 250 * 4 : bytes.find("\n250 ") + std::string_view("\n250 ").size();
+    if (!binary) std::replace(bytes.begin() + before_corners, bytes.end(), ' ', '\n');
+    const std::size_t chunk = 16;
+    const std::string path = (std::filesystem::temp_directory_path() / "big.ply").string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    rt::ReadLimits limits = rt::read_limits(path);
+    limits.store_budget_bytes = 6 * 24 + 32;  // the vertices and one triangle
+    limits.chunk_bytes = chunk;
+    std::uint64_t first_pass = 0;
+    bool rewound = false;
+    const rt::ReadProgress progress = [&](std::uint64_t done, std::uint64_t) {
+      if (done < first_pass) rewound = true;
+      if (!rewound) first_pass = done;
+    };
+    auto opened = rt::SourceStream::open(path, "file", limits, progress);
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    const std::string loaded =
+        store_budget::dump(rt::load_ply(std::get<rt::SourceStream>(opened), path));
+    std::filesystem::remove(path);
+    CHECK_EQ(loaded, load_bytes("big.ply", bytes, kNever));
+    CHECK(loaded.starts_with("error "));
+    CHECK(rewound);
+    CHECK(first_pass <= before_corners + chunk);
+    CHECK(bytes.size() > before_corners + 20 * chunk);
   }
 }
