@@ -1065,13 +1065,15 @@ std::variant<MeshData, ParseError> tee_data(SourceStream& in, const std::string&
 // every such pipe is teed, rather than validated first when its counts could pass the budget
 // once polygons are cut, which would be every pipe with a face list: a pipe that does not
 // give up is read and parsed once, at the price of its bytes kept while it is stored (at
-// most kHoldMemoryBytes in memory, the rest in the temporary file), let go when it ends.
+// most kStoringHoldMemoryBytes in memory, the rest in the temporary file), let go when it
+// ends; one whose bytes cannot be kept (no room for the temporary file) is stored all the
+// same, and refused with the reason only if it gives up.
 std::variant<MeshData, ParseError> store_teed(SourceStream& in, const std::string& read,
                                               const Header& h, std::size_t start, int line,
                                               std::optional<std::uint64_t> data_bytes,
                                               const std::string& file_name, const PlyPass& pass) {
   if (h.format == PlyFormat::Ascii && !in.count_lines(read)) return *in.error();
-  if (!in.tee()) return *in.error();
+  if (!in.tee(SourceStream::Tee::Storing)) return *in.error();
   bool gave_up = false;
   auto mesh = data_pass(in, read, h, start, line, data_bytes, file_name, pass, &gave_up);
   if (!gave_up) {

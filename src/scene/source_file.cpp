@@ -229,18 +229,30 @@ bool SourceStream::keep(const char* bytes, std::size_t n) {
   if (spill_ && std::fseek(spill_.get(), 0, SEEK_END) != 0) {
     error_ = fail("cannot read", "cannot hold the pipe in a temporary file: " +
                                      std::error_code(errno, std::generic_category()).message());
-    return false;
   }
-  if (!store(std::string_view(bytes, n))) return false;
-  // Kept as served: the reading goes on from the source.
-  held_at_ = held_.size();
-  spill_served_ = true;
+  if (!error_ && store(std::string_view(bytes, n))) {
+    // Kept as served: the reading goes on from the source.
+    held_at_ = held_.size();
+    spill_served_ = true;
+    return true;
+  }
+  if (!tee_storing_) return false;
+  // A storing pass reads on without the bytes kept (every one was served: the source is read
+  // only then); a rewind asked for later is refused with the reason.
+  tee_lost_ = std::move(error_);
+  error_.reset();
+  teeing_ = false;
+  tee_storing_ = false;
+  held_ = std::string();
+  held_at_ = 0;
+  spill_.reset();
   return true;
 }
 
-bool SourceStream::tee() {
+bool SourceStream::tee(Tee use) {
   if (error_) return false;
   if (size_) return true;
+  tee_storing_ = use == Tee::Storing;
   if (!holding_) {
     holding_ = true;
     hold_start_ = {done_, line_, line_length_, pending_.substr(pending_at_), pending_newlines_};
@@ -252,6 +264,7 @@ bool SourceStream::tee() {
 void SourceStream::end_tee() {
   if (!teeing_) return;
   teeing_ = false;
+  tee_storing_ = false;
   teed_size_.reset();
   // The bytes kept go at once when all are served (as they are once the teed pass read on
   // past them), else as they are (a rewind is refused either way: size_ stays unknown).
@@ -272,7 +285,10 @@ std::size_t SourceStream::read_source(char* out, std::size_t want) {
 }
 
 bool SourceStream::store(std::string_view bytes) {
-  if (!spill_ && held_.size() + bytes.size() <= limits_.hold_memory_bytes) {
+  const std::size_t memory = tee_storing_
+                                 ? std::min(limits_.hold_memory_bytes, kStoringHoldMemoryBytes)
+                                 : limits_.hold_memory_bytes;
+  if (!spill_ && held_.size() + bytes.size() <= memory) {
     held_.append(bytes);
     return true;
   }
@@ -405,10 +421,15 @@ bool SourceStream::rewind_held() {
 
 bool SourceStream::rewind() {
   if (error_) return false;
+  if (tee_lost_) {
+    error_ = tee_lost_;
+    return false;
+  }
   if (teeing_) {
     // Back to where tee() began; the source, if it did not end, is read on after the bytes
     // kept, no longer kept.
     teeing_ = false;
+    tee_storing_ = false;
     size_ = teed_size_;
     return rewind_held();
   }

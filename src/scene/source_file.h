@@ -34,6 +34,9 @@ inline constexpr std::size_t kReadChunkBytes = std::size_t{1} << 22;  // 4 MiB
 // How much of a pipe or a device SourceStream::hold keeps in memory; past it, the bytes held
 // go to an anonymous temporary file (std::tmpfile: gone when closed, or when rayterm exits).
 inline constexpr std::size_t kHoldMemoryBytes = std::size_t{64} << 20;  // 64 MiB
+// The same while a storing pass is teed (SourceStream::Tee::Storing): the mesh it stores is
+// held beside the bytes, so they spill sooner.
+inline constexpr std::size_t kStoringHoldMemoryBytes = std::size_t{16} << 20;  // 16 MiB
 
 // How much a mesh reader may store before it knows that the file is valid: a mesh whose
 // counts (or whose file's size) say it could store more is first read through once by the
@@ -182,7 +185,12 @@ class SourceStream {
   // from where the pass stopped. Continues a hold() that stopped short of the end (rewind()
   // then comes back to where that hold began). Nothing is done for a regular file or a pipe
   // held whole (rewind() works already). False after an error.
-  bool tee();
+  // Tee::Storing, for a storing pass that comes back only if it gives up: the bytes spill
+  // past kStoringHoldMemoryBytes, and when they cannot be kept (no temporary file, a full
+  // disk) the tee ends and the pass reads on; the reason is error() only once rewind() is
+  // asked for.
+  enum class Tee { Validating, Storing };
+  bool tee(Tee use = Tee::Validating);
   // Stops keeping the bytes read (a validating pass that failed reads no more that it needs
   // again): the bytes kept go once served, and rewind() is refused from then on.
   void end_tee();
@@ -243,6 +251,8 @@ class SourceStream {
   bool filling_ = false;       // hold() is reading ahead: fetch reads the source
   bool source_ended_ = false;  // the source has no byte past the held ones
   bool teeing_ = false;        // tee() keeps what fetch reads from the source
+  bool tee_storing_ = false;   // for a storing pass (Tee::Storing)
+  std::optional<ParseError> tee_lost_;  // why a storing pass's tee ended, for rewind()
   std::optional<std::uint64_t> teed_size_;  // the source's size, when it ended while teed
   // Where the reading stood when hold() began, to come back to on rewind().
   struct HoldStart {

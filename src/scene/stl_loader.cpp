@@ -435,8 +435,10 @@ std::optional<ParseError> come_back(SourceStream& in, const std::string& head,
 // for a facet, or for a pipe held as far as its count bytes give, `store_first` false) it is
 // validated from the bytes kept and the rest of the pipe, which are kept too, then stored
 // from them. The storing pass gives up at half the budget, the bytes kept in memory taking
-// about as much again (kHoldMemoryBytes): so a pipe of up to about 600,000 facets is read
-// once, and one refused holds about the budget at most, as a file does. Every pass is the
+// at most kStoringHoldMemoryBytes more: so a pipe of up to about 600,000 facets is read once,
+// and one refused holds about the budget at most, as a file does. When the bytes cannot be
+// kept (no room for the temporary file), the storing pass reads on: a pipe that fits loads,
+// one that gives up is refused with the reason. Every pass is the
 // same parser, which makes the messages the same by construction.
 std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::string head,
                                                         std::size_t mark, const std::string& file,
@@ -452,8 +454,10 @@ std::variant<MeshData, ParseError> stream_ascii_checked(SourceStream& in, std::s
   // numbers of parse errors are LineBlocks', not the stream's).
   // (A pipe held short is validated first: its rewind comes back to a line count taken before
   // the head, so only a pass that read everything under the true count may go first.)
-  if (!in.size() && (!in.count_lines(head) || !in.tee())) return *in.error();
-  if (!in.size() && store_first && !in.must_validate(kStoredBytesPerTriangle)) {
+  const bool store_teed = !in.size() && store_first && !in.must_validate(kStoredBytesPerTriangle);
+  const auto use = store_teed ? SourceStream::Tee::Storing : SourceStream::Tee::Validating;
+  if (!in.size() && (!in.count_lines(head) || !in.tee(use))) return *in.error();
+  if (store_teed) {
     bool gave_up = false;
     auto stored = stream_ascii(in, head, mark, file, true, in.store_budget() / 2, &gave_up);
     if (!gave_up) {

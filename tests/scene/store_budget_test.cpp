@@ -711,3 +711,61 @@ TEST(StoreBudget, PlyStoringPassGivesUpBeforeTheCornersOfABigFace) {
     CHECK(bytes.size() > before_corners + 20 * chunk);
   }
 }
+
+namespace {
+
+// `bytes` through a FIFO under `budget` in chunks of 16 bytes, as if the system could make no
+// temporary file and kept 80 bytes in memory: a teed pass cannot keep the bytes it reads.
+std::string load_pipe_keeping_nothing(const std::string& name, const std::string& bytes,
+                                      std::uint64_t budget) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  REQUIRE(rt_test::make_fifo(path));
+  const pid_t pid = rt_test::feed_fifo(path, bytes);
+  rt::ReadLimits limits = rt::read_limits(path);
+  limits.store_budget_bytes = budget;
+  limits.hold_memory_bytes = 80;  // a binary PLY's vertices, held to check its size
+  limits.no_temporary_file = true;
+  limits.chunk_bytes = 16;  // streamed, not read whole
+  std::string result;
+  auto opened = rt::SourceStream::open(path, "file", limits);
+  if (auto* e = std::get_if<rt::ParseError>(&opened)) result = "error " + e->to_string();
+  if (auto* in = std::get_if<rt::SourceStream>(&opened)) {
+    auto found = rt::mesh_format(*in);
+    if (auto* e = std::get_if<rt::ParseError>(&found)) result = "error " + e->to_string();
+    if (auto* f = std::get_if<rt::SniffedFormat>(&found)) {
+      result = store_budget::dump(rt::load_mesh_stream(*in, *f->format, path));
+    }
+  }
+  rt_test::wait_for(pid);
+  std::filesystem::remove(path);
+  return result;
+}
+
+}  // namespace
+
+// A storing pass over a teed pipe whose bytes cannot be kept reads on without them: a pipe
+// that fits loads as the file does (it was refused: "cannot hold the pipe in a temporary
+// file"), and only one that gives up, which must come back, is refused with that reason.
+TEST(StoreBudget, TeedStoringPassReadsOnWhenNothingCanBeKept) {
+  const std::string cannot_hold = "cannot hold the pipe in a temporary file";
+  const std::vector<std::vector<int>> triangles = {{0, 1, 2}, {0, 2, 3}};
+  const std::vector<std::vector<int>> hexagon = {{0, 1, 2, 3, 4, 5}, {0, 1, 2}};
+  const std::uint64_t ply_budget = 6 * 24 + 2 * 32;
+  for (const bool binary : {false, true}) {
+    TEST_CONTEXT((binary ? "binary" : "ASCII"));
+    const std::string fits = hexagon_ply(triangles, binary);
+    CHECK_EQ(load_pipe_keeping_nothing("a.ply", fits, ply_budget),
+             load_bytes("a.ply", fits, kNever));
+    const std::string gives_up = load_pipe_keeping_nothing("a.ply", hexagon_ply(hexagon, binary),
+                                                           ply_budget);
+    CHECK(gives_up.find(cannot_hold) != std::string::npos);
+  }
+  std::string stl = "solid s\n";
+  for (int k = 0; k < 12; ++k) {
+    stl += "facet normal 0 0 1\nouter loop\nvertex 0 0 " + std::to_string(k) +
+           "\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  }
+  stl += "endsolid s\n";
+  CHECK_EQ(load_pipe_keeping_nothing("a.stl", stl, kNever - 1), load_bytes("a.stl", stl, kNever));
+  CHECK(load_pipe_keeping_nothing("a.stl", stl, 5 * 104).find(cannot_hold) != std::string::npos);
+}
