@@ -527,6 +527,7 @@ class PlyMesh {
   std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
   bool may_store(std::uint64_t n) const;
   std::size_t room_for(const Element& e) const;
+  std::size_t triangle_room(const Element& e) const;
 
   DataReader& in_;
   const std::string& file_;
@@ -699,26 +700,32 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
 }
 
 // Whether the pass may store `n` triangles more: a storing pass that gives up at a budget
-// (PlyPass::triangle_budget) stores no more than it, nor grows its room for triangles once the
-// copy that growing makes would pass it: the old room and the new are both held while the
-// triangles move (a file of 4.19M quads, whose room for its 4.19M faces filled at the budget's
-// half, peaked at 270 MB as its room doubled to 268 MB).
-bool PlyMesh::may_store(std::uint64_t n) const {
-  if (triangles_ + n > pass_.triangle_budget) return false;
-  const std::vector<MeshTriangle>& room = mesh_.triangles;
-  return !pass_.store || room.size() + n <= room.capacity() ||
-         2 * (room.size() + n) <= pass_.triangle_budget;
-}
+// (PlyPass::triangle_budget) stores no more than it. Its room for them is made once
+// (triangle_room), so it never grows: growing holds the old room and the new while the
+// triangles move, which would bound the copy, not the triangles, at the budget.
+bool PlyMesh::may_store(std::uint64_t n) const { return triangles_ + n <= pass_.triangle_budget; }
 
 // The room a storing pass makes for the records of `e`: as many as its data can hold
 // (record_bound). A pipe's data has no size to tell, so a pass that gives up at a budget makes
 // room for the count, which fits the budget (unvalidated_pass): room made at once is never
 // moved, and what the records leave of it is never touched.
 std::size_t PlyMesh::room_for(const Element& e) const {
-  if (pass_.triangle_budget < kMaxTriangles && !data_bytes_) {
+  if (pass_.triangle_budget != UINT64_MAX && !data_bytes_) {
     return static_cast<std::size_t>(e.count);
   }
   return record_bound(e, ascii_, data_bytes_);
+}
+
+// The room a storing pass makes for the triangles of the faces `e`. One that gives up at a
+// budget makes room for as many as it may store, or as the data can make if fewer (a corner
+// takes at least two bytes in ASCII, one in binary, and a polygon of n corners makes n - 2
+// triangles): made once, never moved, what the faces leave of it never touched, so that
+// polygons that make more triangles than the count, within the budget, are read once.
+std::size_t PlyMesh::triangle_room(const Element& e) const {
+  if (pass_.triangle_budget == UINT64_MAX) return record_bound(e, ascii_, data_bytes_);
+  std::uint64_t room = std::min<std::uint64_t>(pass_.triangle_budget, kMaxTriangles);
+  if (data_bytes_) room = std::min(room, ascii_ ? *data_bytes_ / 2 : *data_bytes_);
+  return static_cast<std::size_t>(room);
 }
 
 // One polygon, 0-based indices already checked against the vertices read so far, as a fan
@@ -751,7 +758,7 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (indices < 0) {
     return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
   }
-  if (pass_.store) mesh_.triangles.reserve(room_for(e));
+  if (pass_.store) mesh_.triangles.reserve(triangle_room(e));
   std::vector<std::uint32_t> corners;
   const bool one_list = e.properties.size() == 1;
   for (std::uint64_t k = 0; k < e.count; ++k) {
@@ -1117,8 +1124,7 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
   if (auto err = check_header(h, start, size, file_name)) return *err;
   if (!pass && pipe) return tee_data(in, read, h, start, line, data_bytes, file_name);
   if (!pass) return read_again(in, validate_first);
-  if (pipe && pass->triangle_budget < kMaxTriangles)
-    return store_teed(in, read, h, start, line, data_bytes, file_name, *pass);
+  if (pipe) return store_teed(in, read, h, start, line, data_bytes, file_name, *pass);
   bool gave_up = false;
   auto mesh =
       data_pass(in, std::move(read), h, start, line, data_bytes, file_name, *pass, &gave_up);

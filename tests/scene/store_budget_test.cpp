@@ -584,12 +584,12 @@ TEST(StoreBudget, PlyPipeThatGivesUpIsValidatedFromTheBytesKept) {
   }
 }
 
-// A storing pass that may give up never grows its room for triangles once the copy that
-// growing makes would pass the budget: the old room and the new are both held while the
-// triangles move (a file of 4.19M quads peaked at 270 MB as its room for 4.19M faces doubled).
-// Here the quads' triangles fit the budget exactly, but the room made for the faces fills at
-// half of them: the pass gives up there, the file is validated, and stored as before. And a
-// pipe's pass makes its room once, for the count the header gives (not grown from a guess).
+// A storing pass that may give up makes its room for triangles once, for the budget (or what
+// the data can make), never grown: growing holds the old room and the new while the triangles
+// move (a file of 4.19M quads peaked at 270 MB as its room for 4.19M faces doubled). Here the
+// quads' triangles fit the budget exactly: the file is read once (it was read twice, the room
+// for the faces full at half of them). And a pipe's pass makes room for its vertices once,
+// for the count the header gives (not grown from a guess).
 TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
   const int faces = 1000;
   std::string quads = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
@@ -604,7 +604,7 @@ TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
     int stores = 0;
     const std::string loaded = load_bytes("a.ply", quads, budget, chunk, &stores);
     CHECK_EQ(loaded, load_bytes("a.ply", quads, kNever));
-    CHECK_EQ(stores, 2);
+    CHECK_EQ(stores, 1);
   }
   const int triangles = 70'000;  // past the 65,536 records a pass guesses for unknown data
   std::string fan = kPlyAscii;
@@ -622,7 +622,10 @@ TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
   std::filesystem::remove(path);
   REQUIRE(std::holds_alternative<rt::MeshData>(mesh));
   CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.size(), std::size_t{triangles});
-  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{triangles});
+  // Room made once, for the triangles the budget leaves after the vertices.
+  const std::uint64_t room = (rt::kStoreBudgetBytes - 4 * sizeof(rt::Point3)) / 32;
+  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{room});
+  CHECK_EQ(std::get<rt::MeshData>(mesh).positions.capacity(), std::size_t{4});
 }
 
 // An ASCII STL pipe is stored as it is read, every byte kept (teed), by a pass that gives up
