@@ -552,15 +552,15 @@ std::variant<MeshData, ParseError> load_stl(SourceStream& in, const std::string&
                              (first + 5 <= head.size() && !starts_with_solid(head));
   const std::uint64_t expected =
       kHeaderBytes + kCountBytes + kRecordBytes * std::uint64_t{triangle_count(head)};
-  // A pipe or a device whose count gives a size under the file cap may be that binary file:
-  // it is held as far as that size and one byte more, then told apart by its size as a
-  // regular file is. `longer`: held, and longer than that.
   // A header that is binary whatever the size goes straight on: stream_binary checks its
   // count against the triangle cap before it holds anything.
   if (whole_header && binary_header && !marked) return stream_binary(in, head, file_name);
   // A header of blanks only is told apart by what follows it, never held.
   if (whole_header && first == head.size())
     return stream_blank_header(in, std::move(head), file_name);
+  // A pipe or a device whose count gives a size under the file cap may be that binary file:
+  // it is held as far as that size and one byte more, then told apart by its size as a
+  // regular file is. `longer`: held, and longer than that.
   bool longer = false;
   if (whole_header && !in.size() && expected <= kMaxFileBytes) {
     if (!in.hold(expected - std::min(expected, in.bytes_read()))) return *in.error();
