@@ -252,7 +252,7 @@ class SourceStream {
   bool source_ended_ = false;  // the source has no byte past the held ones
   bool teeing_ = false;        // tee() keeps what fetch reads from the source
   bool tee_storing_ = false;   // for a storing pass (Tee::Storing)
-  std::optional<ParseError> tee_lost_;  // why a storing pass's tee ended, for rewind()
+  std::optional<ParseError> tee_lost_;      // why a storing pass's tee ended, for rewind()
   std::optional<std::uint64_t> teed_size_;  // the source's size, when it ended while teed
   // Where the reading stood when hold() began, to come back to on rewind().
   struct HoldStart {

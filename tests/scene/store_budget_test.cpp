@@ -568,7 +568,8 @@ TEST(StoreBudget, PlyPipeThatGivesUpIsValidatedFromTheBytesKept) {
     CHECK_EQ(file_stores, c.refused ? 1 : 2);  // the pass that gave up, then the one after
     const std::string path = (std::filesystem::temp_directory_path() / "a.ply").string();
     for (const std::size_t hold : {std::size_t{0}, rt::kHoldMemoryBytes}) {
-      for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+      // Chunks shorter than the input: streamed, not read whole (never teed).
+      for (const std::size_t chunk : {std::size_t{64}, std::size_t{5}}) {
         TEST_CONTEXT("chunks of " << chunk << ", " << hold << " bytes kept in memory");
         const rt::ReadTuning tuning(chunk, hold);
         REQUIRE(rt_test::make_fifo(path));
@@ -658,7 +659,8 @@ TEST(StoreBudget, AsciiStlPipeStoredAsItIsRead) {
     CHECK_EQ(file.starts_with("error "), &c.bytes == &refused);
     const std::string path = (std::filesystem::temp_directory_path() / "a.stl").string();
     for (const std::size_t hold : {std::size_t{0}, rt::kHoldMemoryBytes}) {
-      for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{5}}) {
+      // Chunks shorter than the input: streamed, not read whole (never teed).
+      for (const std::size_t chunk : {std::size_t{64}, std::size_t{5}}) {
         TEST_CONTEXT("chunks of " << chunk << ", " << hold << " bytes kept in memory");
         const rt::ReadTuning tuning(chunk, hold);
         REQUIRE(rt_test::make_fifo(path));
@@ -759,8 +761,8 @@ TEST(StoreBudget, TeedStoringPassReadsOnWhenNothingCanBeKept) {
     const std::string fits = hexagon_ply(triangles, binary);
     CHECK_EQ(load_pipe_keeping_nothing("a.ply", fits, ply_budget),
              load_bytes("a.ply", fits, kNever));
-    const std::string gives_up = load_pipe_keeping_nothing("a.ply", hexagon_ply(hexagon, binary),
-                                                           ply_budget);
+    const std::string gives_up =
+        load_pipe_keeping_nothing("a.ply", hexagon_ply(hexagon, binary), ply_budget);
     CHECK(gives_up.find(cannot_hold) != std::string::npos);
   }
   std::string stl = "solid s\n";
