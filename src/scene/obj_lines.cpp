@@ -2,6 +2,7 @@
 #include "scene/obj_lines.h"
 
 #include <algorithm>
+#include <charconv>
 #include <utility>
 
 namespace rt {
@@ -103,6 +104,9 @@ void ObjCounter::line(std::string_view text) {
   if (line_no_ == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const auto [words_text, continued] = cut_statement_line(text);
   text = words_text;
+  // A face of more than kMaxConcaveFaceCorners corners takes a word and a blank a corner: only
+  // a line that long, or a statement continued over lines, may be one.
+  const bool may_be_big = continued || words_ > 0 || text.size() > 2 * kMaxConcaveFaceCorners;
   for (std::size_t i = 0; i < text.size();) {
     if (is_blank(text[i])) {
       ++i;
@@ -113,6 +117,8 @@ void ObjCounter::line(std::string_view text) {
     if (words_ == 0) {
       keyword_.assign(text.substr(i, j - i));
       keyword_at_ = {"", line_no_, static_cast<int>(i) + 1};
+    } else if (may_be_big && keyword_ == "f") {
+      face_corner(text.substr(i, j - i));
     }
     ++words_;
     i = j;
@@ -120,8 +126,31 @@ void ObjCounter::line(std::string_view text) {
   if (!continued) end_statement();
 }
 
+// The vertex index of one corner (`v`, `v/vt`, `v//vn`, `v/vt/vn`), kept when it is one the
+// parser accepts: 1-based, or negative counting back from the last position so far.
+void ObjCounter::face_corner(std::string_view word) {
+  const std::string_view v_text = word.substr(0, word.find('/'));
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(v_text.data(), v_text.data() + v_text.size(), value);
+  if (v_text.empty() || ec != std::errc{} || end != v_text.data() + v_text.size()) return;
+  const long long count = static_cast<long long>(positions);
+  const long long resolved = value > 0 ? value - 1 : count + value;
+  if (value == 0 || resolved < 0 || resolved >= count) return;
+  face_vertices_.push_back(static_cast<std::uint32_t>(resolved));
+}
+
 void ObjCounter::end_statement() {
   if (words_ == 0) return;
+  // A face that may need ear clipping marks its vertices; the bitmap grows with the positions
+  // named, all defined before the face.
+  if (keyword_ == "f" && words_ - 1 > kMaxConcaveFaceCorners) {
+    for (const std::uint32_t v : face_vertices_) {
+      const std::size_t word = v / 64;
+      if (word >= big_face_vertices.size()) big_face_vertices.resize(positions / 64 + 1, 0);
+      big_face_vertices[word] |= std::uint64_t{1} << (v % 64);
+    }
+  }
+  face_vertices_.clear();
   // Only what the parser could accept makes room: a bare `v` (2 bytes) must not reserve 24.
   std::string over;
   if (keyword_ == "v" && words_ >= 4) {

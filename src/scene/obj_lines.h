@@ -5,6 +5,7 @@
 // skipped.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -47,8 +48,10 @@ std::string rest_of_statement(const ObjStatement& words);
 // number: how many `v` and `vn` statements there are and how many triangles the `f` ones
 // make (n - 2 for n corners), to size the mesh's vectors exactly; and the first statement at
 // which the triangles pass `max_triangles`, or the vertices or the normals pass
-// `max_vertices`, where the parser would refuse the file. The text may come in pieces split
-// anywhere (add each, then finish()).
+// `max_vertices`, where the parser would refuse the file. It also marks the vertices that
+// faces of more than kMaxConcaveFaceCorners corners name, whose positions decide whether such
+// a face is convex (and so its error). The text may come in pieces split anywhere (add each,
+// then finish()).
 class ObjCounter {
  public:
   explicit ObjCounter(std::size_t max_triangles, std::size_t max_vertices = kMaxVertices)
@@ -62,9 +65,13 @@ class ObjCounter {
   std::size_t largest_face = 0;            // corners of the largest `f`
   std::optional<SourceLocation> over_cap;  // the keyword of that statement (file left empty)
   std::string over_cap_message;            // the parser's words for it
+  // One bit a vertex (bit v % 64 of word v / 64, v 0-based): set when a face of more than
+  // kMaxConcaveFaceCorners corners names it; empty when no face does.
+  std::vector<std::uint64_t> big_face_vertices;
 
  private:
   void line(std::string_view text);
+  void face_corner(std::string_view word);
   void end_statement();
 
   std::size_t max_triangles_;
@@ -74,6 +81,10 @@ class ObjCounter {
   std::string keyword_;
   std::size_t words_ = 0;  // in the open statement
   SourceLocation keyword_at_;
+  // The vertex indices of the open `f` statement, resolved as the parser resolves them
+  // (0-based; negative ones against the positions so far); indices the parser would refuse
+  // are left out, since it refuses the face before cutting it.
+  std::vector<std::uint32_t> face_vertices_;
 };
 
 }  // namespace rt

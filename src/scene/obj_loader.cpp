@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -102,7 +103,9 @@ std::vector<std::array<int, 3>> convex_fan(int n) {
 
 // Triangles as triples of indices into `corners`, wound as the polygon is; nullopt for a
 // polygon that needs ear clipping (not convex) and has more than `max_clipped` corners.
-std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Point3>& positions,
+// `position(v)` is the position of vertex v (a validating pass keeps only some).
+template <typename PositionOf>
+std::optional<std::vector<std::array<int, 3>>> triangulate(const PositionOf& position,
                                                            const std::vector<Corner>& corners,
                                                            std::size_t max_clipped) {
   const int n = static_cast<int>(corners.size());
@@ -114,8 +117,8 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
   }
   Vec3 normal;
   for (int i = 0; i < n; ++i) {
-    const Point3& p = positions[corners[i].v];
-    const Point3& q = positions[corners[(i + 1) % n].v];
+    const Point3& p = position(corners[i].v);
+    const Point3& q = position(corners[(i + 1) % n].v);
     normal.x += (p.y - q.y) * (p.z + q.z);
     normal.y += (p.z - q.z) * (p.x + q.x);
     normal.z += (p.x - q.x) * (p.y + q.y);
@@ -131,7 +134,7 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Poi
   const double sign = normal[k] > 0.0 ? 1.0 : -1.0;
   std::vector<Point2> p2(n);
   for (int i = 0; i < n; ++i) {
-    const Point3& p = positions[corners[i].v];
+    const Point3& p = position(corners[i].v);
     p2[i] = {p[(k + 1) % 3], p[(k + 2) % 3]};
   }
   if (is_strictly_convex(p2, sign)) return convex_fan(n);
@@ -223,6 +226,12 @@ class ObjParser {
   std::optional<ParseError> vertex(const ObjStatement& words);
   void vertex_color(const Color& c);
   std::optional<ParseError> face(const ObjStatement& words);
+  std::optional<std::vector<std::array<int, 3>>> cut_face(const std::vector<Corner>& corners,
+                                                          bool& unknown) const;
+  void mark(const std::vector<std::uint64_t>& marked);
+  bool is_marked(std::size_t v) const {
+    return v / 64 < marked_.size() && ((marked_[v / 64] >> (v % 64)) & 1) != 0;
+  }
   std::optional<ParseError> corner(const Token& word, Corner& out) const;
   std::optional<ParseError> index(std::string_view text, const Token& word, int column,
                                   std::size_t defined, const char* what, std::uint32_t& out) const;
@@ -237,9 +246,12 @@ class ObjParser {
   std::string file_;
   ObjCaps caps_;
   bool store_ = true;
-  // Positions are kept by a validating pass too when a face may need them (one of more
-  // corners than kMaxConcaveFaceCorners: whether it is convex decides its error).
-  bool keep_positions_ = true;
+  // A validating pass keeps the positions of the vertices that faces of more corners than
+  // kMaxConcaveFaceCorners name (ObjCounter::big_face_vertices), since whether such a face is
+  // convex decides its error: in order, the k-th marked vertex at k.
+  std::vector<std::uint64_t> marked_;
+  std::vector<std::size_t> marked_before_;  // per word of marked_, the bits set before it
+  std::vector<Point3> marked_positions_;
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
   std::size_t texcoords_ = 0;
@@ -263,9 +275,9 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
   const auto room = [most](std::size_t n) {
     return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
   };
-  keep_positions_ = store_ || counted.largest_face > kMaxConcaveFaceCorners;
-  if (keep_positions_) model_.mesh.positions.reserve(room(counted.positions));
+  if (!store_) mark(counted.big_face_vertices);
   if (store_) {
+    model_.mesh.positions.reserve(room(counted.positions));
     model_.mesh.normals.reserve(room(counted.normals));
     model_.mesh.triangles.reserve(counted.triangles);  // at most the cap
   }
@@ -388,7 +400,11 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
   } else if (store_ && !model_.mesh.colors.empty()) {
     vertex_color({1.0, 1.0, 1.0});
   }
-  if (keep_positions_) model_.mesh.positions.push_back(p);
+  if (store_) {
+    model_.mesh.positions.push_back(p);
+  } else if (is_marked(positions_)) {
+    marked_positions_.push_back(p);
+  }
   ++positions_;
   return std::nullopt;
 }
@@ -473,11 +489,11 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
     return error_at(words[0], too_many_triangles_message("in one mesh", caps_.triangles));
   }
   triangles_ += corners.size() - 2;
-  // A validating pass cuts only the faces whose cut may fail, when it kept the positions.
-  if (!store_ && (corners.size() <= kMaxConcaveFaceCorners || !keep_positions_)) {
-    return std::nullopt;
-  }
-  const auto triangles = triangulate(model_.mesh.positions, corners, kMaxConcaveFaceCorners);
+  // A validating pass cuts only the faces whose cut may fail.
+  if (!store_ && corners.size() <= kMaxConcaveFaceCorners) return std::nullopt;
+  bool unknown = false;
+  const auto triangles = cut_face(corners, unknown);
+  if (unknown) return std::nullopt;
   if (!triangles) {
     return error_at(words[0], "a face of " + std::to_string(corners.size()) +
                                   " corners that is not convex: more than " +
@@ -496,6 +512,42 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
     model_.mesh.triangles.push_back(t);
   }
   return std::nullopt;
+}
+
+// The triangles of a face, as triangulate cuts them; `unknown` when a validating pass did not
+// keep the position of a corner's vertex (only when the file changed since it was counted: the
+// storing pass then cuts the face).
+std::optional<std::vector<std::array<int, 3>>> ObjParser::cut_face(
+    const std::vector<Corner>& corners, bool& unknown) const {
+  if (store_) {
+    const auto position = [this](std::uint32_t v) -> const Point3& {
+      return model_.mesh.positions[v];
+    };
+    return triangulate(position, corners, kMaxConcaveFaceCorners);
+  }
+  for (const Corner& c : corners) {
+    if (!is_marked(c.v)) {
+      unknown = true;
+      return std::nullopt;
+    }
+  }
+  // A marked vertex's place among the kept positions: the marked vertices before it.
+  const auto position = [this](std::uint32_t v) -> const Point3& {
+    const std::uint64_t below = marked_[v / 64] & ((std::uint64_t{1} << (v % 64)) - 1);
+    return marked_positions_[marked_before_[v / 64] + std::popcount(below)];
+  };
+  return triangulate(position, corners, kMaxConcaveFaceCorners);
+}
+
+// The counter's marks, with the count of marks before each word of them.
+void ObjParser::mark(const std::vector<std::uint64_t>& marked) {
+  marked_ = marked;
+  marked_before_.resize(marked_.size());
+  std::size_t before = 0;
+  for (std::size_t i = 0; i < marked_.size(); ++i) {
+    marked_before_[i] = before;
+    before += static_cast<std::size_t>(std::popcount(marked_[i]));
+  }
 }
 
 // `usemtl NAME`: the material of the faces that follow, its name the rest of the line;

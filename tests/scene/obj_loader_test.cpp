@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -514,4 +515,51 @@ TEST(ObjCounter, CountsAtEverySplit) {
   REQUIRE(std::holds_alternative<rt::ObjModel>(model));
   CHECK_EQ(std::get<rt::ObjModel>(model).mesh.triangles.size(), std::size_t{6});
   CHECK_EQ(std::get<rt::ObjModel>(model).mesh.positions.size(), std::size_t{5});
+}
+
+// The counting pass marks the vertices that faces of more than kMaxConcaveFaceCorners corners
+// name, as the parser resolves their indices (negative ones against the positions so far),
+// leaving out indices the parser refuses and the vertices of smaller faces.
+TEST(ObjCounter, MarksTheVerticesOfBigFaces) {
+  std::string text;
+  for (int k = 0; k < 5000; ++k) text += "v 0 0 0\n";
+  text += "f 1 2 3\n";  // a small face marks nothing
+  std::string face = "f";
+  for (int k = 0; k < 2000; ++k) face += " " + std::to_string(2 * k + 10);  // 10, 12, … 4008
+  face += " -1 -2/1 4999//3 0 5001 x -5001";  // 4999, 4998, 4998; the last four refused
+  for (int k = 0; k < 2100; ++k) face += " 4010";
+  text += face + "\nv 1 1 1\nf 5001 1 2\n";
+  for (const std::size_t split : {std::size_t{0}, std::size_t{40013}, text.size() / 2}) {
+    TEST_CONTEXT("split at " << split);
+    rt::ObjCounter counter(100'000);
+    counter.add(std::string_view(text).substr(0, split));
+    counter.add(std::string_view(text).substr(split));
+    counter.finish();
+    std::vector<std::size_t> marked;
+    for (std::size_t v = 0; v < counter.big_face_vertices.size() * 64; ++v) {
+      if ((counter.big_face_vertices[v / 64] >> (v % 64)) & 1) marked.push_back(v);
+    }
+    std::vector<std::size_t> expected;
+    for (int k = 0; k < 2000; ++k) expected.push_back(2 * k + 9);
+    expected.push_back(4009);
+    expected.push_back(4998);
+    expected.push_back(4999);
+    CHECK_EQ(marked, expected);
+  }
+  rt::ObjCounter small(100);
+  small.add("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  small.finish();
+  CHECK(small.big_face_vertices.empty());
+  // A big face of short lines joined by `\`: marked as on one line.
+  std::string joined;
+  for (int k = 0; k < 5000; ++k) joined += "v 0 0 0\n";
+  joined += "f";
+  for (int k = 1; k <= 4100; ++k) joined += " " + std::to_string(k) + (k % 3 ? "" : " \\\n");
+  rt::ObjCounter continued(100'000);
+  continued.add(joined + "\n");
+  continued.finish();
+  REQUIRE(continued.big_face_vertices.size() == 5000 / 64 + 1);
+  CHECK_EQ(continued.big_face_vertices[0], ~std::uint64_t{0});
+  CHECK_EQ(continued.big_face_vertices[4096 / 64], std::uint64_t{0xf});  // 4096 to 4099
+  CHECK_EQ(continued.big_face_vertices[4160 / 64], std::uint64_t{0});
 }

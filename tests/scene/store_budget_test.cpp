@@ -5,12 +5,15 @@
 #include "store_budget.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -533,6 +536,43 @@ std::string hexagon_ply(const std::vector<std::vector<int>>& faces, bool binary,
   return text + (faces_first ? face_data + vertex_data : vertex_data + face_data);
 }
 
+std::string exact(double x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+// An OBJ whose first statements are `n` corners of a circle of radius 1000, each followed by
+// a decoy vertex at the origin (so a face's corners are not the vertices of a run), a face
+// `f` of the circle's corners (`negative`: counted back from the last vertex, -2n for the
+// first), then `after`. Read with the wrong positions, the face would not be convex.
+std::string circle_obj(int n, bool negative, const std::string& after) {
+  std::string text;
+  std::string face = "f";
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / n;
+    text += "v " + exact(1000.0 * std::cos(a)) + " " + exact(1000.0 * std::sin(a)) + " 0\n";
+    text += "v 0 0 0\n";
+    face += " " + std::to_string(negative ? -(2 * n - 2 * k) : 2 * k + 1);
+  }
+  return text + face + "\n" + after;
+}
+
+// A comb of `n` + 2 corners (every other one dips in: not convex), its vertices after `n`
+// decoys that a face never names.
+std::string comb_obj(int n, const std::string& face_tail, const std::string& after) {
+  std::string text;
+  for (int k = 0; k < n; ++k) text += "v " + std::to_string(k) + " 7 7\n";
+  std::string face = "f";
+  for (int k = 0; k < n; ++k) {
+    text += "v " + std::to_string(k) + " " + (k % 2 ? "1" : "2") + " 0\n";
+    face += " " + std::to_string(n + k + 1);
+  }
+  text += "v " + std::to_string(n) + " 0 0\nv 0 0 0\n";
+  return text + face + " " + std::to_string(2 * n + 1) + " -1" + face_tail + "\n" + after;
+}
+
 }  // namespace
 
 // A PLY pipe whose faces make more triangles than its header counts is stored teed: its
@@ -773,4 +813,50 @@ TEST(StoreBudget, TeedStoringPassReadsOnWhenNothingCanBeKept) {
   stl += "endsolid s\n";
   CHECK_EQ(load_pipe_keeping_nothing("a.stl", stl, kNever - 1), load_bytes("a.stl", stl, kNever));
   CHECK(load_pipe_keeping_nothing("a.stl", stl, 5 * 104).find(cannot_hold) != std::string::npos);
+}
+
+// A face of more than kMaxConcaveFaceCorners corners is cut only when convex, which its
+// corners' positions decide: the validating pass keeps those alone (the counting pass marks
+// them, negative indices resolved), and gives the plain load's message or mesh at every
+// budget and chunk size.
+TEST(StoreBudget, BigFacesValidatedWithTheirPositionsOnly) {
+  const Case cases[] = {
+      {"convex, then a bad line", "a.obj", circle_obj(5000, false, "v 1 2 x\n")},
+      {"convex, negative indices, then a bad index", "a.obj",
+       circle_obj(4200, true, "v 1 1 1\nf 1 2 -20000\n")},
+      {"convex, accepted", "a.obj", circle_obj(4100, false, "v 1 1 1\nf 1 2 -1\n")},
+      {"convex, negative indices, accepted", "a.obj", circle_obj(4097, true, "")},
+      {"not convex, after decoys", "a.obj", comb_obj(5000, "", "v 1 2 3\n")},
+      {"not convex, a bad line after it", "a.obj", comb_obj(4500, "", "v 1 2 x\n")},
+      {"a corner defined after the face", "a.obj", comb_obj(4500, " 9003", "v 1 2 3\n")},
+      {"two faces sharing vertices, the second not convex", "a.obj",
+       circle_obj(4100, false, comb_obj(4500, "", ""))},
+  };
+  const std::uint64_t budgets[] = {kAlways, 3000, rt::kStoreBudgetBytes};
+  for (const Case& c : cases) {
+    TEST_CONTEXT(c.what);
+    const std::string direct = load_bytes(c.name, c.bytes, kNever);
+    for (const std::size_t chunk : {rt::kReadChunkBytes, std::size_t{7}}) {
+      TEST_CONTEXT("chunks of " << chunk);
+      for (const std::uint64_t budget : budgets) {
+        TEST_CONTEXT("budget " << budget);
+        int stores = 0;
+        CHECK_EQ(load_bytes(c.name, c.bytes, budget, chunk, &stores), direct);
+        // Validated under the two small budgets: a refused file begins no storing pass.
+        const bool validated = budget != rt::kStoreBudgetBytes;
+        CHECK_EQ(stores, validated && direct.starts_with("error ") ? 0 : 1);
+      }
+    }
+  }
+  // What the plain load gives, so that the cases test what they say.
+  CHECK(load_bytes("a.obj", circle_obj(5000, false, "v 1 2 x\n"), kNever)
+            .ends_with(":10002:7: error: bad number 'x'"));
+  CHECK(!load_bytes("a.obj", circle_obj(4097, true, ""), kNever).starts_with("error "));
+  CHECK(load_bytes("a.obj", comb_obj(5000, "", ""), kNever)
+            .ends_with(":10003:1: error: a face of 5002 corners that is not convex: more than "
+                       "4096, the most rayterm cuts into triangles"));
+  CHECK(load_bytes("a.obj", comb_obj(4500, " 9003", ""), kNever)
+            .ends_with("vertex index 9003 is out of range (9002 defined so far)"));
+  CHECK(load_bytes("a.obj", circle_obj(4100, false, comb_obj(4500, "", "")), kNever)
+            .find("a face of 4502 corners that is not convex") != std::string::npos);
 }
