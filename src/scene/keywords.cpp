@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -312,10 +314,71 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
   }
 }
 
+// The node of an NFF file's polygon mesh (NffReader puts them all in one), or -1: none.
+int nff_polygons(const NffScene& nff) {
+  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
+    if (dynamic_cast<const Mesh*>(nff.scene.nodes[i].shape.get())) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials,
+// its nodes' materials and per-face materials (the file's own indices), and the bounds of its
+// other parts. A file read again must give the same, or it changed.
+std::uint64_t nff_fingerprint(const NffScene& nff) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&h](std::uint64_t word) {
+    for (int byte = 0; byte < 8; ++byte) {
+      h = (h ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
+    }
+  };
+  const auto add_number = [&add](double x) { add(std::bit_cast<std::uint64_t>(x)); };
+  const auto add_point = [&add_number](const Vec3& p) {
+    add_number(p.x);
+    add_number(p.y);
+    add_number(p.z);
+  };
+  add(nff.scene.materials.size());
+  for (const Material& m : nff.scene.materials) {
+    add_point(m.color);
+    for (const double k : {m.ambient, m.diffuse, m.specular, m.shininess}) add_number(k);
+  }
+  add(nff.scene.nodes.size());
+  for (const SceneNode& node : nff.scene.nodes) {
+    add(static_cast<std::uint64_t>(node.material));
+    add(node.face_materials.size());
+    for (const int m : node.face_materials) add(static_cast<std::uint64_t>(m));
+    if (node.shape && !dynamic_cast<const Mesh*>(node.shape.get())) {
+      add_point(node.shape->bounds().lo);
+      add_point(node.shape->bounds().hi);
+    }
+  }
+  return h;
+}
+
+std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
+                                        const NffScene& nff, SceneNode& polygons, int group,
+                                        int material_offset, const std::string& path);
+
+// The materials of an NFF file on a mesh line, added to the scene: its material i > 0 becomes
+// scene material offset + i (the offset returned), named after the file.
+int add_nff_materials(SceneBuilder& b, const NffScene& nff, const std::string& path) {
+  const int offset = static_cast<int>(b.scene.materials.size()) - 1;
+  const std::string stem = std::filesystem::path(path).filename().string();
+  for (std::size_t i = 1; i < nff.scene.materials.size(); ++i) {
+    Material m = nff.scene.materials[i];
+    m.name = stem + ":" + m.name;
+    b.scene.materials.push_back(m);
+  }
+  return offset;
+}
+
 // An NFF file on a mesh line: a group (the line's name, material and transform) of the
 // file's spheres, cones and polygon mesh, with the file's materials (its default one is the
 // line's). The file's view, lights and background are the scene's business: one warning.
-// It is read by load_nff, validated first when it could store more than the budget.
+// It is read by load_nff, validated first when it could store more than the budget. Its
+// polygon mesh counts against the scene's budget as other meshes do, and stands in past it
+// (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
 std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
                                         int first_line, const std::string& path) {
   auto parsed = load_nff(in, first_line, path);
@@ -331,19 +394,33 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   }
   if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
   const int group = static_cast<int>(b.scene.nodes.size()) - 1;
-  // NFF material i > 0 becomes scene material offset + i, named after the file.
-  const int offset = static_cast<int>(b.scene.materials.size()) - 1;
-  const std::string stem = std::filesystem::path(path).filename().string();
-  for (std::size_t i = 1; i < nff.scene.materials.size(); ++i) {
-    Material m = nff.scene.materials[i];
-    m.name = stem + ":" + m.name;
-    b.scene.materials.push_back(m);
+  const int offset = add_nff_materials(b, nff, path);
+  // The polygons' mesh, kept or standing in: its data and BVH, and its faces' materials.
+  const int polygons = nff_polygons(nff);
+  std::uint64_t polygon_bytes = 0;
+  std::optional<StoodInMesh> stood_in;
+  if (polygons >= 0) {
+    SceneNode& node = nff.scene.nodes[polygons];
+    polygon_bytes = static_cast<const Mesh&>(*node.shape).memory_bytes() +
+                    node.face_materials.capacity() * sizeof(int);
+    if (b.must_stand_in(path, polygon_bytes)) {
+      stood_in = nff_stand_in(b, s, nff, node, group, offset, path);
+    }
   }
   const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
-  for (SceneNode& node : nff.scene.nodes) {
+  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
+    SceneNode& node = nff.scene.nodes[i];
     node.material = to_scene(node.material);
     for (int& m : node.face_materials) m = to_scene(m);
+    if (stood_in && static_cast<int>(i) == polygons) {
+      stood_in->node = static_cast<int>(b.scene.nodes.size());
+    }
     if (std::optional<ParseError> e = b.add_part(s, group, std::move(node))) return e;
+  }
+  if (stood_in) {
+    b.stood_in.push_back(std::move(*stood_in));
+  } else if (polygons >= 0) {
+    b.keep(polygon_bytes);
   }
   return std::nullopt;
 }
@@ -538,10 +615,73 @@ std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m
   return std::nullopt;
 }
 
+// The polygons of an NFF file on a mesh line, let go: the node gets a stand-in with the
+// mesh's counts and bounds (all the scene's checks read), its per-face materials dropped;
+// what to find the file changed by is kept. Its other parts are kept as they are.
+std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
+                                        const NffScene& nff, SceneNode& polygons, int group,
+                                        int material_offset, const std::string& path) {
+  const Mesh& mesh = static_cast<const Mesh&>(*polygons.shape);
+  StoodInMesh kept;
+  kept.path = path;
+  kept.what = "mesh file '" + path + "'";
+  kept.file_value = {b.file(), s.line, s.find("file")->values[0].column};
+  kept.triangles = mesh.triangle_count();
+  kept.vertices = mesh.vertex_count();
+  kept.degenerate = mesh.degenerate_count();
+  kept.bounds = mesh.bounds();
+  kept.nff = StoodInMesh::Nff{group, material_offset, nff_fingerprint(nff)};
+  polygons.shape = std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
+  polygons.face_materials = {};
+  return kept;
+}
+
+// An NFF file whose polygons stood in, read again (under no store budget, as read_stood_in
+// reads a mesh): its polygons' mesh and face materials put in their node, or an error at the
+// line's `file` value when the file no longer gives what stood in.
+std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh& m) {
+  const ParseError changed{m.file_value, m.what + " changed while the scene was read"};
+  const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
+  ReadLimits limits = mesh_limits(b, m.path);
+  limits.store_budget_bytes = UINT64_MAX;
+  auto opened = SourceStream::open(m.path, m.what, limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return ParseError{m.file_value, e->message};
+  SourceStream& in = std::get<SourceStream>(opened);
+  const auto found = mesh_format(in);
+  if (auto* e = std::get_if<ParseError>(&found)) return ParseError{m.file_value, e->message};
+  const SniffedFormat format = std::get<SniffedFormat>(found);
+  if (format.format != FileFormat::Nff) return changed;
+  auto parsed = load_nff(in, format.first_line, m.path);
+  if (auto* e = std::get_if<ParseError>(&parsed)) {
+    return in.error() ? ParseError{m.file_value, e->message} : *e;
+  }
+  NffScene& nff = std::get<NffScene>(parsed);
+  const int polygons = nff_polygons(nff);
+  if (polygons < 0 || nff_fingerprint(nff) != m.nff->fingerprint) return changed;
+  SceneNode& part = nff.scene.nodes[polygons];
+  const Mesh& mesh = static_cast<const Mesh&>(*part.shape);
+  if (mesh.triangle_count() != m.triangles || mesh.vertex_count() != m.vertices ||
+      mesh.degenerate_count() != m.degenerate || !(mesh.bounds().lo == m.bounds.lo) ||
+      !(mesh.bounds().hi == m.bounds.hi)) {
+    return changed;
+  }
+  // The file's materials as add_nff_group gave them to the scene.
+  const int group_material = b.scene.nodes[m.nff->group].material;
+  for (int& f : part.face_materials) f = f == 0 ? group_material : f + m.nff->material_offset;
+  SceneNode& node = b.scene.nodes[m.node];
+  node.shape = std::move(part.shape);
+  node.face_materials = std::move(part.face_materials);
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<ParseError> store_stood_in_meshes(SceneBuilder& b) {
   for (const StoodInMesh& m : b.stood_in) {
+    if (m.nff) {
+      if (auto e = store_stood_in_nff(b, m)) return e;
+      continue;
+    }
     bool read_failed = false;
     auto read = read_stood_in(b, m, read_failed);
     if (auto* e = std::get_if<ParseError>(&read)) {

@@ -57,6 +57,15 @@ struct StoodInMesh {
   std::vector<std::string> material_names;
   // Per material name: the scene material its faces got (-1: no face had it).
   std::vector<int> face_material_by_name;
+  // An NFF file's polygons (the part `node` of the group its `mesh` line made), whose mesh
+  // stood in; its other parts were kept. Read again, the file must give the same fingerprint
+  // (nff_fingerprint, keywords.cpp: its materials, nodes and each face's material).
+  struct Nff {
+    int group = 0;            // the group node: its material stands for the file's default
+    int material_offset = 0;  // the file's material i > 0 is the scene's offset + i
+    std::uint64_t fingerprint = 0;
+  };
+  std::optional<Nff> nff;
 };
 
 class SceneBuilder {

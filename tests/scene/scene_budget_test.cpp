@@ -280,3 +280,92 @@ TEST(SceneBudget, PipeMeshKept) {
   CHECK_EQ(stores, 1);
   fs::remove_all(dir);
 }
+
+namespace {
+
+// Two NFF files for scenes of NFF meshes: one with materials, a sphere, a cone, polygons of
+// two materials (a quad, a patch with normals) and a view; one of polygons alone.
+void write_nff_files(const fs::path& dir) {
+  std::ofstream(dir / "e.nff") << "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\n"
+                                  "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\np 4\n0 0 0\n2 0 0\n2 2 0\n0 2 0\n"
+                                  "f 0 0 1 0.5 0.5 10 0 1\nc 0 0 0 1 0 3 0 0.5\n"
+                                  "pp 3\n0 0 1 0 0 1\n1 0 1 0 0 1\n0 1 1 0 0 1\n";
+  std::ofstream(dir / "f.nff") << "p 3\n0 0 0\n5 0 0\n0 5 0\np 3\n5 0 0\n5 5 0\n0 5 0\n";
+}
+
+const std::string kNffScene =
+    "material shiny color 0 1 0\nmesh file c.stl\n"
+    "mesh file e.nff name e material shiny translate 1 0 0\n"
+    "group name g scale 2\nmesh file f.nff\nend\nmesh file e.nff\n";
+
+}  // namespace
+
+// An NFF file's polygons count against the budget as other meshes do: past it they stand in,
+// so an accepted scene is the same at every budget (the NFF's materials, per-face ones and
+// parts included) and one refused after them gives the full load's message, reading nothing
+// again.
+TEST(SceneBudget, NffMeshesStandIn) {
+  const fs::path dir = mesh_folder();
+  write_nff_files(dir);
+  const std::string accepted = kNffScene + "sphere center 0 0 0 radius 1 material e.nff:f2\n";
+  int full_stores = 0, stores = 0;
+  const std::string full = load(dir, accepted, kNever, &full_stores);
+  CHECK(!full.starts_with("error "));
+  CHECK(full.find("material e.nff:f2 0 0 1") != std::string::npos);
+  // The quad's and the patch's faces, on each line's own copies of the file's materials.
+  CHECK(full.find("polygons parent 1 material 2 mesh 3 7 0 0 0 .. 2 2 1 degenerate 0 bvh 1 "
+                  "faces 2 2 3\n") != std::string::npos);
+  CHECK(full.find("faces 4 4 5\n") != std::string::npos);
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, accepted, budget), full);
+  }
+  CHECK_EQ(full_stores, 4);
+  load(dir, accepted, kAlways, &stores);
+  CHECK_EQ(stores, 7);  // the STL kept; each NFF read, let go and read again
+  const std::string errors[] = {
+      "bogus",
+      "material e.nff:f1 color 1 1 1",
+      "mesh file f.nff scale 3e29",  // its polygons' bounds pass 1e30
+      "mesh file e.nff scale 4e29",  // its cone's do
+      "mesh file missing.nff",
+  };
+  for (const std::string& bad : errors) {
+    TEST_CONTEXT(bad);
+    const std::string scene = kNffScene + bad + "\n";
+    full_stores = 0;
+    const std::string expected = load(dir, scene, kNever, &full_stores);
+    CHECK(expected.starts_with("error "));
+    for (const std::uint64_t budget : kBudgets) {
+      TEST_CONTEXT("budget " << budget);
+      stores = 0;
+      CHECK_EQ(load(dir, scene, budget, &stores), expected);
+      CHECK(stores <= full_stores);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// An NFF file that changes between its two readings (a material's colour, the same length, as
+// the second reading begins) is refused at its line's `file` value.
+TEST(SceneBudget, NffChangedBeforeItIsStored) {
+  const fs::path dir = mesh_folder();
+  write_nff_files(dir);
+  const fs::path nff = dir / "f.nff";
+  std::ofstream(nff) << "f 1 0 0 1 0 0 0 1\np 3\n0 0 0\n5 0 0\n0 5 0\n";
+  int stores = 0;
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kAlways;
+  reading.on_store = [&] {
+    if (++stores == 3) std::ofstream(nff) << "f 0 1 0 1 0 0 0 1\np 3\n0 0 0\n5 0 0\n0 5 0\n";
+  };
+  const std::string scene_path = (dir / "s.scene").string();
+  const auto parsed =
+      rt::parse_scene("mesh file c.stl\nmesh file f.nff\n", scene_path, nullptr, {}, reading);
+  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
+                                                             nff.string() +
+                                                             "' changed while the scene was read");
+  CHECK_EQ(stores, 3);
+  fs::remove_all(dir);
+}
