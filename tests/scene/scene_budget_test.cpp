@@ -369,3 +369,21 @@ TEST(SceneBudget, NffChangedBeforeItIsStored) {
   CHECK_EQ(stores, 3);
   fs::remove_all(dir);
 }
+
+// An NFF file from a pipe gives its bytes once: its polygons are kept whatever the budget, and
+// the scene is the one its regular file gives.
+TEST(SceneBudget, PipeNffKept) {
+  const fs::path dir = mesh_folder();
+  write_nff_files(dir);
+  std::ifstream in(dir / "f.nff");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string expected = load(dir, "mesh file c.stl\nmesh file f.nff\n", kNever);
+  REQUIRE(rt_test::make_fifo((dir / "p.nff").string()));
+  const pid_t pid = rt_test::feed_fifo((dir / "p.nff").string(), bytes);
+  int stores = 0;
+  const std::string piped = load(dir, "mesh file c.stl\nmesh file p.nff\n", kAlways, &stores);
+  rt_test::wait_for(pid);
+  CHECK_EQ(piped, expected);
+  CHECK_EQ(stores, 2);  // the STL and the pipe, each once
+  fs::remove_all(dir);
+}
