@@ -381,7 +381,7 @@ int add_nff_materials(SceneBuilder& b, const NffScene& nff, const std::string& p
 // (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
 std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
                                         int first_line, const std::string& path) {
-  auto parsed = load_nff(in, first_line, path);
+  auto parsed = load_nff(in, first_line, path, false);
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
   NffScene& nff = std::get<NffScene>(parsed);
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
@@ -395,16 +395,20 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
   const int group = static_cast<int>(b.scene.nodes.size()) - 1;
   const int offset = add_nff_materials(b, nff, path);
-  // The polygons' mesh, kept or standing in: its data and BVH, and its faces' materials.
-  const int polygons = nff_polygons(nff);
+  // The polygons' mesh (read unbuilt), built and kept, or standing in without its BVH ever
+  // built; what it takes is its data and BVH, and its faces' materials.
+  const int polygons = nff.polygons_node;
   std::uint64_t polygon_bytes = 0;
   std::optional<StoodInMesh> stood_in;
   if (polygons >= 0) {
     SceneNode& node = nff.scene.nodes[polygons];
-    polygon_bytes = static_cast<const Mesh&>(*node.shape).memory_bytes() +
-                    node.face_materials.capacity() * sizeof(int);
-    if (b.must_stand_in(path, polygon_bytes)) {
+    const std::uint64_t faces = node.face_materials.capacity() * sizeof(int);
+    if (b.must_stand_in(path, Mesh::predicted_bytes(nff.polygons, MeshShading::Auto) + faces)) {
       stood_in = nff_stand_in(b, s, nff, node, group, offset, path);
+    } else {
+      const auto mesh = std::make_shared<const Mesh>(std::move(nff.polygons));
+      polygon_bytes = mesh->memory_bytes() + faces;
+      node.shape = mesh;
     }
   }
   const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
@@ -615,21 +619,19 @@ std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m
   return std::nullopt;
 }
 
-// The polygons of an NFF file on a mesh line, let go: the node gets a stand-in with the
-// mesh's counts and bounds (all the scene's checks read), its per-face materials dropped;
-// what to find the file changed by is kept. Its other parts are kept as they are.
+// The polygons of an NFF file on a mesh line (unbuilt), let go: the node gets a stand-in with
+// the counts and bounds their Mesh would have (all the scene's checks read), its per-face
+// materials dropped; what to find the file changed by is kept. Its other parts are kept.
 std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
                                         const NffScene& nff, SceneNode& polygons, int group,
                                         int material_offset, const std::string& path) {
-  const Mesh& mesh = static_cast<const Mesh&>(*polygons.shape);
   StoodInMesh kept;
   kept.path = path;
   kept.what = "mesh file '" + path + "'";
   kept.file_value = {b.file(), s.line, s.find("file")->values[0].column};
-  kept.triangles = mesh.triangle_count();
-  kept.vertices = mesh.vertex_count();
-  kept.degenerate = mesh.degenerate_count();
-  kept.bounds = mesh.bounds();
+  kept.triangles = nff.polygons.triangles.size();
+  kept.vertices = nff.polygons.positions.size();
+  kept.bounds = hittable_bounds(nff.polygons, kept.degenerate);
   kept.nff = StoodInMesh::Nff{group, material_offset, nff_fingerprint(nff)};
   polygons.shape = std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
   polygons.face_materials = {};

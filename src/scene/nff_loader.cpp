@@ -46,8 +46,10 @@ class NffReader {
  public:
   // `store` false: a validating pass (kStoreBudgetBytes), which reads every statement as the
   // storing one does but keeps no polygon, so that its errors are the same.
-  NffReader(LineBlocks& blocks, const std::string& file, bool store = true)
-      : lines_(blocks), file_(file), store_(store) {}
+  // `build_polygons` false: the polygons' mesh is handed back unbuilt (NffScene::polygons).
+  NffReader(LineBlocks& blocks, const std::string& file, bool store = true,
+            bool build_polygons = true)
+      : lines_(blocks), file_(file), store_(store), build_polygons_(build_polygons) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -94,6 +96,7 @@ class NffReader {
   std::optional<int> view_line_;  // the line of the `v`, once read
   int material_ = 0;              // the current `f`'s material, 0 (default) before any
   bool store_ = true;
+  bool build_polygons_ = true;
   MeshData polygons_;          // every polygon's triangles
   std::size_t triangles_ = 0;  // their count, stored or not
   std::vector<int> face_materials_;
@@ -443,7 +446,12 @@ void NffReader::finish() {
     if (std::any_of(face_materials_.begin(), face_materials_.end(),
                     [&](int m) { return m != node.material; }))
       node.face_materials = std::move(face_materials_);
-    node.shape = std::make_shared<Mesh>(std::move(polygons_));
+    if (build_polygons_) {
+      node.shape = std::make_shared<Mesh>(std::move(polygons_));
+    } else {
+      out_.polygons_node = static_cast<int>(scene.nodes.size());
+      out_.polygons = std::move(polygons_);
+    }
     scene.nodes.push_back(std::move(node));
   }
   Light ambient;
@@ -477,7 +485,7 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 }
 
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
-                                            const std::string& file_name) {
+                                            const std::string& file_name, bool build_polygons) {
   // A vertex line of a polygon ("0 0 0" and its newline, 6 bytes) stores at most 60 bytes:
   // a position, a triangle and its material.
   constexpr std::uint64_t kStoredPerByte = 10;
@@ -505,7 +513,7 @@ std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
   }
   in.storing();
   LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
-  return parse_nff(blocks, file_name);
+  return NffReader(blocks, file_name, true, build_polygons).read();
 }
 
 std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {

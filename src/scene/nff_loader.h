@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "geometry/mesh.h"
 #include "scene/line_blocks.h"
 #include "scene/scene.h"
 #include "scene/source_file.h"
@@ -29,6 +30,10 @@ struct NffScene {
   // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
   // A scene's `mesh` line takes only the shapes, and warns about these.
   int view_line = 0, light_line = 0, background_line = 0;
+  // Read by load_nff with `build_polygons` false: the polygons' mesh data, not built into a
+  // Mesh, and the node (its shape left empty) it belongs in; -1 when there are no polygons.
+  MeshData polygons;
+  int polygons_node = -1;
 };
 
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
@@ -41,9 +46,11 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 // The NFF file being read from `in`, its lines from `first_line` on (1, or after the lines a
 // format sniff dropped). A regular file whose size lets its polygons store more than the
 // budget (SourceStream::must_validate) is read twice: once storing nothing, then, when that
-// finds no error, again from its first byte. A pipe is read once.
+// finds no error, again from its first byte. A pipe is read once. `build_polygons` false
+// leaves the polygons' mesh unbuilt (NffScene::polygons), for a caller that may let it go.
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
-                                            const std::string& file_name);
+                                            const std::string& file_name,
+                                            bool build_polygons = true);
 
 // Reads (a block at a time, told to `progress`) and parses the NFF file at `path`.
 std::variant<NffScene, ParseError> load_nff(const std::string& path,
