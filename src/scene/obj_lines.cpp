@@ -163,7 +163,6 @@ void ObjCounter::end_statement() {
     }
   } else if (keyword_ == "f" && words_ >= 4) {
     triangles += words_ - 3;
-    largest_face = std::max(largest_face, words_ - 1);
     if (triangles > max_triangles_)
       over = too_many_triangles_message("in one mesh", max_triangles_);
   }

@@ -62,7 +62,6 @@ class ObjCounter {
   std::size_t positions = 0;
   std::size_t normals = 0;
   std::size_t triangles = 0;
-  std::size_t largest_face = 0;            // corners of the largest `f`
   std::optional<SourceLocation> over_cap;  // the keyword of that statement (file left empty)
   std::string over_cap_message;            // the parser's words for it
   // One bit a vertex (bit v % 64 of word v / 64, v 0-based): set when a face of more than

@@ -226,8 +226,13 @@ class ObjParser {
   std::optional<ParseError> vertex(const ObjStatement& words);
   void vertex_color(const Color& c);
   std::optional<ParseError> face(const ObjStatement& words);
-  std::optional<std::vector<std::array<int, 3>>> cut_face(const std::vector<Corner>& corners,
-                                                          bool& unknown) const;
+  // A face cut into triangles (nullopt: not convex), unless its corners' positions are not
+  // known (`known` false).
+  struct FaceCut {
+    bool known = true;
+    std::optional<std::vector<std::array<int, 3>>> triangles;
+  };
+  FaceCut cut_face(const std::vector<Corner>& corners) const;
   void mark(const std::vector<std::uint64_t>& marked);
   bool is_marked(std::size_t v) const {
     return v / 64 < marked_.size() && ((marked_[v / 64] >> (v % 64)) & 1) != 0;
@@ -491,9 +496,9 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   triangles_ += corners.size() - 2;
   // A validating pass cuts only the faces whose cut may fail.
   if (!store_ && corners.size() <= kMaxConcaveFaceCorners) return std::nullopt;
-  bool unknown = false;
-  const auto triangles = cut_face(corners, unknown);
-  if (unknown) return std::nullopt;
+  const FaceCut cut = cut_face(corners);
+  if (!cut.known) return std::nullopt;
+  const auto& triangles = cut.triangles;
   if (!triangles) {
     return error_at(words[0], "a face of " + std::to_string(corners.size()) +
                                   " corners that is not convex: more than " +
@@ -514,29 +519,25 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   return std::nullopt;
 }
 
-// The triangles of a face, as triangulate cuts them; `unknown` when a validating pass did not
+// The triangles of a face, as triangulate cuts them; not known when a validating pass did not
 // keep the position of a corner's vertex (only when the file changed since it was counted: the
 // storing pass then cuts the face).
-std::optional<std::vector<std::array<int, 3>>> ObjParser::cut_face(
-    const std::vector<Corner>& corners, bool& unknown) const {
+ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) const {
   if (store_) {
     const auto position = [this](std::uint32_t v) -> const Point3& {
       return model_.mesh.positions[v];
     };
-    return triangulate(position, corners, kMaxConcaveFaceCorners);
+    return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
   }
   for (const Corner& c : corners) {
-    if (!is_marked(c.v)) {
-      unknown = true;
-      return std::nullopt;
-    }
+    if (!is_marked(c.v)) return {false, std::nullopt};
   }
   // A marked vertex's place among the kept positions: the marked vertices before it.
   const auto position = [this](std::uint32_t v) -> const Point3& {
     const std::uint64_t below = marked_[v / 64] & ((std::uint64_t{1} << (v % 64)) - 1);
     return marked_positions_[marked_before_[v / 64] + std::popcount(below)];
   };
-  return triangulate(position, corners, kMaxConcaveFaceCorners);
+  return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
 }
 
 // The counter's marks, with the count of marks before each word of them.

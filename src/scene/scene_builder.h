@@ -59,7 +59,9 @@ struct StoodInMesh {
   std::vector<int> face_material_by_name;
   // An NFF file's polygons (the part `node` of the group its `mesh` line made), whose mesh
   // stood in; its other parts were kept. Read again, the file must give the same fingerprint
-  // (nff_fingerprint, keywords.cpp: its materials, nodes and each face's material).
+  // (nff_fingerprint, keywords.cpp: its materials, nodes and each face's material). Like a
+  // stood-in mesh's counts and bounds, it does not see every change: a file changed only inside
+  // its polygons, keeping their counts and bounds, is taken as read the second time.
   struct Nff {
     int group = 0;            // the group node: its material stands for the file's default
     int material_offset = 0;  // the file's material i > 0 is the scene's offset + i
