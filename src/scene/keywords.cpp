@@ -441,6 +441,40 @@ ReadLimits mesh_limits(const SceneBuilder& b, const std::string& path) {
   return limits;
 }
 
+// An NFF file found on a mesh line, opened and its format told: read by the caller.
+struct NffFile {
+  SourceStream in;
+  int first_line = 1;
+};
+
+// The mesh file at `path` under `limits`: by name when it says STL, PLY or OBJ (read a chunk at
+// a time, never held whole), else opened and its format told by its first bytes. `what`,
+// `progress`, `material_files` and `read_failed` as for load_streamed_mesh_file: a file that
+// cannot be opened or whose format cannot be told is a reading error too.
+std::variant<MeshFile, ParseError, NffFile> load_mesh_at(const std::string& path,
+                                                         const std::string& what,
+                                                         const ReadLimits& limits,
+                                                         const ReadProgress& progress,
+                                                         bool material_files, bool& read_failed) {
+  read_failed = true;
+  if (auto streamed = load_streamed_mesh_file(path, what, progress, read_failed, &limits,
+                                              material_files)) {
+    if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);
+    return std::move(std::get<MeshFile>(*streamed));
+  }
+  // Any other file is read as it is parsed.
+  auto opened = SourceStream::open(path, what, limits, progress);
+  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
+  SourceStream& in = std::get<SourceStream>(opened);
+  const auto found = mesh_format(in);
+  if (auto* e = std::get_if<ParseError>(&found)) return *e;
+  const SniffedFormat format = std::get<SniffedFormat>(found);
+  if (format.format == FileFormat::Nff) return NffFile{std::move(in), format.first_line};
+  auto loaded = load_mesh_stream(in, *format.format, path, &read_failed, material_files);
+  if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
+  return std::move(std::get<MeshFile>(loaded));
+}
+
 // mesh: a mesh file (any format of mesh_file.h), its path relative to the scene file's
 // folder. A file that cannot be read is reported at the `file` value; errors inside it come
 // back at MESH-FILE:LINE:COL, and so do its warnings. `smooth on` welds equal vertices first
@@ -461,29 +495,15 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   const std::string what = "mesh file '" + path.string() + "'";
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
   const ReadLimits limits = mesh_limits(b, path.string());
-  // STL, PLY and OBJ by name: read a chunk at a time, never held whole.
   bool read_failed = false;
-  if (auto streamed =
-          load_streamed_mesh_file(path.string(), what, progress, read_failed, &limits)) {
-    if (auto* e = std::get_if<ParseError>(&*streamed)) {
-      return read_failed ? s.error(file, e->message) : *e;
-    }
-    return add_mesh_file(b, s, shading, std::get<MeshFile>(*streamed), path.string());
+  auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed);
+  if (auto* nff = std::get_if<NffFile>(&loaded)) {
+    std::optional<ParseError> e = add_nff_group(b, s, nff->in, nff->first_line, path.string());
+    return e && nff->in.error() ? s.error(file, e->message) : e;
   }
-  // Any other file is read as it is parsed; an error of the reading is reported at the line.
-  auto opened = SourceStream::open(path.string(), what, limits, progress);
-  if (auto* e = std::get_if<ParseError>(&opened)) return s.error(file, e->message);
-  SourceStream& in = std::get<SourceStream>(opened);
-  const auto found = mesh_format(in);
-  if (auto* e = std::get_if<ParseError>(&found)) return s.error(file, e->message);
-  const SniffedFormat format = std::get<SniffedFormat>(found);
-  if (format.format == FileFormat::Nff) {
-    std::optional<ParseError> e = add_nff_group(b, s, in, format.first_line, path.string());
-    return e && in.error() ? s.error(file, e->message) : e;
-  }
-  auto loaded = load_mesh_stream(in, *format.format, path.string(), &read_failed);
-  if (auto* e = std::get_if<ParseError>(&loaded))
+  if (auto* e = std::get_if<ParseError>(&loaded)) {
     return read_failed ? s.error(file, e->message) : *e;
+  }
   return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded), path.string());
 }
 
@@ -574,21 +594,13 @@ std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const St
   const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
-  read_failed = true;
-  if (auto streamed =
-          load_streamed_mesh_file(m.path, m.what, progress, read_failed, &limits, false)) {
-    return std::move(*streamed);
-  }
-  auto opened = SourceStream::open(m.path, m.what, limits, progress);
-  if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
-  SourceStream& in = std::get<SourceStream>(opened);
-  const auto found = mesh_format(in);
-  if (auto* e = std::get_if<ParseError>(&found)) return *e;
-  const FileFormat format = *std::get<SniffedFormat>(found).format;
-  if (format == FileFormat::Nff) {
+  auto loaded = load_mesh_at(m.path, m.what, limits, progress, false, read_failed);
+  if (std::holds_alternative<NffFile>(loaded)) {
+    read_failed = false;
     return ParseError{m.file_value, m.what + " changed while the scene was read"};
   }
-  return load_mesh_stream(in, format, m.path, &read_failed, false);
+  if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
+  return std::move(std::get<MeshFile>(loaded));
 }
 
 // A mesh read again put in its node, with its face materials; an error at the line's `file`
