@@ -429,8 +429,143 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   return std::nullopt;
 }
 
+// What a mesh that stands in gives the scene's checks, without its triangles: the counts
+// (after welding, for `smooth on`), the bounds and left-out triangles as hittable_bounds finds
+// them, and which material names its faces use.
+struct StandInCounts {
+  std::size_t triangles = 0;
+  std::size_t vertices = 0;
+  std::size_t degenerate = 0;
+  Aabb bounds;
+  std::vector<bool> names_used;  // per MeshData::material_names entry
+  std::size_t held = 0;          // triangles held at once before they were folded
+};
+
+// One triangle into the counts, its corners as welding leaves them when `welded` (-0.0 made
+// 0.0; weld_vertices keeps the first of equal positions, all of them the same then).
+void fold_triangle(StandInCounts& c, const MeshData& mesh, const MeshTriangle& t, bool welded) {
+  const auto corner = [&](int k) {
+    const Point3& p = mesh.positions[t.v[k]];
+    return welded ? p + Vec3{0.0, 0.0, 0.0} : p;
+  };
+  if (const std::optional<Aabb> box = hittable_box(corner(0), corner(1), corner(2))) {
+    c.bounds.expand(*box);
+  } else {
+    ++c.degenerate;
+  }
+  ++c.triangles;
+  if (t.material >= c.names_used.size()) c.names_used.resize(std::size_t{t.material} + 1);
+  c.names_used[t.material] = true;
+}
+
+// The counts of a mesh held whole (welded already, if it is to be).
+StandInCounts counts_of(const MeshData& data) {
+  StandInCounts c;
+  for (const MeshTriangle& t : data.triangles) fold_triangle(c, data, t, false);
+  c.vertices = data.positions.size();
+  c.held = data.triangles.size();
+  return c;
+}
+
+// The triangle sink of a mesh line's reading (ReadLimits::triangle_sink) when the mesh may
+// stand in. It stores the triangles until the mesh must stand in (SceneBuilder::must_stand_in,
+// asked as the mesh gets its first triangle and each time their count doubles, when every
+// corner is read), then folds those and each that follows into StandInCounts, in the order
+// read, and lets them go with the normals and colours; an STL's positions, three a triangle,
+// go too (not for `smooth on`, whose welding counts the distinct ones). A storing pass that
+// begins again (a PLY that gave up) starts it again (restart, told by ReadLimits::on_store).
+class StandInFold {
+ public:
+  StandInFold(const SceneBuilder& b, std::string path, MeshShading shading)
+      : b_(b), path_(std::move(path)), shading_(shading) {}
+  void own_positions(bool stl) { own_positions_ = stl && shading_ != MeshShading::Smooth; }
+  void restart() {
+    folding_ = false;
+    counts_ = {};
+    dropped_ = 0;
+  }
+  void take(MeshData& mesh, const MeshTriangle& t);
+  // After a reading that folded: the counts, with the triangles still held (whose corners
+  // were not all read when they came) folded now. nullopt when nothing was folded.
+  std::optional<StandInCounts> finish(MeshData& mesh);
+
+ private:
+  bool welded() const { return shading_ == MeshShading::Smooth; }
+  static bool corners_read(const MeshData& mesh, const MeshTriangle& t) {
+    return t.v[0] < mesh.positions.size() && t.v[1] < mesh.positions.size() &&
+           t.v[2] < mesh.positions.size();
+  }
+  void start_folding(MeshData& mesh, const MeshTriangle& t);
+  void fold(MeshData& mesh, const MeshTriangle& t);
+
+  const SceneBuilder& b_;
+  std::string path_;
+  MeshShading shading_;
+  bool own_positions_ = false;
+  bool folding_ = false;
+  StandInCounts counts_;
+  std::size_t dropped_ = 0;  // positions let go with their triangle
+};
+
+void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
+  if (folding_) return fold(mesh, t);
+  const std::size_t n = mesh.triangles.size();
+  const bool ask = (n & (n - 1)) == 0;  // 0, 1, 2, 4, ...
+  if (ask && b_.must_stand_in(path_, Mesh::predicted_bytes(mesh, shading_)) &&
+      corners_read(mesh, t) &&
+      std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
+                  [&](const MeshTriangle& u) { return corners_read(mesh, u); })) {
+    return start_folding(mesh, t);
+  }
+  mesh.triangles.push_back(t);
+}
+
+void StandInFold::start_folding(MeshData& mesh, const MeshTriangle& t) {
+  folding_ = true;
+  counts_.held = mesh.triangles.size();
+  for (const MeshTriangle& u : mesh.triangles) fold_triangle(counts_, mesh, u, welded());
+  fold_triangle(counts_, mesh, t, welded());
+  std::vector<MeshTriangle>().swap(mesh.triangles);
+  std::vector<Vec3>().swap(mesh.normals);
+  std::vector<Color>().swap(mesh.colors);
+  if (own_positions_) {
+    dropped_ += mesh.positions.size();
+    std::vector<Point3>().swap(mesh.positions);
+  }
+}
+
+void StandInFold::fold(MeshData& mesh, const MeshTriangle& t) {
+  if (!corners_read(mesh, t)) {
+    mesh.triangles.push_back(t);
+    return;
+  }
+  fold_triangle(counts_, mesh, t, welded());
+  if (own_positions_ && mesh.triangles.empty()) {
+    dropped_ += mesh.positions.size();
+    mesh.positions.clear();
+  }
+}
+
+std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
+  if (!folding_) return std::nullopt;
+  for (const MeshTriangle& t : mesh.triangles) {
+    if (corners_read(mesh, t)) {
+      fold_triangle(counts_, mesh, t, welded());
+    } else {
+      ++counts_.triangles;  // never read (the reader checks every index): as left out
+      ++counts_.degenerate;
+    }
+  }
+  counts_.held = std::max(counts_.held, mesh.triangles.size());
+  std::vector<MeshTriangle>().swap(mesh.triangles);
+  if (welded()) weld_vertices(mesh);
+  counts_.vertices = dropped_ + mesh.positions.size();
+  return std::move(counts_);
+}
+
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
-                                        MeshFile& mesh_file, const std::string& path);
+                                        MeshFile& mesh_file, const std::string& path,
+                                        std::optional<StandInCounts> folded = std::nullopt);
 
 // The limits a scene reads the mesh file at `path` with: its format's, under the scene's
 // store budget and storing hook.
@@ -450,13 +585,16 @@ struct NffFile {
 // The mesh file at `path` under `limits`: by name when it says STL, PLY or OBJ (read a chunk at
 // a time, never held whole), else opened and its format told by its first bytes. `what`,
 // `progress`, `material_files` and `read_failed` as for load_streamed_mesh_file: a file that
-// cannot be opened or whose format cannot be told is a reading error too.
+// cannot be opened or whose format cannot be told is a reading error too. `fold`, when given,
+// is limits.triangle_sink's, told whether the file is an STL.
 std::variant<MeshFile, ParseError, NffFile> load_mesh_at(const std::string& path,
                                                          const std::string& what,
                                                          const ReadLimits& limits,
                                                          const ReadProgress& progress,
-                                                         bool material_files, bool& read_failed) {
+                                                         bool material_files, bool& read_failed,
+                                                         StandInFold* fold = nullptr) {
   read_failed = true;
+  if (fold) fold->own_positions(format_from_name(path) == FileFormat::Stl);
   if (auto streamed = load_streamed_mesh_file(path, what, progress, read_failed, &limits,
                                               material_files)) {
     if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);
@@ -470,6 +608,7 @@ std::variant<MeshFile, ParseError, NffFile> load_mesh_at(const std::string& path
   if (auto* e = std::get_if<ParseError>(&found)) return *e;
   const SniffedFormat format = std::get<SniffedFormat>(found);
   if (format.format == FileFormat::Nff) return NffFile{std::move(in), format.first_line};
+  if (fold) fold->own_positions(format.format == FileFormat::Stl);
   auto loaded = load_mesh_stream(in, *format.format, path, &read_failed, material_files);
   if (auto* e = std::get_if<ParseError>(&loaded)) return std::move(*e);
   return std::move(std::get<MeshFile>(loaded));
@@ -494,9 +633,20 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
   const std::string what = "mesh file '" + path.string() + "'";
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
-  const ReadLimits limits = mesh_limits(b, path.string());
+  ReadLimits limits = mesh_limits(b, path.string());
+  // A mesh that may stand in folds its triangles as they come, once it must (StandInFold).
+  std::optional<StandInFold> fold;
+  if (b.may_stand_in()) {
+    StandInFold& f = fold.emplace(b, path.string(), shading);
+    limits.triangle_sink = [&f](MeshData& mesh, const MeshTriangle& t) { f.take(mesh, t); };
+    limits.on_store = [&f, told = limits.on_store] {
+      f.restart();
+      if (told) told();
+    };
+  }
   bool read_failed = false;
-  auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed);
+  auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,
+                             fold ? &*fold : nullptr);
   if (auto* nff = std::get_if<NffFile>(&loaded)) {
     std::optional<ParseError> e = add_nff_group(b, s, nff->in, nff->first_line, path.string());
     return e && nff->in.error() ? s.error(file, e->message) : e;
@@ -504,7 +654,9 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (auto* e = std::get_if<ParseError>(&loaded)) {
     return read_failed ? s.error(file, e->message) : *e;
   }
-  return add_mesh_file(b, s, shading, std::get<MeshFile>(loaded), path.string());
+  MeshFile& mesh_file = std::get<MeshFile>(loaded);
+  std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
+  return add_mesh_file(b, s, shading, mesh_file, path.string(), std::move(folded));
 }
 
 // The warning for the triangles a Mesh leaves out.
@@ -533,26 +685,38 @@ class MeshStandIn final : public Shape {
   std::size_t vertices_;
 };
 
-// The mesh of a mesh line, let go: its node gets a stand-in and the scene every material and
-// warning the mesh gives, as add_mesh_file does; what the faces got is kept per material name.
+// The mesh of a mesh line, let go: its node gets a stand-in of its `counts` and the scene
+// every material and warning the mesh gives, as add_mesh_file does; what the faces got is kept
+// per material name. `mesh_file` needs its material names only (its triangles may be gone).
 std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, MeshShading shading,
-                                       const MeshFile& mesh_file, const std::string& path) {
+                                       const MeshFile& mesh_file, const std::string& path,
+                                       const StandInCounts& counts) {
   const MeshData& data = mesh_file.data;
   StoodInMesh kept;
-  kept.bounds = hittable_bounds(data, kept.degenerate);
-  kept.triangles = data.triangles.size();
-  kept.vertices = data.positions.size();
+  kept.bounds = counts.bounds;
+  kept.degenerate = counts.degenerate;
+  kept.triangles = counts.triangles;
+  kept.vertices = counts.vertices;
   const auto stand_in =
       std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
   if (std::optional<ParseError> e = b.add_node(s, stand_in)) return e;
   SceneNode& node = b.scene.nodes.back();
-  map_face_materials(b, data, mesh_file, node);
-  kept.face_material_by_name.assign(data.material_names.size(), -1);
-  for (std::size_t f = 0; f < data.triangles.size(); ++f) {
-    kept.face_material_by_name[data.triangles[f].material] =
-        node.face_materials.empty() ? node.material : node.face_materials[f];
+  // What map_face_materials gives the faces of each name, from a mesh of one face a name.
+  MeshData names;
+  names.material_names = data.material_names;
+  names.triangles.resize(names.material_names.size());
+  for (std::size_t i = 0; i < names.triangles.size(); ++i) {
+    names.triangles[i].material = static_cast<std::uint32_t>(i);
+  }
+  map_face_materials(b, names, mesh_file, node);
+  kept.face_material_by_name.assign(names.triangles.size(), -1);
+  for (std::size_t i = 0; i < names.triangles.size() && i < counts.names_used.size(); ++i) {
+    if (!counts.names_used[i]) continue;
+    kept.face_material_by_name[i] =
+        node.face_materials.empty() ? node.material : node.face_materials[i];
   }
   node.face_materials = {};
+  if (b.reading.on_stand_in) b.reading.on_stand_in(counts.held);
   if (kept.degenerate) b.warnings.push_back(degenerate_warning(s, kept.degenerate));
   const Token& file = s.find("file")->values[0];
   kept.node = static_cast<int>(b.scene.nodes.size()) - 1;
@@ -566,13 +730,16 @@ std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, Mesh
 }
 
 // The mesh of a `mesh` line, read: its node, face materials and warnings. A mesh that would
-// take the meshes kept past the store budget stands in (add_stand_in).
+// take the meshes kept past the store budget stands in (add_stand_in): by the counts `folded`
+// as it was read, or else by its data's.
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
-                                        MeshFile& mesh_file, const std::string& path) {
+                                        MeshFile& mesh_file, const std::string& path,
+                                        std::optional<StandInCounts> folded) {
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
+  if (folded) return add_stand_in(b, s, shading, mesh_file, path, *folded);
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
   if (b.must_stand_in(path, Mesh::predicted_bytes(mesh_file.data, shading))) {
-    return add_stand_in(b, s, shading, mesh_file, path);
+    return add_stand_in(b, s, shading, mesh_file, path, counts_of(mesh_file.data));
   }
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
   if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;

@@ -202,8 +202,9 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const PositionOf& pos
 // at the same place: the checks read the counts, never the vectors.
 class ObjParser {
  public:
-  ObjParser(const std::string& file_name, const ObjCaps& caps, bool store = true)
-      : file_(file_name), caps_(caps), store_(store) {}
+  ObjParser(const std::string& file_name, const ObjCaps& caps, bool store = true,
+            const TriangleSink* sink = nullptr)
+      : file_(file_name), caps_(caps), store_(store), sink_(sink) {}
 
   // The statements of `blocks`, counted first: `counted` refuses a text over a cap, or gives
   // each vector its room, bounded by the text's `bytes`.
@@ -257,6 +258,7 @@ class ObjParser {
   std::vector<std::uint64_t> marked_;
   std::vector<std::size_t> marked_before_;  // per word of marked_, the bits set before it
   std::vector<Point3> marked_positions_;
+  const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
   std::size_t texcoords_ = 0;
@@ -514,7 +516,11 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
     }
     t.part = part_;
     t.material = material_;
-    model_.mesh.triangles.push_back(t);
+    if (sink_) {
+      (*sink_)(model_.mesh, t);
+    } else {
+      model_.mesh.triangles.push_back(t);
+    }
   }
   return std::nullopt;
 }
@@ -692,7 +698,7 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
     if (!in.rewind()) return cannot_reread();
   }
   in.storing();
-  ObjParser parser(path, caps);
+  ObjParser parser(path, caps, true, in.triangle_sink());
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));
   if (blocks.error()) return *blocks.error();

@@ -494,6 +494,8 @@ struct PlyPass {
   // The first vertex element's count: a validating pass checks the indices of faces read
   // before the vertices against it, as the storing one does once it has them.
   std::uint64_t declared_vertices = 0;
+  // A storing pass's triangles go there, when set (SourceStream::triangle_sink).
+  const TriangleSink* sink = nullptr;
 };
 
 class PlyMesh {
@@ -528,6 +530,13 @@ class PlyMesh {
   bool may_store(std::uint64_t n) const;
   std::size_t room_for(const Element& e) const;
   std::size_t triangle_room(const Element& e) const;
+  void add_triangle(const MeshTriangle& t) {
+    if (pass_.sink) {
+      (*pass_.sink)(mesh_, t);
+    } else {
+      mesh_.triangles.push_back(t);
+    }
+  }
 
   DataReader& in_;
   const std::string& file_;
@@ -693,7 +702,7 @@ std::uint64_t PlyMesh::fast_triangles(const Element& e, std::uint64_t left) {
     if (!in_range) break;
     for (const std::uint32_t v : t.v) note_early_corner(v);
     ++triangles_;
-    if (pass_.store) mesh_.triangles.push_back(t);
+    if (pass_.store) add_triangle(t);
   }
   in_.skip(static_cast<std::size_t>(k) * size);
   return k;
@@ -747,7 +756,7 @@ std::optional<ParseError> PlyMesh::polygon(const std::vector<std::uint32_t>& cor
   for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
     MeshTriangle t;
     t.v = {corners[0], corners[i], corners[i + 1]};
-    mesh_.triangles.push_back(t);
+    add_triangle(t);
   }
   return std::nullopt;
 }
@@ -1028,11 +1037,15 @@ std::variant<MeshData, ParseError> data_pass(SourceStream& in, std::string read,
                                              std::optional<std::uint64_t> data_bytes,
                                              const std::string& file_name, const PlyPass& pass,
                                              bool* gave_up) {
-  if (pass.store) in.storing();
+  PlyPass sunk = pass;
+  if (pass.store) {
+    in.storing();
+    sunk.sink = in.triangle_sink();
+  }
   if (h.format == PlyFormat::Ascii)
-    return stream_text(in, read, start, line, h, data_bytes, file_name, pass, gave_up);
+    return stream_text(in, read, start, line, h, data_bytes, file_name, sunk, gave_up);
   DataReader data(in, std::move(read), start, h.format, file_name);
-  auto mesh = read_body(h, data, data_bytes, file_name, pass, gave_up);
+  auto mesh = read_body(h, data, data_bytes, file_name, sunk, gave_up);
   if (in.error()) return *in.error();
   return mesh;
 }
@@ -1165,17 +1178,24 @@ std::variant<MeshData, ParseError> parse_ply_budget(std::string_view bytes,
   if (auto err = check_header(h, start, bytes.size(), file_name)) return *err;
   const std::optional<PlyPass> unvalidated = unvalidated_pass(h, budget);
   bool gave_up = !unvalidated;
+  // A storing pass's triangles go to the stream's sink, when it has one.
+  const auto storing = [in](PlyPass pass) {
+    if (in) {
+      in->storing();
+      pass.sink = in->triangle_sink();
+    }
+    return pass;
+  };
   if (unvalidated) {
-    if (in) in->storing();
-    auto mesh = body_in_memory(bytes, start, words.line(), h, file_name, *unvalidated, &gave_up);
+    auto mesh =
+        body_in_memory(bytes, start, words.line(), h, file_name, storing(*unvalidated), &gave_up);
     if (!gave_up) return mesh;
   }
   auto checked = body_in_memory(bytes, start, words.line(), h, file_name,
                                 pass_for(PlyMode::Validate, h), nullptr);
   if (std::holds_alternative<ParseError>(checked)) return checked;
-  if (in) in->storing();
-  return body_in_memory(bytes, start, words.line(), h, file_name, pass_for(PlyMode::Store, h),
-                        nullptr);
+  return body_in_memory(bytes, start, words.line(), h, file_name,
+                        storing(pass_for(PlyMode::Store, h)), nullptr);
 }
 
 }  // namespace

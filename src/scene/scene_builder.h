@@ -36,6 +36,9 @@ std::span<const KeySpec> transform_keys();
 struct MeshReading {
   std::uint64_t store_budget_bytes = kStoreBudgetBytes;
   std::function<void()> on_store = nullptr;
+  // Tests: told, for each mesh that stands in, how many of its triangles were held at once
+  // while it was read (0: each was folded into the stand-in as it came).
+  std::function<void(std::size_t held)> on_stand_in = nullptr;
 };
 
 // A mesh line whose mesh was read, checked and let go while the scene was parsed, because
@@ -88,6 +91,8 @@ class SceneBuilder {
   // file; a pipe or a device is kept, as it gives its bytes once). The first mesh is always
   // kept (none kept or stood in yet), so a scene of one mesh reads it once.
   bool must_stand_in(const std::string& path, std::uint64_t bytes) const;
+  // Whether a mesh may stand in at all: not the first.
+  bool may_stand_in() const { return kept_meshes_ != 0 || !stood_in.empty(); }
   // Counts a mesh kept, of `bytes`, against the budget.
   void keep(std::uint64_t bytes) {
     kept_bytes_ += bytes;

@@ -45,6 +45,15 @@ inline constexpr std::size_t kStoringHoldMemoryBytes = std::size_t{16} << 20;  /
 // 256 MB; small and medium files are read once, as before.
 inline constexpr std::uint64_t kStoreBudgetBytes = std::uint64_t{128} << 20;  // 128 MiB
 
+struct MeshData;
+struct MeshTriangle;
+
+// Where a mesh reader's storing pass puts each triangle it makes, when set, instead of the
+// mesh's own triangles: `mesh` is the mesh being stored, with every position read so far. A
+// scene's mesh that stands in folds them into its counts and bounds as they come
+// (keywords.cpp), so that it never holds them.
+using TriangleSink = std::function<void(MeshData& mesh, const MeshTriangle& t)>;
+
 struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
@@ -60,6 +69,7 @@ struct ReadLimits {
   // Tests: told when a mesh reader begins to store (SourceStream::storing), to show that a
   // file refused by its validating pass stored nothing.
   std::function<void()> on_store = nullptr;
+  TriangleSink triangle_sink = nullptr;
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
@@ -143,6 +153,10 @@ class SourceStream {
   std::uint64_t store_budget() const { return limits_.store_budget_bytes; }
   // Whether a mesh predicted to take `bytes` must be validated before it is stored.
   bool must_validate(std::uint64_t bytes) const { return bytes > limits_.store_budget_bytes; }
+  // ReadLimits::triangle_sink, or null when there is none.
+  const TriangleSink* triangle_sink() const {
+    return limits_.triangle_sink ? &limits_.triangle_sink : nullptr;
+  }
   // Said by a mesh reader as its storing pass begins (ReadLimits::on_store, for tests).
   void storing() const {
     if (limits_.on_store) limits_.on_store();

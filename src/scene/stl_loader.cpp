@@ -69,10 +69,10 @@ ParseError bad_coordinate_error(const std::string& file, const BadCoordinate& ba
                           ": a coordinate is not finite or beyond ±1e30");
 }
 
-// Appends the whole 50-byte records of `records` to the mesh, the first of them triangle
-// `first`; stops at the first bad coordinate and says where it is.
+// Appends the whole 50-byte records of `records` to the mesh (each triangle to `sink` when
+// given), the first of them triangle `first`; stops at the first bad coordinate and says where.
 std::optional<BadCoordinate> decode_records(std::string_view records, std::uint64_t first,
-                                            MeshData& mesh) {
+                                            MeshData& mesh, const TriangleSink* sink = nullptr) {
   ByteReader in(records);
   const std::uint64_t count = records.size() / kRecordBytes;
   const std::uint64_t start = kHeaderBytes + kCountBytes + kRecordBytes * first;
@@ -91,7 +91,11 @@ std::optional<BadCoordinate> decode_records(std::string_view records, std::uint6
       t.v[corner] = static_cast<std::uint32_t>(mesh.positions.size());
       mesh.positions.push_back({xyz[0], xyz[1], xyz[2]});
     }
-    mesh.triangles.push_back(t);
+    if (sink) {
+      (*sink)(mesh, t);
+    } else {
+      mesh.triangles.push_back(t);
+    }
     in.skip(2);  // the attribute byte count
   }
   return std::nullopt;
@@ -152,7 +156,10 @@ std::optional<ParseError> read_records(SourceStream& in, std::uint64_t n, std::u
     const std::size_t got = in.read(records, want);
     if (in.error()) return *in.error();
     const std::uint64_t first = (done - kHeaderBytes - kCountBytes) / kRecordBytes;
-    if (auto bad = decode_records(records, first, mesh)) return bad_coordinate_error(file, *bad);
+    const TriangleSink* sink = store ? in.triangle_sink() : nullptr;
+    if (auto bad = decode_records(records, first, mesh, sink)) {
+      return bad_coordinate_error(file, *bad);
+    }
     if (!store) {
       mesh.positions.clear();
       mesh.triangles.clear();
@@ -227,8 +234,8 @@ class AsciiStl {
   // `budget`: the most a storing pass may hold before it gives up (gave_up()), to be read
   // again validated first.
   AsciiStl(BlockWords& in, const std::string& file, bool store = true,
-           std::uint64_t budget = UINT64_MAX)
-      : in_(in), file_(file), store_(store), budget_(budget) {}
+           std::uint64_t budget = UINT64_MAX, const TriangleSink* sink = nullptr)
+      : in_(in), file_(file), store_(store), budget_(budget), sink_(sink) {}
   std::variant<MeshData, ParseError> run();
   bool gave_up() const { return gave_up_; }
 
@@ -250,6 +257,7 @@ class AsciiStl {
   std::uint64_t budget_ = UINT64_MAX;
   bool gave_up_ = false;
   std::size_t name_bytes_ = 0;  // of the part names, against kMaxNameBytes
+  const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t triangles_ = 0;   // read so far, stored or not
   MeshData mesh_;
 };
@@ -315,7 +323,11 @@ std::optional<ParseError> AsciiStl::facet(std::uint32_t part) {
   if (auto e = expect("endloop")) return e;
   if (auto e = expect("endfacet")) return e;
   ++triangles_;
-  if (store_) mesh_.triangles.push_back(t);
+  if (store_ && sink_) {
+    (*sink_)(mesh_, t);
+  } else if (store_) {
+    mesh_.triangles.push_back(t);
+  }
   return std::nullopt;
 }
 
@@ -387,7 +399,7 @@ std::variant<MeshData, ParseError> stream_ascii(SourceStream& in, std::string he
   LineBlocks blocks(in, head.substr(mark), 1);
   BlockWords words(blocks, 1, BlockWords::Nul::Stops);
   if (store) in.storing();
-  AsciiStl reader(words, file, store, budget);
+  AsciiStl reader(words, file, store, budget, store ? in.triangle_sink() : nullptr);
   auto mesh = reader.run();
   if (reader.gave_up()) {
     if (gave_up) *gave_up = true;

@@ -3,6 +3,7 @@
 // stored once the scene is accepted. Whatever the budget, a refused scene gives the message a
 // full load gives, and an accepted one the same scene with the same warnings.
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,11 +89,14 @@ std::string dump(const rt::Scene& scene) {
 
 // The scene `text`, as the file s.scene in `dir`, read under `budget`: "error …" or its dump
 // and warnings. `stores`, when given, counts the storing passes begun (ReadLimits::on_store).
+// `held`, when given, gets for each mesh that stood in the triangles it held at once
+// (MeshReading::on_stand_in).
 std::string load(const fs::path& dir, const std::string& scene_text, std::uint64_t budget,
-                 int* stores = nullptr) {
+                 int* stores = nullptr, std::vector<std::size_t>* held = nullptr) {
   rt::MeshReading reading;
   reading.store_budget_bytes = budget;
   if (stores) reading.on_store = [stores] { ++*stores; };
+  if (held) reading.on_stand_in = [held](std::size_t n) { held->push_back(n); };
   std::vector<rt::ParseError> warnings;
   const auto parsed =
       rt::parse_scene(scene_text, (dir / "s.scene").string(), &warnings, {}, reading);
@@ -385,5 +389,67 @@ TEST(SceneBudget, PipeNffKept) {
   rt_test::wait_for(pid);
   CHECK_EQ(piped, expected);
   CHECK_EQ(stores, 2);  // the STL and the pipe, each once
+  fs::remove_all(dir);
+}
+
+// A binary STL of two triangles, one of them of zero area, in `path`.
+void write_binary_stl(const fs::path& path) {
+  std::string bytes(80, ' ');
+  const auto u32 = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes += static_cast<char>((v >> (8 * k)) & 0xff);
+  };
+  const auto f32 = [&](float f) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, &f, sizeof v);
+    u32(v);
+  };
+  u32(2);
+  const float corners[2][9] = {{0, 0, 0, 2, 0, 0, 0, 2, -1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}};
+  for (const auto& triangle : corners) {
+    for (int k = 0; k < 3; ++k) f32(0);  // the facet normal
+    for (const float c : triangle) f32(c);
+    bytes += std::string(2, '\0');  // the attribute byte count
+  }
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// A mesh that stands in holds none of its triangles while it is read: each is folded into its
+// counts, bounds and materials as it comes (an OBJ, PLY and binary STL have their room counted
+// first, so the first triangle finds the budget passed; so does an ASCII STL's under budget 0),
+// flat or smooth; and the scene comes back as a full load gives it, at every budget.
+TEST(SceneBudget, StandInsHoldNoTriangle) {
+  const fs::path dir = mesh_folder();
+  write_binary_stl(dir / "e.stl");
+  const std::string seconds[] = {
+      "mesh file a.obj material shiny",
+      "mesh file a.obj smooth on",
+      "mesh file b.ply",
+      "mesh file b.ply smooth on",
+      "mesh file c.stl",
+      "mesh file c.stl smooth on",
+      "mesh file e.stl",
+      "mesh file e.stl smooth on",
+  };
+  for (const std::string& second : seconds) {
+    TEST_CONTEXT(second);
+    const std::string scene = "material shiny\nmesh file b.ply\n" + second + "\n" + second +
+                              " translate 0 0 5\nsphere center 0 0 0 radius 1\n";
+    const std::string full = load(dir, scene, kNever);
+    CHECK(!full.starts_with("error "));
+    std::vector<std::size_t> held;
+    CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
+    CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+    for (const std::uint64_t budget : kBudgets) {
+      TEST_CONTEXT("budget " << budget);
+      CHECK_EQ(load(dir, scene, budget), full);
+    }
+  }
+  // Refused after them, with the plain load's message (their bounds scaled past the range).
+  const std::string refused = "mesh file b.ply\nmesh file e.stl\nmesh file c.stl scale 4e29\n";
+  const std::string full = load(dir, refused, kNever);
+  CHECK(full.starts_with("error "));
+  std::vector<std::size_t> held;
+  CHECK_EQ(load(dir, refused, kAlways, nullptr, &held), full);
+  CHECK_EQ(held, (std::vector<std::size_t>{0}));
   fs::remove_all(dir);
 }
