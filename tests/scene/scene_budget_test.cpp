@@ -2,6 +2,7 @@
 // mesh stands in by its counts and bounds while the scene is parsed, and is read again and
 // stored once the scene is accepted. Whatever the budget, a refused scene gives the message a
 // full load gives, and an accepted one the same scene with the same warnings.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -451,5 +452,38 @@ TEST(SceneBudget, StandInsHoldNoTriangle) {
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, refused, kAlways, nullptr, &held), full);
   CHECK_EQ(held, (std::vector<std::size_t>{0}));
+  fs::remove_all(dir);
+}
+
+// A PLY whose faces make more triangles than its header lets a storing pass make unvalidated
+// gives up, is validated and stored again: a stand-in folding it starts again with that
+// storing pass, so it counts each triangle once. Under budget 3000 the header's 60 vertices
+// leave room for 48 triangles; its 31 faces make 30 (folded before it gives up) + 58.
+TEST(SceneBudget, StandInOfAPlyThatGaveUp) {
+  const fs::path dir = mesh_folder();
+  std::ostringstream ply;
+  ply << "ply\nformat ascii 1.0\nelement vertex 60\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 31\nproperty list uchar int vertex_indices\n"
+         "end_header\n";
+  for (int k = 0; k < 60; ++k) ply << std::cos(k * 0.1) << ' ' << std::sin(k * 0.1) << " 0\n";
+  for (int k = 1; k <= 30; ++k) ply << "3 0 " << k << ' ' << k + 1 << '\n';
+  ply << "60";
+  for (int k = 0; k < 60; ++k) ply << ' ' << k;
+  ply << '\n';
+  std::ofstream(dir / "g.ply") << ply.str();
+  const std::string scene = "mesh file b.ply\nmesh file g.ply\nsphere center 0 0 0 radius 1\n";
+  const std::string full = load(dir, scene, kNever);
+  CHECK(full.find("mesh 88 60") != std::string::npos);
+  std::vector<std::size_t> held;
+  int stores = 0;
+  CHECK_EQ(load(dir, scene, kSmall, &stores, &held), full);
+  // Stored until it passes the budget, then folded (in each storing pass), never held whole.
+  REQUIRE(held.size() == 1);
+  CHECK(held[0] < 30);
+  CHECK_EQ(stores, 4);  // b.ply; g.ply given up, stored after its validation; g.ply again
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, scene, budget), full);
+  }
   fs::remove_all(dir);
 }
