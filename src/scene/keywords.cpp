@@ -458,6 +458,28 @@ void fold_triangle(StandInCounts& c, const MeshData& mesh, const MeshTriangle& t
   c.names_used[t.material] = true;
 }
 
+// Welds positions[from, end) in place as far as counting them goes: each made +0.0 where it
+// was -0.0 (as weld_vertices does), those with a NaN (equal to no other) moved out and
+// counted, the rest sorted and merged into positions[0, from), sorted and distinct already.
+// What is left is sorted and distinct; the return value is how many held a NaN.
+std::size_t weld_count(std::vector<Point3>& positions, std::size_t from) {
+  const auto less = [](const Point3& a, const Point3& b) {
+    return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+  };
+  const auto has_nan = [](const Point3& p) { return p != p; };
+  for (std::size_t i = from; i < positions.size(); ++i) {
+    positions[i] = positions[i] + Vec3{0.0, 0.0, 0.0};
+  }
+  const auto tail = positions.begin() + static_cast<std::ptrdiff_t>(from);
+  const auto nans = std::remove_if(tail, positions.end(), has_nan);
+  const auto nan_count = static_cast<std::size_t>(positions.end() - nans);
+  positions.erase(nans, positions.end());
+  // The whole is sorted again rather than merged: std::inplace_merge may take a buffer.
+  std::sort(positions.begin(), positions.end(), less);
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  return nan_count;
+}
+
 // The counts of a mesh held whole (welded already, if it is to be).
 StandInCounts counts_of(const MeshData& data) {
   StandInCounts c;
@@ -478,11 +500,16 @@ class StandInFold {
  public:
   StandInFold(const SceneBuilder& b, std::string path, MeshShading shading)
       : b_(b), path_(std::move(path)), shading_(shading) {}
-  void own_positions(bool stl) { own_positions_ = stl && shading_ != MeshShading::Smooth; }
+  void own_positions(bool stl) {
+    stl_ = stl;
+    own_positions_ = stl && shading_ != MeshShading::Smooth;
+  }
   void restart() {
     folding_ = false;
     counts_ = {};
     dropped_ = 0;
+    distinct_ = 0;
+    nans_ = 0;
   }
   void take(MeshData& mesh, const MeshTriangle& t);
   // After a reading that folded: the counts, with the triangles still held (whose corners
@@ -501,10 +528,13 @@ class StandInFold {
   const SceneBuilder& b_;
   std::string path_;
   MeshShading shading_;
+  bool stl_ = false;
   bool own_positions_ = false;
   bool folding_ = false;
   StandInCounts counts_;
-  std::size_t dropped_ = 0;  // positions let go with their triangle
+  std::size_t dropped_ = 0;   // positions let go with their triangle
+  std::size_t distinct_ = 0;  // a smooth STL's positions[0, distinct_): welded (weld_count)
+  std::size_t nans_ = 0;      // positions with a NaN that weld_count moved out
 };
 
 void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
@@ -544,6 +574,14 @@ void StandInFold::fold(MeshData& mesh, const MeshTriangle& t) {
     dropped_ += mesh.positions.size();
     mesh.positions.clear();
   }
+  // A smooth STL's positions are welded each time they double, so that it keeps about the
+  // distinct ones, not three a triangle (no triangle of an STL refers back to them).
+  constexpr std::size_t kWeldBlock = 3 * 4096;
+  if (stl_ && welded() && mesh.triangles.empty() &&
+      mesh.positions.size() >= 2 * distinct_ + kWeldBlock) {
+    nans_ += weld_count(mesh.positions, distinct_);
+    distinct_ = mesh.positions.size();
+  }
 }
 
 std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
@@ -558,8 +596,9 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
   }
   counts_.held = std::max(counts_.held, mesh.triangles.size());
   std::vector<MeshTriangle>().swap(mesh.triangles);
-  if (welded()) weld_vertices(mesh);
-  counts_.vertices = dropped_ + mesh.positions.size();
+  // Only the count of the welded positions is wanted: weld_count gives it in place.
+  if (welded()) nans_ += weld_count(mesh.positions, distinct_);
+  counts_.vertices = dropped_ + nans_ + mesh.positions.size();
   return std::move(counts_);
 }
 

@@ -455,6 +455,64 @@ TEST(SceneBudget, StandInsHoldNoTriangle) {
   fs::remove_all(dir);
 }
 
+// A binary STL of a `w` by `h` grid in z = 0, two triangles a cell, in `path`: each corner
+// repeated by every triangle that has it, and written as -0.0 in every other triangle, so
+// that `smooth on` welds its 6wh positions to (w + 1)(h + 1).
+void write_grid_stl(const fs::path& path, int w, int h) {
+  std::string bytes(80, ' ');
+  const auto u32 = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes += static_cast<char>((v >> (8 * k)) & 0xff);
+  };
+  const auto f32 = [&](float f) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, &f, sizeof v);
+    u32(v);
+  };
+  u32(static_cast<std::uint32_t>(2 * w * h));
+  int written = 0;
+  const auto triangle = [&](const int(&c)[6]) {
+    const float zero = written++ % 2 == 0 ? 0.0f : -0.0f;
+    for (int k = 0; k < 3; ++k) f32(0);  // the facet normal
+    for (int k = 0; k < 3; ++k) {
+      f32(c[2 * k] == 0 ? zero : static_cast<float>(c[2 * k]));
+      f32(c[2 * k + 1] == 0 ? zero : static_cast<float>(c[2 * k + 1]));
+      f32(zero);
+    }
+    bytes += std::string(2, '\0');  // the attribute byte count
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      triangle({x, y, x + 1, y, x + 1, y + 1});
+      triangle({x, y, x + 1, y + 1, x, y + 1});
+    }
+  }
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// A smooth stand-in counts the positions welding leaves (-0.0 and 0.0 alike, repeats once),
+// as the full load does: a 300-triangle grid, and one of 8192 whose positions are welded in
+// blocks while it is read.
+TEST(SceneBudget, SmoothStandInsCountWeldedVertices) {
+  const fs::path dir = mesh_folder();
+  write_grid_stl(dir / "g.stl", 15, 10);
+  write_grid_stl(dir / "h.stl", 64, 64);
+  for (const std::string name : {"g.stl", "h.stl"}) {
+    TEST_CONTEXT(name);
+    const std::string line = "mesh file " + name + " smooth on";
+    const std::string scene = "mesh file b.ply\n" + line + "\n" + line + " translate 0 0 5\n";
+    const std::string full = load(dir, scene, kNever);
+    CHECK(full.find(name == "g.stl" ? "mesh 300 176 " : "mesh 8192 4225 ") != std::string::npos);
+    std::vector<std::size_t> held;
+    CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
+    CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+    for (const std::uint64_t budget : kBudgets) {
+      TEST_CONTEXT("budget " << budget);
+      CHECK_EQ(load(dir, scene, budget), full);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // A PLY whose faces make more triangles than its header lets a storing pass make unvalidated
 // gives up, is validated and stored again: a stand-in folding it starts again with that
 // storing pass, so it counts each triangle once. Under budget 3000 the header's 60 vertices
