@@ -273,17 +273,22 @@ std::uint64_t mesh_data_bytes(const MeshData& data) {
 }
 
 std::uint64_t Mesh::predicted_bytes(const MeshData& data, MeshShading shading) {
+  // `smooth on` adds a normal a vertex; the triangles' own bytes are mesh_data_bytes' already.
+  const std::uint64_t normals =
+      shading == MeshShading::Smooth ? std::uint64_t{data.positions.size()} * sizeof(Vec3) : 0;
+  const std::uint64_t n = data.triangles.size();
+  return mesh_data_bytes(data) + normals + predicted_bytes_at_least(n) - n * sizeof(MeshTriangle);
+}
+
+std::uint64_t Mesh::predicted_bytes_at_least(std::uint64_t triangles) {
   // Each triangle that can be hit takes a slot (its face and a quarter of a block) and a
   // share of the BVH's nodes, known only once built: a grid takes 14 bytes a triangle, a soup
   // of small boxes (8-wide nodes about half full) 63. The guess lies between, so that a
   // 1M-triangle grid (110 MB) fits kStoreBudgetBytes; a soup takes up to 31 bytes more.
   constexpr std::uint64_t kNodeBytesPerTriangle = 32;
-  const std::uint64_t per_triangle =
-      sizeof(std::uint32_t) + sizeof(SlotBlock) / 4 + kNodeBytesPerTriangle;
-  // `smooth on` adds a normal a vertex.
-  const std::uint64_t normals =
-      shading == MeshShading::Smooth ? std::uint64_t{data.positions.size()} * sizeof(Vec3) : 0;
-  return mesh_data_bytes(data) + normals + std::uint64_t{data.triangles.size()} * per_triangle;
+  constexpr std::uint64_t per_triangle =
+      sizeof(MeshTriangle) + sizeof(std::uint32_t) + sizeof(SlotBlock) / 4 + kNodeBytesPerTriangle;
+  return triangles * per_triangle;
 }
 
 // The BVH's nodes count by size: its reserve past them is never touched, so never resident.

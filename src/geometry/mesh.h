@@ -130,6 +130,9 @@ class Mesh final : public Shape {
   // a budget, with `shading` as the Mesh will be built.
   std::uint64_t memory_bytes() const;
   static std::uint64_t predicted_bytes(const MeshData& data, MeshShading shading);
+  // The least predicted_bytes of any mesh of `triangles` triangles, whatever its positions,
+  // normals and colours (those a weld may yet merge).
+  static std::uint64_t predicted_bytes_at_least(std::uint64_t triangles);
   // How long the constructor took to build the BVH (for `render --stats`).
   std::chrono::nanoseconds build_time() const override { return build_time_; }
   std::string_view part_name(std::uint32_t face) const override {

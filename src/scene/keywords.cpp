@@ -518,6 +518,13 @@ class StandInFold {
 
  private:
   bool welded() const { return shading_ == MeshShading::Smooth; }
+  // What the mesh read so far will take, never more than the plain load's prediction once
+  // the mesh is read whole and welded: a smooth mesh's positions count nothing (welding may
+  // merge them), so that the fold never stands in a mesh the plain load keeps.
+  std::uint64_t estimate(const MeshData& mesh) const {
+    return welded() ? Mesh::predicted_bytes_at_least(mesh.triangles.size())
+                    : Mesh::predicted_bytes(mesh, shading_);
+  }
   static bool corners_read(const MeshData& mesh, const MeshTriangle& t) {
     return t.v[0] < mesh.positions.size() && t.v[1] < mesh.positions.size() &&
            t.v[2] < mesh.positions.size();
@@ -541,8 +548,7 @@ void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
   if (folding_) return fold(mesh, t);
   const std::size_t n = mesh.triangles.size();
   const bool ask = (n & (n - 1)) == 0;  // 0, 1, 2, 4, ...
-  if (ask && b_.must_stand_in(path_, Mesh::predicted_bytes(mesh, shading_)) &&
-      corners_read(mesh, t) &&
+  if (ask && b_.must_stand_in(path_, estimate(mesh)) && corners_read(mesh, t) &&
       std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
                   [&](const MeshTriangle& u) { return corners_read(mesh, u); })) {
     return start_folding(mesh, t);

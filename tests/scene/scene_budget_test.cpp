@@ -513,6 +513,24 @@ TEST(SceneBudget, SmoothStandInsCountWeldedVertices) {
   fs::remove_all(dir);
 }
 
+// A smooth mesh stands in only where the plain load, which asks once it has welded the whole
+// mesh, would let it: the fold's early guess counts none of its positions. The 300-triangle
+// grid welded predicts less than its 900 positions read: kept from budget 46050, where the
+// fold once stood it in (kept from 72100) and read it a second time.
+TEST(SceneBudget, SmoothStandInsAsThePlainLoad) {
+  const fs::path dir = mesh_folder();
+  write_grid_stl(dir / "g.stl", 15, 10);
+  const std::string scene = "mesh file b.ply\nmesh file g.stl smooth on\n";
+  const std::string full = load(dir, scene, kNever);
+  for (const std::uint64_t budget : {46000, 46050, 60000, 72050}) {
+    TEST_CONTEXT("budget " << budget);
+    int stores = 0;
+    CHECK_EQ(load(dir, scene, budget, &stores), full);
+    CHECK_EQ(stores, budget < 46050 ? 3 : 2);  // b.ply, g.stl (and g.stl again when it stood in)
+  }
+  fs::remove_all(dir);
+}
+
 // A PLY whose faces make more triangles than its header lets a storing pass make unvalidated
 // gives up, is validated and stored again: a stand-in folding it starts again with that
 // storing pass, so it counts each triangle once. Under budget 3000 the header's 60 vertices
