@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -593,12 +594,9 @@ void StandInFold::fold(MeshData& mesh, const MeshTriangle& t) {
 std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
   if (!folding_) return std::nullopt;
   for (const MeshTriangle& t : mesh.triangles) {
-    if (corners_read(mesh, t)) {
-      fold_triangle(counts_, mesh, t, welded());
-    } else {
-      ++counts_.triangles;  // never read (the reader checks every index): as left out
-      ++counts_.degenerate;
-    }
+    // A file read without error has every index in range (the readers check them).
+    assert(corners_read(mesh, t));
+    fold_triangle(counts_, mesh, t, welded());
   }
   counts_.held = std::max(counts_.held, mesh.triangles.size());
   std::vector<MeshTriangle>().swap(mesh.triangles);
