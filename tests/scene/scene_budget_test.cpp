@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -527,6 +528,46 @@ TEST(SceneBudget, SmoothStandInsAsThePlainLoad) {
     int stores = 0;
     CHECK_EQ(load(dir, scene, budget, &stores), full);
     CHECK_EQ(stores, budget < 46050 ? 3 : 2);  // b.ply, g.stl (and g.stl again when it stood in)
+  }
+  fs::remove_all(dir);
+}
+
+// An OBJ of a 15 by 10 grid whose cells come one after another, each its four corners (as
+// -0.0 in every other cell) then its two faces, in `path`: its prediction grows as it is read.
+void write_cells_obj(const fs::path& path) {
+  std::ostringstream obj;
+  int cell = 0;
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 0; x < 15; ++x, ++cell) {
+      const char* zero = cell % 2 == 0 ? "0" : "-0";
+      for (const auto& [dx, dy] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+        obj << "v " << x + dx << ' ' << y + dy << ' ' << zero << '\n';
+      }
+      const int v = 4 * cell + 1;
+      obj << "f " << v << ' ' << v + 1 << ' ' << v + 2 << "\nf " << v << ' ' << v + 2 << ' '
+          << v + 3 << '\n';
+    }
+  }
+  std::ofstream(path) << obj.str();
+}
+
+// A mesh that passes the budget part way through (12000, the smooth one), after its triangles
+// have doubled several times while held, folds those and the rest, flat or smooth (welding its
+// repeated corners), and comes back as the full load gives it.
+TEST(SceneBudget, StandInSwitchingPartWay) {
+  const fs::path dir = mesh_folder();
+  write_cells_obj(dir / "w.obj");
+  for (const std::string line : {"mesh file w.obj", "mesh file w.obj smooth on"}) {
+    TEST_CONTEXT(line);
+    const std::string scene = "mesh file b.ply\n" + line + "\n" + line + " translate 0 0 5\n";
+    const std::string full = load(dir, scene, kNever);
+    CHECK(full.find(line.ends_with("on") ? "mesh 300 176 " : "mesh 300 600 ") != std::string::npos);
+    std::vector<std::size_t> held;
+    CHECK_EQ(load(dir, scene, 12000, nullptr, &held), full);
+    // Flat, its room (every position) is counted before the first triangle, which finds the
+    // budget passed; smooth, only its triangles count, 128 of them passing it.
+    const std::size_t n = line.ends_with("on") ? 128 : 0;
+    CHECK_EQ(held, (std::vector<std::size_t>{n, n}));
   }
   fs::remove_all(dir);
 }
