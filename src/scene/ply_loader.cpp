@@ -777,6 +777,12 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
     }
     if (auto err = face(e, indices, corners)) return err;
   }
+  // Room made for as many as a pass may store goes back to what the faces made, so that the
+  // mesh counts (Mesh::memory_bytes, a scene's store budget) what it holds, not what it might.
+  if (pass_.triangle_budget != UINT64_MAX &&
+      mesh_.triangles.capacity() > mesh_.triangles.size()) {
+    mesh_.triangles.shrink_to_fit();
+  }
   return std::nullopt;
 }
 

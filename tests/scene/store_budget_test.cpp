@@ -663,9 +663,9 @@ TEST(StoreBudget, PlyStoringPassNeverGrowsPastTheBudget) {
   std::filesystem::remove(path);
   REQUIRE(std::holds_alternative<rt::MeshData>(mesh));
   CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.size(), std::size_t{triangles});
-  // Room made once, for the triangles the budget leaves after the vertices.
-  const std::uint64_t room = (rt::kStoreBudgetBytes - 4 * sizeof(rt::Point3)) / 32;
-  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{room});
+  // Room made once, for the triangles the budget leaves after the vertices, and given back
+  // to what the faces made once they are read (the mesh counts what it holds).
+  CHECK_EQ(std::get<rt::MeshData>(mesh).triangles.capacity(), std::size_t{triangles});
   CHECK_EQ(std::get<rt::MeshData>(mesh).positions.capacity(), std::size_t{4});
 }
 
