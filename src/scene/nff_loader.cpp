@@ -28,6 +28,7 @@
 #include "scene/limits.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
+#include "scene/statement.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 
@@ -200,6 +201,8 @@ Result NffReader::view(const TokenLine& line) {
   const Vec3 look = camera.at - camera.eye;
   if (look == Vec3{0, 0, 0})
     return error(line, line.tokens[0], "the view's 'from' and 'at' are the same point");
+  if (!is_direction(look))
+    return error(line, line.tokens[0], "the view's line of sight (at - from) " + too_short());
   if (length_squared(cross(rescaled(look), rescaled(camera.up))) == 0.0)
     return error(line, line.tokens[0], "the view's 'up' is parallel to its line of sight");
   out_.scene.camera = camera;
@@ -214,6 +217,7 @@ Result NffReader::view_line(const TokenLine& l, CameraSpec& camera) {
     const Vec3 v{p[0], p[1], p[2]};
     if (key == "up" && v == Vec3{0, 0, 0})
       return error(l, l.tokens[0], "'up' must not be the zero vector");
+    if (key == "up" && !is_direction(v)) return error(l, l.tokens[0], "'up' " + too_short());
     (key == "from" ? camera.eye : key == "at" ? camera.at : camera.up) = v;
     return std::nullopt;
   }
@@ -298,6 +302,9 @@ Result NffReader::sphere(const TokenLine& line) {
   std::array<double, 4> n{};
   if (Result e = numbers(line, 1, n, "'s' takes 4 numbers (x y z radius)")) return e;
   if (!(n[3] > 0)) return error(line, line.tokens[4], "the radius of 's' must be positive");
+  // Squared, a smaller radius underflows: the floor the scene's radii keep to.
+  if (n[3] < kMinDirectionComponent)
+    return error(line, line.tokens[4], "the radius of 's' is below 1e-30, the smallest allowed");
   return add_leaf(line, "sphere", spheres_,
                   std::make_shared<Sphere>(Point3{n[0], n[1], n[2]}, n[3]));
 }
@@ -333,8 +340,14 @@ Result NffReader::cone(const TokenLine& line) {
   const double r0 = std::fabs(base[3]), r1 = std::fabs(apex[3]);
   if (!(r0 > 0 || r1 > 0))
     return error(line, line.tokens[0], "'c' needs a radius above 0 at one end at least");
+  if ((r0 > 0 && r0 < kMinDirectionComponent) || (r1 > 0 && r1 < kMinDirectionComponent))
+    return error(line, line.tokens[0],
+                 "a radius of 'c' is below 1e-30, the smallest allowed (other than 0)");
   const Point3 c0{base[0], base[1], base[2]}, c1{apex[0], apex[1], apex[2]};
   if (c0 == c1) return error(line, line.tokens[0], "the two ends of 'c' are the same point");
+  // The axis c1 - c0 is normalised: the same rule as every direction a scene gives.
+  if (!is_direction(c1 - c0))
+    return error(line, line.tokens[0], "the axis of 'c' (apex - base) " + too_short());
   return add_leaf(line, "cone", cones_, std::make_shared<TruncatedCone>(c0, r0, c1, r1));
 }
 

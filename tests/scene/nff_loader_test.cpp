@@ -155,6 +155,23 @@ TEST(NffLoader, MalformedFiles) {
        "t.nff:1:1: error: 'c' takes 8 numbers (two ends: x y z radius), got 7"},
       {"c 0 0 0 1 0 0 0 1\n", "t.nff:1:1: error: the two ends of 'c' are the same point"},
       {"c 0 0 0 0 0 0 1 0\n", "t.nff:1:1: error: 'c' needs a radius above 0 at one end at least"},
+      // Every direction normalisable or refused (a fuzz find: an axis of 11e-310 asserted).
+      {"c 0 0 0 1 0 11e-310 0 0.5\n",
+       "t.nff:1:1: error: the axis of 'c' (apex - base) is too short to normalise (its largest "
+       "component is below 1e-30)"},
+      {"c\n0 0 0 1\n1e-31 -1e-31 0 0\n",
+       "t.nff:1:1: error: the axis of 'c' (apex - base) is too short to normalise (its largest "
+       "component is below 1e-30)"},
+      {"c 0 0 0 1e-310 0 1 0 1\n",
+       "t.nff:1:1: error: a radius of 'c' is below 1e-30, the smallest allowed (other than 0)"},
+      {"c 0 0 0 0 0 1 0 -1e-31\n",
+       "t.nff:1:1: error: a radius of 'c' is below 1e-30, the smallest allowed (other than 0)"},
+      {"s 0 0 0 1e-310\n", "t.nff:1:9: error: the radius of 's' is below 1e-30, the smallest allowed"},
+      {"v\nfrom 0 0 0\nat 1e-310 0 0\nup 0 1 0\nangle 30\n",
+       "t.nff:1:1: error: the view's line of sight (at - from) is too short to normalise (its "
+       "largest component is below 1e-30)"},
+      {"v\nfrom 0 0 0\nat 1 0 0\nup 0 1e-310 0\nangle 30\n",
+       "t.nff:4:1: error: 'up' is too short to normalise (its largest component is below 1e-30)"},
       {"c 0 0 0 -1 0 0 1 1\n", "t.nff:1:1: error: the radii of 'c' must not have opposite signs"},
       {"p\n", "t.nff:1:1: error: 'p' takes 1 number (the vertex count), got 0"},
       {"p 2\n0 0 0\n1 0 0\n", "t.nff:1:3: error: 'p' needs a whole number of vertices, 3 or more"},
