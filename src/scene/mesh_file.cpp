@@ -100,8 +100,10 @@ std::optional<FileFormat> format_from_words(std::string_view bytes, bool file_st
 }
 
 // Whether `prefix` holds the whole first word of the file: one follows it in the prefix.
-bool first_word_whole(std::string_view prefix) {
-  const std::string_view word = first_word(prefix);
+// A byte-order mark is skipped only at the file's start (`file_start`): after lines dropped
+// while sniffing, those bytes are a word, and the line holding them is not dropped.
+bool first_word_whole(std::string_view prefix, bool file_start) {
+  const std::string_view word = first_word(prefix, file_start);
   return !word.empty() && word.data() + word.size() < prefix.data() + prefix.size();
 }
 
@@ -164,7 +166,7 @@ std::variant<SniffedFormat, ParseError> format_from_stream(SourceStream& in) {
   // Read on to the end of the first word. Every whole line before it is blank or a comment:
   // past a chunk of them, they are counted and dropped.
   int dropped = 0;
-  while (more && !first_word_whole(prefix)) {
+  while (more && !first_word_whole(prefix, dropped == 0)) {
     const std::size_t newline = prefix.rfind('\n');
     if (prefix.size() > in.chunk_bytes() && newline != std::string::npos) {
       dropped += static_cast<int>(std::count(prefix.begin(), prefix.begin() + newline + 1, '\n'));

@@ -430,6 +430,38 @@ TEST(StreamedText, PlyLineAfterLongCommentsIsNoPly) {
   std::remove(bare.c_str());
 }
 
+// A UTF-8 byte-order mark is one only as the file's first bytes: after a chunk of blank
+// lines it is a word, and the file is nothing rayterm can tell, whether the sniffing dropped
+// the blank lines or not (found by fuzz_source: with chunks of 2 bytes the line holding the
+// mark was dropped with the blank ones, as if it were a comment). A mark that does start the
+// file is still skipped, however many blank lines follow it.
+TEST(StreamedText, ByteOrderMarkAfterBlankLinesIsAWord) {
+  const std::string bare = std::filesystem::temp_directory_path().string() + "/stext_late_mark";
+  const std::string blanks(92, '\n');
+  const struct {
+    std::string text;
+    std::optional<rt::FileFormat> format;
+  } cases[] = {
+      {blanks + "\xEF\xBB\xBF#c\n", std::nullopt},
+      {blanks + "\xEF\xBB\xBFsphere\n", std::nullopt},
+      {"\xEF\xBB\xBF" + blanks + "# c\nsphere\n", rt::FileFormat::Scene},
+      {"\xEF\xBB\xBF#c\n" + blanks + "v 0 0 0\n", rt::FileFormat::Obj},
+  };
+  for (const auto& c : cases) {
+    write_file(bare, c.text);
+    for (const std::size_t chunk : {std::size_t{1}, std::size_t{2}, std::size_t{64},
+                                    rt::kReadChunkBytes}) {
+      TEST_CONTEXT("chunks of " << chunk << ", " << c.text.size() << " bytes");
+      auto opened = rt::SourceStream::open(bare, "file", chunked(chunk));
+      REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+      const auto sniffed = rt::format_from_stream(std::get<rt::SourceStream>(opened));
+      REQUIRE(std::holds_alternative<rt::SniffedFormat>(sniffed));
+      CHECK(std::get<rt::SniffedFormat>(sniffed).format == c.format);
+    }
+  }
+  std::remove(bare.c_str());
+}
+
 // A scene from a FIFO (as from `<(generate-scene)`): its format by its bytes, read once.
 TEST(StreamedText, SceneFromAFifo) {
   const std::string fifo = std::filesystem::temp_directory_path().string() + "/stext_fifo";
