@@ -32,12 +32,14 @@ namespace rt {
 // lie in, and the rule that a candidate is kept only when nearer than the best so far.
 class NearestRange {
  public:
-  // `magnitude` is the shape's largest coordinate plus its size: the scale of t_min and of
-  // ties. `ray` must outlive the accumulator.
+  // `magnitude` is the shape's largest coordinate plus its size (not NaN): the scale of t_min
+  // and of ties. `ray` must outlive the accumulator. m and the range are ray_magnitude() and
+  // clamp_t_min_at() to the bit, taken with max instructions (offset.h): which coordinate of
+  // O or V is largest changes from ray to ray, and the branches on it were mispredicted.
   NearestRange(const Ray& ray, Interval t_range, double magnitude)
       : ray_(ray),
-        m_(ray_magnitude(ray, magnitude)),
-        range_(clamp_t_min_at(t_range, ray, m_)),
+        m_(max_magnitude(ray.origin, magnitude)),
+        range_(clamp_t_min_at_branchless(t_range, ray, m_)),
         magnitude_(magnitude) {}
 
   // The range a candidate must lie in: t_range with its lower end raised to the t_min.
