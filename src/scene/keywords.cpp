@@ -315,17 +315,10 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
   }
 }
 
-// The node of an NFF file's polygon mesh (NffReader puts them all in one), or -1: none.
-int nff_polygons(const NffScene& nff) {
-  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
-    if (dynamic_cast<const Mesh*>(nff.scene.nodes[i].shape.get())) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 // FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials,
-// its nodes' materials and per-face materials (the file's own indices), and the bounds of its
-// other parts. A file read again must give the same, or it changed.
+// its nodes' materials (the file's own indices), the material of each polygon's face (by
+// NffScene::face_materials_hash, known whether or not the polygons were held), and the bounds
+// of its other parts. A file read again must give the same, or it changed.
 std::uint64_t nff_fingerprint(const NffScene& nff) {
   std::uint64_t h = 14695981039346656037ull;
   const auto add = [&h](std::uint64_t word) {
@@ -345,21 +338,18 @@ std::uint64_t nff_fingerprint(const NffScene& nff) {
     for (const double k : {m.ambient, m.diffuse, m.specular, m.shininess}) add_number(k);
   }
   add(nff.scene.nodes.size());
-  for (const SceneNode& node : nff.scene.nodes) {
+  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
+    const SceneNode& node = nff.scene.nodes[i];
     add(static_cast<std::uint64_t>(node.material));
-    add(node.face_materials.size());
-    for (const int m : node.face_materials) add(static_cast<std::uint64_t>(m));
-    if (node.shape && !dynamic_cast<const Mesh*>(node.shape.get())) {
+    if (static_cast<int>(i) == nff.polygons_node) {
+      add(nff.face_materials_hash);
+    } else {
       add_point(node.shape->bounds().lo);
       add_point(node.shape->bounds().hi);
     }
   }
   return h;
 }
-
-std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
-                                        const NffScene& nff, SceneNode& polygons, int group,
-                                        int material_offset, const std::string& path);
 
 // The materials of an NFF file on a mesh line, added to the scene: its material i > 0 becomes
 // scene material offset + i (the offset returned), named after the file.
@@ -372,62 +362,6 @@ int add_nff_materials(SceneBuilder& b, const NffScene& nff, const std::string& p
     b.scene.materials.push_back(m);
   }
   return offset;
-}
-
-// An NFF file on a mesh line: a group (the line's name, material and transform) of the
-// file's spheres, cones and polygon mesh, with the file's materials (its default one is the
-// line's). The file's view, lights and background are the scene's business: one warning.
-// It is read by load_nff, validated first when it could store more than the budget. Its
-// polygon mesh counts against the scene's budget as other meshes do, and stands in past it
-// (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
-std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
-                                        int first_line, const std::string& path) {
-  auto parsed = load_nff(in, first_line, path, false);
-  if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
-  NffScene& nff = std::get<NffScene>(parsed);
-  b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
-  const int line = nff.view_line ? nff.view_line : nff.light_line ? nff.light_line
-                                                                 : nff.background_line;
-  if (line > 0) {
-    b.warnings.push_back({{path, line, 1},
-                          "an NFF file on a mesh line brings only its shapes: its view, lights "
-                          "and background are ignored"});
-  }
-  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
-  const int group = static_cast<int>(b.scene.nodes.size()) - 1;
-  const int offset = add_nff_materials(b, nff, path);
-  // The polygons' mesh (read unbuilt), built and kept, or standing in without its BVH ever
-  // built; what it takes is its data and BVH, and its faces' materials.
-  const int polygons = nff.polygons_node;
-  std::uint64_t polygon_bytes = 0;
-  std::optional<StoodInMesh> stood_in;
-  if (polygons >= 0) {
-    SceneNode& node = nff.scene.nodes[polygons];
-    const std::uint64_t faces = node.face_materials.capacity() * sizeof(int);
-    if (b.must_stand_in(path, Mesh::predicted_bytes(nff.polygons, MeshShading::Auto) + faces)) {
-      stood_in = nff_stand_in(b, s, nff, node, group, offset, path);
-    } else {
-      const auto mesh = std::make_shared<const Mesh>(std::move(nff.polygons));
-      polygon_bytes = mesh->memory_bytes() + faces;
-      node.shape = mesh;
-    }
-  }
-  const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
-  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
-    SceneNode& node = nff.scene.nodes[i];
-    node.material = to_scene(node.material);
-    for (int& m : node.face_materials) m = to_scene(m);
-    if (stood_in && static_cast<int>(i) == polygons) {
-      stood_in->node = static_cast<int>(b.scene.nodes.size());
-    }
-    if (std::optional<ParseError> e = b.add_part(s, group, std::move(node))) return e;
-  }
-  if (stood_in) {
-    b.stood_in.push_back(std::move(*stood_in));
-  } else if (polygons >= 0) {
-    b.keep(polygon_bytes);
-  }
-  return std::nullopt;
 }
 
 // What a mesh that stands in gives the scene's checks, without its triangles: the counts
@@ -609,6 +543,153 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
                                         MeshFile& mesh_file, const std::string& path,
                                         std::optional<StandInCounts> folded = std::nullopt);
+
+// The polygon sink (PolygonSink) of an NFF file on a mesh line when its polygons may stand
+// in. As StandInFold does for the other formats, it leaves the polygons held until they must
+// stand in (SceneBuilder::must_stand_in, asked as their triangles reach each power of two),
+// then folds those and each polygon that follows into StandInCounts, in file order, and lets
+// them go, corners, normals and face materials too: only the polygon just read is held.
+class NffStandInFold {
+ public:
+  NffStandInFold(const SceneBuilder& b, std::string path) : b_(b), path_(std::move(path)) {}
+  void take(MeshData& polygons, std::vector<int>& faces);
+  // After the reading: the counts, or nullopt when nothing was folded (all held).
+  std::optional<StandInCounts> finish() {
+    if (!folding_) return std::nullopt;
+    counts_.vertices = dropped_;
+    return std::move(counts_);
+  }
+
+ private:
+  // Whether the polygons held so far must stand in. What they would take is never more than
+  // what add_nff_group finds once the file is read whole (capacities only grow, and the faces'
+  // materials count only once one differs), so the fold never lets go of polygons that the
+  // plain load keeps.
+  bool must_stand_in(const MeshData& polygons, const std::vector<int>& faces);
+
+  const SceneBuilder& b_;
+  std::string path_;
+  bool folding_ = false;
+  std::size_t next_ask_ = 1;  // the triangle count the next question waits for
+  std::size_t held_ = 0;      // the triangles held after the last polygon
+  bool faces_differ_ = false;
+  std::size_t faces_seen_ = 0;  // faces looked at for faces_differ_
+  StandInCounts counts_;
+  std::size_t dropped_ = 0;  // corners let go with their polygon
+};
+
+bool NffStandInFold::must_stand_in(const MeshData& polygons, const std::vector<int>& faces) {
+  for (; faces_seen_ < faces.size(); ++faces_seen_) {
+    faces_differ_ = faces_differ_ || faces[faces_seen_] != faces[0];
+  }
+  const std::uint64_t face_bytes = faces_differ_ ? faces.capacity() * sizeof(int) : 0;
+  return b_.must_stand_in(path_, Mesh::predicted_bytes(polygons, MeshShading::Auto) + face_bytes);
+}
+
+void NffStandInFold::take(MeshData& polygons, std::vector<int>& faces) {
+  bool release = false;
+  if (!folding_) {
+    const std::size_t n = polygons.triangles.size();
+    const std::size_t before = held_;
+    held_ = n;
+    if (n < next_ask_) return;
+    while (next_ask_ <= n && next_ask_ <= SIZE_MAX / 2) next_ask_ *= 2;
+    if (!must_stand_in(polygons, faces)) return;
+    folding_ = true;
+    release = true;
+    // The triangles held before this polygon: 0 when the first polygon passed the budget.
+    counts_.held = before;
+  }
+  for (const MeshTriangle& t : polygons.triangles) fold_triangle(counts_, polygons, t, false);
+  dropped_ += polygons.positions.size();
+  if (release) {
+    // What was held until now is given back to the system; later polygons reuse one's room.
+    std::vector<Point3>().swap(polygons.positions);
+    std::vector<Vec3>().swap(polygons.normals);
+    std::vector<MeshTriangle>().swap(polygons.triangles);
+    std::vector<int>().swap(faces);
+  } else {
+    polygons.positions.clear();
+    polygons.normals.clear();
+    polygons.triangles.clear();
+    faces.clear();
+  }
+}
+
+std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
+                                        const NffScene& nff, const StandInCounts& counts,
+                                        SceneNode& polygons, int group, int material_offset,
+                                        const std::string& path);
+
+// An NFF file on a mesh line: a group (the line's name, material and transform) of the
+// file's spheres, cones and polygon mesh, with the file's materials (its default one is the
+// line's). The file's view, lights and background are the scene's business: one warning.
+// It is read by load_nff, validated first when it could store more than the budget. Its
+// polygon mesh counts against the scene's budget as other meshes do, and stands in past it
+// (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
+std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
+                                        int first_line, const std::string& path) {
+  // Polygons that may stand in are folded as they are read, once they must (NffStandInFold).
+  std::optional<NffStandInFold> fold;
+  PolygonSink sink;
+  if (b.may_stand_in()) {
+    NffStandInFold& f = fold.emplace(b, path);
+    sink = [&f](MeshData& polygons, std::vector<int>& faces) { f.take(polygons, faces); };
+  }
+  auto parsed = load_nff(in, first_line, path, false, fold ? &sink : nullptr);
+  if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
+  NffScene& nff = std::get<NffScene>(parsed);
+  b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
+  const int line = nff.view_line ? nff.view_line : nff.light_line ? nff.light_line
+                                                                 : nff.background_line;
+  if (line > 0) {
+    b.warnings.push_back({{path, line, 1},
+                          "an NFF file on a mesh line brings only its shapes: its view, lights "
+                          "and background are ignored"});
+  }
+  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
+  const int group = static_cast<int>(b.scene.nodes.size()) - 1;
+  const int offset = add_nff_materials(b, nff, path);
+  // The polygons' mesh (read unbuilt), built and kept, or standing in without its BVH ever
+  // built (by the counts folded as it was read, or else by its data's); what it takes is its
+  // data and BVH, and its faces' materials.
+  const int polygons = nff.polygons_node;
+  std::uint64_t polygon_bytes = 0;
+  std::optional<StoodInMesh> stood_in;
+  if (polygons >= 0) {
+    SceneNode& node = nff.scene.nodes[polygons];
+    const std::uint64_t faces = node.face_materials.capacity() * sizeof(int);
+    std::optional<StandInCounts> counts = fold ? fold->finish() : std::nullopt;
+    if (!counts &&
+        b.must_stand_in(path, Mesh::predicted_bytes(nff.polygons, MeshShading::Auto) + faces)) {
+      counts = counts_of(nff.polygons);
+    }
+    if (counts) {
+      stood_in = nff_stand_in(b, s, nff, *counts, node, group, offset, path);
+    } else {
+      const auto mesh = std::make_shared<const Mesh>(std::move(nff.polygons));
+      polygon_bytes = mesh->memory_bytes() + faces;
+      node.shape = mesh;
+    }
+  }
+  const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
+  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
+    SceneNode& node = nff.scene.nodes[i];
+    node.material = to_scene(node.material);
+    for (int& m : node.face_materials) m = to_scene(m);
+    if (stood_in && static_cast<int>(i) == polygons) {
+      stood_in->node = static_cast<int>(b.scene.nodes.size());
+    }
+    if (std::optional<ParseError> e = b.add_part(s, group, std::move(node))) return e;
+  }
+  if (stood_in) {
+    b.stood_in.push_back(std::move(*stood_in));
+  } else if (polygons >= 0) {
+    b.keep(polygon_bytes);
+  }
+  return std::nullopt;
+}
+
 
 // The limits a scene reads the mesh file at `path` with: its format's, under the scene's
 // store budget and storing hook.
@@ -841,19 +922,23 @@ std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m
   return std::nullopt;
 }
 
-// The polygons of an NFF file on a mesh line (unbuilt), let go: the node gets a stand-in with
-// the counts and bounds their Mesh would have (all the scene's checks read), its per-face
-// materials dropped; what to find the file changed by is kept. Its other parts are kept.
+// The polygons of an NFF file on a mesh line, let go: the node gets a stand-in with their
+// `counts` (the counts and bounds their Mesh would have, all the scene's checks read), its
+// per-face materials dropped; what to find the file changed by is kept. Its other parts are
+// kept.
 std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
-                                        const NffScene& nff, SceneNode& polygons, int group,
-                                        int material_offset, const std::string& path) {
+                                        const NffScene& nff, const StandInCounts& counts,
+                                        SceneNode& polygons, int group, int material_offset,
+                                        const std::string& path) {
   StoodInMesh kept;
   kept.path = path;
   kept.what = "mesh file '" + path + "'";
   kept.file_value = {b.file(), s.line, s.find("file")->values[0].column};
-  kept.triangles = nff.polygons.triangles.size();
-  kept.vertices = nff.polygons.positions.size();
-  kept.bounds = hittable_bounds(nff.polygons, kept.degenerate);
+  kept.triangles = counts.triangles;
+  kept.vertices = counts.vertices;
+  kept.bounds = counts.bounds;
+  kept.degenerate = counts.degenerate;
+  if (b.reading.on_stand_in) b.reading.on_stand_in(counts.held);
   kept.nff = StoodInMesh::Nff{group, material_offset, nff_fingerprint(nff)};
   polygons.shape = std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
   polygons.face_materials = {};
@@ -880,7 +965,7 @@ std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh&
     return in.error() ? ParseError{m.file_value, e->message} : *e;
   }
   NffScene& nff = std::get<NffScene>(parsed);
-  const int polygons = nff_polygons(nff);
+  const int polygons = nff.polygons_node;
   if (polygons < 0 || nff_fingerprint(nff) != m.nff->fingerprint) return changed;
   SceneNode& part = nff.scene.nodes[polygons];
   const Mesh& mesh = static_cast<const Mesh&>(*part.shape);

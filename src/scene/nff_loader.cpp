@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -47,10 +49,15 @@ class NffReader {
  public:
   // `store` false: a validating pass (kStoreBudgetBytes), which reads every statement as the
   // storing one does but keeps no polygon, so that its errors are the same.
-  // `build_polygons` false: the polygons' mesh is handed back unbuilt (NffScene::polygons).
+  // `build_polygons` false: the polygons' mesh is handed back unbuilt (NffScene::polygons),
+  // `sink` (when not null) told of each polygon stored.
   NffReader(LineBlocks& blocks, const std::string& file, bool store = true,
-            bool build_polygons = true)
-      : lines_(blocks), file_(file), store_(store), build_polygons_(build_polygons) {}
+            bool build_polygons = true, const PolygonSink* sink = nullptr)
+      : lines_(blocks),
+        file_(file),
+        store_(store),
+        build_polygons_(build_polygons),
+        sink_(sink) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -87,6 +94,8 @@ class NffReader {
   VertexLines vertices(bool patch, double count, std::vector<Point3>& corners,
                        std::vector<Vec3>& normals);
   void add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals);
+  void note_face(int material);
+  void hash_run();
   Result add_leaf(const TokenLine& line, std::string kind, int& counter,
                   std::shared_ptr<const Shape> shape);
   void finish();
@@ -98,9 +107,17 @@ class NffReader {
   int material_ = 0;              // the current `f`'s material, 0 (default) before any
   bool store_ = true;
   bool build_polygons_ = true;
-  MeshData polygons_;          // every polygon's triangles
-  std::size_t triangles_ = 0;  // their count, stored or not
+  const PolygonSink* sink_ = nullptr;
+  MeshData polygons_;          // every polygon's triangles (those the sink left)
+  std::size_t triangles_ = 0;  // their count, stored or not, taken by the sink or not
   std::vector<int> face_materials_;
+  // What the faces' materials are, whether or not the sink took them: the first, whether any
+  // other differs, and the open run of one material (NffScene::face_materials_hash).
+  std::optional<int> first_face_material_;
+  bool faces_differ_ = false;
+  int run_material_ = 0;
+  std::size_t run_length_ = 0;
+  std::uint64_t face_hash_ = 14695981039346656037ull;
   std::vector<Light> lights_;
   std::set<std::string> warned_;
   int spheres_ = 0, cones_ = 0;
@@ -445,24 +462,51 @@ void NffReader::add_polygon(const std::vector<Point3>& corners, const std::vecto
     }
     polygons_.triangles.push_back(t);
     face_materials_.push_back(material_);
+    note_face(material_);
+    ++triangles_;
   }
-  triangles_ = polygons_.triangles.size();
+  if (sink_) (*sink_)(polygons_, face_materials_);
+}
+
+// One more face of `material`, for the polygons' node material, per-face materials and hash.
+void NffReader::note_face(int material) {
+  if (!first_face_material_) first_face_material_ = material;
+  faces_differ_ = faces_differ_ || material != *first_face_material_;
+  if (run_length_ > 0 && material == run_material_) {
+    ++run_length_;
+    return;
+  }
+  hash_run();
+  run_material_ = material;
+  run_length_ = 1;
+}
+
+// The open run of faces into the hash (FNV-1a, a word's bytes low first): material, length.
+void NffReader::hash_run() {
+  if (run_length_ == 0) return;
+  for (const std::uint64_t word : {static_cast<std::uint64_t>(run_material_),
+                                   static_cast<std::uint64_t>(run_length_)}) {
+    for (int byte = 0; byte < 8; ++byte) {
+      face_hash_ = (face_hash_ ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
+    }
+  }
+  run_length_ = 0;
 }
 
 // The mesh of polygons, the lights, and the primitives.
 void NffReader::finish() {
   Scene& scene = out_.scene;
-  if (!polygons_.triangles.empty()) {
+  if (first_face_material_) {
     SceneNode node;
     node.name = "polygons";
-    node.material = face_materials_[0];
-    if (std::any_of(face_materials_.begin(), face_materials_.end(),
-                    [&](int m) { return m != node.material; }))
-      node.face_materials = std::move(face_materials_);
+    node.material = *first_face_material_;
+    if (faces_differ_) node.face_materials = std::move(face_materials_);
+    hash_run();
+    out_.face_materials_hash = face_hash_;
+    out_.polygons_node = static_cast<int>(scene.nodes.size());
     if (build_polygons_) {
       node.shape = std::make_shared<Mesh>(std::move(polygons_));
     } else {
-      out_.polygons_node = static_cast<int>(scene.nodes.size());
       out_.polygons = std::move(polygons_);
     }
     scene.nodes.push_back(std::move(node));
@@ -498,7 +542,10 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 }
 
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
-                                            const std::string& file_name, bool build_polygons) {
+                                            const std::string& file_name, bool build_polygons,
+                                            const PolygonSink* sink) {
+  // A sink takes the mesh data that is handed back unbuilt only.
+  assert(!sink || !build_polygons);
   // A vertex line of a polygon ("0 0 0" and its newline, 6 bytes) stores at most 60 bytes:
   // a position, a triangle and its material.
   constexpr std::uint64_t kStoredPerByte = 10;
@@ -526,7 +573,7 @@ std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
   }
   in.storing();
   LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
-  return NffReader(blocks, file_name, true, build_polygons).read();
+  return NffReader(blocks, file_name, true, build_polygons, sink).read();
 }
 
 std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {

@@ -5,6 +5,8 @@
 // a comment. See README, "NFF and the SPD scenes".
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -30,11 +32,21 @@ struct NffScene {
   // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
   // A scene's `mesh` line takes only the shapes, and warns about these.
   int view_line = 0, light_line = 0, background_line = 0;
-  // Read by load_nff with `build_polygons` false: the polygons' mesh data, not built into a
-  // Mesh, and the node (its shape left empty) it belongs in; -1 when there are no polygons.
-  MeshData polygons;
+  // The node of the polygons' mesh (every polygon's triangles are in one); -1: no polygons.
   int polygons_node = -1;
+  // Read by load_nff with `build_polygons` false: the polygons' mesh data, not built into a
+  // Mesh (the node's shape is left empty); with a PolygonSink, what the sink left of it.
+  MeshData polygons;
+  // FNV-1a over the material of each triangle of the polygons in file order (as runs of one
+  // material), whether or not they were held: what a file read again must give again.
+  std::uint64_t face_materials_hash = 0;
 };
+
+// Told after each polygon is stored by load_nff's storing pass: `polygons` holds the mesh data
+// stored so far (its triangles in file order), `face_materials` the file's material of each
+// of those triangles. The sink may take triangles away (folding them into counts of its own):
+// it clears both together, positions included, since no polygon refers to another's corners.
+using PolygonSink = std::function<void(MeshData& polygons, std::vector<int>& face_materials)>;
 
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
 // nodes; every polygon, triangulated, goes into one mesh node with a material per face.
@@ -47,10 +59,12 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 // format sniff dropped). A regular file whose size lets its polygons store more than the
 // budget (SourceStream::must_validate) is read twice: once storing nothing, then, when that
 // finds no error, again from its first byte. A pipe is read once. `build_polygons` false
-// leaves the polygons' mesh unbuilt (NffScene::polygons), for a caller that may let it go.
+// leaves the polygons' mesh unbuilt (NffScene::polygons), for a caller that may let it go;
+// then `sink`, when given, is told of each polygon stored.
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
                                             const std::string& file_name,
-                                            bool build_polygons = true);
+                                            bool build_polygons = true,
+                                            const PolygonSink* sink = nullptr);
 
 // Reads (a block at a time, told to `progress`) and parses the NFF file at `path`.
 std::variant<NffScene, ParseError> load_nff(const std::string& path,

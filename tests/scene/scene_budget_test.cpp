@@ -394,6 +394,94 @@ TEST(SceneBudget, PipeNffKept) {
   fs::remove_all(dir);
 }
 
+namespace {
+
+// An NFF file of every kind of polygon, in `path`: a triangle, a quad, a non-convex hexagon
+// (an L), a degenerate one (three corners on a line), a patch with a corner of no normal, and
+// 24 small triangles of two alternating materials after them, a sphere among them.
+void write_polygons_nff(const fs::path& path) {
+  std::ostringstream nff;
+  nff << "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 1 0\n"
+         "f 0 1 0 1 0 0 0 1\np 4\n0 0 1\n2 0 1\n2 2 1\n0 2 1\n"
+         "p 6\n0 0 2\n2 0 2\n2 1 2\n1 1 2\n1 2 2\n0 2 2\n"
+         "p 3\n0 0 3\n1 0 3\n2 0 3\n"
+         "f 0 0 1 0.5 0.5 10 0 1\npp 4\n0 0 4 0 0 1\n1 0 4 0 0 1\n1 1 4 0 0 0\n0 1 4 0 0 1\n";
+  for (int k = 0; k < 24; ++k) {
+    nff << (k % 2 ? "f 1 1 0 1 0 0 0 1\n" : "f 0 1 1 1 0 0 0 1\n") << "p 3\n"
+        << k << " 5 0\n" << k + 1 << " 5 0\n" << k << " 6 -" << k << '\n';
+  }
+  std::ofstream(path) << nff.str();
+}
+
+}  // namespace
+
+// An NFF file's polygons standing in are folded as they are read: the scene accepted is the
+// one a full load gives, and so is every error after them (the polygons' bounds scaled past
+// the range among them), at every budget. Under budget 0 the first polygon finds it passed
+// and nothing is held before it; under kSmall the polygons are held part way, then folded.
+TEST(SceneBudget, NffPolygonsFoldedAsRead) {
+  const fs::path dir = mesh_folder();
+  write_polygons_nff(dir / "h.nff");
+  const std::string meshes =
+      "mesh file c.stl\nmesh file h.nff name h\nmesh file h.nff name i translate 0 0 9\n";
+  const std::string accepted = meshes + "sphere center 0 0 0 radius 1 material h.nff:f2\n";
+  const std::string full = load(dir, accepted, kNever);
+  CHECK(full.find(" mesh 34 92 ") != std::string::npos);  // 1 + 2 + 4 + 1 + 2 + 24 triangles
+  CHECK(full.find(" degenerate 1 ") != std::string::npos);
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, accepted, budget), full);
+  }
+  std::vector<std::size_t> held;
+  CHECK_EQ(load(dir, accepted, kAlways, nullptr, &held), full);
+  CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+  held.clear();
+  CHECK_EQ(load(dir, accepted, kSmall, nullptr, &held), full);
+  REQUIRE(!held.empty());
+  CHECK(held.back() > 0 && held.back() < 34);
+  const std::string errors[] = {
+      "bogus",
+      "material h.nff:f1 color 1 1 1",
+      "mesh file h.nff scale 3e29",
+      "sphere center 0 0 0 radius 1 material h.nff:f99",
+  };
+  for (const std::string& bad : errors) {
+    TEST_CONTEXT(bad);
+    const std::string scene = meshes + bad + "\n";
+    const std::string expected = load(dir, scene, kNever);
+    CHECK(expected.starts_with("error "));
+    for (const std::uint64_t budget : kBudgets) {
+      TEST_CONTEXT("budget " << budget);
+      CHECK_EQ(load(dir, scene, budget), expected);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A stood-in NFF file read again with the same materials, counts and bounds but its faces'
+// materials in another order is refused: what its faces got is part of what it must give.
+TEST(SceneBudget, NffFaceMaterialsChangedBeforeStored) {
+  const fs::path dir = mesh_folder();
+  const fs::path nff = dir / "j.nff";
+  const std::string tri = "p 3\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string red = "f 1 0 0 1 0 0 0 1\n", green = "f 0 1 0 1 0 0 0 1\n";
+  std::ofstream(nff) << red + tri + green + tri + tri;
+  int stores = 0;
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kAlways;
+  reading.on_store = [&] {
+    if (++stores == 3) std::ofstream(nff) << red + tri + tri + green + tri;
+  };
+  const std::string scene_path = (dir / "s.scene").string();
+  const auto parsed =
+      rt::parse_scene("mesh file c.stl\nmesh file j.nff\n", scene_path, nullptr, {}, reading);
+  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
+                                                             nff.string() +
+                                                             "' changed while the scene was read");
+  fs::remove_all(dir);
+}
+
 // A binary STL of two triangles, one of them of zero area, in `path`.
 void write_binary_stl(const fs::path& path) {
   std::string bytes(80, ' ');
