@@ -246,21 +246,6 @@ std::optional<Aabb> hittable_box(const Point3& p0, const Point3& p1, const Point
   return box;
 }
 
-Aabb hittable_bounds(const MeshData& data, std::size_t& skipped) {
-  Aabb bounds;
-  skipped = 0;
-  for (const MeshTriangle& tri : data.triangles) {
-    const auto box =
-        hittable_box(data.positions[tri.v[0]], data.positions[tri.v[1]], data.positions[tri.v[2]]);
-    if (box) {
-      bounds.expand(*box);
-    } else {
-      ++skipped;
-    }
-  }
-  return bounds;
-}
-
 std::uint64_t mesh_data_bytes(const MeshData& data) {
   std::uint64_t bytes =
       data.positions.capacity() * sizeof(Point3) + data.normals.capacity() * sizeof(Vec3) +

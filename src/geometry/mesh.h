@@ -84,9 +84,6 @@ enum class MeshShading { Auto, Flat, Smooth };
 // The box of a triangle that a Mesh can hit: finite corners, an area that gives a normal, a
 // box the BVH takes; nullopt for a triangle the Mesh leaves out (and counts as degenerate).
 std::optional<Aabb> hittable_box(const Point3& p0, const Point3& p1, const Point3& p2);
-// What Mesh(data).bounds() and degenerate_count() will be, without building the BVH: the
-// union of the hittable boxes in triangle order, and how many triangles are left out.
-Aabb hittable_bounds(const MeshData& data, std::size_t& skipped);
 // The bytes the vectors of `data` take (their capacity, names included).
 std::uint64_t mesh_data_bytes(const MeshData& data);
 

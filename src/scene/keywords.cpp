@@ -365,8 +365,9 @@ int add_nff_materials(SceneBuilder& b, const NffScene& nff, const std::string& p
 }
 
 // What a mesh that stands in gives the scene's checks, without its triangles: the counts
-// (after welding, for `smooth on`), the bounds and left-out triangles as hittable_bounds finds
-// them, and which material names its faces use.
+// (after welding, for `smooth on`), the bounds and left-out triangles as Mesh finds them (the
+// union of the hittable_box of each triangle, and those that have none), and which material
+// names its faces use.
 struct StandInCounts {
   std::size_t triangles = 0;
   std::size_t vertices = 0;
