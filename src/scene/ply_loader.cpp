@@ -3,6 +3,7 @@
 #include "scene/ply_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -531,12 +532,15 @@ class PlyMesh {
   std::size_t room_for(const Element& e) const;
   std::size_t triangle_room(const Element& e) const;
   void add_triangle(const MeshTriangle& t) {
-    if (pass_.sink) {
+    if (pass_.sink && !vertices_read_) {
+      early_.push_back(t.v);
+    } else if (pass_.sink) {
       (*pass_.sink)(mesh_, t);
     } else {
       mesh_.triangles.push_back(t);
     }
   }
+  void sink_early_triangles();
 
   DataReader& in_;
   const std::string& file_;
@@ -546,6 +550,12 @@ class PlyMesh {
   MeshData mesh_;
   std::uint64_t vertices_ = 0, triangles_ = 0;  // read so far, stored or not
   std::optional<std::uint32_t> first_bad_;
+  // A storing pass with a sink, its faces before its vertices: their triangles' corners (all
+  // a face gives one), held until the vertices are read, then handed to the sink. Without
+  // positions no triangle can be folded; held this way they take 12 bytes, not a
+  // MeshTriangle's 32. The room the mesh's triangles would have had, made for them then.
+  std::vector<std::array<std::uint32_t, 3>> early_;
+  std::size_t early_room_ = 0;
   bool gave_up_ = false;
   bool vertices_read_ = false;
   bool has_normals_ = false;
@@ -767,7 +777,12 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (indices < 0) {
     return ParseError{{file_, e.line, 1}, "the face element has no list 'vertex_indices'"};
   }
-  if (pass_.store) mesh_.triangles.reserve(triangle_room(e));
+  if (pass_.store && pass_.sink && !vertices_read_) {
+    early_room_ = triangle_room(e);
+    early_.reserve(early_room_);
+  } else if (pass_.store) {
+    mesh_.triangles.reserve(triangle_room(e));
+  }
   std::vector<std::uint32_t> corners;
   const bool one_list = e.properties.size() == 1;
   for (std::uint64_t k = 0; k < e.count; ++k) {
@@ -783,6 +798,7 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
       mesh_.triangles.capacity() > mesh_.triangles.size()) {
     mesh_.triangles.shrink_to_fit();
   }
+  if (pass_.triangle_budget != UINT64_MAX) early_room_ = early_.size();
   return std::nullopt;
 }
 
@@ -863,7 +879,32 @@ std::optional<ParseError> PlyMesh::finish(const Element& faces) {
     }
     if (has_normals_) t.n = t.v;
   }
+  for (const std::array<std::uint32_t, 3>& v : early_) {
+    for (const std::uint32_t c : v) {
+      if (c >= count) {
+        return ParseError{{file_, faces.line, 1},
+                          "a face names vertex " + std::to_string(c) + ", out of range (" +
+                              std::to_string(count) + " vertices)"};
+      }
+    }
+  }
+  sink_early_triangles();
   return std::nullopt;
+}
+
+// The triangles of faces read before the vertices, checked, to the sink in file order, as
+// they would have come had the vertices been first; their mesh gets the room the faces' would
+// have made (reserved, untouched where the sink folds them).
+void PlyMesh::sink_early_triangles() {
+  if (early_.empty()) return;
+  mesh_.triangles.reserve(early_room_);
+  for (const std::array<std::uint32_t, 3>& v : early_) {
+    MeshTriangle t;
+    t.v = v;
+    if (has_normals_) t.n = t.v;
+    (*pass_.sink)(mesh_, t);
+  }
+  std::vector<std::array<std::uint32_t, 3>>().swap(early_);
 }
 
 // The header's counts against the caps, before any data is read: each face is one triangle

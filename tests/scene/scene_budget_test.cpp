@@ -482,6 +482,57 @@ TEST(SceneBudget, NffFaceMaterialsChangedBeforeStored) {
   fs::remove_all(dir);
 }
 
+namespace {
+
+// An ASCII PLY whose faces come before its vertices (with normals), in `path`: a triangle, a
+// quad, a degenerate triangle and 20 more, the last naming vertex `last`.
+void write_faces_first_ply(const fs::path& path, int last) {
+  std::ostringstream ply;
+  ply << "ply\nformat ascii 1.0\nelement face 23\nproperty list uchar int vertex_indices\n"
+         "element vertex 30\nproperty float x\nproperty float y\nproperty float z\n"
+         "property float nx\nproperty float ny\nproperty float nz\nend_header\n"
+         "3 0 1 2\n4 0 1 3 2\n3 4 5 6\n";
+  for (int k = 0; k < 19; ++k) ply << "3 " << 7 + k << ' ' << 8 + k << ' ' << 9 + k << '\n';
+  ply << "3 0 1 " << last << '\n';
+  ply << "0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n1 1 0 0 0 1\n0 0 1 0 0 1\n1 0 1 0 0 1\n"
+         "2 0 1 0 0 1\n";
+  for (int k = 0; k < 23; ++k) ply << k << ' ' << (k % 2) << " 2 0 0 1\n";
+  std::ofstream(path) << ply.str();
+}
+
+}  // namespace
+
+// A PLY whose faces come before its vertices, standing in, holds its triangles' corners only
+// until the vertices are read, then folds them as a PLY of vertices first does: nothing held
+// under budget 0, and the scene and errors are a full load's at every budget (an index past
+// the vertices among them, found once they are read).
+TEST(SceneBudget, PlyFacesFirstFoldedOnceVerticesRead) {
+  const fs::path dir = mesh_folder();
+  write_faces_first_ply(dir / "k.ply", 29);
+  write_faces_first_ply(dir / "l.ply", 30);
+  const std::string meshes = "mesh file b.ply\nmesh file k.ply\nmesh file k.ply translate 0 0 5\n";
+  const std::string full = load(dir, meshes, kNever);
+  CHECK(full.find(" mesh 24 30 ") != std::string::npos);
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, meshes, budget), full);
+  }
+  std::vector<std::size_t> held;
+  CHECK_EQ(load(dir, meshes, kAlways, nullptr, &held), full);
+  CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+  for (const std::string bad : {"bogus", "mesh file k.ply scale 4e29", "mesh file l.ply"}) {
+    TEST_CONTEXT(bad);
+    const std::string scene = meshes + bad + "\n";
+    const std::string expected = load(dir, scene, kNever);
+    CHECK(expected.starts_with("error "));
+    for (const std::uint64_t budget : kBudgets) {
+      TEST_CONTEXT("budget " << budget);
+      CHECK_EQ(load(dir, scene, budget), expected);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // A binary STL of two triangles, one of them of zero area, in `path`.
 void write_binary_stl(const fs::path& path) {
   std::string bytes(80, ' ');
