@@ -691,7 +691,6 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   return std::nullopt;
 }
 
-
 // The limits a scene reads the mesh file at `path` with: its format's, under the scene's
 // store budget and storing hook.
 ReadLimits mesh_limits(const SceneBuilder& b, const std::string& path) {

@@ -53,11 +53,7 @@ class NffReader {
   // `sink` (when not null) told of each polygon stored.
   NffReader(LineBlocks& blocks, const std::string& file, bool store = true,
             bool build_polygons = true, const PolygonSink* sink = nullptr)
-      : lines_(blocks),
-        file_(file),
-        store_(store),
-        build_polygons_(build_polygons),
-        sink_(sink) {}
+      : lines_(blocks), file_(file), store_(store), build_polygons_(build_polygons), sink_(sink) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -484,8 +480,8 @@ void NffReader::note_face(int material) {
 // The open run of faces into the hash (FNV-1a, a word's bytes low first): material, length.
 void NffReader::hash_run() {
   if (run_length_ == 0) return;
-  for (const std::uint64_t word : {static_cast<std::uint64_t>(run_material_),
-                                   static_cast<std::uint64_t>(run_length_)}) {
+  for (const std::uint64_t word :
+       {static_cast<std::uint64_t>(run_material_), static_cast<std::uint64_t>(run_length_)}) {
     for (int byte = 0; byte < 8; ++byte) {
       face_hash_ = (face_hash_ ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
     }

@@ -408,7 +408,9 @@ void write_polygons_nff(const fs::path& path) {
          "f 0 0 1 0.5 0.5 10 0 1\npp 4\n0 0 4 0 0 1\n1 0 4 0 0 1\n1 1 4 0 0 0\n0 1 4 0 0 1\n";
   for (int k = 0; k < 24; ++k) {
     nff << (k % 2 ? "f 1 1 0 1 0 0 0 1\n" : "f 0 1 1 1 0 0 0 1\n") << "p 3\n"
-        << k << " 5 0\n" << k + 1 << " 5 0\n" << k << " 6 -" << k << '\n';
+        << k << " 5 0\n"
+        << k + 1 << " 5 0\n"
+        << k << " 6 -" << k << '\n';
   }
   std::ofstream(path) << nff.str();
 }
