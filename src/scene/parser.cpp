@@ -104,6 +104,9 @@ std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::strin
   b.reading = reading;
   // One line at a time: the builder copies what it keeps (names, paths), never a token.
   TokenLines lines(blocks);
+  // Whether the text goes on after the line being handled: the next line is peeked at (and
+  // taken by the loop below), or the reading error met instead.
+  b.statement_follows = [&lines] { return lines.peek() != nullptr || lines.error(); };
   for (const TokenLine* line = lines.take(); line; line = lines.take()) {
     if (std::optional<ParseError> e = parse_line(b, *line)) return *e;
     lines.release();

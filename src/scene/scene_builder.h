@@ -86,13 +86,20 @@ class SceneBuilder {
   // The meshes let go while parsing, in the order of their lines.
   std::vector<StoodInMesh> stood_in;
 
+  // Whether another statement follows the one being handled, asked of the text (parse_scene
+  // peeks at its next line; a reading error there counts as one). Unset, the first mesh is
+  // always kept.
+  std::function<bool()> statement_follows;
+
   // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
   // far it would pass the store budget, and its file at `path` can be read again (a regular
-  // file; a pipe or a device is kept, as it gives its bytes once). The first mesh is always
-  // kept (none kept or stood in yet), so a scene of one mesh reads it once.
+  // file; a pipe or a device is kept, as it gives its bytes once). The first mesh (none kept
+  // or stood in yet) stands in only when the scene could still be refused after it: a
+  // statement follows, or a group is left open. So a scene of one mesh reads it once, and
+  // one refused on a later line never held a mesh past the budget.
   bool must_stand_in(const std::string& path, std::uint64_t bytes) const;
-  // Whether a mesh may stand in at all: not the first.
-  bool may_stand_in() const { return kept_meshes_ != 0 || !stood_in.empty(); }
+  // Whether a mesh may stand in at all: not the first, unless statement_follows can tell.
+  bool may_stand_in() const { return !first_mesh() || statement_follows; }
   // Counts a mesh kept, of `bytes`, against the budget.
   void keep(std::uint64_t bytes) {
     kept_bytes_ += bytes;
@@ -149,6 +156,7 @@ class SceneBuilder {
     Transform world_from_group;  // composed once, for each of its parts
   };
 
+  bool first_mesh() const { return kept_meshes_ == 0 && stood_in.empty(); }
   void name_unnamed_nodes();
   void add_default_lights();
 

@@ -16,6 +16,7 @@
 #include "fifo_feed.h"
 #include "geometry/mesh.h"
 #include "harness/test.h"
+#include "scene/line_blocks.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
 
@@ -194,7 +195,8 @@ TEST(SceneBudget, OpenGroupStoresNothingMore) {
 }
 
 // Stood-in meshes are read again once: one storing pass more for each, none for the kept.
-// Small meshes under the default budget are all kept, and so is the first under any budget.
+// Small meshes under the default budget are all kept; under budget 0 every one stands in, the
+// first too, as lines follow it.
 TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
   const fs::path dir = mesh_folder();
   const std::string scene = "mesh file a.obj\nmesh file b.ply\nmesh file c.stl\n";
@@ -205,13 +207,13 @@ TEST(SceneBudget, StoodInMeshesStoredOnceMore) {
   load(dir, scene, kSmall, &first_kept);
   CHECK_EQ(kept, 3);
   CHECK_EQ(by_default, 3);  // the common case: every mesh fits, no second reading
-  CHECK_EQ(stood_in, 5);                   // the first kept, two stood in
+  CHECK_EQ(stood_in, 6);  // all three stood in
   CHECK(first_kept > 3 && first_kept < 6);  // some kept, some stood in
   fs::remove_all(dir);
 }
 
 // A scene of one mesh reads it as a plain load does, whatever the budget: the first mesh is
-// kept (nothing kept or stood in yet), so it is stored once, and the scene is the same.
+// kept when no line follows it, so it is stored once, and the scene is the same.
 TEST(SceneBudget, OneMeshStoredOnce) {
   const fs::path dir = mesh_folder();
   for (const std::string& line : kMeshes) {
@@ -222,6 +224,117 @@ TEST(SceneBudget, OneMeshStoredOnce) {
     CHECK_EQ(full_stores, 1);
     CHECK_EQ(stores, 1);
   }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The files the scene `text` reads under `budget`, in order, by their names in `dir`, as the
+// progress is asked for each (a mesh read again is "FILE, again").
+std::vector<std::string> files_read(const fs::path& dir, const std::string& scene_text,
+                                    std::uint64_t budget) {
+  rt::MeshReading reading;
+  reading.store_budget_bytes = budget;
+  std::vector<std::string> files;
+  const rt::ProgressFor progress = [&files](const std::string& path) {
+    files.push_back(fs::path(path).filename().string());
+    return rt::ReadProgress{};
+  };
+  (void)rt::parse_scene(scene_text, (dir / "s.scene").string(), nullptr, progress, reading);
+  return files;
+}
+
+}  // namespace
+
+// A first mesh past the budget stands in when the scene goes on after it, so that a line that
+// fails later finds no mesh held: the full load's message, nothing read again. Followed by a
+// line that passes, it is read again (as `FILE, again`) and the scene is the full load's.
+TEST(SceneBudget, FirstMeshStandsInWhenMoreFollows) {
+  const fs::path dir = mesh_folder();
+  int refused = 0;
+  for (const std::string& line : kMeshes) {
+    TEST_CONTEXT(line);
+    for (const std::string& bad : kErrorLines) {
+      TEST_CONTEXT(bad);
+      const std::string scene = "material shiny\n" + line + "\n" + bad + "\n";
+      int full_stores = 0, stores = 0;
+      const std::string full = load(dir, scene, kNever, &full_stores);
+      std::vector<std::size_t> held;
+      CHECK_EQ(load(dir, scene, kAlways, &stores, &held), full);
+      CHECK_EQ(held.size(), std::size_t{1});
+      // `material red` passes after a mesh without the OBJ's material file.
+      if (full.starts_with("error ")) CHECK(stores <= full_stores);
+      refused += full.starts_with("error ") ? 1 : 0;
+    }
+    const std::string scene = "material shiny\n" + line + "\nsphere center 0 0 0 radius 1\n";
+    int stores = 0;
+    std::vector<std::size_t> held;
+    const std::string full = load(dir, scene, kNever);
+    CHECK(!full.starts_with("error "));
+    CHECK_EQ(load(dir, scene, kAlways, &stores, &held), full);
+    CHECK_EQ(held.size(), std::size_t{1});
+    CHECK_EQ(stores, 2);
+    const std::string name = line.substr(line.find(' ', 5) + 1, 5);
+    const std::vector<std::string> files = files_read(dir, scene, kAlways);
+    REQUIRE(!files.empty());
+    CHECK_EQ(files.front(), name);
+    CHECK_EQ(files.back(), name + ", again");
+  }
+  CHECK_EQ(refused, 16);
+  fs::remove_all(dir);
+}
+
+// What follows the first mesh is told by the next line that has a statement: after blank and
+// comment lines alone it is kept and read once; a group it is in, left open, refuses the scene
+// at its end, so it stands in and is not read again.
+TEST(SceneBudget, FirstMeshKeptWhenNothingFollows) {
+  const fs::path dir = mesh_folder();
+  for (const std::string& line : kMeshes) {
+    TEST_CONTEXT(line);
+    const std::string alone = "material shiny\n" + line + "\n\n# the end\n   \n";
+    int full_stores = 0, stores = 0;
+    std::vector<std::size_t> held;
+    const std::string full = load(dir, alone, kNever, &full_stores);
+    CHECK_EQ(load(dir, alone, kAlways, &stores, &held), full);
+    CHECK_EQ(held.size(), std::size_t{0});
+    CHECK_EQ(stores, 1);
+    const std::vector<std::string> files = files_read(dir, alone, kAlways);
+    CHECK(files.empty() || files.back().find(", again") == std::string::npos);
+    const std::string open = "material shiny\ngroup name g\n" + line + "\n";
+    const std::string unclosed = load(dir, open, kNever);
+    CHECK(unclosed.find("missing 'end' for group 'g'") != std::string::npos);
+    held.clear();
+    stores = 0;
+    CHECK_EQ(load(dir, open, kAlways, &stores, &held), unclosed);
+    CHECK_EQ(held.size(), std::size_t{1});
+    CHECK_EQ(stores, 1);
+  }
+  fs::remove_all(dir);
+}
+
+// A scene read as a stream whose line after the first mesh is refused by the reading (longer
+// than the line cap) stands the mesh in: the reading's error is known to follow.
+TEST(SceneBudget, FirstMeshStandsInBeforeAReadingError) {
+  const fs::path dir = mesh_folder();
+  const fs::path path = dir / "s.scene";
+  std::ofstream(path) << "mesh file a.obj\nsphere center 0 0 0 radius 1" << std::string(200, ' ')
+                      << "\n";
+  rt::ReadLimits limits;
+  limits.max_line_bytes = 100;
+  auto opened = rt::SourceStream::open(path.string(), "file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  rt::LineBlocks blocks(std::get<rt::SourceStream>(opened));
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kAlways;
+  std::vector<std::size_t> held;
+  reading.on_stand_in = [&held](std::size_t n) { held.push_back(n); };
+  const auto parsed = rt::parse_scene(blocks, path.string(), nullptr, {}, reading);
+  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(),
+           path.string() +
+               ":2:1: error: cannot read file: line 2 is longer than 100 bytes, "
+               "the longest line rayterm reads");
+  CHECK_EQ(held.size(), std::size_t{1});
   fs::remove_all(dir);
 }
 
@@ -236,7 +349,7 @@ TEST(SceneBudget, FileChangedBeforeItIsStored) {
   reading.on_store = [&] {
     if (++stores == 3) std::ofstream(obj, std::ios::app) << "f 1 2 3\n";
   };
-  // The STL is kept (the first mesh), the OBJ stands in and changes as it is read again.
+  // Both stand in; the OBJ changes as the STL is read again, before its own second reading.
   const std::string scene_path = (dir / "s.scene").string();
   const auto parsed =
       rt::parse_scene("mesh file c.stl\nmesh file a.obj\n", scene_path, nullptr, {}, reading);
@@ -262,7 +375,7 @@ TEST(SceneBudget, StoodInMaterialFileReadOnce) {
   rt_test::wait_for(pid);
   CHECK(got.find("material x 0 1 0") != std::string::npos);
   CHECK(!got.starts_with("error "));
-  CHECK_EQ(stores, 3);  // the STL kept; the OBJ stood in and read again
+  CHECK_EQ(stores, 4);  // the STL and the OBJ stood in and read again
   fs::remove_all(dir);
 }
 
@@ -328,7 +441,7 @@ TEST(SceneBudget, NffMeshesStandIn) {
   }
   CHECK_EQ(full_stores, 4);
   load(dir, accepted, kAlways, &stores);
-  CHECK_EQ(stores, 7);  // the STL kept; each NFF read, let go and read again
+  CHECK_EQ(stores, 8);  // each mesh and NFF read, let go and read again
   const std::string errors[] = {
       "bogus",
       "material e.nff:f1 color 1 1 1",
@@ -372,12 +485,12 @@ TEST(SceneBudget, NffChangedBeforeItIsStored) {
   CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
                                                              nff.string() +
                                                              "' changed while the scene was read");
-  CHECK_EQ(stores, 3);
+  CHECK_EQ(stores, 4);  // the STL and the NFF stood in and read again
   fs::remove_all(dir);
 }
 
 // An NFF file from a pipe gives its bytes once: its polygons are kept whatever the budget, and
-// the scene is the one its regular file gives.
+// the scene is the one its regular file gives (the STL before it stands in under budget 0).
 TEST(SceneBudget, PipeNffKept) {
   const fs::path dir = mesh_folder();
   write_nff_files(dir);
@@ -390,7 +503,7 @@ TEST(SceneBudget, PipeNffKept) {
   const std::string piped = load(dir, "mesh file c.stl\nmesh file p.nff\n", kAlways, &stores);
   rt_test::wait_for(pid);
   CHECK_EQ(piped, expected);
-  CHECK_EQ(stores, 2);  // the STL and the pipe, each once
+  CHECK_EQ(stores, 3);  // the STL, the pipe, the STL again
   fs::remove_all(dir);
 }
 
@@ -436,7 +549,7 @@ TEST(SceneBudget, NffPolygonsFoldedAsRead) {
   }
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, accepted, kAlways, nullptr, &held), full);
-  CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+  CHECK_EQ(held, (std::vector<std::size_t>{0, 0, 0}));
   held.clear();
   CHECK_EQ(load(dir, accepted, kSmall, nullptr, &held), full);
   REQUIRE(!held.empty());
@@ -521,7 +634,7 @@ TEST(SceneBudget, PlyFacesFirstFoldedOnceVerticesRead) {
   }
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, meshes, kAlways, nullptr, &held), full);
-  CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+  CHECK_EQ(held, (std::vector<std::size_t>{0, 0, 0}));
   for (const std::string bad : {"bogus", "mesh file k.ply scale 4e29", "mesh file l.ply"}) {
     TEST_CONTEXT(bad);
     const std::string scene = meshes + bad + "\n";
@@ -581,7 +694,10 @@ TEST(SceneBudget, StandInsHoldNoTriangle) {
     CHECK(!full.starts_with("error "));
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
-    CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+    // The first PLY stands in too (lines follow it). With nothing kept, a smooth mesh's guess,
+    // which counts no position, passes budget 0 at its second triangle: one held.
+    const std::size_t n = second.ends_with("smooth on") ? 1 : 0;
+    CHECK_EQ(held, (std::vector<std::size_t>{0, n, n}));
     for (const std::uint64_t budget : kBudgets) {
       TEST_CONTEXT("budget " << budget);
       CHECK_EQ(load(dir, scene, budget), full);
@@ -593,7 +709,7 @@ TEST(SceneBudget, StandInsHoldNoTriangle) {
   CHECK(full.starts_with("error "));
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, refused, kAlways, nullptr, &held), full);
-  CHECK_EQ(held, (std::vector<std::size_t>{0}));
+  CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
   fs::remove_all(dir);
 }
 
@@ -646,7 +762,7 @@ TEST(SceneBudget, SmoothStandInsCountWeldedVertices) {
     CHECK(full.find(name == "g.stl" ? "mesh 300 176 " : "mesh 8192 4225 ") != std::string::npos);
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
-    CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
+    CHECK_EQ(held, (std::vector<std::size_t>{0, 1, 1}));  // as in StandInsHoldNoTriangle
     for (const std::uint64_t budget : kBudgets) {
       TEST_CONTEXT("budget " << budget);
       CHECK_EQ(load(dir, scene, budget), full);
