@@ -281,6 +281,13 @@ TEST(SceneBudget, FirstMeshStandsInWhenMoreFollows) {
     CHECK_EQ(files.back(), name + ", again");
   }
   CHECK_EQ(refused, 16);
+  // An NFF file's polygons, the first mesh, stand in the same way.
+  const std::string nff = "mesh file d.nff\nsphere center 0 0 0 radius 1\n";
+  CHECK_EQ(load(dir, nff, kAlways), load(dir, nff, kNever));
+  const std::vector<std::string> files = files_read(dir, nff, kAlways);
+  CHECK_EQ(files, (std::vector<std::string>{"d.nff", "d.nff, again"}));
+  CHECK_EQ(load(dir, "mesh file d.nff\nbogus\n", kAlways),
+           load(dir, "mesh file d.nff\nbogus\n", kNever));
   fs::remove_all(dir);
 }
 
