@@ -244,6 +244,45 @@ std::vector<std::string> files_read(const fs::path& dir, const std::string& scen
   return files;
 }
 
+// The scene `text` as load() gives it, read instead from the file s.scene in `dir` through a
+// SourceStream and LineBlocks in chunks of `chunk` bytes (each file the scene reads too), so
+// that the peek after a first mesh reads a new block while that mesh is handled.
+std::string load_streamed(const fs::path& dir, const std::string& scene_text,
+                          std::uint64_t budget, std::size_t chunk, int* stores,
+                          std::vector<std::size_t>* held) {
+  const fs::path path = dir / "s.scene";
+  std::ofstream(path, std::ios::binary) << scene_text;
+  const rt::ReadTuning tuning(chunk, 16);
+  auto opened = rt::SourceStream::open(path.string());
+  if (const auto* e = std::get_if<rt::ParseError>(&opened)) return "error " + e->to_string();
+  rt::LineBlocks blocks(std::get<rt::SourceStream>(opened));
+  rt::MeshReading reading;
+  reading.store_budget_bytes = budget;
+  reading.on_store = [stores] { ++*stores; };
+  reading.on_stand_in = [held](std::size_t n) { held->push_back(n); };
+  std::vector<rt::ParseError> warnings;
+  const auto parsed = rt::parse_scene(blocks, path.string(), &warnings, {}, reading);
+  fs::remove(path);
+  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
+  std::string out = dump(std::get<rt::Scene>(parsed));
+  for (const rt::ParseError& w : warnings) out += "warning " + w.to_string() + "\n";
+  return out;
+}
+
+// load_streamed in chunks of 1 to 7 bytes must give `want`, with `stores` storing passes and
+// `held` for the stand-ins, as the text read whole does.
+void check_streamed(const fs::path& dir, const std::string& scene_text, std::uint64_t budget,
+                    const std::string& want, int stores, const std::vector<std::size_t>& held) {
+  for (std::size_t chunk = 1; chunk <= 7; ++chunk) {
+    TEST_CONTEXT("chunks of " << chunk);
+    int got_stores = 0;
+    std::vector<std::size_t> got_held;
+    CHECK_EQ(load_streamed(dir, scene_text, budget, chunk, &got_stores, &got_held), want);
+    CHECK_EQ(got_stores, stores);
+    CHECK_EQ(got_held, held);
+  }
+}
+
 }  // namespace
 
 // A first mesh past the budget stands in when the scene goes on after it, so that a line that
@@ -264,6 +303,7 @@ TEST(SceneBudget, FirstMeshStandsInWhenMoreFollows) {
       CHECK_EQ(held.size(), std::size_t{1});
       // `material red` passes after a mesh without the OBJ's material file.
       if (full.starts_with("error ")) CHECK(stores <= full_stores);
+      check_streamed(dir, scene, kAlways, full, stores, held);
       refused += full.starts_with("error ") ? 1 : 0;
     }
     const std::string scene = "material shiny\n" + line + "\nsphere center 0 0 0 radius 1\n";
@@ -274,6 +314,7 @@ TEST(SceneBudget, FirstMeshStandsInWhenMoreFollows) {
     CHECK_EQ(load(dir, scene, kAlways, &stores, &held), full);
     CHECK_EQ(held.size(), std::size_t{1});
     CHECK_EQ(stores, 2);
+    check_streamed(dir, scene, kAlways, full, stores, held);
     const std::string name = line.substr(line.find(' ', 5) + 1, 5);
     const std::vector<std::string> files = files_read(dir, scene, kAlways);
     REQUIRE(!files.empty());
@@ -305,6 +346,7 @@ TEST(SceneBudget, FirstMeshKeptWhenNothingFollows) {
     CHECK_EQ(load(dir, alone, kAlways, &stores, &held), full);
     CHECK_EQ(held.size(), std::size_t{0});
     CHECK_EQ(stores, 1);
+    check_streamed(dir, alone, kAlways, full, stores, held);
     const std::vector<std::string> files = files_read(dir, alone, kAlways);
     CHECK(files.empty() || files.back().find(", again") == std::string::npos);
     const std::string open = "material shiny\ngroup name g\n" + line + "\n";
@@ -315,6 +357,7 @@ TEST(SceneBudget, FirstMeshKeptWhenNothingFollows) {
     CHECK_EQ(load(dir, open, kAlways, &stores, &held), unclosed);
     CHECK_EQ(held.size(), std::size_t{1});
     CHECK_EQ(stores, 1);
+    check_streamed(dir, open, kAlways, unclosed, stores, held);
   }
   fs::remove_all(dir);
 }
