@@ -24,8 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::uint64_t kAlways = 0;          // every mesh of a file but the first stands in
-constexpr std::uint64_t kSmall = 3000;        // the first small mesh is kept, then not
+constexpr std::uint64_t kAlways = 0;          // every mesh stands in (the first: if lines follow)
+constexpr std::uint64_t kSmall = 3000;        // meshes kept while they fit, then stood in
 constexpr std::uint64_t kNever = UINT64_MAX;  // every mesh is kept
 
 const std::uint64_t kBudgets[] = {kAlways, kSmall, rt::kStoreBudgetBytes, kNever};
@@ -719,11 +719,13 @@ void write_binary_stl(const fs::path& path) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-// A mesh that stands in holds none of its triangles while it is read: each is folded into its
-// counts, bounds and materials as it comes (an OBJ, PLY and binary STL have their room counted
-// first, so the first triangle finds the budget passed; so does an ASCII STL's under budget 0),
-// flat or smooth; and the scene comes back as a full load gives it, at every budget.
-TEST(SceneBudget, StandInsHoldNoTriangle) {
+// A mesh that stands in holds none of its triangles once it is past the budget: each is folded
+// into its counts, bounds and materials as it comes. A flat OBJ, PLY and binary STL have their
+// room counted first, so the first triangle finds the budget passed, and so does an ASCII
+// STL's under budget 0: none held. A smooth mesh's guess counts no position, so with nothing
+// kept it passes budget 0 only at its second triangle: one held. The scene comes back as a
+// full load gives it, at every budget.
+TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
   const fs::path dir = mesh_folder();
   write_binary_stl(dir / "e.stl");
   const std::string seconds[] = {
@@ -744,8 +746,7 @@ TEST(SceneBudget, StandInsHoldNoTriangle) {
     CHECK(!full.starts_with("error "));
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
-    // The first PLY stands in too (lines follow it). With nothing kept, a smooth mesh's guess,
-    // which counts no position, passes budget 0 at its second triangle: one held.
+    // The first PLY stands in too (lines follow it), so nothing is kept.
     const std::size_t n = second.ends_with("smooth on") ? 1 : 0;
     CHECK_EQ(held, (std::vector<std::size_t>{0, n, n}));
     for (const std::uint64_t budget : kBudgets) {
@@ -812,7 +813,7 @@ TEST(SceneBudget, SmoothStandInsCountWeldedVertices) {
     CHECK(full.find(name == "g.stl" ? "mesh 300 176 " : "mesh 8192 4225 ") != std::string::npos);
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
-    CHECK_EQ(held, (std::vector<std::size_t>{0, 1, 1}));  // as in StandInsHoldNoTriangle
+    CHECK_EQ(held, (std::vector<std::size_t>{0, 1, 1}));  // as in StandInsHoldAtMostOneTriangle
     for (const std::uint64_t budget : kBudgets) {
       TEST_CONTEXT("budget " << budget);
       CHECK_EQ(load(dir, scene, budget), full);
