@@ -68,28 +68,51 @@ LoadProgress::~LoadProgress() {
 }
 
 ReadProgress LoadProgress::reporter() {
-  return [this](std::uint64_t done, std::uint64_t total) {
-    const std::uint64_t before = done_.exchange(done, std::memory_order_relaxed);
-    total_.store(total, std::memory_order_relaxed);
-    if (read_to_end(before, done, total)) read_all_.store(true, std::memory_order_relaxed);
-  };
+  std::string name;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    name = name_;
+  }
+  return report_as(std::move(name), shown_file_);
 }
 
 ProgressFor LoadProgress::files() {
   return [this](const std::string& path) {
     const std::size_t slash = path.find_last_of('/');
-    start_file(slash == std::string::npos ? path : path.substr(slash + 1));
-    return reporter();
+    std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    ++shown_file_;
+    show(name, 0, 0, false);
+    return report_as(std::move(name), shown_file_);
   };
 }
 
-// The figures of the last file are dropped with its name: the new file starts at 0 bytes.
-void LoadProgress::start_file(std::string name) {
+// Each file keeps its own figures, so that a file read again while another is shown (a
+// scene's next chunk, read as its mesh is parsed) takes the bar back under its own name
+// rather than giving the other's name its figures or its "parsing".
+ReadProgress LoadProgress::report_as(std::string name, std::uint64_t file) {
+  return [this, name = std::move(name), file, before = std::uint64_t{0}, read_all = false](
+             std::uint64_t done, std::uint64_t total) mutable {
+    if (read_to_end(before, done, total)) read_all = true;
+    before = done;
+    if (file != shown_file_) {
+      shown_file_ = file;
+      show(name, done, total, read_all);
+      return;
+    }
+    done_.store(done, std::memory_order_relaxed);
+    total_.store(total, std::memory_order_relaxed);
+    read_all_.store(read_all, std::memory_order_relaxed);
+  };
+}
+
+// The name and its figures change together: no line shows one file's name with another's.
+void LoadProgress::show(std::string name, std::uint64_t done, std::uint64_t total,
+                        bool read_all) {
   const std::lock_guard<std::mutex> lock(mutex_);
   name_ = std::move(name);
-  done_.store(0, std::memory_order_relaxed);
-  total_.store(0, std::memory_order_relaxed);
-  read_all_.store(false, std::memory_order_relaxed);
+  done_.store(done, std::memory_order_relaxed);
+  total_.store(total, std::memory_order_relaxed);
+  read_all_.store(read_all, std::memory_order_relaxed);
 }
 
 // Waits out the delay, then redraws the line in place until stopped; erases it at the end.

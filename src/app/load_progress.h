@@ -52,9 +52,11 @@ class LoadProgress {
 
  private:
   void draw_until_done();
-  void start_file(std::string name);
+  ReadProgress report_as(std::string name, std::uint64_t file);
+  void show(std::string name, std::uint64_t done, std::uint64_t total, bool read_all);
 
   std::string name_;  // guarded by mutex_
+  std::uint64_t shown_file_ = 0;  // the file whose figures the bar shows; loading thread only
   int fd_;
   std::atomic<std::uint64_t> done_{0}, total_{0};
   std::atomic<bool> read_all_{false};

@@ -3,6 +3,10 @@
 // the width cut.
 #include "app/load_progress.h"
 
+#include <unistd.h>
+
+#include <string>
+
 #include "harness/test.h"
 
 TEST(LoadProgress, LineShowsBarPercentAndSizes) {
@@ -42,4 +46,33 @@ TEST(LoadProgress, DisabledBarDrawsNothingAndStopsAtOnce) {
   // Not a terminal: no thread, and the reporter only stores the figures.
   rt::LoadProgress progress("x", -1, false);
   progress.reporter()(1, 2);
+}
+
+// A scene's next chunk read while its mesh is parsed (the peek after a first mesh past the
+// store budget) shows under the scene's name, and the mesh, reported again, takes the bar back
+// with its own figures: never the mesh's name with the scene's "parsing". The bar draws once
+// its delay is over; the test reads what it drew.
+TEST(LoadProgress, EachFileShownWithItsOwnFigures) {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  std::string drawn;
+  {
+    rt::LoadProgress progress("s.scene", fds[1], true);
+    const rt::ProgressFor files = progress.files();
+    const rt::ReadProgress scene = files("dir/s.scene");
+    scene(4'000'000, 5'000'000);
+    const rt::ReadProgress mesh = files("dir/big.obj");
+    mesh(10'000'000, 50'000'000);
+    scene(5'000'000, 5'000'000);  // the scene's last chunk: read to its end
+    mesh(20'000'000, 50'000'000);
+    char buf[512];
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);  // the first drawing, once it comes
+    REQUIRE(n > 0);
+    drawn.assign(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[1]);
+  ::close(fds[0]);
+  CHECK(drawn.find(rt::progress_line("big.obj", 20'000'000, 50'000'000, false, 79)) !=
+        std::string::npos);
+  CHECK(drawn.find("parsing") == std::string::npos);
 }
