@@ -448,6 +448,16 @@ class StandInFold {
     nans_ = 0;
   }
   void take(MeshData& mesh, const MeshTriangle& t);
+  // ReadLimits::stands_in: whether a mesh that takes at least `bytes` must stand in, asked
+  // before its positions are read; so, it folds from its first triangle. A smooth mesh counts
+  // its distinct positions, named by faces or not, and an STL names every one: never asked.
+  bool stands_in(std::uint64_t bytes) {
+    if (welded() || stl_ || !b_.must_stand_in(path_, bytes)) return false;
+    folding_ = true;
+    return true;
+  }
+  // ReadLimits::positions_left_out: positions the reader let go, counted with the mesh's.
+  void positions_left_out(std::size_t count) { dropped_ += count; }
   // After a reading that folded: the counts, with the triangles still held (whose corners
   // were not all read when they came) folded now. nullopt when nothing was folded.
   std::optional<StandInCounts> finish(MeshData& mesh);
@@ -767,6 +777,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
       f.restart();
       if (told) told();
     };
+    limits.stands_in = [&f](std::uint64_t bytes) { return f.stands_in(bytes); };
+    limits.positions_left_out = [&f](std::size_t count) { f.positions_left_out(count); };
   }
   bool read_failed = false;
   auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,

@@ -105,8 +105,10 @@ void ObjCounter::line(std::string_view text) {
   const auto [words_text, continued] = cut_statement_line(text);
   text = words_text;
   // A face of more than kMaxConcaveFaceCorners corners takes a word and a blank a corner: only
-  // a line that long, or a statement continued over lines, may be one.
-  const bool may_be_big = continued || words_ > 0 || text.size() > 2 * kMaxConcaveFaceCorners;
+  // a line that long, or a statement continued over lines, may be one. Every face's corners
+  // are read when every face marks its vertices.
+  const bool may_be_big = mark_every_face || continued || words_ > 0 ||
+                          text.size() > 2 * kMaxConcaveFaceCorners;
   for (std::size_t i = 0; i < text.size();) {
     if (is_blank(text[i])) {
       ++i;
@@ -143,13 +145,8 @@ void ObjCounter::end_statement() {
   if (words_ == 0) return;
   // A face that may need ear clipping marks its vertices; the bitmap grows with the positions
   // named, all defined before the face.
-  if (keyword_ == "f" && words_ - 1 > kMaxConcaveFaceCorners) {
-    for (const std::uint32_t v : face_vertices_) {
-      const std::size_t word = v / 64;
-      if (word >= big_face_vertices.size()) big_face_vertices.resize(positions / 64 + 1, 0);
-      big_face_vertices[word] |= std::uint64_t{1} << (v % 64);
-    }
-  }
+  if (keyword_ == "f" && words_ - 1 > kMaxConcaveFaceCorners) mark(big_face_vertices);
+  if (keyword_ == "f" && mark_every_face) mark(face_vertices);
   face_vertices_.clear();
   // Only what the parser could accept makes room: a bare `v` (2 bytes) must not reserve 24.
   std::string over;
@@ -171,6 +168,15 @@ void ObjCounter::end_statement() {
     over_cap_message = std::move(over);
   }
   words_ = 0;
+}
+
+// The open face's vertices, set in `marks`.
+void ObjCounter::mark(std::vector<std::uint64_t>& marks) const {
+  for (const std::uint32_t v : face_vertices_) {
+    const std::size_t word = v / 64;
+    if (word >= marks.size()) marks.resize(positions / 64 + 1, 0);
+    marks[word] |= std::uint64_t{1} << (v % 64);
+  }
 }
 
 std::string rest_of_statement(const ObjStatement& words) {

@@ -67,11 +67,16 @@ class ObjCounter {
   // One bit a vertex (bit v % 64 of word v / 64, v 0-based): set when a face of more than
   // kMaxConcaveFaceCorners corners names it; empty when no face does.
   std::vector<std::uint64_t> big_face_vertices;
+  // Set before the first add: every face marks its vertices in `face_vertices` too, for a
+  // mesh that may stand in (it keeps only those positions, ReadLimits::stands_in).
+  bool mark_every_face = false;
+  std::vector<std::uint64_t> face_vertices;  // as big_face_vertices, for faces of any size
 
  private:
   void line(std::string_view text);
   void face_corner(std::string_view word);
   void end_statement();
+  void mark(std::vector<std::uint64_t>& marks) const;
 
   std::size_t max_triangles_;
   std::size_t max_vertices_;

@@ -210,6 +210,12 @@ class ObjParser {
   // each vector its room, bounded by the text's `bytes`.
   std::optional<ParseError> run(LineBlocks& blocks, const ObjCounter& counted, std::uint64_t bytes);
   ObjModel take() { return std::move(model_); }
+  // A storing pass of a mesh that stands in (ReadLimits::stands_in): it keeps only the
+  // positions that faces name (ObjCounter::face_vertices), the k-th of them at k, and no
+  // normals or colours; its triangles index the kept positions.
+  void keep_face_positions() { compact_ = true; }
+  // The positions read and not kept.
+  std::size_t positions_left_out() const { return positions_ - model_.mesh.positions.size(); }
 
  private:
   ParseError error_at(const Token& at, std::string message) const {
@@ -235,6 +241,7 @@ class ObjParser {
   };
   FaceCut cut_face(const std::vector<Corner>& corners) const;
   void mark(const std::vector<std::uint64_t>& marked);
+  std::uint32_t rank(std::uint32_t v) const;
   bool is_marked(std::size_t v) const {
     return v / 64 < marked_.size() && ((marked_[v / 64] >> (v % 64)) & 1) != 0;
   }
@@ -258,6 +265,7 @@ class ObjParser {
   std::vector<std::uint64_t> marked_;
   std::vector<std::size_t> marked_before_;  // per word of marked_, the bits set before it
   std::vector<Point3> marked_positions_;
+  bool compact_ = false;  // keep_face_positions: a storing pass keeps the marked positions only
   const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
@@ -283,7 +291,12 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
     return static_cast<std::size_t>(std::min<std::uint64_t>(n, most));
   };
   if (!store_) mark(counted.big_face_vertices);
-  if (store_) {
+  if (compact_) {
+    mark(counted.face_vertices);
+    model_.mesh.positions.reserve(marked_before_.empty() ? 0 : marked_before_.back() +
+                                      static_cast<std::size_t>(std::popcount(marked_.back())));
+    model_.mesh.triangles.reserve(counted.triangles);
+  } else if (store_) {
     model_.mesh.positions.reserve(room(counted.positions));
     model_.mesh.normals.reserve(room(counted.normals));
     model_.mesh.triangles.reserve(counted.triangles);  // at most the cap
@@ -317,7 +330,7 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
     for (int i = 0; i < 3; ++i) {
       if (auto err = number(words[i + 1], n[i])) return err;
     }
-    if (store_) model_.mesh.normals.push_back(n);
+    if (store_ && !compact_) model_.mesh.normals.push_back(n);
     ++normals_;
     return std::nullopt;
   }
@@ -400,16 +413,18 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
     if (auto err = number(words[i], extra[std::min<std::size_t>(i - 4, 3)])) return err;
   }
   const std::size_t n = words.size() - 1;
-  if (store_ && (n == 6 || n == 7)) {
+  if (compact_) {
+    if (is_marked(positions_)) model_.mesh.positions.push_back(p);
+  } else if (store_ && (n == 6 || n == 7)) {
     const std::size_t r = n - 6;  // where r is in `extra`: after the w, if there is one
     vertex_color({std::max(0.0, extra[r]), std::max(0.0, extra[r + 1]),
                   std::max(0.0, extra[r + 2])});
   } else if (store_ && !model_.mesh.colors.empty()) {
     vertex_color({1.0, 1.0, 1.0});
   }
-  if (store_) {
+  if (store_ && !compact_) {
     model_.mesh.positions.push_back(p);
-  } else if (is_marked(positions_)) {
+  } else if (!store_ && is_marked(positions_)) {
     marked_positions_.push_back(p);
   }
   ++positions_;
@@ -499,6 +514,11 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   // A validating pass cuts only the faces whose cut may fail.
   if (!store_ && corners.size() <= kMaxConcaveFaceCorners) return std::nullopt;
   const FaceCut cut = cut_face(corners);
+  if (!cut.known && compact_) {
+    // Every vertex a face names was marked when the file was counted: it changed since.
+    return error_at(words[0], "the file changed while it was read: a face names a vertex "
+                              "that no face named when it was counted");
+  }
   if (!cut.known) return std::nullopt;
   const auto& triangles = cut.triangles;
   if (!triangles) {
@@ -511,8 +531,8 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   for (const std::array<int, 3>& tri : *triangles) {
     MeshTriangle t;
     for (int k = 0; k < 3; ++k) {
-      t.v[k] = corners[tri[k]].v;
-      t.n[k] = corners[tri[k]].n;
+      t.v[k] = compact_ ? rank(corners[tri[k]].v) : corners[tri[k]].v;
+      t.n[k] = compact_ ? kNoNormal : corners[tri[k]].n;
     }
     t.part = part_;
     t.material = material_;
@@ -529,7 +549,7 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
 // keep the position of a corner's vertex (only when the file changed since it was counted: the
 // storing pass then cuts the face).
 ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) const {
-  if (store_) {
+  if (store_ && !compact_) {
     const auto position = [this](std::uint32_t v) -> const Point3& {
       return model_.mesh.positions[v];
     };
@@ -538,12 +558,16 @@ ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) const
   for (const Corner& c : corners) {
     if (!is_marked(c.v)) return {false, std::nullopt};
   }
-  // A marked vertex's place among the kept positions: the marked vertices before it.
-  const auto position = [this](std::uint32_t v) -> const Point3& {
-    const std::uint64_t below = marked_[v / 64] & ((std::uint64_t{1} << (v % 64)) - 1);
-    return marked_positions_[marked_before_[v / 64] + std::popcount(below)];
-  };
+  const std::vector<Point3>& kept = compact_ ? model_.mesh.positions : marked_positions_;
+  const auto position = [this, &kept](std::uint32_t v) -> const Point3& { return kept[rank(v)]; };
   return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
+}
+
+// A marked vertex's place among the kept positions: the marked vertices before it.
+std::uint32_t ObjParser::rank(std::uint32_t v) const {
+  const std::uint64_t below = marked_[v / 64] & ((std::uint64_t{1} << (v % 64)) - 1);
+  return static_cast<std::uint32_t>(marked_before_[v / 64] +
+                                    static_cast<std::size_t>(std::popcount(below)));
 }
 
 // The counter's marks, with the count of marks before each word of them.
@@ -667,6 +691,14 @@ std::uint64_t stored_bytes(const ObjCounter& counted) {
          std::uint64_t{counted.triangles} * sizeof(MeshTriangle);
 }
 
+// What the mesh of a counted file takes at least once stored as a Mesh (Mesh::predicted_bytes
+// with no colours and no names), for a stand-in to be known before its positions are read.
+std::uint64_t least_stored_bytes(const ObjCounter& counted) {
+  return std::uint64_t{counted.positions} * sizeof(Point3) +
+         std::uint64_t{counted.normals} * sizeof(Vec3) +
+         Mesh::predicted_bytes_at_least(counted.triangles);
+}
+
 }  // namespace
 
 std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string& path,
@@ -682,6 +714,7 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   };
   if (!in.hold() || (in.bytes_read() > 0 && !in.rewind())) return cannot_reread();
   ObjCounter counter(caps.triangles, caps.vertices);
+  counter.mark_every_face = in.may_stand_in();
   if (auto err = count_obj(in, counter)) return *err;
   if (!counter.over_cap && !in.rewind()) return cannot_reread();
   // A file that would store more than the budget is parsed once storing nothing (the same
@@ -699,11 +732,16 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   }
   in.storing();
   ObjParser parser(path, caps, true, in.triangle_sink());
+  // A mesh that stands in, known from its counts, never holds the positions no face names.
+  const bool stands_in = !counter.over_cap && in.may_stand_in() && in.triangle_sink() &&
+                         in.stands_in(least_stored_bytes(counter));
+  if (stands_in) parser.keep_face_positions();
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));
   if (blocks.error()) return *blocks.error();
   *read_failed = false;
   if (err) return *err;
+  if (stands_in) in.positions_left_out(parser.positions_left_out());
   return parser.take();
 }
 

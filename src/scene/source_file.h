@@ -70,6 +70,13 @@ struct ReadLimits {
   // file refused by its validating pass stored nothing.
   std::function<void()> on_store = nullptr;
   TriangleSink triangle_sink = nullptr;
+  // Asked by a mesh reader before its storing pass, given what its mesh will take at least
+  // (`bytes`, from its counts), when it can keep only the positions its faces name: true when
+  // the mesh stands in (its sink folds every triangle), and then the reader keeps those alone,
+  // in order (the k-th kept at k, the triangles it sinks indexing them), and tells
+  // `positions_left_out` how many it let go, at the end of the pass.
+  std::function<bool(std::uint64_t bytes)> stands_in = nullptr;
+  std::function<void(std::size_t count)> positions_left_out = nullptr;
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
@@ -157,6 +164,16 @@ class SourceStream {
   const TriangleSink* triangle_sink() const {
     return limits_.triangle_sink ? &limits_.triangle_sink : nullptr;
   }
+  // ReadLimits::stands_in: false when there is none.
+  bool stands_in(std::uint64_t bytes) const {
+    return limits_.stands_in && limits_.stands_in(bytes);
+  }
+  // ReadLimits::positions_left_out, when set.
+  void positions_left_out(std::size_t count) const {
+    if (limits_.positions_left_out) limits_.positions_left_out(count);
+  }
+  // Whether a reader may ask stands_in: there is a hook to ask.
+  bool may_stand_in() const { return static_cast<bool>(limits_.stands_in); }
   // Said by a mesh reader as its storing pass begins (ReadLimits::on_store, for tests).
   void storing() const {
     if (limits_.on_store) limits_.on_store();
