@@ -565,6 +565,7 @@ class NffStandInFold {
   NffStandInFold(const SceneBuilder& b, std::string path) : b_(b), path_(std::move(path)) {}
   void take(MeshData& polygons, std::vector<int>& faces);
   // After the reading: the counts, or nullopt when nothing was folded (all held).
+  bool folding() const { return folding_; }
   std::optional<StandInCounts> finish() {
     if (!folding_) return std::nullopt;
     counts_.vertices = dropped_;
@@ -645,11 +646,17 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   PolygonSink sink;
   if (b.may_stand_in()) {
     NffStandInFold& f = fold.emplace(b, path);
-    sink = [&f](MeshData& polygons, std::vector<int>& faces) { f.take(polygons, faces); };
+    sink = [&f, &b](MeshData& polygons, std::vector<int>& faces) {
+      f.take(polygons, faces);
+      if (f.folding() && b.reading.on_fold_left)
+        b.reading.on_fold_left(polygons.positions.size(), polygons.positions.capacity());
+    };
   }
   auto parsed = load_nff(in, first_line, path, false, fold ? &sink : nullptr);
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
   NffScene& nff = std::get<NffScene>(parsed);
+  if (fold && fold->folding() && b.reading.on_fold_left)
+    b.reading.on_fold_left(nff.polygons.positions.size(), nff.polygons.positions.capacity());
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
   const int line = nff.view_line ? nff.view_line : nff.light_line ? nff.light_line
                                                                  : nff.background_line;

@@ -39,6 +39,9 @@ struct MeshReading {
   // Tests: told, for each mesh that stands in, how many of its triangles were held at once
   // while it was read (0: each was folded into the stand-in as it came).
   std::function<void(std::size_t held)> on_stand_in = nullptr;
+  // Tests: told, for an NFF file whose polygons are being folded, after each polygon folded
+  // and once more after the read, the corners its polygons still hold and have room for.
+  std::function<void(std::size_t corners, std::size_t room)> on_fold_left = nullptr;
 };
 
 // A mesh line whose mesh was read, checked and let go while the scene was parsed, because

@@ -623,6 +623,36 @@ TEST(SceneBudget, NffPolygonsFoldedAsRead) {
   fs::remove_all(dir);
 }
 
+// Once an NFF file's polygons are folded, what was held before the fold is given back, not
+// only emptied: after each polygon folded, and after the read, the polygons hold no corner
+// and have room for one triangle's at most, though dozens of triangles were held before.
+TEST(SceneBudget, NffFoldGivesBackWhatWasHeld) {
+  const fs::path dir = mesh_folder();
+  std::ostringstream nff;
+  for (int k = 0; k < 300; ++k) nff << "p 3\n" << k << " 0 0\n" << k + 1 << " 0 0\n0 1 0\n";
+  std::ofstream(dir / "t.nff") << nff.str();
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kSmall;
+  std::vector<std::size_t> held;
+  reading.on_stand_in = [&held](std::size_t n) { held.push_back(n); };
+  std::size_t calls = 0, corners = 0, room = 0;
+  reading.on_fold_left = [&](std::size_t c, std::size_t r) {
+    ++calls;
+    corners = std::max(corners, c);
+    room = std::max(room, r);
+  };
+  std::vector<rt::ParseError> warnings;
+  const auto parsed = rt::parse_scene("mesh file c.stl\nmesh file t.nff\n",
+                                      (dir / "s.scene").string(), &warnings, {}, reading);
+  REQUIRE(std::holds_alternative<rt::Scene>(parsed));
+  REQUIRE(held.size() == 1);
+  CHECK(held[0] >= 8 && held[0] < 300);
+  CHECK(calls >= 300 - held[0]);
+  CHECK_EQ(corners, std::size_t{0});
+  CHECK(room <= 3);
+  fs::remove_all(dir);
+}
+
 // A stood-in NFF file read again with the same materials, counts and bounds but its faces'
 // materials in another order is refused: what its faces got is part of what it must give.
 TEST(SceneBudget, NffFaceMaterialsChangedBeforeStored) {
