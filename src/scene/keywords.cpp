@@ -610,6 +610,8 @@ void NffStandInFold::take(MeshData& polygons, std::vector<int>& faces) {
     folding_ = true;
     release = true;
     // The triangles held before this polygon: 0 when the first polygon passed the budget.
+    // This polygon's own triangles were held too while it was folded (one polygon at most
+    // beyond the count); they are left out, as only what was held before the fold matters.
     counts_.held = before;
   }
   for (const MeshTriangle& t : polygons.triangles) fold_triangle(counts_, polygons, t, false);
