@@ -87,9 +87,10 @@ class NffReader {
     const TokenLine* not_vertex = nullptr;  // NotVertex: that line
     ParseError error;                       // Error: what is wrong in a vertex line
   };
-  VertexLines vertices(bool patch, double count, std::vector<Point3>& corners,
+  VertexLines vertices(bool patch, double count, bool keep, std::vector<Point3>& corners,
                        std::vector<Vec3>& normals);
-  void add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals);
+  void add_polygon(std::size_t count, const std::vector<Point3>& corners,
+                   const std::vector<Vec3>* normals);
   void note_face(int material);
   void hash_run();
   Result add_leaf(const TokenLine& line, std::string kind, int& counter,
@@ -375,9 +376,13 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   if (Result e = number(line, line.tokens[1], count)) return e;
   if (!(count >= 3 && count == std::floor(count)))
     return error(line, line.tokens[1], name + " needs a whole number of vertices, 3 or more");
+  // A polygon whose triangles (count - 2) would pass the cap is refused, but its lines are
+  // read first, keeping no corner, so that what is wrong in them is still said first; compared
+  // as doubles, as count may be beyond size_t.
+  const bool over_cap = count - 2 > static_cast<double>(kMaxTriangles - triangles_);
   std::vector<Point3> corners;
   std::vector<Vec3> normals;
-  const VertexLines read = vertices(patch, count, corners, normals);
+  const VertexLines read = vertices(patch, count, store_ && !over_cap, corners, normals);
   if (read.stop != VertexLines::All) {
     // Fewer lines than announced in the rest of the file is said first, whatever is wrong in
     // those lines. Compared as doubles: a count beyond size_t (1e30) must not be converted;
@@ -396,18 +401,18 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
     return error(l, l.tokens[0],
                  name + " on line " + std::to_string(line.number) + " announces " +
                      std::to_string(static_cast<std::size_t>(count)) + " vertices, found " +
-                     std::to_string(corners.size()));
+                     std::to_string(read.taken - 1));
   }
-  if (triangles_ + (corners.size() - 2) > kMaxTriangles) {
-    return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
-  }
-  add_polygon(corners, patch ? &normals : nullptr);
+  if (over_cap) return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
+  // All count lines were read, so count is a whole number below the cap.
+  add_polygon(static_cast<std::size_t>(count), corners, patch ? &normals : nullptr);
   ++out_.primitives;
   return std::nullopt;
 }
 
 // The `count` vertex lines of a `p` or `pp`, until one is not a vertex or is wrong.
-NffReader::VertexLines NffReader::vertices(bool patch, double count, std::vector<Point3>& corners,
+NffReader::VertexLines NffReader::vertices(bool patch, double count, bool keep,
+                                           std::vector<Point3>& corners,
                                            std::vector<Vec3>& normals) {
   const std::string form = patch ? "a vertex of 'pp' takes 6 numbers (x y z nx ny nz)"
                                  : "a vertex of 'p' takes 3 numbers (x y z)";
@@ -430,17 +435,20 @@ NffReader::VertexLines NffReader::vertices(bool patch, double count, std::vector
       read.error = std::move(*e);
       return read;
     }
+    // Only a storing pass keeps the corners (not of a polygon refused), only a patch normals.
+    if (!keep) continue;
     corners.push_back({v[0], v[1], v[2]});
-    normals.push_back({v[3], v[4], v[5]});
+    if (patch) normals.push_back({v[3], v[4], v[5]});
   }
   return read;
 }
 
 // The corners join the mesh as triangles of the current material; `normals` (a patch's, or
 // null) become their shading normals where all three corners have one.
-void NffReader::add_polygon(const std::vector<Point3>& corners, const std::vector<Vec3>* normals) {
+void NffReader::add_polygon(std::size_t count, const std::vector<Point3>& corners,
+                            const std::vector<Vec3>* normals) {
   if (!store_) {
-    triangles_ += corners.size() - 2;  // what triangulate_polygon makes of 3 or more
+    triangles_ += count - 2;  // what triangulate_polygon makes of 3 or more
     return;
   }
   const auto first = static_cast<std::uint32_t>(polygons_.positions.size());
