@@ -435,6 +435,9 @@ NffReader::VertexLines NffReader::vertices(bool patch, double count, bool keep,
       read.error = std::move(*e);
       return read;
     }
+    // The line is done with once read: a polygon of millions of corners holds none of its
+    // lines (the keyword's line, which its messages name, stays).
+    lines_.drop_last();
     // Only a storing pass keeps the corners (not of a polygon refused), only a patch normals.
     if (!keep) continue;
     corners.push_back({v[0], v[1], v[2]});

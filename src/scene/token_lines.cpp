@@ -34,6 +34,14 @@ void TokenLines::release() {
   for (; taken_ > 0; --taken_) held_.pop_front();
 }
 
+void TokenLines::drop_last() {
+  // Only the back of the deque: the lines before it stay where they are.
+  if (taken_ > 0 && held_.size() == taken_) {
+    held_.pop_back();
+    --taken_;
+  }
+}
+
 bool TokenLines::read_line() {
   for (;;) {
     if (block_.empty()) {

@@ -30,6 +30,11 @@ class TokenLines {
   std::size_t skip(std::size_t n);
   // The lines taken so far are done with: their text may go (a peeked line stays).
   void release();
+  // The line taken last is done with, and none is peeked after it: its text goes, the lines
+  // taken before it stay (an NFF polygon's corner lines, one at a time, under its keyword's).
+  void drop_last();
+  // The lines held now, taken and peeked: for tests.
+  std::size_t held() const { return held_.size(); }
 
   // Why the reading stopped early (LineBlocks::error()); nullopt while all goes well.
   const std::optional<ParseError>& error() const { return blocks_->error(); }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "harness/test.h"
+#include "scene/token_lines.h"
 
 namespace {
 
@@ -201,4 +202,35 @@ TEST(LineBlocks, TextInMemoryIsOneBlock) {
   CHECK(!blocks.error().has_value());
   rt::LineBlocks none(std::string_view{});
   CHECK(!none.next().has_value());
+}
+
+// TokenLines::drop_last lets a statement of many lines (an NFF polygon's corners) hold one line
+// at a time: the line taken last goes, the statement's first line stays, and a peeked line
+// keeps the one before it (the deque's back only).
+TEST(TokenLines, DropLastKeepsTheLinesBeforeIt) {
+  std::string text = "p 1000\n";
+  for (int i = 0; i < 1000; ++i) text += std::to_string(i) + " 0 0\n\n# c\n";
+  text += "s 0 0 0 1\n";
+  rt::LineBlocks blocks{std::string_view(text)};
+  rt::TokenLines lines(blocks);
+  const rt::TokenLine* keyword = lines.take();
+  REQUIRE(keyword != nullptr);
+  for (int i = 0; i < 1000; ++i) {
+    const rt::TokenLine* corner = lines.take();
+    REQUIRE(corner != nullptr);
+    CHECK_EQ(corner->tokens[0].text, std::to_string(i));
+    CHECK_EQ(corner->number, 2 + 3 * i);
+    CHECK_EQ(lines.held(), std::size_t{2});
+    lines.drop_last();
+    CHECK_EQ(lines.held(), std::size_t{1});
+  }
+  CHECK_EQ(keyword->tokens[1].text, std::string_view("1000"));
+  CHECK_EQ(keyword->number, 1);
+  const rt::TokenLine* next = lines.peek();
+  REQUIRE(next != nullptr);
+  lines.drop_last();  // the peeked line follows the keyword's: both stay
+  CHECK_EQ(lines.held(), std::size_t{2});
+  CHECK_EQ(lines.take(), next);
+  lines.release();
+  CHECK_EQ(lines.held(), std::size_t{0});
 }
