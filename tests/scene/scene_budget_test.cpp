@@ -109,6 +109,15 @@ std::string load(const fs::path& dir, const std::string& scene_text, std::uint64
   return out;
 }
 
+// Every budget of kBudgets loads `scene_text` as `expected` (a full load's dump or error).
+void check_every_budget(const fs::path& dir, const std::string& scene_text,
+                        const std::string& expected) {
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(load(dir, scene_text, budget), expected);
+  }
+}
+
 const std::string kMeshes[] = {
     "mesh file a.obj name a material shiny translate 1 2 3",
     "mesh file b.ply smooth on scale 2",
@@ -141,10 +150,7 @@ TEST(SceneBudget, AcceptedScenesLoadTheSame) {
   CHECK(!full.starts_with("error "));
   CHECK(full.find("material red 1 0 0") != std::string::npos);
   CHECK(full.find("1 degenerate triangle skipped") != std::string::npos);
-  for (const std::uint64_t budget : kBudgets) {
-    TEST_CONTEXT("budget " << budget);
-    CHECK_EQ(load(dir, scene, budget), full);
-  }
+  check_every_budget(dir, scene, full);
   fs::remove_all(dir);
 }
 
@@ -485,10 +491,7 @@ TEST(SceneBudget, NffMeshesStandIn) {
   CHECK(full.find("polygons parent 1 material 2 mesh 3 7 0 0 0 .. 2 2 1 degenerate 0 bvh 1 "
                   "faces 2 2 3\n") != std::string::npos);
   CHECK(full.find("faces 4 4 5\n") != std::string::npos);
-  for (const std::uint64_t budget : kBudgets) {
-    TEST_CONTEXT("budget " << budget);
-    CHECK_EQ(load(dir, accepted, budget), full);
-  }
+  check_every_budget(dir, accepted, full);
   CHECK_EQ(full_stores, 4);
   load(dir, accepted, kAlways, &stores);
   CHECK_EQ(stores, 8);  // each mesh and NFF read, let go and read again
@@ -593,10 +596,7 @@ TEST(SceneBudget, NffPolygonsFoldedAsRead) {
   const std::string full = load(dir, accepted, kNever);
   CHECK(full.find(" mesh 34 92 ") != std::string::npos);  // 1 + 2 + 4 + 1 + 2 + 24 triangles
   CHECK(full.find(" degenerate 1 ") != std::string::npos);
-  for (const std::uint64_t budget : kBudgets) {
-    TEST_CONTEXT("budget " << budget);
-    CHECK_EQ(load(dir, accepted, budget), full);
-  }
+  check_every_budget(dir, accepted, full);
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, accepted, kAlways, nullptr, &held), full);
   CHECK_EQ(held, (std::vector<std::size_t>{0, 0, 0}));
@@ -615,10 +615,7 @@ TEST(SceneBudget, NffPolygonsFoldedAsRead) {
     const std::string scene = meshes + bad + "\n";
     const std::string expected = load(dir, scene, kNever);
     CHECK(expected.starts_with("error "));
-    for (const std::uint64_t budget : kBudgets) {
-      TEST_CONTEXT("budget " << budget);
-      CHECK_EQ(load(dir, scene, budget), expected);
-    }
+    check_every_budget(dir, scene, expected);
   }
   fs::remove_all(dir);
 }
@@ -708,10 +705,7 @@ TEST(SceneBudget, PlyFacesFirstFoldedOnceVerticesRead) {
   const std::string meshes = "mesh file b.ply\nmesh file k.ply\nmesh file k.ply translate 0 0 5\n";
   const std::string full = load(dir, meshes, kNever);
   CHECK(full.find(" mesh 24 30 ") != std::string::npos);
-  for (const std::uint64_t budget : kBudgets) {
-    TEST_CONTEXT("budget " << budget);
-    CHECK_EQ(load(dir, meshes, budget), full);
-  }
+  check_every_budget(dir, meshes, full);
   std::vector<std::size_t> held;
   CHECK_EQ(load(dir, meshes, kAlways, nullptr, &held), full);
   CHECK_EQ(held, (std::vector<std::size_t>{0, 0, 0}));
@@ -720,10 +714,7 @@ TEST(SceneBudget, PlyFacesFirstFoldedOnceVerticesRead) {
     const std::string scene = meshes + bad + "\n";
     const std::string expected = load(dir, scene, kNever);
     CHECK(expected.starts_with("error "));
-    for (const std::uint64_t budget : kBudgets) {
-      TEST_CONTEXT("budget " << budget);
-      CHECK_EQ(load(dir, scene, budget), expected);
-    }
+    check_every_budget(dir, scene, expected);
   }
   fs::remove_all(dir);
 }
@@ -779,10 +770,7 @@ TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
     // The first PLY stands in too (lines follow it), so nothing is kept.
     const std::size_t n = second.ends_with("smooth on") ? 1 : 0;
     CHECK_EQ(held, (std::vector<std::size_t>{0, n, n}));
-    for (const std::uint64_t budget : kBudgets) {
-      TEST_CONTEXT("budget " << budget);
-      CHECK_EQ(load(dir, scene, budget), full);
-    }
+    check_every_budget(dir, scene, full);
   }
   // Refused after them, with the plain load's message (their bounds scaled past the range).
   const std::string refused = "mesh file b.ply\nmesh file e.stl\nmesh file c.stl scale 4e29\n";
@@ -844,10 +832,7 @@ TEST(SceneBudget, SmoothStandInsCountWeldedVertices) {
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
     CHECK_EQ(held, (std::vector<std::size_t>{0, 1, 1}));  // as in StandInsHoldAtMostOneTriangle
-    for (const std::uint64_t budget : kBudgets) {
-      TEST_CONTEXT("budget " << budget);
-      CHECK_EQ(load(dir, scene, budget), full);
-    }
+    check_every_budget(dir, scene, full);
   }
   fs::remove_all(dir);
 }
@@ -936,9 +921,6 @@ TEST(SceneBudget, StandInOfAPlyThatGaveUp) {
   REQUIRE(held.size() == 1);
   CHECK(held[0] < 30);
   CHECK_EQ(stores, 4);  // b.ply; g.ply given up, stored after its validation; g.ply again
-  for (const std::uint64_t budget : kBudgets) {
-    TEST_CONTEXT("budget " << budget);
-    CHECK_EQ(load(dir, scene, budget), full);
-  }
+  check_every_budget(dir, scene, full);
   fs::remove_all(dir);
 }
