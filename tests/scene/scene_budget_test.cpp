@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -116,6 +117,26 @@ void check_every_budget(const fs::path& dir, const std::string& scene_text,
     TEST_CONTEXT("budget " << budget);
     CHECK_EQ(load(dir, scene_text, budget), expected);
   }
+}
+
+// `mesh file c.stl` then `mesh file FILE` (FILE in `dir`, both standing in under budget 0),
+// `change` rewriting FILE at the third storing pass, as the STL is read again: refused as
+// changed while the scene was read, at the second line's file.
+void check_changed_while_read(const fs::path& dir, const fs::path& file,
+                              const std::function<void()>& change) {
+  int stores = 0;
+  rt::MeshReading reading;
+  reading.store_budget_bytes = kAlways;
+  reading.on_store = [&] {
+    if (++stores == 3) change();
+  };
+  const std::string scene_path = (dir / "s.scene").string();
+  const std::string scene = "mesh file c.stl\nmesh file " + file.filename().string() + "\n";
+  const auto parsed = rt::parse_scene(scene, scene_path, nullptr, {}, reading);
+  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(),
+           scene_path + ":2:11: error: mesh file '" + file.string() +
+               "' changed while the scene was read");
 }
 
 const std::string kMeshes[] = {
@@ -399,20 +420,8 @@ TEST(SceneBudget, FirstMeshStandsInBeforeAReadingError) {
 TEST(SceneBudget, FileChangedBeforeItIsStored) {
   const fs::path dir = mesh_folder();
   const fs::path obj = dir / "a.obj";
-  int stores = 0;
-  rt::MeshReading reading;
-  reading.store_budget_bytes = kAlways;
-  reading.on_store = [&] {
-    if (++stores == 3) std::ofstream(obj, std::ios::app) << "f 1 2 3\n";
-  };
   // Both stand in; the OBJ changes as the STL is read again, before its own second reading.
-  const std::string scene_path = (dir / "s.scene").string();
-  const auto parsed =
-      rt::parse_scene("mesh file c.stl\nmesh file a.obj\n", scene_path, nullptr, {}, reading);
-  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
-  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
-                                                             obj.string() +
-                                                             "' changed while the scene was read");
+  check_changed_while_read(dir, obj, [&] { std::ofstream(obj, std::ios::app) << "f 1 2 3\n"; });
   fs::remove_all(dir);
 }
 
@@ -658,19 +667,7 @@ TEST(SceneBudget, NffFaceMaterialsChangedBeforeStored) {
   const std::string tri = "p 3\n0 0 0\n1 0 0\n0 1 0\n";
   const std::string red = "f 1 0 0 1 0 0 0 1\n", green = "f 0 1 0 1 0 0 0 1\n";
   std::ofstream(nff) << red + tri + green + tri + tri;
-  int stores = 0;
-  rt::MeshReading reading;
-  reading.store_budget_bytes = kAlways;
-  reading.on_store = [&] {
-    if (++stores == 3) std::ofstream(nff) << red + tri + tri + green + tri;
-  };
-  const std::string scene_path = (dir / "s.scene").string();
-  const auto parsed =
-      rt::parse_scene("mesh file c.stl\nmesh file j.nff\n", scene_path, nullptr, {}, reading);
-  REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
-  CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
-                                                             nff.string() +
-                                                             "' changed while the scene was read");
+  check_changed_while_read(dir, nff, [&] { std::ofstream(nff) << red + tri + tri + green + tri; });
   fs::remove_all(dir);
 }
 
