@@ -883,11 +883,28 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
   if (folded) return add_stand_in(b, s, shading, mesh_file, path, *folded);
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
-  if (b.must_stand_in(path, Mesh::predicted_bytes(mesh_file.data, shading))) {
+  const std::uint64_t predicted = Mesh::predicted_bytes(mesh_file.data, shading);
+  if (b.must_stand_in(path, predicted)) {
     return add_stand_in(b, s, shading, mesh_file, path, counts_of(mesh_file.data));
   }
+  // A mesh kept past the budget (a first mesh that nothing follows) is checked against its own
+  // line before it is built: by the counts and bounds it would stand in by, which are the
+  // mesh's own to the bit, so a line its bounds refuse (`scale 4e29`) never builds the BVH.
+  const bool checked_first = predicted > b.reading.store_budget_bytes;
+  if (checked_first) {
+    const StandInCounts counts = counts_of(mesh_file.data);
+    if (std::optional<ParseError> e = b.add_node(s, std::make_shared<const MeshStandIn>(
+                                                        counts.bounds, counts.triangles,
+                                                        counts.vertices))) {
+      return e;
+    }
+  }
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
-  if (std::optional<ParseError> e = b.add_node(s, mesh)) return e;
+  if (checked_first) {
+    b.scene.nodes.back().shape = mesh;
+  } else if (std::optional<ParseError> e = b.add_node(s, mesh)) {
+    return e;
+  }
   SceneNode& node = b.scene.nodes.back();
   map_face_materials(b, mesh->data(), mesh_file, node);
   b.keep(mesh->memory_bytes() + node.face_materials.capacity() * sizeof(int));

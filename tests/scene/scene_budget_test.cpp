@@ -385,6 +385,17 @@ TEST(SceneBudget, FirstMeshKeptWhenNothingFollows) {
     CHECK_EQ(held.size(), std::size_t{1});
     CHECK_EQ(stores, 1);
     check_streamed(dir, open, kAlways, unclosed, stores, held);
+    // Refused by its own line: a mesh kept past the budget is checked by the counts and bounds
+    // it would stand in by before it is built, with the full load's message.
+    std::vector<std::string> own_lines = {line + " material nowhere", line + " name a/b"};
+    if (line.find(" scale ") == std::string::npos) own_lines.push_back(line + " scale 4e29");
+    for (const std::string& own : own_lines) {
+      TEST_CONTEXT(own);
+      const std::string refused = "material shiny\n" + own + "\n";
+      const std::string expected = load(dir, refused, kNever);
+      CHECK(expected.starts_with("error "));
+      check_every_budget(dir, refused, expected);
+    }
   }
   fs::remove_all(dir);
 }
