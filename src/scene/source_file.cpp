@@ -102,6 +102,61 @@ std::variant<std::string_view, ParseError> skip_byte_order_mark(std::string_view
 
 void SourceStream::Closer::operator()(std::FILE* f) const { std::fclose(f); }
 
+SourceRecord::~SourceRecord() {
+  if (file_) std::fclose(file_);
+}
+
+void SourceRecord::lose(int reason) {
+  lost_ = std::error_code(reason != 0 ? reason : EIO, std::generic_category()).message();
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+}
+
+void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file) {
+  if (lost_ || n == 0) return;
+  errno = 0;
+  if (!file_) {
+    if (no_temporary_file) return lose(ENOSPC);
+    file_ = std::tmpfile();
+    if (!file_) return lose(errno);
+  }
+  if (std::fwrite(bytes, 1, n, file_) != n) return lose(errno);
+  size_ += n;
+}
+
+std::variant<SourceStream, ParseError> SourceStream::open_record(SourceRecord& record,
+                                                                 const std::string& path,
+                                                                 std::string_view what,
+                                                                 const ReadLimits& limits,
+                                                                 const ReadProgress& progress) {
+  SourceStream s;
+  s.path_ = path;
+  s.what_ = std::string(what);
+  s.limits_ = limits;
+  s.limits_.record = nullptr;
+  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(s.limits_);
+  s.progress_ = progress;
+  s.chunk_ = std::max<std::size_t>(s.limits_.chunk_bytes, 1);
+  s.line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
+  const auto lost = [&](int reason) {
+    if (!record.lost_) record.lose(reason);
+    return s.fail("cannot read", "cannot keep the pipe in a temporary file: " + *record.lost_);
+  };
+  if (record.lost_) return lost(0);
+  // A pipe that gave no byte made no file: an empty one reads the same.
+  errno = 0;
+  if (!record.file_) record.file_ = std::tmpfile();
+  if (!record.file_) return lost(errno);
+  errno = 0;
+  if (std::fflush(record.file_) != 0 || std::fseek(record.file_, 0, SEEK_SET) != 0) {
+    return lost(errno);
+  }
+  s.file_.reset(std::exchange(record.file_, nullptr));
+  std::setvbuf(s.file_.get(), nullptr, _IONBF, 0);
+  s.size_ = record.size_;
+  return s;
+}
+
 ParseError SourceStream::fail(std::string_view step, const std::string& reason, int line) const {
   return ParseError{{path_, line, 1}, std::string(step) + " " + what_ + ": " + reason};
 }
@@ -281,6 +336,8 @@ std::size_t SourceStream::read_source(char* out, std::size_t want) {
   if (k == 0 && std::ferror(file_.get()) != 0) {
     error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
   }
+  // Every byte of a pipe comes through here once, whatever hold() and tee() do above.
+  if (limits_.record && !size_) limits_.record->keep(out, k, limits_.no_temporary_file);
   return k;
 }
 

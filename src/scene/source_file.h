@@ -54,6 +54,33 @@ struct MeshTriangle;
 // (keywords.cpp), so that it never holds them.
 using TriangleSink = std::function<void(MeshData& mesh, const MeshTriangle& t)>;
 
+// Every byte of a pipe or a device as it came from the source, kept in an anonymous temporary
+// file (std::tmpfile, made with the first byte), so that a scene's mesh from a pipe can stand
+// in and be read again once the scene is accepted (SourceStream::open_record): a pipe gives its
+// bytes once. It sits below hold() and tee(): whatever passes a reader makes over the stream,
+// each byte of the source is kept once, in order. When the bytes cannot all be kept (no
+// temporary file, a full disk) the record is lost (lost() says why) and keeps nothing more;
+// the reading goes on.
+class SourceRecord {
+ public:
+  SourceRecord() = default;
+  ~SourceRecord();
+  SourceRecord(const SourceRecord&) = delete;
+  SourceRecord& operator=(const SourceRecord&) = delete;
+  // Keeps `n` bytes just read from the source, after those kept before.
+  void keep(const char* bytes, std::size_t n, bool no_temporary_file);
+  // Why the bytes could not all be kept, or nullopt while they are.
+  const std::optional<std::string>& lost() const { return lost_; }
+  std::uint64_t size() const { return size_; }
+
+ private:
+  friend class SourceStream;
+  void lose(int reason);
+  std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;
+  std::optional<std::string> lost_;
+};
+
 struct ReadLimits {
   std::uint64_t max_bytes = kMaxFileBytes;
   std::size_t max_line_bytes = kMaxLineBytes;  // 0: no lines (a binary format)
@@ -77,6 +104,9 @@ struct ReadLimits {
   // `positions_left_out` how many it let go, at the end of the pass.
   std::function<bool(std::uint64_t bytes)> stands_in = nullptr;
   std::function<void(std::size_t count)> positions_left_out = nullptr;
+  // When set, a pipe or a device keeps every byte read from it there (SourceRecord); ignored
+  // for a regular file, which can be read again.
+  std::shared_ptr<SourceRecord> record = nullptr;
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
@@ -139,6 +169,16 @@ class SourceStream {
                                                      std::string_view what = "file",
                                                      const ReadLimits& limits = {},
                                                      const ReadProgress& progress = {});
+
+  // The bytes `record` kept of the pipe or device at `path`, read as a regular file of their
+  // size would be (the caps, messages and progress as open's, for `path`). The record gives
+  // its bytes once: its temporary file goes with this stream. A lost record is refused with
+  // "cannot read WHAT: cannot keep the pipe in a temporary file: REASON".
+  static std::variant<SourceStream, ParseError> open_record(SourceRecord& record,
+                                                            const std::string& path,
+                                                            std::string_view what = "file",
+                                                            const ReadLimits& limits = {},
+                                                            const ReadProgress& progress = {});
 
   // The file's size when it is a regular file; nullopt for a pipe or a device.
   std::optional<std::uint64_t> size() const { return size_; }

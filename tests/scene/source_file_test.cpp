@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -251,6 +252,72 @@ TEST(SourceFile, TeedPipe) {
       CHECK_EQ(through_fifo(bytes, limits, ended), bytes);
     }
   }
+}
+
+// A pipe's record (ReadLimits::record) keeps each byte of the source once, in order, whatever
+// holds, tees and rewinds a reader makes above it, at every chunk size; open_record reads them
+// back as a regular file of their size (a rewind goes to its first byte). Without a temporary
+// file the record is lost and the reading goes on; reading it back says why.
+TEST(SourceFile, RecordKeepsEachByteOnce) {
+  const std::string bytes = "ab\ncdefgh\nij";
+  for (std::size_t chunk = 1; chunk <= bytes.size() + 1; ++chunk) {
+    TEST_CONTEXT("chunks of " << chunk);
+    rt::ReadLimits limits;
+    limits.chunk_bytes = chunk;
+    limits.hold_memory_bytes = 3;
+    const auto teed = [](rt::SourceStream& in) {
+      std::string out;
+      in.read(out, 4);
+      in.put_back(out);
+      if (!in.tee()) return std::string("no tee");
+      std::string pass;
+      in.read(pass, 6);
+      if (!in.rewind()) return std::string("no rewind");
+      out.clear();
+      in.read_rest(out);
+      return out;
+    };
+    const auto held = [](rt::SourceStream& in) {
+      std::string out;
+      in.read(out, 4);
+      in.put_back(out);
+      if (!in.hold()) return std::string("no hold");
+      out.clear();
+      in.read_rest(out);
+      return in.rewind() ? out : std::string("no rewind");
+    };
+    limits.record = std::make_shared<rt::SourceRecord>();
+    CHECK_EQ(through_fifo(bytes, limits, held), bytes);
+    CHECK_EQ(limits.record->size(), std::uint64_t{bytes.size()});
+    limits.record = std::make_shared<rt::SourceRecord>();
+    CHECK_EQ(through_fifo(bytes, limits, teed), bytes);
+    rt::SourceRecord& record = *limits.record;
+    CHECK(!record.lost());
+    CHECK_EQ(record.size(), std::uint64_t{bytes.size()});
+    auto again = rt::SourceStream::open_record(record, "source_file_fifo", "file", limits);
+    REQUIRE(std::holds_alternative<rt::SourceStream>(again));
+    rt::SourceStream& in = std::get<rt::SourceStream>(again);
+    CHECK_EQ(in.size(), std::optional<std::uint64_t>(bytes.size()));
+    std::string first, second;
+    CHECK(in.read_rest(first) && in.rewind() && in.read_rest(second));
+    CHECK_EQ(first, bytes);
+    CHECK_EQ(second, bytes);
+  }
+  rt::ReadLimits no_file;
+  no_file.no_temporary_file = true;
+  no_file.record = std::make_shared<rt::SourceRecord>();
+  const auto whole = [](rt::SourceStream& in) {
+    std::string out;
+    in.read_rest(out);
+    return out;
+  };
+  CHECK_EQ(through_fifo(bytes, no_file, whole), bytes);
+  REQUIRE(no_file.record->lost().has_value());
+  const auto lost = rt::SourceStream::open_record(*no_file.record, "p", "file", no_file);
+  REQUIRE(std::holds_alternative<rt::ParseError>(lost));
+  CHECK_EQ(std::get<rt::ParseError>(lost).to_string(),
+           std::string("p:1:1: error: cannot read file: cannot keep the pipe in a temporary "
+                       "file: No space left on device"));
 }
 
 // A teed pass is read under the caps in force: a line too long stops it there.
