@@ -434,8 +434,9 @@ StandInCounts counts_of(const MeshData& data) {
 // begins again (a PLY that gave up) starts it again (restart, told by ReadLimits::on_store).
 class StandInFold {
  public:
-  StandInFold(const SceneBuilder& b, std::string path, MeshShading shading)
-      : b_(b), path_(std::move(path)), shading_(shading) {}
+  StandInFold(const SceneBuilder& b, std::string path, MeshShading shading,
+              const SourceRecord* record)
+      : b_(b), path_(std::move(path)), shading_(shading), record_(record) {}
   void own_positions(bool stl) {
     stl_ = stl;
     own_positions_ = stl && shading_ != MeshShading::Smooth;
@@ -452,7 +453,7 @@ class StandInFold {
   // before its positions are read; so, it folds from its first triangle. A smooth mesh counts
   // its distinct positions, named by faces or not, and an STL names every one: never asked.
   bool stands_in(std::uint64_t bytes) {
-    if (welded() || stl_ || !b_.must_stand_in(path_, bytes)) return false;
+    if (welded() || stl_ || !b_.must_stand_in(path_, bytes, record_)) return false;
     folding_ = true;
     return true;
   }
@@ -481,6 +482,7 @@ class StandInFold {
   const SceneBuilder& b_;
   std::string path_;
   MeshShading shading_;
+  const SourceRecord* record_;  // a pipe's bytes kept, or null
   bool stl_ = false;
   bool own_positions_ = false;
   bool folding_ = false;
@@ -494,7 +496,7 @@ void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
   if (folding_) return fold(mesh, t);
   const std::size_t n = mesh.triangles.size();
   const bool ask = (n & (n - 1)) == 0;  // 0, 1, 2, 4, ...
-  if (ask && b_.must_stand_in(path_, estimate(mesh)) && corners_read(mesh, t) &&
+  if (ask && b_.must_stand_in(path_, estimate(mesh), record_) && corners_read(mesh, t) &&
       std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
                   [&](const MeshTriangle& u) { return corners_read(mesh, u); })) {
     return start_folding(mesh, t);
@@ -553,6 +555,7 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
 
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
                                         MeshFile& mesh_file, const std::string& path,
+                                        const std::shared_ptr<SourceRecord>& record,
                                         std::optional<StandInCounts> folded = std::nullopt);
 
 // The polygon sink (PolygonSink) of an NFF file on a mesh line when its polygons may stand
@@ -562,7 +565,8 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
 // them go, corners, normals and face materials too: only the polygon just read is held.
 class NffStandInFold {
  public:
-  NffStandInFold(const SceneBuilder& b, std::string path) : b_(b), path_(std::move(path)) {}
+  NffStandInFold(const SceneBuilder& b, std::string path, const SourceRecord* record)
+      : b_(b), path_(std::move(path)), record_(record) {}
   void take(MeshData& polygons, std::vector<int>& faces);
   // After the reading: the counts, or nullopt when nothing was folded (all held).
   bool folding() const { return folding_; }
@@ -581,6 +585,7 @@ class NffStandInFold {
 
   const SceneBuilder& b_;
   std::string path_;
+  const SourceRecord* record_;  // a pipe's bytes kept, or null
   bool folding_ = false;
   std::size_t next_ask_ = 1;  // the triangle count the next question waits for
   std::size_t held_ = 0;      // the triangles held after the last polygon
@@ -595,7 +600,8 @@ bool NffStandInFold::must_stand_in(const MeshData& polygons, const std::vector<i
     faces_differ_ = faces_differ_ || faces[faces_seen_] != faces[0];
   }
   const std::uint64_t face_bytes = faces_differ_ ? faces.capacity() * sizeof(int) : 0;
-  return b_.must_stand_in(path_, Mesh::predicted_bytes(polygons, MeshShading::Auto) + face_bytes);
+  return b_.must_stand_in(path_, Mesh::predicted_bytes(polygons, MeshShading::Auto) + face_bytes,
+                          record_);
 }
 
 void NffStandInFold::take(MeshData& polygons, std::vector<int>& faces) {
@@ -633,7 +639,8 @@ void NffStandInFold::take(MeshData& polygons, std::vector<int>& faces) {
 std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
                                         const NffScene& nff, const StandInCounts& counts,
                                         SceneNode& polygons, int group, int material_offset,
-                                        const std::string& path);
+                                        const std::string& path,
+                                        const std::shared_ptr<SourceRecord>& record);
 
 // An NFF file on a mesh line: a group (the line's name, material and transform) of the
 // file's spheres, cones and polygon mesh, with the file's materials (its default one is the
@@ -642,12 +649,13 @@ std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& 
 // polygon mesh counts against the scene's budget as other meshes do, and stands in past it
 // (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
 std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
-                                        int first_line, const std::string& path) {
+                                        int first_line, const std::string& path,
+                                        const std::shared_ptr<SourceRecord>& record) {
   // Polygons that may stand in are folded as they are read, once they must (NffStandInFold).
   std::optional<NffStandInFold> fold;
   PolygonSink sink;
   if (b.may_stand_in()) {
-    NffStandInFold& f = fold.emplace(b, path);
+    NffStandInFold& f = fold.emplace(b, path, record.get());
     sink = [&f, &b](MeshData& polygons, std::vector<int>& faces) {
       f.take(polygons, faces);
       if (f.folding() && b.reading.on_fold_left)
@@ -681,11 +689,12 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
     const std::uint64_t faces = node.face_materials.capacity() * sizeof(int);
     std::optional<StandInCounts> counts = fold ? fold->finish() : std::nullopt;
     if (!counts &&
-        b.must_stand_in(path, Mesh::predicted_bytes(nff.polygons, MeshShading::Auto) + faces)) {
+        b.must_stand_in(path, Mesh::predicted_bytes(nff.polygons, MeshShading::Auto) + faces,
+                        record.get())) {
       counts = counts_of(nff.polygons);
     }
     if (counts) {
-      stood_in = nff_stand_in(b, s, nff, *counts, node, group, offset, path);
+      stood_in = nff_stand_in(b, s, nff, *counts, node, group, offset, path, record);
     } else {
       const auto mesh = std::make_shared<const Mesh>(std::move(nff.polygons));
       polygon_bytes = mesh->memory_bytes() + faces;
@@ -716,6 +725,7 @@ ReadLimits mesh_limits(const SceneBuilder& b, const std::string& path) {
   ReadLimits limits = read_limits(path);
   limits.store_budget_bytes = b.reading.store_budget_bytes;
   limits.on_store = b.reading.on_store;
+  limits.no_temporary_file = b.reading.no_temporary_file;
   return limits;
 }
 
@@ -725,28 +735,25 @@ struct NffFile {
   int first_line = 1;
 };
 
-// The mesh file at `path` under `limits`: by name when it says STL, PLY or OBJ (read a chunk at
-// a time, never held whole), else opened and its format told by its first bytes. `what`,
-// `progress`, `material_files` and `read_failed` as for load_streamed_mesh_file: a file that
-// cannot be opened or whose format cannot be told is a reading error too. `fold`, when given,
-// is limits.triangle_sink's, told whether the file is an STL.
+// The mesh file at `path` under `limits`, or the bytes `record` kept of it when given (a pipe
+// read again): by name when it says STL, PLY or OBJ (read a chunk at a time, never held
+// whole), else its format told by its first bytes. `what`, `progress`, `material_files` and
+// `read_failed` as for load_streamed_mesh_file: a file that cannot be opened or whose format
+// cannot be told is a reading error too. `fold`, when given, is limits.triangle_sink's, told
+// whether the file is an STL.
 std::variant<MeshFile, ParseError, NffFile> load_mesh_at(const std::string& path,
                                                          const std::string& what,
                                                          const ReadLimits& limits,
                                                          const ReadProgress& progress,
                                                          bool material_files, bool& read_failed,
-                                                         StandInFold* fold = nullptr) {
+                                                         StandInFold* fold = nullptr,
+                                                         SourceRecord* record = nullptr) {
   read_failed = true;
-  if (fold) fold->own_positions(format_from_name(path) == FileFormat::Stl);
-  if (auto streamed = load_streamed_mesh_file(path, what, progress, read_failed, &limits,
-                                              material_files)) {
-    if (auto* e = std::get_if<ParseError>(&*streamed)) return std::move(*e);
-    return std::move(std::get<MeshFile>(*streamed));
-  }
-  // Any other file is read as it is parsed.
-  auto opened = SourceStream::open(path, what, limits, progress);
+  auto opened = record ? SourceStream::open_record(*record, path, what, limits, progress)
+                       : SourceStream::open(path, what, limits, progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
   SourceStream& in = std::get<SourceStream>(opened);
+  // By name (mesh_format asks no byte then), else by the first bytes, handed back.
   const auto found = mesh_format(in);
   if (auto* e = std::get_if<ParseError>(&found)) return *e;
   const SniffedFormat format = std::get<SniffedFormat>(found);
@@ -778,9 +785,16 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
   ReadLimits limits = mesh_limits(b, path.string());
   // A mesh that may stand in folds its triangles as they come, once it must (StandInFold).
+  // A pipe's or a device's bytes are kept as they are read (SourceRecord), so that it can
+  // stand in as a regular file does: it gives them once.
   std::optional<StandInFold> fold;
+  std::error_code ignored;
+  if (b.may_stand_in() && !std::filesystem::is_regular_file(path, ignored)) {
+    limits.record = std::make_shared<SourceRecord>();
+  }
+  const std::shared_ptr<SourceRecord> record = limits.record;
   if (b.may_stand_in()) {
-    StandInFold& f = fold.emplace(b, path.string(), shading);
+    StandInFold& f = fold.emplace(b, path.string(), shading, record.get());
     limits.triangle_sink = [&f](MeshData& mesh, const MeshTriangle& t) { f.take(mesh, t); };
     limits.on_store = [&f, told = limits.on_store] {
       f.restart();
@@ -793,7 +807,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,
                              fold ? &*fold : nullptr);
   if (auto* nff = std::get_if<NffFile>(&loaded)) {
-    std::optional<ParseError> e = add_nff_group(b, s, nff->in, nff->first_line, path.string());
+    std::optional<ParseError> e =
+        add_nff_group(b, s, nff->in, nff->first_line, path.string(), record);
     return e && nff->in.error() ? s.error(file, e->message) : e;
   }
   if (auto* e = std::get_if<ParseError>(&loaded)) {
@@ -801,7 +816,7 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   }
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
-  return add_mesh_file(b, s, shading, mesh_file, path.string(), std::move(folded));
+  return add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded));
 }
 
 // The warning for the triangles a Mesh leaves out.
@@ -835,9 +850,11 @@ class MeshStandIn final : public Shape {
 // per material name. `mesh_file` needs its material names only (its triangles may be gone).
 std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, MeshShading shading,
                                        const MeshFile& mesh_file, const std::string& path,
+                                       const std::shared_ptr<SourceRecord>& record,
                                        const StandInCounts& counts) {
   const MeshData& data = mesh_file.data;
   StoodInMesh kept;
+  kept.record = record;
   kept.bounds = counts.bounds;
   kept.degenerate = counts.degenerate;
   kept.triangles = counts.triangles;
@@ -879,13 +896,14 @@ std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, Mesh
 // as it was read, or else by its data's.
 std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, MeshShading shading,
                                         MeshFile& mesh_file, const std::string& path,
+                                        const std::shared_ptr<SourceRecord>& record,
                                         std::optional<StandInCounts> folded) {
   b.warnings.insert(b.warnings.end(), mesh_file.warnings.begin(), mesh_file.warnings.end());
-  if (folded) return add_stand_in(b, s, shading, mesh_file, path, *folded);
+  if (folded) return add_stand_in(b, s, shading, mesh_file, path, record, *folded);
   if (shading == MeshShading::Smooth) weld_vertices(mesh_file.data);
   const std::uint64_t predicted = Mesh::predicted_bytes(mesh_file.data, shading);
-  if (b.must_stand_in(path, predicted)) {
-    return add_stand_in(b, s, shading, mesh_file, path, counts_of(mesh_file.data));
+  if (b.must_stand_in(path, predicted, record.get())) {
+    return add_stand_in(b, s, shading, mesh_file, path, record, counts_of(mesh_file.data));
   }
   // A mesh kept past the budget (a first mesh that nothing follows) is checked against its own
   // line before it is built: by the counts and bounds it would stand in by, which are the
@@ -923,7 +941,8 @@ std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const St
   const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
-  auto loaded = load_mesh_at(m.path, m.what, limits, progress, false, read_failed);
+  auto loaded =
+      load_mesh_at(m.path, m.what, limits, progress, false, read_failed, nullptr, m.record.get());
   if (std::holds_alternative<NffFile>(loaded)) {
     read_failed = false;
     return ParseError{m.file_value, m.what + " changed while the scene was read"};
@@ -967,9 +986,11 @@ std::optional<ParseError> install_stood_in(SceneBuilder& b, const StoodInMesh& m
 std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& s,
                                         const NffScene& nff, const StandInCounts& counts,
                                         SceneNode& polygons, int group, int material_offset,
-                                        const std::string& path) {
+                                        const std::string& path,
+                                        const std::shared_ptr<SourceRecord>& record) {
   StoodInMesh kept;
   kept.path = path;
+  kept.record = record;
   kept.what = "mesh file '" + path + "'";
   kept.file_value = {b.file(), s.line, s.find("file")->values[0].column};
   kept.triangles = counts.triangles;
@@ -991,7 +1012,8 @@ std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh&
   const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
-  auto opened = SourceStream::open(m.path, m.what, limits, progress);
+  auto opened = m.record ? SourceStream::open_record(*m.record, m.path, m.what, limits, progress)
+                         : SourceStream::open(m.path, m.what, limits, progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return ParseError{m.file_value, e->message};
   SourceStream& in = std::get<SourceStream>(opened);
   const auto found = mesh_format(in);

@@ -235,12 +235,14 @@ bool SceneBuilder::close_group() {
   return true;
 }
 
-bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes) const {
+bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes,
+                                 const SourceRecord* record) const {
   if (!may_stand_in()) return false;
   const std::uint64_t budget = reading.store_budget_bytes;
   if (bytes <= budget && kept_bytes_ <= budget - bytes) return false;
   std::error_code ignored;
-  if (!std::filesystem::is_regular_file(path, ignored)) return false;
+  const bool kept = record && !record->lost();
+  if (!kept && !std::filesystem::is_regular_file(path, ignored)) return false;
   // The text is asked last: peeking may wait for the next line of a scene read from a pipe.
   return !first_mesh() || !open_groups_.empty() || statement_follows();
 }

@@ -42,6 +42,9 @@ struct MeshReading {
   // Tests: told, for an NFF file whose polygons are being folded, after each polygon folded
   // and once more after the read, the corners its polygons still hold and have room for.
   std::function<void(std::size_t corners, std::size_t room)> on_fold_left = nullptr;
+  // Tests: as if the system could make no temporary file (ReadLimits::no_temporary_file), so
+  // that a mesh from a pipe cannot have its bytes kept (SourceRecord) and is kept whole.
+  bool no_temporary_file = false;
 };
 
 // A mesh line whose mesh was read, checked and let go while the scene was parsed, because
@@ -51,6 +54,9 @@ struct MeshReading {
 struct StoodInMesh {
   int node = 0;
   std::string path;           // as opened
+  // A pipe's or a device's bytes as read the first time, read again in its place (a regular
+  // file has none: it is opened again).
+  std::shared_ptr<SourceRecord> record;
   std::string what;           // "mesh file '…'", for messages
   SourceLocation file_value;  // the line's `file` value, where reading errors go
   MeshShading shading = MeshShading::Auto;
@@ -96,11 +102,13 @@ class SceneBuilder {
 
   // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
   // far it would pass the store budget, and its file at `path` can be read again (a regular
-  // file; a pipe or a device is kept, as it gives its bytes once). The first mesh (none kept
+  // file, or a pipe or a device whose bytes are kept in `record`, not lost; one whose bytes
+  // are not kept is kept whole, as it gives its bytes once). The first mesh (none kept
   // or stood in yet) stands in only when the scene could still be refused after it: a
   // statement follows, or a group is left open. So a scene of one mesh reads it once, and
   // one refused on a later line never held a mesh past the budget.
-  bool must_stand_in(const std::string& path, std::uint64_t bytes) const;
+  bool must_stand_in(const std::string& path, std::uint64_t bytes,
+                     const SourceRecord* record = nullptr) const;
   // Whether a mesh may stand in at all: not the first, unless statement_follows can tell.
   bool may_stand_in() const { return !first_mesh() || statement_follows; }
   // Counts a mesh kept, of `bytes`, against the budget.

@@ -2,6 +2,10 @@
 // mesh stands in by its counts and bounds while the scene is parsed, and is read again and
 // stored once the scene is accepted. Whatever the budget, a refused scene gives the message a
 // full load gives, and an accepted one the same scene with the same warnings.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -562,9 +566,10 @@ TEST(SceneBudget, NffChangedBeforeItIsStored) {
   fs::remove_all(dir);
 }
 
-// An NFF file from a pipe gives its bytes once: its polygons are kept whatever the budget, and
-// the scene is the one its regular file gives (the STL before it stands in under budget 0).
-TEST(SceneBudget, PipeNffKept) {
+// An NFF file from a pipe after another mesh has its bytes kept as read: under budget 0 its
+// polygons stand in and are read again from them, and the scene is the one its regular file
+// gives.
+TEST(SceneBudget, PipeNffStandsIn) {
   const fs::path dir = mesh_folder();
   write_nff_files(dir);
   std::ifstream in(dir / "f.nff");
@@ -576,7 +581,178 @@ TEST(SceneBudget, PipeNffKept) {
   const std::string piped = load(dir, "mesh file c.stl\nmesh file p.nff\n", kAlways, &stores);
   rt_test::wait_for(pid);
   CHECK_EQ(piped, expected);
-  CHECK_EQ(stores, 3);  // the STL, the pipe, the STL again
+  CHECK_EQ(stores, 4);  // the STL, the pipe, the STL again, the pipe's bytes kept
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// How load_piped reads a scene.
+struct Piping {
+  int stores = 0;                      // storing passes begun
+  std::vector<std::size_t> held;       // per mesh that stood in (MeshReading::on_stand_in)
+  std::vector<std::string> files;      // the files read, by name, as the progress names them
+  bool no_temporary_file = false;      // MeshReading::no_temporary_file
+};
+
+// The scene `scene_text`, whose lines name the file PIPE, loaded as load() does with PIPE a FIFO
+// "q_SOURCE" in `dir` fed the bytes of `source` once; in the result, "q_SOURCE" is written
+// "SOURCE", so that it compares with the scene of the regular file. A FIFO that the scene never
+// opened (refused before its line) is opened and closed, so that its feeder ends.
+std::string load_piped(const fs::path& dir, std::string scene_text, const std::string& source,
+                       std::uint64_t budget, Piping& piping) {
+  const std::string pipe = "q_" + source;
+  for (std::size_t at = scene_text.find("PIPE"); at != std::string::npos;
+       at = scene_text.find("PIPE")) {
+    scene_text.replace(at, 4, pipe);
+  }
+  std::ifstream in(dir / source, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path fifo = dir / pipe;
+  if (!rt_test::make_fifo(fifo.string())) return "no fifo";
+  const pid_t pid = rt_test::feed_fifo(fifo.string(), bytes);
+  rt::MeshReading reading;
+  reading.store_budget_bytes = budget;
+  reading.on_store = [&piping] { ++piping.stores; };
+  reading.on_stand_in = [&piping](std::size_t n) { piping.held.push_back(n); };
+  reading.no_temporary_file = piping.no_temporary_file;
+  const rt::ProgressFor progress = [&piping](const std::string& path) {
+    piping.files.push_back(fs::path(path).filename().string());
+    return rt::ReadProgress{};
+  };
+  std::vector<rt::ParseError> warnings;
+  ::alarm(30);  // a second open of the FIFO would wait for ever
+  const auto parsed =
+      rt::parse_scene(scene_text, (dir / "s.scene").string(), &warnings, progress, reading);
+  ::alarm(0);
+  const int unblock = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  if (unblock >= 0) ::close(unblock);
+  rt_test::wait_for(pid);
+  fs::remove(fifo);
+  std::string out;
+  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
+    out = "error " + e->to_string();
+  } else {
+    out = dump(std::get<rt::Scene>(parsed));
+    for (const rt::ParseError& w : warnings) out += "warning " + w.to_string() + "\n";
+  }
+  for (std::size_t at = out.find(pipe); at != std::string::npos; at = out.find(pipe))
+    out.replace(at, pipe.size(), source);
+  return out;
+}
+
+// The scene `scene_text` with PIPE the regular file `source`.
+std::string load_regular(const fs::path& dir, std::string scene_text, const std::string& source,
+                         std::uint64_t budget) {
+  for (std::size_t at = scene_text.find("PIPE"); at != std::string::npos;
+       at = scene_text.find("PIPE")) {
+    scene_text.replace(at, 4, source);
+  }
+  return load(dir, scene_text, budget);
+}
+
+// The mesh files fed through a FIFO: each format, and an OBJ whose name says nothing (as
+// /dev/fd/3 does), told by its first bytes.
+std::vector<std::string> piped_sources(const fs::path& dir) {
+  fs::copy_file(dir / "a.obj", dir / "plain", fs::copy_options::overwrite_existing);
+  return {"a.obj", "b.ply", "c.stl", "d.nff", "plain"};
+}
+
+}  // namespace
+
+// A mesh from a pipe past the budget stands in as a regular file's does, its bytes kept as they
+// are read, and is stored from them once the scene is accepted (read "FILE, again", the pipe
+// not opened again): the same scene, warnings and storing passes as its regular file's, at
+// every budget, first or second, in chunks of a few bytes with a temporary file too.
+TEST(SceneBudget, PipeMeshStandsInAndIsStoredFromItsBytes) {
+  const fs::path dir = mesh_folder();
+  const std::string scenes[] = {
+      "material shiny\nmesh file c.stl\nmesh file PIPE material shiny\n"
+      "sphere center 0 0 0 radius 1\n",
+      "material shiny\nmesh file PIPE translate 1 2 3\n"
+      "sphere center 0 0 0 radius 1 material shiny\n",
+      "group name g\nmesh file PIPE smooth on\nend\nmesh file b.ply\n",
+  };
+  for (const std::string& source : piped_sources(dir)) {
+    TEST_CONTEXT(source);
+    for (const std::string& scene : scenes) {
+      TEST_CONTEXT(scene);
+      const std::string full = load_regular(dir, scene, source, kNever);
+      CHECK(!full.starts_with("error "));
+      for (const std::uint64_t budget : kBudgets) {
+        TEST_CONTEXT("budget " << budget);
+        Piping piping;
+        CHECK_EQ(load_piped(dir, scene, source, budget, piping), full);
+      }
+      Piping piping;
+      CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
+      // Every mesh stood in, the pipe's too, and was stored once more.
+      std::size_t meshes = 0;
+      for (std::size_t at = scene.find("mesh file"); at != std::string::npos;
+           at = scene.find("mesh file", at + 1)) {
+        ++meshes;
+      }
+      CHECK_EQ(piping.held.size(), meshes);
+      CHECK_EQ(piping.stores, static_cast<int>(2 * meshes));
+      const auto again = std::find(piping.files.begin(), piping.files.end(),
+                                   "q_" + source + ", again");
+      CHECK(again != piping.files.end());
+      // Chunks of 3 bytes and 16 bytes of memory: the kept bytes, and every hold, in a file.
+      const rt::ReadTuning tuning(3, 16);
+      Piping tiny;
+      CHECK_EQ(load_piped(dir, scene, source, kAlways, tiny), full);
+      CHECK_EQ(tiny.held.size(), meshes);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A scene refused after a mesh from a pipe gives the full load's message at every budget,
+// the pipe's mesh standing in under budget 0 (none of it held when the line fails), and reads
+// nothing again.
+TEST(SceneBudget, RefusedAfterAPipeMesh) {
+  const fs::path dir = mesh_folder();
+  for (const std::string& source : piped_sources(dir)) {
+    TEST_CONTEXT(source);
+    for (const std::string& bad : kErrorLines) {
+      TEST_CONTEXT(bad);
+      for (const std::string& scene :
+           {"material shiny\nmesh file PIPE\n" + bad + "\n",
+            "mesh file c.stl\nmesh file PIPE scale 2\n" + bad + "\n"}) {
+        TEST_CONTEXT(scene);
+        const std::string full = load_regular(dir, scene, source, kNever);
+        for (const std::uint64_t budget : kBudgets) {
+          TEST_CONTEXT("budget " << budget);
+          Piping piping;
+          CHECK_EQ(load_piped(dir, scene, source, budget, piping), full);
+        }
+        Piping piping;
+        CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
+        if (!full.starts_with("error ")) continue;  // `material red` passes
+        CHECK(!piping.held.empty());
+        CHECK(std::none_of(piping.files.begin(), piping.files.end(),
+                           [](const std::string& f) { return f.ends_with(", again"); }));
+      }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Where the pipe's bytes cannot be kept (no temporary file: the first chunk past nothing in
+// memory), its mesh is kept whole, as it was before bytes were kept: the same scene, the pipe
+// read once.
+TEST(SceneBudget, PipeMeshKeptWithoutATemporaryFile) {
+  const fs::path dir = mesh_folder();
+  for (const std::string& source : piped_sources(dir)) {
+    TEST_CONTEXT(source);
+    const std::string scene = "mesh file c.stl\nmesh file PIPE\nsphere center 0 0 0 radius 1\n";
+    const std::string full = load_regular(dir, scene, source, kNever);
+    Piping piping;
+    piping.no_temporary_file = true;
+    CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
+    CHECK_EQ(piping.held.size(), std::size_t{1});  // the STL alone stood in
+    CHECK_EQ(piping.stores, 3);
+  }
   fs::remove_all(dir);
 }
 
