@@ -789,8 +789,9 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   // stand in as a regular file does: it gives them once.
   std::optional<StandInFold> fold;
   std::error_code ignored;
-  if (b.may_stand_in() && !std::filesystem::is_regular_file(path, ignored)) {
+  if (!std::filesystem::is_regular_file(path, ignored) && b.may_keep_pipe()) {
     limits.record = std::make_shared<SourceRecord>();
+    if (b.reading.on_record) b.reading.on_record();
   }
   const std::shared_ptr<SourceRecord> record = limits.record;
   if (b.may_stand_in()) {

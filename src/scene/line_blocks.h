@@ -58,6 +58,10 @@ class LineBlocks {
   // mark. nullopt while all goes well.
   const std::optional<ParseError>& error() const { return error_; }
 
+  // Whether the lines come from a pipe or a device, so that asking for the next one may wait
+  // for its writer (false for text in memory and for a regular file).
+  bool may_wait() const { return in_ && !in_->size(); }
+
  private:
   void fill();
   void stop_before(int line, ParseError error);

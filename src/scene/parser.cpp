@@ -107,6 +107,7 @@ std::variant<Scene, ParseError> parse_scene(LineBlocks& blocks, const std::strin
   // Whether the text goes on after the line being handled: the next line is peeked at (and
   // taken by the loop below), or the reading error met instead.
   b.statement_follows = [&lines] { return lines.peek() != nullptr || lines.error(); };
+  b.text_may_wait = blocks.may_wait();
   for (const TokenLine* line = lines.take(); line; line = lines.take()) {
     if (std::optional<ParseError> e = parse_line(b, *line)) return *e;
     lines.release();

@@ -235,6 +235,11 @@ bool SceneBuilder::close_group() {
   return true;
 }
 
+bool SceneBuilder::may_keep_pipe() const {
+  if (!may_stand_in()) return false;
+  return !first_mesh() || !open_groups_.empty() || text_may_wait || statement_follows();
+}
+
 bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes,
                                  const SourceRecord* record) const {
   if (!may_stand_in()) return false;

@@ -45,6 +45,8 @@ struct MeshReading {
   // Tests: as if the system could make no temporary file (ReadLimits::no_temporary_file), so
   // that a mesh from a pipe cannot have its bytes kept (SourceRecord) and is kept whole.
   bool no_temporary_file = false;
+  // Tests: told when a mesh from a pipe or a device is read with its bytes kept (SourceRecord).
+  std::function<void()> on_record = nullptr;
 };
 
 // A mesh line whose mesh was read, checked and let go while the scene was parsed, because
@@ -99,6 +101,9 @@ class SceneBuilder {
   // peeks at its next line; a reading error there counts as one). Unset, the first mesh is
   // always kept.
   std::function<bool()> statement_follows;
+  // Whether the text is read from a pipe or a device, so that peeking at its next line may
+  // wait for its writer (statement_follows).
+  bool text_may_wait = false;
 
   // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
   // far it would pass the store budget, and its file at `path` can be read again (a regular
@@ -111,6 +116,12 @@ class SceneBuilder {
                      const SourceRecord* record = nullptr) const;
   // Whether a mesh may stand in at all: not the first, unless statement_follows can tell.
   bool may_stand_in() const { return !first_mesh() || statement_follows; }
+  // Whether a mesh from a pipe or a device, about to be opened, should have its bytes kept
+  // (SourceRecord) so that it can stand in: must_stand_in could ever say yes for it. A first
+  // mesh asks the text now, so that a scene of one pipe mesh writes no temporary file; but not
+  // when the text itself comes from a pipe, whose writer may be waiting for this mesh's pipe
+  // to be read before it writes the next line: then the bytes are kept.
+  bool may_keep_pipe() const;
   // Counts a mesh kept, of `bytes`, against the budget.
   void keep(std::uint64_t bytes) {
     kept_bytes_ += bytes;

@@ -593,6 +593,7 @@ struct Piping {
   std::vector<std::size_t> held;       // per mesh that stood in (MeshReading::on_stand_in)
   std::vector<std::string> files;      // the files read, by name, as the progress names them
   bool no_temporary_file = false;      // MeshReading::no_temporary_file
+  int records = 0;                     // pipe meshes read with their bytes kept (on_record)
 };
 
 // The scene `scene_text`, whose lines name the file PIPE, loaded as load() does with PIPE a FIFO
@@ -616,6 +617,7 @@ std::string load_piped(const fs::path& dir, std::string scene_text, const std::s
   reading.on_store = [&piping] { ++piping.stores; };
   reading.on_stand_in = [&piping](std::size_t n) { piping.held.push_back(n); };
   reading.no_temporary_file = piping.no_temporary_file;
+  reading.on_record = [&piping] { ++piping.records; };
   const rt::ProgressFor progress = [&piping](const std::string& path) {
     piping.files.push_back(fs::path(path).filename().string());
     return rt::ReadProgress{};
@@ -752,6 +754,39 @@ TEST(SceneBudget, PipeMeshKeptWithoutATemporaryFile) {
     CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
     CHECK_EQ(piping.held.size(), std::size_t{1});  // the STL alone stood in
     CHECK_EQ(piping.stores, 3);
+  }
+  fs::remove_all(dir);
+}
+
+// A pipe's bytes are kept only when its mesh could stand in: a first mesh that the scene could
+// not be refused after (no statement follows, no group open) is read once with no temporary
+// file, as a regular file's is kept; one followed by a line, in a group, or after another mesh
+// has them kept. The scene is the regular file's every time.
+TEST(SceneBudget, PipeMeshKeptOnlyWhenItCouldStandIn) {
+  const fs::path dir = mesh_folder();
+  const struct {
+    std::string scene;
+    int records;
+  } cases[] = {
+      {"mesh file PIPE\n", 0},
+      {"material shiny\nmesh file PIPE scale 2\n", 0},
+      {"mesh file PIPE\nsphere center 0 0 0 radius 1\n", 1},
+      {"group name g\nmesh file PIPE\nend\n", 1},
+      {"mesh file c.stl\nmesh file PIPE\n", 1},
+  };
+  for (const std::string& source : piped_sources(dir)) {
+    TEST_CONTEXT(source);
+    for (const auto& c : cases) {
+      TEST_CONTEXT(c.scene);
+      const std::string full = load_regular(dir, c.scene, source, kNever);
+      CHECK(!full.starts_with("error "));
+      for (const std::uint64_t budget : {kNever, kAlways}) {
+        TEST_CONTEXT("budget " << budget);
+        Piping piping;
+        CHECK_EQ(load_piped(dir, c.scene, source, budget, piping), full);
+        CHECK_EQ(piping.records, c.records);
+      }
+    }
   }
   fs::remove_all(dir);
 }
