@@ -342,7 +342,10 @@ std::size_t SourceStream::read_source(char* out, std::size_t want) {
 }
 
 bool SourceStream::store(std::string_view bytes) {
-  const std::size_t memory = tee_storing_
+  // A storing pass holds its mesh beside the bytes; a pipe with a record has every byte in its
+  // file already, beside a mesh kept up to the budget: both spill sooner.
+  const bool record = limits_.record && !limits_.record->lost();
+  const std::size_t memory = tee_storing_ || record
                                  ? std::min(limits_.hold_memory_bytes, kStoringHoldMemoryBytes)
                                  : limits_.hold_memory_bytes;
   if (!spill_ && held_.size() + bytes.size() <= memory) {

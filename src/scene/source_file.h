@@ -180,6 +180,9 @@ class SourceStream {
                                                             const ReadLimits& limits = {},
                                                             const ReadProgress& progress = {});
 
+  // Tests: the bytes hold() and tee() keep in memory now (the rest spilled to a file).
+  std::size_t held_in_memory() const { return held_.size(); }
+
   // The file's size when it is a regular file; nullopt for a pipe or a device.
   std::optional<std::uint64_t> size() const { return size_; }
   const std::string& path() const { return path_; }

@@ -320,6 +320,23 @@ TEST(SourceFile, RecordKeepsEachByteOnce) {
                        "file: No space left on device"));
 }
 
+// A pipe with a record holds no more than kStoringHoldMemoryBytes in memory, whatever its
+// hold_memory_bytes: the record has every byte on disk already, and a mesh kept up to the
+// budget may be held beside it. Without a record the same pipe is held in memory.
+TEST(SourceFile, RecordedPipeHoldsLittleInMemory) {
+  std::string bytes;
+  while (bytes.size() <= rt::kStoringHoldMemoryBytes) bytes += "v 1 2 3\n";
+  const auto held = [](rt::SourceStream& in) {
+    if (!in.hold()) return std::string("no hold");
+    return std::to_string(in.held_in_memory());
+  };
+  rt::ReadLimits limits;
+  CHECK_EQ(through_fifo(bytes, limits, held), std::to_string(bytes.size()));
+  limits.record = std::make_shared<rt::SourceRecord>();
+  CHECK_EQ(through_fifo(bytes, limits, held), "0");
+  CHECK_EQ(limits.record->size(), std::uint64_t{bytes.size()});
+}
+
 // A teed pass is read under the caps in force: a line too long stops it there.
 TEST(SourceFile, TeeStopsAtTheCaps) {
   rt::ReadLimits lines{100, 5};
