@@ -3,6 +3,7 @@ add_library(rayterm_scene STATIC
   scene.cpp
   scene_builder.cpp
   source_file.cpp
+  held_positions.cpp
   line_blocks.cpp
   token_lines.cpp
   statement.cpp

@@ -379,19 +379,28 @@ struct StandInCounts {
 
 // One triangle into the counts, its corners as welding leaves them when `welded` (-0.0 made
 // 0.0; weld_vertices keeps the first of equal positions, all of them the same then).
-void fold_triangle(StandInCounts& c, const MeshData& mesh, const MeshTriangle& t, bool welded) {
-  const auto corner = [&](int k) {
-    const Point3& p = mesh.positions[t.v[k]];
-    return welded ? p + Vec3{0.0, 0.0, 0.0} : p;
-  };
+void fold_corners(StandInCounts& c, const std::array<Point3, 3>& p, std::uint32_t material,
+                  bool welded) {
+  const auto corner = [&](int k) { return welded ? p[k] + Vec3{0.0, 0.0, 0.0} : p[k]; };
   if (const std::optional<Aabb> box = hittable_box(corner(0), corner(1), corner(2))) {
     c.bounds.expand(*box);
   } else {
     ++c.degenerate;
   }
   ++c.triangles;
-  if (t.material >= c.names_used.size()) c.names_used.resize(std::size_t{t.material} + 1);
-  c.names_used[t.material] = true;
+  if (material >= c.names_used.size()) c.names_used.resize(std::size_t{material} + 1);
+  c.names_used[material] = true;
+}
+
+void fold_triangle(StandInCounts& c, const MeshData& mesh, const MeshTriangle& t, bool welded) {
+  const std::vector<Point3>& p = mesh.positions;
+  fold_corners(c, {p[t.v[0]], p[t.v[1]], p[t.v[2]]}, t.material, welded);
+}
+
+// The same, its corners from the positions a stand-in holds outside its mesh.
+void fold_triangle(StandInCounts& c, const HeldPositions& p, const MeshTriangle& t,
+                   bool welded) {
+  fold_corners(c, {p[t.v[0]], p[t.v[1]], p[t.v[2]]}, t.material, welded);
 }
 
 // Welds positions[from, end) in place as far as counting them goes: each made +0.0 where it
@@ -430,8 +439,10 @@ StandInCounts counts_of(const MeshData& data) {
 // asked as the mesh gets its first triangle and each time their count doubles, when every
 // corner is read), then folds those and each that follows into StandInCounts, in the order
 // read, and lets them go with the normals and colours; an STL's positions, three a triangle,
-// go too (not for `smooth on`, whose welding counts the distinct ones). A storing pass that
-// begins again (a PLY that gave up) starts it again (restart, told by ReadLimits::on_store).
+// go too (not for `smooth on`, whose welding counts the distinct ones). A reader that keeps
+// only the positions its faces name keeps them in held() (ReadLimits::held_positions), so
+// that past a few million they wait in a temporary file. A storing pass that begins again (a
+// PLY that gave up) starts it again (restart, told by ReadLimits::on_store).
 class StandInFold {
  public:
   StandInFold(const SceneBuilder& b, std::string path, MeshShading shading,
@@ -447,7 +458,9 @@ class StandInFold {
     dropped_ = 0;
     distinct_ = 0;
     nans_ = 0;
+    held_ = HeldPositions();
   }
+  HeldPositions& held() { return held_; }
   void take(MeshData& mesh, const MeshTriangle& t);
   // ReadLimits::stands_in: whether a mesh that takes at least `bytes` must stand in, asked
   // before its positions are read; so, it folds from its first triangle. A smooth mesh counts
@@ -472,9 +485,13 @@ class StandInFold {
     return welded() ? Mesh::predicted_bytes_at_least(mesh.triangles.size())
                     : Mesh::predicted_bytes(mesh, shading_);
   }
-  static bool corners_read(const MeshData& mesh, const MeshTriangle& t) {
-    return t.v[0] < mesh.positions.size() && t.v[1] < mesh.positions.size() &&
-           t.v[2] < mesh.positions.size();
+  bool corners_read(const MeshData& mesh, const MeshTriangle& t) const {
+    const std::size_t n = held_.active() ? held_.size() : mesh.positions.size();
+    return t.v[0] < n && t.v[1] < n && t.v[2] < n;
+  }
+  void fold_one(const MeshData& mesh, const MeshTriangle& t) {
+    if (held_.active()) return fold_triangle(counts_, held_, t, welded());
+    fold_triangle(counts_, mesh, t, welded());
   }
   void start_folding(MeshData& mesh, const MeshTriangle& t);
   void fold(MeshData& mesh, const MeshTriangle& t);
@@ -490,6 +507,7 @@ class StandInFold {
   std::size_t dropped_ = 0;   // positions let go with their triangle
   std::size_t distinct_ = 0;  // a smooth STL's positions[0, distinct_): welded (weld_count)
   std::size_t nans_ = 0;      // positions with a NaN that weld_count moved out
+  HeldPositions held_;        // the positions kept, when the reader keeps them here
 };
 
 void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
@@ -507,8 +525,8 @@ void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
 void StandInFold::start_folding(MeshData& mesh, const MeshTriangle& t) {
   folding_ = true;
   counts_.held = mesh.triangles.size();
-  for (const MeshTriangle& u : mesh.triangles) fold_triangle(counts_, mesh, u, welded());
-  fold_triangle(counts_, mesh, t, welded());
+  for (const MeshTriangle& u : mesh.triangles) fold_one(mesh, u);
+  fold_one(mesh, t);
   std::vector<MeshTriangle>().swap(mesh.triangles);
   std::vector<Vec3>().swap(mesh.normals);
   std::vector<Color>().swap(mesh.colors);
@@ -523,7 +541,7 @@ void StandInFold::fold(MeshData& mesh, const MeshTriangle& t) {
     mesh.triangles.push_back(t);
     return;
   }
-  fold_triangle(counts_, mesh, t, welded());
+  fold_one(mesh, t);
   if (own_positions_ && mesh.triangles.empty()) {
     dropped_ += mesh.positions.size();
     mesh.positions.clear();
@@ -543,13 +561,13 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
   for (const MeshTriangle& t : mesh.triangles) {
     // A file read without error has every index in range (the readers check them).
     assert(corners_read(mesh, t));
-    fold_triangle(counts_, mesh, t, welded());
+    fold_one(mesh, t);
   }
   counts_.held = std::max(counts_.held, mesh.triangles.size());
   std::vector<MeshTriangle>().swap(mesh.triangles);
   // Only the count of the welded positions is wanted: weld_count gives it in place.
   if (welded()) nans_ += weld_count(mesh.positions, distinct_);
-  counts_.vertices = dropped_ + nans_ + mesh.positions.size();
+  counts_.vertices = dropped_ + nans_ + mesh.positions.size() + held_.size();
   return std::move(counts_);
 }
 
@@ -803,6 +821,7 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     };
     limits.stands_in = [&f](std::uint64_t bytes) { return f.stands_in(bytes); };
     limits.positions_left_out = [&f](std::size_t count) { f.positions_left_out(count); };
+    limits.held_positions = &f.held();
   }
   bool read_failed = false;
   auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,
@@ -817,6 +836,11 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   }
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
+  // A stand-in's positions in a temporary file the system could not read back.
+  if (fold && fold->held().error()) {
+    return s.error(file, "cannot read back the positions of " + what +
+                             " from a temporary file: " + *fold->held().error());
+  }
   return add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded));
 }
 

@@ -212,10 +212,16 @@ class ObjParser {
   ObjModel take() { return std::move(model_); }
   // A storing pass of a mesh that stands in (ReadLimits::stands_in): it keeps only the
   // positions that faces name (ObjCounter::face_vertices), the k-th of them at k, and no
-  // normals or colours; its triangles index the kept positions.
-  void keep_face_positions() { compact_ = true; }
+  // normals or colours; its triangles index the kept positions. They are kept in `held` when
+  // given (the stand-in's HeldPositions, SourceStream::held_positions), else in the mesh.
+  void keep_face_positions(HeldPositions* held) {
+    compact_ = true;
+    held_ = held;
+  }
   // The positions read and not kept.
-  std::size_t positions_left_out() const { return positions_ - model_.mesh.positions.size(); }
+  std::size_t positions_left_out() const {
+    return positions_ - (held_ ? held_->size() : model_.mesh.positions.size());
+  }
 
  private:
   ParseError error_at(const Token& at, std::string message) const {
@@ -266,6 +272,7 @@ class ObjParser {
   std::vector<std::size_t> marked_before_;  // per word of marked_, the bits set before it
   std::vector<Point3> marked_positions_;
   bool compact_ = false;  // keep_face_positions: a storing pass keeps the marked positions only
+  HeldPositions* held_ = nullptr;  // where they are kept, when not in the mesh
   const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
@@ -293,8 +300,10 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
   if (!store_) mark(counted.big_face_vertices);
   if (compact_) {
     mark(counted.face_vertices);
-    model_.mesh.positions.reserve(marked_before_.empty() ? 0 : marked_before_.back() +
-                                      static_cast<std::size_t>(std::popcount(marked_.back())));
+    if (!held_) {
+      model_.mesh.positions.reserve(marked_before_.empty() ? 0 : marked_before_.back() +
+                                        static_cast<std::size_t>(std::popcount(marked_.back())));
+    }
     model_.mesh.triangles.reserve(counted.triangles);
   } else if (store_) {
     model_.mesh.positions.reserve(room(counted.positions));
@@ -414,7 +423,13 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
   }
   const std::size_t n = words.size() - 1;
   if (compact_) {
-    if (is_marked(positions_)) model_.mesh.positions.push_back(p);
+    if (is_marked(positions_)) {
+      if (held_) {
+        held_->push_back(p);
+      } else {
+        model_.mesh.positions.push_back(p);
+      }
+    }
   } else if (store_ && (n == 6 || n == 7)) {
     const std::size_t r = n - 6;  // where r is in `extra`: after the w, if there is one
     vertex_color({std::max(0.0, extra[r]), std::max(0.0, extra[r + 1]),
@@ -557,6 +572,10 @@ ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) const
   }
   for (const Corner& c : corners) {
     if (!is_marked(c.v)) return {false, std::nullopt};
+  }
+  if (held_) {
+    const auto position = [this](std::uint32_t v) { return (*held_)[rank(v)]; };
+    return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
   }
   const std::vector<Point3>& kept = compact_ ? model_.mesh.positions : marked_positions_;
   const auto position = [this, &kept](std::uint32_t v) -> const Point3& { return kept[rank(v)]; };
@@ -735,7 +754,7 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   // A mesh that stands in, known from its counts, never holds the positions no face names.
   const bool stands_in = !counter.over_cap && in.may_stand_in() && in.triangle_sink() &&
                          in.stands_in(least_stored_bytes(counter));
-  if (stands_in) parser.keep_face_positions();
+  if (stands_in) parser.keep_face_positions(in.held_positions());
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));
   if (blocks.error()) return *blocks.error();

@@ -63,10 +63,12 @@ thread_local const ReadTuning* current_tuning = nullptr;
 }  // namespace
 
 ReadTuning::ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes,
-                       std::optional<std::uint64_t> store_budget_bytes)
+                       std::optional<std::uint64_t> store_budget_bytes,
+                       std::optional<PositionSpill> position_spill)
     : chunk_bytes_(chunk_bytes),
       hold_memory_bytes_(hold_memory_bytes),
       store_budget_bytes_(store_budget_bytes),
+      position_spill_(position_spill),
       outer_(current_tuning) {
   current_tuning = this;
 }
@@ -79,6 +81,7 @@ void ReadTuning::apply(ReadLimits& limits) const {
   limits.chunk_bytes = chunk_bytes_;
   limits.hold_memory_bytes = hold_memory_bytes_;
   if (store_budget_bytes_) limits.store_budget_bytes = *store_budget_bytes_;
+  if (position_spill_) limits.position_spill = *position_spill_;
 }
 
 std::string byte_size_text(std::uint64_t bytes) {

@@ -15,6 +15,7 @@
 #include <utility>
 #include <variant>
 
+#include "scene/held_positions.h"
 #include "scene/source_location.h"
 
 namespace rt {
@@ -107,18 +108,25 @@ struct ReadLimits {
   // When set, a pipe or a device keeps every byte read from it there (SourceRecord); ignored
   // for a regular file, which can be read again.
   std::shared_ptr<SourceRecord> record = nullptr;
+  // Where a mesh that stands in keeps the positions it keeps, when set (a reader that can
+  // keep them there asks SourceStream::held_positions), and how: past spill.memory_positions
+  // in a temporary file, unless no_temporary_file.
+  HeldPositions* held_positions = nullptr;
+  PositionSpill position_spill = {};
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
 // `chunk_bytes` and holds at most `hold_memory_bytes` of a pipe in memory, whatever its opener
 // asked, so that a test of a whole load (a scene, its mesh files, an OBJ's .mtl) tries chunk
 // borders and the temporary file of every file it reads; with `store_budget_bytes`, every
-// stream has that store budget too (0: every mesh validated first). rayterm itself never
-// makes one.
+// stream has that store budget too (0: every mesh validated first), and with `position_spill`,
+// a mesh that stands in holds its positions so (small: to reach the temporary file). rayterm
+// itself never makes one.
 class ReadTuning {
  public:
   ReadTuning(std::size_t chunk_bytes, std::size_t hold_memory_bytes,
-             std::optional<std::uint64_t> store_budget_bytes = std::nullopt);
+             std::optional<std::uint64_t> store_budget_bytes = std::nullopt,
+             std::optional<PositionSpill> position_spill = std::nullopt);
   ~ReadTuning();
   ReadTuning(const ReadTuning&) = delete;
   ReadTuning& operator=(const ReadTuning&) = delete;
@@ -130,6 +138,7 @@ class ReadTuning {
   std::size_t chunk_bytes_;
   std::size_t hold_memory_bytes_;
   std::optional<std::uint64_t> store_budget_bytes_;
+  std::optional<PositionSpill> position_spill_;
   const ReadTuning* outer_;
 };
 
@@ -214,6 +223,14 @@ class SourceStream {
   // ReadLimits::positions_left_out, when set.
   void positions_left_out(std::size_t count) const {
     if (limits_.positions_left_out) limits_.positions_left_out(count);
+  }
+  // ReadLimits::held_positions made empty, held as this stream's limits say; null when there
+  // is none (the reader keeps the positions in its mesh).
+  HeldPositions* held_positions() const {
+    if (limits_.held_positions) {
+      limits_.held_positions->reset(limits_.position_spill, !limits_.no_temporary_file);
+    }
+    return limits_.held_positions;
   }
   // Whether a reader may ask stands_in: there is a hook to ask.
   bool may_stand_in() const { return static_cast<bool>(limits_.stands_in); }

@@ -1,9 +1,14 @@
 // Tests of a mesh that stands in keeping only the positions its faces name (ReadLimits::
 // stands_in, obj_loader.cpp): the scene it gives, accepted or refused, is the one a full load
-// gives, and the positions no face names are never held.
+// gives, and the positions no face names are never held; those it keeps past a threshold wait
+// in a temporary file (HeldPositions), read back the same to the bit.
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -11,6 +16,7 @@
 
 #include "geometry/mesh.h"
 #include "harness/test.h"
+#include "scene/held_positions.h"
 #include "scene/obj_loader.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
@@ -137,4 +143,125 @@ TEST(StandInPositions, UnnamedPositionsAreNotHeld) {
   CHECK_EQ(expected.size(), std::size_t{15});
   REQUIRE(corners.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) CHECK(corners[i] == expected[i]);
+}
+
+namespace {
+
+// Positions whose bits a round trip through a file could lose if it went by value: -0.0, a
+// NaN with a payload, a subnormal, the largest coordinates, and plain ones.
+rt::Point3 tricky_position(std::size_t i) {
+  double nan_payload = 0.0;
+  const std::uint64_t bits = 0x7ff8000000000000u | i;
+  std::memcpy(&nan_payload, &bits, sizeof bits);
+  switch (i % 5) {
+    case 0: return {-0.0, static_cast<double>(i), 0.5};
+    case 1: return {nan_payload, -1e30, 4.9e-324};
+    case 2: return {1e30, -static_cast<double>(i), -0.0};
+    case 3: return {0.1 * static_cast<double>(i), 2.2250738585072014e-308, 7.0};
+    default: return {static_cast<double>(i), 1.0 / 3.0, -2.5};
+  }
+}
+
+bool same_bits(const rt::Point3& a, const rt::Point3& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Every held position equals what was pushed, to the bit, read in the order of `order`.
+void check_held(const rt::HeldPositions& held, const std::vector<std::size_t>& order) {
+  for (const std::size_t i : order) {
+    TEST_CONTEXT("position " << i);
+    CHECK(same_bits(held[i], tricky_position(i)));
+  }
+  CHECK(!held.error());
+}
+
+}  // namespace
+
+// Past the memory threshold the positions go to the temporary file a page at a time and come
+// back the same, read forwards, backwards or in a shuffled order through a cache of two pages
+// (each page read again after it was evicted); pushing goes on after reading.
+TEST(HeldPositions, SameBitsFromMemoryFileAndTail) {
+  std::size_t filed = 0;
+  rt::HeldPositions held;
+  CHECK(!held.active());
+  held.reset(rt::PositionSpill{3, 4, 2, &filed}, true);
+  CHECK(held.active());
+  for (std::size_t i = 0; i < 102; ++i) held.push_back(tricky_position(i));
+  CHECK_EQ(held.size(), std::size_t{102});
+  CHECK_EQ(held.in_file(), std::size_t{96});  // 3 in memory, 24 pages of 4, 3 in the tail
+  CHECK_EQ(filed, std::size_t{96});
+  std::vector<std::size_t> order(held.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  check_held(held, order);
+  check_held(held, {order.rbegin(), order.rend()});
+  std::mt19937 shuffle(15);
+  std::shuffle(order.begin(), order.end(), shuffle);
+  check_held(held, order);
+  for (std::size_t i = 102; i < 150; ++i) held.push_back(tricky_position(i));
+  CHECK_EQ(held.in_file(), std::size_t{144});
+  order.resize(150);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = 149 - i;
+  check_held(held, order);
+  // Reset, it is empty and held anew.
+  held.reset(rt::PositionSpill{0, 1, 1, nullptr}, true);
+  CHECK_EQ(held.size(), std::size_t{0});
+  held.push_back(tricky_position(4));
+  CHECK_EQ(held.in_file(), std::size_t{1});
+  CHECK(same_bits(held[0], tricky_position(4)));
+}
+
+// Where no temporary file may be made (ReadLimits::no_temporary_file), all stay in memory.
+TEST(HeldPositions, NoTemporaryFileHoldsAllInMemory) {
+  std::size_t filed = 0;
+  rt::HeldPositions held;
+  held.reset(rt::PositionSpill{2, 2, 1, &filed}, false);
+  for (std::size_t i = 0; i < 40; ++i) held.push_back(tricky_position(i));
+  CHECK_EQ(held.in_file(), std::size_t{0});
+  CHECK_EQ(filed, std::size_t{0});
+  std::vector<std::size_t> order(40);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = 39 - i;
+  check_held(held, order);
+}
+
+// A mesh standing in whose kept positions pass a (tiny) threshold folds them from the
+// temporary file: the scene, its warnings and its first error are the full load's at every
+// budget, and the file did hold positions.
+TEST(StandInPositions, PositionsPastTheThresholdFoldedFromAFile) {
+  const fs::path dir = folder();
+  std::ofstream(dir / "first.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "sparse.obj") << sparse_obj(300);
+  std::string dense;  // every position named, faces of 3 to 6 corners, one concave
+  for (int k = 0; k < 200; ++k) {
+    dense += "v " + std::to_string(k % 10) + " " + std::to_string(k / 10) + " " +
+             std::to_string(k % 3) + "\n";
+  }
+  for (int k = 1; k + 2 <= 200; k += 3) {
+    dense += "f " + std::to_string(k) + " " + std::to_string(k + 1) + " " +
+             std::to_string(k + 2) + "\n";
+  }
+  dense += "v 0 0 9\nv 4 0 9\nv 4 4 9\nv 2 1 9\nv 0 4 9\nf -5 -4 -3 -2 -1\nf 1 50 100 150 200 7\n";
+  std::ofstream(dir / "dense.obj") << dense;
+  std::ofstream(dir / "bad.obj") << dense << "f 1 2 999\n";
+  const std::string head = "material other color 1 0 0\nmesh file first.obj\n";
+  const std::string scenes[] = {
+      head + "mesh file sparse.obj\nmesh file dense.obj smooth off\n",
+      head + "mesh file dense.obj\nbogus\n",
+      head + "mesh file dense.obj scale 4e29\n",
+      head + "mesh file bad.obj\n",
+      "mesh file dense.obj\nsphere center 0 0 0 radius 1 material nowhere\n",
+  };
+  for (const std::string& scene : scenes) {
+    TEST_CONTEXT(scene);
+    const std::string full = load(dir, scene, UINT64_MAX);
+    const std::uint64_t budgets[] = {0, 3000, rt::kStoreBudgetBytes};
+    for (const std::uint64_t budget : budgets) {
+      TEST_CONTEXT("budget " << budget);
+      std::size_t filed = 0;
+      const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
+                                  rt::PositionSpill{5, 3, 2, &filed});
+      CHECK_EQ(load(dir, scene, budget), full);
+      // bad.obj is refused by its validating pass: nothing is stored, nothing filed.
+      if (budget == 0) CHECK_EQ(filed > 0, scene.find("bad.obj") == std::string::npos);
+    }
+  }
 }
