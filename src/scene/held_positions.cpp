@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstring>
 #include <system_error>
 #include <type_traits>
@@ -20,19 +21,26 @@ std::string reason(int error) {
 }
 }  // namespace
 
-void HeldPositions::reset(const PositionSpill& spill, bool may_spill) {
+void HeldPositions::reset(const PositionSpill& spill, bool may_spill, std::uint64_t room_bytes) {
   *this = HeldPositions();
   active_ = true;
   spill_ = spill;
   spill_.page_positions = std::max<std::size_t>(spill_.page_positions, 1);
   spill_.cached_pages = std::max<std::size_t>(spill_.cached_pages, 1);
   may_spill_ = may_spill;
+  // The room in positions, rounded down; it fits a size_t once below SIZE_MAX.
+  const std::uint64_t room = std::min<std::uint64_t>(room_bytes / sizeof(Point3), SIZE_MAX);
+  memory_positions_ = std::max(spill_.memory_positions, static_cast<std::size_t>(room));
+}
+
+void HeldPositions::reserve(std::size_t count) {
+  head_.reserve(may_spill_ ? std::min(count, memory_positions_) : count);
 }
 
 void HeldPositions::push_back(const Point3& p) {
   ++size_;
   if (!file_) {
-    if (!may_spill_ || head_.size() < spill_.memory_positions) {
+    if (!may_spill_ || head_.size() < memory_positions_) {
       head_.push_back(p);
       return;
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -16,11 +17,12 @@
 
 namespace rt {
 
-// How HeldPositions holds them: the first `memory_positions` in memory, the rest in the
-// temporary file in pages of `page_positions`, read back into a direct-mapped cache of
-// `cached_pages` pages. Tests make them small (ReadTuning), to reach the file with small meshes.
+// How HeldPositions holds them: the first ones in memory, at least `memory_positions` and as
+// many more as the `room` reset() is given, the rest in the temporary file in pages of
+// `page_positions`, read back into a direct-mapped cache of `cached_pages` pages. Tests make
+// them small (ReadTuning), to reach the file with small meshes.
 struct PositionSpill {
-  std::size_t memory_positions = std::size_t{1} << 20;  // 24 MiB
+  std::size_t memory_positions = std::size_t{1} << 20;  // 24 MiB at least
   std::size_t page_positions = 256;                       // 6 KiB a page
   std::size_t cached_pages = 512;                         // 3 MiB of pages
   std::size_t* filed = nullptr;  // tests: told how many positions the file holds, as it grows
@@ -28,10 +30,16 @@ struct PositionSpill {
 
 class HeldPositions {
  public:
-  // Empty, and held by `spill`; with `may_spill` false (no temporary file may be made), all in
-  // memory, as a std::vector would hold them. Also when the system makes no temporary file, or
-  // a write to it fails: from then on the positions stay in memory.
-  void reset(const PositionSpill& spill, bool may_spill);
+  // Empty, and held by `spill`, with `room_bytes` more that the positions may take in memory
+  // (what the scene's store budget has left); with `may_spill` false (no temporary file may be
+  // made), all in memory, as a std::vector would hold them. Also when the system makes no
+  // temporary file, or a write to it fails: from then on the positions stay in memory.
+  void reset(const PositionSpill& spill, bool may_spill, std::uint64_t room_bytes = 0);
+  // How many positions stay in memory before the file is used.
+  std::size_t memory_positions() const { return memory_positions_; }
+  // Room for the first `count` positions that stay in memory, so that growing never holds a
+  // block of positions and its copy at once.
+  void reserve(std::size_t count);
   // Whether reset() was called: a reader keeps its positions here.
   bool active() const { return active_; }
   void push_back(const Point3& p);
@@ -53,6 +61,7 @@ class HeldPositions {
   PositionSpill spill_;
   bool active_ = false;
   bool may_spill_ = false;
+  std::size_t memory_positions_ = 0;  // [0, memory_positions_) in head_
   std::size_t size_ = 0;
   // [0, head_.size()) in memory; then pages_ pages in file_; then tail_, the page being filled
   // (or, once the file failed, every position after the pages).

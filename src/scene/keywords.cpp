@@ -441,8 +441,9 @@ StandInCounts counts_of(const MeshData& data) {
 // read, and lets them go with the normals and colours; an STL's positions, three a triangle,
 // go too (not for `smooth on`, whose welding counts the distinct ones). A reader that keeps
 // only the positions its faces name keeps them in held() (ReadLimits::held_positions), so
-// that past a few million they wait in a temporary file. A storing pass that begins again (a
-// PLY that gave up) starts it again (restart, told by ReadLimits::on_store).
+// that those past what the store budget has left wait in a temporary file. A storing pass
+// that begins again (a PLY that gave up) starts it again (restart, told by
+// ReadLimits::on_store).
 class StandInFold {
  public:
   StandInFold(const SceneBuilder& b, std::string path, MeshShading shading,
@@ -822,6 +823,9 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     limits.stands_in = [&f](std::uint64_t bytes) { return f.stands_in(bytes); };
     limits.positions_left_out = [&f](std::size_t count) { f.positions_left_out(count); };
     limits.held_positions = &f.held();
+    // Its positions stay in memory as far as the budget goes: a refused scene's meshes and
+    // they stay near it, and a mesh that fits never waits on the file.
+    limits.held_room_bytes = b.store_budget_left();
   }
   bool read_failed = false;
   auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,

@@ -300,9 +300,12 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
   if (!store_) mark(counted.big_face_vertices);
   if (compact_) {
     mark(counted.face_vertices);
-    if (!held_) {
-      model_.mesh.positions.reserve(marked_before_.empty() ? 0 : marked_before_.back() +
-                                        static_cast<std::size_t>(std::popcount(marked_.back())));
+    const std::size_t named = marked_before_.empty() ? 0 : marked_before_.back() +
+                              static_cast<std::size_t>(std::popcount(marked_.back()));
+    if (held_) {
+      held_->reserve(named);
+    } else {
+      model_.mesh.positions.reserve(named);
     }
     model_.mesh.triangles.reserve(counted.triangles);
   } else if (store_) {

@@ -122,6 +122,11 @@ class SceneBuilder {
   // when the text itself comes from a pipe, whose writer may be waiting for this mesh's pipe
   // to be read before it writes the next line: then the bytes are kept.
   bool may_keep_pipe() const;
+  // What the store budget has left beside the meshes kept so far (0 once they pass it).
+  std::uint64_t store_budget_left() const {
+    const std::uint64_t budget = reading.store_budget_bytes;
+    return kept_bytes_ < budget ? budget - kept_bytes_ : 0;
+  }
   // Counts a mesh kept, of `bytes`, against the budget.
   void keep(std::uint64_t bytes) {
     kept_bytes_ += bytes;

@@ -109,10 +109,13 @@ struct ReadLimits {
   // for a regular file, which can be read again.
   std::shared_ptr<SourceRecord> record = nullptr;
   // Where a mesh that stands in keeps the positions it keeps, when set (a reader that can
-  // keep them there asks SourceStream::held_positions), and how: past spill.memory_positions
-  // in a temporary file, unless no_temporary_file.
+  // keep them there asks SourceStream::held_positions), and how: in memory as far as
+  // `held_room_bytes` (what the scene's store budget has left) goes, but at least
+  // position_spill.memory_positions of them, the rest in a temporary file, unless
+  // no_temporary_file.
   HeldPositions* held_positions = nullptr;
   PositionSpill position_spill = {};
+  std::uint64_t held_room_bytes = 0;
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
@@ -228,7 +231,8 @@ class SourceStream {
   // is none (the reader keeps the positions in its mesh).
   HeldPositions* held_positions() const {
     if (limits_.held_positions) {
-      limits_.held_positions->reset(limits_.position_spill, !limits_.no_temporary_file);
+      limits_.held_positions->reset(limits_.position_spill, !limits_.no_temporary_file,
+                                    limits_.held_room_bytes);
     }
     return limits_.held_positions;
   }

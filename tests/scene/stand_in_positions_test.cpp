@@ -223,14 +223,9 @@ TEST(HeldPositions, NoTemporaryFileHoldsAllInMemory) {
   check_held(held, order);
 }
 
-// A mesh standing in whose kept positions pass a (tiny) threshold folds them from the
-// temporary file: the scene, its warnings and its first error are the full load's at every
-// budget, and the file did hold positions.
-TEST(StandInPositions, PositionsPastTheThresholdFoldedFromAFile) {
-  const fs::path dir = folder();
-  std::ofstream(dir / "first.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  std::ofstream(dir / "sparse.obj") << sparse_obj(300);
-  std::string dense;  // every position named, faces of 3 to 6 corners, one concave
+// An OBJ of 205 positions, all but the 199th named, by faces of 3 to 6 corners, one concave.
+std::string dense_obj() {
+  std::string dense;
   for (int k = 0; k < 200; ++k) {
     dense += "v " + std::to_string(k % 10) + " " + std::to_string(k / 10) + " " +
              std::to_string(k % 3) + "\n";
@@ -240,6 +235,17 @@ TEST(StandInPositions, PositionsPastTheThresholdFoldedFromAFile) {
              std::to_string(k + 2) + "\n";
   }
   dense += "v 0 0 9\nv 4 0 9\nv 4 4 9\nv 2 1 9\nv 0 4 9\nf -5 -4 -3 -2 -1\nf 1 50 100 150 200 7\n";
+  return dense;
+}
+
+// A mesh standing in whose kept positions pass a (tiny) threshold folds them from the
+// temporary file: the scene, its warnings and its first error are the full load's at every
+// budget, and the file did hold positions.
+TEST(StandInPositions, PositionsPastTheThresholdFoldedFromAFile) {
+  const fs::path dir = folder();
+  std::ofstream(dir / "first.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "sparse.obj") << sparse_obj(300);
+  const std::string dense = dense_obj();
   std::ofstream(dir / "dense.obj") << dense;
   std::ofstream(dir / "bad.obj") << dense << "f 1 2 999\n";
   const std::string head = "material other color 1 0 0\nmesh file first.obj\n";
@@ -264,4 +270,37 @@ TEST(StandInPositions, PositionsPastTheThresholdFoldedFromAFile) {
       if (budget == 0) CHECK_EQ(filed > 0, scene.find("bad.obj") == std::string::npos);
     }
   }
+}
+
+// The positions a mesh standing in keeps in memory are as many as the store budget has left
+// beside the meshes kept before it (24 bytes each), but never fewer than the least; only the
+// rest go to the file, in whole pages. A mesh kept before leaves less room.
+TEST(StandInPositions, MemoryFollowsTheBudgetLeft) {
+  const fs::path dir = folder();
+  std::ofstream(dir / "first.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "dense.obj") << dense_obj();
+  const auto filed_at = [&dir](const std::string& scene, std::uint64_t budget) {
+    std::size_t filed = 0;
+    const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
+                                rt::PositionSpill{5, 3, 2, &filed});
+    CHECK_EQ(load(dir, scene, budget), load(dir, scene, UINT64_MAX));
+    return filed;
+  };
+  const std::string alone = "mesh file dense.obj\nbogus\n";
+  const struct {
+    std::uint64_t budget;
+    std::size_t filed;
+  } cases[] = {
+      {0, 198},                       // 5 of the 204 in memory (the least), 199 after: 66 pages
+      {2400, 102},                    // 100 in memory, 104 after: 34 pages and 2 in the tail
+      {2400 + 23, 102},               // not a whole position more
+      {4800, 3},                      // 200 in memory, 4 after: 1 page and 1 in the tail
+      {204 * sizeof(rt::Point3), 0},  // all in memory
+  };
+  for (const auto& c : cases) {
+    TEST_CONTEXT("budget " << c.budget);
+    CHECK_EQ(filed_at(alone, c.budget), c.filed);
+  }
+  const std::string after_first = "mesh file first.obj\nmesh file dense.obj\nbogus\n";
+  CHECK(filed_at(after_first, 4800) > filed_at(alone, 4800));
 }
