@@ -50,6 +50,9 @@ void HeldPositions::push_back(const Point3& p) {
       head_.push_back(p);
       return;
     }
+    // Unbuffered: a page is one write and a miss one read of it, never a refill of stdio's
+    // buffer that a random read (a seek) throws away.
+    std::setvbuf(file_.get(), nullptr, _IONBF, 0);
     writing_ = true;
     tail_.reserve(spill_.page_positions);
   }
