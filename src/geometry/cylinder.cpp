@@ -13,7 +13,13 @@
 // it gets the sphere's cure (sphere.cpp). Far from the axis γ cancels; moving the origin to
 // the ray's closest approach to the axis, t_c = -(M(O-B)·MV)/α, l = M(O-B) + t_c MV, gives
 //     α s² + 2 (l·MV) s + (l·l - R²) = 0,   t = t_c + s,
-// whose Δ = 4α (R² - l·l) keeps its digits.
+// whose Δ = 4α (R² - l·l) keeps its digits. The roots are the sphere's (sphere_root.h), with
+// f = M(O-B), V = MV, a = α, r = R: Δ' = α R² - |M(O-B) × MV|² (Lagrange) needs no t_c, so
+// the square root runs beside the division; each root is refined once about its own point,
+// by a Newton step whose divisor is formed beside it, kept only where the bound proved in
+// sphere_root.h (a few multiplies and compares) puts it within 2^-4 ε |t| of the exact root
+// about that point, else by the full refinement step. The proof holds for vectors of any
+// direction, so it holds for the radial parts here.
 //
 // Rays from the side. When the origin lies on the side (γ at O within its rounding, offset.h:
 // origin_on_surface), one root is t = 0, the origin itself, lost in the noise of the shifted
@@ -48,6 +54,7 @@
 #include "geometry/nearest_hit.h"
 #include "geometry/offset.h"
 #include "geometry/round_side.h"
+#include "geometry/sphere_root.h"
 
 namespace rt {
 
@@ -115,24 +122,19 @@ void Cylinder::intersect_side(const Ray& ray, double slack, Nearest& nearest) co
         t, [&radial] { return normalize(radial); }, kSide);
     return true;
   };
-  // β and γ about the closest approach t_c, where l = M U(t_c) is orthogonal to MV.
-  const double t_c = -dot(m_u0, m_v) / alpha;
-  const Vec3 l = m_u0 + t_c * m_v;
-  const double l_l = dot(l, l);
-  // An origin on the side: the roots are 0 and 2 t_c; ∇F = 2 M(O-B). γ(O) = |M(O-B)|² - R²
-  // needs no t_c, so the cheap band runs beside the division, and ||∇F||₁ only inside it.
+  // An origin on the side: the roots are 0 and 2 t_c, t_c = -(M(O-B)·MV)/α; ∇F = 2 M(O-B).
+  // γ(O) = |M(O-B)|² - R² needs no t_c, so the cheap band runs first, and ||∇F||₁ only inside.
   const double mu_mu = dot(m_u0, m_u0);
   if (may_be_on_surface(mu_mu - r2, mu_mu + r2, nearest.m())) {
     if (origin_on_surface(mu_mu - r2, 2.0 * norm_l1(m_u0), mu_mu + r2, nearest.m())) {
+      const double t_c = -dot(m_u0, m_v) / alpha;
       offer_side(2.0 * t_c, m_u0 + (2.0 * t_c) * m_v);
       return;
     }
   }
-  // The roots about l, each refined once about its own radial point l + s MV (round_side.h):
-  // that corrects the rounding of t_c when the ray starts far away.
-  const auto beta_at = [&](const Vec3& radial) { return 2.0 * dot(radial, m_v); };
-  const auto gamma_at = [&](const Vec3& radial) { return dot(radial, radial) - r2; };
-  offer_refined_roots(alpha, beta_at(l), l_l - r2, t_c, l, m_v, beta_at, gamma_at, offer_side);
+  // Otherwise the side is the sphere |M(O-B) + t MV|² = R² of the plane orthogonal to d: its
+  // roots about the closest approach, each refined once, as the sphere's (sphere_root.h).
+  offer_sphere_roots(m_u0, m_v, alpha, r2, offer_side);
 }
 
 // The working: the handout's alpha, beta, gamma about the ray origin, each root's height h

@@ -1,6 +1,7 @@
-// The stable root of |f + tV|² = r², shared by the sphere and the ellipsoid (which maps the
-// ray onto a sphere first): the closest-approach form of sphere.cpp, refined once, at close to
-// the textbook's cost.
+// The stable root of |f + tV|² = r², shared by the sphere, the ellipsoid (which maps the ray
+// onto a sphere first) and the cylinder's side (the sphere of the plane orthogonal to its
+// axis): the closest-approach form of sphere.cpp, refined once, at close to the textbook's
+// cost.
 //
 // The roots. With a = V·V, the foot of the perpendicular t_c = -(f·V)/a and l = f + t_c V,
 // t = t_c + s, s = ∓sqrt(Δ')/a, Δ' = a r² - |f × V|² (sphere.cpp). 1/a is formed once,
@@ -83,6 +84,27 @@ namespace sphere_root {
 
 }  // namespace sphere_root
 
+// The chord of |f + tV|² = r2 (a = V·V > 0): t_c and l exactly as sphere.cpp always formed
+// them (the division runs beside the square root); 1/a for the roots s, whose rounding the
+// refinement removes; Δ' = a r² - |f × V|² (Lagrange), formed from f beside t_c, and its
+// square root. Nothing when Δ' < 0 (or NaN): a miss.
+struct Chord {
+  double t_c, inv_a;
+  Vec3 l;
+  double beta, l_l, root;
+};
+[[gnu::always_inline]] inline std::optional<Chord> chord_of(const Vec3& f, const Vec3& V, double a,
+                                                            double r2) {
+  const double t_c = -dot(f, V) / a;
+  const double inv_a = 1.0 / a;
+  const Vec3 l = f + t_c * V;
+  const double beta = dot(l, V), l_l = dot(l, l);
+  const Vec3 x = cross(f, V);
+  const double delta = a * r2 - dot(x, x);
+  if (!(delta >= 0.0)) return std::nullopt;
+  return Chord{t_c, inv_a, l, beta, l_l, std::sqrt(delta)};
+}
+
 // The nearest root t in t_range of |f + tV|² = r2 (a = V·V > 0), handed to report(t, l + sV),
 // the point's offset from the centre, whose answer is returned. The caller has handled an
 // origin on the surface.
@@ -90,18 +112,9 @@ template <class Report>
 [[gnu::always_inline]] inline auto nearest_on_sphere(const Vec3& f, const Vec3& V, double a,
                                                      double r2, Interval t_range, Report report)
     -> std::optional<decltype(report(0.0, Vec3{}))> {
-  // t_c and l exactly as sphere.cpp always formed them (the division runs beside the square
-  // root); 1/a for the roots s, whose rounding the refinement removes.
-  const double t_c = -dot(f, V) / a;
-  const double inv_a = 1.0 / a;
-  const Vec3 l = f + t_c * V;
-  const double beta = dot(l, V), l_l = dot(l, l);
-
-  // Δ' = a r² - |f × V|² (Lagrange), formed from f beside t_c. Δ' < 0 (or NaN) is a miss.
-  const Vec3 x = cross(f, V);
-  const double delta = a * r2 - dot(x, x);
-  if (!(delta >= 0.0)) return std::nullopt;
-  const double root = std::sqrt(delta);
+  const auto chord = chord_of(f, V, a, r2);
+  if (!chord) return std::nullopt;
+  const auto& [t_c, inv_a, l, beta, l_l, root] = *chord;
 
   // The near root first; the far one only when the near one is out of range.
   double s = -root * inv_a;
@@ -114,6 +127,21 @@ template <class Report>
     if (!t_range.contains(t)) return std::nullopt;
   }
   return report(t, l + (s + sigma) * V);
+}
+
+// Both roots of |f + tV|² = r2, near then far, each as nearest_on_sphere forms it, offered
+// to offer(t, l + sV) until one is kept (offer returns true): for a round side, whose roots
+// are also checked against its height. The caller has handled an origin on the surface.
+template <class Offer>
+[[gnu::always_inline]] inline void offer_sphere_roots(const Vec3& f, const Vec3& V, double a,
+                                                      double r2, Offer offer) {
+  const auto chord = chord_of(f, V, a, r2);
+  if (!chord) return;
+  const auto& [t_c, inv_a, l, beta, l_l, root] = *chord;
+  for (const double s : {-root * inv_a, root * inv_a}) {
+    const double sigma = sphere_root::correction(l, V, a, beta, l_l, r2, t_c, s);
+    if (offer(sphere_root::sum_of(t_c, s, sigma), l + (s + sigma) * V)) return;
+  }
 }
 
 }  // namespace rt

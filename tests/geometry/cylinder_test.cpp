@@ -3,9 +3,12 @@
 #include "geometry/cylinder.h"
 
 #include <array>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "geometry/hit_case.h"
+#include "geometry/sphere_root.h"
 #include "harness/test.h"
 
 namespace {
@@ -131,6 +134,74 @@ TEST(Cylinder, FarAwayKeepsPrecision) {
     CHECK_NEAR(hit->t, distance - 0.8, 1e-6);
     CHECK(geotest::near(hit->normal, Vec3{-0.8, 0, 0.6}, 1e-6));
   }
+}
+
+// The side is the sphere |M(O-B) + t MV|² = R² of the plane orthogonal to d, solved by
+// sphere_root.h: its t is offer_sphere_roots' root to the bit (the near root, or the far one
+// when the near one is off the height), and within 8 ε / sin θ of a long-double reference
+// (sin θ the root's conditioning). Rays are aimed at the closest approach
+// R sqrt(63/65) (1 + k 1e-9), k = -4..4, the edge of the fast refinement's condition (D), and
+// at 0.3 R, from 2 to 2e6 radii away, a quarter of them from inside, where the near root is
+// behind the origin and the far one is offered; hit_t() gives intersect()'s t to the bit.
+TEST(Cylinder, SideIsTheSpheresRootInThePlane) {
+  using LD = long double;
+  geotest::Sampler rng(2027);
+  int near_roots = 0, far_roots = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double r = std::pow(10.0, rng.uniform(-3, 3));
+    const Point3 b = r * rng.uniform(0, 10) * rng.unit_vector();
+    const double length = r * std::pow(10.0, rng.uniform(0, 2));
+    const Point3 t = b + length * rng.unit_vector();
+    const Cylinder cyl(b, t, r, false);
+    const Vec3 d = rt::normalize(t - b);
+    const auto [u, w] = geotest::orthonormal_basis(d);
+    const double phi = rng.uniform(0, 6.283185307179586);
+    const Vec3 dir = std::cos(phi) * u + std::sin(phi) * w;  // orthogonal to d
+    const Vec3 side = rt::cross(d, dir);
+    const double gap = i % 2 == 0 ? std::sqrt(63.0 / 65.0) * (1.0 + 1e-9 * (i % 9 - 4)) : 0.3;
+    const double far = r * 2.0 * std::pow(10.0, rng.uniform(0, 6));
+    const double back = (i % 4 == 1) ? 0.0 : far;  // from inside: at the closest approach
+    const Point3 o = b + length * rng.uniform(0.1, 0.9) * d + gap * r * side - back * dir;
+    const rt::Ray ray{o, dir * rng.uniform(0.5, 2)};
+    const auto hit = cyl.intersect(ray, kAll);
+    const auto t_only = cyl.hit_t(ray, kAll);
+    REQUIRE(hit.has_value() == t_only.has_value());
+    if (!hit) continue;
+    CHECK_EQ(*t_only, hit->t);
+
+    // The same root from sphere_root.h on the projected ray, exactly as the cylinder forms it.
+    const Vec3 u0 = ray.origin - b;
+    const Vec3 m_u0 = u0 - rt::dot(u0, d) * d;
+    const Vec3 m_v = ray.direction - rt::dot(ray.direction, d) * d;
+    double want = -1;
+    bool near_one = true;
+    rt::offer_sphere_roots(m_u0, m_v, rt::dot(m_v, m_v), r * r, [&](double tt, const Vec3&) {
+      const double hh = rt::dot(u0, d) + tt * rt::dot(ray.direction, d);
+      const bool kept = tt > 0 && hh >= 0 && hh <= rt::length(t - b);
+      if (kept) want = tt;
+      if (!kept) near_one = false;
+      return kept;
+    });
+    TEST_CONTEXT("ray " + std::to_string(i));
+    CHECK_EQ(hit->t, want);
+    ++(near_one ? near_roots : far_roots);
+
+    // The reference: two long-double Newton steps from the hit, on the same projected ray.
+    const LD f[3] = {m_u0.x, m_u0.y, m_u0.z}, v[3] = {m_v.x, m_v.y, m_v.z};
+    LD tr = hit->t;
+    for (int step = 0; step < 2; ++step) {
+      LD pp = 0, pv = 0;
+      for (int k = 0; k < 3; ++k) {
+        const LD p = f[k] + tr * v[k];
+        pp += p * p, pv += p * v[k];
+      }
+      tr -= (pp - LD(r) * r) / (2 * pv);
+    }
+    const double sin_theta = i % 2 == 0 ? 0.176 : 0.95;
+    CHECK(geotest::near(hit->t, static_cast<double>(tr), 8.0 * 2.2e-16 / sin_theta, 0.0));
+  }
+  CHECK(near_roots > 1000);
+  CHECK(far_roots > 100);
 }
 
 TEST(Cylinder, NormalFunction) {
