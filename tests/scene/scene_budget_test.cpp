@@ -731,7 +731,11 @@ TEST(SceneBudget, RefusedAfterAPipeMesh) {
         Piping piping;
         CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
         if (!full.starts_with("error ")) continue;  // `material red` passes
-        CHECK(!piping.held.empty());
+        // Each mesh stood in, the pipe's too, with none of its triangles held at once.
+        const std::size_t meshes = scene.starts_with("mesh file c.stl") ? 2 : 1;
+        CHECK_EQ(piping.held.size(), meshes);
+        CHECK(std::all_of(piping.held.begin(), piping.held.end(),
+                          [](std::size_t held) { return held == 0; }));
         CHECK(std::none_of(piping.files.begin(), piping.files.end(),
                            [](const std::string& f) { return f.ends_with(", again"); }));
       }
