@@ -127,20 +127,22 @@ void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file
   size_ += n;
 }
 
+SourceStream::SourceStream(const std::string& path, std::string_view what,
+                           const ReadLimits& limits, const ReadProgress& progress)
+    : path_(path), what_(what), limits_(limits), progress_(progress) {
+  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(limits_);
+  chunk_ = std::max<std::size_t>(limits_.chunk_bytes, 1);
+  line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
+}
+
 std::variant<SourceStream, ParseError> SourceStream::open_record(SourceRecord& record,
                                                                  const std::string& path,
                                                                  std::string_view what,
                                                                  const ReadLimits& limits,
                                                                  const ReadProgress& progress) {
-  SourceStream s;
-  s.path_ = path;
-  s.what_ = std::string(what);
-  s.limits_ = limits;
-  s.limits_.record = nullptr;
-  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(s.limits_);
-  s.progress_ = progress;
-  s.chunk_ = std::max<std::size_t>(s.limits_.chunk_bytes, 1);
-  s.line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
+  ReadLimits own = limits;
+  own.record = nullptr;
+  SourceStream s(path, what, own, progress);
   const auto lost = [&](int reason) {
     if (!record.lost_) record.lose(reason);
     return s.fail("cannot read", "cannot keep the pipe in a temporary file: " + *record.lost_);
@@ -168,14 +170,7 @@ std::variant<SourceStream, ParseError> SourceStream::open(const std::string& pat
                                                           std::string_view what,
                                                           const ReadLimits& limits,
                                                           const ReadProgress& progress) {
-  SourceStream s;
-  s.path_ = path;
-  s.what_ = std::string(what);
-  s.limits_ = limits;
-  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(s.limits_);
-  s.progress_ = progress;
-  s.chunk_ = std::max<std::size_t>(s.limits_.chunk_bytes, 1);
-  s.line_bytes_ = limits.lines_later ? 0 : limits.max_line_bytes;
+  SourceStream s(path, what, limits, progress);
   // A directory opens without complaint on some systems and fails only when read: say so
   // before opening, the same way everywhere. A regular file too large is refused unread.
   std::error_code ignored;

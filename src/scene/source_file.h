@@ -305,6 +305,10 @@ class SourceStream {
     void operator()(std::FILE* f) const;
   };
   SourceStream() = default;
+  // A stream not yet opened: its path, words, limits (with the ReadTuning seam applied) and
+  // progress, as open and open_record begin.
+  SourceStream(const std::string& path, std::string_view what, const ReadLimits& limits,
+               const ReadProgress& progress);
   ParseError fail(std::string_view step, const std::string& reason, int line = 1) const;
   // Counts `n` bytes just read against the line caps in force; false (error() set) past one.
   bool count(const char* bytes, std::size_t n);
