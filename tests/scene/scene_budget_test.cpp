@@ -643,6 +643,16 @@ std::string load_piped(const fs::path& dir, std::string scene_text, const std::s
   return out;
 }
 
+// Every budget of kBudgets loads `scene_text`, its PIPE fed `source`, as `expected`.
+void check_piped_every_budget(const fs::path& dir, const std::string& scene_text,
+                              const std::string& source, const std::string& expected) {
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    Piping piping;
+    CHECK_EQ(load_piped(dir, scene_text, source, budget, piping), expected);
+  }
+}
+
 // The scene `scene_text` with PIPE the regular file `source`.
 std::string load_regular(const fs::path& dir, std::string scene_text, const std::string& source,
                          std::uint64_t budget) {
@@ -681,11 +691,7 @@ TEST(SceneBudget, PipeMeshStandsInAndIsStoredFromItsBytes) {
       TEST_CONTEXT(scene);
       const std::string full = load_regular(dir, scene, source, kNever);
       CHECK(!full.starts_with("error "));
-      for (const std::uint64_t budget : kBudgets) {
-        TEST_CONTEXT("budget " << budget);
-        Piping piping;
-        CHECK_EQ(load_piped(dir, scene, source, budget, piping), full);
-      }
+      check_piped_every_budget(dir, scene, source, full);
       Piping piping;
       CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
       // Every mesh stood in, the pipe's too, and was stored once more.
@@ -723,11 +729,7 @@ TEST(SceneBudget, RefusedAfterAPipeMesh) {
             "mesh file c.stl\nmesh file PIPE scale 2\n" + bad + "\n"}) {
         TEST_CONTEXT(scene);
         const std::string full = load_regular(dir, scene, source, kNever);
-        for (const std::uint64_t budget : kBudgets) {
-          TEST_CONTEXT("budget " << budget);
-          Piping piping;
-          CHECK_EQ(load_piped(dir, scene, source, budget, piping), full);
-        }
+        check_piped_every_budget(dir, scene, source, full);
         Piping piping;
         CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
         if (!full.starts_with("error ")) continue;  // `material red` passes
