@@ -123,6 +123,13 @@ void check_every_budget(const fs::path& dir, const std::string& scene_text,
   }
 }
 
+// A scene the full load refuses: every budget refuses it with the full load's error.
+void check_refused_every_budget(const fs::path& dir, const std::string& scene_text) {
+  const std::string expected = load(dir, scene_text, kNever);
+  CHECK(expected.starts_with("error "));
+  check_every_budget(dir, scene_text, expected);
+}
+
 // `mesh file c.stl` then `mesh file FILE` (FILE in `dir`, both standing in under budget 0),
 // `change` rewriting FILE at the third storing pass, as the STL is read again: refused as
 // changed while the scene was read, at the second line's file.
@@ -395,10 +402,7 @@ TEST(SceneBudget, FirstMeshKeptWhenNothingFollows) {
     if (line.find(" scale ") == std::string::npos) own_lines.push_back(line + " scale 4e29");
     for (const std::string& own : own_lines) {
       TEST_CONTEXT(own);
-      const std::string refused = "material shiny\n" + own + "\n";
-      const std::string expected = load(dir, refused, kNever);
-      CHECK(expected.starts_with("error "));
-      check_every_budget(dir, refused, expected);
+      check_refused_every_budget(dir, "material shiny\n" + own + "\n");
     }
   }
   fs::remove_all(dir);
@@ -849,10 +853,7 @@ TEST(SceneBudget, NffPolygonsFoldedAsRead) {
   };
   for (const std::string& bad : errors) {
     TEST_CONTEXT(bad);
-    const std::string scene = meshes + bad + "\n";
-    const std::string expected = load(dir, scene, kNever);
-    CHECK(expected.starts_with("error "));
-    check_every_budget(dir, scene, expected);
+    check_refused_every_budget(dir, meshes + bad + "\n");
   }
   fs::remove_all(dir);
 }
@@ -936,10 +937,7 @@ TEST(SceneBudget, PlyFacesFirstFoldedOnceVerticesRead) {
   CHECK_EQ(held, (std::vector<std::size_t>{0, 0, 0}));
   for (const std::string bad : {"bogus", "mesh file k.ply scale 4e29", "mesh file l.ply"}) {
     TEST_CONTEXT(bad);
-    const std::string scene = meshes + bad + "\n";
-    const std::string expected = load(dir, scene, kNever);
-    CHECK(expected.starts_with("error "));
-    check_every_budget(dir, scene, expected);
+    check_refused_every_budget(dir, meshes + bad + "\n");
   }
   fs::remove_all(dir);
 }
