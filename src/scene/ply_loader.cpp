@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "geometry/mesh.h"
 #include "scene/block_words.h"
 #include "scene/byte_reader.h"
 #include "scene/limits.h"
@@ -497,6 +498,11 @@ struct PlyPass {
   std::uint64_t declared_vertices = 0;
   // A storing pass's triangles go there, when set (SourceStream::triangle_sink).
   const TriangleSink* sink = nullptr;
+  // A storing pass of a mesh that stands in (SourceStream::stands_in, stand_in_pass): it
+  // keeps every position, vertex k at k, in `held` when given (else in the mesh), and no
+  // normal or colour: its sink folds each triangle from the first, and needs no more.
+  bool positions_only = false;
+  HeldPositions* held = nullptr;
 };
 
 class PlyMesh {
@@ -520,11 +526,11 @@ class PlyMesh {
     }
   }
   std::optional<ParseError> list_count(const Property& p, std::uint64_t& count);
-  std::optional<ParseError> vertex(const Element& e, const VertexLayout& at, bool has_colors,
+  std::optional<ParseError> vertex(const Element& e, const VertexLayout& at, bool keep_colors,
                                    std::uint64_t k, std::vector<double>& record);
   std::optional<ParseError> face(const Element& e, int indices,
                                  std::vector<std::uint32_t>& corners);
-  std::uint64_t fast_vertices(const Element& e, const VertexLayout& at, bool has_colors,
+  std::uint64_t fast_vertices(const Element& e, const VertexLayout& at, bool keep_colors,
                               std::uint64_t left);
   std::uint64_t fast_triangles(const Element& e, std::uint64_t left);
   std::optional<ParseError> polygon(const std::vector<std::uint32_t>& corners);
@@ -541,6 +547,13 @@ class PlyMesh {
     }
   }
   void sink_early_triangles();
+  void keep_position(const Point3& p) {
+    if (pass_.held) {
+      pass_.held->push_back(p);
+    } else {
+      mesh_.positions.push_back(p);
+    }
+  }
 
   DataReader& in_;
   const std::string& file_;
@@ -559,6 +572,7 @@ class PlyMesh {
   bool gave_up_ = false;
   bool vertices_read_ = false;
   bool has_normals_ = false;
+  bool keep_normals_ = false;  // has_normals_, unless the pass keeps positions only
 };
 
 std::optional<ParseError> PlyMesh::list_count(const Property& p, std::uint64_t& count) {
@@ -583,31 +597,38 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     }
   }
   has_normals_ = at.normal[0] >= 0 && at.normal[1] >= 0 && at.normal[2] >= 0;
+  keep_normals_ = has_normals_ && !pass_.positions_only;
   // The first naming whose three channels are all there gives the colours.
   for (const auto& names : kColorNames) {
     for (int k = 0; k < 3; ++k) at.color[k] = find_property(e, names[k], false);
     if (at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0) break;
   }
-  const bool has_colors = at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0;
+  const bool keep_colors =
+      at.color[0] >= 0 && at.color[1] >= 0 && at.color[2] >= 0 && !pass_.positions_only;
   const std::size_t reserve = pass_.store ? room_for(e) : 0;
-  mesh_.positions.reserve(reserve);
-  if (has_normals_) mesh_.normals.reserve(reserve);
-  if (has_colors) mesh_.colors.reserve(reserve);
+  if (pass_.held) {
+    pass_.held->reserve(reserve);
+  } else {
+    mesh_.positions.reserve(reserve);
+  }
+  if (keep_normals_) mesh_.normals.reserve(reserve);
+  if (keep_colors) mesh_.colors.reserve(reserve);
   // Whole records straight from the bytes in memory, and one value by value where they stop
   // (a record across a chunk's end, or one in error).
   std::vector<double> record(e.properties.size());
   for (std::uint64_t k = 0; k < e.count; ++k) {
-    k += fast_vertices(e, at, has_colors, e.count - k);
+    k += fast_vertices(e, at, keep_colors, e.count - k);
     if (k == e.count) break;
-    if (auto err = vertex(e, at, has_colors, k, record)) return err;
+    if (auto err = vertex(e, at, keep_colors, k, record)) return err;
   }
   vertices_read_ = true;
   return std::nullopt;
 }
 
 // Vertex record k, value by value.
-std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& at, bool has_colors,
-                                          std::uint64_t k, std::vector<double>& record) {
+std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& at,
+                                          bool keep_colors, std::uint64_t k,
+                                          std::vector<double>& record) {
   for (std::size_t i = 0; i < e.properties.size(); ++i) {
     const Property& p = e.properties[i];
     if (p.is_list) {
@@ -628,11 +649,11 @@ std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& 
   }
   ++vertices_;
   if (!pass_.store) return std::nullopt;
-  mesh_.positions.push_back({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
-  if (has_normals_) {
+  keep_position({record[at.xyz[0]], record[at.xyz[1]], record[at.xyz[2]]});
+  if (keep_normals_) {
     mesh_.normals.push_back({record[at.normal[0]], record[at.normal[1]], record[at.normal[2]]});
   }
-  if (has_colors) {
+  if (keep_colors) {
     Color c;
     for (int j = 0; j < 3; ++j) {
       const auto i = static_cast<std::size_t>(at.color[j]);
@@ -644,7 +665,7 @@ std::optional<ParseError> PlyMesh::vertex(const Element& e, const VertexLayout& 
 }
 
 // The leading vertex records decoded as fixed-size records (see above); how many.
-std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, bool has_colors,
+std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, bool keep_colors,
                                      std::uint64_t left) {
   std::size_t size = 0;
   const auto offsets = scalar_offsets(e, size);
@@ -665,12 +686,12 @@ std::uint64_t PlyMesh::fast_vertices(const Element& e, const VertexLayout& at, b
       break;
     }
     if (!pass_.store) continue;
-    mesh_.positions.push_back(p);
-    if (has_normals_) {
+    keep_position(p);
+    if (keep_normals_) {
       mesh_.normals.push_back(
           {value(record, at.normal[0]), value(record, at.normal[1]), value(record, at.normal[2])});
     }
-    if (has_colors) {
+    if (keep_colors) {
       Color c;
       for (int j = 0; j < 3; ++j) {
         c[j] = color_channel(e.properties[static_cast<std::size_t>(at.color[j])].type,
@@ -780,7 +801,7 @@ std::optional<ParseError> PlyMesh::faces(const Element& e) {
   if (pass_.store && pass_.sink && !vertices_read_) {
     early_room_ = triangle_room(e);
     early_.reserve(early_room_);
-  } else if (pass_.store) {
+  } else if (pass_.store && !pass_.positions_only) {
     mesh_.triangles.reserve(triangle_room(e));
   }
   std::vector<std::uint32_t> corners;
@@ -897,7 +918,7 @@ std::optional<ParseError> PlyMesh::finish(const Element& faces) {
 // have made (reserved, untouched where the sink folds them).
 void PlyMesh::sink_early_triangles() {
   if (early_.empty()) return;
-  mesh_.triangles.reserve(early_room_);
+  if (!pass_.positions_only) mesh_.triangles.reserve(early_room_);
   for (const std::array<std::uint32_t, 3>& v : early_) {
     MeshTriangle t;
     t.v = v;
@@ -1026,6 +1047,40 @@ std::optional<PlyPass> unvalidated_pass(const Header& h, std::uint64_t budget) {
   return PlyPass{true, triangles, vertices};
 }
 
+// What a PLY's mesh takes at least once stored as a Mesh, by its header: a position, and a
+// normal and a colour when it has them (vertex_bytes), for each vertex, and a triangle for
+// each face (Mesh::predicted_bytes_at_least; a face of more corners makes more). Never more
+// than Mesh::predicted_bytes of the mesh a plain load stores, so that a mesh asked to stand
+// in by it (stand_in_pass) is one that the plain load would let stand in too.
+std::uint64_t least_stored_bytes(const Header& h) {
+  std::uint64_t faces = 0;
+  for (const Element& e : h.elements) {
+    if (e.name == "face") {
+      faces = e.count;
+      break;
+    }
+  }
+  // Both counts are under their caps (check_header): the sum cannot wrap.
+  return std::uint64_t{vertex_count(h)} * vertex_bytes(h) + Mesh::predicted_bytes_at_least(faces);
+}
+
+// A storing pass with a triangle sink, before it reads any data: when its mesh stands in
+// (SourceStream::stands_in), the pass keeps the positions alone, in the stream's
+// HeldPositions when it has one, and its sink folds every triangle from the first.
+PlyPass stand_in_pass(const SourceStream& in, const Header& h, PlyPass pass) {
+  if (pass.store && pass.sink && in.may_stand_in() && in.stands_in(least_stored_bytes(h))) {
+    pass.positions_only = true;
+    pass.held = in.held_positions();
+  }
+  return pass;
+}
+
+// The positions a storing pass that gave up held for its stand-in, let go before the pass
+// that validates: the next storing pass holds them again from the first.
+void let_go_held(const PlyPass& pass, const bool* gave_up) {
+  if (pass.held && gave_up && *gave_up) *pass.held = HeldPositions();
+}
+
 // How a pass over a file goes: stored when its counts fit the budget (giving up past it),
 // or validated, or stored after it was validated.
 enum class PlyMode { Auto, Validate, Store };
@@ -1088,11 +1143,16 @@ std::variant<MeshData, ParseError> data_pass(SourceStream& in, std::string read,
   if (pass.store) {
     in.storing();
     sunk.sink = in.triangle_sink();
+    sunk = stand_in_pass(in, h, sunk);
   }
-  if (h.format == PlyFormat::Ascii)
-    return stream_text(in, read, start, line, h, data_bytes, file_name, sunk, gave_up);
+  if (h.format == PlyFormat::Ascii) {
+    auto mesh = stream_text(in, read, start, line, h, data_bytes, file_name, sunk, gave_up);
+    let_go_held(sunk, gave_up);
+    return mesh;
+  }
   DataReader data(in, std::move(read), start, h.format, file_name);
   auto mesh = read_body(h, data, data_bytes, file_name, sunk, gave_up);
+  let_go_held(sunk, gave_up);
   if (in.error()) return *in.error();
   return mesh;
 }
@@ -1226,17 +1286,19 @@ std::variant<MeshData, ParseError> parse_ply_budget(std::string_view bytes,
   const std::optional<PlyPass> unvalidated = unvalidated_pass(h, budget);
   bool gave_up = !unvalidated;
   // A storing pass's triangles go to the stream's sink, when it has one.
-  const auto storing = [in](PlyPass pass) {
+  const auto storing = [in, &h](PlyPass pass) {
     if (in) {
       in->storing();
       pass.sink = in->triangle_sink();
+      pass = stand_in_pass(*in, h, pass);
     }
     return pass;
   };
   if (unvalidated) {
-    auto mesh =
-        body_in_memory(bytes, start, words.line(), h, file_name, storing(*unvalidated), &gave_up);
+    const PlyPass pass = storing(*unvalidated);
+    auto mesh = body_in_memory(bytes, start, words.line(), h, file_name, pass, &gave_up);
     if (!gave_up) return mesh;
+    let_go_held(pass, &gave_up);
   }
   auto checked = body_in_memory(bytes, start, words.line(), h, file_name,
                                 pass_for(PlyMode::Validate, h), nullptr);
