@@ -4,6 +4,7 @@ add_library(rayterm_scene STATIC
   scene_builder.cpp
   source_file.cpp
   held_positions.cpp
+  distinct_count.cpp
   line_blocks.cpp
   token_lines.cpp
   statement.cpp
