@@ -26,6 +26,9 @@ struct PositionSpill {
   std::size_t page_positions = 256;                       // 6 KiB a page
   std::size_t cached_pages = 512;                         // 3 MiB of pages
   std::size_t* filed = nullptr;  // tests: told how many positions the file holds, as it grows
+  // The runs a `smooth on` stand-in counts its distinct positions by (DistinctCount), at least.
+  std::size_t distinct_run_positions = std::size_t{1} << 20;  // 24 MiB
+  std::size_t* distinct_runs = nullptr;  // tests: counts each run written to its file
 };
 
 class HeldPositions {

@@ -403,23 +403,18 @@ void fold_triangle(StandInCounts& c, const HeldPositions& p, const MeshTriangle&
   fold_corners(c, {p[t.v[0]], p[t.v[1]], p[t.v[2]]}, t.material, welded);
 }
 
-// Welds positions[from, end) in place as far as counting them goes: each made +0.0 where it
-// was -0.0 (as weld_vertices does), those with a NaN (equal to no other) moved out and
-// counted, the rest sorted and merged into positions[0, from), sorted and distinct already.
-// What is left is sorted and distinct; the return value is how many held a NaN.
-std::size_t weld_count(std::vector<Point3>& positions, std::size_t from) {
+// Welds `positions` in place as far as counting them goes: each made +0.0 where it was -0.0
+// (as weld_vertices does), those with a NaN (equal to no other) moved out and counted, the
+// rest sorted and distinct. The return value is how many held a NaN.
+std::size_t weld_count(std::vector<Point3>& positions) {
   const auto less = [](const Point3& a, const Point3& b) {
     return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
   };
   const auto has_nan = [](const Point3& p) { return p != p; };
-  for (std::size_t i = from; i < positions.size(); ++i) {
-    positions[i] = positions[i] + Vec3{0.0, 0.0, 0.0};
-  }
-  const auto tail = positions.begin() + static_cast<std::ptrdiff_t>(from);
-  const auto nans = std::remove_if(tail, positions.end(), has_nan);
+  for (Point3& p : positions) p = p + Vec3{0.0, 0.0, 0.0};
+  const auto nans = std::remove_if(positions.begin(), positions.end(), has_nan);
   const auto nan_count = static_cast<std::size_t>(positions.end() - nans);
   positions.erase(nans, positions.end());
-  // The whole is sorted again rather than merged: std::inplace_merge may take a buffer.
   std::sort(positions.begin(), positions.end(), less);
   positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
   return nan_count;
@@ -439,7 +434,7 @@ StandInCounts counts_of(const MeshData& data) {
 // asked as the mesh gets its first triangle and each time their count doubles, when every
 // corner is read), then folds those and each that follows into StandInCounts, in the order
 // read, and lets them go with the normals and colours; an STL's positions, three a triangle,
-// go too (not for `smooth on`, whose welding counts the distinct ones). A reader that keeps
+// go too (for `smooth on`, into distinct(), which counts those welding leaves). A reader that keeps
 // only the positions its faces name keeps them in held() (ReadLimits::held_positions), so
 // that those past what the store budget has left wait in a temporary file. A storing pass
 // that begins again (a PLY that gave up) starts it again (restart, told by
@@ -451,23 +446,28 @@ class StandInFold {
       : b_(b), path_(std::move(path)), shading_(shading), record_(record) {}
   void own_positions(bool stl) {
     stl_ = stl;
-    own_positions_ = stl && shading_ != MeshShading::Smooth;
+    own_positions_ = stl;
   }
   void restart() {
     folding_ = false;
     counts_ = {};
     dropped_ = 0;
-    distinct_ = 0;
-    nans_ = 0;
     held_ = HeldPositions();
   }
   HeldPositions& held() { return held_; }
+  // Where a smooth mesh counts its distinct positions (ReadLimits::distinct_positions).
+  DistinctCount& distinct() { return distinct_; }
+  // Why the positions kept in a temporary file could not be read back, if they could not.
+  const std::optional<std::string>& read_back_error() const {
+    return held_.error() ? held_.error() : distinct_.error();
+  }
   void take(MeshData& mesh, const MeshTriangle& t);
   // ReadLimits::stands_in: whether a mesh that takes at least `bytes` must stand in, asked
-  // before its positions are read; so, it folds from its first triangle. A smooth mesh counts
-  // its distinct positions, named by faces or not, and an STL names every one: never asked.
+  // before its positions are read; so, it folds from its first triangle. A smooth mesh's
+  // reader adds each position it reads to distinct() (named by faces or not); an STL names
+  // every one: never asked.
   bool stands_in(std::uint64_t bytes) {
-    if (welded() || stl_ || !b_.must_stand_in(path_, bytes, record_)) return false;
+    if (stl_ || !b_.must_stand_in(path_, bytes, record_)) return false;
     folding_ = true;
     return true;
   }
@@ -496,6 +496,15 @@ class StandInFold {
   }
   void start_folding(MeshData& mesh, const MeshTriangle& t);
   void fold(MeshData& mesh, const MeshTriangle& t);
+  // The positions in the mesh let go: counted, or (smooth) added to distinct().
+  void let_go_positions(MeshData& mesh) {
+    if (welded()) {
+      for (const Point3& p : mesh.positions) distinct_.add(p);
+    } else {
+      dropped_ += mesh.positions.size();
+    }
+    mesh.positions.clear();
+  }
 
   const SceneBuilder& b_;
   std::string path_;
@@ -505,10 +514,9 @@ class StandInFold {
   bool own_positions_ = false;
   bool folding_ = false;
   StandInCounts counts_;
-  std::size_t dropped_ = 0;   // positions let go with their triangle
-  std::size_t distinct_ = 0;  // a smooth STL's positions[0, distinct_): welded (weld_count)
-  std::size_t nans_ = 0;      // positions with a NaN that weld_count moved out
-  HeldPositions held_;        // the positions kept, when the reader keeps them here
+  std::size_t dropped_ = 0;  // positions let go with their triangle (flat)
+  HeldPositions held_;       // the positions kept, when the reader keeps them here
+  DistinctCount distinct_;   // a smooth mesh's positions read or let go, when active
 };
 
 void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
@@ -532,7 +540,7 @@ void StandInFold::start_folding(MeshData& mesh, const MeshTriangle& t) {
   std::vector<Vec3>().swap(mesh.normals);
   std::vector<Color>().swap(mesh.colors);
   if (own_positions_) {
-    dropped_ += mesh.positions.size();
+    let_go_positions(mesh);
     std::vector<Point3>().swap(mesh.positions);
   }
 }
@@ -543,18 +551,7 @@ void StandInFold::fold(MeshData& mesh, const MeshTriangle& t) {
     return;
   }
   fold_one(mesh, t);
-  if (own_positions_ && mesh.triangles.empty()) {
-    dropped_ += mesh.positions.size();
-    mesh.positions.clear();
-  }
-  // A smooth STL's positions are welded each time they double, so that it keeps about the
-  // distinct ones, not three a triangle (no triangle of an STL refers back to them).
-  constexpr std::size_t kWeldBlock = 3 * 4096;
-  if (stl_ && welded() && mesh.triangles.empty() &&
-      mesh.positions.size() >= 2 * distinct_ + kWeldBlock) {
-    nans_ += weld_count(mesh.positions, distinct_);
-    distinct_ = mesh.positions.size();
-  }
+  if (own_positions_ && mesh.triangles.empty()) let_go_positions(mesh);
 }
 
 std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
@@ -566,9 +563,17 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
   }
   counts_.held = std::max(counts_.held, mesh.triangles.size());
   std::vector<MeshTriangle>().swap(mesh.triangles);
-  // Only the count of the welded positions is wanted: weld_count gives it in place.
-  if (welded()) nans_ += weld_count(mesh.positions, distinct_);
-  counts_.vertices = dropped_ + nans_ + mesh.positions.size() + held_.size();
+  if (!welded()) {
+    counts_.vertices = dropped_ + mesh.positions.size() + held_.size();
+  } else if (own_positions_ || held_.active()) {
+    // Every position read went to distinct(): let go by the fold, or added by the reader.
+    let_go_positions(mesh);
+    assert(held_.size() + dropped_ <= distinct_.added());
+    counts_.vertices = distinct_.count();
+  } else {
+    // A mesh that began to fold part way holds its positions: weld_count counts them in place.
+    counts_.vertices = weld_count(mesh.positions) + mesh.positions.size();
+  }
   return std::move(counts_);
 }
 
@@ -824,8 +829,14 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     limits.positions_left_out = [&f](std::size_t count) { f.positions_left_out(count); };
     limits.held_positions = &f.held();
     // Its positions stay in memory as far as the budget goes: a refused scene's meshes and
-    // they stay near it, and a mesh that fits never waits on the file.
+    // they stay near it, and a mesh that fits never waits on the file. A smooth mesh's
+    // distinct count takes half of that room, its held positions the other half.
     limits.held_room_bytes = b.store_budget_left();
+    if (shading == MeshShading::Smooth) {
+      limits.distinct_positions = &f.distinct();
+      limits.held_room_bytes /= 2;
+      limits.distinct_room_bytes = limits.held_room_bytes;
+    }
   }
   bool read_failed = false;
   auto loaded = load_mesh_at(path.string(), what, limits, progress, true, read_failed,
@@ -841,9 +852,9 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
   // A stand-in's positions in a temporary file the system could not read back.
-  if (fold && fold->held().error()) {
+  if (fold && fold->read_back_error()) {
     return s.error(file, "cannot read back the positions of " + what +
-                             " from a temporary file: " + *fold->held().error());
+                             " from a temporary file: " + *fold->read_back_error());
   }
   return add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded));
 }

@@ -214,9 +214,11 @@ class ObjParser {
   // positions that faces name (ObjCounter::face_vertices), the k-th of them at k, and no
   // normals or colours; its triangles index the kept positions. They are kept in `held` when
   // given (the stand-in's HeldPositions, SourceStream::held_positions), else in the mesh.
-  void keep_face_positions(HeldPositions* held) {
+  // Every position read, kept or not, is added to `distinct` when given (a smooth mesh).
+  void keep_face_positions(HeldPositions* held, DistinctCount* distinct) {
     compact_ = true;
     held_ = held;
+    distinct_ = distinct;
   }
   // The positions read and not kept.
   std::size_t positions_left_out() const {
@@ -273,6 +275,7 @@ class ObjParser {
   std::vector<Point3> marked_positions_;
   bool compact_ = false;  // keep_face_positions: a storing pass keeps the marked positions only
   HeldPositions* held_ = nullptr;  // where they are kept, when not in the mesh
+  DistinctCount* distinct_ = nullptr;  // where every position read is counted, when set
   const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
   ObjModel model_;
@@ -426,6 +429,7 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
   }
   const std::size_t n = words.size() - 1;
   if (compact_) {
+    if (distinct_) distinct_->add(p);
     if (is_marked(positions_)) {
       if (held_) {
         held_->push_back(p);
@@ -755,9 +759,13 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   in.storing();
   ObjParser parser(path, caps, true, in.triangle_sink());
   // A mesh that stands in, known from its counts, never holds the positions no face names.
+  // A welded one (its distinct positions counted) may keep fewer positions than it reads.
+  DistinctCount* distinct = in.distinct_positions();
+  const std::uint64_t least = distinct ? Mesh::predicted_bytes_at_least(counter.triangles)
+                                       : least_stored_bytes(counter);
   const bool stands_in = !counter.over_cap && in.may_stand_in() && in.triangle_sink() &&
-                         in.stands_in(least_stored_bytes(counter));
-  if (stands_in) parser.keep_face_positions(in.held_positions());
+                         in.stands_in(least);
+  if (stands_in) parser.keep_face_positions(in.held_positions(), distinct);
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));
   if (blocks.error()) return *blocks.error();

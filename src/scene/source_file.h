@@ -15,6 +15,7 @@
 #include <utility>
 #include <variant>
 
+#include "scene/distinct_count.h"
 #include "scene/held_positions.h"
 #include "scene/source_location.h"
 
@@ -99,7 +100,8 @@ struct ReadLimits {
   std::function<void()> on_store = nullptr;
   TriangleSink triangle_sink = nullptr;
   // Asked by a mesh reader before its storing pass, given what its mesh will take at least
-  // (`bytes`, from its counts), when it can keep only the positions its faces name: true when
+  // (`bytes`, from its counts; a welded mesh's positions count nothing, as welding may merge
+  // them), when it can keep only the positions its faces name: true when
   // the mesh stands in (its sink folds every triangle), and then the reader keeps those alone,
   // in order (the k-th kept at k, the triangles it sinks indexing them), and tells
   // `positions_left_out` how many it let go, at the end of the pass.
@@ -116,6 +118,12 @@ struct ReadLimits {
   HeldPositions* held_positions = nullptr;
   PositionSpill position_spill = {};
   std::uint64_t held_room_bytes = 0;
+  // Where a `smooth on` mesh counts its distinct positions, when set: made empty as each
+  // storing pass begins (runs of position_spill.distinct_run_positions, or as many as
+  // `distinct_room_bytes` holds). A reader whose mesh stands in (stands_in) adds every position
+  // it reads, kept or not; its fold adds those it lets go otherwise.
+  DistinctCount* distinct_positions = nullptr;
+  std::uint64_t distinct_room_bytes = 0;
 };
 
 // A test seam: while one lives, every SourceStream opened on its thread reads in chunks of
@@ -238,10 +246,18 @@ class SourceStream {
   }
   // Whether a reader may ask stands_in: there is a hook to ask.
   bool may_stand_in() const { return static_cast<bool>(limits_.stands_in); }
-  // Said by a mesh reader as its storing pass begins (ReadLimits::on_store, for tests).
+  // Said by a mesh reader as its storing pass begins: ReadLimits::distinct_positions made
+  // empty, ReadLimits::on_store told.
   void storing() const {
+    if (DistinctCount* d = limits_.distinct_positions) {
+      d->reset(limits_.position_spill.distinct_run_positions, !limits_.no_temporary_file,
+               limits_.distinct_room_bytes);
+      d->tell_runs(limits_.position_spill.distinct_runs);
+    }
     if (limits_.on_store) limits_.on_store();
   }
+  // ReadLimits::distinct_positions: null when the mesh is not welded.
+  DistinctCount* distinct_positions() const { return limits_.distinct_positions; }
 
   // Appends up to `n` bytes to `out`, reading chunk by chunk; fewer only at the end of the
   // file or on an error (see error()). Returns how many were appended.

@@ -966,9 +966,10 @@ void write_binary_stl(const fs::path& path) {
 // A mesh that stands in holds none of its triangles once it is past the budget: each is folded
 // into its counts, bounds and materials as it comes. A flat OBJ, PLY and binary STL have their
 // room counted first, so the first triangle finds the budget passed, and so does an ASCII
-// STL's under budget 0: none held. A smooth mesh's guess counts no position, so with nothing
-// kept it passes budget 0 only at its second triangle: one held. The scene comes back as a
-// full load gives it, at every budget.
+// STL's under budget 0: none held, and so a smooth OBJ's, whose room counts its triangles only
+// (welding may merge its positions). A smooth STL's or PLY's guess counts no position, so with
+// nothing kept it passes budget 0 only at its second triangle: one held. The scene comes back
+// as a full load gives it, at every budget.
 TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
   const fs::path dir = mesh_folder();
   write_binary_stl(dir / "e.stl");
@@ -991,7 +992,8 @@ TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
     // The first PLY stands in too (lines follow it), so nothing is kept.
-    const std::size_t n = second.ends_with("smooth on") ? 1 : 0;
+    const bool one = second.ends_with("smooth on") && second.find(".obj") == std::string::npos;
+    const std::size_t n = one ? 1 : 0;
     CHECK_EQ(held, (std::vector<std::size_t>{0, n, n}));
     check_every_budget(dir, scene, full);
   }
@@ -1110,10 +1112,10 @@ TEST(SceneBudget, StandInSwitchingPartWay) {
     CHECK(full.find(line.ends_with("on") ? "mesh 300 176 " : "mesh 300 600 ") != std::string::npos);
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, 12000, nullptr, &held), full);
-    // Flat, its room (every position) is counted before the first triangle, which finds the
-    // budget passed; smooth, only its triangles count, 128 of them passing it.
-    const std::size_t n = line.ends_with("on") ? 128 : 0;
-    CHECK_EQ(held, (std::vector<std::size_t>{n, n}));
+    // Its room is counted before the first triangle, which finds the budget passed: flat,
+    // every position and triangle; smooth, its 300 triangles alone (welding may merge its
+    // positions), which pass it too.
+    CHECK_EQ(held, (std::vector<std::size_t>{0, 0}));
   }
   fs::remove_all(dir);
 }
@@ -1145,5 +1147,65 @@ TEST(SceneBudget, StandInOfAPlyThatGaveUp) {
   CHECK(held[0] < 30);
   CHECK_EQ(stores, 4);  // b.ply; g.ply given up, stored after its validation; g.ply again
   check_every_budget(dir, scene, full);
+  fs::remove_all(dir);
+}
+
+// A smooth stand-in counts its distinct positions in sorted runs that wait in a temporary file
+// (DistinctCount), here of 1 to 7 positions, and a smooth OBJ keeps only the positions its
+// faces name (HeldPositions, here in a file past 5): the scene, accepted or refused after
+// them, is the full load's at every budget, also where no temporary file can be made. A
+// smooth PLY that folds part way welds the positions it holds, as before: no run.
+TEST(SceneBudget, SmoothStandInsCountDistinctPositionsInRuns) {
+  const fs::path dir = mesh_folder();
+  write_binary_stl(dir / "e.stl");
+  write_grid_stl(dir / "g.stl", 15, 10);
+  write_cells_obj(dir / "w.obj");
+  const std::string lines[] = {
+      "mesh file w.obj smooth on", "mesh file a.obj smooth on", "mesh file g.stl smooth on",
+      "mesh file c.stl smooth on", "mesh file e.stl smooth on", "mesh file b.ply smooth on",
+  };
+  const auto load_without_file = [&dir](const std::string& scene, std::uint64_t budget) {
+    rt::MeshReading reading;
+    reading.store_budget_bytes = budget;
+    reading.no_temporary_file = true;
+    std::vector<rt::ParseError> warnings;
+    const auto parsed =
+        rt::parse_scene(scene, (dir / "s.scene").string(), &warnings, {}, reading);
+    if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
+    std::string out = dump(std::get<rt::Scene>(parsed));
+    for (const rt::ParseError& w : warnings) out += "warning " + w.to_string() + "\n";
+    return out;
+  };
+  for (const std::string& line : lines) {
+    for (const std::string last : {"sphere center 0 0 0 radius 1", "bogus"}) {
+      TEST_CONTEXT(line << " then " << last);
+      const std::string scene =
+          "mesh file b.ply\n" + line + "\n" + line + " translate 0 0 5\n" + last + "\n";
+      const std::string full = load(dir, scene, kNever);
+      CHECK_EQ(full.starts_with("error "), last == "bogus");
+      for (std::size_t run = 1; run <= 7; ++run) {
+        TEST_CONTEXT("runs of " << run);
+        std::size_t filed = 0;
+        std::size_t runs = 0;
+        const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
+                                    rt::PositionSpill{5, 3, 2, &filed, run, &runs});
+        check_every_budget(dir, scene, full);
+        // c.stl and e.stl have 6 corners: a run of 7 never fills.
+        const bool ply = line.find(".ply") != std::string::npos;
+        const bool six =
+            line.find("c.stl") != std::string::npos || line.find("e.stl") != std::string::npos;
+        CHECK_EQ(runs > 0, !ply && (run <= 6 || !six));
+        CHECK_EQ(filed > 0, line.find(".obj") != std::string::npos);
+        for (const std::uint64_t budget : kBudgets) {
+          TEST_CONTEXT("no temporary file, budget " << budget);
+          runs = 0;
+          filed = 0;
+          CHECK_EQ(load_without_file(scene, budget), full);
+          CHECK_EQ(runs, std::size_t{0});
+          CHECK_EQ(filed, std::size_t{0});
+        }
+      }
+    }
+  }
   fs::remove_all(dir);
 }
