@@ -2,6 +2,7 @@
 #include "scene/statement.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <utility>
 
@@ -56,7 +57,10 @@ namespace {
 class StatementReader {
  public:
   StatementReader(std::span<const Token> tokens, const StatementForm& form, Statement& s)
-      : tokens_(tokens), form_(form), s_(s) {}
+      : tokens_(tokens),
+        form_(form),
+        s_(s),
+        counts_(form.keys.size() + form.shared_keys.size(), 0) {}
 
   std::optional<ParseError> read() {
     std::size_t i = 0;
@@ -66,7 +70,7 @@ class StatementReader {
     }
     // material NAME: the first word is the name unless it is one of the keys.
     if (form_.leading_name && i < tokens_.size() && !find_key(tokens_[i].text)) {
-      s_.entries.push_back({find_key("name"), tokens_[i], {tokens_[i]}, {}});
+      push({find_key("name"), tokens_[i], {tokens_[i]}, {}});
       ++i;
     }
     while (i < tokens_.size()) {
@@ -104,10 +108,23 @@ class StatementReader {
     return nullptr;
   }
 
-  int count_of(const KeySpec& k) const {
-    int n = 0;
-    for (const Entry& e : s_.entries) n += (e.spec == &k);
-    return n;
+  // Each key's count, kept as its entries are pushed: a line may hold many thousands of keys
+  // (transforms), and counting them anew for every key was quadratic (65,000 on one line: 4.5 s).
+  // (A form has a dozen keys or so: finding the slot is a short walk.)
+  std::size_t slot_of(const KeySpec& k) const {
+    for (std::size_t j = 0; j < form_.keys.size(); ++j) {
+      if (&form_.keys[j] == &k) return j;
+    }
+    for (std::size_t j = 0; j < form_.shared_keys.size(); ++j) {
+      if (&form_.shared_keys[j] == &k) return form_.keys.size() + j;
+    }
+    assert(false && "a key of the form");
+    return 0;
+  }
+  int count_of(const KeySpec& k) const { return counts_[slot_of(k)]; }
+  void push(Entry entry) {
+    ++counts_[slot_of(*entry.spec)];
+    s_.entries.push_back(std::move(entry));
   }
 
   std::string expected_keys() const {
@@ -128,7 +145,7 @@ class StatementReader {
       // A name is exactly the next word, whatever it is.
       if (i >= tokens_.size()) return s_.error(key, shown + " takes 1 word, got 0");
       entry.values.push_back(tokens_[i++]);
-      s_.entries.push_back(std::move(entry));
+      push(std::move(entry));
       return std::nullopt;
     }
     // Numbers and flags: every word up to the next key of this line.
@@ -153,7 +170,7 @@ class StatementReader {
       entry.numbers.push_back(n.value);
     }
     if (auto e = check_rule(k, entry, shown)) return e;
-    s_.entries.push_back(std::move(entry));
+    push(std::move(entry));
     return std::nullopt;
   }
 
@@ -247,6 +264,7 @@ class StatementReader {
   std::span<const Token> tokens_;
   const StatementForm& form_;
   Statement& s_;
+  std::vector<int> counts_;  // per key of form_.keys, then of form_.shared_keys
 };
 
 }  // namespace

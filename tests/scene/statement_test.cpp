@@ -115,4 +115,20 @@ TEST(Statement, OrList) {
   CHECK_EQ(rt::or_list({"a", "b", "c"}), std::string("a, b or c"));
 }
 
+// Each key is counted as it is read, not by scanning the entries so far: a line of 100,000
+// keys is read whole, and the counts still hold at its end (a key over its cap, a missing
+// one). Counting anew for each key was quadratic: 65,000 transforms on one line took 4.5 s.
+TEST(Statement, ManyKeysOnOneLineAreEachCountedOnce) {
+  std::string many = "probe p";
+  for (int i = 0; i < 50'000; ++i) many += " turn 1 pivot 0 0 0";
+  const std::string accepted = many + " at 0 0 0";
+  const Read r = read(accepted);
+  REQUIRE(r.error.empty());
+  CHECK_EQ(r.statement.entries.size(), std::size_t{100'002});
+  const std::string repeated = accepted + " step 1 1 1 step 2 2 2 step 3 3 3";
+  CHECK_EQ(error_of(repeated), "p.txt:1:" + std::to_string(accepted.size() + 24) +
+                                   ": error: probe: 'step' may be given at most 2 times");
+  CHECK_EQ(error_of(many), std::string("p.txt:1:1: error: probe: missing key 'at'"));
+}
+
 }  // namespace
