@@ -118,21 +118,33 @@ void SceneBuilder::record_line_of(std::string_view keyword, int line) {
 }
 
 std::optional<int> SceneBuilder::material_index(const std::string& name) const {
-  for (int i = 0; i < static_cast<int>(scene.materials.size()); ++i) {
-    if (scene.materials[i].name == name) return i;
-  }
-  return std::nullopt;
+  const MaterialEntry* m = material_entry(name);
+  if (!m) return std::nullopt;
+  return m->index;
 }
 
 std::optional<int> SceneBuilder::material_line(const std::string& name) const {
-  const auto it = material_lines_.find(name);
-  if (it == material_lines_.end()) return std::nullopt;
-  return it->second;
+  const MaterialEntry* m = material_entry(name);
+  if (!m || m->line == 0) return std::nullopt;
+  return m->line;
+}
+
+const SceneBuilder::MaterialEntry* SceneBuilder::material_entry(const std::string& name) const {
+  // Index the materials added since the last lookup (an NFF file's are pushed directly, with
+  // no line); a name keeps its first index, as a scan from the start would find. A scan per
+  // lookup was quadratic: 80,000 `material` lines took 23 s.
+  for (; materials_indexed_ < scene.materials.size(); ++materials_indexed_) {
+    materials_.emplace(scene.materials[materials_indexed_].name,
+                       MaterialEntry{static_cast<int>(materials_indexed_), 0});
+  }
+  const auto it = materials_.find(name);
+  return it == materials_.end() ? nullptr : &it->second;
 }
 
 void SceneBuilder::add_material(const Material& m, int line) {
-  material_lines_.emplace(m.name, line);
+  material_entry(m.name);  // the materials before it indexed, so that it gets its line
   scene.materials.push_back(m);
+  materials_.emplace(m.name, MaterialEntry{static_cast<int>(materials_indexed_++), line});
 }
 
 void SceneBuilder::add_light(const Light& light) {

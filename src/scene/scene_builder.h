@@ -189,7 +189,15 @@ class SceneBuilder {
 
   std::string file_;
   std::map<std::string, int> single_lines_;
-  std::map<std::string, int> material_lines_;
+  // Name -> its first index in scene.materials and its line (0: built in, or an NFF file's),
+  // for the first materials_indexed_ of them (material_entry).
+  struct MaterialEntry {
+    int index;
+    int line;
+  };
+  const MaterialEntry* material_entry(const std::string& name) const;
+  mutable std::map<std::string, MaterialEntry> materials_;
+  mutable std::size_t materials_indexed_ = 0;
   std::map<std::pair<int, std::string>, int> names_;  // (parent, name) -> line
   std::vector<std::string> kinds_;                    // per node: its keyword
   std::vector<OpenGroup> open_groups_;

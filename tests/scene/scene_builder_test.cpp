@@ -168,3 +168,46 @@ TEST(SceneBuilder, NffPartsCountAgainstTheObjectCap) {
            std::string("t.scene:2:1: error: mesh: more than 250000 objects and groups, the most a "
                        "scene holds"));
 }
+
+// Materials are found by name through an index, not a scan (80,000 `material` lines took
+// 23 s): at a size, each lookup still finds its own material, a repeat names its first
+// line, and an NFF file's materials (added beside add_material) are found too.
+TEST(SceneBuilder, ManyMaterialsAreEachFoundByName) {
+  constexpr int kCount = 20'000;
+  std::string text;
+  for (int i = 0; i < kCount; ++i) text += "material m" + std::to_string(i) + "\n";
+  text += "sphere center 0 0 0 radius 1 material m0\n";
+  text += "sphere center 0 0 0 radius 1 material m" + std::to_string(kCount - 1) + "\n";
+  const auto ok = rt::parse_scene(text, "t.scene");
+  REQUIRE(std::holds_alternative<rt::Scene>(ok));
+  const rt::Scene& scene = std::get<rt::Scene>(ok);
+  REQUIRE(scene.nodes.size() == 2u);
+  CHECK_EQ(scene.nodes[0].material, 1);
+  CHECK_EQ(scene.nodes[1].material, kCount);
+  CHECK_EQ(scene.materials[static_cast<std::size_t>(kCount)].name,
+           "m" + std::to_string(kCount - 1));
+  const auto repeated = rt::parse_scene(text + "material m7\n", "t.scene");
+  REQUIRE(std::holds_alternative<rt::ParseError>(repeated));
+  CHECK_EQ(std::get<rt::ParseError>(repeated).to_string(),
+           "t.scene:" + std::to_string(kCount + 3) +
+               ":10: error: material: repeated material name 'm7' (first on line 8)");
+}
+
+TEST(SceneBuilder, AnNffFilesMaterialsAreFoundByName) {
+  const std::string nff =
+      (std::filesystem::temp_directory_path() / "rayterm_mats.nff").string();
+  {
+    std::ofstream out(nff, std::ios::binary);
+    out << "f 1 0 0 1 0 1 0 0\ns 0 0 0 1\nf 0 1 0 1 0 1 0 0\ns 0 0 0 1\n";
+  }
+  const std::string text = "material a\nmesh file " + nff + "\nmaterial b\n" +
+                           "sphere center 0 0 0 radius 1 material rayterm_mats.nff:f2\n";
+  const auto r = rt::parse_scene(text, "t.scene");
+  std::filesystem::remove(nff);
+  REQUIRE(std::holds_alternative<rt::Scene>(r));
+  const rt::Scene& scene = std::get<rt::Scene>(r);
+  const rt::SceneNode& last = scene.nodes.back();
+  REQUIRE(last.material >= 0);
+  CHECK_EQ(scene.materials[static_cast<std::size_t>(last.material)].name,
+           std::string("rayterm_mats.nff:f2"));
+}
