@@ -206,24 +206,21 @@ Light light_common(const Statement& s, LightKind kind) {
 
 std::optional<ParseError> handle_ambient_light(SceneBuilder& b, const Statement& s,
                                                const KeywordRow&) {
-  b.add_light(light_common(s, LightKind::Ambient));
-  return std::nullopt;
+  return b.add_light(s, light_common(s, LightKind::Ambient));
 }
 
 std::optional<ParseError> handle_point_light(SceneBuilder& b, const Statement& s,
                                              const KeywordRow&) {
   Light light = light_common(s, LightKind::Point);
   light.position = s.vec3("position", {});
-  b.add_light(light);
-  return std::nullopt;
+  return b.add_light(s, light);
 }
 
 std::optional<ParseError> handle_directional_light(SceneBuilder& b, const Statement& s,
                                                    const KeywordRow&) {
   Light light = light_common(s, LightKind::Directional);
   light.direction = normalize(rescaled(s.vec3("direction", {})));
-  b.add_light(light);
-  return std::nullopt;
+  return b.add_light(s, light);
 }
 
 std::optional<ParseError> handle_plane(SceneBuilder& b, const Statement& s, const KeywordRow&) {

@@ -15,6 +15,11 @@ namespace rt {
 // node takes about 700 B while parsing, so a refused scene stays under 256 MB.
 inline constexpr std::size_t kMaxObjects = 250'000;
 
+// Lights in one scene (`light` lines, an NFF file's `l` lines). A light takes about 120 B while
+// parsing, and each one is shaded at every sample, so a scene at the cap already renders
+// slowly; lights are not nodes and do not count against kMaxObjects.
+inline constexpr std::size_t kMaxLights = 100'000;
+
 // Triangles in one mesh file and in all the meshes of a scene together: three times a
 // 10M-triangle scan.
 inline constexpr std::size_t kMaxTriangles = 32'000'000;
@@ -63,6 +68,9 @@ inline std::string too_many_vertices_message(std::string_view what, std::string_
 inline std::string too_many_names_message() {
   return "more than " + std::to_string(kMaxNames) + " part and material names, or more than " +
          std::to_string(kMaxNameBytes >> 20) + " MiB of them, in one mesh: the most rayterm reads";
+}
+inline std::string too_many_lights_message() {
+  return "more than " + std::to_string(kMaxLights) + " lights, the most a scene holds";
 }
 inline std::string too_many_vertices_message(std::string_view where) {
   return too_many_vertices_message("vertices", where);

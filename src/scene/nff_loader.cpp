@@ -116,6 +116,7 @@ class NffReader {
   std::size_t run_length_ = 0;
   std::uint64_t face_hash_ = 14695981039346656037ull;
   std::vector<Light> lights_;
+  std::size_t lights_read_ = 0;  // `l` lines so far, stored or not (kMaxLights)
   std::set<std::string> warned_;
   int spheres_ = 0, cones_ = 0;
 };
@@ -269,7 +270,9 @@ Result NffReader::light(const TokenLine& line) {
   light.kind = LightKind::Point;
   light.position = {n[0], n[1], n[2]};
   light.color = {n[3], n[4], n[5]};
-  // The validating pass stores nothing: a light gives no error after its numbers.
+  // Counted in both passes, so that the validating one refuses at the same line.
+  if (++lights_read_ > kMaxLights) return error(line, line.tokens[0], too_many_lights_message());
+  // The validating pass stores nothing: a light gives no error after the cap.
   if (store_) lights_.push_back(light);
   return std::nullopt;
 }

@@ -147,9 +147,11 @@ void SceneBuilder::add_material(const Material& m, int line) {
   materials_.emplace(m.name, MaterialEntry{static_cast<int>(materials_indexed_++), line});
 }
 
-void SceneBuilder::add_light(const Light& light) {
+std::optional<ParseError> SceneBuilder::add_light(const Statement& s, const Light& light) {
+  if (scene.lights.size() >= kMaxLights) return s.error(s.keyword, too_many_lights_message());
   scene.lights.push_back(light);
   any_light_line_ = true;
+  return std::nullopt;
 }
 
 std::optional<ParseError> SceneBuilder::count_against_caps(const Statement& s,

@@ -149,7 +149,8 @@ class SceneBuilder {
   std::optional<int> material_line(const std::string& name) const;  // nullopt: built in
   void add_material(const Material& m, int line);
 
-  void add_light(const Light& light);
+  // A light, within the scene's cap on lights (scene/limits.h); the error at `s`'s keyword.
+  std::optional<ParseError> add_light(const Statement& s, const Light& light);
 
   // A new node under the innermost open group, with the statement's name, material and
   // transform keys. The name, when given, must be new among its siblings; the transform,

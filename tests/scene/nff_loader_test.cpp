@@ -9,6 +9,7 @@
 
 #include "geometry/mesh.h"
 #include "harness/test.h"
+#include "scene/limits.h"
 #include "store_budget.h"
 
 namespace {
@@ -198,6 +199,28 @@ TEST(NffLoader, MalformedFiles) {
     REQUIRE(err != nullptr);
     CHECK_EQ(err->to_string(), std::string(c.message));
   }
+}
+
+}  // namespace
+
+namespace {
+
+// An NFF file's `l` lines count against the scene's cap on lights, in the storing pass and
+// the validating one alike (1.6M of them took 184 MB before a later error was found).
+TEST(NffLoader, LightsPastTheCapAreRefused) {
+  std::string text;
+  for (std::size_t i = 0; i < rt::kMaxLights; ++i) text += "l 1 1 1\n";
+  CHECK_EQ(parse_ok(text).scene.lights.size(), rt::kMaxLights + 1);  // and the ambient
+  text += "l 2 2 2\n";
+  const std::string expected = "t.nff:" + std::to_string(rt::kMaxLights + 1) +
+                               ":1: error: more than 100000 lights, the most a scene holds";
+  auto stored = rt::parse_nff(text, "t.nff");
+  REQUIRE(std::holds_alternative<ParseError>(stored));
+  CHECK_EQ(std::get<ParseError>(stored).to_string(), expected);
+  const std::string validated =
+      store_budget::load_bytes("t.nff", text, store_budget::kAlways);
+  CHECK(validated.find(":100001:1: error: more than 100000 lights") != std::string::npos);
+  CHECK_EQ(validated, store_budget::load_bytes("t.nff", text, store_budget::kNever));
 }
 
 }  // namespace

@@ -211,3 +211,19 @@ TEST(SceneBuilder, AnNffFilesMaterialsAreFoundByName) {
   CHECK_EQ(scene.materials[static_cast<std::size_t>(last.material)].name,
            std::string("rayterm_mats.nff:f2"));
 }
+
+// Lights have a cap of their own (they are not nodes): 3M `light ambient` lines took 360 MB
+// before being refused. At the cap the scene is read; one more is refused at its line.
+TEST(SceneBuilder, LightsPastTheCapAreRefused) {
+  std::string text;
+  for (std::size_t i = 0; i < rt::kMaxLights; ++i) text += "light ambient\n";
+  text += "sphere center 0 0 0 radius 1\n";
+  const auto at_cap = rt::parse_scene(text, "t.scene");
+  REQUIRE(std::holds_alternative<rt::Scene>(at_cap));
+  CHECK_EQ(std::get<rt::Scene>(at_cap).lights.size(), rt::kMaxLights);
+  const auto past = rt::parse_scene(text + "light point position 0 1 0\n", "t.scene");
+  REQUIRE(std::holds_alternative<rt::ParseError>(past));
+  CHECK_EQ(std::get<rt::ParseError>(past).to_string(),
+           "t.scene:" + std::to_string(rt::kMaxLights + 2) +
+               ":1: error: light point: more than 100000 lights, the most a scene holds");
+}
