@@ -192,6 +192,7 @@ std::optional<ParseError> handle_material(SceneBuilder& b, const Statement& s, c
   m.diffuse = s.number("diffuse", m.diffuse);
   m.specular = s.number("specular", m.specular);
   m.shininess = s.number("shininess", m.shininess);
+  if (std::optional<ParseError> e = b.count_name(s, s.find("name")->values[0])) return e;
   b.add_material(m, s.line);
   return std::nullopt;
 }

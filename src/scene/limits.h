@@ -69,6 +69,13 @@ inline std::string too_many_names_message() {
   return "more than " + std::to_string(kMaxNames) + " part and material names, or more than " +
          std::to_string(kMaxNameBytes >> 20) + " MiB of them, in one mesh: the most rayterm reads";
 }
+// The same caps on the names a scene's own lines give (objects, groups, materials), each of
+// which is kept twice too (its node or material, and its lookup).
+inline std::string too_many_scene_names_message() {
+  return "more than " + std::to_string(kMaxNames) +
+         " object, group and material names, or more than " +
+         std::to_string(kMaxNameBytes >> 20) + " MiB of them, in one scene: the most rayterm reads";
+}
 inline std::string too_many_lights_message() {
   return "more than " + std::to_string(kMaxLights) + " lights, the most a scene holds";
 }

@@ -147,6 +147,16 @@ void SceneBuilder::add_material(const Material& m, int line) {
   materials_.emplace(m.name, MaterialEntry{static_cast<int>(materials_indexed_++), line});
 }
 
+std::optional<ParseError> SceneBuilder::count_name(const Statement& s, const Token& name) {
+  // Without a cap, 300 names of 1 MiB took 609 MB before a later line was refused.
+  if (passes_name_caps(names_given_, name_bytes_, name.text.size())) {
+    return s.error(name, too_many_scene_names_message());
+  }
+  ++names_given_;
+  name_bytes_ += name.text.size();
+  return std::nullopt;
+}
+
 std::optional<ParseError> SceneBuilder::add_light(const Statement& s, const Light& light) {
   if (scene.lights.size() >= kMaxLights) return s.error(s.keyword, too_many_lights_message());
   scene.lights.push_back(light);
@@ -195,6 +205,7 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
     node.material = *index;
   }
   if (const Entry* n = s.find("name")) {
+    if (std::optional<ParseError> e = count_name(s, n->values[0])) return e;
     node.name = std::string(n->values[0].text);
     // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
     if (node.name.find('/') != std::string::npos)

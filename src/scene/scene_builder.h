@@ -149,6 +149,10 @@ class SceneBuilder {
   std::optional<int> material_line(const std::string& name) const;  // nullopt: built in
   void add_material(const Material& m, int line);
 
+  // Counts a name the scene gives (an object's, a group's, a material's: `name` is its word)
+  // against the caps on names (scene/limits.h); the error at the name when one passes.
+  std::optional<ParseError> count_name(const Statement& s, const Token& name);
+
   // A light, within the scene's cap on lights (scene/limits.h); the error at `s`'s keyword.
   std::optional<ParseError> add_light(const Statement& s, const Light& light);
 
@@ -203,6 +207,8 @@ class SceneBuilder {
   std::vector<std::string> kinds_;                    // per node: its keyword
   std::vector<OpenGroup> open_groups_;
   Transform last_world_;  // world_from_node of the node added last
+  std::size_t names_given_ = 0;  // the names counted so far (count_name)
+  std::size_t name_bytes_ = 0;   // their bytes
   std::size_t triangles_ = 0;  // in all the meshes so far
   std::size_t vertices_ = 0;   // their positions
   std::uint64_t kept_bytes_ = 0;  // what the meshes kept take (MeshReading's budget)

@@ -227,3 +227,33 @@ TEST(SceneBuilder, LightsPastTheCapAreRefused) {
            "t.scene:" + std::to_string(rt::kMaxLights + 2) +
                ":1: error: light point: more than 100000 lights, the most a scene holds");
 }
+
+// The names a scene gives count against the names' caps (300 names of 1 MiB took 609 MB
+// before a later line was refused): objects', groups' and materials' together, the error at
+// the name that passes.
+TEST(SceneBuilder, NamesPastTheByteCapAreRefused) {
+  constexpr std::size_t kBytes = 1'040'000;  // 64 of them fit in 64 MiB, 65 do not
+  std::string text;
+  for (int i = 0; i < 32; ++i) {
+    text += "sphere name " + std::string(kBytes - 3, 'n') + std::to_string(100 + i) +
+            " center 0 0 0 radius 1\n";
+  }
+  for (int i = 0; i < 31; ++i) {
+    text += "group name " + std::string(kBytes - 3, 'g') + std::to_string(100 + i) + "\nend\n";
+  }
+  text += "material " + std::string(kBytes, 'm') + "\n";
+  const auto at_cap = rt::parse_scene(text, "t.scene");
+  REQUIRE(std::holds_alternative<rt::Scene>(at_cap));
+  const auto past = rt::parse_scene(text + "material " + std::string(kBytes, 'z') + "\n",
+                                    "t.scene");
+  REQUIRE(std::holds_alternative<rt::ParseError>(past));
+  CHECK_EQ(std::get<rt::ParseError>(past).to_string(),
+           std::string("t.scene:96:10: error: material: more than 1000000 object, group and "
+                       "material names, or more than 64 MiB of them, in one scene: the most "
+                       "rayterm reads"));
+  const auto object = rt::parse_scene(
+      text + "sphere center 0 0 0 radius 1 name " + std::string(kBytes, 'o') + "\n", "t.scene");
+  REQUIRE(std::holds_alternative<rt::ParseError>(object));
+  CHECK(std::get<rt::ParseError>(object).to_string().starts_with(
+      "t.scene:96:35: error: sphere: more than 1000000 object, group and material names"));
+}
