@@ -15,6 +15,11 @@ namespace rt {
 // node takes about 700 B while parsing, so a refused scene stays under 256 MB.
 inline constexpr std::size_t kMaxObjects = 250'000;
 
+// A `mesh` line's node counts as this many against kMaxObjects: with its mesh (however small:
+// its own lists and BVH) it takes about 1.45 KB while parsing, twice a node's 700 B, so a
+// scene holds at most 125,000 mesh lines.
+inline constexpr std::size_t kMeshLineWeight = 2;
+
 // Lights in one scene (`light` lines, an NFF file's `l` lines). A light takes about 120 B while
 // parsing, and each one is shaded at every sample, so a scene at the cap already renders
 // slowly; lights are not nodes and do not count against kMaxObjects.

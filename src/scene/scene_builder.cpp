@@ -164,13 +164,18 @@ std::optional<ParseError> SceneBuilder::add_light(const Statement& s, const Ligh
   return std::nullopt;
 }
 
-std::optional<ParseError> SceneBuilder::count_against_caps(const Statement& s,
-                                                           const Shape* shape) {
+std::optional<ParseError> SceneBuilder::count_against_caps(const Statement& s, const Shape* shape,
+                                                           std::size_t weight) {
   // The caps (scene/limits.h), checked before the node is made.
-  if (scene.nodes.size() >= kMaxObjects) {
+  const std::size_t objects = scene.nodes.size() + mesh_line_extra_;
+  if (weight > kMaxObjects - std::min(objects, kMaxObjects)) {
+    const std::string counts = weight > 1 ? " (a mesh line counts as " + std::to_string(weight) +
+                                                ")"
+                                          : "";
     return s.error(s.keyword, "more than " + std::to_string(kMaxObjects) +
-                                  " objects and groups, the most a scene holds");
+                                  " objects and groups" + counts + ", the most a scene holds");
   }
+  mesh_line_extra_ += weight - 1;
   if (!shape) return std::nullopt;
   triangles_ += shape->triangle_count();
   if (triangles_ > kMaxTriangles) {
@@ -190,7 +195,8 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
     return s.error(s.keyword, "more than " + std::to_string(kMaxNestingDepth) +
                                   " groups inside one another, the most rayterm reads");
   }
-  if (std::optional<ParseError> e = count_against_caps(s, shape.get())) return e;
+  const std::size_t weight = s.keyword.text == "mesh" ? kMeshLineWeight : 1;
+  if (std::optional<ParseError> e = count_against_caps(s, shape.get(), weight)) return e;
   SceneNode node;
   node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;
   node.parent_from_local = transform_of(s);
@@ -234,7 +240,7 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
 std::optional<ParseError> SceneBuilder::add_part(const Statement& s, int group, SceneNode node) {
   // A file's parts count against the scene's caps like the scene's own objects: the same
   // file named on many mesh lines must not pass them.
-  if (std::optional<ParseError> e = count_against_caps(s, node.shape.get())) return e;
+  if (std::optional<ParseError> e = count_against_caps(s, node.shape.get(), 1)) return e;
   node.parent = group;
   const Transform world = scene.world_from_node(group) * node.parent_from_local;
   if (std::optional<ParseError> e = check_composed(s, world)) return e;

@@ -178,9 +178,10 @@ class SceneBuilder {
   std::variant<Scene, ParseError> finish();
 
  private:
-  // Counts one more node (`shape`, or a group when null) against the scene's caps on
-  // objects, triangles and vertices; the error at `s`'s keyword when one passes.
-  std::optional<ParseError> count_against_caps(const Statement& s, const Shape* shape);
+  // Counts one more node (`shape`, or a group when null), as `weight` objects, against the
+  // scene's caps on objects, triangles and vertices; the error at `s`'s keyword when one passes.
+  std::optional<ParseError> count_against_caps(const Statement& s, const Shape* shape,
+                                               std::size_t weight);
   struct OpenGroup {
     int node;
     int line;
@@ -207,6 +208,8 @@ class SceneBuilder {
   std::vector<std::string> kinds_;                    // per node: its keyword
   std::vector<OpenGroup> open_groups_;
   Transform last_world_;  // world_from_node of the node added last
+  // What the mesh lines so far count beyond their nodes (kMeshLineWeight - 1 each).
+  std::size_t mesh_line_extra_ = 0;
   std::size_t names_given_ = 0;  // the names counted so far (count_name)
   std::size_t name_bytes_ = 0;   // their bytes
   std::size_t triangles_ = 0;  // in all the meshes so far

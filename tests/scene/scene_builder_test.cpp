@@ -257,3 +257,30 @@ TEST(SceneBuilder, NamesPastTheByteCapAreRefused) {
   CHECK(std::get<rt::ParseError>(object).to_string().starts_with(
       "t.scene:96:35: error: sphere: more than 1000000 object, group and material names"));
 }
+
+// A mesh line counts as kMeshLineWeight objects (its node and mesh take about twice a node's
+// memory: 249,999 tiny-mesh lines took 358 MB). With the cap all but one object full, a sphere
+// still fits and a mesh line does not.
+TEST(SceneBuilder, AMeshLineCountsAsTwoObjects) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string nff = (dir / "rayterm_fill.nff").string();
+  const std::string obj = (dir / "rayterm_tiny.obj").string();
+  {
+    std::ofstream out(nff, std::ios::binary);
+    // The mesh line's group counts 2, its spheres 1 each: the cap less one in all.
+    for (std::size_t i = 0; i < rt::kMaxObjects - 1 - rt::kMeshLineWeight; ++i) {
+      out << "s 0 0 0 1\n";
+    }
+    std::ofstream(obj, std::ios::binary) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  }
+  const std::string text = "mesh file " + nff + "\n";
+  const auto sphere = rt::parse_scene(text + "sphere center 0 0 0 radius 1\n", "t.scene");
+  const auto mesh = rt::parse_scene(text + "mesh file " + obj + "\n", "t.scene");
+  std::filesystem::remove(nff);
+  std::filesystem::remove(obj);
+  CHECK(std::holds_alternative<rt::Scene>(sphere));
+  REQUIRE(std::holds_alternative<rt::ParseError>(mesh));
+  CHECK_EQ(std::get<rt::ParseError>(mesh).to_string(),
+           std::string("t.scene:2:1: error: mesh: more than 250000 objects and groups (a mesh "
+                       "line counts as 2), the most a scene holds"));
+}
