@@ -724,6 +724,13 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
     }
   }
   const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
+  // Grown at once to hold the parts of a large file, not doubled as they come (that left up to
+  // twice the nodes' room, next to the file's own nodes); doubled still for small files, so
+  // that many mesh lines cost linear time.
+  const std::size_t needed = b.scene.nodes.size() + nff.scene.nodes.size();
+  if (needed > b.scene.nodes.capacity()) {
+    b.scene.nodes.reserve(std::max(needed, 2 * b.scene.nodes.capacity()));
+  }
   for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
     SceneNode& node = nff.scene.nodes[i];
     node.material = to_scene(node.material);

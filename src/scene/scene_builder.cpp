@@ -247,7 +247,8 @@ std::optional<ParseError> SceneBuilder::add_part(const Statement& s, int group, 
   if (node.shape) {
     if (std::optional<ParseError> e = check_bounds(s, *node.shape, world)) return e;
   }
-  names_.emplace(std::pair{group, node.name}, s.line);
+  // Not in names_: a file names all its parts, and no other node joins their group, so no
+  // name is ever checked against them (250,000 spheres of an NFF file took 25 MB more).
   const int index = static_cast<int>(scene.nodes.size());
   scene.nodes[group].children.push_back(index);
   kinds_.emplace_back(node.shape ? node.shape->kind_name() : "group");
