@@ -286,6 +286,10 @@ class ObjParser {
   std::unordered_map<std::string, std::uint32_t> part_lookup_{{"", 0}};
   std::unordered_map<std::string, std::uint32_t> material_lookup_{{"", 0}};
   std::unordered_map<std::string, MtlMaterial> library_;  // by name; the first block wins
+  // The material files read so far, by normal path, with the reason one could not be read:
+  // a file named again is read once (its blocks are in library_ already, and the first block
+  // of a name wins), so repeated `mtllib` lines cost no more than their text.
+  std::unordered_map<std::string, std::optional<std::string>> libraries_read_;
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
@@ -638,22 +642,38 @@ void ObjParser::material_library(const ObjStatement& words) {
 }
 
 // One .mtl file into the library; a file that cannot be read is a warning at `at`, since the
-// geometry is whole without it.
+// geometry is whole without it. A file named again adds nothing to the library, so it is not
+// read again; one that could not be read gives its warning again at the new name.
 void ObjParser::read_library(const std::filesystem::path& path, const Token& at) {
   const std::string name = path.string();
-  auto opened = SourceStream::open(name, "material file '" + name + "'");
-  if (const auto* e = std::get_if<ParseError>(&opened)) {
-    model_.warnings.push_back(error_at(at, e->message + " (its materials are left out)"));
+  // The file by its path without `.` and doubled slashes; a path through `..` by its canonical
+  // form (a symbolic link before the `..` leads elsewhere than the text says). Both are free
+  // of system calls in the usual case.
+  std::filesystem::path file = path.lexically_normal();
+  if (std::find(file.begin(), file.end(), "..") != file.end()) {
+    std::error_code failed;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(path, failed);
+    if (!failed) file = std::move(canonical);
+  }
+  const auto [read, first] = libraries_read_.try_emplace(file.string());
+  std::optional<std::string>& unread = read->second;  // stays valid as the map grows
+  if (!first) {
+    if (unread) model_.warnings.push_back(error_at(at, *unread));
     return;
   }
+  const auto left_out = [&](const std::string& why) {
+    unread = why + " (its materials are left out)";
+    model_.warnings.push_back(error_at(at, *unread));
+  };
+  auto opened = SourceStream::open(name, "material file '" + name + "'");
+  if (const auto* e = std::get_if<ParseError>(&opened)) return left_out(e->message);
   // Read a block at a time; a file the reading stops in is left out whole, as if unread.
   LineBlocks blocks(std::get<SourceStream>(opened), LineBlocks::Joins::Backslash);
   const std::set<std::string> warned_before = warned_;
   MtlLibrary lib = parse_mtl(blocks, name, warned_);
   if (const auto& e = blocks.error()) {
     warned_ = warned_before;
-    model_.warnings.push_back(error_at(at, e->message + " (its materials are left out)"));
-    return;
+    return left_out(e->message);
   }
   for (MtlMaterial& m : lib.materials) library_.try_emplace(m.name, std::move(m));
   for (ParseError& w : lib.warnings) model_.warnings.push_back(std::move(w));

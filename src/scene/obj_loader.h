@@ -20,7 +20,8 @@
 //                            line, spaces and all); no name: the default material
 //            mtllib file…    material files (scene/mtl_loader.h), relative to the OBJ's
 //                            folder: the rest of the line as one name if that file exists,
-//                            else each word; a file that cannot be read is a warning
+//                            else each word; a file that cannot be read is a warning;
+//                            a file named again (./ and // aside) is read once
 // Ignored:   s and the statements of the OBJ spec this viewer has no use for (l, p, vp,
 //            curves and surfaces, display attributes), with one warning per kind.
 // Rejected:  any other statement, numbers that do not parse or are not finite, indices

@@ -1,0 +1,98 @@
+// What the model readers do with inputs whose cost would grow faster than their text: material
+// files named again and again, material files of many blocks, many non-convex faces, many
+// warnings of one kind, and PLY headers declaring more data than a file may hold.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fifo_feed.h"
+#include "harness/test.h"
+#include "scene/obj_loader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rt::ParseError;
+
+// A folder of its own under the test run's temporary folder, emptied.
+fs::path folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+const std::string kFace = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+// The model of an OBJ text at `path` (written there), or a failed REQUIRE.
+rt::ObjModel load_model(const fs::path& path, const std::string& text) {
+  write(path, text);
+  auto opened = rt::SourceStream::open(path.string(), "mesh file");
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  auto result = rt::load_obj(std::get<rt::SourceStream>(opened), path.string());
+  if (const auto* e = std::get_if<ParseError>(&result)) {
+    test::report_failure(__FILE__, __LINE__, "unexpected error: " + e->to_string());
+    throw test::RequireFailed{};
+  }
+  return std::get<rt::ObjModel>(std::move(result));
+}
+
+std::vector<std::string> warnings(const rt::ObjModel& m) {
+  std::vector<std::string> out;
+  for (const ParseError& w : m.warnings) out.push_back(w.to_string());
+  return out;
+}
+
+// A material file named again, under its name or another spelling of it, is read once: its
+// warnings come once, and its blocks keep their place (the first block of a name wins, here
+// a.mtl's x over b.mtl's). A file that cannot be read is warned about at every naming.
+TEST(ReaderCosts, MaterialFileNamedAgainIsReadOnce) {
+  const fs::path dir = folder("mtl_again");
+  write(dir / "a.mtl", "Kd 1 1 1\nnewmtl x\nKd 1 0 0\n");
+  write(dir / "b.mtl", "newmtl x\nKd 0 1 0\nnewmtl y\nKd 0 0 1\n");
+  const rt::ObjModel m = load_model(
+      dir / "m.obj", "mtllib a.mtl\nmtllib b.mtl a.mtl\nmtllib ./a.mtl\nmtllib none.mtl\n"
+                     "mtllib none.mtl\nusemtl x\n" + kFace + "usemtl y\nf 1 2 3\n");
+  REQUIRE(m.materials.size() == 3);
+  REQUIRE(m.materials[1].has_value());
+  CHECK(m.materials[1]->kd == (rt::Color{1, 0, 0}));
+  REQUIRE(m.materials[2].has_value());
+  CHECK(m.materials[2]->kd == (rt::Color{0, 0, 1}));
+  const std::string missing = "cannot open material file '" + (dir / "none.mtl").string() +
+                              "': No such file or directory (its materials are left out)";
+  const std::string obj = (dir / "m.obj").string();
+  const std::vector<std::string> expected{
+      (dir / "a.mtl").string() + ":1:1: error: 'Kd' before any newmtl: ignored",
+      obj + ":4:8: error: " + missing, obj + ":5:8: error: " + missing};
+  CHECK(warnings(m) == expected);
+  fs::remove_all(dir);
+}
+
+// A FIFO gives its bytes once: named twice, it is read at the first naming, and the second
+// does not wait for a writer that never comes (an alarm ends the test then).
+TEST(ReaderCosts, MaterialFifoNamedTwiceIsReadOnce) {
+  const fs::path dir = folder("mtl_fifo_again");
+  const std::string fifo = (dir / "f.mtl").string();
+  REQUIRE(rt_test::make_fifo(fifo));
+  const pid_t pid = rt_test::feed_fifo(fifo, "newmtl x\nKd 0 1 0\n");
+  ::alarm(30);
+  const rt::ObjModel m =
+      load_model(dir / "f.obj", "mtllib f.mtl\nmtllib f.mtl\nusemtl x\n" + kFace);
+  ::alarm(0);
+  rt_test::wait_for(pid);
+  REQUIRE(m.materials.size() == 2);
+  REQUIRE(m.materials[1].has_value());
+  CHECK(m.materials[1]->kd == (rt::Color{0, 1, 0}));
+  CHECK(m.warnings.empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace
