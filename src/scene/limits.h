@@ -50,6 +50,13 @@ inline bool passes_name_caps(std::size_t count, std::size_t total, std::size_t b
   return count >= kMaxNames || bytes > kMaxNameBytes - std::min(total, kMaxNameBytes);
 }
 
+// Material blocks (`newmtl`) in the material files of one OBJ, all of them together, and the
+// bytes of their names: a block takes about 350 B while read and its name is kept twice, so a
+// model at the caps holds under 70 MB of them. Blocks past a cap are left out, with a warning
+// (a material file never stops a model from loading).
+inline constexpr std::size_t kMaxMtlMaterials = 100'000;
+inline constexpr std::size_t kMaxMtlNameBytes = std::size_t{16} << 20;  // 16 MiB
+
 // Groups open inside one another.
 inline constexpr std::size_t kMaxNestingDepth = 1'000;
 
@@ -83,6 +90,12 @@ inline std::string too_many_scene_names_message() {
 }
 inline std::string too_many_lights_message() {
   return "more than " + std::to_string(kMaxLights) + " lights, the most a scene holds";
+}
+inline std::string too_many_materials_message() {
+  return "more than " + std::to_string(kMaxMtlMaterials) + " materials, or more than " +
+         std::to_string(kMaxMtlNameBytes >> 20) +
+         " MiB of their names, in the material files of one mesh, the most rayterm reads: this "
+         "block and those after it are left out";
 }
 inline std::string too_many_vertices_message(std::string_view where) {
   return too_many_vertices_message("vertices", where);

@@ -12,8 +12,8 @@ namespace {
 
 class MtlParser {
  public:
-  MtlParser(const std::string& file, std::set<std::string>& warned)
-      : file_(file), warned_(warned) {}
+  MtlParser(const std::string& file, std::set<std::string>& warned, MtlRoom& room)
+      : file_(file), warned_(warned), room_(room) {}
 
   MtlLibrary run(LineBlocks& blocks) {
     // One pass over the blocks, numbered as the file's lines and with its byte-order mark
@@ -39,18 +39,35 @@ class MtlParser {
 
   std::string file_;
   std::set<std::string>& warned_;
+  MtlRoom& room_;
   MtlLibrary out_;
   bool named_ = false;  // whether the open block has a name (statements go into it)
+  bool left_out_ = false;  // whether the open block is past the room (its statements unread)
 };
 
 void MtlParser::statement(const ObjStatement& words) {
   const std::string_view keyword = words[0].text;
   if (keyword == "newmtl") {
     named_ = words.size() >= 2;
+    left_out_ = false;
     if (!named_) return warn(words[0], "newmtl without a name: its block is ignored");
-    out_.materials.push_back({rest_of_statement(words), {}, {}, {}, {}});
+    std::string name = rest_of_statement(words);
+    // The room, before the block is kept: once a block passes it, so do all after it.
+    if (!room_.full && (room_.blocks == 0 || name.size() > room_.name_bytes)) {
+      room_.full = true;
+      warn(words[0], too_many_materials_message());
+    }
+    if (room_.full) {
+      named_ = false;
+      left_out_ = true;
+      return;
+    }
+    --room_.blocks;
+    room_.name_bytes -= name.size();
+    out_.materials.push_back({std::move(name), {}, {}, {}, {}});
     return;
   }
+  if (left_out_) return;
   const bool read = keyword == "Kd" || keyword == "Ka" || keyword == "Ks" || keyword == "Ns";
   if (!read) {
     return warn_once(words[0], "mtl " + std::string(keyword),
@@ -122,8 +139,9 @@ MtlLibrary parse_mtl(std::string_view text, const std::string& file_name,
 }
 
 MtlLibrary parse_mtl(LineBlocks& blocks, const std::string& file_name,
-                     std::set<std::string>& warned) {
-  return MtlParser(file_name, warned).run(blocks);
+                     std::set<std::string>& warned, MtlRoom* room) {
+  MtlRoom own;
+  return MtlParser(file_name, warned, room ? *room : own).run(blocks);
 }
 
 Material to_material(const MtlMaterial& mtl, const Material& base) {

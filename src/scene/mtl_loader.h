@@ -8,7 +8,8 @@
 // Ignored:  everything else: texture maps (map_*, bump, disp, decal, refl), d, Tr, illum, Ni,
 //           Ke, Tf, the PBR extensions, … with one warning per kind of statement.
 // A material file never stops a model from loading: a bad value is a warning and its
-// statement is ignored. The lexical rules are OBJ's (scene/obj_lines.h).
+// statement is ignored; blocks past the caps of limits.h (kMaxMtlMaterials) are left out.
+// The lexical rules are OBJ's (scene/obj_lines.h).
 #pragma once
 
 #include <optional>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "math/vec3.h"
+#include "scene/limits.h"
 #include "scene/line_blocks.h"
 #include "scene/material.h"
 #include "scene/source_location.h"
@@ -37,6 +39,14 @@ struct MtlLibrary {
   std::vector<ParseError> warnings;
 };
 
+// What the material files of one model may still hold (scene/limits.h), shared by its files:
+// a block past it is left out with one warning, and so is every block after it (`full`).
+struct MtlRoom {
+  std::size_t blocks = kMaxMtlMaterials;
+  std::size_t name_bytes = kMaxMtlNameBytes;
+  bool full = false;
+};
+
 // Parses MTL text; `file_name` is used in warning locations. `warned` holds the kinds of
 // statement already warned about (shared with the OBJ and its other .mtl files, so each kind
 // is said once per model).
@@ -44,8 +54,9 @@ MtlLibrary parse_mtl(std::string_view text, const std::string& file_name,
                      std::set<std::string>& warned);
 // The same for a file being read (LineBlocks over a SourceStream, Joins::Backslash): a block
 // at a time. The caller checks blocks.error(): a file that stops on an error is not whole.
+// `room` is what the model's files may still hold (the file's own caps when not given).
 MtlLibrary parse_mtl(LineBlocks& blocks, const std::string& file_name,
-                     std::set<std::string>& warned);
+                     std::set<std::string>& warned, MtlRoom* room = nullptr);
 
 // The project's material for an MTL block (README, "Model files"): `base` with
 //     color = Kd,  diffuse = 1,  ambient = mean(Ka),  specular = mean(Ks),  shininess = Ns,

@@ -290,6 +290,7 @@ class ObjParser {
   // a file named again is read once (its blocks are in library_ already, and the first block
   // of a name wins), so repeated `mtllib` lines cost no more than their text.
   std::unordered_map<std::string, std::optional<std::string>> libraries_read_;
+  MtlRoom mtl_room_;  // what the material files may still hold, all of them together
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
 };
 
@@ -670,9 +671,11 @@ void ObjParser::read_library(const std::filesystem::path& path, const Token& at)
   // Read a block at a time; a file the reading stops in is left out whole, as if unread.
   LineBlocks blocks(std::get<SourceStream>(opened), LineBlocks::Joins::Backslash);
   const std::set<std::string> warned_before = warned_;
-  MtlLibrary lib = parse_mtl(blocks, name, warned_);
+  const MtlRoom room_before = mtl_room_;
+  MtlLibrary lib = parse_mtl(blocks, name, warned_, &mtl_room_);
   if (const auto& e = blocks.error()) {
     warned_ = warned_before;
+    mtl_room_ = room_before;
     return left_out(e->message);
   }
   for (MtlMaterial& m : lib.materials) library_.try_emplace(m.name, std::move(m));

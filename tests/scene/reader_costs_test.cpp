@@ -5,12 +5,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "fifo_feed.h"
 #include "harness/test.h"
+#include "scene/limits.h"
+#include "scene/mtl_loader.h"
 #include "scene/obj_loader.h"
 
 namespace {
@@ -93,6 +96,48 @@ TEST(ReaderCosts, MaterialFifoNamedTwiceIsReadOnce) {
   CHECK(m.materials[1]->kd == (rt::Color{0, 1, 0}));
   CHECK(m.warnings.empty());
   fs::remove_all(dir);
+}
+
+// The material files of one model hold at most kMaxMtlMaterials blocks together: the block
+// past the cap is warned about at its newmtl, and it and every block after it (in this file
+// and the next) are left out, their statements unread.
+TEST(ReaderCosts, MaterialBlocksPastTheCapAreLeftOut) {
+  const fs::path dir = folder("mtl_cap");
+  std::string many;
+  for (std::size_t i = 0; i + 1 < rt::kMaxMtlMaterials; ++i) many += "newmtl m" + std::to_string(i) + "\n";
+  write(dir / "a.mtl", many + "newmtl last\nKd 1 0 0\nnewmtl over\nKd 0 1 0\nillum 2\n");
+  write(dir / "b.mtl", "newmtl after\nKd 0 0 1\n");
+  const rt::ObjModel m = load_model(
+      dir / "m.obj", "mtllib a.mtl b.mtl\n" + kFace + "usemtl last\nf 1 2 3\nusemtl over\n"
+                     "f 1 2 3\nusemtl after\nf 1 2 3\n");
+  REQUIRE(m.materials.size() == 4);
+  REQUIRE(m.materials[1].has_value());
+  CHECK(m.materials[1]->kd == (rt::Color{1, 0, 0}));
+  CHECK(!m.materials[2].has_value());
+  CHECK(!m.materials[3].has_value());
+  const std::vector<std::string> expected{
+      (dir / "a.mtl").string() + ":" + std::to_string(rt::kMaxMtlMaterials + 2) +
+      ":1: error: more than 100000 materials, or more than 16 MiB of their names, in the "
+      "material files of one mesh, the most rayterm reads: this block and those after it are "
+      "left out"};
+  CHECK(warnings(m) == expected);
+  fs::remove_all(dir);
+}
+
+// The names' bytes are capped too, and a block whose name passes them is left out although a
+// later one would fit: the room is used up in file order.
+TEST(ReaderCosts, MaterialNameBytesAreCapped) {
+  rt::MtlRoom room;
+  room.name_bytes = 5;
+  std::set<std::string> warned;
+  rt::LineBlocks blocks("newmtl abc\nnewmtl defg\nnewmtl h\n");
+  const rt::MtlLibrary lib = rt::parse_mtl(blocks, "n.mtl", warned, &room);
+  REQUIRE(lib.materials.size() == 1);
+  CHECK_EQ(lib.materials[0].name, std::string("abc"));
+  REQUIRE(lib.warnings.size() == 1);
+  CHECK_EQ(lib.warnings[0].where.line, 2);
+  CHECK(room.full);
+  CHECK_EQ(room.name_bytes, std::size_t{2});
 }
 
 }  // namespace
