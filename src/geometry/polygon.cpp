@@ -10,6 +10,7 @@
 // from a simple polygon (the two-ears theorem), so it ends in n - 2 triangles.
 #include "geometry/polygon.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -80,6 +81,12 @@ bool is_ear(const std::vector<Point2>& q, const std::vector<std::uint32_t>& left
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners) {
+  std::size_t tests_left = kEarTestBudget;
+  return triangulate_polygon(corners, tests_left);
+}
+
+std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners,
+                                                              std::size_t& tests_left) {
   std::vector<std::array<std::uint32_t, 3>> out;
   if (corners.size() < 3) return out;
   const std::vector<Point2> q = project(corners, newell_normal(corners));
@@ -91,9 +98,10 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Po
     // so does the budget.
     bool cut = true;
     std::size_t tests = 0;  // see kEarTestBudget
-    while (left.size() > 3 && cut && tests < kEarTestBudget) {
+    const std::size_t budget = std::min(kEarTestBudget, tests_left);
+    while (left.size() > 3 && cut && tests < budget) {
       cut = false;
-      for (std::size_t k = 0; k < left.size() && left.size() > 3 && tests < kEarTestBudget; ++k) {
+      for (std::size_t k = 0; k < left.size() && left.size() > 3 && tests < budget; ++k) {
         tests += left.size();
         if (!is_ear(q, left, k)) continue;
         const std::size_t n = left.size();
@@ -102,6 +110,7 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Po
         cut = true;
       }
     }
+    tests_left -= std::min(tests, tests_left);
   }
   for (std::size_t k = 1; k + 1 < left.size(); ++k) out.push_back({left[0], left[k], left[k + 1]});
   return out;

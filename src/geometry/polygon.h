@@ -25,6 +25,11 @@ namespace rt {
 // triangles, as the SPD scenes' were with these.
 inline constexpr std::size_t kEarTestBudget = std::size_t{1} << 24;
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners);
+// The same for one of many polygons that share a budget of ear tests (a file's, so that its
+// cost stays linear in its size): the tests spent are taken from `tests_left`, and once it is
+// spent polygons are fanned as if past their own budget.
+std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Point3> corners,
+                                                              std::size_t& tests_left);
 
 // The Newell normal: twice the area vector of the polygon (zero when it has no area).
 Vec3 newell_normal(std::span<const Point3> corners);

@@ -65,6 +65,13 @@ inline constexpr std::size_t kMaxNestingDepth = 1'000;
 // are cut into a fan in linear time.
 inline constexpr std::size_t kMaxConcaveFaceCorners = 4096;
 
+// Ear tests (a corner tested against a candidate ear) that the non-convex faces of one OBJ or
+// NFF file may take together, about a second of work: a face takes up to kEarTestBudget
+// (geometry/polygon.h), so without a cap per file thousands of such faces would take minutes.
+// The concave faces of real models take a few tests per corner; past the cap the non-convex
+// faces are fanned, with a warning.
+inline constexpr std::size_t kMaxFileEarTests = std::size_t{1} << 28;
+
 // The messages of the caps, the same wherever a cap is checked.
 inline std::string too_many_triangles_message(std::string_view where,
                                               std::size_t cap = kMaxTriangles) {
@@ -96,6 +103,11 @@ inline std::string too_many_materials_message() {
          std::to_string(kMaxMtlNameBytes >> 20) +
          " MiB of their names, in the material files of one mesh, the most rayterm reads: this "
          "block and those after it are left out";
+}
+inline std::string too_many_ear_tests_message(std::size_t cap = kMaxFileEarTests) {
+  return "non-convex faces need more than " + std::to_string(cap) +
+         " ear tests in all, the most rayterm spends on one file: from this face on they are "
+         "fanned about one corner, which may cross their outline";
 }
 inline std::string too_many_vertices_message(std::string_view where) {
   return too_many_vertices_message("vertices", where);

@@ -89,7 +89,7 @@ class NffReader {
   };
   VertexLines vertices(bool patch, double count, bool keep, std::vector<Point3>& corners,
                        std::vector<Vec3>& normals);
-  void add_polygon(std::size_t count, const std::vector<Point3>& corners,
+  void add_polygon(const TokenLine& line, std::size_t count, const std::vector<Point3>& corners,
                    const std::vector<Vec3>* normals);
   void note_face(int material);
   void hash_run();
@@ -107,6 +107,7 @@ class NffReader {
   const PolygonSink* sink_ = nullptr;
   MeshData polygons_;          // every polygon's triangles (those the sink left)
   std::size_t triangles_ = 0;  // their count, stored or not, taken by the sink or not
+  std::size_t ear_tests_left_ = kMaxFileEarTests;  // of the file's, for its concave polygons
   std::vector<int> face_materials_;
   // What the faces' materials are, whether or not the sink took them: the first, whether any
   // other differs, and the open run of one material (NffScene::face_materials_hash).
@@ -408,7 +409,7 @@ Result NffReader::polygon(const TokenLine& line, bool patch) {
   }
   if (over_cap) return error(line, line.tokens[0], too_many_triangles_message("in one scene"));
   // All count lines were read, so count is a whole number below the cap.
-  add_polygon(static_cast<std::size_t>(count), corners, patch ? &normals : nullptr);
+  add_polygon(line, static_cast<std::size_t>(count), corners, patch ? &normals : nullptr);
   ++out_.primitives;
   return std::nullopt;
 }
@@ -451,8 +452,8 @@ NffReader::VertexLines NffReader::vertices(bool patch, double count, bool keep,
 
 // The corners join the mesh as triangles of the current material; `normals` (a patch's, or
 // null) become their shading normals where all three corners have one.
-void NffReader::add_polygon(std::size_t count, const std::vector<Point3>& corners,
-                            const std::vector<Vec3>* normals) {
+void NffReader::add_polygon(const TokenLine& line, std::size_t count,
+                            const std::vector<Point3>& corners, const std::vector<Vec3>* normals) {
   if (!store_) {
     triangles_ += count - 2;  // what triangulate_polygon makes of 3 or more
     return;
@@ -460,7 +461,13 @@ void NffReader::add_polygon(std::size_t count, const std::vector<Point3>& corner
   const auto first = static_cast<std::uint32_t>(polygons_.positions.size());
   polygons_.positions.insert(polygons_.positions.end(), corners.begin(), corners.end());
   if (normals) polygons_.normals.insert(polygons_.normals.end(), normals->begin(), normals->end());
-  for (const auto& tri : triangulate_polygon(corners)) {
+  // The polygon that spends the file's ear tests is the first fanned past them.
+  const bool tests_left = ear_tests_left_ > 0;
+  const auto triangles = triangulate_polygon(corners, ear_tests_left_);
+  if (tests_left && ear_tests_left_ == 0) {
+    warn_once("ear tests", line, line.tokens[0], too_many_ear_tests_message());
+  }
+  for (const auto& tri : triangles) {
     MeshTriangle t;
     const bool shaded = normals && std::all_of(tri.begin(), tri.end(), [&](std::uint32_t c) {
                           return (*normals)[c] != Vec3{0, 0, 0};

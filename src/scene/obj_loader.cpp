@@ -104,10 +104,13 @@ std::vector<std::array<int, 3>> convex_fan(int n) {
 // Triangles as triples of indices into `corners`, wound as the polygon is; nullopt for a
 // polygon that needs ear clipping (not convex) and has more than `max_clipped` corners.
 // `position(v)` is the position of vertex v (a validating pass keeps only some).
+// The ear tests spent are taken from `tests_left` (the file's); once it is spent, a face that
+// is not convex is fanned as past its own budget.
 template <typename PositionOf>
 std::optional<std::vector<std::array<int, 3>>> triangulate(const PositionOf& position,
                                                            const std::vector<Corner>& corners,
-                                                           std::size_t max_clipped) {
+                                                           std::size_t max_clipped,
+                                                           std::size_t& tests_left) {
   const int n = static_cast<int>(corners.size());
   std::vector<std::array<int, 3>> out;
   out.reserve(n - 2);
@@ -169,7 +172,8 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const PositionOf& pos
   // Searching from the start for each ear costs up to m² point tests per cut, n³ in all for
   // a degenerate outline; past kEarTestBudget (geometry/polygon.h) the rest is fanned.
   std::size_t tests = 0;
-  while (ring.size() > 3 && tests < kEarTestBudget) {
+  const std::size_t budget = std::min(kEarTestBudget, tests_left);
+  while (ring.size() > 3 && tests < budget) {
     const int m = static_cast<int>(ring.size());
     int ear = -1;
     for (int i = 0; i < m && ear < 0; ++i) {
@@ -191,6 +195,7 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const PositionOf& pos
     }
     cut(ear);
   }
+  tests_left -= std::min(tests, tests_left);
   for (std::size_t i = 1; i + 1 < ring.size(); ++i) out.push_back({ring[0], ring[i], ring[i + 1]});
   return out;
 }
@@ -247,7 +252,7 @@ class ObjParser {
     bool known = true;
     std::optional<std::vector<std::array<int, 3>>> triangles;
   };
-  FaceCut cut_face(const std::vector<Corner>& corners) const;
+  FaceCut cut_face(const std::vector<Corner>& corners);
   void mark(const std::vector<std::uint64_t>& marked);
   std::uint32_t rank(std::uint32_t v) const;
   bool is_marked(std::size_t v) const {
@@ -278,6 +283,7 @@ class ObjParser {
   DistinctCount* distinct_ = nullptr;  // where every position read is counted, when set
   const TriangleSink* sink_ = nullptr;  // where the triangles go, when not into the mesh
   std::size_t positions_ = 0, normals_ = 0, triangles_ = 0;  // read so far, stored or not
+  std::size_t ear_tests_left_ = caps_.ear_tests;  // of the file's (ObjCaps::ear_tests)
   ObjModel model_;
   std::size_t texcoords_ = 0;
   std::uint32_t part_ = 0;
@@ -540,7 +546,12 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
   triangles_ += corners.size() - 2;
   // A validating pass cuts only the faces whose cut may fail.
   if (!store_ && corners.size() <= kMaxConcaveFaceCorners) return std::nullopt;
+  const bool tests_left = ear_tests_left_ > 0;
   const FaceCut cut = cut_face(corners);
+  // The face that spends the file's ear tests is the first fanned past them.
+  if (tests_left && ear_tests_left_ == 0) {
+    warn_once(words[0], "ear tests", too_many_ear_tests_message(caps_.ear_tests));
+  }
   if (!cut.known && compact_) {
     // Every vertex a face names was marked when the file was counted: it changed since.
     return error_at(words[0], "the file changed while it was read: a face names a vertex "
@@ -575,23 +586,23 @@ std::optional<ParseError> ObjParser::face(const ObjStatement& words) {
 // The triangles of a face, as triangulate cuts them; not known when a validating pass did not
 // keep the position of a corner's vertex (only when the file changed since it was counted: the
 // storing pass then cuts the face).
-ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) const {
+ObjParser::FaceCut ObjParser::cut_face(const std::vector<Corner>& corners) {
   if (store_ && !compact_) {
     const auto position = [this](std::uint32_t v) -> const Point3& {
       return model_.mesh.positions[v];
     };
-    return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
+    return {true, triangulate(position, corners, kMaxConcaveFaceCorners, ear_tests_left_)};
   }
   for (const Corner& c : corners) {
     if (!is_marked(c.v)) return {false, std::nullopt};
   }
   if (held_) {
     const auto position = [this](std::uint32_t v) { return (*held_)[rank(v)]; };
-    return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
+    return {true, triangulate(position, corners, kMaxConcaveFaceCorners, ear_tests_left_)};
   }
   const std::vector<Point3>& kept = compact_ ? model_.mesh.positions : marked_positions_;
   const auto position = [this, &kept](std::uint32_t v) -> const Point3& { return kept[rank(v)]; };
-  return {true, triangulate(position, corners, kMaxConcaveFaceCorners)};
+  return {true, triangulate(position, corners, kMaxConcaveFaceCorners, ear_tests_left_)};
 }
 
 // A marked vertex's place among the kept positions: the marked vertices before it.

@@ -13,7 +13,8 @@
 //                            normal), so concave ones work; n corners give n-2 triangles in
 //                            the polygon's winding. A degenerate outline of thousands of
 //                            corners, whose clipping would take cubic time, is fanned once
-//                            a budget of work is spent.
+//                            a budget of work is spent, and so is every non-convex face
+//                            once the file's (kMaxFileEarTests), with a warning.
 //            o name, g name  the part name of the faces that follow (g's names are joined by
 //                            single spaces)
 //            usemtl [name]   the material name of the faces that follow (the rest of the
@@ -62,6 +63,7 @@ struct ObjModel {
 struct ObjCaps {
   std::size_t triangles = kMaxTriangles;
   std::size_t vertices = kMaxVertices;  // `v` statements, and `vn` ones apart
+  std::size_t ear_tests = kMaxFileEarTests;  // of all the non-convex faces together
   // Whether `mtllib` files are read: a second reading of a file whose materials are known
   // leaves them unread (a FIFO gives its bytes once).
   bool material_files = true;

@@ -68,4 +68,25 @@ TEST(Polygon, DegenerateOutlinesEnd) {
   CHECK(rt::triangulate_polygon(std::vector<Point3>{{0, 0, 0}, {1, 0, 0}}).empty());
 }
 
+// Polygons sharing a budget of ear tests: each takes what it spends from it, and once it is
+// spent a concave polygon is fanned from its first corner, as past its own budget.
+TEST(Polygon, SharedEarTestBudget) {
+  const std::vector<Point3> ell{{0, 0, 0}, {0, 0, 2}, {1, 0, 2}, {1, 0, 1}, {2, 0, 1}, {2, 0, 0}};
+  std::size_t left = 1000;
+  CHECK(rt::triangulate_polygon(ell, left) == rt::triangulate_polygon(ell));
+  CHECK(left < 1000u);
+  const std::size_t spent = 1000 - left;
+  std::size_t short_by_one = spent - 1;
+  CHECK(rt::triangulate_polygon(ell, short_by_one).size() == 4u);
+  CHECK_EQ(short_by_one, std::size_t{0});
+  std::size_t none = 0;
+  const std::vector<std::array<std::uint32_t, 3>> fan{{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}};
+  CHECK(rt::triangulate_polygon(ell, none) == fan);
+  // A convex polygon spends none.
+  const std::vector<Point3> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::size_t kept = 5;
+  CHECK(rt::triangulate_polygon(square, kept).size() == 2u);
+  CHECK_EQ(kept, std::size_t{5});
+}
+
 }  // namespace

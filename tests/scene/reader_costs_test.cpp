@@ -140,4 +140,42 @@ TEST(ReaderCosts, MaterialNameBytesAreCapped) {
   CHECK_EQ(room.name_bytes, std::size_t{2});
 }
 
+// The non-convex faces of one OBJ share a budget of ear tests (ObjCaps::ear_tests, here
+// small): the face that spends it is warned about, and the non-convex faces after it are
+// fanned about their first corner. Convex faces spend none.
+TEST(ReaderCosts, ObjFacesShareTheFileEarTests) {
+  const std::string ells = "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
+                           "f 1 2 3 4\nf 1 2 3 4 5 6\nf 1 2 3 4 5 6\n";
+  const auto whole = rt::parse_obj_model(ells, "e.obj");
+  REQUIRE(std::holds_alternative<rt::ObjModel>(whole));
+  const rt::ObjModel& clipped = std::get<rt::ObjModel>(whole);
+  CHECK(clipped.warnings.empty());
+  rt::ObjCaps caps;
+  caps.ear_tests = 1;
+  const auto small = rt::parse_obj_model(ells, "e.obj", caps);
+  REQUIRE(std::holds_alternative<rt::ObjModel>(small));
+  const rt::ObjModel& budgeted = std::get<rt::ObjModel>(small);
+  const std::vector<std::string> expected{
+      "e.obj:8:1: error: non-convex faces need more than 1 ear tests in all, the most rayterm "
+      "spends on one file: from this face on they are fanned about one corner, which may cross "
+      "their outline"};
+  CHECK(warnings(budgeted) == expected);
+  const auto& a = clipped.mesh.triangles;
+  const auto& b = budgeted.mesh.triangles;
+  REQUIRE(a.size() == 10u);
+  REQUIRE(b.size() == 10u);
+  for (std::size_t t = 0; t < 2; ++t) {  // the convex first face
+    TEST_CONTEXT("triangle " << t);
+    for (int k = 0; k < 3; ++k) CHECK_EQ(a[t].v[k], b[t].v[k]);
+  }
+  // The third face: ear clipping's cut with the whole budget, a fan about vertex 1 past it.
+  for (std::size_t t = 6; t < 10; ++t) {
+    TEST_CONTEXT("triangle " << t);
+    for (int k = 0; k < 3; ++k) CHECK_EQ(a[t].v[k], a[t - 4].v[k]);
+    CHECK_EQ(b[t].v[0], 0u);
+    CHECK_EQ(b[t].v[1], static_cast<std::uint32_t>(t - 5));
+    CHECK_EQ(b[t].v[2], static_cast<std::uint32_t>(t - 4));
+  }
+}
+
 }  // namespace
