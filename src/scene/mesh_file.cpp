@@ -12,6 +12,7 @@
 #include "scene/obj_loader.h"
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
+#include "scene/warning_tally.h"
 
 namespace rt {
 
@@ -281,19 +282,21 @@ std::vector<int> face_materials(const MeshData& data, const MeshFile& file,
                                 std::string_view where, std::vector<ParseError>& warnings) {
   const std::vector<std::string>& names = data.material_names;
   std::vector<int> by_name(names.size(), fallback);
+  WarningTally undefined;
   for (std::size_t i = 1; i < names.size(); ++i) {
     if (const std::optional<int> index = known ? known(names[i]) : std::nullopt) {
       by_name[i] = *index;
     } else if (i < file.materials.size() && file.materials[i]) {
       by_name[i] = static_cast<int>(materials.size());
       materials.push_back(to_material(*file.materials[i], base));
-    } else if (i < file.first_use.size()) {
+    } else if (i < file.first_use.size() && undefined.list(file.first_use[i])) {
       warnings.push_back({file.first_use[i], "usemtl '" + names[i] +
                                                  "': no material of that name " +
                                                  std::string(where) +
                                                  ", so its faces get the default one"});
     }
   }
+  undefined.finish(warnings, "usemtl names with no material of that name");
   std::vector<int> faces(data.triangles.size());
   for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = by_name[data.triangles[f].material];
   return faces;

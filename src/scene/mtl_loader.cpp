@@ -3,8 +3,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 
 #include "scene/obj_lines.h"
+#include "scene/warning_tally.h"
 
 namespace rt {
 
@@ -22,15 +24,20 @@ class MtlParser {
       statement(words);
       return std::nullopt;
     });
+    for (const auto& [kind, tally] : tallies_) tally.finish(out_.warnings, kind);
     return std::move(out_);
   }
 
  private:
-  void warn(const ObjWord& at, std::string message) {
-    out_.warnings.push_back({{file_, at.line, at.column}, std::move(message)});
+  // A warning of `kind` (the line that ends a list of them says "and K more `kind`").
+  void warn(const ObjWord& at, const char* kind, std::string message) {
+    SourceLocation where{file_, at.line, at.column};
+    if (tallies_[kind].list(where)) out_.warnings.push_back({std::move(where), std::move(message)});
   }
   void warn_once(const ObjWord& at, const std::string& kind, std::string message) {
-    if (warned_.insert(kind).second) warn(at, std::move(message));
+    if (warned_.insert(kind).second) {
+      out_.warnings.push_back({{file_, at.line, at.column}, std::move(message)});
+    }
   }
 
   void statement(const ObjStatement& words);
@@ -41,6 +48,7 @@ class MtlParser {
   std::set<std::string>& warned_;
   MtlRoom& room_;
   MtlLibrary out_;
+  std::map<std::string, WarningTally> tallies_;  // per kind of warning, in this file
   bool named_ = false;  // whether the open block has a name (statements go into it)
   bool left_out_ = false;  // whether the open block is past the room (its statements unread)
 };
@@ -50,12 +58,14 @@ void MtlParser::statement(const ObjStatement& words) {
   if (keyword == "newmtl") {
     named_ = words.size() >= 2;
     left_out_ = false;
-    if (!named_) return warn(words[0], "newmtl without a name: its block is ignored");
+    if (!named_) {
+      return warn(words[0], "newmtl without a name", "newmtl without a name: its block is ignored");
+    }
     std::string name = rest_of_statement(words);
     // The room, before the block is kept: once a block passes it, so do all after it.
     if (!room_.full && (room_.blocks == 0 || name.size() > room_.name_bytes)) {
       room_.full = true;
-      warn(words[0], too_many_materials_message());
+      warn(words[0], "materials", too_many_materials_message());
     }
     if (room_.full) {
       named_ = false;
@@ -75,13 +85,16 @@ void MtlParser::statement(const ObjStatement& words) {
                          "' ignored: rayterm renders Kd, Ka, Ks and Ns (said once per kind)");
   }
   if (!named_) {
-    return warn(words[0], "'" + std::string(keyword) + "' before any newmtl: ignored");
+    return warn(words[0], "statements before any newmtl",
+                "'" + std::string(keyword) + "' before any newmtl: ignored");
   }
   MtlMaterial& m = out_.materials.back();
   if (keyword == "Ns") {
-    if (words.size() != 2) return warn(words[0], "Ns takes one number: ignored");
+    if (words.size() != 2) return warn(words[0], "bad Ns", "Ns takes one number: ignored");
     const std::optional<double> ns = number(words[1]);
-    if (ns && *ns < 0) return warn(words[1], "Ns must not be negative: ignored");
+    if (ns && *ns < 0) {
+      return warn(words[1], "negative values", "Ns must not be negative: ignored");
+    }
     if (ns) m.ns = ns;
     return;
   }
@@ -95,7 +108,7 @@ std::optional<double> MtlParser::number(const ObjWord& word) {
   const std::string_view s = word.text;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(out)) {
-    warn(word, "bad number '" + std::string(s) + "': its statement is ignored");
+    warn(word, "bad numbers", "bad number '" + std::string(s) + "': its statement is ignored");
     return std::nullopt;
   }
   return out;
@@ -111,7 +124,7 @@ std::optional<Color> MtlParser::color(const ObjStatement& words) {
     return std::nullopt;
   }
   if (words.size() != 2 && words.size() != 4) {
-    warn(words[0], keyword + " takes r g b (or one grey value): ignored");
+    warn(words[0], "bad colours", keyword + " takes r g b (or one grey value): ignored");
     return std::nullopt;
   }
   Color c;
@@ -120,7 +133,7 @@ std::optional<Color> MtlParser::color(const ObjStatement& words) {
     const std::optional<double> x = number(words[at]);
     if (!x) return std::nullopt;
     if (*x < 0) {
-      warn(words[at], keyword + " must not be negative: ignored");
+      warn(words[at], "negative values", keyword + " must not be negative: ignored");
       return std::nullopt;
     }
     c[i] = *x;

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -19,6 +20,7 @@
 #include "scene/limits.h"
 #include "scene/obj_lines.h"
 #include "scene/source_file.h"
+#include "scene/warning_tally.h"
 
 namespace rt {
 
@@ -237,6 +239,12 @@ class ObjParser {
   ParseError error_at(int line, int column, std::string message) const {
     return {{file_, line, column}, std::move(message)};
   }
+  // A warning of `kind` that may come on any line: listed up to kMaxWarningsOfAKind.
+  void warn(const Token& at, const char* kind, std::string message) {
+    if (tallies_[kind].list({file_, at.line, at.column})) {
+      model_.warnings.push_back(error_at(at, std::move(message)));
+    }
+  }
   void warn_once(const Token& at, const std::string& kind, std::string message) {
     if (warned_.insert(kind).second) model_.warnings.push_back(error_at(at, std::move(message)));
   }
@@ -298,6 +306,7 @@ class ObjParser {
   std::unordered_map<std::string, std::optional<std::string>> libraries_read_;
   MtlRoom mtl_room_;  // what the material files may still hold, all of them together
   std::set<std::string> warned_;  // the kinds of statement warned about, OBJ's and .mtl's
+  std::map<std::string, WarningTally> tallies_;  // the OBJ's warnings of a kind, counted
 };
 
 std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& counted,
@@ -331,6 +340,7 @@ std::optional<ParseError> ObjParser::run(LineBlocks& blocks, const ObjCounter& c
           blocks, [this](const ObjStatement& words) { return statement(words); })) {
     return err;
   }
+  for (const auto& [kind, tally] : tallies_) tally.finish(model_.warnings, kind);
   // Each material name with the .mtl block that defines it, if one does.
   model_.materials.resize(model_.mesh.material_names.size());
   for (std::size_t i = 1; i < model_.materials.size(); ++i) {
@@ -638,7 +648,7 @@ std::optional<ParseError> ObjParser::use_material(const ObjStatement& words) {
 // the line is tried first as one name with spaces, then each word as a name.
 void ObjParser::material_library(const ObjStatement& words) {
   if (words.size() < 2) {
-    model_.warnings.push_back(error_at(words[0], "mtllib without a file name: ignored"));
+    warn(words[0], "mtllib lines without a file name", "mtllib without a file name: ignored");
     return;
   }
   const std::filesystem::path folder = std::filesystem::path(file_).parent_path();
@@ -670,12 +680,12 @@ void ObjParser::read_library(const std::filesystem::path& path, const Token& at)
   const auto [read, first] = libraries_read_.try_emplace(file.string());
   std::optional<std::string>& unread = read->second;  // stays valid as the map grows
   if (!first) {
-    if (unread) model_.warnings.push_back(error_at(at, *unread));
+    if (unread) warn(at, "material files left out", *unread);
     return;
   }
   const auto left_out = [&](const std::string& why) {
     unread = why + " (its materials are left out)";
-    model_.warnings.push_back(error_at(at, *unread));
+    warn(at, "material files left out", *unread);
   };
   auto opened = SourceStream::open(name, "material file '" + name + "'");
   if (const auto* e = std::get_if<ParseError>(&opened)) return left_out(e->message);

@@ -13,8 +13,10 @@
 #include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/limits.h"
+#include "scene/model_file.h"
 #include "scene/mtl_loader.h"
 #include "scene/obj_loader.h"
+#include "scene/warning_tally.h"
 
 namespace {
 
@@ -176,6 +178,43 @@ TEST(ReaderCosts, ObjFacesShareTheFileEarTests) {
     CHECK_EQ(b[t].v[1], static_cast<std::uint32_t>(t - 5));
     CHECK_EQ(b[t].v[2], static_cast<std::uint32_t>(t - 4));
   }
+}
+
+// Warnings of one kind from one file are listed up to kMaxWarningsOfAKind; one more line,
+// at the first left out, says how many more there are: here usemtl names that nothing defines
+// (a model's), and bad numbers in its material file.
+TEST(ReaderCosts, WarningsOfAKindAreCapped) {
+  const fs::path dir = folder("warning_cap");
+  const std::size_t n = rt::kMaxWarningsOfAKind + 7;
+  std::string obj = "mtllib w.mtl\n" + kFace, mtl = "newmtl a\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    obj += "usemtl u" + std::to_string(i) + "\nf 1 2 3\n";
+    mtl += "Kd x\n";
+  }
+  write(dir / "w.obj", obj);
+  write(dir / "w.mtl", mtl);
+  std::vector<ParseError> got;
+  const auto scene = rt::load_scene_or_model((dir / "w.obj").string(), {}, &got);
+  REQUIRE(std::holds_alternative<rt::Scene>(scene));
+  const std::string obj_name = (dir / "w.obj").string(), mtl_name = (dir / "w.mtl").string();
+  std::size_t bad_numbers = 0, undefined = 0;
+  std::vector<std::string> summaries;
+  for (const ParseError& w : got) {
+    if (w.message.starts_with("bad number 'x'")) ++bad_numbers;
+    if (w.message.starts_with("usemtl 'u")) ++undefined;
+    if (w.message.starts_with("and ")) summaries.push_back(w.to_string());
+  }
+  CHECK_EQ(bad_numbers, rt::kMaxWarningsOfAKind);
+  CHECK_EQ(undefined, rt::kMaxWarningsOfAKind);
+  // The first left out: the .mtl's line 102 (its first is line 2), the OBJ's usemtl on line
+  // 6 + 2·100.
+  const std::vector<std::string> expected{
+      mtl_name + ":102:4: error: and 7 more bad numbers (from here on, not listed: at most 100 "
+                 "of a kind)",
+      obj_name + ":206:1: error: and 7 more usemtl names with no material of that name (from "
+                 "here on, not listed: at most 100 of a kind)"};
+  CHECK(summaries == expected);
+  fs::remove_all(dir);
 }
 
 }  // namespace
