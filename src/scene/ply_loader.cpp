@@ -1123,6 +1123,28 @@ std::uint64_t fixed_data_bytes(const Header& h) {
   return total;
 }
 
+// A pipe's or a device's leading elements of fixed-size records whose data, with the `start`
+// bytes of header before it, passes `max_bytes` (the stream's cap): refused at the count of the
+// element that passes it, before any data is held (a file of known size is checked against
+// that size instead, by check_header).
+std::optional<ParseError> check_data_cap(const Header& h, std::size_t start,
+                                         std::uint64_t max_bytes, const std::string& file) {
+  std::uint64_t total = start;
+  for (const Element& e : h.elements) {
+    std::size_t record = 0;
+    if (!scalar_offsets(e, record)) break;
+    const std::uint64_t room = max_bytes - std::min(total, max_bytes);
+    if (record != 0 && e.count > room / record) {
+      return ParseError{{file, e.line, e.count_column},
+                        "the data of " + std::to_string(e.count) + " '" + e.name +
+                            "' records would pass " + byte_size_text(max_bytes) +
+                            ", the largest file rayterm reads"};
+    }
+    total += e.count * record;
+  }
+  return std::nullopt;
+}
+
 // A regular file to be validated before it is stored, told after its header (a pipe or a
 // device is validated as it is read, tee_data). `validate_first` tells the caller to read it again,
 // validating; the error returned then is a placeholder.
@@ -1233,6 +1255,7 @@ std::variant<MeshData, ParseError> stream_body(SourceStream& in, std::string& re
     if (auto err = check_header(h, start, std::nullopt, file_name)) return *err;
   }
   if (pipe && h.format != PlyFormat::Ascii) {
+    if (auto err = check_data_cap(h, start, in.max_bytes(), file_name)) return *err;
     const std::uint64_t data_read = read.size() - std::min(read.size(), start);
     const std::uint64_t most = fixed_data_bytes(h);
     if (!in.hold(most - std::min(most, data_read))) return *in.error();

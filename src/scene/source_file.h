@@ -221,6 +221,7 @@ class SourceStream {
   }
   // ReadLimits::store_budget_bytes: a reader that would store more validates first.
   std::uint64_t store_budget() const { return limits_.store_budget_bytes; }
+  std::uint64_t max_bytes() const { return limits_.max_bytes; }  // ReadLimits::max_bytes
   // Whether a mesh predicted to take `bytes` must be validated before it is stored.
   bool must_validate(std::uint64_t bytes) const { return bytes > limits_.store_budget_bytes; }
   // ReadLimits::triangle_sink, or null when there is none.

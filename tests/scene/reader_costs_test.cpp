@@ -13,6 +13,7 @@
 #include "fifo_feed.h"
 #include "harness/test.h"
 #include "scene/limits.h"
+#include "scene/mesh_file.h"
 #include "scene/model_file.h"
 #include "scene/mtl_loader.h"
 #include "scene/obj_loader.h"
@@ -178,6 +179,36 @@ TEST(ReaderCosts, ObjFacesShareTheFileEarTests) {
     CHECK_EQ(b[t].v[1], static_cast<std::uint32_t>(t - 5));
     CHECK_EQ(b[t].v[2], static_cast<std::uint32_t>(t - 4));
   }
+}
+
+// A PLY from a pipe whose leading element of fixed-size records declares more data than a
+// file may hold is refused at that element's count, before any data is read: the pipe here
+// would give zeros for ever (the stream's cap is made 1 MiB, so that a reader that held the
+// data first would stop soon too, with another message).
+TEST(ReaderCosts, PlyPipeDeclaringMoreThanTheCapIsRefusedAtTheHeader) {
+  const fs::path dir = folder("ply_pipe_cap");
+  const std::string fifo = (dir / "big.ply").string();
+  REQUIRE(rt_test::make_fifo(fifo));
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement junk 4000000000\nproperty double a\n"
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  const pid_t pid = rt_test::feed_fifo(fifo, header, std::string(4096, '\0'));
+  rt::ReadLimits limits = rt::read_limits(fifo);
+  limits.max_bytes = std::size_t{1} << 20;
+  limits.chunk_bytes = 4096;  // the header is read a chunk at a time, well under the cap
+  auto opened = rt::SourceStream::open(fifo, "mesh file", limits);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  ::alarm(30);
+  const auto got =
+      rt::load_mesh_stream(std::get<rt::SourceStream>(opened), rt::FileFormat::Ply, fifo);
+  ::alarm(0);
+  opened = ParseError{};  // the reading end closed: the feeder stops
+  rt_test::wait_for(pid);
+  REQUIRE(std::holds_alternative<ParseError>(got));
+  CHECK_EQ(std::get<ParseError>(got).to_string(),
+           fifo + ":3:14: error: the data of 4000000000 'junk' records would pass 1 MiB, the "
+                  "largest file rayterm reads");
+  fs::remove_all(dir);
 }
 
 // Warnings of one kind from one file are listed up to kMaxWarningsOfAKind; one more line,
