@@ -161,7 +161,24 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
   return false;
 }
 
-// A file read a block at a time and parsed (a --rays or --events file), or nullopt after
+// The --rays or --events file opened for reading, or nullopt after its error is printed as
+// FILE:LINE:COL: error: ….
+std::optional<rt::SourceStream> open_input(const std::string& path) {
+  auto file = rt::SourceStream::open(path);
+  if (const auto* e = std::get_if<rt::ParseError>(&file)) {
+    std::fprintf(stderr, "%s\n", e->to_string().c_str());
+    return std::nullopt;
+  }
+  return std::get<rt::SourceStream>(std::move(file));
+}
+
+// Prints a --rays or --events file's error, if there is one; false then.
+bool input_read(const rt::ParseError* error) {
+  if (error) std::fprintf(stderr, "%s\n", error->to_string().c_str());
+  return !error;
+}
+
+// A file read a block at a time and parsed (an --events file), or nullopt after
 // its error is printed as FILE:LINE:COL: error: ….
 template <class Parse>
 auto read_parsed(const std::string& path, Parse parse) -> std::optional<
@@ -180,15 +197,17 @@ auto read_parsed(const std::string& path, Parse parse) -> std::optional<
   return std::get<0>(std::move(parsed));
 }
 
-// `trace --rays FILE`: the whole file is checked before anything is printed.
+// `trace --rays FILE`: the whole file is checked before anything is printed, then traced and
+// printed as it is read again.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
-  const auto rays = read_parsed(
-      *cmd.rays_path, [](rt::LineBlocks& b, const std::string& f) { return rt::parse_rays(b, f); });
-  if (!rays) return kExitBadInput;
-  std::string out;
-  const rt::TraceOptions options{cmd.light};
-  for (const rt::Ray& ray : *rays) out += rt::trace_json(scene, ray, options) + "\n";
-  return write_output(out, std::nullopt) ? kExitOk : kExitFailure;
+  std::optional<rt::SourceStream> file = open_input(*cmd.rays_path);
+  if (!file) return kExitBadInput;
+  bool written = true;
+  const auto error = rt::trace_rays(
+      scene, *file, *cmd.rays_path, rt::TraceOptions{cmd.light},
+      [&](std::string_view piece) { return written = write_output(std::string(piece), {}); });
+  if (!input_read(error ? &*error : nullptr)) return kExitBadInput;
+  return written ? kExitOk : kExitFailure;
 }
 
 // The steps of --events FILE or --keys STRING (none without either), or nullopt after the

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "app/checked_file.h"
 #include "render/phong.h"
 #include "render/renderer.h"
 #include "scene/token_lines.h"
@@ -48,6 +49,16 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
 
 std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const std::string& file) {
   std::vector<Ray> rays;
+  if (auto e = for_each_ray(blocks, file, [&](const Ray& ray) {
+        rays.push_back(ray);
+        return true;
+      }))
+    return *e;
+  return rays;
+}
+
+std::optional<ParseError> for_each_ray(LineBlocks& blocks, const std::string& file,
+                                       const std::function<bool(const Ray&)>& each) {
   // One line at a time, each done with before the next is read.
   TokenLines lines(blocks);
   for (const TokenLine* next = lines.take(); next; lines.release(), next = lines.take()) {
@@ -71,10 +82,34 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const 
     }
     if (v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0)
       return error(line.tokens[3], "the ray's direction is zero");
-    rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+    if (!each({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}})) return std::nullopt;
   }
-  if (lines.error()) return *lines.error();
-  return rays;
+  return lines.error();
+}
+
+std::optional<ParseError> trace_rays(const Scene& scene, SourceStream& in,
+                                     const std::string& file, const TraceOptions& options,
+                                     const std::function<bool(std::string_view)>& write) {
+  // First the check: the same parser, so the same first error, and no ray kept.
+  const auto check = [&](LineBlocks& blocks) {
+    return for_each_ray(blocks, file, [](const Ray&) { return true; });
+  };
+  if (std::optional<ParseError> e = check_then_rewind(in, file, check)) return e;
+  // Then the tracing, as the file is read again: the lines handed on a piece at a time.
+  std::string out;
+  bool writing = true;
+  LineBlocks blocks(in);
+  auto e = for_each_ray(blocks, file, [&](const Ray& ray) {
+    out += trace_json(scene, ray, options);
+    out += '\n';
+    if (out.size() < kTraceOutputBytes) return true;
+    writing = write(out);
+    out.clear();
+    return writing;
+  });
+  if (e) return e;
+  if (writing && !out.empty()) write(out);
+  return std::nullopt;
 }
 
 namespace {

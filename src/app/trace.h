@@ -6,6 +6,8 @@
 // near unit length, so it hits what its unit vector hits; t is still for V as given.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +37,23 @@ std::variant<std::vector<Ray>, ParseError> parse_rays(std::string_view text,
 // The same for a file being read (LineBlocks over a SourceStream), a line at a time; an
 // error of the reading comes back as it is.
 std::variant<std::vector<Ray>, ParseError> parse_rays(LineBlocks& blocks, const std::string& file);
+// The same, each ray handed to `each` as it is read and none stored; the first error stops
+// the reading and comes back, and so does `each` returning false (then nullopt).
+std::optional<ParseError> for_each_ray(LineBlocks& blocks, const std::string& file,
+                                       const std::function<bool(const Ray&)>& each);
+
+// How much traced output `trace_rays` gathers before it hands it on.
+inline constexpr std::size_t kTraceOutputBytes = std::size_t{64} << 10;  // 64 KiB
+
+// `trace --rays FILE` over the file being read, in bounded memory: every line is checked
+// first, storing nothing and writing nothing, so that a bad file gives its error alone; then
+// the file is read again (a pipe's bytes kept by SourceStream::tee, memory then a temporary
+// file) and each ray traced as it is read, one JSON line each, handed to `write` in pieces of
+// about kTraceOutputBytes. `write` returns false to stop (it could not write). The error of
+// the check or of the reading comes back; nullopt otherwise.
+std::optional<ParseError> trace_rays(const Scene& scene, SourceStream& in,
+                                     const std::string& file, const TraceOptions& options,
+                                     const std::function<bool(std::string_view)>& write);
 
 // "%.17g" of a double (JSON has no inf or nan; those are written as null).
 std::string json_number(double x);

@@ -3,13 +3,19 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "app/default_scene.h"
 #include "harness/test.h"
 #include "json_value.h"
+#include "scene/fifo_feed.h"
 #include "scene/parser.h"
+#include "scene/source_file.h"
 #include "test_scenes.h"
 
 using test_scenes::parse;
@@ -194,5 +200,82 @@ TEST(Trace, TinyAndHugeDirectionsHitWhatTheirUnitVectorHits) {
     const std::string subnormal = rt::trace_json(scene, {eye, 1e-312 * d}, {});
     CHECK_EQ(json_object(subnormal), std::string("s"));
     CHECK(subnormal.find("\"t\": null") != std::string::npos);
+  }
+}
+
+namespace {
+
+// `trace --rays` of `text` through trace_rays, read from a regular file or from a FIFO: the
+// pieces written, in order, and the error.
+struct TracedRays {
+  std::vector<std::string> pieces;
+  std::optional<rt::ParseError> error;
+};
+
+TracedRays trace_rays_of(const rt::Scene& scene, const std::string& text, bool pipe) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (pipe ? "rayterm-rays.fifo" : "rayterm-rays.txt"))
+          .string();
+  pid_t feeder = 0;
+  if (pipe) {
+    REQUIRE(rt_test::make_fifo(path));
+    feeder = rt_test::feed_fifo(path, text);
+  } else {
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  TracedRays traced;
+  auto opened = rt::SourceStream::open(path);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  traced.error = rt::trace_rays(scene, std::get<rt::SourceStream>(opened), "r.txt", {},
+                                [&](std::string_view piece) {
+                                  traced.pieces.emplace_back(piece);
+                                  return true;
+                                });
+  if (pipe) rt_test::wait_for(feeder);
+  std::filesystem::remove(path);
+  return traced;
+}
+
+}  // namespace
+
+TEST(Trace, RaysFileIsTracedAsItIsReadInBoundedPieces) {
+  // 6,000 rays give about 300 KB of JSON: written in pieces of about kTraceOutputBytes (each
+  // less than that and one line more), never held whole; the lines are trace_json's, in order.
+  const rt::Scene s = parse("sphere name ball center 0 0 0 radius 1\n");
+  std::string text;
+  std::string expected;
+  for (int i = 0; i < 6000; ++i) {
+    const double x = (i % 7) * 0.25;
+    text += std::to_string(x) + " 0 5 0 0 -1\n";
+    expected += rt::trace_json(s, {{x, 0, 5}, {0, 0, -1}}, {}) + "\n";
+  }
+  for (const bool pipe : {false, true}) {
+    TEST_CONTEXT((pipe ? "a FIFO" : "a regular file"));
+    const TracedRays traced = trace_rays_of(s, text, pipe);
+    CHECK(!traced.error);
+    CHECK(traced.pieces.size() > 3);
+    std::string all;
+    for (const std::string& piece : traced.pieces) {
+      CHECK(piece.size() < rt::kTraceOutputBytes + 200);
+      all += piece;
+    }
+    CHECK(all == expected);
+  }
+}
+
+TEST(Trace, RaysFileRefusedAtItsEndWritesNothing) {
+  // Validated whole before the first ray is traced: a bad last line is its error and nothing
+  // else, from a regular file as from a pipe (its bytes kept for the second reading).
+  const rt::Scene s = parse("sphere name ball center 0 0 0 radius 1\n");
+  std::string text;
+  for (int i = 0; i < 6000; ++i) text += "0 0 5 0 0 -1\n";
+  text += "bogus\n";
+  for (const bool pipe : {false, true}) {
+    TEST_CONTEXT((pipe ? "a FIFO" : "a regular file"));
+    const TracedRays traced = trace_rays_of(s, text, pipe);
+    REQUIRE(traced.error.has_value());
+    CHECK_EQ(traced.error->to_string(),
+             std::string("r.txt:6001:1: error: a ray takes 6 numbers (OX OY OZ DX DY DZ), got 1"));
+    CHECK_EQ(traced.pieces.size(), size_t{0});
   }
 }
