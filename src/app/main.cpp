@@ -178,25 +178,6 @@ bool input_read(const rt::ParseError* error) {
   return !error;
 }
 
-// A file read a block at a time and parsed (an --events file), or nullopt after
-// its error is printed as FILE:LINE:COL: error: ….
-template <class Parse>
-auto read_parsed(const std::string& path, Parse parse) -> std::optional<
-    std::variant_alternative_t<0, decltype(parse(std::declval<rt::LineBlocks&>(), path))>> {
-  auto file = rt::SourceStream::open(path);
-  if (const auto* e = std::get_if<rt::ParseError>(&file)) {
-    std::fprintf(stderr, "%s\n", e->to_string().c_str());
-    return std::nullopt;
-  }
-  rt::LineBlocks blocks(std::get<rt::SourceStream>(file));
-  auto parsed = parse(blocks, path);
-  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) {
-    std::fprintf(stderr, "%s\n", e->to_string().c_str());
-    return std::nullopt;
-  }
-  return std::get<0>(std::move(parsed));
-}
-
 // `trace --rays FILE`: the whole file is checked before anything is printed, then traced and
 // printed as it is read again.
 int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
@@ -214,9 +195,11 @@ int trace_file(const rt::Scene& scene, const rt::Command& cmd) {
 // script's error is printed.
 std::optional<std::vector<rt::ScriptStep>> script_steps(const rt::Command& cmd) {
   if (cmd.events_path) {
-    return read_parsed(*cmd.events_path, [](rt::LineBlocks& b, const std::string& f) {
-      return rt::parse_event_script(b, f);
-    });
+    std::optional<rt::SourceStream> file = open_input(*cmd.events_path);
+    if (!file) return std::nullopt;
+    auto steps = rt::read_event_script(*file, *cmd.events_path);
+    if (!input_read(std::get_if<rt::ParseError>(&steps))) return std::nullopt;
+    return std::get<std::vector<rt::ScriptStep>>(std::move(steps));
   }
   if (cmd.keys) return rt::key_script(*cmd.keys);
   return std::vector<rt::ScriptStep>{};
@@ -261,10 +244,32 @@ int run_explain(const rt::Scene& scene, const rt::Command& cmd) {
              : kExitFailure;
 }
 
+// `render --events FILE`: each step played as it is read, once the whole script is checked;
+// the frames go out as they are made, or with --out to the file once all are made.
+int play_events_file(const rt::Scene& scene, const rt::Command& cmd) {
+  std::optional<rt::SourceStream> file = open_input(*cmd.events_path);
+  if (!file) return kExitBadInput;
+  std::string held;
+  bool written = true;
+  const auto error = rt::play_script_file(
+      scene, viewer_settings(cmd, cmd.size ? *cmd.size : rt::Size{80, 24}), *file,
+      *cmd.events_path, [&](std::string_view piece) {
+        if (cmd.out_path) {
+          held += piece;
+          return true;
+        }
+        return written = write_output(std::string(piece), {});
+      });
+  if (!input_read(error ? &*error : nullptr)) return kExitBadInput;
+  if (cmd.out_path) written = write_output(held, cmd.out_path);
+  return written ? kExitOk : kExitFailure;
+}
+
 // `render --events FILE` / `--keys STRING`: the marker line, then the frame, after the start
 // and after each step, all through the viewer's own logic (status line included); or, with
 // --cast, the recording.
 int run_script(const rt::Scene& scene, const rt::Command& cmd) {
+  if (cmd.events_path && !cmd.cast_path) return play_events_file(scene, cmd);
   const auto steps = script_steps(cmd);
   if (!steps) return kExitBadInput;
   if (cmd.cast_path) {

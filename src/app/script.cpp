@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "app/checked_file.h"
 #include "input/input_decoder.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
@@ -42,6 +43,26 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(std::string
 std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(LineBlocks& blocks,
                                                                      const std::string& file) {
   std::vector<ScriptStep> steps;
+  const auto keep = [&](ScriptStep&& step) {
+    steps.push_back(std::move(step));
+    return true;
+  };
+  if (std::optional<ParseError> e = for_each_script_step(blocks, file, keep)) return *e;
+  return steps;
+}
+
+std::variant<std::vector<ScriptStep>, ParseError> read_event_script(SourceStream& in,
+                                                                    const std::string& file) {
+  const auto check = [&](LineBlocks& blocks) {
+    return for_each_script_step(blocks, file, [](ScriptStep&&) { return true; });
+  };
+  if (std::optional<ParseError> e = check_then_rewind(in, file, check)) return *e;
+  LineBlocks blocks(in);
+  return parse_event_script(blocks, file);
+}
+
+std::optional<ParseError> for_each_script_step(LineBlocks& blocks, const std::string& file,
+                                               const std::function<bool(ScriptStep&&)>& each) {
   // One line at a time, each done with before the next is read.
   TokenLines lines(blocks);
   for (const TokenLine* next = lines.take(); next; lines.release(), next = lines.take()) {
@@ -80,14 +101,7 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(LineBlocks&
         if (!v || *v < 1 || *v > 1000) return error(w[5], "STEPS must be a number from 1 to 1000");
         n = *v;
       }
-      step.events.push_back(mouse(MouseButton::Left, MouseAction::Press, nums[0], nums[1]));
-      for (int i = 1; i <= n; ++i) {
-        // Evenly spaced cells along the straight line from the start to the end.
-        const int col = nums[0] + (nums[2] - nums[0]) * i / n;
-        const int row = nums[1] + (nums[3] - nums[1]) * i / n;
-        step.events.push_back(mouse(MouseButton::Left, MouseAction::Drag, col, row));
-      }
-      step.events.push_back(mouse(MouseButton::Left, MouseAction::Release, nums[2], nums[3]));
+      step.drag = DragStroke{nums[0], nums[1], nums[2], nums[3], n};
     } else if (verb == "wheel") {
       if (w.size() != 4 || (w[1].text != "up" && w[1].text != "down"))
         return error(w[0], "'wheel' takes up|down COL ROW");
@@ -106,23 +120,86 @@ std::variant<std::vector<ScriptStep>, ParseError> parse_event_script(LineBlocks&
       if (!k) return error(w[0], "unknown key or step '" + verb + "'");
       step.events = {*k};
     }
-    steps.push_back(std::move(step));
+    if (!each(std::move(step))) return std::nullopt;
   }
-  if (lines.error()) return *lines.error();
-  return steps;
+  return lines.error();
 }
+
+std::size_t step_event_count(const ScriptStep& step) {
+  // A drag: the press, its motion events, the release.
+  const std::size_t drag = step.drag ? static_cast<std::size_t>(step.drag->steps) + 2 : 0;
+  return step.events.size() + drag;
+}
+
+Event step_event(const ScriptStep& step, std::size_t k) {
+  if (k < step.events.size()) return step.events[k];
+  const DragStroke& d = *step.drag;
+  const int i = static_cast<int>(k - step.events.size());  // 0: the press
+  if (i == 0) return mouse(MouseButton::Left, MouseAction::Press, d.from_col, d.from_row);
+  if (i > d.steps) return mouse(MouseButton::Left, MouseAction::Release, d.to_col, d.to_row);
+  // Evenly spaced cells along the straight line from the start to the end.
+  const int col = d.from_col + (d.to_col - d.from_col) * i / d.steps;
+  const int row = d.from_row + (d.to_row - d.from_row) * i / d.steps;
+  return mouse(MouseButton::Left, MouseAction::Drag, col, row);
+}
+
+namespace {
+
+// A script being played: the marker and the frame at the start and after each step, appended
+// to the output as each is made.
+class ScriptPlayer {
+ public:
+  ScriptPlayer(const Scene& scene, const ViewerSettings& settings, std::string& out)
+      : viewer_(scene, settings), out_(out) {
+    out_ += step_marker(0, "start") + encode_frame(viewer_.frame());
+  }
+  bool quit() const { return viewer_.quit_requested(); }
+  void play(const ScriptStep& step) {
+    if (step.resize) viewer_.resize(step.resize->columns, step.resize->rows);
+    for (std::size_t k = 0; k < step_event_count(step); ++k) viewer_.handle(step_event(step, k));
+    out_ += step_marker(++played_, step.text) + encode_frame(viewer_.frame());
+  }
+
+ private:
+  Viewer viewer_;
+  std::string& out_;
+  int played_ = 0;  // a step a line: below kMaxLines
+};
+
+}  // namespace
 
 std::string play_script(const Scene& scene, const ViewerSettings& settings,
                         const std::vector<ScriptStep>& steps) {
-  Viewer viewer(scene, settings);
-  std::string out = step_marker(0, "start") + encode_frame(viewer.frame());
-  for (size_t i = 0; i < steps.size() && !viewer.quit_requested(); ++i) {
-    const ScriptStep& step = steps[i];
-    if (step.resize) viewer.resize(step.resize->columns, step.resize->rows);
-    for (const Event& e : step.events) viewer.handle(e);
-    out += step_marker(static_cast<int>(i) + 1, step.text) + encode_frame(viewer.frame());
-  }
+  std::string out;
+  ScriptPlayer player(scene, settings, out);
+  for (size_t i = 0; i < steps.size() && !player.quit(); ++i) player.play(steps[i]);
   return out;
+}
+
+std::optional<ParseError> play_script_file(const Scene& scene, const ViewerSettings& settings,
+                                           SourceStream& in, const std::string& file,
+                                           const std::function<bool(std::string_view)>& write) {
+  // First the check: the same parser, so the same first error, and no step kept.
+  const auto check = [&](LineBlocks& blocks) {
+    return for_each_script_step(blocks, file, [](ScriptStep&&) { return true; });
+  };
+  if (std::optional<ParseError> e = check_then_rewind(in, file, check)) return e;
+  // Then the playing, as the file is read again: the frames handed on a piece at a time.
+  std::string out;
+  ScriptPlayer player(scene, settings, out);
+  bool writing = true;
+  LineBlocks blocks(in);
+  const std::optional<ParseError> e = for_each_script_step(blocks, file, [&](ScriptStep&& step) {
+    if (player.quit()) return false;
+    player.play(step);
+    if (out.size() < kScriptOutputBytes) return true;
+    writing = write(out);
+    out.clear();
+    return writing;
+  });
+  if (e) return e;
+  if (writing && !out.empty()) write(out);
+  return std::nullopt;
 }
 
 std::vector<ScriptStep> key_script(std::string_view keys) {
@@ -131,7 +208,7 @@ std::vector<ScriptStep> key_script(std::string_view keys) {
   decoder.feed(keys, t0);
   decoder.timeout(t0 + 2 * kEscapeTimeout);  // a trailing ESC is the Escape key
   std::vector<ScriptStep> steps;
-  for (const Event& e : decoder.take_events()) steps.push_back({event_name(e), {e}, {}});
+  for (const Event& e : decoder.take_events()) steps.push_back({event_name(e), {e}, {}, {}});
   return steps;
 }
 

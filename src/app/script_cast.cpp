@@ -67,8 +67,8 @@ std::string script_cast(const Scene& scene, const ViewerSettings& settings,
                std::to_string(step.resize->columns) + "x" + std::to_string(step.resize->rows));
       cast.draw(viewer);
     }
-    for (const Event& e : step.events) {
-      viewer.handle(e);
+    for (std::size_t k = 0; k < step_event_count(step); ++k) {
+      viewer.handle(step_event(step, k));
       if (viewer.quit_requested()) break;
       cast.draw(viewer);
     }

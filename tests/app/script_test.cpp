@@ -3,14 +3,19 @@
 // same function `rayterm render --events` uses. Regenerate with RAYTERM_UPDATE_GOLDEN=1
 // (see golden_test).
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "app/default_scene.h"
 #include "app/script.h"
 #include "golden.h"
 #include "harness/test.h"
+#include "scene/fifo_feed.h"
 #include "scene/parser.h"
+#include "scene/source_file.h"
 
 namespace fs = std::filesystem;
 
@@ -62,7 +67,7 @@ TEST(Script, StepsAndComments) {
   const auto& steps = std::get<std::vector<rt::ScriptStep>>(r);
   REQUIRE(steps.size() == 6u);
   CHECK_EQ(steps[0].events.size(), 2u);  // press, release
-  CHECK_EQ(steps[1].events.size(), 6u);  // press, 4 drags, release
+  CHECK_EQ(rt::step_event_count(steps[1]), 6u);  // press, 4 drags, release
   CHECK_EQ(steps[1].text, std::string("drag 0 0 8 4 4"));
   CHECK(steps[4].resize.has_value());
   CHECK_EQ(steps[4].resize->columns, 100);
@@ -91,4 +96,116 @@ TEST(Script, GoldenExplainOverlay) {
 
 TEST(Script, GoldenResizeAndOrbit) {
   check_golden("resize", "Left\nresize 60x16\nk\n?\nEscape\n");
+}
+
+TEST(Script, DragIsPlayedNotStored) {
+  // `drag … 1000` is one small step: its 1,002 events are made as it plays, the press, the
+  // motion along the line (integer steps: cell 0 + 9·i/1000), the release.
+  auto r = rt::parse_event_script("drag 0 0 9 9 1000\n", "s.events");
+  REQUIRE(std::holds_alternative<std::vector<rt::ScriptStep>>(r));
+  const rt::ScriptStep& step = std::get<std::vector<rt::ScriptStep>>(r).at(0);
+  CHECK_EQ(step.events.size(), 0u);
+  REQUIRE(rt::step_event_count(step) == 1002u);
+  const auto at = [&](std::size_t k) { return std::get<rt::MouseEvent>(rt::step_event(step, k)); };
+  CHECK(at(0).action == rt::MouseAction::Press);
+  CHECK(at(0).button == rt::MouseButton::Left);
+  CHECK_EQ(at(111).col, 0);   // 9·111/1000 = 0.999
+  CHECK_EQ(at(112).col, 1);   // 9·112/1000 = 1.008
+  CHECK_EQ(at(1000).col, 9);
+  CHECK(at(500).action == rt::MouseAction::Drag);
+  CHECK(at(1001).action == rt::MouseAction::Release);
+  CHECK_EQ(at(1001).row, 9);
+}
+
+namespace {
+
+// `render --events` of `text` through play_script_file, from a regular file or a FIFO: the
+// pieces written, in order, and the error.
+struct PlayedScript {
+  std::vector<std::string> pieces;
+  std::optional<rt::ParseError> error;
+};
+
+PlayedScript play_file(const rt::Scene& scene, const std::string& text, bool pipe) {
+  const std::string path = (fs::temp_directory_path() /
+                            (pipe ? "rayterm-script.fifo" : "rayterm-script.events"))
+                               .string();
+  pid_t feeder = 0;
+  if (pipe) {
+    REQUIRE(rt_test::make_fifo(path));
+    feeder = rt_test::feed_fifo(path, text);
+  } else {
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  PlayedScript played;
+  auto opened = rt::SourceStream::open(path);
+  REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+  rt::ViewerSettings settings;
+  settings.columns = 40;
+  settings.rows = 12;
+  played.error = rt::play_script_file(scene, settings, std::get<rt::SourceStream>(opened),
+                                      "s.events", [&](std::string_view piece) {
+                                        played.pieces.emplace_back(piece);
+                                        return true;
+                                      });
+  if (pipe) rt_test::wait_for(feeder);
+  fs::remove(path);
+  return played;
+}
+
+rt::Scene snowman() {
+  auto scene = rt::parse_scene(rt::kDefaultSceneText, rt::kDefaultSceneName);
+  REQUIRE(std::holds_alternative<rt::Scene>(scene));
+  return std::get<rt::Scene>(std::move(scene));
+}
+
+}  // namespace
+
+TEST(Script, FileIsPlayedAsItIsReadInBoundedPieces) {
+  // 200 steps of 40x12 frames (about 150 KB): handed on in pieces of about
+  // kScriptOutputBytes (each less than that and one frame more), never held whole; the bytes
+  // are play_script's.
+  std::string text;
+  for (int i = 0; i < 50; ++i) text += "Left\ndrag 5 5 20 8 3\nclick 20 6\nresize 40x12\n";
+  auto parsed = rt::parse_event_script(text, "s.events");
+  REQUIRE(std::holds_alternative<std::vector<rt::ScriptStep>>(parsed));
+  const rt::Scene scene = snowman();
+  rt::ViewerSettings settings;
+  settings.columns = 40;
+  settings.rows = 12;
+  const std::string expected =
+      rt::play_script(scene, settings, std::get<std::vector<rt::ScriptStep>>(parsed));
+  for (const bool pipe : {false, true}) {
+    TEST_CONTEXT((pipe ? "a FIFO" : "a regular file"));
+    const PlayedScript played = play_file(scene, text, pipe);
+    CHECK(!played.error);
+    CHECK(played.pieces.size() > 1);
+    std::string all;
+    for (const std::string& piece : played.pieces) {
+      CHECK(piece.size() < rt::kScriptOutputBytes + 4096);
+      all += piece;
+    }
+    CHECK(all == expected);
+  }
+}
+
+TEST(Script, FileRefusedAtItsEndPlaysNothing) {
+  // Checked whole before the first step plays: a bad last line is its error and nothing else,
+  // from a regular file as from a pipe; a quit stops the playing, not the check.
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += "drag 0 0 9 9 1000\n";
+  const rt::Scene scene = snowman();
+  for (const bool pipe : {false, true}) {
+    TEST_CONTEXT((pipe ? "a FIFO" : "a regular file"));
+    const PlayedScript bad = play_file(scene, text + "bogus\n", pipe);
+    REQUIRE(bad.error.has_value());
+    CHECK_EQ(bad.error->to_string(),
+             std::string("s.events:3001:1: error: unknown key or step 'bogus'"));
+    CHECK_EQ(bad.pieces.size(), 0u);
+    const PlayedScript quit = play_file(scene, "q\nLeft\nbogus\n", pipe);
+    REQUIRE(quit.error.has_value());
+    CHECK_EQ(quit.error->to_string(),
+             std::string("s.events:3:1: error: unknown key or step 'bogus'"));
+    CHECK_EQ(quit.pieces.size(), 0u);
+  }
 }
