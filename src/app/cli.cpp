@@ -3,6 +3,7 @@
 #include "scene/tokenizer.h"
 
 #include <charconv>
+#include <limits>
 #include <string_view>
 #include <utility>
 
@@ -26,13 +27,25 @@ std::optional<int> parse_int(const std::string& text) {
   return value;
 }
 
+// A side of COLSxROWS: a whole number, one too large for an int as INT_MAX, so that it is
+// "too large" (size_too_large), not "not COLSxROWS".
+std::optional<int> parse_side(const std::string& text) {
+  int value = 0;
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), last, value);
+  if (ptr != last || text.empty() || text.front() == '-') return std::nullopt;
+  if (ec == std::errc::result_out_of_range) return std::numeric_limits<int>::max();
+  if (ec != std::errc()) return std::nullopt;
+  return value;
+}
+
 }  // namespace
 
 std::optional<Size> parse_size(const std::string& text) {
   const size_t x = text.find('x');
   if (x == std::string::npos) return std::nullopt;
-  const std::optional<int> cols = parse_int(text.substr(0, x));
-  const std::optional<int> rows = parse_int(text.substr(x + 1));
+  const std::optional<int> cols = parse_side(text.substr(0, x));
+  const std::optional<int> rows = parse_side(text.substr(x + 1));
   if (!cols || !rows || *cols < 1 || *rows < 1) return std::nullopt;
   return Size{*cols, *rows};
 }

@@ -29,6 +29,14 @@ const UsageCase kUsage[] = {
     {{"render", "--size", "4096x2048"},
      "'--size': '4096x2048' is too large (at most 4096 columns, 2048 rows and 1048576 cells)"},
     {{"render", "--size", "4096x256"}, ""},
+    // Past an int: too large, not malformed.
+    {{"render", "--size", "99999999999x1"},
+     "'--size': '99999999999x1' is too large (at most 4096 columns, 2048 rows and 1048576 cells)"},
+    {{"render", "--size", "1x99999999999999999999"},
+     "'--size': '1x99999999999999999999' is too large (at most 4096 columns, 2048 rows and "
+     "1048576 cells)"},
+    {{"render", "--size", "-99999999999x1"},
+     "'--size': '-99999999999x1' is not COLSxROWS, e.g. 80x24"},
     {{"trace", "s.scene", "--stats", "--ray", "0", "0", "0", "0", "0", "1"},
      "option '--stats' does not apply here (see rayterm --help)"},
     {{"render", "--bogus"}, "unknown option '--bogus' (see rayterm --help)"},

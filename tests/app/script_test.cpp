@@ -32,6 +32,9 @@ const ScriptErrorCase kErrors[] = {
     {"drag 1 2 3 4 0\n", "s.events:1:14: error: STEPS must be a number from 1 to 1000"},
     {"wheel sideways 1 2\n", "s.events:1:1: error: 'wheel' takes up|down COL ROW"},
     {"resize 80by24\n", "s.events:1:8: error: '80by24' is not COLSxROWS, e.g. 80x24"},
+    {"resize 99999999999x1\n",
+     "s.events:1:8: error: '99999999999x1' is too large (at most 4096 columns, 2048 rows and "
+     "1048576 cells)"},
     {"Left\nHyper+Q\n", "s.events:2:1: error: unknown key or step 'Hyper+Q'"},
     {"q q\n", "s.events:1:3: error: a key step is one key name, e.g. 'Ctrl+Left'"},
 };
