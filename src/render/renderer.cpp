@@ -307,11 +307,13 @@ Image render(const Scene& scene, const Camera& camera, const RenderSettings& set
       },
       per);
 
-  // Pass 2 (adaptive): decide from the finished first pass, write into a copy, so no row
-  // reads a neighbour another thread is changing.
+  // Pass 2 (adaptive): decide from the finished first pass, so no row reads a neighbour
+  // another thread is changing: its colours as perceptual values (enc) and its nodes, which
+  // this pass leaves as they are. No copy of the image is made: at 4096x256 sextants it is
+  // 176 MB.
   const Pattern dense = make_pattern(settings.adaptive_max);
   if (settings.adaptive && dense.count() > base.count()) {
-    const Image first = image;
+    const Image& first = image;
     std::vector<Color> enc(first.color.size());
     for (size_t i = 0; i < enc.size(); ++i) {
       const Color& c = first.color[i];
