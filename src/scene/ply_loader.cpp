@@ -17,6 +17,7 @@
 #include "geometry/mesh.h"
 #include "scene/block_words.h"
 #include "scene/byte_reader.h"
+#include "scene/distinct_count.h"
 #include "scene/limits.h"
 #include "scene/line_blocks.h"
 #include "scene/source_file.h"
@@ -503,6 +504,10 @@ struct PlyPass {
   // normal or colour: its sink folds each triangle from the first, and needs no more.
   bool positions_only = false;
   HeldPositions* held = nullptr;
+  // A `smooth on` stand-in's distinct count (SourceStream::distinct_positions): every
+  // position the pass keeps is added to it, as it is held, so that it counts what welding
+  // leaves of them. Null when the mesh is not welded or does not stand in from the first.
+  DistinctCount* distinct = nullptr;
 };
 
 class PlyMesh {
@@ -550,6 +555,7 @@ class PlyMesh {
   void keep_position(const Point3& p) {
     if (pass_.held) {
       pass_.held->push_back(p);
+      if (pass_.distinct) pass_.distinct->add(p);
     } else {
       mesh_.positions.push_back(p);
     }
@@ -1071,6 +1077,7 @@ PlyPass stand_in_pass(const SourceStream& in, const Header& h, PlyPass pass) {
   if (pass.store && pass.sink && in.may_stand_in() && in.stands_in(least_stored_bytes(h))) {
     pass.positions_only = true;
     pass.held = in.held_positions();
+    pass.distinct = in.distinct_positions();
   }
   return pass;
 }

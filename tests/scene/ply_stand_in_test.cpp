@@ -40,10 +40,11 @@ fs::path folder() {
 enum class Order { VerticesFirst, FacesFirst };
 enum class Format { Ascii, Little, Big };
 
-// A PLY of `n` vertices on a 10-wide grid, each with a normal and a colour, faces of 3 to 6
-// corners over them (each polygon a fan, one degenerate triangle among them), an element
-// before, between and after them that is skipped, and a second vertex element (not read):
-// in `format`, its faces before or after its vertices. `last` is the index the last face
+// A PLY of `n` vertices on a 10-wide grid, each with a normal and a colour (vertex 100 and
+// on at the places of vertex 0 and on, with 0.0 for -0.0, so that welding leaves 100 of
+// 120), faces of 3 to 6 corners over them (each polygon a fan, one degenerate triangle among them),
+// an element before, between and after them that is skipped, and a second vertex element (not
+// read): in `format`, its faces before or after its vertices. `last` is the index the last face
 // names (n - 1 in range, n out of it).
 std::string grid_ply(int n, Format format, Order order, int last) {
   const bool ascii = format == Format::Ascii;
@@ -114,9 +115,10 @@ std::string grid_ply(int n, Format format, Order order, int last) {
   }
   const auto write_vertices = [&] {
     for (int k = 0; k < n; ++k) {
-      f32(static_cast<float>(k % 10));
-      f32(static_cast<float>(k / 10) * 0.5f);
-      f32(k % 3 == 0 ? -0.0f : static_cast<float>(k % 7) * 0.25f);
+      const int at = k < 100 ? k : k - 100;
+      f32(static_cast<float>(at % 10));
+      f32(static_cast<float>(at / 10) * 0.5f);
+      f32(at % 3 == 0 ? (k == at ? -0.0f : 0.0f) : static_cast<float>(at % 7) * 0.25f);
       f32(0);
       f32(0);
       f32(1);
@@ -206,14 +208,16 @@ std::vector<std::string> write_plys(const fs::path& dir, int n) {
   return names;
 }
 
-// The scenes of one PLY `name`: kept or standing in, accepted, and refused after it, by its
-// bounds and inside it.
+// The scenes of one PLY `name`: kept or standing in, flat or smooth (its distinct positions
+// counted), accepted, and refused after it, by its bounds and inside it.
 std::vector<std::string> scenes_of(const std::string& name) {
   const std::string head = "material other color 1 0 0\nmesh file first.obj\n";
   const std::string ply = "mesh file " + name + ".ply";
   return {
       head + ply + "\n" + ply + " smooth off translate 0 0 5\n",
       head + ply + "\nbogus\n",
+      head + ply + " smooth on\n" + ply + " smooth on translate 0 0 5\n",
+      head + ply + " smooth on\nbogus\n",
       head + ply + " scale 4e29\n",
       head + "mesh file " + name + "_bad.ply\n",
       ply + "\nsphere center 0 0 0 radius 1 material nowhere\n",
@@ -222,10 +226,11 @@ std::vector<std::string> scenes_of(const std::string& name) {
 
 }  // namespace
 
-// A PLY standing in, its positions past a tiny threshold in the temporary file, gives a full
-// load's scene, warnings and first error at every budget, in every format and order, read in
-// chunks of 4 MiB (the file in memory at once) and of 61 bytes (records across chunk borders,
-// read value by value there); under budget 0 every good one filed positions.
+// A PLY standing in, its positions past a tiny threshold in the temporary file (and a smooth
+// one's distinct count in runs of 7 in its own), gives a full load's scene, warnings and first
+// error at every budget, in every format and order, read in chunks of 4 MiB (the file in
+// memory at once) and of 61 bytes (records across chunk borders, read value by value there);
+// under budget 0 every good one filed positions, and every good smooth one runs.
 TEST(PlyStandIn, SameSceneAtEveryBudgetThroughTheFile) {
   const fs::path dir = folder();
   for (const std::string& name : write_plys(dir, 120)) {
@@ -237,47 +242,62 @@ TEST(PlyStandIn, SameSceneAtEveryBudgetThroughTheFile) {
              {std::uint64_t{0}, std::uint64_t{3000}, std::uint64_t{9000}, rt::kStoreBudgetBytes}) {
           TEST_CONTEXT("chunk " << chunk << " budget " << budget);
           std::size_t filed = 0;
+          std::size_t runs = 0;
           const rt::ReadTuning tuning(chunk, rt::kHoldMemoryBytes, std::nullopt,
-                                      rt::PositionSpill{5, 3, 2, &filed});
+                                      rt::PositionSpill{5, 3, 2, &filed, 7, &runs});
           CHECK_EQ(load(dir, scene, budget), full);
-          if (budget == 0 && scene.find("_bad") == std::string::npos) CHECK(filed > 0);
+          if (budget == 0 && scene.find("_bad") == std::string::npos) {
+            CHECK(filed > 0);
+            CHECK_EQ(runs > 0, scene.find("smooth on") != std::string::npos);
+          }
         }
       }
     }
   }
   CHECK(load(dir, scenes_of("l")[0], 0).find("mesh 93 120 ") != std::string::npos);
+  CHECK(load(dir, scenes_of("l")[2], 0).find("mesh 93 100 ") != std::string::npos);
   fs::remove_all(dir);
 }
 
 // The same from a pipe: its bytes kept as they are read (a storing pass teed), standing in
-// with its positions in the temporary file, in chunks of 61 bytes and 64 bytes of memory.
+// with its positions in the temporary file (smooth, its distinct count's runs in their own),
+// in chunks of 61 bytes and 64 bytes of memory.
 TEST(PlyStandIn, PipeSameSceneAtEveryBudget) {
   const fs::path dir = folder();
   for (const std::string& name : write_plys(dir, 120)) {
-    TEST_CONTEXT(name);
-    std::ifstream in(dir / (name + ".ply"), std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string scene = "mesh file first.obj\nmesh file " + name + ".ply\n";
-    const std::string full = load(dir, scene, UINT64_MAX);
-    for (const std::uint64_t budget : {std::uint64_t{0}, std::uint64_t{9000}}) {
-      TEST_CONTEXT("budget " << budget);
-      const fs::path fifo = dir / ("q_" + name + ".ply");
-      REQUIRE(rt_test::make_fifo(fifo.string()));
-      const pid_t pid = rt_test::feed_fifo(fifo.string(), bytes);
-      std::size_t filed = 0;
-      std::string piped;
-      {
-        const rt::ReadTuning tuning(61, 64, std::nullopt, rt::PositionSpill{5, 3, 2, &filed});
-        ::alarm(30);  // a second open of the FIFO would wait for ever
-        piped = load(dir, "mesh file first.obj\nmesh file q_" + name + ".ply\n", budget);
-        ::alarm(0);
+    for (const std::string shading : {"", " smooth on"}) {
+      TEST_CONTEXT(name << shading);
+      std::ifstream in(dir / (name + ".ply"), std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+      const std::string scene = "mesh file first.obj\nmesh file " + name + ".ply" + shading + "\n";
+      const std::string full = load(dir, scene, UINT64_MAX);
+      for (const std::uint64_t budget : {std::uint64_t{0}, std::uint64_t{9000}}) {
+        TEST_CONTEXT("budget " << budget);
+        const fs::path fifo = dir / ("q_" + name + ".ply");
+        REQUIRE(rt_test::make_fifo(fifo.string()));
+        const pid_t pid = rt_test::feed_fifo(fifo.string(), bytes);
+        std::size_t filed = 0;
+        std::size_t runs = 0;
+        std::string piped;
+        {
+          const rt::ReadTuning tuning(61, 64, std::nullopt,
+                                      rt::PositionSpill{5, 3, 2, &filed, 7, &runs});
+          ::alarm(30);  // a second open of the FIFO would wait for ever
+          piped = load(dir, "mesh file first.obj\nmesh file q_" + name + ".ply" + shading + "\n",
+                       budget);
+          ::alarm(0);
+        }
+        const int unblock = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+        if (unblock >= 0) ::close(unblock);
+        rt_test::wait_for(pid);
+        fs::remove(fifo);
+        CHECK_EQ(piped, full);
+        if (budget == 0) {
+          CHECK(filed > 0);
+          CHECK_EQ(runs > 0, !shading.empty());
+        }
       }
-      const int unblock = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
-      if (unblock >= 0) ::close(unblock);
-      rt_test::wait_for(pid);
-      fs::remove(fifo);
-      CHECK_EQ(piped, full);
-      if (budget == 0) CHECK(filed > 0);
     }
   }
   fs::remove_all(dir);

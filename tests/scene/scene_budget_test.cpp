@@ -967,9 +967,10 @@ void write_binary_stl(const fs::path& path) {
 // into its counts, bounds and materials as it comes. A flat OBJ, PLY and binary STL have their
 // room counted first, so the first triangle finds the budget passed, and so does an ASCII
 // STL's under budget 0: none held, and so a smooth OBJ's, whose room counts its triangles only
-// (welding may merge its positions). A smooth STL's or PLY's guess counts no position, so with
-// nothing kept it passes budget 0 only at its second triangle: one held. The scene comes back
-// as a full load gives it, at every budget.
+// (welding may merge its positions), and a smooth PLY's, asked before its data by its header's
+// triangles alone. A smooth STL's guess counts no position, so with nothing kept it passes
+// budget 0 only at its second triangle: one held. The scene comes back as a full load gives
+// it, at every budget.
 TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
   const fs::path dir = mesh_folder();
   write_binary_stl(dir / "e.stl");
@@ -992,7 +993,7 @@ TEST(SceneBudget, StandInsHoldAtMostOneTriangle) {
     std::vector<std::size_t> held;
     CHECK_EQ(load(dir, scene, kAlways, nullptr, &held), full);
     // The first PLY stands in too (lines follow it), so nothing is kept.
-    const bool one = second.ends_with("smooth on") && second.find(".obj") == std::string::npos;
+    const bool one = second.ends_with("smooth on") && second.find(".stl") != std::string::npos;
     const std::size_t n = one ? 1 : 0;
     CHECK_EQ(held, (std::vector<std::size_t>{0, n, n}));
     check_every_budget(dir, scene, full);
@@ -1154,7 +1155,7 @@ TEST(SceneBudget, StandInOfAPlyThatGaveUp) {
 // (DistinctCount), here of 1 to 7 positions, and a smooth OBJ keeps only the positions its
 // faces name (HeldPositions, here in a file past 5): the scene, accepted or refused after
 // them, is the full load's at every budget, also where no temporary file can be made. A
-// smooth PLY that folds part way welds the positions it holds, as before: no run.
+// smooth PLY stands in from the first under budget 0 and counts the positions it holds.
 TEST(SceneBudget, SmoothStandInsCountDistinctPositionsInRuns) {
   const fs::path dir = mesh_folder();
   write_binary_stl(dir / "e.stl");
@@ -1190,11 +1191,11 @@ TEST(SceneBudget, SmoothStandInsCountDistinctPositionsInRuns) {
         const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
                                     rt::PositionSpill{5, 3, 2, &filed, run, &runs});
         check_every_budget(dir, scene, full);
-        // c.stl and e.stl have 6 corners: a run of 7 never fills.
+        // c.stl and e.stl have 6 corners, b.ply 4 positions: a longer run never fills.
         const bool ply = line.find(".ply") != std::string::npos;
         const bool six =
             line.find("c.stl") != std::string::npos || line.find("e.stl") != std::string::npos;
-        CHECK_EQ(runs > 0, !ply && (run <= 6 || !six));
+        CHECK_EQ(runs > 0, ply ? run <= 4 : run <= 6 || !six);
         CHECK_EQ(filed > 0, line.find(".obj") != std::string::npos);
         for (const std::uint64_t budget : kBudgets) {
           TEST_CONTEXT("no temporary file, budget " << budget);
