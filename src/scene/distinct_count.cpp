@@ -114,7 +114,10 @@ std::size_t DistinctCount::count() {
     errno = 0;
     // The offset fits a long: the runs written are bytes of a file the system made.
     const std::uint64_t offset = s.next * sizeof(Point3);
-    if (offset > static_cast<std::uint64_t>(LONG_MAX) ||
+    const bool failed = reads_left_ == 0;  // fail_after_reads
+    if (!failed && reads_left_ != SIZE_MAX) --reads_left_;
+    if (failed) errno = EIO;
+    if (failed || offset > static_cast<std::uint64_t>(LONG_MAX) ||
         std::fseek(file_.get(), static_cast<long>(offset), SEEK_SET) != 0 ||
         std::fread(s.buffer.data(), sizeof(Point3), n, file_.get()) != n) {
       if (!error_) error_ = reason(errno);

@@ -45,6 +45,9 @@ class DistinctCount {
   std::size_t runs_in_file() const { return runs_.size(); }
   // Tests: `*told` counts each run written to the file from now on.
   void tell_runs(std::size_t* told) { told_ = told; }
+  // Tests: the next `reads` reads of the file succeed, and the one after fails (EIO), as a
+  // read of a file the system lost would.
+  void fail_after_reads(std::size_t reads) { reads_left_ = reads; }
 
  private:
   struct Closer {
@@ -73,6 +76,7 @@ class DistinctCount {
   std::vector<Run> runs_;
   std::optional<std::string> error_;
   std::size_t* told_ = nullptr;
+  std::size_t reads_left_ = SIZE_MAX;  // fail_after_reads
 };
 
 }  // namespace rt

@@ -29,6 +29,8 @@ struct PositionSpill {
   // The runs a `smooth on` stand-in counts its distinct positions by (DistinctCount), at least.
   std::size_t distinct_run_positions = std::size_t{1} << 20;  // 24 MiB
   std::size_t* distinct_runs = nullptr;  // tests: counts each run written to its file
+  // Tests: how many reads of DistinctCount's file succeed; the next fails, as a disk would.
+  std::size_t distinct_reads = SIZE_MAX;
 };
 
 class HeldPositions {

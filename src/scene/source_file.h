@@ -254,6 +254,7 @@ class SourceStream {
       d->reset(limits_.position_spill.distinct_run_positions, !limits_.no_temporary_file,
                limits_.distinct_room_bytes);
       d->tell_runs(limits_.position_spill.distinct_runs);
+      d->fail_after_reads(limits_.position_spill.distinct_reads);
     }
     if (limits_.on_store) limits_.on_store();
   }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <system_error>
 #include <vector>
 
 #include "harness/test.h"
@@ -133,4 +134,32 @@ TEST(DistinctCount, RunsReadBackInShares) {
     CHECK_EQ(counted(positions, 100, true, &runs, merge), expected);
     CHECK_EQ(runs, std::size_t{200});
   }
+}
+
+// A read of the file that fails, at the first refill of a run or in the middle of the merge
+// (runs of 10 read back a few positions at a time), gives 0 and the system's reason (EIO, as
+// the seam fails it); once every read succeeds, the count is weld_vertices' again.
+TEST(DistinctCount, FailedReadBackGivesTheReason) {
+  const std::vector<rt::Point3> positions = random_positions(100, 5);
+  std::size_t runs = 0;
+  std::size_t reads = 0;
+  for (; reads < 1000; ++reads) {
+    TEST_CONTEXT("reads " << reads);
+    rt::DistinctCount c;
+    c.reset(10, true, 0, 20);
+    c.fail_after_reads(reads);
+    for (const rt::Point3& p : positions) c.add(p);
+    runs = c.runs_in_file();
+    const std::size_t n = c.count();
+    if (!c.error()) {
+      CHECK_EQ(n, welded(positions));
+      break;
+    }
+    CHECK_EQ(n, std::size_t{0});
+    CHECK_EQ(*c.error(), std::make_error_code(std::errc::io_error).message());
+  }
+  // Each run is read at least once, and some more than once: failures in the merge too.
+  CHECK(runs > 1);
+  CHECK(reads > runs);
+  CHECK(reads < 1000);
 }

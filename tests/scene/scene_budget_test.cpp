@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -1206,6 +1207,35 @@ TEST(SceneBudget, SmoothStandInsCountDistinctPositionsInRuns) {
           CHECK_EQ(filed, std::size_t{0});
         }
       }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A smooth stand-in whose distinct count cannot be read back from its temporary file (the
+// first read, or one in the middle of the merge, fails) refuses the scene on the mesh's file
+// word with the system's reason: never a scene with a wrong vertex count.
+TEST(SceneBudget, SmoothStandInRefusedWhenItsCountIsNotReadBack) {
+  const fs::path dir = mesh_folder();
+  write_grid_stl(dir / "g.stl", 15, 10);
+  write_cells_obj(dir / "w.obj");
+  const std::string reason = std::make_error_code(std::errc::io_error).message();
+  for (const std::string name : {"g.stl", "w.obj", "b.ply"}) {
+    for (const std::size_t reads : {0, 1, 3}) {
+      TEST_CONTEXT(name << " reads " << reads);
+      const std::string scene = "mesh file b.ply\nmesh file " + name + " smooth on\n";
+      const std::string full = load(dir, scene, kNever);
+      CHECK(!full.starts_with("error "));
+      std::size_t runs = 0;
+      const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
+                                  rt::PositionSpill{5, 3, 2, nullptr, 1, &runs, reads});
+      CHECK_EQ(load(dir, scene, kAlways),
+               "error " + (dir / "s.scene").string() + ":2:11: error: mesh: cannot read back the " +
+                   "positions of mesh file '" + (dir / name).string() +
+                   "' from a temporary file: " + reason);
+      CHECK(runs > reads);
+      // Kept whole, its count is never read back.
+      CHECK_EQ(load(dir, scene, kNever), full);
     }
   }
   fs::remove_all(dir);
