@@ -835,8 +835,12 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     limits.held_positions = &f.held();
     // Its positions stay in memory as far as the budget goes: a refused scene's meshes and
     // they stay near it, and a mesh that fits never waits on the file. A smooth mesh's
-    // distinct count takes half of that room, its held positions the other half.
+    // distinct count takes half of that room, its held positions the other half. A pipe's
+    // bytes held in memory as it is read come on top: the room leaves them out.
     limits.held_room_bytes = b.store_budget_left();
+    if (record) {
+      limits.held_room_bytes -= std::min(limits.held_room_bytes, pipe_memory_bytes(limits));
+    }
     if (shading == MeshShading::Smooth) {
       limits.distinct_positions = &f.distinct();
       limits.held_room_bytes /= 2;

@@ -127,6 +127,13 @@ void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file
   size_ += n;
 }
 
+std::uint64_t pipe_memory_bytes(const ReadLimits& limits) {
+  ReadLimits tuned = limits;
+  if (const ReadTuning* tuning = ReadTuning::current()) tuning->apply(tuned);
+  const std::uint64_t hold = tuned.hold_memory_bytes;
+  return hold + std::min<std::uint64_t>(hold, kStoringHoldMemoryBytes);
+}
+
 SourceStream::SourceStream(const std::string& path, std::string_view what,
                            const ReadLimits& limits, const ReadProgress& progress)
     : path_(path), what_(what), limits_(limits), progress_(progress) {

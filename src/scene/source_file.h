@@ -153,6 +153,11 @@ class ReadTuning {
   const ReadTuning* outer_;
 };
 
+// The most a pipe or a device read under `limits` (the ReadTuning seam applied) keeps of its
+// bytes in memory while a reader holds them, SourceStream::hold's memory and a storing pass's
+// tee beside it: what a mesh that stands in from it leaves out of the room its positions take.
+std::uint64_t pipe_memory_bytes(const ReadLimits& limits);
+
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
 // name a cap.
 std::string byte_size_text(std::uint64_t bytes);

@@ -303,6 +303,51 @@ TEST(PlyStandIn, PipeSameSceneAtEveryBudget) {
   fs::remove_all(dir);
 }
 
+// A pipe's held positions leave out of their room what the pipe keeps of its bytes in memory
+// (rt::pipe_memory_bytes: 64 + 64 bytes here), so that the two together take no more than a
+// regular file's positions: under budgets whose room holds part of the positions, the pipe
+// files those 128 bytes of positions (5 of 24 bytes) more than the file, flat or smooth (its
+// room halved for both).
+TEST(PlyStandIn, PipePositionsLeaveOutItsBytesInMemory) {
+  const fs::path dir = folder();
+  write_plys(dir, 120);
+  std::ifstream in(dir / "l.ply", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string shading : {"", " smooth on"}) {
+    for (const std::uint64_t budget : {std::uint64_t{1500}, std::uint64_t{2500}}) {
+      TEST_CONTEXT("budget " << budget << shading);
+      std::size_t file_filed = 0;
+      std::size_t pipe_filed = 0;
+      const std::string full =
+          load(dir, "mesh file first.obj\nmesh file l.ply" + shading + "\n", UINT64_MAX);
+      {
+        const rt::ReadTuning tuning(61, 64, std::nullopt, rt::PositionSpill{5, 3, 2, &file_filed});
+        CHECK_EQ(load(dir, "mesh file first.obj\nmesh file l.ply" + shading + "\n", budget), full);
+      }
+      const fs::path fifo = dir / "q_l.ply";
+      REQUIRE(rt_test::make_fifo(fifo.string()));
+      const pid_t pid = rt_test::feed_fifo(fifo.string(), bytes);
+      std::string piped;
+      {
+        const rt::ReadTuning tuning(61, 64, std::nullopt, rt::PositionSpill{5, 3, 2, &pipe_filed});
+        ::alarm(30);  // a second open of the FIFO would wait for ever
+        piped = load(dir, "mesh file first.obj\nmesh file q_l.ply" + shading + "\n", budget);
+        ::alarm(0);
+      }
+      const int unblock = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+      if (unblock >= 0) ::close(unblock);
+      rt_test::wait_for(pid);
+      fs::remove(fifo);
+      CHECK_EQ(piped, full);
+      CHECK(file_filed > 0);
+      const std::size_t more = shading.empty() ? 128 / 24 : 64 / 24;
+      CHECK(pipe_filed >= file_filed + more);
+      CHECK(pipe_filed <= file_filed + more + 1);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 namespace {
 
 // What a reader told that its mesh stands in does with `path`, under `budget`: the mesh it
