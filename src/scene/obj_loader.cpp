@@ -803,12 +803,13 @@ std::variant<ObjModel, ParseError> load_obj(SourceStream& in, const std::string&
   in.storing();
   ObjParser parser(path, caps, true, in.triangle_sink());
   // A mesh that stands in, known from its counts, never holds the positions no face names.
-  // A welded one (its distinct positions counted) may keep fewer positions than it reads.
+  // A welded one (its distinct positions counted) is asked with the positions it reads, as a
+  // flat one: welding may merge them, so it may stand in where the plain load would keep it
+  // (read again once the scene is accepted: a cost, not another scene), but one of many
+  // positions and few faces never holds them all to weld them.
   DistinctCount* distinct = in.distinct_positions();
-  const std::uint64_t least = distinct ? Mesh::predicted_bytes_at_least(counter.triangles)
-                                       : least_stored_bytes(counter);
   const bool stands_in = !counter.over_cap && in.may_stand_in() && in.triangle_sink() &&
-                         in.stands_in(least);
+                         in.stands_in(least_stored_bytes(counter));
   if (stands_in) parser.keep_face_positions(in.held_positions(), distinct);
   LineBlocks blocks(in, LineBlocks::Joins::Backslash);
   auto err = parser.run(blocks, counter, in.size().value_or(0));

@@ -1240,3 +1240,26 @@ TEST(SceneBudget, SmoothStandInRefusedWhenItsCountIsNotReadBack) {
   }
   fs::remove_all(dir);
 }
+
+// A smooth OBJ of many positions and one face stands in as a flat one would, by the positions
+// it reads: it never holds them all to weld them (once, the plain load held 10M such positions
+// of a refused scene, 1.28 GB). The scene is the full load's at every budget.
+TEST(SceneBudget, SmoothObjOfManyPositionsStandsIn) {
+  const fs::path dir = mesh_folder();
+  std::string obj;
+  for (int k = 0; k < 300; ++k) {
+    obj += "v " + std::to_string(k) + " 0 " + std::to_string(k % 7) + "\n";
+  }
+  obj += "f 1 2 3\n";
+  std::ofstream(dir / "many.obj") << obj;
+  for (const std::string last : {"sphere center 0 0 0 radius 1", "bogus"}) {
+    TEST_CONTEXT(last);
+    const std::string scene = "mesh file b.ply\nmesh file many.obj smooth on\n" + last + "\n";
+    const std::string full = load(dir, scene, kNever);
+    std::vector<std::size_t> held;
+    CHECK_EQ(load(dir, scene, kSmall, nullptr, &held), full);
+    CHECK_EQ(held, (std::vector<std::size_t>{0}));
+    check_every_budget(dir, scene, full);
+  }
+  fs::remove_all(dir);
+}
