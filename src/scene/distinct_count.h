@@ -25,8 +25,9 @@ class DistinctCount {
   static constexpr std::size_t kMergePositions = (std::size_t{16} << 20) / sizeof(Point3);
 
   // Empty: runs of at least `run_positions` (at least 1) and as many more as `room_bytes`
-  // holds, merged through buffers of `merge_positions` (tests make it small); with `may_spill` false (no temporary file may be made), all in memory, counted as
-  // weld_count in keywords.cpp does. Also when the system makes no temporary file, or a write
+  // holds, merged through buffers of `merge_positions` (tests make it small); with
+  // `may_spill` false (no temporary file may be made), all in memory, counted as weld_count
+  // in keywords.cpp does. Also when the system makes no temporary file, or a write
   // to it fails: from then on the positions stay in memory, welded each time they double.
   void reset(std::size_t run_positions, bool may_spill, std::uint64_t room_bytes = 0,
              std::size_t merge_positions = kMergePositions);
