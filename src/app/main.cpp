@@ -655,7 +655,7 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  rt::ignore_broken_pipe_signal();
+  rt::ignore_write_fault_signals();
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::exception& e) {

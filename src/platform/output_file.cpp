@@ -69,6 +69,9 @@ std::optional<std::string> write_standard_output(std::string_view bytes) {
   return reason(errno);
 }
 
-void ignore_broken_pipe_signal() { std::signal(SIGPIPE, SIG_IGN); }
+void ignore_write_fault_signals() {
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
 
 }  // namespace rt

@@ -20,8 +20,10 @@ std::optional<std::string> write_file_replacing(const std::string& path, std::st
 // success or the reason (a closed pipe: "Broken pipe", once SIGPIPE is ignored).
 std::optional<std::string> write_standard_output(std::string_view bytes);
 
-// A reader that goes away (`rayterm render | head -c1`) becomes a write error (EPIPE) that is
-// reported and gives exit status 1, instead of a silent death by SIGPIPE.
-void ignore_broken_pipe_signal();
+// A reader that goes away (`rayterm render | head -c1`) becomes a write error (EPIPE), and a
+// write past the file size limit (`ulimit -f`: --out, or a pipe mesh's temporary file) one
+// of EFBIG, each reported (exit status 1, or the mesh's error) instead of a silent death by
+// SIGPIPE or SIGXFSZ.
+void ignore_write_fault_signals();
 
 }  // namespace rt

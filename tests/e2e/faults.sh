@@ -75,11 +75,10 @@ status=${PIPESTATUS[0]}
 [ "$(cat "$work/err")" = "rayterm: error: cannot write to standard output: Broken pipe" ] ||
   fail "closed pipe: stderr '$(cat "$work/err")'"
 
-# A full disk, as a file size limit (SIGXFSZ ignored, so write fails with EFBIG): the old
-# --out file stays as it was and no temporary is left beside it.
+# A full disk, as a file size limit: rayterm ignores SIGXFSZ (the shell here does not), so the
+# write fails with EFBIG; the old --out file stays as it was and no temporary is left beside it.
 mkdir out && echo old >out/frame.txt
 (
-  trap '' XFSZ
   ulimit -f 8
   exec "$rayterm" render --size 400x100 --color truecolor --out out/frame.txt
 ) 2>"$work/err"
@@ -93,5 +92,30 @@ status=$?
 "$rayterm" render --size 8x4 --out out/frame.txt || fail "a good --out failed"
 [ "$(ls out)" = frame.txt ] || fail "good --out: left behind: $(ls out | tr '\n' ' ')"
 [ "$(cat out/frame.txt)" != old ] || fail "good --out: out/frame.txt not replaced"
+
+# A pipe mesh that may stand in (a mesh and a statement around it) is copied to a temporary
+# file; past the file size limit that copy fails with EFBIG before the mesh is asked to stand
+# in (a small one is held whole first), so it is kept in memory: the same frame as without the
+# limit, where rayterm used to die of SIGXFSZ.
+awk 'BEGIN {
+  n = 60
+  for (i = 0; i <= n; i++) for (j = 0; j <= n; j++) printf "v %d %d 0\n", i, j
+  for (i = 0; i < n; i++) for (j = 0; j < n; j++) {
+    a = i * (n + 1) + j + 1
+    printf "f %d %d %d\nf %d %d %d\n", a, a + n + 1, a + 1, a + 1, a + n + 1, a + n + 2
+  }
+}' >grid.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >tiny.obj
+printf 'mesh file tiny.obj\nmesh file /dev/fd/3\nsphere center 0 0 0 radius 1\n' >piped.scene
+"$rayterm" render --size 8x4 piped.scene 3<grid.obj >whole.txt 2>"$work/err" ||
+  fail "pipe mesh: the regular-file run failed: $(cat "$work/err")"
+(
+  ulimit -f 8
+  exec "$rayterm" render --size 8x4 piped.scene 3< <(cat grid.obj) >limited.txt
+) 2>"$work/err"
+status=$?
+[ "$status" = 0 ] || fail "pipe mesh under ulimit -f: exit status $status, expected 0"
+[ -z "$(cat "$work/err")" ] || fail "pipe mesh under ulimit -f: stderr '$(cat "$work/err")'"
+cmp -s whole.txt limited.txt || fail "pipe mesh under ulimit -f: another frame"
 
 finish "ok: every hostile input and fault case"
