@@ -755,6 +755,7 @@ ReadLimits mesh_limits(const SceneBuilder& b, const std::string& path) {
   limits.store_budget_bytes = b.reading.store_budget_bytes;
   limits.on_store = b.reading.on_store;
   limits.no_temporary_file = b.reading.no_temporary_file;
+  limits.record_bytes = b.reading.record_bytes;
   return limits;
 }
 

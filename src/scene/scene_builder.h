@@ -45,6 +45,9 @@ struct MeshReading {
   // Tests: as if the system could make no temporary file (ReadLimits::no_temporary_file), so
   // that a mesh from a pipe cannot have its bytes kept (SourceRecord) and is kept whole.
   bool no_temporary_file = false;
+  // Tests: as if the disk filled once a pipe's kept bytes would pass this many
+  // (ReadLimits::record_bytes).
+  std::uint64_t record_bytes = UINT64_MAX;
   // Tests: told when a mesh from a pipe or a device is read with its bytes kept (SourceRecord).
   std::function<void()> on_record = nullptr;
 };

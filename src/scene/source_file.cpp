@@ -115,8 +115,10 @@ void SourceRecord::lose(int reason) {
   file_ = nullptr;
 }
 
-void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file) {
+void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file,
+                        std::uint64_t most) {
   if (lost_ || n == 0) return;
+  if (n > most || size_ > most - n) return lose(ENOSPC);
   errno = 0;
   if (!file_) {
     if (no_temporary_file) return lose(ENOSPC);
@@ -342,7 +344,9 @@ std::size_t SourceStream::read_source(char* out, std::size_t want) {
     error_ = fail("cannot read", std::error_code(errno, std::generic_category()).message());
   }
   // Every byte of a pipe comes through here once, whatever hold() and tee() do above.
-  if (limits_.record && !size_) limits_.record->keep(out, k, limits_.no_temporary_file);
+  if (limits_.record && !size_) {
+    limits_.record->keep(out, k, limits_.no_temporary_file, limits_.record_bytes);
+  }
   return k;
 }
 

@@ -70,7 +70,9 @@ class SourceRecord {
   SourceRecord(const SourceRecord&) = delete;
   SourceRecord& operator=(const SourceRecord&) = delete;
   // Keeps `n` bytes just read from the source, after those kept before.
-  void keep(const char* bytes, std::size_t n, bool no_temporary_file);
+  // Past `most` bytes in all the record is lost as by a full disk (ReadLimits::record_bytes).
+  void keep(const char* bytes, std::size_t n, bool no_temporary_file,
+            std::uint64_t most = UINT64_MAX);
   // Why the bytes could not all be kept, or nullopt while they are.
   const std::optional<std::string>& lost() const { return lost_; }
   std::uint64_t size() const { return size_; }
@@ -93,6 +95,8 @@ struct ReadLimits {
   bool lines_later = false;
   std::size_t hold_memory_bytes = kHoldMemoryBytes;  // tests make it small, to spill
   bool no_temporary_file = false;  // tests: as if the system could make no temporary file
+  // Tests: as if the disk were full once a record (below) would pass this many bytes.
+  std::uint64_t record_bytes = UINT64_MAX;
   // kStoreBudgetBytes; tests make it 0 to validate every mesh first, or UINT64_MAX never to.
   std::uint64_t store_budget_bytes = kStoreBudgetBytes;
   // Tests: told when a mesh reader begins to store (SourceStream::storing), to show that a

@@ -599,6 +599,7 @@ struct Piping {
   std::vector<std::string> files;      // the files read, by name, as the progress names them
   bool no_temporary_file = false;      // MeshReading::no_temporary_file
   int records = 0;                     // pipe meshes read with their bytes kept (on_record)
+  std::uint64_t record_bytes = UINT64_MAX;  // MeshReading::record_bytes
 };
 
 // The scene `scene_text`, whose lines name the file PIPE, loaded as load() does with PIPE a FIFO
@@ -623,6 +624,7 @@ std::string load_piped(const fs::path& dir, std::string scene_text, const std::s
   reading.on_stand_in = [&piping](std::size_t n) { piping.held.push_back(n); };
   reading.no_temporary_file = piping.no_temporary_file;
   reading.on_record = [&piping] { ++piping.records; };
+  reading.record_bytes = piping.record_bytes;
   const rt::ProgressFor progress = [&piping](const std::string& path) {
     piping.files.push_back(fs::path(path).filename().string());
     return rt::ReadProgress{};
@@ -1261,5 +1263,64 @@ TEST(SceneBudget, SmoothObjOfManyPositionsStandsIn) {
     CHECK_EQ(held, (std::vector<std::size_t>{0}));
     check_every_budget(dir, scene, full);
   }
+  fs::remove_all(dir);
+}
+
+// A pipe's kept bytes lost after its mesh stood in, as if the disk filled part way
+// (MeshReading::record_bytes). An ASCII STL from a pipe is not held whole first (its count
+// bytes are text); read in small chunks after a first mesh that takes most of the budget, it
+// stands in at one of its first triangles, while its storing pass still reads the live pipe,
+// before its last bytes come. The scene is refused at the pipe line's `file` value with the reason,
+// and the pipe's mesh is not read again. Kept to its last byte, it is the regular file's scene.
+TEST(SceneBudget, PipeMeshRecordLostAfterItStoodIn) {
+  const fs::path dir = mesh_folder();
+  const auto write_strip = [&dir](const std::string& name, int facets) {
+    std::ostringstream stl;
+    stl << "solid strip\n";
+    for (int k = 0; k < facets; ++k) {
+      stl << "facet normal 0 0 1\nouter loop\nvertex " << k << " 0 0\nvertex " << k + 1
+          << " 0 0\nvertex " << k << " 1 0\nendloop\nendfacet\n";
+    }
+    stl << "endsolid strip\n";
+    std::ofstream(dir / name, std::ios::binary) << stl.str();
+  };
+  write_strip("e.stl", 2000);
+  {
+    // A binary STL of 25 triangles, kept: most of a budget of 5,000 bytes, with its tree.
+    std::string f(80, ' ');
+    const std::uint32_t count = 25;
+    f.append(reinterpret_cast<const char*>(&count), 4);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const float x = static_cast<float>(k);
+      const float facet[12] = {0, 0, 1, x, 0, 0, x + 1, 0, 0, x, 1, 0};
+      f.append(reinterpret_cast<const char*>(facet), sizeof facet);
+      f.append(2, '\0');
+    }
+    std::ofstream(dir / "f.stl", std::ios::binary) << f;
+  }
+  const std::uint64_t size = fs::file_size(dir / "e.stl");
+  const std::string scene = "mesh file f.stl\nmesh file PIPE\nsphere center 0 0 0 radius 1\n";
+  const std::string full = load_regular(dir, scene, "e.stl", kNever);
+  CHECK(!full.starts_with("error "));
+  constexpr std::uint64_t kBudget = 5000;
+  const rt::ReadTuning tuning(64, 1024);
+  for (const std::uint64_t kept : {size / 2, size - 1}) {
+    TEST_CONTEXT("kept " << kept);
+    Piping piping;
+    piping.record_bytes = kept;
+    CHECK_EQ(load_piped(dir, scene, "e.stl", kBudget, piping),
+             "error " + (dir / "s.scene").string() + ":2:11: error: cannot read mesh file '" +
+                 (dir / "e.stl").string() +
+                 "': cannot keep the pipe in a temporary file: No space left on device");
+    // The pipe's mesh alone stood in, and its bytes were asked for once the scene was
+    // accepted: the lost record refused the scene then.
+    CHECK_EQ(piping.held.size(), std::size_t{1});
+    CHECK(std::find(piping.files.begin(), piping.files.end(), "q_e.stl, again") !=
+          piping.files.end());
+  }
+  Piping whole;
+  whole.record_bytes = size;
+  CHECK_EQ(load_piped(dir, scene, "e.stl", kBudget, whole), full);
+  CHECK_EQ(whole.held.size(), std::size_t{1});
   fs::remove_all(dir);
 }
