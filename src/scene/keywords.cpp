@@ -440,7 +440,7 @@ StandInCounts counts_of(const MeshData& data) {
 class StandInFold {
  public:
   StandInFold(const SceneBuilder& b, std::string path, MeshShading shading,
-              const SourceRecord* record)
+              SourceRecord* record)
       : b_(b), path_(std::move(path)), shading_(shading), record_(record) {}
   void own_positions(bool stl) {
     stl_ = stl;
@@ -507,7 +507,7 @@ class StandInFold {
   const SceneBuilder& b_;
   std::string path_;
   MeshShading shading_;
-  const SourceRecord* record_;  // a pipe's bytes kept, or null
+  SourceRecord* record_;  // a pipe's bytes kept, or null
   bool stl_ = false;
   bool own_positions_ = false;
   bool folding_ = false;
@@ -580,6 +580,13 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
                                         const std::shared_ptr<SourceRecord>& record,
                                         std::optional<StandInCounts> folded = std::nullopt);
 
+// A pipe's mesh that must stand in with its bytes lost (SourceRecord::refuse), refused at the
+// line's `file` value: its stream may have read to its end before the question was asked.
+ParseError refused_pipe(const Statement& s, const std::string& path, const SourceRecord& record) {
+  return s.error(s.find("file")->values[0],
+                 "cannot read mesh file '" + path + "': " + record.refusal());
+}
+
 // The polygon sink (PolygonSink) of an NFF file on a mesh line when its polygons may stand
 // in. As StandInFold does for the other formats, it leaves the polygons held until they must
 // stand in (SceneBuilder::must_stand_in, asked as their triangles reach each power of two),
@@ -587,7 +594,7 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
 // them go, corners, normals and face materials too: only the polygon just read is held.
 class NffStandInFold {
  public:
-  NffStandInFold(const SceneBuilder& b, std::string path, const SourceRecord* record)
+  NffStandInFold(const SceneBuilder& b, std::string path, SourceRecord* record)
       : b_(b), path_(std::move(path)), record_(record) {}
   void take(MeshData& polygons, std::vector<int>& faces);
   // After the reading: the counts, or nullopt when nothing was folded (all held).
@@ -607,7 +614,7 @@ class NffStandInFold {
 
   const SceneBuilder& b_;
   std::string path_;
-  const SourceRecord* record_;  // a pipe's bytes kept, or null
+  SourceRecord* record_;  // a pipe's bytes kept, or null
   bool folding_ = false;
   std::size_t next_ask_ = 1;  // the triangle count the next question waits for
   std::size_t held_ = 0;      // the triangles held after the last polygon
@@ -715,6 +722,7 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
                         record.get())) {
       counts = counts_of(nff.polygons);
     }
+    if (counts && record && record->refused()) return refused_pipe(s, path, *record);
     if (counts) {
       stood_in = nff_stand_in(b, s, nff, *counts, node, group, offset, path, record);
     } else {
@@ -902,6 +910,7 @@ std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, Mesh
                                        const MeshFile& mesh_file, const std::string& path,
                                        const std::shared_ptr<SourceRecord>& record,
                                        const StandInCounts& counts) {
+  if (record && record->refused()) return refused_pipe(s, path, *record);
   const MeshData& data = mesh_file.data;
   StoodInMesh kept;
   kept.record = record;

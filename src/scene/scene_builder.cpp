@@ -273,15 +273,17 @@ bool SceneBuilder::may_keep_pipe() const {
 }
 
 bool SceneBuilder::must_stand_in(const std::string& path, std::uint64_t bytes,
-                                 const SourceRecord* record) const {
+                                 SourceRecord* record) const {
   if (!may_stand_in()) return false;
   const std::uint64_t budget = reading.store_budget_bytes;
   if (bytes <= budget && kept_bytes_ <= budget - bytes) return false;
   std::error_code ignored;
-  const bool kept = record && !record->lost();
-  if (!kept && !std::filesystem::is_regular_file(path, ignored)) return false;
+  const bool regular = !record && std::filesystem::is_regular_file(path, ignored);
+  if (!record && !regular) return false;
   // The text is asked last: peeking may wait for the next line of a scene read from a pipe.
-  return !first_mesh() || !open_groups_.empty() || statement_follows();
+  if (first_mesh() && open_groups_.empty() && !statement_follows()) return false;
+  if (record && record->lost()) record->refuse();
+  return true;
 }
 
 std::optional<ParseError> SceneBuilder::unclosed_group() const {

@@ -110,13 +110,17 @@ class SceneBuilder {
 
   // Whether a mesh that will take `bytes` once built must stand in: with the meshes kept so
   // far it would pass the store budget, and its file at `path` can be read again (a regular
-  // file, or a pipe or a device whose bytes are kept in `record`, not lost; one whose bytes
-  // are not kept is kept whole, as it gives its bytes once). The first mesh (none kept
-  // or stood in yet) stands in only when the scene could still be refused after it: a
-  // statement follows, or a group is left open. So a scene of one mesh reads it once, and
-  // one refused on a later line never held a mesh past the budget.
+  // file, or a pipe or a device whose bytes are kept in `record`; one read with no record is
+  // kept whole, as may_keep_pipe said it never stands in). The first mesh (none kept or stood
+  // in yet) stands in only when the scene could still be refused after it: a statement
+  // follows, or a group is left open. So a scene of one mesh reads it once, and one refused on
+  // a later line never held a mesh past the budget. A pipe's mesh that must stand in but whose
+  // record is lost (no temporary file, a full disk) cannot be read again: the record is
+  // refused (SourceRecord::refuse), its stream stops at its next read and the mesh line is
+  // refused, rather than the mesh held whole past the budget; true is returned, so that the
+  // reader folds, holding nothing more, until it stops.
   bool must_stand_in(const std::string& path, std::uint64_t bytes,
-                     const SourceRecord* record = nullptr) const;
+                     SourceRecord* record = nullptr) const;
   // Whether a mesh may stand in at all: not the first, unless statement_follows can tell.
   bool may_stand_in() const { return !first_mesh() || statement_follows; }
   // Whether a mesh from a pipe or a device, about to be opened, should have its bytes kept

@@ -115,6 +115,11 @@ void SourceRecord::lose(int reason) {
   file_ = nullptr;
 }
 
+std::string SourceRecord::refusal() const {
+  return "cannot keep the pipe in a temporary file: " + lost_.value_or("unknown reason") +
+         "; a mesh past the store budget from a pipe needs one (give it as a regular file)";
+}
+
 void SourceRecord::keep(const char* bytes, std::size_t n, bool no_temporary_file,
                         std::uint64_t most) {
   if (lost_ || n == 0) return;
@@ -213,6 +218,11 @@ void SourceStream::put_back(std::string bytes) {
 }
 
 std::size_t SourceStream::read(std::string& out, std::size_t n) {
+  // A refused record stops the reading at once, bytes handed back or held included.
+  if (limits_.record && limits_.record->refused()) {
+    if (!error_) error_ = fail("cannot read", limits_.record->refusal());
+    return 0;
+  }
   // Devices, pipes and files that grow are read up to the same caps, never further: each
   // chunk is checked before the next is read.
   const std::size_t newlines = std::min(n, pending_newlines_);

@@ -76,6 +76,13 @@ class SourceRecord {
   // Why the bytes could not all be kept, or nullopt while they are.
   const std::optional<std::string>& lost() const { return lost_; }
   std::uint64_t size() const { return size_; }
+  // Said of a lost record whose mesh must stand in (SceneBuilder::must_stand_in): it cannot be
+  // read again, and holding it whole could pass the budget, so its stream stops at its next
+  // read with refusal() and the mesh is refused.
+  void refuse() { refused_ = true; }
+  bool refused() const { return refused_; }
+  // "cannot keep the pipe in a temporary file: REASON; a mesh past the store budget …".
+  std::string refusal() const;
 
  private:
   friend class SourceStream;
@@ -83,6 +90,7 @@ class SourceRecord {
   std::FILE* file_ = nullptr;
   std::uint64_t size_ = 0;
   std::optional<std::string> lost_;
+  bool refused_ = false;
 };
 
 struct ReadLimits {

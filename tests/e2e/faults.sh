@@ -95,8 +95,9 @@ status=$?
 
 # A pipe mesh that may stand in (a mesh and a statement around it) is copied to a temporary
 # file; past the file size limit that copy fails with EFBIG before the mesh is asked to stand
-# in (a small one is held whole first), so it is kept in memory: the same frame as without the
-# limit, where rayterm used to die of SIGXFSZ.
+# in (a small one is held whole first). It fits the store budget, so it is kept in memory: the
+# same frame as without the limit, where rayterm used to die of SIGXFSZ. (One past the budget
+# would be refused at its `file` value: scene_budget_test.)
 awk 'BEGIN {
   n = 60
   for (i = 0; i <= n; i++) for (j = 0; j <= n; j++) printf "v %d %d 0\n", i, j

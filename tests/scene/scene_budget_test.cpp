@@ -600,6 +600,7 @@ struct Piping {
   bool no_temporary_file = false;      // MeshReading::no_temporary_file
   int records = 0;                     // pipe meshes read with their bytes kept (on_record)
   std::uint64_t record_bytes = UINT64_MAX;  // MeshReading::record_bytes
+  std::uint64_t pipe_read = 0;         // the most bytes of the pipe its first reading read
 };
 
 // The scene `scene_text`, whose lines name the file PIPE, loaded as load() does with PIPE a FIFO
@@ -626,8 +627,12 @@ std::string load_piped(const fs::path& dir, std::string scene_text, const std::s
   reading.on_record = [&piping] { ++piping.records; };
   reading.record_bytes = piping.record_bytes;
   const rt::ProgressFor progress = [&piping](const std::string& path) {
-    piping.files.push_back(fs::path(path).filename().string());
-    return rt::ReadProgress{};
+    const std::string name = fs::path(path).filename().string();
+    piping.files.push_back(name);
+    if (!name.starts_with("q_") || name.ends_with(", again")) return rt::ReadProgress{};
+    return rt::ReadProgress([&piping](std::uint64_t done, std::uint64_t) {
+      piping.pipe_read = std::max(piping.pipe_read, done);
+    });
   };
   std::vector<rt::ParseError> warnings;
   ::alarm(30);  // a second open of the FIFO would wait for ever
@@ -753,20 +758,48 @@ TEST(SceneBudget, RefusedAfterAPipeMesh) {
   fs::remove_all(dir);
 }
 
+// The refusal of a pipe mesh that must stand in with its bytes lost (SourceRecord::refusal),
+// at line 2's `file` value of load_piped's scene in `dir`.
+std::string refused_pipe_error(const fs::path& dir, const std::string& source,
+                               const std::string& reason) {
+  return "error " + (dir / "s.scene").string() + ":2:11: error: mesh: cannot read mesh file '" +
+         (dir / source).string() + "': cannot keep the pipe in a temporary file: " + reason +
+         "; a mesh past the store budget from a pipe needs one (give it as a regular file)";
+}
+
 // Where the pipe's bytes cannot be kept (no temporary file: the first chunk past nothing in
-// memory), its mesh is kept whole, as it was before bytes were kept: the same scene, the pipe
-// read once.
-TEST(SceneBudget, PipeMeshKeptWithoutATemporaryFile) {
+// memory), a mesh that must stand in cannot be read again: the line is refused at its `file`
+// value, the mesh neither stood in nor held whole. Under a budget it fits, it is kept as
+// before; so is a pipe mesh that is the scene's only statement, read once with no bytes kept.
+TEST(SceneBudget, PipeMeshThatMustStandInWithoutATemporaryFileIsRefused) {
   const fs::path dir = mesh_folder();
   for (const std::string& source : piped_sources(dir)) {
     TEST_CONTEXT(source);
-    const std::string scene = "mesh file c.stl\nmesh file PIPE\nsphere center 0 0 0 radius 1\n";
-    const std::string full = load_regular(dir, scene, source, kNever);
+    for (const std::string& scene :
+         {std::string("mesh file c.stl\nmesh file PIPE\nsphere center 0 0 0 radius 1\n"),
+          std::string("group name g\nmesh file PIPE\nend\n")}) {
+      TEST_CONTEXT(scene);
+      const std::string full = load_regular(dir, scene, source, kNever);
+      CHECK(!full.starts_with("error "));
+      Piping refused;
+      refused.no_temporary_file = true;
+      CHECK_EQ(load_piped(dir, scene, source, kAlways, refused),
+               refused_pipe_error(dir, source, "No space left on device"));
+      // Only c.stl stood in (told before the pipe's line), and nothing was read again.
+      CHECK_EQ(refused.held.size(), std::size_t{scene.starts_with("mesh file c.stl") ? 1u : 0u});
+      CHECK(std::none_of(refused.files.begin(), refused.files.end(),
+                         [](const std::string& f) { return f.ends_with(", again"); }));
+      Piping kept;
+      kept.no_temporary_file = true;
+      CHECK_EQ(load_piped(dir, scene, source, kNever, kept), full);
+      CHECK(kept.held.empty());
+    }
+    const std::string alone = "mesh file PIPE\n";
     Piping piping;
     piping.no_temporary_file = true;
-    CHECK_EQ(load_piped(dir, scene, source, kAlways, piping), full);
-    CHECK_EQ(piping.held.size(), std::size_t{1});  // the STL alone stood in
-    CHECK_EQ(piping.stores, 3);
+    CHECK_EQ(load_piped(dir, alone, source, kAlways, piping),
+             load_regular(dir, alone, source, kNever));
+    CHECK_EQ(piping.records, 0);
   }
   fs::remove_all(dir);
 }
@@ -1322,5 +1355,55 @@ TEST(SceneBudget, PipeMeshRecordLostAfterItStoodIn) {
   whole.record_bytes = size;
   CHECK_EQ(load_piped(dir, scene, "e.stl", kBudget, whole), full);
   CHECK_EQ(whole.held.size(), std::size_t{1});
+  fs::remove_all(dir);
+}
+
+// A pipe's kept bytes lost before its mesh is asked to stand in (MeshReading::record_bytes
+// past a few bytes: the disk full at once): the mesh must stand in but cannot be read again,
+// so its reading stops at once, well before the pipe's end, and the line is refused at its
+// `file` value. Under a budget it fits, it is kept whole as the regular file's scene.
+TEST(SceneBudget, PipeMeshRecordLostBeforeItStoodInIsRefusedAtOnce) {
+  const fs::path dir = mesh_folder();
+  {
+    std::ostringstream stl;
+    stl << "solid strip\n";
+    for (int k = 0; k < 2000; ++k) {
+      stl << "facet normal 0 0 1\nouter loop\nvertex " << k << " 0 0\nvertex " << k + 1
+          << " 0 0\nvertex " << k << " 1 0\nendloop\nendfacet\n";
+    }
+    stl << "endsolid strip\n";
+    std::ofstream(dir / "e.stl", std::ios::binary) << stl.str();
+  }
+  {
+    // A binary STL of 25 triangles, kept: most of a budget of 5,000 bytes, with its tree.
+    std::string f(80, ' ');
+    const std::uint32_t count = 25;
+    f.append(reinterpret_cast<const char*>(&count), 4);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const float x = static_cast<float>(k);
+      const float facet[12] = {0, 0, 1, x, 0, 0, x + 1, 0, 0, x, 1, 0};
+      f.append(reinterpret_cast<const char*>(facet), sizeof facet);
+      f.append(2, '\0');
+    }
+    std::ofstream(dir / "f.stl", std::ios::binary) << f;
+  }
+  const std::uint64_t size = fs::file_size(dir / "e.stl");
+  const std::string scene = "mesh file f.stl\nmesh file PIPE\nsphere center 0 0 0 radius 1\n";
+  const std::string full = load_regular(dir, scene, "e.stl", kNever);
+  CHECK(!full.starts_with("error "));
+  const rt::ReadTuning tuning(64, 1024);
+  Piping piping;
+  piping.record_bytes = 10;
+  CHECK_EQ(load_piped(dir, scene, "e.stl", 5000, piping),
+           refused_pipe_error(dir, "e.stl", "No space left on device"));
+  CHECK(piping.pipe_read > 0);
+  CHECK(piping.pipe_read < size / 4);
+  CHECK(piping.held.empty());  // f.stl kept, the pipe's mesh refused
+  CHECK(std::none_of(piping.files.begin(), piping.files.end(),
+                     [](const std::string& f) { return f.ends_with(", again"); }));
+  Piping kept;
+  kept.record_bytes = 10;
+  CHECK_EQ(load_piped(dir, scene, "e.stl", kNever, kept), full);
+  CHECK_EQ(kept.pipe_read, size);
   fs::remove_all(dir);
 }
