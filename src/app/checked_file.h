@@ -6,9 +6,11 @@
 // stays bounded whatever the file's length.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "scene/line_blocks.h"
 #include "scene/source_file.h"
@@ -33,5 +35,32 @@ inline std::optional<ParseError> check_then_rewind(
   if (in.error()) return *in.error();
   return ParseError{{file, 1, 1}, "cannot read " + in.what() + " twice"};
 }
+
+// What the second reading makes, handed on a piece at a time: `out` (which the reading appends
+// to) goes to `write` each time it holds `piece` bytes or more, and what is left at flush().
+// Once `write` returns false (it could not write), nothing more is handed on.
+class PieceWriter {
+ public:
+  PieceWriter(std::string& out, std::size_t piece,
+              const std::function<bool(std::string_view)>& write)
+      : out_(out), piece_(piece), write_(write) {}
+  // After the reading appended to `out`: false once writing failed (the reading stops).
+  bool step() {
+    if (out_.size() < piece_) return true;
+    writing_ = write_(out_);
+    out_.clear();
+    return writing_;
+  }
+  void flush() {
+    if (writing_ && !out_.empty()) writing_ = write_(out_);
+    out_.clear();
+  }
+
+ private:
+  std::string& out_;
+  std::size_t piece_;
+  const std::function<bool(std::string_view)>& write_;
+  bool writing_ = true;
+};
 
 }  // namespace rt

@@ -187,18 +187,15 @@ std::optional<ParseError> play_script_file(const Scene& scene, const ViewerSetti
   // Then the playing, as the file is read again: the frames handed on a piece at a time.
   std::string out;
   ScriptPlayer player(scene, settings, out);
-  bool writing = true;
+  PieceWriter pieces(out, kScriptOutputBytes, write);
   LineBlocks blocks(in);
   const std::optional<ParseError> e = for_each_script_step(blocks, file, [&](ScriptStep&& step) {
     if (player.quit()) return false;
     player.play(step);
-    if (out.size() < kScriptOutputBytes) return true;
-    writing = write(out);
-    out.clear();
-    return writing;
+    return pieces.step();
   });
   if (e) return e;
-  if (writing && !out.empty()) write(out);
+  pieces.flush();
   return std::nullopt;
 }
 

@@ -97,18 +97,15 @@ std::optional<ParseError> trace_rays(const Scene& scene, SourceStream& in,
   if (std::optional<ParseError> e = check_then_rewind(in, file, check)) return e;
   // Then the tracing, as the file is read again: the lines handed on a piece at a time.
   std::string out;
-  bool writing = true;
+  PieceWriter pieces(out, kTraceOutputBytes, write);
   LineBlocks blocks(in);
   auto e = for_each_ray(blocks, file, [&](const Ray& ray) {
     out += trace_json(scene, ray, options);
     out += '\n';
-    if (out.size() < kTraceOutputBytes) return true;
-    writing = write(out);
-    out.clear();
-    return writing;
+    return pieces.step();
   });
   if (e) return e;
-  if (writing && !out.empty()) write(out);
+  pieces.flush();
   return std::nullopt;
 }
 
