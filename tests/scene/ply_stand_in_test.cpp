@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fifo_feed.h"
+#include "stand_in_load.h"
 #include "geometry/mesh.h"
 #include "harness/test.h"
 #include "scene/held_positions.h"
@@ -159,31 +160,7 @@ std::string grid_ply(int n, Format format, Order order, int last) {
   return bytes;
 }
 
-// Everything a scene holds that its meshes decide, as text: each node's kind, counts, bounds,
-// material and face materials, then the warnings; or "error …".
-std::string load(const fs::path& dir, const std::string& text, std::uint64_t budget) {
-  rt::MeshReading reading;
-  reading.store_budget_bytes = budget;
-  std::vector<rt::ParseError> warnings;
-  const auto parsed = rt::parse_scene(text, (dir / "s.scene").string(), &warnings, {}, reading);
-  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
-  std::ostringstream out;
-  out.precision(17);
-  for (const rt::SceneNode& node : std::get<rt::Scene>(parsed).nodes) {
-    if (!node.shape) continue;
-    const rt::Aabb b = node.shape->bounds();
-    out << node.shape->kind_name() << ' ' << node.shape->triangle_count() << ' '
-        << node.shape->vertex_count() << ' ' << b.lo.x << ' ' << b.lo.y << ' ' << b.lo.z << ' '
-        << b.hi.x << ' ' << b.hi.y << ' ' << b.hi.z << " material " << node.material << " faces";
-    for (int m : node.face_materials) out << ' ' << m;
-    if (const auto* mesh = dynamic_cast<const rt::Mesh*>(node.shape.get())) {
-      out << " degenerate " << mesh->degenerate_count();
-    }
-    out << '\n';
-  }
-  for (const rt::ParseError& w : warnings) out << "warning " << w.to_string() << '\n';
-  return out.str();
-}
+using stand_in_test::load;
 
 // The PLY files the scenes name, each format in both orders, good and refused at its last
 // face; their names.

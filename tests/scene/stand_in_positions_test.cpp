@@ -20,6 +20,7 @@
 #include "scene/obj_loader.h"
 #include "scene/parser.h"
 #include "scene/source_file.h"
+#include "stand_in_load.h"
 
 namespace {
 
@@ -47,31 +48,7 @@ std::string sparse_obj(int n) {
   return obj;
 }
 
-// The scene `text` at dir/s.scene under `budget`: "error …", or for each node its kind,
-// counts and bounds, then the warnings.
-std::string load(const fs::path& dir, const std::string& text, std::uint64_t budget) {
-  rt::MeshReading reading;
-  reading.store_budget_bytes = budget;
-  std::vector<rt::ParseError> warnings;
-  const auto parsed = rt::parse_scene(text, (dir / "s.scene").string(), &warnings, {}, reading);
-  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
-  std::ostringstream out;
-  out.precision(17);
-  for (const rt::SceneNode& node : std::get<rt::Scene>(parsed).nodes) {
-    if (!node.shape) continue;
-    const rt::Aabb b = node.shape->bounds();
-    out << node.shape->kind_name() << ' ' << node.shape->triangle_count() << ' '
-        << node.shape->vertex_count() << ' ' << b.lo.x << ' ' << b.lo.y << ' ' << b.lo.z << ' '
-        << b.hi.x << ' ' << b.hi.y << ' ' << b.hi.z << " material " << node.material << " faces";
-    for (int m : node.face_materials) out << ' ' << m;
-    if (const auto* mesh = dynamic_cast<const rt::Mesh*>(node.shape.get())) {
-      out << " degenerate " << mesh->degenerate_count();
-    }
-    out << '\n';
-  }
-  for (const rt::ParseError& w : warnings) out << "warning " << w.to_string() << '\n';
-  return out.str();
-}
+using stand_in_test::load;
 
 }  // namespace
 
