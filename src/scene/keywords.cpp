@@ -429,14 +429,14 @@ StandInCounts counts_of(const MeshData& data) {
 
 // The triangle sink of a mesh line's reading (ReadLimits::triangle_sink) when the mesh may
 // stand in. It stores the triangles until the mesh must stand in (SceneBuilder::must_stand_in,
-// asked as the mesh gets its first triangle and each time their count doubles, when every
-// corner is read), then folds those and each that follows into StandInCounts, in the order
-// read, and lets them go with the normals and colours; an STL's positions, three a triangle,
-// go too (for `smooth on`, into distinct(), which counts those welding leaves). A reader that keeps
-// only the positions its faces name keeps them in held() (ReadLimits::held_positions), so
-// that those past what the store budget has left wait in a temporary file. A storing pass
-// that begins again (a PLY that gave up) starts it again (restart, told by
-// ReadLimits::on_store).
+// asked as the mesh gets its first triangle and each time their count doubles, a welded one's
+// at each eighth between too, when every corner is read), then folds those and each that
+// follows into StandInCounts, in the order read, and lets them go with the normals and
+// colours; an STL's positions, three a triangle, go too (for `smooth on`, into distinct(),
+// which counts those welding leaves). A reader that keeps only the positions its faces name
+// keeps them in held() (ReadLimits::held_positions), so that those past what the store budget
+// has left wait in a temporary file. A storing pass that begins again (a PLY that gave up)
+// starts it again (restart, told by ReadLimits::on_store).
 class StandInFold {
  public:
   StandInFold(const SceneBuilder& b, std::string path, MeshShading shading,
@@ -520,7 +520,11 @@ class StandInFold {
 void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
   if (folding_) return fold(mesh, t);
   const std::size_t n = mesh.triangles.size();
-  const bool ask = (n & (n - 1)) == 0;  // 0, 1, 2, 4, ...
+  // Asked at 0, 1, 2, 4, ...; a welded mesh also at each eighth between (9·2^k, 10·2^k, ...,
+  // n of four significant bits at most), since its guess counts its triangles alone while an
+  // STL holds three corners of each: so it holds at most 9/8 of the triangles that pass the
+  // budget. Either way, a number of asks per doubling.
+  const bool ask = n == 0 || (n >> std::countr_zero(n)) < (welded() ? 16u : 2u);
   if (ask && b_.must_stand_in(path_, estimate(mesh), record_) && corners_read(mesh, t) &&
       std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
                   [&](const MeshTriangle& u) { return corners_read(mesh, u); })) {

@@ -1117,6 +1117,61 @@ TEST(SceneBudget, SmoothStandInsAsThePlainLoad) {
   fs::remove_all(dir);
 }
 
+// The grid of write_grid_stl as ASCII STL, its zeros "-0" in every other triangle.
+void write_grid_ascii_stl(const fs::path& path, int w, int h) {
+  std::ostringstream stl;
+  stl << "solid grid\n";
+  int written = 0;
+  const auto triangle = [&](const int(&c)[6]) {
+    const std::string zero = written++ % 2 == 0 ? "0" : "-0";
+    const auto coordinate = [&](int v) { return v == 0 ? zero : std::to_string(v); };
+    stl << "facet normal 0 0 1\nouter loop\n";
+    for (int k = 0; k < 3; ++k) {
+      stl << "vertex " << coordinate(c[2 * k]) << ' ' << coordinate(c[2 * k + 1]) << ' ' << zero
+          << '\n';
+    }
+    stl << "endloop\nendfacet\n";
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      triangle({x, y, x + 1, y, x + 1, y + 1});
+      triangle({x, y, x + 1, y + 1, x, y + 1});
+    }
+  }
+  stl << "endsolid grid\n";
+  std::ofstream(path) << stl.str();
+}
+
+// A smooth STL's guess counts its triangles alone, while it holds three corners of each: it is
+// asked at each eighth between powers of two (256, 288, ..., 512, 576), so that it holds at most
+// 9/8 of the triangles whose guess passes the budget, not twice as many. Under a budget just
+// below the guess of an ask's triangles, it stands in there; at that guess, at the next ask
+// (past 576 there is none in its 600 triangles: held whole, the plain load stands it in). The
+// scene is the full load's at each budget, binary and ASCII.
+TEST(SceneBudget, SmoothStlAskedAtEighths) {
+  const fs::path dir = mesh_folder();
+  write_grid_stl(dir / "g.stl", 20, 15);
+  write_grid_ascii_stl(dir / "a.stl", 20, 15);
+  const std::uint64_t per_triangle = rt::Mesh::predicted_bytes_at_least(1);
+  const std::size_t asks[] = {256, 288, 320, 352, 384, 416, 448, 480, 512, 576, 600};
+  for (const std::string name : {"g.stl", "a.stl"}) {
+    const std::string scene =
+        "mesh file " + name + " smooth on\nsphere center 0 0 0 radius 1\n";
+    const std::string full = load(dir, scene, kNever);
+    CHECK(full.find("mesh 600 336 ") != std::string::npos);
+    for (std::size_t i = 0; i + 1 < std::size(asks); ++i) {
+      for (const std::uint64_t below : {1, 0}) {
+        const std::uint64_t budget = per_triangle * asks[i] - below;
+        TEST_CONTEXT(name << " budget " << budget);
+        std::vector<std::size_t> held;
+        CHECK_EQ(load(dir, scene, budget, nullptr, &held), full);
+        CHECK_EQ(held, (std::vector<std::size_t>{below ? asks[i] : asks[i + 1]}));
+      }
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // An OBJ of a 15 by 10 grid whose cells come one after another, each its four corners (as
 // -0.0 in every other cell) then its two faces, in `path`: its prediction grows as it is read.
 void write_cells_obj(const fs::path& path) {
