@@ -542,6 +542,14 @@ void StandInFold::start_folding(MeshData& mesh, const MeshTriangle& t) {
   std::vector<Vec3>().swap(mesh.normals);
   std::vector<Color>().swap(mesh.colors);
   if (own_positions_) {
+    // A smooth STL's corners held so far, welded in place first (sorted, each once), so that
+    // distinct() takes each position once: its room would otherwise fill with the repeats (a
+    // scan names each about six times) while they are all still held. Its readers refuse
+    // coordinates that are not finite, so none has a NaN.
+    if (welded()) {
+      [[maybe_unused]] const std::size_t nans = weld_count(mesh.positions);
+      assert(nans == 0);
+    }
     let_go_positions(mesh);
     std::vector<Point3>().swap(mesh.positions);
   }

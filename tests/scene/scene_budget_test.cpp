@@ -1172,6 +1172,35 @@ TEST(SceneBudget, SmoothStlAskedAtEighths) {
   fs::remove_all(dir);
 }
 
+// A smooth STL that begins to fold part way gives its distinct count (DistinctCount) the
+// corners it held welded first, each once: under a budget just below the guess of 256
+// triangles, the 15 by 10 grid folds with 257 read, whose 771 corners are 154 positions, and
+// its last 43 triangles add 129 corners: 283 in all, under the 618 that the count's room
+// (half the budget) holds before it writes a run to its file. Given the 771 corners, it
+// would write one.
+TEST(SceneBudget, SmoothStlWeldsHeldCornersBeforeCounting) {
+  const fs::path dir = mesh_folder();
+  write_grid_stl(dir / "g.stl", 15, 10);
+  write_grid_ascii_stl(dir / "a.stl", 15, 10);
+  const std::uint64_t budget = rt::Mesh::predicted_bytes_at_least(256) - 1;
+  for (const std::string name : {"g.stl", "a.stl"}) {
+    TEST_CONTEXT(name);
+    const std::string scene =
+        "mesh file " + name + " smooth on\nsphere center 0 0 0 radius 1\n";
+    const std::string full = load(dir, scene, kNever);
+    CHECK(full.find("mesh 300 176 ") != std::string::npos);
+    std::size_t filed = 0;
+    std::size_t runs = 0;
+    const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
+                                rt::PositionSpill{5, 3, 2, &filed, 1, &runs});
+    std::vector<std::size_t> held;
+    CHECK_EQ(load(dir, scene, budget, nullptr, &held), full);
+    CHECK_EQ(held, (std::vector<std::size_t>{256}));
+    CHECK_EQ(runs, std::size_t{0});
+  }
+  fs::remove_all(dir);
+}
+
 // An OBJ of a 15 by 10 grid whose cells come one after another, each its four corners (as
 // -0.0 in every other cell) then its two faces, in `path`: its prediction grows as it is read.
 void write_cells_obj(const fs::path& path) {
@@ -1282,11 +1311,12 @@ TEST(SceneBudget, SmoothStandInsCountDistinctPositionsInRuns) {
         const rt::ReadTuning tuning(rt::kReadChunkBytes, rt::kHoldMemoryBytes, std::nullopt,
                                     rt::PositionSpill{5, 3, 2, &filed, run, &runs});
         check_every_budget(dir, scene, full);
-        // c.stl and e.stl have 6 corners, b.ply 4 positions: a longer run never fills.
+        // c.stl's 6 corners are 4 positions, e.stl's 5 (welded before they are counted, as
+        // the fold begins with both triangles read), b.ply has 4: a longer run never fills.
+        const bool c = line.find("c.stl") != std::string::npos;
+        const bool e = line.find("e.stl") != std::string::npos;
         const bool ply = line.find(".ply") != std::string::npos;
-        const bool six =
-            line.find("c.stl") != std::string::npos || line.find("e.stl") != std::string::npos;
-        CHECK_EQ(runs > 0, ply ? run <= 4 : run <= 6 || !six);
+        CHECK_EQ(runs > 0, ply || c ? run <= 4 : run <= 5 || !e);
         CHECK_EQ(filed > 0, line.find(".obj") != std::string::npos);
         for (const std::uint64_t budget : kBudgets) {
           TEST_CONTEXT("no temporary file, budget " << budget);
