@@ -484,6 +484,13 @@ class StandInFold {
     return welded() ? Mesh::predicted_bytes_at_least(mesh.triangles.size())
                     : Mesh::predicted_bytes(mesh, shading_);
   }
+  // The same for a welded mesh of n triangles read and one more coming, their room grown to
+  // `grown`: the plain load's mesh has at least n + 1 of them and that room, which its
+  // prediction counts (mesh_data_bytes), so at least this.
+  static std::uint64_t grown_estimate(std::uint64_t n, std::uint64_t grown) {
+    assert(grown >= n + 1);
+    return Mesh::predicted_bytes_at_least(n + 1) + (grown - n - 1) * sizeof(MeshTriangle);
+  }
   bool corners_read(const MeshData& mesh, const MeshTriangle& t) const {
     const std::size_t n = held_.active() ? held_.size() : mesh.positions.size();
     return t.v[0] < n && t.v[1] < n && t.v[2] < n;
@@ -529,6 +536,14 @@ void StandInFold::take(MeshData& mesh, const MeshTriangle& t) {
       std::all_of(mesh.triangles.begin(), mesh.triangles.end(),
                   [&](const MeshTriangle& u) { return corners_read(mesh, u); })) {
     return start_folding(mesh, t);
+  }
+  // A smooth STL's triangles about to grow (an ASCII one's: a binary one has room for all)
+  // take twice the room they fill, and keep it in the plain load: asked then with the guess
+  // of n + 1 triangles and the room left over, so that they do not grow past the budget.
+  if (welded() && own_positions_ && n > 0 && n == mesh.triangles.capacity()) {
+    const std::size_t grown = 2 * n;  // as push_back grows it
+    if (b_.must_stand_in(path_, grown_estimate(n, grown), record_)) return start_folding(mesh, t);
+    mesh.triangles.reserve(grown);
   }
   mesh.triangles.push_back(t);
 }

@@ -1146,27 +1146,42 @@ void write_grid_ascii_stl(const fs::path& path, int w, int h) {
 // asked at each eighth between powers of two (256, 288, ..., 512, 576), so that it holds at most
 // 9/8 of the triangles whose guess passes the budget, not twice as many. Under a budget just
 // below the guess of an ask's triangles, it stands in there; at that guess, at the next ask
-// (past 576 there is none in its 600 triangles: held whole, the plain load stands it in). The
-// scene is the full load's at each budget, binary and ASCII.
+// (past 576 there is none in its 600 triangles: held whole, the plain load stands it in). An
+// ASCII one's triangles, about to grow from 256 and 512 to twice that room, are asked also
+// with the room they would keep (37972 and 75860 bytes): under those, it stands in there. The
+// scene is the full load's at each budget.
 TEST(SceneBudget, SmoothStlAskedAtEighths) {
   const fs::path dir = mesh_folder();
   write_grid_stl(dir / "g.stl", 20, 15);
   write_grid_ascii_stl(dir / "a.stl", 20, 15);
-  const std::uint64_t per_triangle = rt::Mesh::predicted_bytes_at_least(1);
-  const std::size_t asks[] = {256, 288, 320, 352, 384, 416, 448, 480, 512, 576, 600};
+  const std::uint64_t per = rt::Mesh::predicted_bytes_at_least(1);
+  constexpr std::uint64_t grown_256 = 37972, grown_512 = 75860;
+  CHECK_EQ(rt::Mesh::predicted_bytes_at_least(257) + 255 * sizeof(rt::MeshTriangle), grown_256);
+  CHECK_EQ(rt::Mesh::predicted_bytes_at_least(513) + 511 * sizeof(rt::MeshTriangle), grown_512);
+  struct Case {
+    std::uint64_t budget;
+    std::size_t binary;  // triangles held
+    std::size_t ascii;
+  };
+  const Case cases[] = {
+      {per * 256 - 1, 256, 256}, {per * 256, 288, 256},     {per * 288 - 1, 288, 256},
+      {per * 288, 320, 256},     {per * 320 - 1, 320, 256}, {per * 320, 352, 256},
+      {grown_256 - 1, 352, 256}, {grown_256, 352, 352},     {per * 352 - 1, 352, 352},
+      {per * 352, 384, 384},     {per * 384 - 1, 384, 384}, {per * 384, 416, 416},
+      {per * 416, 448, 448},     {per * 448, 480, 480},     {per * 480 - 1, 480, 480},
+      {per * 480, 512, 512},     {per * 512 - 1, 512, 512}, {per * 512, 576, 512},
+      {per * 576 - 1, 576, 512}, {per * 576, 600, 512},
+  };
   for (const std::string name : {"g.stl", "a.stl"}) {
     const std::string scene =
         "mesh file " + name + " smooth on\nsphere center 0 0 0 radius 1\n";
     const std::string full = load(dir, scene, kNever);
     CHECK(full.find("mesh 600 336 ") != std::string::npos);
-    for (std::size_t i = 0; i + 1 < std::size(asks); ++i) {
-      for (const std::uint64_t below : {1, 0}) {
-        const std::uint64_t budget = per_triangle * asks[i] - below;
-        TEST_CONTEXT(name << " budget " << budget);
-        std::vector<std::size_t> held;
-        CHECK_EQ(load(dir, scene, budget, nullptr, &held), full);
-        CHECK_EQ(held, (std::vector<std::size_t>{below ? asks[i] : asks[i + 1]}));
-      }
+    for (const Case& c : cases) {
+      TEST_CONTEXT(name << " budget " << c.budget);
+      std::vector<std::size_t> held;
+      CHECK_EQ(load(dir, scene, c.budget, nullptr, &held), full);
+      CHECK_EQ(held, (std::vector<std::size_t>{name == "g.stl" ? c.binary : c.ascii}));
     }
   }
   fs::remove_all(dir);
