@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -167,11 +168,34 @@ volatile std::sig_atomic_t g_entered = 0;  // Raw mode and the session modes are
 volatile std::sig_atomic_t g_resized = 0;
 volatile std::sig_atomic_t g_continued = 0;
 
-constexpr int kFatalSignals[] = {SIGINT, SIGTERM, SIGHUP,  SIGQUIT, SIGSEGV,
-                                 SIGABRT, SIGBUS, SIGFPE, SIGILL};
-constexpr int kHandledSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT, SIGSEGV, SIGABRT,
-                                   SIGBUS,  SIGFPE,  SIGILL,  SIGTSTP, SIGCONT, SIGWINCH};
-constexpr std::size_t kHandledCount = sizeof kHandledSignals / sizeof kHandledSignals[0];
+// Every signal whose default action ends the process, so that none leaves the terminal in
+// raw mode and the alternate screen: a CPU limit (`ulimit -t` sends SIGXCPU), a stray
+// `kill -USR1`, an alarm nobody asked for. SIGPIPE and SIGXFSZ are not here: they are
+// ignored, and become write errors (output_file.h). SIGKILL and SIGSTOP cannot be caught.
+constexpr int kFatalSignals[] = {
+    SIGINT,  SIGTERM, SIGHUP,  SIGQUIT, SIGSEGV, SIGABRT,   SIGBUS,  SIGFPE,  SIGILL,
+    SIGTRAP, SIGSYS,  SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU,
+#ifdef SIGPOLL
+    SIGPOLL,  // SIGIO on Linux.
+#elif defined(SIGIO)
+    SIGIO,
+#endif
+#ifdef SIGSTKFLT
+    SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+    SIGPWR,
+#endif
+};
+constexpr int kOtherSignals[] = {SIGTSTP, SIGCONT, SIGWINCH};
+constexpr std::size_t kFatalCount = sizeof kFatalSignals / sizeof kFatalSignals[0];
+constexpr std::size_t kHandledCount = kFatalCount + std::size(kOtherSignals);
+constexpr std::array<int, kHandledCount> kHandledSignals = [] {
+  std::array<int, kHandledCount> all{};
+  std::copy(std::begin(kFatalSignals), std::end(kFatalSignals), all.begin());
+  std::copy(std::begin(kOtherSignals), std::end(kOtherSignals), all.begin() + kFatalCount);
+  return all;
+}();
 struct sigaction g_previous_actions[kHandledCount];
 struct sigaction g_stop_action;
 

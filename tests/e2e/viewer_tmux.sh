@@ -2,7 +2,8 @@
 # End-to-end test of the viewer in a real terminal: tmux runs rayterm in a pane; we send keys
 # and SGR mouse sequences, read the pane, and check with `stty -g` that the terminal settings
 # after rayterm exits are exactly those before it started — after `q`, and after
-# `kill -TERM`, `kill -INT` and `kill -HUP`. Skipped (exit 77) when tmux is absent.
+# `kill -TERM`, `-INT`, `-HUP`, `-XCPU`, `-USR1` and `-ALRM`. Skipped (exit 77) when tmux is
+# absent.
 #
 # usage: viewer_tmux.sh RAYTERM SCENE
 set -u
@@ -68,12 +69,19 @@ check_restored quit
 status=$(cat "$work/status" 2>/dev/null)
 [ "$status" = 0 ] || fail "quit: exit status $status"
 
-# 2-4. Signals: the terminal is restored and rayterm dies by the signal.
-for sig in TERM INT HUP; do
+# 2-7. Signals: the terminal is restored (stty, and tmux's view of the modes: alternate screen
+# off, mouse reporting off, cursor shown) and rayterm dies by the signal (status 128 + N).
+# XCPU is what a CPU limit (`ulimit -t`) sends; USR1 and ALRM end a process by default too.
+for sig in TERM INT HUP XCPU USR1 ALRM; do
   start "kill -$sig"
   if wait_for "? help  q quit"; then
     kill -"$sig" "$(cat "$work/pid")"
     check_restored "kill -$sig"
+    modes=$(tmux -L "$socket" display -p -t e2e '#{alternate_on}/#{mouse_any_flag}/#{cursor_flag}')
+    [ "$modes" = 0/0/1 ] || fail "kill -$sig: alternate/mouse/cursor are $modes, not 0/0/1"
+    status=$(cat "$work/status" 2>/dev/null)
+    expected=$((128 + $(kill -l "$sig")))
+    [ "$status" = "$expected" ] || fail "kill -$sig: exit status $status, not $expected"
   else
     fail "kill -$sig: the viewer did not start"
   fi

@@ -233,7 +233,20 @@ TEST(Tty, WriteAllDeliversALargeFrameThroughAPipe) {
 // In a child: open a session on the pty, then die by `sig`. The parent sees the child end by
 // that signal, with the terminal restored and the resets written.
 TEST(Tty, SignalsRestoreTheTerminalThenTakeTheirDefaultAction) {
-  const int signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT, SIGSEGV};
+  // Every signal whose default action ends the process (but SIGPIPE and SIGXFSZ, ignored).
+  const int signals[] = {
+      SIGINT,  SIGTERM, SIGHUP,  SIGQUIT, SIGABRT, SIGSEGV,   SIGBUS,  SIGFPE,  SIGILL,
+      SIGTRAP, SIGSYS,  SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU,
+#ifdef SIGPOLL
+      SIGPOLL,
+#endif
+#ifdef SIGSTKFLT
+      SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+      SIGPWR,
+#endif
+  };
   const std::string enter = rt::tty::session_enter_sequence();
   const std::string leave = rt::tty::session_leave_sequence();
   for (const int sig : signals) {
