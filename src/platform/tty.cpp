@@ -3,9 +3,8 @@
 // The signal handlers may run at any instruction, so everything they touch is prepared
 // beforehand in static storage: the saved and the raw termios, the enter and leave byte
 // strings, the fds. A handler calls only async-signal-safe functions (POSIX.1-2017, 2.4.3):
-// write, poll, fcntl, tcsetattr, tcgetpgrp, getpgrp, sigaction, sigprocmask, raise. The static
-// data is
-// written only while the handled signals are blocked.
+// write, poll, fcntl, tcsetattr, tcflush, tcgetpgrp, getpgrp, sigaction, sigprocmask, raise.
+// The static data is written only while the handled signals are blocked.
 //
 // While the session is on, the output is non-blocking (O_NONBLOCK, put back on leaving), so a
 // terminal that reads slowly never stops the viewer: it sends what the terminal takes and
@@ -233,10 +232,11 @@ void copy_sequence(const std::string& bytes, char (&out)[kSequenceCapacity],
 // --- Async-signal-safe from here to the handlers' end. ---
 
 // Writes all it can; on a full non-blocking output it waits up to kLeaveWaitMs for room at
-// each step, so that leaving never hangs on a terminal that has stopped reading.
+// each step, so that leaving never hangs on a terminal that has stopped reading. True when
+// every byte was written.
 constexpr int kLeaveWaitMs = 250;
 
-void write_raw(int fd, const char* data, std::size_t size) {
+bool write_raw(int fd, const char* data, std::size_t size) {
   while (size > 0) {
     const ssize_t written = ::write(fd, data, size);
     if (written < 0) {
@@ -245,20 +245,28 @@ void write_raw(int fd, const char* data, std::size_t size) {
       if ((errno == EAGAIN || errno == EWOULDBLOCK) && ::poll(&writable, 1, kLeaveWaitMs) > 0) {
         continue;
       }
-      return;  // Nothing more can be done from here.
+      return false;  // Nothing more can be done from here.
     }
     data += written;
     size -= static_cast<std::size_t>(written);
   }
+  return true;
 }
 
 // Undoes enter_terminal, in reverse: the modes, the output's flags, then the termios. A frame
 // cut short needs nothing first: the leave sequence opens with ESC, which ends any sequence
-// the terminal was in the middle of.
+// the terminal was in the middle of. But a terminal that has stopped reading (a pty nobody
+// drains, a stalled ssh client) may have no room left for the leave sequence: then the
+// output it has not read yet, frames that would vanish with the alternate screen anyway, is
+// discarded (tcflush) and the sequence written again, so that it is the last thing the
+// terminal reads when it resumes.
 void leave_terminal() {
   if (g_entered == 0) return;
   g_entered = 0;
-  write_raw(g_restore.output_fd, g_restore.leave, g_restore.leave_size);
+  if (!write_raw(g_restore.output_fd, g_restore.leave, g_restore.leave_size)) {
+    ::tcflush(g_restore.output_fd, TCOFLUSH);
+    write_raw(g_restore.output_fd, g_restore.leave, g_restore.leave_size);
+  }
   if (g_restore.output_flags >= 0) ::fcntl(g_restore.output_fd, F_SETFL, g_restore.output_flags);
   ::tcsetattr(g_restore.input_fd, TCSAFLUSH, &g_restore.saved);
 }
@@ -298,8 +306,8 @@ void set_default_and_unblock(int sig) {
   ::sigprocmask(SIG_UNBLOCK, &set, nullptr);
 }
 
-// SIGINT, SIGTERM, SIGHUP, a crash: restore, then let the default action end the process,
-// so its status says which signal it was.
+// SIGINT, SIGTERM, SIGHUP, a crash, any other of kFatalSignals: restore, then let the default
+// action end the process, so its status says which signal it was.
 void on_fatal_signal(int sig) {
   leave_terminal();
   set_default_and_unblock(sig);

@@ -4,8 +4,10 @@ add_test(NAME e2e_viewer
                  ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
 set_tests_properties(e2e_viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# The viewer on a pty that nobody reads: `q` still quits at once and the terminal is restored.
+# The viewer on a pty that nobody reads: `q` still quits at once and the terminal is restored,
+# the leave sequence being the last bytes in the pty.
 add_executable(slow_pty slow_pty.cpp)
+target_link_libraries(slow_pty PRIVATE rayterm_platform)
 add_test(NAME e2e_slow_pty
          COMMAND slow_pty $<TARGET_FILE:rayterm> ${PROJECT_SOURCE_DIR}/scenes/snowman.scene)
 set_tests_properties(e2e_slow_pty PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

@@ -1,7 +1,9 @@
 // The viewer on a terminal that stops reading: a pseudo-terminal whose master side this
 // program never reads while it sends rayterm a burst of orbit keys (each a new frame, more
 // than the pty buffers) and then `q`. rayterm must still read the `q` and exit at once, with
-// the terminal as it was: termios restored and the output blocking again.
+// the terminal as it was: termios restored and the output blocking again, and the session's
+// leave sequence (alternate screen off, mouse off, cursor shown) the last bytes in the pty,
+// so that a terminal that resumes reading is restored too.
 //
 // usage: slow_pty RAYTERM SCENE. Exit 0 on success, 1 on a failure, 77 when no pty can be
 // made here.
@@ -19,6 +21,8 @@
 #include <cstring>
 #include <string>
 #include <thread>
+
+#include "platform/tty.h"
 
 namespace {
 
@@ -53,7 +57,8 @@ int wait_for(pid_t child, std::chrono::milliseconds limit) {
 
 int main(int argc, char** argv) {
   if (argc != 3) return fail("usage: slow_pty RAYTERM SCENE");
-  // Step 1: the pty, 80x24, and its settings before rayterm.
+  // Step 1: the pty, 200x60 (frames larger than what a pty buffers), and its settings before
+  // rayterm.
   const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
   if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
     std::printf("SKIP: no pseudo-terminal: %s\n", std::strerror(errno));
@@ -61,7 +66,7 @@ int main(int argc, char** argv) {
   }
   const int slave = ::open(::ptsname(master), O_RDWR | O_NOCTTY);
   if (slave < 0) return fail("cannot open the pty's slave side");
-  const winsize size{24, 80, 0, 0};
+  const winsize size{60, 200, 0, 0};
   ::ioctl(master, TIOCSWINSZ, &size);
   termios before{};
   ::tcgetattr(slave, &before);
@@ -102,6 +107,23 @@ int main(int argc, char** argv) {
     failures += fail("termios not restored");
   }
   if (::fcntl(slave, F_GETFL) != flags_before) failures += fail("file flags not restored");
-  if (failures == 0) std::printf("ok: q quit while the output was not read; terminal restored\n");
+  // What the pty still holds, read now that nobody writes: it ends with the leave sequence.
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  std::string left;
+  char buffer[65536];
+  for (ssize_t count; (count = ::read(master, buffer, sizeof buffer)) > 0;) {
+    left.append(buffer, static_cast<std::size_t>(count));
+  }
+  const std::string leave = rt::tty::session_leave_sequence();
+  const bool ends_with_leave =
+      left.size() >= leave.size() && left.substr(left.size() - leave.size()) == leave;
+  if (!ends_with_leave) {
+    std::printf("note: %zu bytes left in the pty\n", left.size());
+    failures += fail("the pty does not end with the leave sequence");
+  }
+  if (failures == 0) {
+    std::printf("ok: q quit while the output was not read; terminal restored, %zu bytes left\n",
+                left.size());
+  }
   return failures == 0 ? 0 : 1;
 }
