@@ -355,13 +355,25 @@ std::optional<rt::TerminalAnswers> render_answers(const rt::Command& cmd) {
   }
 }
 
+// --stats output to stderr; false after the reason is printed, as far as stderr still takes
+// it (a full device takes nothing; a closed pipe's reader is gone), like write_output's.
+bool write_stats(const std::string& text) {
+  const std::optional<std::string> failure = rt::write_standard_error(text);
+  if (!failure) return true;
+  std::fprintf(stderr, "rayterm: error: cannot write to standard error: %s\n", failure->c_str());
+  return false;
+}
+
 // --stats: what the terminal answered and how long the wait was.
-void print_answers(const rt::TerminalAnswers& a, Millis waited) {
+bool print_answers(const rt::TerminalAnswers& a, Millis waited) {
   const std::string cell =
       a.cell ? std::to_string(a.cell->width) + "x" + std::to_string(a.cell->height) : "unknown";
-  std::fprintf(stderr, "rayterm: terminal %s in %.1f ms: cell %s px, direct colour %s\n",
-               a.complete ? "answered" : "did not answer", waited.count(), cell.c_str(),
-               a.direct_colour ? "yes" : "no");
+  char waited_ms[32];
+  std::snprintf(waited_ms, sizeof waited_ms, "%.1f", waited.count());
+  return write_stats(std::string("rayterm: terminal ") +
+                     (a.complete ? "answered" : "did not answer") + " in " + waited_ms +
+                     " ms: cell " + cell + " px, direct colour " +
+                     (a.direct_colour ? "yes" : "no") + "\n");
 }
 
 // The bytes of the frame being sent and how far the terminal has taken them.
@@ -612,7 +624,9 @@ int run(const std::vector<std::string>& args) {
   const rt::Size size = cmd.size ? *cmd.size : output_size();
   const auto asked = std::chrono::steady_clock::now();
   const std::optional<rt::TerminalAnswers> answers = render_answers(cmd);
-  if (answers && cmd.stats) print_answers(*answers, std::chrono::steady_clock::now() - asked);
+  if (answers && cmd.stats && !print_answers(*answers, std::chrono::steady_clock::now() - asked)) {
+    return kExitFailure;
+  }
   const rt::DisplayChoice display = display_choice(cmd, answers.value_or(rt::TerminalAnswers{}));
   rt::FrameRequest request;
   request.render.columns = size.columns;
@@ -645,9 +659,10 @@ int run(const std::vector<std::string>& args) {
                                                  Millis(t1 - t0), frame.stats.elapsed);
     const long long cells = static_cast<long long>(size.columns) * size.rows;
     // A debug view's scale has no status line in a frame: it goes here, before the JSON.
-    if (!frame.view.summary.empty())
-      std::fprintf(stderr, "rayterm: view %s\n", frame.view.summary.c_str());
-    std::fprintf(stderr, "%s\n", rt::stats_json(frame.stats, times, cells).c_str());
+    std::string text;
+    if (!frame.view.summary.empty()) text = "rayterm: view " + frame.view.summary + "\n";
+    text += rt::stats_json(frame.stats, times, cells) + "\n";
+    if (!write_stats(text)) return kExitFailure;
   }
   return write_output(frame.bytes, cmd.out_path) ? kExitOk : kExitFailure;
 }

@@ -69,6 +69,11 @@ std::optional<std::string> write_standard_output(std::string_view bytes) {
   return reason(errno);
 }
 
+std::optional<std::string> write_standard_error(std::string_view bytes) {
+  if (write_all(STDERR_FILENO, bytes)) return std::nullopt;
+  return reason(errno);
+}
+
 void ignore_write_fault_signals() {
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGXFSZ, SIG_IGN);

@@ -20,6 +20,10 @@ std::optional<std::string> write_file_replacing(const std::string& path, std::st
 // success or the reason (a closed pipe: "Broken pipe", once SIGPIPE is ignored).
 std::optional<std::string> write_standard_output(std::string_view bytes);
 
+// The same for standard error, for what rayterm prints there on request (--stats), so that
+// a failure there is reported as one on standard output is.
+std::optional<std::string> write_standard_error(std::string_view bytes);
+
 // A reader that goes away (`rayterm render | head -c1`) becomes a write error (EPIPE), and a
 // write past the file size limit (`ulimit -f`: --out, or a pipe mesh's temporary file) one
 // of EFBIG, each reported (exit status 1, or the mesh's error) instead of a silent death by

@@ -64,6 +64,12 @@ if [ -w /dev/full ]; then
   expect "--image /dev/full" 1 \
     "rayterm: error: cannot write '/dev/full': No space left on device" \
     "$rayterm" render --size 8x4 --image /dev/full
+  # --stats with stderr on /dev/full: its reason cannot be said, but the status says it, and
+  # no frame follows (as after a failed --image).
+  sh -c "exec \"\$0\" render --size 8x4 --stats 2>/dev/full" "$rayterm" >stats-frame.txt
+  status=$?
+  [ "$status" = 1 ] || fail "--stats, stderr on /dev/full: exit status $status, expected 1"
+  [ ! -s stats-frame.txt ] || fail "--stats, stderr on /dev/full: a frame was written"
 else
   echo "skip: no /dev/full"
 fi
