@@ -12,8 +12,11 @@ namespace rt {
 // Writes `bytes` to `path`. A regular file (or a new one) is replaced whole or not at all: the
 // bytes go to a temporary file in the same folder, which is renamed to `path` after a
 // successful write and close, and removed after a failure. A path that names something else
-// (a device such as /dev/full or /dev/null, a named pipe) is written in place. Returns
-// nullopt on success, or the reason of the C library ("No space left on device").
+// (a device such as /dev/full or /dev/null, a named pipe) is written in place. A symbolic
+// link is followed, as the shell's `>` does: the link stays, the file it names is replaced
+// (or created, for a dangling link), and a loop of links is refused ("Too many levels of
+// symbolic links"). Returns nullopt on success, or the reason of the C library ("No space
+// left on device").
 std::optional<std::string> write_file_replacing(const std::string& path, std::string_view bytes);
 
 // Writes all of `bytes` to standard output, retrying on EINTR and partial writes; nullopt on

@@ -99,6 +99,30 @@ status=$?
 [ "$(ls out)" = frame.txt ] || fail "good --out: left behind: $(ls out | tr '\n' ' ')"
 [ "$(cat out/frame.txt)" != old ] || fail "good --out: out/frame.txt not replaced"
 
+# --out through symbolic links, as `>` writes: the link stays and the file it names gets the
+# frame (a relative target is read from the link's folder); a dangling link creates its
+# target; a loop of links, or a dangling one into a missing folder, is refused.
+"$rayterm" render --size 8x4 >expected.txt || fail "render to stdout failed"
+mkdir links sub && echo old >sub/target.txt
+ln -s ../sub/target.txt links/to-file && ln -s links/to-file to-link
+ln -s ../sub/new.txt links/dangling && ln -s self-loop self-loop && ln -s nodir/x.txt to-nodir
+for link in links/to-file to-link links/dangling; do
+  expect "--out $link" 0 "" "$rayterm" render --size 8x4 --out "$link"
+  [ -L "$link" ] || fail "--out $link: the link was replaced"
+done
+cmp -s sub/target.txt expected.txt || fail "--out through links: sub/target.txt not the frame"
+cmp -s sub/new.txt expected.txt || fail "--out links/dangling: sub/new.txt not the frame"
+[ "$(ls sub | tr '\n' ' ')" = "new.txt target.txt " ] || fail "links: sub holds $(ls sub)"
+[ "$(ls links | tr '\n' ' ')" = "dangling to-file " ] || fail "links: links holds $(ls links)"
+expect "--out self-loop" 1 \
+  "rayterm: error: cannot write 'self-loop': Too many levels of symbolic links" \
+  "$rayterm" render --size 8x4 --out self-loop
+[ -L self-loop ] || fail "--out self-loop: the link was replaced"
+expect "--out to-nodir" 1 \
+  "rayterm: error: cannot write 'to-nodir': No such file or directory" \
+  "$rayterm" render --size 8x4 --out to-nodir
+[ -L to-nodir ] || fail "--out to-nodir: the link was replaced"
+
 # A pipe mesh that may stand in (a mesh and a statement around it) is copied to a temporary
 # file; past the file size limit that copy fails with EFBIG before the mesh is asked to stand
 # in (a small one is held whole first). It fits the store budget, so it is kept in memory: the
