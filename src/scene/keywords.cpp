@@ -314,9 +314,11 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
 }
 
 // FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials,
-// its nodes' materials (the file's own indices), the material of each polygon's face (by
-// NffScene::face_materials_hash, known whether or not the polygons were held), and the bounds
-// of its other parts. A file read again must give the same, or it changed.
+// its spheres' and cones' count, materials (the file's own indices) and bounds (by
+// NffScene::leaves_hash, known whether or not they were held in its scene), the polygons'
+// node material and the material of each polygon's face (by NffScene::face_materials_hash,
+// known whether or not the polygons were held). A file read again must give the same, or it
+// changed.
 std::uint64_t nff_fingerprint(const NffScene& nff) {
   std::uint64_t h = 14695981039346656037ull;
   const auto add = [&h](std::uint64_t word) {
@@ -335,16 +337,11 @@ std::uint64_t nff_fingerprint(const NffScene& nff) {
     add_point(m.color);
     for (const double k : {m.ambient, m.diffuse, m.specular, m.shininess}) add_number(k);
   }
-  add(nff.scene.nodes.size());
-  for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
-    const SceneNode& node = nff.scene.nodes[i];
-    add(static_cast<std::uint64_t>(node.material));
-    if (static_cast<int>(i) == nff.polygons_node) {
-      add(nff.face_materials_hash);
-    } else {
-      add_point(node.shape->bounds().lo);
-      add_point(node.shape->bounds().hi);
-    }
+  add(nff.leaves);
+  add(nff.leaves_hash);
+  if (nff.polygons_node >= 0) {
+    add(static_cast<std::uint64_t>(nff.scene.nodes[nff.polygons_node].material));
+    add(nff.face_materials_hash);
   }
   return h;
 }
@@ -704,6 +701,10 @@ std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& 
 // It is read by load_nff, validated first when it could store more than the budget. Its
 // polygon mesh counts against the scene's budget as other meshes do, and stands in past it
 // (nff_stand_in), to be read again once the scene is accepted (store_stood_in_nff).
+// Its spheres and cones join the group as they are read (PartSink), so that no part is held
+// twice (250,000 spheres on a mesh line took 345 MB before a later line refused the scene,
+// the file's own scene and the builder's holding every one). Their errors and the group's
+// come after the file's, as when the file was read whole before them.
 std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, SourceStream& in,
                                         int first_line, const std::string& path,
                                         const std::shared_ptr<SourceRecord>& record) {
@@ -718,9 +719,23 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
         b.reading.on_fold_left(polygons.positions.size(), polygons.positions.capacity());
     };
   }
-  auto parsed = load_nff(in, first_line, path, false, fold ? &sink : nullptr);
+  // The group first, its error kept; the file's materials join the scene after the reading,
+  // at the offset known now.
+  const std::optional<ParseError> group_error = b.add_node(s, nullptr);
+  const int group = static_cast<int>(b.scene.nodes.size()) - 1;
+  const int offset = static_cast<int>(b.scene.materials.size()) - 1;
+  const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
+  std::optional<ParseError> part_error;  // the first part's that did not join
+  const PartSink parts = [&](SceneNode&& node) {
+    if (group_error || part_error) return;
+    node.material = to_scene(node.material);
+    part_error = b.add_part(s, group, std::move(node));
+  };
+  auto parsed = load_nff(in, first_line, path, false, fold ? &sink : nullptr, &parts);
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
+  if (group_error) return group_error;
   NffScene& nff = std::get<NffScene>(parsed);
+  if (b.reading.on_nff_read) b.reading.on_nff_read(nff.scene.nodes.size());
   if (fold && fold->folding() && b.reading.on_fold_left)
     b.reading.on_fold_left(nff.polygons.positions.size(), nff.polygons.positions.capacity());
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
@@ -731,9 +746,8 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
                           "an NFF file on a mesh line brings only its shapes: its view, lights "
                           "and background are ignored"});
   }
-  if (std::optional<ParseError> e = b.add_node(s, nullptr)) return e;
-  const int group = static_cast<int>(b.scene.nodes.size()) - 1;
-  const int offset = add_nff_materials(b, nff, path);
+  [[maybe_unused]] const int added_at = add_nff_materials(b, nff, path);
+  assert(added_at == offset);
   // The polygons' mesh (read unbuilt), built and kept, or standing in without its BVH ever
   // built (by the counts folded as it was read, or else by its data's); what it takes is its
   // data and BVH, and its faces' materials.
@@ -750,6 +764,7 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
       counts = counts_of(nff.polygons);
     }
     if (counts && record && record->refused()) return refused_pipe(s, path, *record);
+    if (part_error) return part_error;
     if (counts) {
       stood_in = nff_stand_in(b, s, nff, *counts, node, group, offset, path, record);
     } else {
@@ -758,14 +773,8 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
       node.shape = mesh;
     }
   }
-  const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
-  // Grown at once to hold the parts of a large file, not doubled as they come (that left up to
-  // twice the nodes' room, next to the file's own nodes); doubled still for small files, so
-  // that many mesh lines cost linear time.
-  const std::size_t needed = b.scene.nodes.size() + nff.scene.nodes.size();
-  if (needed > b.scene.nodes.capacity()) {
-    b.scene.nodes.reserve(std::max(needed, 2 * b.scene.nodes.capacity()));
-  }
+  if (part_error) return part_error;
+  // What is left in the file's scene: the polygons' node, the last part.
   for (std::size_t i = 0; i < nff.scene.nodes.size(); ++i) {
     SceneNode& node = nff.scene.nodes[i];
     node.material = to_scene(node.material);
@@ -1106,7 +1115,9 @@ std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh&
   if (auto* e = std::get_if<ParseError>(&found)) return ParseError{m.file_value, e->message};
   const SniffedFormat format = std::get<SniffedFormat>(found);
   if (format.format != FileFormat::Nff) return changed;
-  auto parsed = load_nff(in, format.first_line, m.path);
+  // The spheres and cones were kept the first time: only their fingerprint is wanted now.
+  const PartSink let_go = [](SceneNode&&) {};
+  auto parsed = load_nff(in, format.first_line, m.path, true, nullptr, &let_go);
   if (auto* e = std::get_if<ParseError>(&parsed)) {
     return in.error() ? ParseError{m.file_value, e->message} : *e;
   }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cstdint>
 #include <cmath>
@@ -50,10 +51,17 @@ class NffReader {
   // `store` false: a validating pass (kStoreBudgetBytes), which reads every statement as the
   // storing one does but keeps no polygon, so that its errors are the same.
   // `build_polygons` false: the polygons' mesh is handed back unbuilt (NffScene::polygons),
-  // `sink` (when not null) told of each polygon stored.
+  // `sink` (when not null) told of each polygon stored; `parts` (when not null) given each
+  // sphere and cone stored, in place of NffScene::scene.nodes.
   NffReader(LineBlocks& blocks, const std::string& file, bool store = true,
-            bool build_polygons = true, const PolygonSink* sink = nullptr)
-      : lines_(blocks), file_(file), store_(store), build_polygons_(build_polygons), sink_(sink) {}
+            bool build_polygons = true, const PolygonSink* sink = nullptr,
+            const PartSink* parts = nullptr)
+      : lines_(blocks),
+        file_(file),
+        store_(store),
+        build_polygons_(build_polygons),
+        sink_(sink),
+        parts_(parts) {}
 
   std::variant<NffScene, ParseError> read();
 
@@ -93,6 +101,7 @@ class NffReader {
                    const std::vector<Vec3>* normals);
   void note_face(int material);
   void hash_run();
+  void hash_leaf(const SceneNode& leaf);
   Result add_leaf(const TokenLine& line, std::string kind, int& counter,
                   std::shared_ptr<const Shape> shape);
   void finish();
@@ -105,6 +114,7 @@ class NffReader {
   bool store_ = true;
   bool build_polygons_ = true;
   const PolygonSink* sink_ = nullptr;
+  const PartSink* parts_ = nullptr;
   MeshData polygons_;          // every polygon's triangles (those the sink left)
   std::size_t triangles_ = 0;  // their count, stored or not, taken by the sink or not
   std::size_t ear_tests_left_ = kMaxFileEarTests;  // of the file's, for its concave polygons
@@ -299,20 +309,45 @@ Result NffReader::material(const TokenLine& line) {
   return std::nullopt;
 }
 
-// A leaf of its own for a sphere or cone, within the scene's cap on objects.
+// A leaf of its own for a sphere or cone, within the scene's cap on objects: in the scene, or
+// given to the part sink. Counted in both passes; the validating one keeps none.
 Result NffReader::add_leaf(const TokenLine& line, std::string kind, int& counter,
                            std::shared_ptr<const Shape> shape) {
-  if (out_.scene.nodes.size() >= kMaxObjects) {
+  if (out_.leaves >= kMaxObjects) {
     return error(line, line.tokens[0], "more than " + std::to_string(kMaxObjects) +
                                            " objects, the most a scene holds");
   }
+  ++out_.leaves;
+  ++out_.primitives;
+  ++counter;
+  if (!store_) return std::nullopt;
   SceneNode node;
-  node.name = std::move(kind) + std::to_string(++counter);
+  node.name = std::move(kind) + std::to_string(counter);
   node.shape = std::move(shape);
   node.material = material_;
-  out_.scene.nodes.push_back(std::move(node));
-  ++out_.primitives;
+  hash_leaf(node);
+  if (parts_) {
+    (*parts_)(std::move(node));
+  } else {
+    out_.scene.nodes.push_back(std::move(node));
+  }
   return std::nullopt;
+}
+
+// A leaf into NffScene::leaves_hash (FNV-1a, a word's bytes low first): its material, then
+// the corners of its bounds.
+void NffReader::hash_leaf(const SceneNode& leaf) {
+  const Aabb box = leaf.shape->bounds();
+  const std::uint64_t words[] = {
+      static_cast<std::uint64_t>(leaf.material),    std::bit_cast<std::uint64_t>(box.lo.x),
+      std::bit_cast<std::uint64_t>(box.lo.y),       std::bit_cast<std::uint64_t>(box.lo.z),
+      std::bit_cast<std::uint64_t>(box.hi.x),       std::bit_cast<std::uint64_t>(box.hi.y),
+      std::bit_cast<std::uint64_t>(box.hi.z)};
+  for (const std::uint64_t word : words) {
+    for (int byte = 0; byte < 8; ++byte) {
+      out_.leaves_hash = (out_.leaves_hash ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
+    }
+  }
 }
 
 // `s x y z radius`.
@@ -560,7 +595,7 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
                                             const std::string& file_name, bool build_polygons,
-                                            const PolygonSink* sink) {
+                                            const PolygonSink* sink, const PartSink* parts) {
   // A sink takes the mesh data that is handed back unbuilt only.
   assert(!sink || !build_polygons);
   // A vertex line of a polygon ("0 0 0" and its newline, 6 bytes) stores at most 60 bytes:
@@ -590,7 +625,7 @@ std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
   }
   in.storing();
   LineBlocks blocks(in, LineBlocks::Joins::None, first_line);
-  return NffReader(blocks, file_name, true, build_polygons, sink).read();
+  return NffReader(blocks, file_name, true, build_polygons, sink, parts).read();
 }
 
 std::variant<NffScene, ParseError> load_nff(const std::string& path, const ReadProgress& progress) {

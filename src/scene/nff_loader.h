@@ -5,6 +5,7 @@
 // a comment. See README, "NFF and the SPD scenes".
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -29,10 +30,16 @@ struct NffScene {
   int resolution_x = 512, resolution_y = 512;  // the view's `resolution` (not used to render)
   double hither = 0.0;                         // the view's `hither` (not used to render)
   int primitives = 0;                          // spheres, cones and polygons as the file gives them
+  // The spheres and cones (in `scene.nodes`, or told to a PartSink), and FNV-1a over the
+  // material (the file's index) and bounds of each in file order: what a file read again must
+  // give again.
+  std::size_t leaves = 0;
+  std::uint64_t leaves_hash = 14695981039346656037ull;
   // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
   // A scene's `mesh` line takes only the shapes, and warns about these.
   int view_line = 0, light_line = 0, background_line = 0;
-  // The node of the polygons' mesh (every polygon's triangles are in one); -1: no polygons.
+  // The node of the polygons' mesh (every polygon's triangles are in one), in `scene.nodes`;
+  // -1: no polygons.
   int polygons_node = -1;
   // Read by load_nff with `build_polygons` false: the polygons' mesh data, not built into a
   // Mesh (the node's shape is left empty); with a PolygonSink, what the sink left of it.
@@ -48,6 +55,11 @@ struct NffScene {
 // it clears both together, positions included, since no polygon refers to another's corners.
 using PolygonSink = std::function<void(MeshData& polygons, std::vector<int>& face_materials)>;
 
+// Told of each sphere and cone as load_nff's storing pass reads it, in file order, in place of
+// its joining NffScene::scene.nodes: a leaf node with its name, shape and material (the file's
+// index, 0 the default). A caller that adds the parts to a scene of its own so holds them once.
+using PartSink = std::function<void(SceneNode&& part)>;
+
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
 // nodes; every polygon, triangulated, goes into one mesh node with a material per face.
 std::variant<NffScene, ParseError> parse_nff(std::string_view text, const std::string& file_name);
@@ -60,11 +72,13 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 // budget (SourceStream::must_validate) is read twice: once storing nothing, then, when that
 // finds no error, again from its first byte. A pipe is read once. `build_polygons` false
 // leaves the polygons' mesh unbuilt (NffScene::polygons), for a caller that may let it go;
-// then `sink`, when given, is told of each polygon stored.
+// then `sink`, when given, is told of each polygon stored. `parts`, when given, takes the
+// spheres and cones as they are read (the validating pass keeps none of them).
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
                                             const std::string& file_name,
                                             bool build_polygons = true,
-                                            const PolygonSink* sink = nullptr);
+                                            const PolygonSink* sink = nullptr,
+                                            const PartSink* parts = nullptr);
 
 // Reads (a block at a time, told to `progress`) and parses the NFF file at `path`.
 std::variant<NffScene, ParseError> load_nff(const std::string& path,

@@ -4,6 +4,9 @@
 #include "scene/nff_loader.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -105,6 +108,45 @@ TEST(NffLoader, PolygonsAndPatches) {
   REQUIRE(hit.has_value());
   const double r = std::sqrt(0.5);
   CHECK(rt::length(hit->hit.shading_normal - rt::normalize(Vec3{r, r, 1 + 2 * r})) < 1e-12);
+}
+
+// A part sink (load_nff's `parts`) is given each sphere and cone once, in file order, with its
+// name and the file's material, whether or not the file was validated first; the file's scene
+// keeps only the polygons' node, and the leaves' count and hash are those of a load without one.
+TEST(NffLoader, APartSinkTakesEachSphereAndConeOnce) {
+  const std::string path = (std::filesystem::temp_directory_path() / "rayterm_parts.nff").string();
+  std::ofstream(path, std::ios::binary)
+      << "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\nf 0 1 0 1 0 0 0 1\nc 0 0 0 1 0 2 0 0\n"
+         "p 3\n0 0 0\n1 0 0\n0 1 0\ns 5 0 0 2\n";
+  const auto load = [&](std::uint64_t budget, const rt::PartSink* parts) {
+    rt::ReadLimits limits = rt::read_limits(path);
+    limits.store_budget_bytes = budget;
+    auto opened = rt::SourceStream::open(path, "file", limits);
+    REQUIRE(std::holds_alternative<rt::SourceStream>(opened));
+    auto loaded = rt::load_nff(std::get<rt::SourceStream>(opened), 1, path, true, nullptr, parts);
+    REQUIRE(std::holds_alternative<NffScene>(loaded));
+    return std::get<NffScene>(std::move(loaded));
+  };
+  const NffScene whole = load(store_budget::kNever, nullptr);
+  REQUIRE(whole.scene.nodes.size() == 4u);
+  for (const std::uint64_t budget : {store_budget::kAlways, store_budget::kNever}) {
+    TEST_CONTEXT("budget " << budget);
+    std::vector<std::string> taken;
+    const rt::PartSink parts = [&](rt::SceneNode&& node) {
+      taken.push_back(node.name + " " + std::to_string(node.material) + " " +
+                      std::to_string(node.shape->bounds().hi.x));
+    };
+    const NffScene nff = load(budget, &parts);
+    CHECK(taken == (std::vector<std::string>{"sphere1 1 1.000000", "cone1 2 1.000000",
+                                             "sphere2 2 7.000000"}));
+    REQUIRE(nff.scene.nodes.size() == 1u);
+    CHECK_EQ(nff.polygons_node, 0);
+    CHECK_EQ(nff.scene.nodes[0].name, std::string("polygons"));
+    CHECK_EQ(nff.primitives, 4);
+    CHECK_EQ(nff.leaves, 3u);
+    CHECK_EQ(nff.leaves_hash, whole.leaves_hash);
+  }
+  std::filesystem::remove(path);
 }
 
 // Comments, blank lines and CRLF endings; no `v`: the default camera, and the default sun.

@@ -938,6 +938,118 @@ TEST(SceneBudget, NffFaceMaterialsChangedBeforeStored) {
 
 namespace {
 
+// An NFF file of f+s pairs (each sphere its own material), cones in both forms and a polygon
+// between them, and a scene naming it on two mesh lines (one in a group, with a material and a
+// transform), then a sphere of one of its materials.
+void write_parts_nff(const fs::path& path) {
+  std::ofstream(path) << "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\nf 0 1 0 1 0 0 0 1\ns 1 0 0 0.5\n"
+                         "c 0 0 0 1 0 2 0 0\nf 0 0 1 1 0 0 0 1\nc\n2 0 0 1\n2 1 0 0.5\n"
+                         "p 3\n0 0 0\n1 0 0\n0 1 0\nf 1 1 0 1 0 0 0 1\ns 3 0 0 1\n";
+}
+
+const std::string kPartsScene =
+    "material m color 1 1 0\nmesh file c.stl\ngroup name top translate 0 0 1\n"
+    "mesh file k.nff name g material m scale 2\nend\nmesh file k.nff\n"
+    "sphere center 0 0 0 radius 1 material k.nff:f3\n";
+
+// The scene's dump (scene_budget_test's) with each primitive's node, material and world bounds.
+std::string dump_with_world(const fs::path& dir, std::uint64_t budget) {
+  rt::MeshReading reading;
+  reading.store_budget_bytes = budget;
+  const auto parsed = rt::parse_scene(kPartsScene, (dir / "s.scene").string(), nullptr, {},
+                                      reading);
+  if (const auto* e = std::get_if<rt::ParseError>(&parsed)) return "error " + e->to_string();
+  const rt::Scene& scene = std::get<rt::Scene>(parsed);
+  std::string out = dump(scene);
+  for (const rt::Primitive& p : scene.primitives()) {
+    out += "primitive " + scene.path_name(p.node) + " material " + std::to_string(p.material) +
+           " " + text(p.world_bounds) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+// An NFF file's spheres and cones join the scene as they are read: after the reading its own
+// scene holds the polygons' node alone (it held every part before, the scene's copy beside
+// it), and one without polygons holds none.
+TEST(SceneBudget, NffPartsAreHeldOnce) {
+  const fs::path dir = mesh_folder();
+  write_parts_nff(dir / "k.nff");
+  std::ofstream(dir / "l.nff") << "s 0 0 0 1\ns 1 0 0 1\nc 0 0 0 1 0 2 0 0\n";
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    rt::MeshReading reading;
+    reading.store_budget_bytes = budget;
+    std::vector<std::size_t> held;
+    reading.on_nff_read = [&held](std::size_t nodes) { held.push_back(nodes); };
+    const auto parsed = rt::parse_scene("mesh file c.stl\nmesh file k.nff\nmesh file l.nff\n",
+                                        (dir / "s.scene").string(), nullptr, {}, reading);
+    REQUIRE(std::holds_alternative<rt::Scene>(parsed));
+    CHECK_EQ(held, (std::vector<std::size_t>{1, 0}));
+    CHECK_EQ(std::get<rt::Scene>(parsed).nodes.size(), std::size_t{1 + 1 + 6 + 1 + 3});
+  }
+  fs::remove_all(dir);
+}
+
+// An NFF file of f+s pairs, cones and a polygon on two mesh lines gives the scene it gave when
+// its parts were added after the reading (names, order, parents, materials, world bounds), at
+// every budget (the polygons standing in or not).
+TEST(SceneBudget, NffPartsSceneIsUnchanged) {
+  const fs::path dir = mesh_folder();
+  write_parts_nff(dir / "k.nff");
+  // As the reading before the parts joined as read gave it.
+  const std::string expected =
+      "material default 0.8 0.8 0.8\n"
+      "material m 1 1 0\n"
+      "material k.nff:f1 1 0 0\n"
+      "material k.nff:f2 0 1 0\n"
+      "material k.nff:f3 0 0 1\n"
+      "material k.nff:f4 1 1 0\n"
+      "material k.nff:f1 1 0 0\n"
+      "material k.nff:f2 0 1 0\n"
+      "material k.nff:f3 0 0 1\n"
+      "material k.nff:f4 1 1 0\n"
+      "node mesh1 parent -1 material 0 mesh 2 6 0 0 0 .. 3 3 0 degenerate 0 bvh 1 faces\n"
+      "node top parent -1 material 0 faces\n"
+      "node g parent 1 material 1 faces\n"
+      "node sphere1 parent 2 material 2 sphere 0 0 -1 -1 -1 .. 1 1 1 faces\n"
+      "node sphere2 parent 2 material 3 sphere 0 0 0.5 -0.5 -0.5 .. 1.5 0.5 0.5 faces\n"
+      "node cone1 parent 2 material 3 cone 0 0 -1 0 -1 .. 1 2 1 faces\n"
+      "node cone2 parent 2 material 4 cone 0 0 1 0 -1 .. 3 1 1 faces\n"
+      "node sphere3 parent 2 material 5 sphere 0 0 2 -1 -1 .. 4 1 1 faces\n"
+      "node polygons parent 2 material 4 mesh 1 3 0 0 0 .. 1 1 0 degenerate 0 bvh 1 faces\n"
+      "node mesh2 parent -1 material 0 faces\n"
+      "node sphere1 parent 9 material 6 sphere 0 0 -1 -1 -1 .. 1 1 1 faces\n"
+      "node sphere2 parent 9 material 7 sphere 0 0 0.5 -0.5 -0.5 .. 1.5 0.5 0.5 faces\n"
+      "node cone1 parent 9 material 7 cone 0 0 -1 0 -1 .. 1 2 1 faces\n"
+      "node cone2 parent 9 material 8 cone 0 0 1 0 -1 .. 3 1 1 faces\n"
+      "node sphere3 parent 9 material 9 sphere 0 0 2 -1 -1 .. 4 1 1 faces\n"
+      "node polygons parent 9 material 8 mesh 1 3 0 0 0 .. 1 1 0 degenerate 0 bvh 1 faces\n"
+      "node sphere1 parent -1 material 4 sphere 0 0 -1 -1 -1 .. 1 1 1 faces\n"
+      "primitive mesh1 material 0 0 0 0 .. 3 3 0\n"
+      "primitive top/g/sphere1 material 2 -2 -2 -1 .. 2 2 3\n"
+      "primitive top/g/sphere2 material 3 1 -1 0 .. 3 1 2\n"
+      "primitive top/g/cone1 material 3 -2 0 -1 .. 2 4 3\n"
+      "primitive top/g/cone2 material 4 2 0 -1 .. 6 2 3\n"
+      "primitive top/g/sphere3 material 5 4 -2 -1 .. 8 2 3\n"
+      "primitive top/g/polygons material 4 0 0 1 .. 2 2 1\n"
+      "primitive mesh2/sphere1 material 6 -1 -1 -1 .. 1 1 1\n"
+      "primitive mesh2/sphere2 material 7 0.5 -0.5 -0.5 .. 1.5 0.5 0.5\n"
+      "primitive mesh2/cone1 material 7 -1 0 -1 .. 1 2 1\n"
+      "primitive mesh2/cone2 material 8 1 0 -1 .. 3 1 1\n"
+      "primitive mesh2/sphere3 material 9 2 -1 -1 .. 4 1 1\n"
+      "primitive mesh2/polygons material 8 0 0 0 .. 1 1 0\n"
+      "primitive sphere1 material 4 -1 -1 -1 .. 1 1 1\n";
+  for (const std::uint64_t budget : kBudgets) {
+    TEST_CONTEXT("budget " << budget);
+    CHECK_EQ(dump_with_world(dir, budget), expected);
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
 // An ASCII PLY whose faces come before its vertices (with normals), in `path`: a triangle, a
 // quad, a degenerate triangle and 20 more, the last naming vertex `last`.
 void write_faces_first_ply(const fs::path& path, int last) {
