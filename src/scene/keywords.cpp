@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cstdint>
 #include <filesystem>
@@ -313,9 +312,10 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
   }
 }
 
-// FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials,
-// its spheres' and cones' count, materials (the file's own indices) and bounds (by
-// NffScene::leaves_hash, known whether or not they were held in its scene), the polygons'
+// FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials (by
+// NffScene::materials_hash), its spheres' and cones' count, materials (the file's own indices)
+// and bounds (by NffScene::leaves_hash: both known whether or not its scene held them), the
+// polygons'
 // node material and the material of each polygon's face (by NffScene::face_materials_hash,
 // known whether or not the polygons were held). A file read again must give the same, or it
 // changed.
@@ -326,17 +326,8 @@ std::uint64_t nff_fingerprint(const NffScene& nff) {
       h = (h ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
     }
   };
-  const auto add_number = [&add](double x) { add(std::bit_cast<std::uint64_t>(x)); };
-  const auto add_point = [&add_number](const Vec3& p) {
-    add_number(p.x);
-    add_number(p.y);
-    add_number(p.z);
-  };
-  add(nff.scene.materials.size());
-  for (const Material& m : nff.scene.materials) {
-    add_point(m.color);
-    for (const double k : {m.ambient, m.diffuse, m.specular, m.shininess}) add_number(k);
-  }
+  add(nff.materials);
+  add(nff.materials_hash);
   add(nff.leaves);
   add(nff.leaves_hash);
   if (nff.polygons_node >= 0) {
@@ -344,19 +335,6 @@ std::uint64_t nff_fingerprint(const NffScene& nff) {
     add(nff.face_materials_hash);
   }
   return h;
-}
-
-// The materials of an NFF file on a mesh line, added to the scene: its material i > 0 becomes
-// scene material offset + i (the offset returned), named after the file.
-int add_nff_materials(SceneBuilder& b, const NffScene& nff, const std::string& path) {
-  const int offset = static_cast<int>(b.scene.materials.size()) - 1;
-  const std::string stem = std::filesystem::path(path).filename().string();
-  for (std::size_t i = 1; i < nff.scene.materials.size(); ++i) {
-    Material m = nff.scene.materials[i];
-    m.name = stem + ":" + m.name;
-    b.scene.materials.push_back(m);
-  }
-  return offset;
 }
 
 // What a mesh that stands in gives the scene's checks, without its triangles: the counts
@@ -719,14 +697,20 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
         b.reading.on_fold_left(polygons.positions.size(), polygons.positions.capacity());
     };
   }
-  // The group first, its error kept; the file's materials join the scene after the reading,
-  // at the offset known now.
+  // The group first, its error kept. The file's material i > 0 becomes the scene's material
+  // offset + i, named after the file; its default is the group's.
   const std::optional<ParseError> group_error = b.add_node(s, nullptr);
   const int group = static_cast<int>(b.scene.nodes.size()) - 1;
   const int offset = static_cast<int>(b.scene.materials.size()) - 1;
   const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
+  const std::string stem = std::filesystem::path(path).filename().string();
   std::optional<ParseError> part_error;  // the first part's that did not join
-  const PartSink parts = [&](SceneNode&& node) {
+  PartSink parts;
+  parts.material = [&](Material&& m) {
+    m.name = stem + ":" + m.name;
+    b.scene.materials.push_back(std::move(m));
+  };
+  parts.leaf = [&](SceneNode&& node) {
     if (group_error || part_error) return;
     node.material = to_scene(node.material);
     part_error = b.add_part(s, group, std::move(node));
@@ -735,7 +719,9 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   if (auto* e = std::get_if<ParseError>(&parsed)) return std::move(*e);
   if (group_error) return group_error;
   NffScene& nff = std::get<NffScene>(parsed);
-  if (b.reading.on_nff_read) b.reading.on_nff_read(nff.scene.nodes.size());
+  if (b.reading.on_nff_read) {
+    b.reading.on_nff_read(nff.scene.nodes.size(), nff.scene.materials.size());
+  }
   if (fold && fold->folding() && b.reading.on_fold_left)
     b.reading.on_fold_left(nff.polygons.positions.size(), nff.polygons.positions.capacity());
   b.warnings.insert(b.warnings.end(), nff.warnings.begin(), nff.warnings.end());
@@ -746,8 +732,6 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
                           "an NFF file on a mesh line brings only its shapes: its view, lights "
                           "and background are ignored"});
   }
-  [[maybe_unused]] const int added_at = add_nff_materials(b, nff, path);
-  assert(added_at == offset);
   // The polygons' mesh (read unbuilt), built and kept, or standing in without its BVH ever
   // built (by the counts folded as it was read, or else by its data's); what it takes is its
   // data and BVH, and its faces' materials.
@@ -1115,8 +1099,9 @@ std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh&
   if (auto* e = std::get_if<ParseError>(&found)) return ParseError{m.file_value, e->message};
   const SniffedFormat format = std::get<SniffedFormat>(found);
   if (format.format != FileFormat::Nff) return changed;
-  // The spheres and cones were kept the first time: only their fingerprint is wanted now.
-  const PartSink let_go = [](SceneNode&&) {};
+  // The materials, spheres and cones were kept the first time: only their fingerprint is
+  // wanted now.
+  const PartSink let_go{[](Material&&) {}, [](SceneNode&&) {}};
   auto parsed = load_nff(in, format.first_line, m.path, true, nullptr, &let_go);
   if (auto* e = std::get_if<ParseError>(&parsed)) {
     return in.error() ? ParseError{m.file_value, e->message} : *e;

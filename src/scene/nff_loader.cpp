@@ -52,7 +52,7 @@ class NffReader {
   // storing one does but keeps no polygon, so that its errors are the same.
   // `build_polygons` false: the polygons' mesh is handed back unbuilt (NffScene::polygons),
   // `sink` (when not null) told of each polygon stored; `parts` (when not null) given each
-  // sphere and cone stored, in place of NffScene::scene.nodes.
+  // material, sphere and cone stored, in place of NffScene::scene.
   NffReader(LineBlocks& blocks, const std::string& file, bool store = true,
             bool build_polygons = true, const PolygonSink* sink = nullptr,
             const PartSink* parts = nullptr)
@@ -102,6 +102,7 @@ class NffReader {
   void note_face(int material);
   void hash_run();
   void hash_leaf(const SceneNode& leaf);
+  static void hash_words(std::uint64_t& hash, std::span<const std::uint64_t> words);
   Result add_leaf(const TokenLine& line, std::string kind, int& counter,
                   std::shared_ptr<const Shape> shape);
   void finish();
@@ -299,13 +300,23 @@ Result NffReader::material(const TokenLine& line) {
   // The validating pass stores nothing: what follows takes the default material there.
   if (!store_) return std::nullopt;
   Material m;
-  m.name = "f" + std::to_string(out_.scene.materials.size());
+  m.name = "f" + std::to_string(out_.materials);
   m.color = {n[0], n[1], n[2]};
   m.diffuse = n[3];
   m.specular = n[4];
   m.shininess = n[5];
-  material_ = static_cast<int>(out_.scene.materials.size());
-  out_.scene.materials.push_back(m);
+  material_ = static_cast<int>(out_.materials++);
+  const std::uint64_t words[] = {
+      std::bit_cast<std::uint64_t>(m.color.x), std::bit_cast<std::uint64_t>(m.color.y),
+      std::bit_cast<std::uint64_t>(m.color.z), std::bit_cast<std::uint64_t>(m.ambient),
+      std::bit_cast<std::uint64_t>(m.diffuse), std::bit_cast<std::uint64_t>(m.specular),
+      std::bit_cast<std::uint64_t>(m.shininess)};
+  hash_words(out_.materials_hash, words);
+  if (parts_) {
+    parts_->material(std::move(m));
+  } else {
+    out_.scene.materials.push_back(std::move(m));
+  }
   return std::nullopt;
 }
 
@@ -327,15 +338,23 @@ Result NffReader::add_leaf(const TokenLine& line, std::string kind, int& counter
   node.material = material_;
   hash_leaf(node);
   if (parts_) {
-    (*parts_)(std::move(node));
+    parts_->leaf(std::move(node));
   } else {
     out_.scene.nodes.push_back(std::move(node));
   }
   return std::nullopt;
 }
 
-// A leaf into NffScene::leaves_hash (FNV-1a, a word's bytes low first): its material, then
-// the corners of its bounds.
+// Words into an FNV-1a hash, a word's bytes low first.
+void NffReader::hash_words(std::uint64_t& hash, std::span<const std::uint64_t> words) {
+  for (const std::uint64_t word : words) {
+    for (int byte = 0; byte < 8; ++byte) {
+      hash = (hash ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
+    }
+  }
+}
+
+// A leaf into NffScene::leaves_hash: its material, then the corners of its bounds.
 void NffReader::hash_leaf(const SceneNode& leaf) {
   const Aabb box = leaf.shape->bounds();
   const std::uint64_t words[] = {
@@ -343,11 +362,7 @@ void NffReader::hash_leaf(const SceneNode& leaf) {
       std::bit_cast<std::uint64_t>(box.lo.y),       std::bit_cast<std::uint64_t>(box.lo.z),
       std::bit_cast<std::uint64_t>(box.hi.x),       std::bit_cast<std::uint64_t>(box.hi.y),
       std::bit_cast<std::uint64_t>(box.hi.z)};
-  for (const std::uint64_t word : words) {
-    for (int byte = 0; byte < 8; ++byte) {
-      out_.leaves_hash = (out_.leaves_hash ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
-    }
-  }
+  hash_words(out_.leaves_hash, words);
 }
 
 // `s x y z radius`.

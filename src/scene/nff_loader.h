@@ -15,6 +15,7 @@
 
 #include "geometry/mesh.h"
 #include "scene/line_blocks.h"
+#include "scene/material.h"
 #include "scene/scene.h"
 #include "scene/source_file.h"
 #include "scene/source_location.h"
@@ -30,9 +31,12 @@ struct NffScene {
   int resolution_x = 512, resolution_y = 512;  // the view's `resolution` (not used to render)
   double hither = 0.0;                         // the view's `hither` (not used to render)
   int primitives = 0;                          // spheres, cones and polygons as the file gives them
-  // The spheres and cones (in `scene.nodes`, or told to a PartSink), and FNV-1a over the
-  // material (the file's index) and bounds of each in file order: what a file read again must
-  // give again.
+  // The materials, the default included (in `scene.materials`, or told to a PartSink), and
+  // FNV-1a over the colour and coefficients of each `f` in file order; the spheres and cones
+  // (in `scene.nodes`, or told to the sink), and FNV-1a over the material (the file's index)
+  // and bounds of each in file order: what a file read again must give again.
+  std::size_t materials = 1;
+  std::uint64_t materials_hash = 14695981039346656037ull;
   std::size_t leaves = 0;
   std::uint64_t leaves_hash = 14695981039346656037ull;
   // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
@@ -55,10 +59,15 @@ struct NffScene {
 // it clears both together, positions included, since no polygon refers to another's corners.
 using PolygonSink = std::function<void(MeshData& polygons, std::vector<int>& face_materials)>;
 
-// Told of each sphere and cone as load_nff's storing pass reads it, in file order, in place of
-// its joining NffScene::scene.nodes: a leaf node with its name, shape and material (the file's
-// index, 0 the default). A caller that adds the parts to a scene of its own so holds them once.
-using PartSink = std::function<void(SceneNode&& part)>;
+// Told of what load_nff's storing pass reads besides the polygons, in file order, in place of
+// its joining NffScene::scene: each material (an `f`: the file's material i >= 1, named "fI")
+// in place of scene.materials, and each sphere and cone (a leaf node with its name, shape and
+// material, the file's index, 0 the default) in place of scene.nodes. A caller that adds them
+// to a scene of its own so holds them once. Both must be set.
+struct PartSink {
+  std::function<void(Material&& material)> material;
+  std::function<void(SceneNode&& leaf)> leaf;
+};
 
 // Parses NFF text; `file_name` is used in error locations. Spheres and cones become leaf
 // nodes; every polygon, triangulated, goes into one mesh node with a material per face.
@@ -73,7 +82,7 @@ std::variant<NffScene, ParseError> parse_nff(LineBlocks& blocks, const std::stri
 // finds no error, again from its first byte. A pipe is read once. `build_polygons` false
 // leaves the polygons' mesh unbuilt (NffScene::polygons), for a caller that may let it go;
 // then `sink`, when given, is told of each polygon stored. `parts`, when given, takes the
-// spheres and cones as they are read (the validating pass keeps none of them).
+// materials, spheres and cones as they are read (the validating pass keeps none of them).
 std::variant<NffScene, ParseError> load_nff(SourceStream& in, int first_line,
                                             const std::string& file_name,
                                             bool build_polygons = true,

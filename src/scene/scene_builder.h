@@ -42,10 +42,10 @@ struct MeshReading {
   // Tests: told, for an NFF file whose polygons are being folded, after each polygon folded
   // and once more after the read, the corners its polygons still hold and have room for.
   std::function<void(std::size_t corners, std::size_t room)> on_fold_left = nullptr;
-  // Tests: told, for an NFF file on a mesh line once it is read, how many nodes the file's own
-  // scene holds beside the scene's (its spheres and cones join the scene as they are read, so
-  // the polygons' node at most).
-  std::function<void(std::size_t nodes)> on_nff_read = nullptr;
+  // Tests: told, for an NFF file on a mesh line once it is read, how many nodes and materials
+  // the file's own scene holds beside the scene's (its materials, spheres and cones join the
+  // scene as they are read, so the polygons' node at most, and the default material).
+  std::function<void(std::size_t nodes, std::size_t materials)> on_nff_read = nullptr;
   // Tests: as if the system could make no temporary file (ReadLimits::no_temporary_file), so
   // that a mesh from a pipe cannot have its bytes kept (SourceRecord) and is kept whole.
   bool no_temporary_file = false;

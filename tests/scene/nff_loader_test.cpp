@@ -110,9 +110,10 @@ TEST(NffLoader, PolygonsAndPatches) {
   CHECK(rt::length(hit->hit.shading_normal - rt::normalize(Vec3{r, r, 1 + 2 * r})) < 1e-12);
 }
 
-// A part sink (load_nff's `parts`) is given each sphere and cone once, in file order, with its
-// name and the file's material, whether or not the file was validated first; the file's scene
-// keeps only the polygons' node, and the leaves' count and hash are those of a load without one.
+// A part sink (load_nff's `parts`) is given each material, sphere and cone once, in file order,
+// with its name (and a leaf the file's material), whether or not the file was validated first;
+// the file's scene keeps only the default material and the polygons' node, and the counts and
+// hashes are those of a load without one.
 TEST(NffLoader, APartSinkTakesEachSphereAndConeOnce) {
   const std::string path = (std::filesystem::temp_directory_path() / "rayterm_parts.nff").string();
   std::ofstream(path, std::ios::binary)
@@ -132,13 +133,21 @@ TEST(NffLoader, APartSinkTakesEachSphereAndConeOnce) {
   for (const std::uint64_t budget : {store_budget::kAlways, store_budget::kNever}) {
     TEST_CONTEXT("budget " << budget);
     std::vector<std::string> taken;
-    const rt::PartSink parts = [&](rt::SceneNode&& node) {
+    rt::PartSink parts;
+    parts.material = [&](rt::Material&& m) {
+      taken.push_back(m.name + " " + std::to_string(m.color.x));
+    };
+    parts.leaf = [&](rt::SceneNode&& node) {
       taken.push_back(node.name + " " + std::to_string(node.material) + " " +
                       std::to_string(node.shape->bounds().hi.x));
     };
     const NffScene nff = load(budget, &parts);
-    CHECK(taken == (std::vector<std::string>{"sphere1 1 1.000000", "cone1 2 1.000000",
+    CHECK(taken == (std::vector<std::string>{"f1 1.000000", "sphere1 1 1.000000",
+                                             "f2 0.000000", "cone1 2 1.000000",
                                              "sphere2 2 7.000000"}));
+    REQUIRE(nff.scene.materials.size() == 1u);
+    CHECK_EQ(nff.materials, 3u);
+    CHECK_EQ(nff.materials_hash, whole.materials_hash);
     REQUIRE(nff.scene.nodes.size() == 1u);
     CHECK_EQ(nff.polygons_node, 0);
     CHECK_EQ(nff.scene.nodes[0].name, std::string("polygons"));

@@ -970,9 +970,9 @@ std::string dump_with_world(const fs::path& dir, std::uint64_t budget) {
 
 }  // namespace
 
-// An NFF file's spheres and cones join the scene as they are read: after the reading its own
-// scene holds the polygons' node alone (it held every part before, the scene's copy beside
-// it), and one without polygons holds none.
+// An NFF file's materials, spheres and cones join the scene as they are read: after the
+// reading its own scene holds the polygons' node alone (it held every part before, the
+// scene's copy beside it; one without polygons holds none) and its default material.
 TEST(SceneBudget, NffPartsAreHeldOnce) {
   const fs::path dir = mesh_folder();
   write_parts_nff(dir / "k.nff");
@@ -982,11 +982,14 @@ TEST(SceneBudget, NffPartsAreHeldOnce) {
     rt::MeshReading reading;
     reading.store_budget_bytes = budget;
     std::vector<std::size_t> held;
-    reading.on_nff_read = [&held](std::size_t nodes) { held.push_back(nodes); };
+    reading.on_nff_read = [&held](std::size_t nodes, std::size_t materials) {
+      held.push_back(nodes);
+      held.push_back(materials);
+    };
     const auto parsed = rt::parse_scene("mesh file c.stl\nmesh file k.nff\nmesh file l.nff\n",
                                         (dir / "s.scene").string(), nullptr, {}, reading);
     REQUIRE(std::holds_alternative<rt::Scene>(parsed));
-    CHECK_EQ(held, (std::vector<std::size_t>{1, 0}));
+    CHECK_EQ(held, (std::vector<std::size_t>{1, 1, 0, 1}));
     CHECK_EQ(std::get<rt::Scene>(parsed).nodes.size(), std::size_t{1 + 1 + 6 + 1 + 3});
   }
   fs::remove_all(dir);
