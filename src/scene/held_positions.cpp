@@ -28,6 +28,7 @@ void HeldPositions::reset(const PositionSpill& spill, bool may_spill, std::uint6
   spill_.page_positions = std::max<std::size_t>(spill_.page_positions, 1);
   spill_.cached_pages = std::max<std::size_t>(spill_.cached_pages, 1);
   may_spill_ = may_spill;
+  reads_left_ = spill_.held_reads;
   // The room in positions, rounded down; it fits a size_t once below SIZE_MAX.
   const std::uint64_t room = std::min<std::uint64_t>(room_bytes / sizeof(Point3), SIZE_MAX);
   memory_positions_ = std::max(spill_.memory_positions, static_cast<std::size_t>(room));
@@ -99,7 +100,10 @@ const Point3* HeldPositions::read_page(std::size_t page) const {
   // The offset fits a long: the pages written are bytes of a file the system made.
   const std::size_t offset = page * n * sizeof(Point3);
   errno = 0;
-  const bool read = offset <= static_cast<std::size_t>(LONG_MAX) &&
+  const bool failed = reads_left_ == 0;  // PositionSpill::held_reads
+  if (!failed && reads_left_ != SIZE_MAX) --reads_left_;
+  if (failed) errno = EIO;
+  const bool read = !failed && offset <= static_cast<std::size_t>(LONG_MAX) &&
                     std::fseek(file_.get(), static_cast<long>(offset), SEEK_SET) == 0 &&
                     std::fread(at, sizeof(Point3), n, file_.get()) == n;
   reading_ = true;

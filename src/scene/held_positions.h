@@ -31,6 +31,8 @@ struct PositionSpill {
   std::size_t* distinct_runs = nullptr;  // tests: counts each run written to its file
   // Tests: how many reads of DistinctCount's file succeed; the next fails, as a disk would.
   std::size_t distinct_reads = SIZE_MAX;
+  // Tests: how many page reads of HeldPositions' file succeed; the next fails, as a disk would.
+  std::size_t held_reads = SIZE_MAX;
 };
 
 class HeldPositions {
@@ -50,7 +52,8 @@ class HeldPositions {
   void push_back(const Point3& p);
   std::size_t size() const { return size_; }
   // Position i < size(), as it was pushed. When the temporary file cannot be read back (a
-  // fault of the system), a zero position, and error() says why.
+  // fault of the system), a zero position, and error() says why: from then on its reader
+  // stops (SourceStream::read fails) and the fold folds no more.
   Point3 operator[](std::size_t i) const;
   const std::optional<std::string>& error() const { return error_; }
   // How many positions are in the temporary file (tests).
@@ -80,6 +83,7 @@ class HeldPositions {
   mutable std::vector<std::size_t> cached_page_;
   mutable bool reading_ = false;  // the file was last read (a write must seek first)
   mutable std::optional<std::string> error_;
+  mutable std::size_t reads_left_ = SIZE_MAX;  // PositionSpill::held_reads
 };
 
 }  // namespace rt

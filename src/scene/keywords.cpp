@@ -470,7 +470,10 @@ class StandInFold {
     const std::size_t n = held_.active() ? held_.size() : mesh.positions.size();
     return t.v[0] < n && t.v[1] < n && t.v[2] < n;
   }
+  // Once a held position could not be read back, nothing more is folded: the reading stops
+  // at its next read (SourceStream::read) and the mesh is refused (read_back_error).
   void fold_one(const MeshData& mesh, const MeshTriangle& t) {
+    if (held_.error()) return;
     if (held_.active()) return fold_triangle(counts_, held_, t, welded());
     fold_triangle(counts_, mesh, t, welded());
   }
@@ -884,16 +887,19 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
         add_nff_group(b, s, nff->in, nff->first_line, path.string(), record);
     return e && nff->in.error() ? s.error(file, e->message) : e;
   }
+  // A stand-in's positions in a temporary file the system could not read back: the reading
+  // stopped at the first that failed (fold->held().error()), or the count failed at the end.
+  const auto read_back_failed = [&] {
+    return s.error(file, "cannot read back the positions of " + what +
+                             " from a temporary file: " + *fold->read_back_error());
+  };
   if (auto* e = std::get_if<ParseError>(&loaded)) {
+    if (fold && fold->held().error()) return read_back_failed();
     return read_failed ? s.error(file, e->message) : *e;
   }
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
-  // A stand-in's positions in a temporary file the system could not read back.
-  if (fold && fold->read_back_error()) {
-    return s.error(file, "cannot read back the positions of " + what +
-                             " from a temporary file: " + *fold->read_back_error());
-  }
+  if (fold && fold->read_back_error()) return read_back_failed();
   return add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded));
 }
 

@@ -223,6 +223,15 @@ std::size_t SourceStream::read(std::string& out, std::size_t n) {
     if (!error_) error_ = fail("cannot read", limits_.record->refusal());
     return 0;
   }
+  // So do positions of a mesh that stands in that cannot be read back from their temporary
+  // file: nothing read after them could be folded.
+  if (limits_.held_positions && limits_.held_positions->error()) {
+    if (!error_) {
+      error_ = fail("cannot read", "its positions cannot be read back from a temporary file: " +
+                                       *limits_.held_positions->error());
+    }
+    return 0;
+  }
   // Devices, pipes and files that grow are read up to the same caps, never further: each
   // chunk is checked before the next is read.
   const std::size_t newlines = std::min(n, pending_newlines_);

@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <variant>
 #include <vector>
 
@@ -280,4 +281,51 @@ TEST(StandInPositions, MemoryFollowsTheBudgetLeft) {
   }
   const std::string after_first = "mesh file first.obj\nmesh file dense.obj\nbogus\n";
   CHECK(filed_at(after_first, 4800) > filed_at(alone, 4800));
+}
+
+// A mesh standing in whose held positions cannot be read back from their temporary file (the
+// first page read, or a later one, fails as a lost disk would) is refused at its `file` word
+// with the system's reason, and its reading stops at once: the last bytes reported read are
+// well short of the file's end (before, it folded zeros to the end and said so there).
+TEST(StandInPositions, FailedReadBackStopsTheReading) {
+  const fs::path dir = folder();
+  std::ofstream(dir / "first.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  // 3000 triangles, each a new position and two taken from far back, so that the fold reads
+  // pages of the file all along.
+  std::string obj;
+  for (int k = 1; k <= 3000; ++k) {
+    obj += "v " + std::to_string(k % 17) + " " + std::to_string(k / 17) + " " +
+           std::to_string(k % 5) + "\n";
+    if (k >= 3) {
+      obj += "f " + std::to_string(1 + (k * 7919) % (k - 1)) + " " +
+             std::to_string(1 + (k * 104729) % (k - 1)) + " " + std::to_string(k) + "\n";
+    }
+  }
+  std::ofstream(dir / "many.obj") << obj;
+  const std::string scene = "mesh file first.obj\nmesh file many.obj\n";
+  const std::string reason = std::make_error_code(std::errc::io_error).message();
+  for (const std::size_t reads : {0, 1, 40}) {
+    TEST_CONTEXT("reads " << reads);
+    std::size_t filed = 0;
+    const rt::ReadTuning tuning(256, rt::kHoldMemoryBytes, std::nullopt,
+                                rt::PositionSpill{5, 3, 2, &filed, 1, nullptr, SIZE_MAX, reads});
+    std::uint64_t last_done = 0;
+    const rt::ProgressFor progress = [&last_done](const std::string& path) -> rt::ReadProgress {
+      if (path.find("many.obj") == std::string::npos) return {};
+      return [&last_done](std::uint64_t done, std::uint64_t) { last_done = done; };
+    };
+    rt::MeshReading reading;
+    reading.store_budget_bytes = 0;
+    std::vector<rt::ParseError> warnings;
+    const auto parsed =
+        rt::parse_scene(scene, (dir / "s.scene").string(), &warnings, progress, reading);
+    REQUIRE(std::holds_alternative<rt::ParseError>(parsed));
+    CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(),
+             (dir / "s.scene").string() + ":2:11: error: mesh: cannot read back the positions " +
+                 "of mesh file '" + (dir / "many.obj").string() +
+                 "' from a temporary file: " + reason);
+    CHECK(filed > 0);
+    CHECK(last_done > 0);
+    CHECK(last_done < obj.size() / 2);
+  }
 }
