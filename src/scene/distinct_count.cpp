@@ -21,16 +21,21 @@ bool less(const Point3& a, const Point3& b) {
   return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
 }
 
-// Sorts `v` and drops its repeats.
-void sort_distinct(std::vector<Point3>& v) {
-  std::sort(v.begin(), v.end(), less);
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
 std::string reason(int error) {
   return std::make_error_code(static_cast<std::errc>(error != 0 ? error : EIO)).message();
 }
 }  // namespace
+
+std::size_t weld_in_place(std::vector<Point3>& positions) {
+  // 0.0 and -0.0 are the same point: adding 0.0 makes both +0.0, as weld_vertices does.
+  for (Point3& p : positions) p = p + Vec3{0.0, 0.0, 0.0};
+  const auto nans = std::remove_if(positions.begin(), positions.end(), has_nan);
+  const auto nan_count = static_cast<std::size_t>(positions.end() - nans);
+  positions.erase(nans, positions.end());
+  std::sort(positions.begin(), positions.end(), less);
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  return nan_count;
+}
 
 void DistinctCount::reset(std::size_t run_positions, bool may_spill, std::uint64_t room_bytes,
                           std::size_t merge_positions) {
@@ -45,14 +50,12 @@ void DistinctCount::reset(std::size_t run_positions, bool may_spill, std::uint64
 
 void DistinctCount::add(const Point3& p) {
   ++added_;
-  // 0.0 and -0.0 are the same point (weld_vertices adds 0.0 too); a NaN is equal to none.
-  const Point3 q = p + Vec3{0.0, 0.0, 0.0};
-  if (q != q) {
+  if (has_nan(p)) {
     ++nans_;
     return;
   }
   if (may_spill_ && memory_.empty()) memory_.reserve(run_positions_);
-  memory_.push_back(q);
+  memory_.push_back(p);
   if (may_spill_) {
     if (memory_.size() == run_positions_) write_run();
   } else if (memory_.size() - welded_ >= welded_ + run_positions_) {
@@ -64,7 +67,7 @@ void DistinctCount::add(const Point3& p) {
 // The full run in memory_, sorted and distinct, to the end of the file; where no file can be
 // made or the write fails, it stays in memory, and so does every position after it.
 void DistinctCount::write_run() {
-  sort_distinct(memory_);
+  nans_ += weld_in_place(memory_);
   if (!file_) {
     file_.reset(std::tmpfile());
     if (!file_) {
@@ -89,15 +92,14 @@ void DistinctCount::write_run() {
 }
 
 void DistinctCount::weld_in_memory() {
-  sort_distinct(memory_);
+  nans_ += weld_in_place(memory_);
   welded_ = memory_.size();
 }
 
 // A k-way merge of the runs in the file and what memory holds (sorted first), each read
 // through a buffer of its share; a position is counted when it differs from the last one.
 std::size_t DistinctCount::count() {
-  sort_distinct(memory_);
-  welded_ = memory_.size();
+  weld_in_memory();
   struct Source {
     const Point3* at = nullptr;  // the next position, in `buffer` or memory_
     const Point3* end = nullptr;

@@ -17,6 +17,15 @@
 
 namespace rt {
 
+// The weld rule of weld_vertices (mesh_file.h), for counting: each position made +0.0 where it
+// was -0.0, those with a NaN (equal to no other, a payload changing nothing) taken out, the
+// rest sorted (lexicographic in x, y, z) and made distinct; subnormals and infinities are
+// positions as any other. Returns how many held a NaN: the distinct positions are
+// `positions.size()` after it, plus that.
+std::size_t weld_in_place(std::vector<Point3>& positions);
+// Whether `p` holds a NaN: weld_in_place's positions equal to no other.
+inline bool has_nan(const Point3& p) { return p != p; }
+
 class DistinctCount {
  public:
   // What count()'s buffers hold together, whatever the number of runs (16 MiB): each run
@@ -26,15 +35,15 @@ class DistinctCount {
 
   // Empty: runs of at least `run_positions` (at least 1) and as many more as `room_bytes`
   // holds, merged through buffers of `merge_positions` (tests make it small); with
-  // `may_spill` false (no temporary file may be made), all in memory, counted as weld_count
-  // in keywords.cpp does. Also when the system makes no temporary file, or a write
+  // `may_spill` false (no temporary file may be made), all in memory, counted by
+  // weld_in_place. Also when the system makes no temporary file, or a write
   // to it fails: from then on the positions stay in memory, welded each time they double.
   void reset(std::size_t run_positions, bool may_spill, std::uint64_t room_bytes = 0,
              std::size_t merge_positions = kMergePositions);
   // Whether reset() was called: a reader feeds its positions here.
   bool active() const { return active_; }
-  // One position, welded as weld_vertices welds it: -0.0 made +0.0; one with a NaN is equal to
-  // no other, so it counts once each time it comes.
+  // One position, welded (weld_in_place) with its run; one with a NaN counts once each time it
+  // comes, and is kept out of the runs.
   void add(const Point3& p);
   // How many positions were added (tests, and what a reader let go).
   std::size_t added() const { return added_; }
@@ -68,8 +77,8 @@ class DistinctCount {
   std::size_t merge_positions_ = kMergePositions;
   std::size_t added_ = 0;
   std::size_t nans_ = 0;  // positions with a NaN, each distinct
-  // The positions not in the file: memory_[0, welded_) sorted and distinct (once the file
-  // failed or none may be made), then those added since.
+  // The positions not in the file: memory_[0, welded_) welded (once the file failed or none
+  // may be made), then those added since, as added.
   std::vector<Point3> memory_;
   std::size_t welded_ = 0;
   std::unique_ptr<std::FILE, Closer> file_;

@@ -20,6 +20,7 @@
 #include "geometry/quadric.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
+#include "scene/distinct_count.h"
 #include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
 #include "scene/nff_loader.h"
@@ -376,23 +377,6 @@ void fold_triangle(StandInCounts& c, const HeldPositions& p, const MeshTriangle&
   fold_corners(c, {p[t.v[0]], p[t.v[1]], p[t.v[2]]}, t.material, welded);
 }
 
-// Welds `positions` in place as far as counting them goes: each made +0.0 where it was -0.0
-// (as weld_vertices does), those with a NaN (equal to no other) moved out and counted, the
-// rest sorted and distinct. The return value is how many held a NaN.
-std::size_t weld_count(std::vector<Point3>& positions) {
-  const auto less = [](const Point3& a, const Point3& b) {
-    return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
-  };
-  const auto has_nan = [](const Point3& p) { return p != p; };
-  for (Point3& p : positions) p = p + Vec3{0.0, 0.0, 0.0};
-  const auto nans = std::remove_if(positions.begin(), positions.end(), has_nan);
-  const auto nan_count = static_cast<std::size_t>(positions.end() - nans);
-  positions.erase(nans, positions.end());
-  std::sort(positions.begin(), positions.end(), less);
-  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
-  return nan_count;
-}
-
 // The counts of a mesh held whole (welded already, if it is to be).
 StandInCounts counts_of(const MeshData& data) {
   StandInCounts c;
@@ -540,7 +524,7 @@ void StandInFold::start_folding(MeshData& mesh, const MeshTriangle& t) {
     // scan names each about six times) while they are all still held. Its readers refuse
     // coordinates that are not finite, so none has a NaN.
     if (welded()) {
-      [[maybe_unused]] const std::size_t nans = weld_count(mesh.positions);
+      [[maybe_unused]] const std::size_t nans = weld_in_place(mesh.positions);
       assert(nans == 0);
     }
     let_go_positions(mesh);
@@ -574,8 +558,8 @@ std::optional<StandInCounts> StandInFold::finish(MeshData& mesh) {
     assert(held_.size() + dropped_ <= distinct_.added());
     counts_.vertices = distinct_.count();
   } else {
-    // A mesh that began to fold part way holds its positions: weld_count counts them in place.
-    counts_.vertices = weld_count(mesh.positions) + mesh.positions.size();
+    // A mesh that began to fold part way holds its positions: welded in place to count them.
+    counts_.vertices = weld_in_place(mesh.positions) + mesh.positions.size();
   }
   return std::move(counts_);
 }

@@ -3,6 +3,7 @@
 #include "scene/distinct_count.h"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -85,6 +86,46 @@ TEST(DistinctCount, ZerosOneNansEach) {
     TEST_CONTEXT("run " << run);
     CHECK_EQ(counted(positions, run, true), std::size_t{4});
     CHECK_EQ(counted(positions, run, false), std::size_t{4});
+  }
+}
+
+// The three places the weld rule is applied agree, case by case: weld_vertices (a plain
+// load), weld_in_place (a stand-in that began to fold part way) and DistinctCount (one that
+// folds from its start). Both zeros are one; each NaN is its own, whatever its payload and
+// however often it comes; subnormals and infinities are positions as any other.
+TEST(DistinctCount, WeldRuleAgreesEverywhere) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double payload = std::bit_cast<double>(std::bit_cast<std::uint64_t>(nan) | 0x1234);
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double inf = std::numeric_limits<double>::infinity();
+  const struct {
+    std::vector<rt::Point3> positions;
+    std::size_t distinct;
+  } cases[] = {
+      {{{0.0, 0.0, 0.0}, {-0.0, 0.0, 0.0}, {0.0, -0.0, -0.0}}, 1},
+      {{{nan, 0, 0}, {nan, 0, 0}, {payload, 0, 0}, {0, -nan, 0}}, 4},
+      {{{payload, 1, 1}, {payload, 1, 1}}, 2},
+      {{{tiny, 0, 0}, {tiny, -0.0, 0}, {-tiny, 0, 0}, {2 * tiny, 0, 0}, {0, 0, 0}}, 4},
+      {{{inf, 0, 0}, {inf, -0.0, 0}, {-inf, 0, 0}, {inf, inf, inf}, {inf, inf, inf}}, 3},
+      {{{1, 2, 3}, {1, 2, 3}, {nan, 2, 3}, {-0.0, tiny, -inf}, {0.0, tiny, -inf}}, 3},
+  };
+  for (const auto& c : cases) {
+    TEST_CONTEXT("case of " << c.positions.size() << " first x " << c.positions[0].x);
+    CHECK_EQ(welded(c.positions), c.distinct);
+    std::vector<rt::Point3> in_place = c.positions;
+    const std::size_t nans = rt::weld_in_place(in_place);
+    CHECK_EQ(nans + in_place.size(), c.distinct);
+    for (const rt::Point3& p : in_place) {
+      CHECK(!rt::has_nan(p));
+      // Every zero welded is +0.0.
+      CHECK(!std::signbit(p.x) || p.x != 0.0);
+      CHECK(!std::signbit(p.y) || p.y != 0.0);
+      CHECK(!std::signbit(p.z) || p.z != 0.0);
+    }
+    for (const std::size_t run : {1, 2, 100}) {
+      CHECK_EQ(counted(c.positions, run, true), c.distinct);
+      CHECK_EQ(counted(c.positions, run, false), c.distinct);
+    }
   }
 }
 
