@@ -21,6 +21,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "scene/distinct_count.h"
+#include "scene/limits.h"
 #include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
 #include "scene/nff_loader.h"
@@ -686,7 +687,7 @@ std::optional<ParseError> add_nff_group(SceneBuilder& b, const Statement& s, Sou
   }
   // The group first, its error kept. The file's material i > 0 becomes the scene's material
   // offset + i, named after the file; its default is the group's.
-  const std::optional<ParseError> group_error = b.add_node(s, nullptr);
+  const std::optional<ParseError> group_error = b.add_node(s, nullptr, kMeshLineWeight);
   const int group = static_cast<int>(b.scene.nodes.size()) - 1;
   const int offset = static_cast<int>(b.scene.materials.size()) - 1;
   const auto to_scene = [&](int m) { return m == 0 ? b.scene.nodes[group].material : m + offset; };
@@ -930,7 +931,7 @@ std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, Mesh
   kept.vertices = counts.vertices;
   const auto stand_in =
       std::make_shared<const MeshStandIn>(kept.bounds, kept.triangles, kept.vertices);
-  if (std::optional<ParseError> e = b.add_node(s, stand_in)) return e;
+  if (std::optional<ParseError> e = b.add_node(s, stand_in, kMeshLineWeight)) return e;
   SceneNode& node = b.scene.nodes.back();
   // What map_face_materials gives the faces of each name, from a mesh of one face a name.
   MeshData names;
@@ -980,16 +981,16 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
   const bool checked_first = predicted > b.reading.store_budget_bytes;
   if (checked_first) {
     const StandInCounts counts = counts_of(mesh_file.data);
-    if (std::optional<ParseError> e = b.add_node(s, std::make_shared<const MeshStandIn>(
-                                                        counts.bounds, counts.triangles,
-                                                        counts.vertices))) {
+    const auto stand_in = std::make_shared<const MeshStandIn>(counts.bounds, counts.triangles,
+                                                              counts.vertices);
+    if (std::optional<ParseError> e = b.add_node(s, stand_in, kMeshLineWeight)) {
       return e;
     }
   }
   const auto mesh = std::make_shared<const Mesh>(std::move(mesh_file.data), shading);
   if (checked_first) {
     b.scene.nodes.back().shape = mesh;
-  } else if (std::optional<ParseError> e = b.add_node(s, mesh)) {
+  } else if (std::optional<ParseError> e = b.add_node(s, mesh, kMeshLineWeight)) {
     return e;
   }
   SceneNode& node = b.scene.nodes.back();

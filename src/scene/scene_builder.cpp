@@ -190,12 +190,12 @@ std::optional<ParseError> SceneBuilder::count_against_caps(const Statement& s, c
 }
 
 std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
-                                                 std::shared_ptr<const Shape> shape) {
+                                                 std::shared_ptr<const Shape> shape,
+                                                 std::size_t weight) {
   if (!shape && open_groups_.size() >= kMaxNestingDepth) {
     return s.error(s.keyword, "more than " + std::to_string(kMaxNestingDepth) +
                                   " groups inside one another, the most rayterm reads");
   }
-  const std::size_t weight = s.keyword.text == "mesh" ? kMeshLineWeight : 1;
   if (std::optional<ParseError> e = count_against_caps(s, shape.get(), weight)) return e;
   SceneNode node;
   node.parent = open_groups_.empty() ? -1 : open_groups_.back().node;

@@ -170,8 +170,10 @@ class SceneBuilder {
   // A new node under the innermost open group, with the statement's name, material and
   // transform keys. The name, when given, must be new among its siblings; the transform,
   // composed with its groups', must stay within ±1e30 and so must its inverse. A null shape
-  // is a group. The scene's caps (scene/limits.h: objects, nesting, triangles) hold.
-  std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape);
+  // is a group. The scene's caps (scene/limits.h: objects, nesting, triangles) hold, the node
+  // counting as `weight` objects (a mesh line's: kMeshLineWeight, given by its handler).
+  std::optional<ParseError> add_node(const Statement& s, std::shared_ptr<const Shape> shape,
+                                     std::size_t weight = 1);
 
   // A part under the group node `group` (already added), for a file whose own shapes the
   // line brings in (an NFF file on a `mesh` line): `node` as given (name, shape, material,
