@@ -173,6 +173,42 @@ TEST(Ply, EveryFormatAndOrder) {
   }
 }
 
+// Repeats in a header follow the convention of rply and tinyply, which look elements and
+// properties up by name: the first `vertex` and `face` elements are the mesh, a later one of
+// either name is read past unused, and of two properties of one name the first is used. Both
+// repeats here would be refused if read: 9e9 is beyond the coordinate cap, index 7 out of range.
+TEST(Ply, RepeatedElementsAndPropertiesTheFirstCounts) {
+  const std::string header =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float x\n"
+      "property float z\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  // Each vertex: x, y, then a second x (9e9), then z.
+  const float records[3][4] = {{0, 0, 9e9f, 0}, {1, 0, 9e9f, 0}, {0, 1, 9e9f, 0}};
+  const std::string ascii = "ply\nformat ascii 1.0\n" + header +
+                            "0 0 9e9 0\n1 0 9e9 0\n0 1 9e9 0\n9e9 9e9 9e9\n3 0 1 2\n3 0 1 7\n";
+  std::string binary = "ply\nformat binary_little_endian 1.0\n" + header;
+  for (const auto& v : records) {
+    for (const float c : v) put(binary, c, false);
+  }
+  for (int k = 0; k < 3; ++k) put(binary, 9e9f, false);
+  for (const std::int32_t last : {2, 7}) {
+    put(binary, std::uint8_t{3}, false);
+    for (const std::int32_t i : {0, 1, last}) put(binary, i, false);
+  }
+  for (const std::string& text : {ascii, binary}) {
+    const MeshData m = ok(rt::parse_ply(text, "r.ply"));
+    REQUIRE(m.positions.size() == 3);
+    CHECK_EQ(m.positions[1].x, 1.0);
+    CHECK_EQ(m.positions[2].y, 1.0);
+    CHECK_EQ(m.triangles.size(), std::size_t{1});
+    CHECK(m.triangles[0].v == (std::array<std::uint32_t, 3>{0, 1, 2}));
+    // Read as a file, validated first or not, the same.
+    CHECK_EQ(store_budget::load_bytes("r.ply", text, store_budget::kAlways),
+             store_budget::load_bytes("r.ply", text, store_budget::kNever));
+  }
+}
+
 TEST(Ply, NoNormalsAndCrlfHeader) {
   const std::string text =
       "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\n"
