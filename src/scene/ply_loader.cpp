@@ -68,7 +68,17 @@ struct Header {
   std::vector<Element> elements;
 };
 
-// Reads the header's lines, leaving `in` at the start of the data.
+// The largest header rayterm reads from a file before its data.
+constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
+
+ParseError header_too_long(const std::string& file) {
+  return ParseError{{file, 1, 1}, "no 'end_header' in the first " +
+                                      std::to_string(kMaxHeaderBytes >> 20) +
+                                      " MiB, the longest header rayterm reads"};
+}
+
+// Reads the header's lines, leaving `in` at the start of the data. A header that does not
+// end within kMaxHeaderBytes is refused as its bytes pass the cap, whatever its lines.
 class HeaderReader {
  public:
   HeaderReader(WordReader& in, const std::string& file) : in_(in), file_(file) {}
@@ -80,6 +90,8 @@ class HeaderReader {
   ParseError error_at(const Word& w, const std::string& message) const {
     return {{file_, w.line, w.column}, message};
   }
+  // Whether the bytes read so far pass kMaxHeaderBytes.
+  bool past_cap() const { return in_.offset() > kMaxHeaderBytes; }
   std::optional<Word> word_on_line(const Word& keyword);
   std::optional<ParseError> format(const Word& keyword);
   std::optional<ParseError> element(const Word& keyword);
@@ -181,10 +193,12 @@ std::variant<Header, ParseError> HeaderReader::run() {
   }
   in_.rest_of_line();
   for (std::optional<Word> w = in_.next(); w; w = in_.next()) {
+    if (past_cap()) return header_too_long(file_);
     std::optional<ParseError> e;
     if (w->text == "end_header") {
       if (!has_format_) return error_at(*w, "'end_header' before any 'format' line");
       in_.rest_of_line();
+      if (past_cap()) return header_too_long(file_);
       return std::move(header_);
     }
     if (w->text == "comment" || w->text == "obj_info") {
@@ -204,6 +218,7 @@ std::variant<Header, ParseError> HeaderReader::run() {
                       "unexpected '" + std::string(extra->text) + "' at the end of the line");
     }
   }
+  if (past_cap()) return header_too_long(file_);
   ran_out_ = true;
   return ParseError{{file_, in_.line(), in_.column()},
                     "the file ends inside the header (no 'end_header')"};
@@ -1114,9 +1129,6 @@ std::variant<MeshData, ParseError> stream_text(SourceStream& in, std::string& re
   return mesh;
 }
 
-// The largest header rayterm reads from a file before its data.
-constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
-
 // The bytes check_header checks against a file's size: those of the leading elements of
 // fixed-size records, up to the first with a list (UINT64_MAX when that does not fit).
 std::uint64_t fixed_data_bytes(const Header& h) {
@@ -1403,11 +1415,7 @@ std::variant<MeshData, ParseError> load_ply_pass(SourceStream& in, const std::st
                            validate_first);
       if (!reader.ran_out()) return std::get<ParseError>(std::move(header));
     }
-    if (read.size() > kMaxHeaderBytes) {
-      return ParseError{{file_name, 1, 1},
-                        "no 'end_header' in the first " + std::to_string(kMaxHeaderBytes >> 20) +
-                            " MiB, the longest header rayterm reads"};
-    }
+    if (read.size() > kMaxHeaderBytes) return header_too_long(file_name);
   }
 }
 

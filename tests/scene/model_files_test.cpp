@@ -705,6 +705,56 @@ std::variant<MeshData, ParseError> through_fifo(const std::string& name, FileFor
 
 }  // namespace
 
+// A PLY header must end within 1 MiB, however its lines fall: one comment line of 2 MiB is
+// refused for the header's length (before, a binary one loaded when it came in one chunk, and
+// an ASCII one was refused for its line), in memory, from a file and from a FIFO, in small
+// chunks or large; a header of exactly 1 MiB loads, one byte more does not.
+TEST(Streamed, PlyHeaderCapWhateverTheLines) {
+  const std::string cap_error =
+      "f:1:1: error: no 'end_header' in the first 1 MiB, the longest header rayterm reads";
+  const std::string rest =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const bool binary : {true, false}) {
+    const std::string head = binary ? "ply\nformat binary_little_endian 1.0\ncomment "
+                                    : "ply\nformat ascii 1.0\ncomment ";
+    std::string data;
+    if (binary) {
+      for (const float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put(data, c, false);
+      put(data, std::uint8_t{3}, false);
+      for (const std::int32_t i : {0, 1, 2}) put(data, i, false);
+    } else {
+      data = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    }
+    // The comment's length that makes the header exactly the cap.
+    const std::size_t fits = (std::size_t{1} << 20) - head.size() - 1 - rest.size();
+    for (const std::size_t comment : {std::size_t{2} << 20, fits + 1, fits}) {
+      TEST_CONTEXT((binary ? "binary" : "ascii") << " comment " << comment);
+      const std::string bytes = head + std::string(comment, 'c') + "\n" + rest + data;
+      const bool refused = comment > fits;
+      const auto check = [&](const std::variant<MeshData, ParseError>& result) {
+        if (refused) {
+          CHECK_EQ(error_of(result), cap_error);
+        } else {
+          CHECK_EQ(ok(result).triangles.size(), std::size_t{1});
+        }
+      };
+      check(rt::parse_ply(bytes, "f"));
+      for (const std::size_t chunk : {std::size_t{1} << 16, rt::kReadChunkBytes}) {
+        TEST_CONTEXT("chunk " << chunk);
+        const std::string file = temp_file("rayterm_long_header.ply", bytes);
+        check(streamed(file, FileFormat::Ply, chunk));
+        std::filesystem::remove(file);
+        std::uint64_t read = 0;
+        check(through_fifo("rayterm_long_header_fifo.ply", FileFormat::Ply, bytes, false, chunk,
+                           &read));
+        // Read as bytes arrive: no further than a chunk past the cap.
+        if (refused && chunk < rt::kReadChunkBytes) CHECK(read <= (std::size_t{1} << 20) + chunk);
+      }
+    }
+  }
+}
+
 // A pipe has no size: it is read no further than the header allows, plus one byte to find
 // bytes past the end; a device of zeros named .stl or .ply is refused at once.
 TEST(Streamed, PipesAndDevices) {

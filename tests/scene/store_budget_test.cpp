@@ -311,14 +311,18 @@ TEST(StoreBudget, MaterialFileReadOnce) {
 }
 
 // The line cap leaves out a UTF-8 mark before a PLY's first line (its lines are counted once
-// it is known to be text), on the pass after a rewind as on the first: a first line of the
-// longest length rayterm reads, after a mark, loads validated first as read once.
+// it is known to be text), on the pass after a rewind as on the first: a first line as long as
+// the header cap lets it be (the header, after the mark, ends at 1 MiB), after a mark, loads
+// validated first as read once.
 TEST(StoreBudget, MarkLeftOutOfTheLineCapAfterARewind) {
+  const std::string rest =
+      "\nformat ascii 1.0\nelement vertex 30000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n";
   // More vertices than a chunk holds, so that the file is streamed, not read whole.
-  std::string bytes = "\xEF\xBB\xBFply " + std::string(rt::kMaxLineBytes - 4, 'x') +
-                      "\nformat ascii 1.0\nelement vertex 30000\nproperty float x\n"
-                      "property float y\nproperty float z\nelement face 1\n"
-                      "property list uchar int vertex_indices\nend_header\n1 0 0\n0 1 0\n";
+  std::string bytes = "\xEF\xBB\xBFply " +
+                      std::string(rt::kMaxLineBytes - 4 - rest.size(), 'x') + rest +
+                      "1 0 0\n0 1 0\n";
   for (int k = 2; k < 30000; ++k) bytes += "0 0 0\n";
   bytes += "3 0 1 2\n";
   const std::size_t chunk = std::size_t{1} << 16;
