@@ -840,6 +840,14 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
     if (b.reading.on_record) b.reading.on_record();
   }
   const std::shared_ptr<SourceRecord> record = limits.record;
+  // What a regular file that stands in must still be when it is read again (StoodInMesh).
+  const std::optional<FileIdentity> identity =
+      record ? std::nullopt : regular_file_identity(path.string());
+  const std::size_t stood_in = b.stood_in.size();
+  const auto identified = [&](std::optional<ParseError> e) {
+    if (!e && b.stood_in.size() > stood_in) b.stood_in.back().identity = identity;
+    return e;
+  };
   if (b.may_stand_in()) {
     StandInFold& f = fold.emplace(b, path.string(), shading, record.get());
     limits.triangle_sink = [&f](MeshData& mesh, const MeshTriangle& t) { f.take(mesh, t); };
@@ -869,7 +877,7 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
                              fold ? &*fold : nullptr);
   if (auto* nff = std::get_if<NffFile>(&loaded)) {
     std::optional<ParseError> e =
-        add_nff_group(b, s, nff->in, nff->first_line, path.string(), record);
+        identified(add_nff_group(b, s, nff->in, nff->first_line, path.string(), record));
     return e && nff->in.error() ? s.error(file, e->message) : e;
   }
   // A stand-in's positions in a temporary file the system could not read back: the reading
@@ -885,7 +893,8 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   MeshFile& mesh_file = std::get<MeshFile>(loaded);
   std::optional<StandInCounts> folded = fold ? fold->finish(mesh_file.data) : std::nullopt;
   if (fold && fold->read_back_error()) return read_back_failed();
-  return add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded));
+  return identified(
+      add_mesh_file(b, s, shading, mesh_file, path.string(), record, std::move(folded)));
 }
 
 // The warning for the triangles a Mesh leaves out.
@@ -1011,6 +1020,10 @@ std::variant<MeshFile, ParseError> read_stood_in(const SceneBuilder& b, const St
   const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
+  if (!m.record && regular_file_identity(m.path) != m.identity) {
+    read_failed = false;
+    return ParseError{m.file_value, m.what + " changed while the scene was read"};
+  }
   auto loaded =
       load_mesh_at(m.path, m.what, limits, progress, false, read_failed, nullptr, m.record.get());
   if (std::holds_alternative<NffFile>(loaded)) {
@@ -1082,6 +1095,7 @@ std::optional<ParseError> store_stood_in_nff(SceneBuilder& b, const StoodInMesh&
   const ReadProgress progress = b.progress ? b.progress(m.path + ", again") : ReadProgress{};
   ReadLimits limits = mesh_limits(b, m.path);
   limits.store_budget_bytes = UINT64_MAX;
+  if (!m.record && regular_file_identity(m.path) != m.identity) return changed;
   auto opened = m.record ? SourceStream::open_record(*m.record, m.path, m.what, limits, progress)
                          : SourceStream::open(m.path, m.what, limits, progress);
   if (auto* e = std::get_if<ParseError>(&opened)) return ParseError{m.file_value, e->message};

@@ -66,6 +66,10 @@ struct StoodInMesh {
   // A pipe's or a device's bytes as read the first time, read again in its place (a regular
   // file has none: it is opened again).
   std::shared_ptr<SourceRecord> record;
+  // A regular file's identity as its first reading began: read again only while it is the
+  // same (a file replaced, cut or touched since is refused before it is opened, so that a
+  // FIFO put in its place is never waited on).
+  std::optional<FileIdentity> identity;
   std::string what;           // "mesh file '…'", for messages
   SourceLocation file_value;  // the line's `file` value, where reading errors go
   MeshShading shading = MeshShading::Auto;

@@ -84,6 +84,17 @@ void ReadTuning::apply(ReadLimits& limits) const {
   if (position_spill_) limits.position_spill = *position_spill_;
 }
 
+std::optional<FileIdentity> regular_file_identity(const std::string& path) {
+  std::error_code e;
+  if (!std::filesystem::is_regular_file(path, e)) return std::nullopt;
+  FileIdentity id;
+  id.size = std::filesystem::file_size(path, e);
+  if (e) return std::nullopt;
+  id.written = std::filesystem::last_write_time(path, e);
+  if (e) return std::nullopt;
+  return id;
+}
+
 std::string byte_size_text(std::uint64_t bytes) {
   if (bytes >= (1u << 30) && bytes % (1u << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
   if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -173,6 +174,17 @@ std::uint64_t pipe_memory_bytes(const ReadLimits& limits);
 // "2 GiB", "1 MiB", or a count of bytes for the smaller caps tests use: how the messages
 // name a cap.
 std::string byte_size_text(std::uint64_t bytes);
+
+// What tells that a regular file changed between two readings of it (a mesh that stood in,
+// read again): its size and last write time, as std::filesystem gives them (the links
+// followed). A file replaced by a FIFO, a device or a directory has none.
+struct FileIdentity {
+  std::uintmax_t size = 0;
+  std::filesystem::file_time_type written;
+  bool operator==(const FileIdentity&) const = default;
+};
+// The identity of the regular file at `path` now, or nullopt when it is not one (or is gone).
+std::optional<FileIdentity> regular_file_identity(const std::string& path);
 
 // Told the bytes read so far and the file's size (0 when unknown, as for a pipe) after every
 // chunk read (ReadLimits::chunk_bytes) and once at its end; app/ draws it.

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -445,6 +446,37 @@ TEST(SceneBudget, FileChangedBeforeItIsStored) {
   fs::remove_all(dir);
 }
 
+// A stood-in mesh file of each format whose file is replaced by a FIFO, cut to half its size,
+// or touched (the same bytes, a later write time) once it was first read is refused before
+// its second reading opens it: a FIFO in its place is never waited on (an alarm ends the test
+// if it is), and a file that would still give the same counts and bounds is refused too.
+TEST(SceneBudget, StoodInFileReplacedCutOrTouchedIsRefusedUnopened) {
+  const fs::path dir = mesh_folder();
+  struct Change {
+    const char* what;
+    std::function<void(const fs::path&)> apply;
+  };
+  const Change changes[] = {
+      {"replaced by a FIFO", [](const fs::path& f) { REQUIRE(rt_test::make_fifo(f.string())); }},
+      {"cut to half its size", [](const fs::path& f) { fs::resize_file(f, fs::file_size(f) / 2); }},
+      {"touched", [](const fs::path& f) {
+         fs::last_write_time(f, fs::last_write_time(f) + std::chrono::seconds(2));
+       }},
+  };
+  for (const char* name : {"a.obj", "b.ply", "c.stl", "d.nff"}) {
+    for (const Change& change : changes) {
+      TEST_CONTEXT(name << ' ' << change.what);
+      const fs::path file = dir / ("x" + fs::path(name).extension().string());
+      fs::copy_file(dir / name, file, fs::copy_options::overwrite_existing);
+      ::alarm(30);  // a second open of the FIFO would wait for ever
+      check_changed_while_read(dir, file, [&] { change.apply(file); });
+      ::alarm(0);
+      fs::remove(file);
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // A stood-in OBJ's material file is read once, by the first reading: the second leaves it
 // unread (its materials are the scene's already). A FIFO gives its bytes once, so a second
 // open would wait for a writer for ever: an alarm ends the test then.
@@ -567,7 +599,7 @@ TEST(SceneBudget, NffChangedBeforeItIsStored) {
   CHECK_EQ(std::get<rt::ParseError>(parsed).to_string(), scene_path + ":2:11: error: mesh file '" +
                                                              nff.string() +
                                                              "' changed while the scene was read");
-  CHECK_EQ(stores, 4);  // the STL and the NFF stood in and read again
+  CHECK_EQ(stores, 3);  // both stood in, the STL read again, the NFF refused unopened
   fs::remove_all(dir);
 }
 
