@@ -11,6 +11,7 @@ function(rayterm_add_test name)
 endfunction()
 
 add_subdirectory(harness)
+add_subdirectory(text)
 add_subdirectory(math)
 add_subdirectory(geometry)
 add_subdirectory(scene)
