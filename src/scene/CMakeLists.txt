@@ -20,4 +20,4 @@ add_library(rayterm_scene STATIC
   model_file.cpp
   nff_loader.cpp
 )
-target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)
+target_link_libraries(rayterm_scene PUBLIC rayterm_geometry rayterm_text)

@@ -27,6 +27,7 @@
 #include "scene/nff_loader.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -184,7 +185,7 @@ std::optional<ParseError> handle_material(SceneBuilder& b, const Statement& s, c
   if (b.material_index(m.name)) {
     const std::optional<int> line = b.material_line(m.name);
     return s.error(s.find("name")->values[0],
-                   "repeated material name '" + m.name + "' (" +
+                   "repeated material name " + quoted_word(m.name) + " (" +
                        (line ? "first on line " + std::to_string(*line) : "a built-in material") +
                        ")");
   }
@@ -290,11 +291,10 @@ std::optional<ParseError> handle_axial(SceneBuilder& b, const Statement& s, cons
   const Point3 far_end = s.vec3(end, {});
   if (base == far_end) {
     return s.error(s.where(end),
-                   "'base' and '" + std::string(end) + "' are the same point (zero-length axis)");
+                   "'base' and " + quoted_word(end) + " are the same point (zero-length axis)");
   }
   if (!is_direction(far_end - base)) {
-    return s.error(s.where(end),
-                   "the axis from 'base' to '" + std::string(end) + "' " + too_short());
+    return s.error(s.where(end), "the axis from 'base' to " + quoted_word(end) + " " + too_short());
   }
   return b.add_node(
       s, std::make_shared<AxialShape>(base, far_end, s.number("radius", 1), !s.has("open")));
@@ -573,8 +573,9 @@ std::optional<ParseError> add_mesh_file(SceneBuilder& b, const Statement& s, Mes
 // A pipe's mesh that must stand in with its bytes lost (SourceRecord::refuse), refused at the
 // line's `file` value: its stream may have read to its end before the question was asked.
 ParseError refused_pipe(const Statement& s, const std::string& path, const SourceRecord& record) {
-  return s.error(s.find("file")->values[0],
-                 "cannot read mesh file '" + path + "': " + record.refusal());
+  return s.error(
+      s.find("file")->values[0],
+      "cannot read mesh file " + quoted_word(path, kQuotedPathBytes) + ": " + record.refusal());
 }
 
 // The polygon sink (PolygonSink) of an NFF file on a mesh line when its polygons may stand
@@ -821,13 +822,13 @@ std::optional<ParseError> handle_mesh(SceneBuilder& b, const Statement& s, const
   if (const Entry* e = s.find("smooth")) {
     const std::string_view v = e->values[0].text;
     if (v != "on" && v != "off") {
-      return s.error(e->values[0], "'smooth' takes 'on' or 'off', got '" + std::string(v) + "'");
+      return s.error(e->values[0], "'smooth' takes 'on' or 'off', got " + quoted_word(v));
     }
     shading = v == "on" ? MeshShading::Smooth : MeshShading::Flat;
   }
   std::filesystem::path path(std::string(file.text));
   if (path.is_relative()) path = std::filesystem::path(b.file()).parent_path() / path;
-  const std::string what = "mesh file '" + path.string() + "'";
+  const std::string what = "mesh file " + quoted_word(path.string(), kQuotedPathBytes);
   const ReadProgress progress = b.progress ? b.progress(path.string()) : ReadProgress{};
   ReadLimits limits = mesh_limits(b, path.string());
   // A mesh that may stand in folds its triangles as they come, once it must (StandInFold).
@@ -962,7 +963,7 @@ std::optional<ParseError> add_stand_in(SceneBuilder& b, const Statement& s, Mesh
   const Token& file = s.find("file")->values[0];
   kept.node = static_cast<int>(b.scene.nodes.size()) - 1;
   kept.path = path;
-  kept.what = "mesh file '" + path + "'";
+  kept.what = "mesh file " + quoted_word(path, kQuotedPathBytes);
   kept.file_value = {b.file(), s.line, file.column};
   kept.shading = shading;
   kept.material_names = data.material_names;
@@ -1074,7 +1075,7 @@ std::optional<StoodInMesh> nff_stand_in(const SceneBuilder& b, const Statement& 
   StoodInMesh kept;
   kept.path = path;
   kept.record = record;
-  kept.what = "mesh file '" + path + "'";
+  kept.what = "mesh file " + quoted_word(path, kQuotedPathBytes);
   kept.file_value = {b.file(), s.line, s.find("file")->values[0].column};
   kept.triangles = counts.triangles;
   kept.vertices = counts.vertices;

@@ -13,6 +13,7 @@
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
 #include "scene/warning_tally.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -290,10 +291,9 @@ std::vector<int> face_materials(const MeshData& data, const MeshFile& file,
       by_name[i] = static_cast<int>(materials.size());
       materials.push_back(to_material(*file.materials[i], base));
     } else if (i < file.first_use.size() && undefined.list(file.first_use[i])) {
-      warnings.push_back({file.first_use[i], "usemtl '" + names[i] +
-                                                 "': no material of that name " +
-                                                 std::string(where) +
-                                                 ", so its faces get the default one"});
+      warnings.push_back(
+          {file.first_use[i], "usemtl " + quoted_word(names[i]) + ": no material of that name " +
+                                  std::string(where) + ", so its faces get the default one"});
     }
   }
   undefined.finish(warnings, "usemtl names with no material of that name");

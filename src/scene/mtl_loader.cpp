@@ -7,6 +7,7 @@
 
 #include "scene/obj_lines.h"
 #include "scene/warning_tally.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -80,13 +81,13 @@ void MtlParser::statement(const ObjStatement& words) {
   if (left_out_) return;
   const bool read = keyword == "Kd" || keyword == "Ka" || keyword == "Ks" || keyword == "Ns";
   if (!read) {
-    return warn_once(words[0], "mtl " + std::string(keyword),
-                     "'" + std::string(keyword) +
-                         "' ignored: rayterm renders Kd, Ka, Ks and Ns (said once per kind)");
+    return warn_once(
+        words[0], "mtl " + std::string(keyword),
+        quoted_word(keyword) + " ignored: rayterm renders Kd, Ka, Ks and Ns (said once per kind)");
   }
   if (!named_) {
     return warn(words[0], "statements before any newmtl",
-                "'" + std::string(keyword) + "' before any newmtl: ignored");
+                quoted_word(keyword) + " before any newmtl: ignored");
   }
   MtlMaterial& m = out_.materials.back();
   if (keyword == "Ns") {
@@ -108,7 +109,7 @@ std::optional<double> MtlParser::number(const ObjWord& word) {
   const std::string_view s = word.text;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(out)) {
-    warn(word, "bad numbers", "bad number '" + std::string(s) + "': its statement is ignored");
+    warn(word, "bad numbers", "bad number " + quoted_word(s) + ": its statement is ignored");
     return std::nullopt;
   }
   return out;
@@ -120,7 +121,7 @@ std::optional<Color> MtlParser::color(const ObjStatement& words) {
   if (words.size() > 1 && (words[1].text == "spectral" || words[1].text == "xyz")) {
     const std::string kind = keyword + " " + std::string(words[1].text);
     warn_once(words[1], "mtl " + kind,
-              "'" + kind + "' ignored: rayterm reads colours as r g b (said once per kind)");
+              quoted_word(kind) + " ignored: rayterm reads colours as r g b (said once per kind)");
     return std::nullopt;
   }
   if (words.size() != 2 && words.size() != 4) {

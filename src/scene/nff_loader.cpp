@@ -34,6 +34,7 @@
 #include "scene/statement.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -43,8 +44,6 @@ using Result = std::optional<ParseError>;
 
 // The largest magnitude a number may have, as in the .scene format.
 constexpr double kMaxMagnitude = 1e30;
-
-std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
 
 class NffReader {
  public:
@@ -141,11 +140,12 @@ void NffReader::warn_once(const std::string& kind, const TokenLine& line, const 
 Result NffReader::number(const TokenLine& line, const Token& t, double& out) const {
   const ParsedNumber n = parse_number(t.text);
   if (n.status == NumberStatus::NotANumber)
-    return error(line, t, quoted(t.text) + " is not a number");
+    return error(line, t, quoted_word(t.text) + " is not a number");
   if (n.status == NumberStatus::NotFinite)
-    return error(line, t, quoted(t.text) + " is not a finite number");
+    return error(line, t, quoted_word(t.text) + " is not a finite number");
   if (std::fabs(n.value) > kMaxMagnitude)
-    return error(line, t, quoted(t.text) + " is beyond ±1e30, the largest number a scene may use");
+    return error(line, t,
+                 quoted_word(t.text) + " is beyond ±1e30, the largest number a scene may use");
   out = n.value;
   return std::nullopt;
 }
@@ -194,9 +194,9 @@ Result NffReader::statement(const TokenLine& line) {
     return std::nullopt;
   }
   if (k == "from" || k == "at" || k == "up" || k == "angle" || k == "hither" || k == "resolution")
-    return error(line, line.tokens[0], quoted(k) + " is part of a view: it must follow 'v'");
+    return error(line, line.tokens[0], quoted_word(k) + " is part of a view: it must follow 'v'");
   return error(line, line.tokens[0],
-               "unknown NFF statement " + quoted(k) + " (expected v, b, l, f, c, s, p or pp)");
+               "unknown NFF statement " + quoted_word(k) + " (expected v, b, l, f, c, s, p or pp)");
 }
 
 // `v`, then its lines from/at/up/angle (required) and hither/resolution (optional), each once.
@@ -217,13 +217,13 @@ Result NffReader::view(const TokenLine& line) {
     const std::string_view key = l.tokens[0].text;
     if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) break;
     if (!seen.insert(key).second)
-      return error(l, l.tokens[0], "repeated " + quoted(key) + " in the view");
+      return error(l, l.tokens[0], "repeated " + quoted_word(key) + " in the view");
     lines_.take();
     if (Result e = view_line(l, camera)) return e;
   }
   for (const std::string_view key : {"from", "at", "up", "angle"}) {
     if (!seen.contains(key))
-      return error(line, line.tokens[0], "the view 'v' lacks its " + quoted(key) + " line");
+      return error(line, line.tokens[0], "the view 'v' lacks its " + quoted_word(key) + " line");
   }
   const Vec3 look = camera.at - camera.eye;
   if (look == Vec3{0, 0, 0})
@@ -240,7 +240,7 @@ Result NffReader::view_line(const TokenLine& l, CameraSpec& camera) {
   const std::string_view key = l.tokens[0].text;
   if (key == "from" || key == "at" || key == "up") {
     std::array<double, 3> p{};
-    if (Result e = numbers(l, 1, p, quoted(key) + " takes 3 numbers (x y z)")) return e;
+    if (Result e = numbers(l, 1, p, quoted_word(key) + " takes 3 numbers (x y z)")) return e;
     const Vec3 v{p[0], p[1], p[2]};
     if (key == "up" && v == Vec3{0, 0, 0})
       return error(l, l.tokens[0], "'up' must not be the zero vector");
@@ -260,7 +260,7 @@ Result NffReader::view_line(const TokenLine& l, CameraSpec& camera) {
     return std::nullopt;
   }
   std::array<double, 1> x{};
-  if (Result e = numbers(l, 1, x, quoted(key) + " takes 1 number")) return e;
+  if (Result e = numbers(l, 1, x, quoted_word(key) + " takes 1 number")) return e;
   if (key == "hither") {
     out_.hither = x[0];
   } else if (!(x[0] > 0 && x[0] < 180)) {
@@ -421,7 +421,7 @@ Result NffReader::cone(const TokenLine& line) {
 
 // `p N` then N lines `x y z`; `pp N` then N lines `x y z nx ny nz`.
 Result NffReader::polygon(const TokenLine& line, bool patch) {
-  const std::string name = quoted(line.tokens[0].text);
+  const std::string name = quoted_word(line.tokens[0].text);
   double count = 0;
   if (line.tokens.size() != 2)
     return error(

@@ -21,6 +21,7 @@
 #include "scene/obj_lines.h"
 #include "scene/source_file.h"
 #include "scene/warning_tally.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -401,12 +402,12 @@ std::optional<ParseError> ObjParser::statement(const ObjStatement& words) {
   for (std::string_view ignored : kIgnored) {
     if (keyword == ignored) {
       warn_once(words[0], std::string(keyword),
-                "'" + std::string(keyword) +
-                    "' ignored: rayterm draws the faces (f) of a model (said once per kind)");
+                quoted_word(keyword) +
+                    " ignored: rayterm draws the faces (f) of a model (said once per kind)");
       return std::nullopt;
     }
   }
-  return error_at(words[0], "unknown statement '" + std::string(keyword) + "'");
+  return error_at(words[0], "unknown statement " + quoted_word(keyword));
 }
 
 std::optional<ParseError> ObjParser::number(const Token& word, double& out) const {
@@ -415,13 +416,13 @@ std::optional<ParseError> ObjParser::number(const Token& word, double& out) cons
   if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ec == std::errc::result_out_of_range) {
-    return error_at(word, "number '" + std::string(word.text) + "' is not finite");
+    return error_at(word, "number " + quoted_word(word.text) + " is not finite");
   }
   if (ec != std::errc{} || end != s.data() + s.size()) {
-    return error_at(word, "bad number '" + std::string(word.text) + "'");
+    return error_at(word, "bad number " + quoted_word(word.text));
   }
   if (!std::isfinite(out)) {
-    return error_at(word, "number '" + std::string(word.text) + "' is not finite");
+    return error_at(word, "number " + quoted_word(word.text) + " is not finite");
   }
   return std::nullopt;
 }
@@ -439,8 +440,8 @@ std::optional<ParseError> ObjParser::vertex(const ObjStatement& words) {
     if (auto err = number(words[i + 1], p[i])) return err;
     // The mesh's BVH stores its boxes as floats and takes nothing beyond this bound.
     if (std::fabs(p[i]) > Bvh::kMaxCoordinate) {
-      return error_at(words[i + 1], "coordinate '" + std::string(words[i + 1].text) +
-                                        "' is beyond ±1e30, the largest a mesh may use");
+      return error_at(words[i + 1], "coordinate " + quoted_word(words[i + 1].text) +
+                                        " is beyond ±1e30, the largest a mesh may use");
     }
   }
   // A w (x y z w), or a colour (x y z r g b, or after a w); the w is checked, not used.
@@ -490,8 +491,8 @@ std::optional<ParseError> ObjParser::index(std::string_view text, const Token& w
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) {
     return error_at(word.line, column,
-                    std::string("bad ") + what + " index '" + std::string(text) + "' in '" +
-                        std::string(word.text) + "'");
+                    std::string("bad ") + what + " index " + quoted_word(text) + " in " +
+                        quoted_word(word.text));
   }
   if (value == 0) {
     return error_at(word.line, column, "face index 0 is not valid (indices start at 1)");
@@ -513,8 +514,8 @@ std::optional<ParseError> ObjParser::corner(const Token& word, Corner& out) cons
   const std::size_t slash1 = s.find('/');
   const std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : s.find('/', slash1 + 1);
   if (slash2 != std::string_view::npos && s.find('/', slash2 + 1) != std::string_view::npos) {
-    return error_at(word, "bad face corner '" + std::string(s) +
-                              "' (expected v, v/vt, v//vn "
+    return error_at(word, "bad face corner " + quoted_word(s) +
+                              " (expected v, v/vt, v//vn "
                               "or v/vt/vn)");
   }
   const std::string_view v_text = s.substr(0, slash1);
@@ -687,7 +688,7 @@ void ObjParser::read_library(const std::filesystem::path& path, const Token& at)
     unread = why + " (its materials are left out)";
     warn(at, "material files left out", *unread);
   };
-  auto opened = SourceStream::open(name, "material file '" + name + "'");
+  auto opened = SourceStream::open(name, "material file " + quoted_word(name, kQuotedPathBytes));
   if (const auto* e = std::get_if<ParseError>(&opened)) return left_out(e->message);
   // Read a block at a time; a file the reading stops in is left out whole, as if unread.
   LineBlocks blocks(std::get<SourceStream>(opened), LineBlocks::Joins::Backslash);
@@ -827,7 +828,7 @@ std::variant<MeshData, ParseError> parse_obj(std::string_view text, const std::s
 }
 
 std::variant<MeshData, ParseError> load_obj(const std::string& path) {
-  auto opened = SourceStream::open(path, "mesh file '" + path + "'");
+  auto opened = SourceStream::open(path, "mesh file " + quoted_word(path, kQuotedPathBytes));
   if (auto* e = std::get_if<ParseError>(&opened)) return std::move(*e);
   auto model = load_obj(std::get<SourceStream>(opened), path);
   if (auto* e = std::get_if<ParseError>(&model)) return std::move(*e);

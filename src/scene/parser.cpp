@@ -19,6 +19,7 @@
 #include "scene/statement.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -42,7 +43,7 @@ std::variant<const KeywordRow*, ParseError> find_row(const SceneBuilder& b, cons
   }
   if (rows.empty()) {
     return b.error(line.number, keyword,
-                   "unknown keyword '" + std::string(keyword.text) + "' " + expected(known));
+                   "unknown keyword " + quoted_word(keyword.text) + " " + expected(known));
   }
   first = 1;
   if (rows[0]->kind.empty()) return rows[0];
@@ -56,7 +57,7 @@ std::variant<const KeywordRow*, ParseError> find_row(const SceneBuilder& b, cons
     first = 2;
     return r;
   }
-  return s.error(kind, "unknown kind '" + std::string(kind.text) + "' " + expected(kinds));
+  return s.error(kind, "unknown kind " + quoted_word(kind.text) + " " + expected(kinds));
 }
 
 // One line: find its row, read the line against the row's keys, hand it to the row's handler.

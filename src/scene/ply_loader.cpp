@@ -23,6 +23,7 @@
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -120,8 +121,8 @@ std::variant<PlyType, ParseError> HeaderReader::type(const Word& keyword) {
   for (const TypeName& t : kTypes) {
     if (t.name == w->text) return t.type;
   }
-  return error_at(*w, "unknown property type '" + std::string(w->text) +
-                          "' (expected char, uchar, short, ushort, int, uint, float, double or "
+  return error_at(*w, "unknown property type " + quoted_word(w->text) +
+                          " (expected char, uchar, short, ushort, int, uint, float, double or "
                           "int8 … float64)");
 }
 
@@ -136,8 +137,8 @@ std::optional<ParseError> HeaderReader::format(const Word& keyword) {
   } else if (w->text == "binary_big_endian") {
     header_.format = PlyFormat::BinaryBig;
   } else {
-    return error_at(*w, "unknown format '" + std::string(w->text) +
-                            "' (expected ascii, binary_little_endian or binary_big_endian)");
+    return error_at(*w, "unknown format " + quoted_word(w->text) +
+                            " (expected ascii, binary_little_endian or binary_big_endian)");
   }
   in_.rest_of_line();  // the version, 1.0
   has_format_ = true;
@@ -151,7 +152,7 @@ std::optional<ParseError> HeaderReader::element(const Word& keyword) {
   const ParsedNumber n = parse_number(count->text);
   if (n.status != NumberStatus::Ok || n.value < 0 || n.value != std::floor(n.value) ||
       n.value > 4294967295.0) {
-    return error_at(*count, "bad element count '" + std::string(count->text) + "'");
+    return error_at(*count, "bad element count " + quoted_word(count->text));
   }
   header_.elements.push_back({std::string(name->text),
                               static_cast<std::uint64_t>(n.value),
@@ -210,12 +211,11 @@ std::variant<Header, ParseError> HeaderReader::run() {
     } else if (w->text == "property") {
       e = property(*w);
     } else {
-      return error_at(*w, "unknown header line '" + std::string(w->text) + "'");
+      return error_at(*w, "unknown header line " + quoted_word(w->text));
     }
     if (e) return *e;
     if (const std::optional<Word> extra = word_on_line(*w)) {
-      return error_at(*extra,
-                      "unexpected '" + std::string(extra->text) + "' at the end of the line");
+      return error_at(*extra, "unexpected " + quoted_word(extra->text) + " at the end of the line");
     }
   }
   if (past_cap()) return header_too_long(file_);
@@ -357,8 +357,7 @@ class DataReader {
       return ParseError{{file_, words_->line(), words_->column()}, "the file ends inside the data"};
     last_ = *w;
     const ParsedNumber n = parse_number(w->text);
-    if (n.status == NumberStatus::NotANumber)
-      return error("bad number '" + std::string(w->text) + "'");
+    if (n.status == NumberStatus::NotANumber) return error("bad number " + quoted_word(w->text));
     out = n.status == NumberStatus::Ok ? n.value : HUGE_VAL;
     return std::nullopt;
   }
@@ -614,7 +613,7 @@ std::optional<ParseError> PlyMesh::vertices(const Element& e) {
     at.normal[k] = find_property(e, kNormal[k], false);
     if (at.xyz[k] < 0) {
       return ParseError{{file_, e.line, 1},
-                        "the vertex element has no property '" + std::string(kXyz[k]) + "'"};
+                        "the vertex element has no property " + quoted_word(kXyz[k])};
     }
   }
   has_normals_ = at.normal[0] >= 0 && at.normal[1] >= 0 && at.normal[2] >= 0;
@@ -1155,8 +1154,8 @@ std::optional<ParseError> check_data_cap(const Header& h, std::size_t start,
     const std::uint64_t room = max_bytes - std::min(total, max_bytes);
     if (record != 0 && e.count > room / record) {
       return ParseError{{file, e.line, e.count_column},
-                        "the data of " + std::to_string(e.count) + " '" + e.name +
-                            "' records would pass " + byte_size_text(max_bytes) +
+                        "the data of " + std::to_string(e.count) + " " + quoted_word(e.name) +
+                            " records would pass " + byte_size_text(max_bytes) +
                             ", the largest file rayterm reads"};
     }
     total += e.count * record;

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "scene/limits.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -205,8 +206,11 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
     const std::string name(m->values[0].text);
     const std::optional<int> index = material_index(name);
     if (!index) {
-      const std::string hint = "(define it first with 'material " + name + " …')";
-      return s.error(m->values[0], "undefined material '" + name + "' " + hint);
+      // The hint repeats the name only where it reads as typed (short and printable).
+      const std::string hint = quoted_word(name) == "'" + name + "'"
+                                   ? "(define it first with 'material " + name + " …')"
+                                   : "(define it first with a 'material' line)";
+      return s.error(m->values[0], "undefined material " + quoted_word(name) + " " + hint);
     }
     node.material = *index;
   }
@@ -215,10 +219,10 @@ std::optional<ParseError> SceneBuilder::add_node(const Statement& s,
     node.name = std::string(n->values[0].text);
     // '/' joins a part to its groups in paths ("snowman/nose"), so it cannot be in a name.
     if (node.name.find('/') != std::string::npos)
-      return s.error(n->values[0], "name '" + node.name + "' must not contain '/'");
+      return s.error(n->values[0], "name " + quoted_word(node.name) + " must not contain '/'");
     const auto [it, fresh] = names_.emplace(std::pair{node.parent, node.name}, s.line);
     if (!fresh) {
-      return s.error(n->values[0], "repeated name '" + node.name + "' (first on line " +
+      return s.error(n->values[0], "repeated name " + quoted_word(node.name) + " (first on line " +
                                        std::to_string(it->second) + ")");
     }
   }
@@ -290,7 +294,7 @@ std::optional<ParseError> SceneBuilder::unclosed_group() const {
   if (open_groups_.empty()) return std::nullopt;
   const OpenGroup& g = open_groups_.back();
   const std::string& name = scene.nodes[g.node].name;
-  const std::string which = name.empty() ? "this group" : "group '" + name + "'";
+  const std::string which = name.empty() ? "this group" : "group " + quoted_word(name);
   return error(g.line, Token{{}, g.column}, "group: missing 'end' for " + which);
 }
 

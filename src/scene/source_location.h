@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "text/quote.h"
+
 namespace rt {
 
 struct SourceLocation {
@@ -16,9 +18,10 @@ struct ParseError {
   SourceLocation where;
   std::string message;
 
+  // The file name is escaped: a mesh file's name comes from a scene, which may be hostile.
   std::string to_string() const {
-    return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
-           ": error: " + message;
+    return escaped(where.file) + ":" + std::to_string(where.line) + ":" +
+           std::to_string(where.column) + ": error: " + message;
   }
 };
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "text/quote.h"
+
 namespace rt {
 
 const Entry* Statement::find(std::string_view key) const {
@@ -76,20 +78,18 @@ class StatementReader {
     while (i < tokens_.size()) {
       const Token& key = tokens_[i];
       const KeySpec* k = find_key(key.text);
-      if (!k)
-        return s_.error(key, "unknown key '" + std::string(key.text) + "' " + expected_keys());
+      if (!k) return s_.error(key, "unknown key " + quoted_word(key.text) + " " + expected_keys());
       const int times = count_of(*k);
       if (times == k->max_times) {
         if (k->max_times == 1) {
-          return s_.error(key, "repeated key '" + std::string(k->name) + "'");
+          return s_.error(key, "repeated key " + quoted_word(k->name));
         }
-        return s_.error(key, "'" + std::string(k->name) + "' may be given at most " +
+        return s_.error(key, quoted_word(k->name) + " may be given at most " +
                                  std::to_string(k->max_times) + " times");
       }
       if (!k->follows.empty() &&
           (s_.entries.empty() || s_.entries.back().spec->name != k->follows)) {
-        return s_.error(key, "'" + std::string(k->name) +
-                                 "' must directly follow the values of a '" +
+        return s_.error(key, quoted_word(k->name) + " must directly follow the values of a '" +
                                  std::string(k->follows) + "'");
       }
       if (auto e = read_values(*k, key, ++i)) return e;
@@ -139,7 +139,7 @@ class StatementReader {
 
   // The values of key `k` starting at tokens_[i]; advances i past them.
   std::optional<ParseError> read_values(const KeySpec& k, const Token& key, std::size_t& i) {
-    const std::string shown = "'" + std::string(k.name.empty() ? s_.label : k.name) + "'";
+    const std::string shown = quoted_word(k.name.empty() ? s_.label : k.name);
     Entry entry{&k, key, {}, {}};
     if (k.values == Values::Word) {
       // A name is exactly the next word, whatever it is.
@@ -158,14 +158,14 @@ class StatementReader {
     for (const Token& t : entry.values) {
       const ParsedNumber n = parse_number(t.text);
       if (n.status == NumberStatus::NotANumber) {
-        return s_.error(t, "'" + std::string(t.text) + "' is not a number");
+        return s_.error(t, quoted_word(t.text) + " is not a number");
       }
       if (n.status == NumberStatus::NotFinite) {
-        return s_.error(t, "'" + std::string(t.text) + "' is not a finite number");
+        return s_.error(t, quoted_word(t.text) + " is not a finite number");
       }
       if (std::fabs(n.value) > kMaxSceneNumber) {
         return s_.error(
-            t, "'" + std::string(t.text) + "' is beyond ±1e30, the largest number a scene may use");
+            t, quoted_word(t.text) + " is beyond ±1e30, the largest number a scene may use");
       }
       entry.numbers.push_back(n.value);
     }
@@ -183,7 +183,7 @@ class StatementReader {
     if (got > std::max(want, k.alt_count)) {
       for (const Token& t : values) {
         if (parse_number(t.text).status == NumberStatus::NotANumber) {
-          return s_.error(t, "unknown key '" + std::string(t.text) + "' " + expected_keys());
+          return s_.error(t, "unknown key " + quoted_word(t.text) + " " + expected_keys());
         }
       }
     }
@@ -252,9 +252,9 @@ class StatementReader {
       if (times >= k.min_times) continue;
       if (k.name.empty()) continue;  // positional values are always read
       if (k.min_times == 1) {
-        return s_.error(s_.keyword, "missing key '" + std::string(k.name) + "'");
+        return s_.error(s_.keyword, "missing key " + quoted_word(k.name));
       }
-      return s_.error(s_.keyword, "'" + std::string(k.name) + "' must be given " +
+      return s_.error(s_.keyword, quoted_word(k.name) + " must be given " +
                                       std::to_string(k.min_times) + " times, got " +
                                       std::to_string(times));
     }

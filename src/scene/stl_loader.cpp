@@ -15,6 +15,7 @@
 #include "scene/line_blocks.h"
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -264,10 +265,9 @@ class AsciiStl {
 
 std::optional<ParseError> AsciiStl::expect(std::string_view keyword) {
   const std::optional<Word> w = in_.next();
-  if (!w) return error_at_end("the file ends where '" + std::string(keyword) + "' should be");
+  if (!w) return error_at_end("the file ends where " + quoted_word(keyword) + " should be");
   if (!same_word(w->text, keyword)) {
-    return error_at(*w,
-                    "expected '" + std::string(keyword) + "', got '" + std::string(w->text) + "'");
+    return error_at(*w, "expected " + quoted_word(keyword) + ", got " + quoted_word(w->text));
   }
   return std::nullopt;
 }
@@ -277,10 +277,10 @@ std::optional<ParseError> AsciiStl::number(double& out) {
   if (!w) return error_at_end("the file ends where a number should be");
   const ParsedNumber n = parse_number(w->text);
   if (n.status == NumberStatus::NotANumber) {
-    return error_at(*w, "bad number '" + std::string(w->text) + "'");
+    return error_at(*w, "bad number " + quoted_word(w->text));
   }
   if (n.status == NumberStatus::NotFinite || std::fabs(n.value) > Bvh::kMaxCoordinate) {
-    return error_at(*w, "number '" + std::string(w->text) + "' is not finite or beyond ±1e30");
+    return error_at(*w, "number " + quoted_word(w->text) + " is not finite or beyond ±1e30");
   }
   out = n.value;
   return std::nullopt;
@@ -336,7 +336,7 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
   std::optional<Word> w = in_.next();
   while (w) {
     if (!same_word(w->text, "solid")) {
-      return error_at(*w, "expected 'solid', got '" + std::string(w->text) + "'");
+      return error_at(*w, "expected 'solid', got " + quoted_word(w->text));
     }
     const std::string name(in_.rest_of_line());
     if (!parts.contains(name) &&
@@ -360,7 +360,7 @@ std::variant<MeshData, ParseError> AsciiStl::run() {
     }
     if (!w) break;  // no `endsolid`: forgiven at the end of the file
     if (!same_word(w->text, "endsolid")) {
-      return error_at(*w, "expected 'facet' or 'endsolid', got '" + std::string(w->text) + "'");
+      return error_at(*w, "expected 'facet' or 'endsolid', got " + quoted_word(w->text));
     }
     in_.rest_of_line();
     w = in_.next();
