@@ -4,12 +4,14 @@
 #include <cstring>
 #include <utility>
 
+#include "text/quote.h"
+
 namespace rt {
 
 namespace {
 
 std::string cannot_write(const std::string& path, int error) {
-  return "cannot write '" + path + "': " + std::strerror(error);
+  return "cannot write " + quoted_word(path, kQuotedPathBytes) + ": " + std::strerror(error);
 }
 
 }  // namespace

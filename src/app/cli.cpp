@@ -1,11 +1,12 @@
 #include "app/cli.h"
 
-#include "scene/tokenizer.h"
-
 #include <charconv>
 #include <limits>
 #include <string_view>
 #include <utility>
+
+#include "scene/tokenizer.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -103,12 +104,10 @@ struct Option {
   Result (*set)(const Option&, Values&, Command&);
 };
 
-std::string quoted(std::string_view name) { return "'" + std::string(name) + "'"; }
-
 // A file name or a string: the next argument as it is.
 template <class Out>
 Result take_text(const Option& o, Values& v, std::string_view what, Out& out) {
-  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + std::string(what)};
+  if (v.left() < 1) return UsageError{quoted_word(o.name) + " takes " + std::string(what)};
   out = v.take();
   return std::nullopt;
 }
@@ -116,11 +115,11 @@ Result take_text(const Option& o, Values& v, std::string_view what, Out& out) {
 template <class Out>
 Result take_int(const Option& o, Values& v, int lo, int hi, Out& out) {
   const std::string range = "a number from " + std::to_string(lo) + " to " + std::to_string(hi);
-  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + range};
+  if (v.left() < 1) return UsageError{quoted_word(o.name) + " takes " + range};
   const std::string& text = v.take();
   const std::optional<int> n = parse_int(text);
   if (!n || *n < lo || *n > hi)
-    return UsageError{quoted(o.name) + ": '" + text + "' is not " + range};
+    return UsageError{quoted_word(o.name) + ": " + quoted_word(text) + " is not " + range};
   out = *n;
   return std::nullopt;
 }
@@ -136,7 +135,7 @@ std::string choice_list(const Choice<T> (&choices)[N]) {
 
 template <class T, size_t N, class Out>
 Result take_choice(const Option& o, Values& v, const Choice<T> (&choices)[N], Out& out) {
-  if (v.left() < 1) return UsageError{quoted(o.name) + " takes " + choice_list(choices)};
+  if (v.left() < 1) return UsageError{quoted_word(o.name) + " takes " + choice_list(choices)};
   const std::string& text = v.take();
   for (const Choice<T>& c : choices) {
     if (c.name == text) {
@@ -144,17 +143,19 @@ Result take_choice(const Option& o, Values& v, const Choice<T> (&choices)[N], Ou
       return std::nullopt;
     }
   }
-  return UsageError{quoted(o.name) + ": '" + text + "' is not " + choice_list(choices)};
+  return UsageError{quoted_word(o.name) + ": " + quoted_word(text) + " is not " +
+                    choice_list(choices)};
 }
 
 // `count` finite numbers.
 Result take_numbers(const Option& o, Values& v, int count, std::vector<double>& out) {
   for (int k = 0; k < count; ++k) {
     if (v.left() < 1)
-      return UsageError{quoted(o.name) + " takes " + std::to_string(count) + " numbers"};
+      return UsageError{quoted_word(o.name) + " takes " + std::to_string(count) + " numbers"};
     const std::string& text = v.take();
     const std::optional<double> x = parse_finite(text);
-    if (!x) return UsageError{quoted(o.name) + ": '" + text + "' is not a finite number"};
+    if (!x)
+      return UsageError{quoted_word(o.name) + ": " + quoted_word(text) + " is not a finite number"};
     out.push_back(*x);
   }
   return std::nullopt;
@@ -190,9 +191,11 @@ Result set_size(const Option& o, Values& v, Command& c) {
   if (v.left() < 1) return UsageError{"'--size' takes COLSxROWS, e.g. 80x24"};
   const std::string& text = v.take();
   const std::optional<Size> s = parse_size(text);
-  if (!s) return UsageError{quoted(o.name) + ": '" + text + "' is not COLSxROWS, e.g. 80x24"};
+  if (!s)
+    return UsageError{quoted_word(o.name) + ": " + quoted_word(text) +
+                      " is not COLSxROWS, e.g. 80x24"};
   if (const auto why = size_too_large(*s))
-    return UsageError{quoted(o.name) + ": '" + text + "' " + *why};
+    return UsageError{quoted_word(o.name) + ": " + quoted_word(text) + " " + *why};
   c.size = s;
   return std::nullopt;
 }
@@ -215,8 +218,8 @@ Result set_cast_step(const Option& o, Values& v, Command& c) {
   const std::string& text = v.take();
   const std::optional<double> s = parse_finite(text);
   if (!s || !(*s > 0.0) || *s > 60.0)
-    return UsageError{quoted(o.name) + ": '" + text +
-                      "' is not a number of seconds above 0 and at most 60"};
+    return UsageError{quoted_word(o.name) + ": " + quoted_word(text) +
+                      " is not a number of seconds above 0 and at most 60"};
   c.cast_step = std::chrono::duration<double>(*s);
   return std::nullopt;
 }
@@ -398,16 +401,16 @@ std::variant<Command, UsageError> parse_command_line(const std::vector<std::stri
     const std::string& a = args[i];
     if (const Option* o = find_option(a)) {
       if (!(o->commands & command_bit(cmd.kind)))
-        return UsageError{"option '" + a + "' does not apply here (see rayterm --help)"};
+        return UsageError{"option " + quoted_word(a) + " does not apply here (see rayterm --help)"};
       Values values(args, i);
       if (Result e = o->set(*o, values, cmd)) return *e;
       if (cmd.kind == CommandKind::Help || cmd.kind == CommandKind::Version) return cmd;
     } else if (a.size() > 1 && a[0] == '-') {
-      return UsageError{"unknown option '" + a + "' (see rayterm --help)"};
+      return UsageError{"unknown option " + quoted_word(a) + " (see rayterm --help)"};
     } else if (!cmd.scene_path) {
       cmd.scene_path = a;
     } else {
-      return UsageError{"unexpected argument '" + a + "': one scene at a time"};
+      return UsageError{"unexpected argument " + quoted_word(a) + ": one scene at a time"};
     }
   }
   if (Result e = check_combination(cmd)) return *e;

@@ -47,6 +47,7 @@
 #include "scene/source_file.h"
 #include "terminal/detect.h"
 #include "terminal/frame_encoder.h"
+#include "text/quote.h"
 
 namespace {
 
@@ -152,8 +153,8 @@ bool write_output(const std::string& bytes, const std::optional<std::string>& pa
       path ? rt::write_file_replacing(*path, bytes) : rt::write_standard_output(bytes);
   if (!failure) return true;
   if (path) {
-    std::fprintf(stderr, "rayterm: error: cannot write '%s': %s\n", path->c_str(),
-                 failure->c_str());
+    std::fprintf(stderr, "rayterm: error: cannot write %s: %s\n",
+                 rt::quoted_word(*path, rt::kQuotedPathBytes).c_str(), failure->c_str());
   } else {
     std::fprintf(stderr, "rayterm: error: cannot write to standard output: %s\n",
                  failure->c_str());

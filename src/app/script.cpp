@@ -7,6 +7,7 @@
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 #include "terminal/frame_encoder.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -78,7 +79,8 @@ std::optional<ParseError> for_each_script_step(LineBlocks& blocks, const std::st
     const auto take = [&](size_t first, size_t count) -> std::optional<ParseError> {
       for (size_t k = 0; k < count; ++k) {
         const std::optional<int> v = cell_number(w[first + k].text);
-        if (!v) return error(w[first + k], "'" + w[first + k].text + "' is not a cell number");
+        if (!v)
+          return error(w[first + k], quoted_word(w[first + k].text) + " is not a cell number");
         nums[k] = *v;
       }
       return std::nullopt;
@@ -111,13 +113,14 @@ std::optional<ParseError> for_each_script_step(LineBlocks& blocks, const std::st
     } else if (verb == "resize") {
       if (w.size() != 2) return error(w[0], "'resize' takes COLSxROWS");
       const std::optional<Size> s = parse_size(w[1].text);
-      if (!s) return error(w[1], "'" + w[1].text + "' is not COLSxROWS, e.g. 80x24");
-      if (const auto why = size_too_large(*s)) return error(w[1], "'" + w[1].text + "' " + *why);
+      if (!s) return error(w[1], quoted_word(w[1].text) + " is not COLSxROWS, e.g. 80x24");
+      if (const auto why = size_too_large(*s))
+        return error(w[1], quoted_word(w[1].text) + " " + *why);
       step.resize = s;
     } else {
       if (w.size() != 1) return error(w[1], "a key step is one key name, e.g. 'Ctrl+Left'");
       const std::optional<KeyEvent> k = parse_key_name(verb);
-      if (!k) return error(w[0], "unknown key or step '" + verb + "'");
+      if (!k) return error(w[0], "unknown key or step " + quoted_word(verb));
       step.events = {*k};
     }
     if (!each(std::move(step))) return std::nullopt;

@@ -10,6 +10,7 @@
 #include "render/renderer.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
+#include "text/quote.h"
 
 namespace rt {
 
@@ -75,9 +76,9 @@ std::optional<ParseError> for_each_ray(LineBlocks& blocks, const std::string& fi
       const Token& token = line.tokens[static_cast<size_t>(k)];
       const ParsedNumber n = parse_number(token.text);
       if (n.status == NumberStatus::NotANumber)
-        return error(token, "'" + std::string(token.text) + "' is not a number");
+        return error(token, quoted_word(token.text) + " is not a number");
       if (n.status == NumberStatus::NotFinite)
-        return error(token, "'" + std::string(token.text) + "' is not a finite number");
+        return error(token, quoted_word(token.text) + " is not a finite number");
       v[k] = n.value;
     }
     if (v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0)

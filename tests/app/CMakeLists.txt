@@ -3,7 +3,7 @@ rayterm_add_test(app SOURCES cli_test.cpp trace_test.cpp golden_test.cpp viewer_
                  golden_color_test.cpp model_test.cpp golden_nff_test.cpp
                  golden_views_test.cpp
                  asciicast_test.cpp display_choice_test.cpp load_progress_test.cpp
-                 frame_test.cpp
+                 frame_test.cpp bad_words_test.cpp
                  LIBS rayterm_app)
 target_compile_definitions(app_test PRIVATE
   RAYTERM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
