@@ -123,8 +123,7 @@ rt::ViewerSettings viewer_settings(const rt::Command& cmd, rt::Size size,
 // Warnings (e.g. degenerate mesh triangles skipped) go to stderr as FILE:LINE:COL: warning: …
 void print_warnings(const std::vector<rt::ParseError>& warnings) {
   for (const rt::ParseError& w : warnings) {
-    std::fprintf(stderr, "%s:%d:%d: warning: %s\n", w.where.file.c_str(), w.where.line,
-                 w.where.column, w.message.c_str());
+    std::fprintf(stderr, "%s\n", w.warning_text().c_str());
   }
 }
 

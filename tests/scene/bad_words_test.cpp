@@ -67,3 +67,11 @@ TEST(BadWords, MeshFileNameInTheLocation) {
   CHECK_EQ(error.find('\x1b'), std::string::npos);
   CHECK(error.find("'no\\x1b[2Jwhere.obj'") != std::string::npos);
 }
+
+TEST(BadWords, WarningFileNameEscaped) {
+  const rt::ParseError warning{{"m\x1b]0;x\x07.obj", 3, 1}, "2 degenerate triangles skipped"};
+  CHECK_EQ(warning.warning_text(),
+           "m\\x1b]0;x\\x07.obj:3:1: warning: 2 degenerate triangles skipped");
+  const rt::ParseError error{{"a.obj", 1, 2}, "bad"};
+  CHECK_EQ(error.to_string(), "a.obj:1:2: error: bad");
+}
