@@ -56,8 +56,6 @@ endif()
 # One static library per folder under src/; dependencies point one way:
 # math <- geometry <- scene <- render <- terminal <- app; input and platform only for app
 # and bench. bench (the benchmarks) sits beside app and drives its viewer; main.cpp links both.
-# text (input words quoted safely in messages) uses nothing, and any library may link it.
-add_subdirectory(src/text)
 add_subdirectory(src/math)
 add_subdirectory(src/geometry)
 add_subdirectory(src/scene)

@@ -11,7 +11,6 @@ function(rayterm_add_test name)
 endfunction()
 
 add_subdirectory(harness)
-add_subdirectory(text)
 add_subdirectory(math)
 add_subdirectory(geometry)
 add_subdirectory(scene)

@@ -28,7 +28,7 @@ add_library(rayterm_app STATIC
   ${default_scene_cpp}
 )
 target_link_libraries(rayterm_app PUBLIC rayterm_terminal rayterm_render rayterm_scene rayterm_input
-                      rayterm_platform rayterm_text)
+                      rayterm_platform)
 target_compile_definitions(rayterm_app PRIVATE RAYTERM_VERSION="${PROJECT_VERSION}")
 
 add_executable(rayterm main.cpp)

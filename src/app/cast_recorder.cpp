@@ -4,7 +4,7 @@
 #include <cstring>
 #include <utility>
 
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "scene/tokenizer.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

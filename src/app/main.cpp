@@ -47,7 +47,7 @@
 #include "scene/source_file.h"
 #include "terminal/detect.h"
 #include "terminal/frame_encoder.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
 #include "terminal/frame_encoder.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -10,7 +10,7 @@
 #include "render/renderer.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -19,5 +19,6 @@ add_library(rayterm_scene STATIC
   mesh_file.cpp
   model_file.cpp
   nff_loader.cpp
+  quote.cpp
 )
-target_link_libraries(rayterm_scene PUBLIC rayterm_geometry rayterm_text)
+target_link_libraries(rayterm_scene PUBLIC rayterm_geometry)

@@ -27,7 +27,7 @@
 #include "scene/nff_loader.h"
 #include "scene/scene_builder.h"
 #include "scene/source_file.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -13,7 +13,7 @@
 #include "scene/ply_loader.h"
 #include "scene/stl_loader.h"
 #include "scene/warning_tally.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -7,7 +7,7 @@
 
 #include "scene/obj_lines.h"
 #include "scene/warning_tally.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -34,7 +34,7 @@
 #include "scene/statement.h"
 #include "scene/token_lines.h"
 #include "scene/tokenizer.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

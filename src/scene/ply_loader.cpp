@@ -23,7 +23,7 @@
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
 #include "scene/word_reader.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

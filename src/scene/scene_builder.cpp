@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "scene/limits.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <utility>
 
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

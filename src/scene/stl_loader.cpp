@@ -15,7 +15,7 @@
 #include "scene/line_blocks.h"
 #include "scene/source_file.h"
 #include "scene/tokenizer.h"
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 // Error messages of the event script, --rays and command-line readers about a bad word: the
-// word quoted escaped and cut short (text/quote.h), never raw, whatever bytes it holds.
-#include "text/bad_words.h"
+// word quoted escaped and cut short (scene/quote.h), never raw, whatever bytes it holds.
+#include "scene/bad_words.h"
 
 #include <string>
 #include <variant>

@@ -1,5 +1,5 @@
 // Words of the user's input as error messages quote them: escaped and cut short.
-#include "text/quote.h"
+#include "scene/quote.h"
 
 #include <string>
 #include <string_view>

@@ -1,4 +1,4 @@
-#include "text/quote.h"
+#include "scene/quote.h"
 
 namespace rt {
 namespace {

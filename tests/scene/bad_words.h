@@ -1,4 +1,4 @@
-// Hostile and odd words, and how every error message quotes them (text/quote.h): the rows
+// Hostile and odd words, and how every error message quotes them (scene/quote.h): the rows
 // that the scene, model, script and command-line tests feed through their own readers.
 #pragma once
 

@@ -1,1 +1,0 @@
-rayterm_add_test(text SOURCES quote_test.cpp LIBS rayterm_text)
