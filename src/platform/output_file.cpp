@@ -33,55 +33,63 @@ bool names_special_file(const std::string& path) {
   return ::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode);
 }
 
-// The target of the symbolic link `link`, relative to the link's folder as the kernel reads
-// it; nullopt with errno set on failure.
-std::optional<std::string> link_target(const std::string& link) {
-  constexpr std::size_t kLongestTarget = 64 * 1024;  // Far past PATH_MAX.
-  for (std::size_t capacity = 256; capacity <= kLongestTarget; capacity *= 2) {
-    std::vector<char> buffer(capacity);
-    const ssize_t count = ::readlink(link.c_str(), buffer.data(), buffer.size());
-    if (count < 0) return std::nullopt;
-    const auto length = static_cast<std::size_t>(count);
-    if (length == capacity) continue;  // Perhaps cut short: again with more room.
-    std::string target(buffer.data(), length);
-    if (!target.empty() && target.front() == '/') return target;
-    const std::size_t slash = link.rfind('/');
-    return slash == std::string::npos ? target : link.substr(0, slash + 1) + target;
+// Where a write to `path` goes, as the shell's `>` would write it: `path` itself, or, when it
+// is a symbolic link, the file at the end of its chain, so that the link is kept and the file
+// it names is replaced. The kernel follows the link (an open by name), so its own rules apply
+// (fs.protected_symlinks refuses a link another user planted in a sticky folder); a dangling
+// chain is created that way too. What the open finds decides the rest: a device or a pipe,
+// or the very file standard output or error writes to (`--out /dev/stdout >> log`), is
+// written in place through a descriptor; a regular file is replaced by its real name.
+struct Destination {
+  std::string name;      // the file to replace by a rename, when in_place is -1
+  int in_place = -1;     // else the descriptor to write to where it is
+  bool close = false;    // whether in_place is ours to close
+  bool created = false;  // the open through a dangling link made `name` (empty)
+};
+
+// fd 1 or 2 when `info` is the file it writes to, else -1.
+int standard_stream_of(const struct stat& info) {
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    struct stat stream {};
+    if (::fstat(fd, &stream) == 0 && stream.st_dev == info.st_dev &&
+        stream.st_ino == info.st_ino) {
+      return fd;
+    }
   }
-  errno = ENAMETOOLONG;
-  return std::nullopt;
+  return -1;
 }
 
-// The name a write to `path` replaces or creates, as the shell's `>` does: `path` itself,
-// or, when it is a symbolic link, the end of its chain of links, so that the link is kept
-// and the file it names is replaced. An existing target is found by realpath; a dangling
-// chain is followed link by link to the name it would create. A link to a device or a pipe
-// (/dev/stdout) stays as it is: it is written in place. nullopt with errno set: a loop of
-// links (ELOOP), or a chain that cannot be read.
-std::optional<std::string> write_destination(const std::string& path) {
-  constexpr int kMostLinks = 40;  // Linux's own limit for one path.
+// nullopt with errno set when the link cannot be followed: a loop (ELOOP), a refusal by the
+// kernel (EACCES), a missing folder (ENOENT).
+std::optional<Destination> write_destination(const std::string& path) {
   struct stat info {};
-  if (::lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return path;
-  if (::stat(path.c_str(), &info) == 0) {
-    if (!S_ISREG(info.st_mode)) return path;
-    char* resolved = ::realpath(path.c_str(), nullptr);
-    if (resolved == nullptr) return std::nullopt;
-    std::string destination(resolved);
-    std::free(resolved);
-    return destination;
+  if (::lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return Destination{path};
+  bool created = false;
+  int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0 && errno == ENOENT) {
+    // A dangling chain: its last name is created as `>` would create it (O_EXCL would not
+    // follow the link).
+    fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOCTTY | O_CLOEXEC, 0666);
+    created = fd >= 0;
   }
-  if (errno != ENOENT) return std::nullopt;  // ELOOP, for one.
-  std::string name = path;
-  for (int link = 0; link < kMostLinks; ++link) {
-    // The first name that does not exist is the one to create; a missing folder on the way
-    // is reported when the temporary cannot be made there.
-    if (::lstat(name.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return name;
-    std::optional<std::string> target = link_target(name);
-    if (!target) return std::nullopt;
-    name = std::move(*target);
+  if (fd < 0) return std::nullopt;
+  if (::fstat(fd, &info) != 0) {
+    const int error = errno;
+    ::close(fd);
+    errno = error;
+    return std::nullopt;
   }
-  errno = ELOOP;
-  return std::nullopt;
+  if (!S_ISREG(info.st_mode)) return Destination{path, fd, true, false};
+  if (const int stream = standard_stream_of(info); stream >= 0) {
+    ::close(fd);
+    return Destination{path, stream, false, false};
+  }
+  ::close(fd);
+  char* resolved = ::realpath(path.c_str(), nullptr);
+  if (resolved == nullptr) return std::nullopt;
+  Destination destination{resolved, -1, false, created};
+  std::free(resolved);
+  return destination;
 }
 
 }  // namespace
@@ -90,9 +98,14 @@ std::optional<std::string> write_file_replacing(const std::string& given,
                                                 std::string_view bytes) {
   // Step 1: a symbolic link is followed to the file it names; a device or pipe is written
   // where it is.
-  const std::optional<std::string> destination = write_destination(given);
+  const std::optional<Destination> destination = write_destination(given);
   if (!destination) return reason(errno);
-  const std::string& path = *destination;
+  if (destination->in_place >= 0) {
+    int error = write_all(destination->in_place, bytes) ? 0 : errno;
+    if (destination->close && ::close(destination->in_place) != 0 && error == 0) error = errno;
+    return error == 0 ? std::nullopt : std::optional<std::string>(reason(error));
+  }
+  const std::string& path = destination->name;
   if (names_special_file(path)) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) return reason(errno);
@@ -116,6 +129,7 @@ std::optional<std::string> write_file_replacing(const std::string& given,
   if (error == 0 && ::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
   if (error != 0) {
     ::unlink(temporary.c_str());
+    if (destination->created) ::unlink(path.c_str());  // no empty file left for a failure
     return reason(error);
   }
   return std::nullopt;

@@ -122,6 +122,15 @@ expect "--out to-nodir" 1 \
   "rayterm: error: cannot write 'to-nodir': No such file or directory" \
   "$rayterm" render --size 8x4 --out to-nodir
 [ -L to-nodir ] || fail "--out to-nodir: the link was replaced"
+# A link to the file standard output already writes to (/dev/stdout, `>> log`) is written
+# through that stream: appended, never replaced by a rename (the log keeps its first line).
+if [ -e /proc/self/fd/1 ]; then
+  ln -s /proc/self/fd/1 to-stdout && echo "previous line" >log.txt
+  "$rayterm" render --size 8x4 --out to-stdout >>log.txt 2>err || fail "--out to-stdout failed"
+  { echo "previous line"; cat expected.txt; } >log-expected.txt
+  cmp -s log.txt log-expected.txt || fail "--out to-stdout >> log.txt: the log was not appended"
+  [ -L to-stdout ] || fail "--out to-stdout: the link was replaced"
+fi
 
 # A pipe mesh that may stand in (a mesh and a statement around it) is copied to a temporary
 # file; past the file size limit that copy fails with EFBIG before the mesh is asked to stand
