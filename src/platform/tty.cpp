@@ -365,6 +365,10 @@ void install_handlers() {
 
   for (std::size_t i = 0; i < kHandledCount; ++i) {
     const int sig = kHandledSignals[i];
+    // A signal that ends the process but was ignored when rayterm started (`nohup`,
+    // `trap '' USR1`) stays ignored, as the one who started it asked.
+    ::sigaction(sig, nullptr, &g_previous_actions[i]);
+    if (is_fatal(sig) && g_previous_actions[i].sa_handler == SIG_IGN) continue;
     struct sigaction action {};
     action.sa_mask = handled_set();  // Handlers never interrupt each other.
     action.sa_flags = SA_RESTART;

@@ -19,7 +19,7 @@ start() {
   rm -f "$work/before" "$work/after" "$work/pid"
   cat >"$work/run.sh" <<SCRIPT
 stty -g > "$work/before"
-"$rayterm" "$scene" < /dev/tty > /dev/tty &
+env --default-signal=INT,QUIT "$rayterm" "$scene" < /dev/tty > /dev/tty &
 echo \$! > "$work/pid"
 wait \$!
 echo \$? > "$work/status"
@@ -34,7 +34,9 @@ SCRIPT
 
 # rayterm runs as a background job of a non-interactive sh so that its pid is known: without
 # job control it stays in the tty's foreground process group, and the explicit < /dev/tty
-# overrides the /dev/null that sh would give a background job's input.
+# overrides the /dev/null that sh would give a background job's input. Such a job starts
+# with SIGINT and SIGQUIT ignored, which rayterm leaves ignored as asked: `env
+# --default-signal` gives them their default action back, as an interactive shell would.
 check_restored() {
   local name=$1
   wait_file "$work/after" || { fail "$name: rayterm did not end"; return; }

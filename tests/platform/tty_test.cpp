@@ -270,6 +270,32 @@ TEST(Tty, SignalsRestoreTheTerminalThenTakeTheirDefaultAction) {
   }
 }
 
+// A signal ignored when the session opens (`nohup`, `trap '' USR1`) stays ignored: the child
+// lives on past it, and the session still restores the terminal when it closes.
+TEST(Tty, SignalsIgnoredBeforeTheSessionStayIgnored) {
+  for (const int sig : {SIGHUP, SIGUSR1, SIGALRM}) {
+    Pty pty;
+    const termios before = attributes(pty.slave);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      ::signal(sig, SIG_IGN);
+      {
+        rt::TerminalSession session(pty.slave, pty.slave);
+        ::raise(sig);
+      }
+      struct sigaction after {};
+      ::sigaction(sig, nullptr, &after);
+      ::_exit(after.sa_handler == SIG_IGN ? 0 : 3);
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    CHECK(WIFEXITED(status));
+    if (WIFEXITED(status)) CHECK_EQ(WEXITSTATUS(status), 0);
+    CHECK(same_termios(attributes(pty.slave), before));
+  }
+}
+
 // Ctrl-Z: suspend() restores and stops; SIGCONT brings raw mode back and asks for a redraw.
 TEST(Tty, SuspendRestoresStopsAndResumesRaw) {
   Pty pty;
