@@ -3,6 +3,7 @@
 #include "scene/keywords.h"
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cassert>
 #include <cstdint>
