@@ -22,6 +22,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle.h"
 #include "scene/distinct_count.h"
+#include "scene/fnv1a.h"
 #include "scene/limits.h"
 #include "scene/line_blocks.h"
 #include "scene/mesh_file.h"
@@ -318,17 +319,12 @@ void map_face_materials(SceneBuilder& b, const MeshData& data, const MeshFile& f
 // FNV-1a over what an NFF file gives a scene besides its polygons' geometry: its materials (by
 // NffScene::materials_hash), its spheres' and cones' count, materials (the file's own indices)
 // and bounds (by NffScene::leaves_hash: both known whether or not its scene held them), the
-// polygons'
-// node material and the material of each polygon's face (by NffScene::face_materials_hash,
-// known whether or not the polygons were held). A file read again must give the same, or it
-// changed.
+// polygons' node material and the material of each polygon's face (by
+// NffScene::face_materials_hash, known whether or not the polygons were held). A file read
+// again must give the same, or it changed.
 std::uint64_t nff_fingerprint(const NffScene& nff) {
-  std::uint64_t h = 14695981039346656037ull;
-  const auto add = [&h](std::uint64_t word) {
-    for (int byte = 0; byte < 8; ++byte) {
-      h = (h ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
-    }
-  };
+  std::uint64_t h = kFnv1aBasis;
+  const auto add = [&h](std::uint64_t word) { fnv1a_add(h, word); };
   add(nff.materials);
   add(nff.materials_hash);
   add(nff.leaves);

@@ -125,7 +125,7 @@ class NffReader {
   bool faces_differ_ = false;
   int run_material_ = 0;
   std::size_t run_length_ = 0;
-  std::uint64_t face_hash_ = 14695981039346656037ull;
+  std::uint64_t face_hash_ = kFnv1aBasis;
   std::vector<Light> lights_;
   std::size_t lights_read_ = 0;  // `l` lines so far, stored or not (kMaxLights)
   std::set<std::string> warned_;
@@ -345,13 +345,9 @@ Result NffReader::add_leaf(const TokenLine& line, std::string kind, int& counter
   return std::nullopt;
 }
 
-// Words into an FNV-1a hash, a word's bytes low first.
+// Words into an FNV-1a hash, in order.
 void NffReader::hash_words(std::uint64_t& hash, std::span<const std::uint64_t> words) {
-  for (const std::uint64_t word : words) {
-    for (int byte = 0; byte < 8; ++byte) {
-      hash = (hash ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
-    }
-  }
+  for (const std::uint64_t word : words) fnv1a_add(hash, word);
 }
 
 // A leaf into NffScene::leaves_hash: its material, then the corners of its bounds.
@@ -551,12 +547,8 @@ void NffReader::note_face(int material) {
 // The open run of faces into the hash (FNV-1a, a word's bytes low first): material, length.
 void NffReader::hash_run() {
   if (run_length_ == 0) return;
-  for (const std::uint64_t word :
-       {static_cast<std::uint64_t>(run_material_), static_cast<std::uint64_t>(run_length_)}) {
-    for (int byte = 0; byte < 8; ++byte) {
-      face_hash_ = (face_hash_ ^ ((word >> (8 * byte)) & 0xff)) * 1099511628211ull;
-    }
-  }
+  fnv1a_add(face_hash_, static_cast<std::uint64_t>(run_material_));
+  fnv1a_add(face_hash_, static_cast<std::uint64_t>(run_length_));
   run_length_ = 0;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "scene/fnv1a.h"
 #include "scene/line_blocks.h"
 #include "scene/material.h"
 #include "scene/scene.h"
@@ -36,9 +37,9 @@ struct NffScene {
   // (in `scene.nodes`, or told to the sink), and FNV-1a over the material (the file's index)
   // and bounds of each in file order: what a file read again must give again.
   std::size_t materials = 1;
-  std::uint64_t materials_hash = 14695981039346656037ull;
+  std::uint64_t materials_hash = kFnv1aBasis;
   std::size_t leaves = 0;
-  std::uint64_t leaves_hash = 14695981039346656037ull;
+  std::uint64_t leaves_hash = kFnv1aBasis;
   // The first line of the view (`v`), of a light (`l`) and of the background (`b`); 0: none.
   // A scene's `mesh` line takes only the shapes, and warns about these.
   int view_line = 0, light_line = 0, background_line = 0;
